@@ -1,0 +1,1 @@
+"""One module per ``automate`` subcommand; see :mod:`core.cli`."""

@@ -1,0 +1,259 @@
+"""A small typed LTL formula AST: what the extractor produces and the planner compiles.
+
+Formulas are frozen dataclasses so that they hash, compare and cache. They render three ways:
+Unicode for people (implication written ``action ← condition`` as in the method), Spot/LTLf
+ASCII for formal-methods tools, and a lifted form in which agent constants become a variable.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Union
+
+__all__ = [
+    "Var",
+    "Term",
+    "Atom",
+    "Not",
+    "And",
+    "Or",
+    "Implies",
+    "Next",
+    "Until",
+    "Always",
+    "Eventually",
+    "Formula",
+    "unicode",
+    "spot",
+    "lift",
+    "atoms",
+    "operators",
+]
+
+
+@dataclass(frozen=True, order=True)
+class Var:
+    """A variable term, e.g. ``Agent`` in a lifted template."""
+
+    name: str
+
+    def __str__(self) -> str:
+        return self.name
+
+
+Term = Union[str, Var]
+
+
+@dataclass(frozen=True)
+class Atom:
+    """``name(arg, ...)``: an action (``reach(first_arm, ring)``) or a condition (``visible(roi)``)."""
+
+    name: str
+    args: tuple[Term, ...] = ()
+
+
+@dataclass(frozen=True)
+class Not:
+    operand: Formula
+
+
+@dataclass(frozen=True)
+class And:
+    operands: tuple[Formula, ...]
+
+
+@dataclass(frozen=True)
+class Or:
+    operands: tuple[Formula, ...]
+
+
+@dataclass(frozen=True)
+class Implies:
+    """``antecedent → consequent``; rendered in Unicode as ``consequent ← antecedent``."""
+
+    antecedent: Formula
+    consequent: Formula
+
+
+@dataclass(frozen=True)
+class Next:
+    operand: Formula
+
+
+@dataclass(frozen=True)
+class Until:
+    left: Formula
+    right: Formula
+
+
+@dataclass(frozen=True)
+class Always:
+    operand: Formula
+
+
+@dataclass(frozen=True)
+class Eventually:
+    operand: Formula
+
+
+Formula = Union[Atom, Not, And, Or, Implies, Next, Until, Always, Eventually]
+
+# Binding strength for parenthesisation: higher binds tighter.
+_PRECEDENCE = {
+    Atom: 9,
+    Not: 8,
+    Next: 8,
+    Always: 8,
+    Eventually: 8,
+    Until: 6,
+    And: 5,
+    Or: 4,
+    Implies: 2,
+}
+
+
+def _term(t: Term) -> str:
+    return str(t)
+
+
+def _atom_text(a: Atom, sep: str = ", ") -> str:
+    if not a.args:
+        return a.name
+    return f"{a.name}({sep.join(_term(t) for t in a.args)})"
+
+
+def _wrap(child: Formula, parent_prec: int, render: object) -> str:
+    text = render(child)  # type: ignore[operator]
+    if _PRECEDENCE[type(child)] <= parent_prec and not isinstance(child, Atom):
+        return f"({text})"
+    return str(text)
+
+
+def unicode(f: Formula) -> str:
+    """Render for people: ``○ grasp(Agent, ring)``, ``reach(first_arm, ring) ← close_to(ring, first_arm)``."""
+    p = _PRECEDENCE[type(f)]
+    match f:
+        case Atom():
+            return _atom_text(f)
+        case Not(operand):
+            return "¬" + _wrap(operand, p - 1, unicode)
+        case Next(operand):
+            return "○ " + _wrap(operand, p - 1, unicode)
+        case Always(operand):
+            return "□ " + _wrap(operand, p - 1, unicode)
+        case Eventually(operand):
+            return "◇ " + _wrap(operand, p - 1, unicode)
+        case And(operands):
+            return " ∧ ".join(_wrap(o, p, unicode) for o in operands)
+        case Or(operands):
+            return " ∨ ".join(_wrap(o, p, unicode) for o in operands)
+        case Until(left, right):
+            return f"{_wrap(left, p, unicode)} U {_wrap(right, p, unicode)}"
+        case Implies(antecedent, consequent):
+            return f"{_wrap(consequent, p, unicode)} ← {_wrap(antecedent, p, unicode)}"
+    raise TypeError(f"not a formula: {f!r}")
+
+
+def spot(f: Formula) -> str:
+    """Render in Spot/LTLf syntax; atoms with arguments are double-quoted propositions."""
+    p = _PRECEDENCE[type(f)]
+    match f:
+        case Atom():
+            text = _atom_text(f, sep=",")
+            return f'"{text}"' if f.args else text
+        case Not(operand):
+            return "!" + _wrap(operand, p - 1, spot)
+        case Next(operand):
+            return "X " + _wrap(operand, p - 1, spot)
+        case Always(operand):
+            return "G " + _wrap(operand, p - 1, spot)
+        case Eventually(operand):
+            return "F " + _wrap(operand, p - 1, spot)
+        case And(operands):
+            return " & ".join(_wrap(o, p, spot) for o in operands)
+        case Or(operands):
+            return " | ".join(_wrap(o, p, spot) for o in operands)
+        case Until(left, right):
+            return f"{_wrap(left, p, spot)} U {_wrap(right, p, spot)}"
+        case Implies(antecedent, consequent):
+            return f"{_wrap(antecedent, p, spot)} -> {_wrap(consequent, p, spot)}"
+    raise TypeError(f"not a formula: {f!r}")
+
+
+def lift(f: Formula, agents: frozenset[str] | set[str], var: str = "Agent") -> Formula:
+    """Replace every agent constant (arm id) in action atoms and conditions by ``Var(var)``."""
+    v = Var(var)
+
+    def go(g: Formula) -> Formula:
+        match g:
+            case Atom(name, args):
+                return Atom(name, tuple(v if (isinstance(a, str) and a in agents) else a for a in args))
+            case Not(o):
+                return Not(go(o))
+            case Next(o):
+                return Next(go(o))
+            case Always(o):
+                return Always(go(o))
+            case Eventually(o):
+                return Eventually(go(o))
+            case And(os):
+                return And(tuple(go(o) for o in os))
+            case Or(os):
+                return Or(tuple(go(o) for o in os))
+            case Until(a, b):
+                return Until(go(a), go(b))
+            case Implies(a, b):
+                return replace(g, antecedent=go(a), consequent=go(b))
+        raise TypeError(f"not a formula: {g!r}")
+
+    return go(f)
+
+
+def atoms(f: Formula) -> list[Atom]:
+    """Every atom in the formula, left to right."""
+    match f:
+        case Atom():
+            return [f]
+        case Not(o) | Next(o) | Always(o) | Eventually(o):
+            return atoms(o)
+        case And(os) | Or(os):
+            return [a for o in os for a in atoms(o)]
+        case Until(a, b):
+            return atoms(a) + atoms(b)
+        case Implies(a, b):
+            return atoms(a) + atoms(b)
+    raise TypeError(f"not a formula: {f!r}")
+
+
+_OP_NAMES = {
+    Not: "not",
+    And: "and",
+    Or: "or",
+    Implies: "implies",
+    Next: "next",
+    Until: "until",
+    Always: "always",
+    Eventually: "eventually",
+}
+
+
+def operators(f: Formula) -> list[str]:
+    """The operator names used in the formula, outermost first, without repeats."""
+    seen: list[str] = []
+
+    def go(g: Formula) -> None:
+        name = _OP_NAMES.get(type(g))
+        if name and name not in seen:
+            seen.append(name)
+        match g:
+            case Not(o) | Next(o) | Always(o) | Eventually(o):
+                go(o)
+            case And(os) | Or(os):
+                for o in os:
+                    go(o)
+            case Until(a, b) | Implies(a, b):
+                go(a)
+                go(b)
+
+    go(f)
+    return seen
