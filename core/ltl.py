@@ -8,7 +8,6 @@ ASCII for formal-methods tools, and a lifted form in which agent constants becom
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Union
 
 __all__ = [
     "Var",
@@ -41,7 +40,7 @@ class Var:
         return self.name
 
 
-Term = Union[str, Var]
+Term = str | Var
 
 
 @dataclass(frozen=True)
@@ -96,7 +95,7 @@ class Eventually:
     operand: Formula
 
 
-Formula = Union[Atom, Not, And, Or, Implies, Next, Until, Always, Eventually]
+Formula = Atom | Not | And | Or | Implies | Next | Until | Always | Eventually
 
 # Binding strength for parenthesisation: higher binds tighter.
 _PRECEDENCE = {
