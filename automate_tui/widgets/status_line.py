@@ -1,0 +1,27 @@
+"""One line under the editor: the diagnostic under the cursor, its message and the suggested fix."""
+
+from __future__ import annotations
+
+from rich.text import Text
+from textual.widgets import Static
+
+from core.types import Diagnostic
+
+COLOURS = {"error": "#ff6b6b", "warning": "#f0c05a", "info": "#6cb6ff"}
+
+
+class StatusLine(Static):
+    def show(self, diagnostics: list[Diagnostic]) -> None:
+        if not diagnostics:
+            self.update("")
+            return
+        d = diagnostics[0]
+        text = Text()
+        text.append(f" {d.severity} ", style=f"bold reverse {COLOURS.get(d.severity, '')}")
+        text.append(f" [{d.rule}] {d.message}")
+        if d.suggestion is not None:
+            text.append("  fix (ctrl+f): ", style="dim")
+            text.append(repr(d.suggestion), style="bold green")
+        if len(diagnostics) > 1:
+            text.append(f"  (+{len(diagnostics) - 1} more here)", style="dim")
+        self.update(text)
