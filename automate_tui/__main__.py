@@ -19,7 +19,7 @@ def build_parser() -> argparse.ArgumentParser:
             "setup, actions and LTL templates, and planning, simulation and export on demand."
         ),
         epilog="Keys: ctrl+s save, ctrl+q quit, F1 rules and keys, ctrl+p commands, ctrl+f apply fix, "
-        "F3 next diagnostic, F5 plan, F6 simulate and record, F9 export.",
+        "F3 next diagnostic, F5 plan, F8 simulate and record, F9 export.",
     )
     parser.add_argument("file", metavar="FILE", help="procedure text (UTF-8); created on first save if missing")
     parser.add_argument(

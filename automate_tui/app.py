@@ -80,7 +80,7 @@ class AutomateEditApp(App[int]):
         Binding("shift+f3", "previous_diagnostic", "Prev diag", show=False, priority=True),
         Binding("f4", "toggle_scope", "Sentence/doc", priority=True),
         Binding("f5", "plan", "Plan", priority=True),
-        Binding("f6", "simulate", "Simulate", priority=True),
+        Binding("f8", "simulate", "Simulate", priority=True),
         Binding("f9", "export", "Export", priority=True),
     ]
 
@@ -434,7 +434,7 @@ class AutomateEditApp(App[int]):
         )
         yield SystemCommand("Next diagnostic", "Move the cursor to the next diagnostic", self.action_next_diagnostic)
         yield SystemCommand("Plan", "Choose a task and a scenario, then run the planner (F5)", self.action_plan)
-        yield SystemCommand("Simulate and record", "Simulate the plan and record a .rrd (F6)", self.action_simulate)
+        yield SystemCommand("Simulate and record", "Simulate the plan and record a .rrd (F8)", self.action_simulate)
         yield SystemCommand(
             "Export", "Write the templates, the ASP program and the extract JSON (F9)", self.action_export
         )

@@ -12,6 +12,11 @@ from core.types import Diagnostic
 SEVERITY_COLOUR = {"error": "#ff6b6b", "warning": "#f0c05a", "info": "#6cb6ff"}
 
 
+def fix_label(suggestion: str) -> str:
+    """How a suggested replacement reads to a person: an empty one deletes the span."""
+    return "delete it" if suggestion == "" else repr(suggestion)
+
+
 class DiagnosticsPanel(DataTable[Text | str]):
     BINDINGS = [Binding("enter", "choose", "Go to", show=False)]
 
@@ -32,7 +37,7 @@ class DiagnosticsPanel(DataTable[Text | str]):
         self.clear()
         for i, d in enumerate(self.diagnostics):
             colour = SEVERITY_COLOUR.get(d.severity, "")
-            message = d.message if d.suggestion is None else f"{d.message}  → {d.suggestion!r}"
+            message = d.message if d.suggestion is None else f"{d.message}  → {fix_label(d.suggestion)}"
             self.add_row(
                 f"{d.line}:{d.column}",
                 Text(d.severity, style=f"bold {colour}"),

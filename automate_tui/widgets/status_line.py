@@ -5,6 +5,7 @@ from __future__ import annotations
 from rich.text import Text
 from textual.widgets import Static
 
+from automate_tui.widgets.diagnostics_panel import fix_label
 from core.types import Diagnostic
 
 COLOURS = {"error": "#ff6b6b", "warning": "#f0c05a", "info": "#6cb6ff"}
@@ -21,7 +22,7 @@ class StatusLine(Static):
         text.append(f" [{d.rule}] {d.message}")
         if d.suggestion is not None:
             text.append("  fix (ctrl+f): ", style="dim")
-            text.append(repr(d.suggestion), style="bold green")
+            text.append(fix_label(d.suggestion), style="bold green")
         if len(diagnostics) > 1:
             text.append(f"  (+{len(diagnostics) - 1} more here)", style="dim")
         self.update(text)
