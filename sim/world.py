@@ -76,6 +76,7 @@ class World:
         self.arms: dict[str, Arm] = {}
         self.wall_budget_s = wall_budget_s
         self._wall0 = time.perf_counter()
+        self.max_penetration = MAX_PENETRATION
         self.observers: list[Callable[[World], None]] = []
         self.observe_every = 0.04  # seconds of sim time between observer calls (25 Hz)
         self._next_observe = 0.0
@@ -109,7 +110,7 @@ class World:
             raise SimError(f"the simulation became unstable (NaN in the state at t={d.time:.2f} s)")
         if d.ncon:
             depth = -float(d.contact.dist[: d.ncon].min())
-            if depth > MAX_PENETRATION:
+            if depth > self.max_penetration:
                 raise SimError(
                     f"the simulation became unstable (penetration of {depth * 1000:.1f} mm at t={d.time:.2f} s)"
                 )
