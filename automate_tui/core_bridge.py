@@ -88,6 +88,7 @@ class CoreBridge:
     def _ensure_session(self) -> Any:
         if self._session is None:
             from core.pipeline import Analyzer
+
             from core.session import AnalysisSession
 
             self._analyzer = Analyzer()
@@ -141,15 +142,15 @@ class CoreBridge:
 
     # -- planning -------------------------------------------------------------------------------
     @staticmethod
-    def load_scenario(path: str) -> Any:
+    def load_scenario(path: str, task: str | None = None) -> Any:
         from core.planning import load_scenario
 
-        return load_scenario(path)
+        return load_scenario(path, task=task)
 
     def plan(self, doc: DocumentResult, task: str, scenario: str, timeout: float = 30.0) -> Any:
         from core.planning import plan
 
-        scn = self.load_scenario(scenario)
+        scn = self.load_scenario(scenario, task)
         return plan(doc, task, scn, program="templates", timeout=timeout)
 
     def simulate(
@@ -162,7 +163,7 @@ class CoreBridge:
     ) -> Any:
         from sim import simulate
 
-        scn = self.load_scenario(scenario)
+        scn = self.load_scenario(scenario, task)
         return simulate(doc, task, scn, program="templates", rrd=rrd, images=False, progress=progress)
 
     # -- export ---------------------------------------------------------------------------------

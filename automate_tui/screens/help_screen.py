@@ -19,7 +19,6 @@ def rules_text(catalogue: dict[str, Any]) -> Text:
         t.append(f"{rule_id}", style="bold")
         t.append(f"  ({sev})\n", style="dim")
         for label, attr in (
-            ("", "message"),
             ("", "explanation"),
             ("example:  ", "example"),
             ("fixed:    ", "fixed_example"),

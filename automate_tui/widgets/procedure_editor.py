@@ -160,7 +160,10 @@ class ProcedureEditor(TextArea):
             return strip
         width = self.gutter_width
         theme = self._theme
-        gutter_style = (theme.gutter_style if theme else None) or Style()
+        on_cursor_line = self.highlight_cursor_line and self.selection.end[0] == line_index
+        gutter_style = (
+            (theme.cursor_line_gutter_style if on_cursor_line else theme.gutter_style) if theme else None
+        ) or Style()
         base = (theme.base_style if theme else None) or Style()
         number = f"{line_index + self.line_number_start:>{width - 2}}"
         gutter = Strip(
