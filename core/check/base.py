@@ -1,0 +1,109 @@
+"""What the rule modules share: a finding inside one sentence, and the vocabulary the rules read.
+
+Rules run on one sentence's spaCy Doc and return :class:`Finding` objects with offsets relative
+to the sentence, so that they can be cached by the sentence's text and shifted to wherever the
+sentence sits in the document. The vocabulary comes from the domain profile (:func:`vocab_of`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from core.check.rules import CATALOGUE
+
+
+@dataclass(frozen=True)
+class Finding:
+    """A diagnostic inside one sentence: ``[start, end)`` are offsets into the sentence text."""
+
+    rule: str
+    start: int
+    end: int
+    message: str
+    suggestion: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.rule not in CATALOGUE:
+            raise ValueError(f"unknown rule id {self.rule!r}")
+
+
+def finding(rule: str, start: int, end: int, suggestion: str | None = None, **fields: Any) -> Finding:
+    """A :class:`Finding` whose message is the catalogue template filled with ``fields``."""
+    return Finding(rule, start, end, CATALOGUE[rule].format(**fields), suggestion)
+
+
+@dataclass(frozen=True)
+class Connectors:
+    """One connector category of the profile: the allowed and the forbidden phrases."""
+
+    allowed: tuple[str, ...] = ()
+    forbidden: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class CheckVocab:
+    """The domain vocabulary the rules read, taken from the profile."""
+
+    condition: Connectors
+    sequence: Connectors
+    loop: Connectors
+    otherwise: tuple[str, ...] = ("otherwise",)
+    # What a forbidden connector becomes: a phrase, "x not" (x, with the clause negated), or None
+    # (no safe rewrite). A phrase missing here gets a rewrite derived from its category and syntax.
+    rewrites: Mapping[str, str | None] = field(default_factory=dict)
+    state_verbs: frozenset[str] = frozenset()
+    use_verbs: frozenset[str] = frozenset()
+    arm_nouns: frozenset[str] = frozenset()
+    instrument_nouns: frozenset[str] = frozenset()
+    surgeon_nouns: frozenset[str] = frozenset()
+    not_connectors: tuple[str, ...] = ()  # prepositions that start with a connector word: "next to"
+    ordinals: Mapping[str, int] = field(default_factory=dict)
+
+    @property
+    def aspect_verbs(self) -> frozenset[str]:
+        """The verbs of "keeps pulling": the single-word forbidden loop connectors."""
+        return frozenset(p for p in self.loop.forbidden if " " not in p)
+
+    def connector_phrases(self) -> list[tuple[tuple[str, ...], str]]:
+        """Every forbidden phrase as (words, category), longest first."""
+        out: list[tuple[tuple[str, ...], str]] = []
+        for category, conn in (("condition", self.condition), ("sequence", self.sequence), ("loop", self.loop)):
+            for phrase in conn.forbidden:
+                out.append((tuple(phrase.split()), category))
+        out.sort(key=lambda item: -len(item[0]))
+        return out
+
+
+def _words(items: Iterable[str]) -> frozenset[str]:
+    return frozenset(str(i).lower() for i in items)
+
+
+def vocab_of(profile: Any) -> CheckVocab:
+    """Read the checker's vocabulary from a domain profile (``core.profile.DomainProfile``)."""
+    connectors: Mapping[str, Any] = getattr(profile, "connectors", {}) or {}
+
+    def category(name: str) -> Connectors:
+        raw = connectors.get(name) or {}
+        allowed = raw.get("allowed", ()) if isinstance(raw, Mapping) else getattr(raw, "allowed", ())
+        forbidden = raw.get("forbidden", ()) if isinstance(raw, Mapping) else getattr(raw, "forbidden", ())
+        return Connectors(tuple(str(a).lower() for a in allowed), tuple(str(f).lower() for f in forbidden))
+
+    otherwise = category("otherwise").allowed or ("otherwise",)
+    preps = [*(getattr(profile, "destination_preps", ()) or ()), *(getattr(profile, "location_preps", ()) or ())]
+    rewrites = getattr(profile, "connector_rewrites", None) or {}
+    return CheckVocab(
+        condition=category("condition"),
+        sequence=category("sequence"),
+        loop=category("loop"),
+        otherwise=otherwise,
+        rewrites={str(k).lower(): (None if v is None else str(v)) for k, v in dict(rewrites).items()},
+        state_verbs=_words(getattr(profile, "state_verbs", ()) or ()),
+        use_verbs=_words(getattr(profile, "use_verbs", ()) or ()),
+        arm_nouns=_words(getattr(profile, "arm_nouns", ()) or ()),
+        instrument_nouns=_words(getattr(profile, "instrument_nouns", ()) or ()),
+        surgeon_nouns=_words(getattr(profile, "person_nouns", ()) or ()),
+        not_connectors=tuple(p.lower() for p in preps if " " in p),
+        ordinals=dict(getattr(profile, "ordinals", {}) or {}),
+    )

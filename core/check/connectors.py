@@ -1,0 +1,216 @@
+"""The connector rules: conditions, sequences and loops given by words the method does not know.
+
+The forbidden phrases and their replacements come from the profile. Here the parse decides
+whether a phrase really is a connector ("next" in "Next, the arm ..." is; in "the next needle" it
+is not), and builds a suggestion that keeps the meaning: "unless X" becomes "if" with X negated,
+"while X" becomes "until" with X negated.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+
+from spacy.tokens import Doc, Token
+
+from core.check import inflect
+from core.check.base import CheckVocab, Finding, finding
+
+# A connector phrase is never a noun, an adjective in a noun phrase, or a noun phrase's object.
+_NOT_CONNECTOR_DEPS = {"amod", "compound", "nsubj", "nsubjpass", "dobj", "pobj", "attr", "poss", "nmod"}
+_CLAUSE_END_PUNCT = {",", ";", ":", ".", "!", "?"}
+
+
+def phrase_pattern(phrases: tuple[str, ...] | list[str]) -> re.Pattern[str] | None:
+    """A case-insensitive whole-word regex for any of ``phrases`` (None when there are none)."""
+    words = sorted({p.strip().lower() for p in phrases if p.strip()}, key=len, reverse=True)
+    if not words:
+        return None
+    alt = "|".join(r"\s+".join(re.escape(w) for w in p.split()) for p in words)
+    return re.compile(rf"(?<![\w-])(?:{alt})(?![\w-])", re.IGNORECASE)
+
+
+def _match_at(doc: Doc, i: int, words: tuple[str, ...]) -> bool:
+    if i + len(words) > len(doc):
+        return False
+    return all(doc[i + k].lower_ == w for k, w in enumerate(words))
+
+
+def _clause_head(tokens: list[Token]) -> Token | None:
+    """The verb of the clause a connector introduces."""
+    for tok in tokens:
+        if tok.dep_ == "mark":
+            return tok.head
+    last = tokens[-1]
+    head = last.head
+    # "as long as", "as soon as": the last "as" is the marker; its head is the clause verb.
+    for tok in reversed(tokens):
+        if tok.head.i not in {t.i for t in tokens} and tok.head.pos_ in ("VERB", "AUX"):
+            head = tok.head
+            break
+    return head if head.i != last.i else None
+
+
+def _is_connector(tokens: list[Token]) -> bool:
+    first = tokens[0]
+    if len(tokens) == 1:
+        if first.pos_ in ("NOUN", "PROPN", "ADJ") and first.dep_ != "advmod":
+            return False
+        if first.dep_ in _NOT_CONNECTOR_DEPS:
+            return False
+    return True
+
+
+def clause_tokens(head: Token, skip: set[int]) -> list[Token]:
+    """The clause of ``head`` without the connector tokens and trailing punctuation."""
+    toks = [t for t in head.subtree if t.i not in skip]
+    while toks and toks[-1].text in _CLAUSE_END_PUNCT:
+        toks.pop()
+    return toks
+
+
+def negate(tokens: list[Token], head: Token) -> str | None:
+    """The clause text with its verb negated ("is visible" -> "is not visible", and back)."""
+    if not tokens:
+        return None
+    negs = [t for t in head.children if t.dep_ == "neg"]
+    pieces: list[str] = []
+    if negs:
+        for t in tokens:
+            if t.i not in {n.i for n in negs}:
+                pieces.append(t.text_with_ws)
+        return "".join(pieces).strip()
+    aux = [t for t in head.children if t.dep_ in ("aux", "auxpass") and t.i < head.i]
+    pivot: Token | None = aux[0] if aux else (head if head.lemma_ == "be" else None)
+    if pivot is not None:
+        for t in tokens:
+            pieces.append(t.text_with_ws if t.i != pivot.i else f"{t.text} not{t.whitespace_ or ' '}")
+        return "".join(pieces).strip()
+    if head.tag_ in ("VBZ", "VBP", "VBD"):
+        person: inflect.Person = "3sg" if head.tag_ == "VBZ" else "plural"
+        lemma = head.lemma_.lower() or inflect.lemma_of(head.text)
+        for t in tokens:
+            pieces.append(t.text_with_ws if t.i != head.i else f"{inflect.do(person)} not {lemma}{t.whitespace_}")
+        return "".join(pieces).strip()
+    return None
+
+
+def _advice(category: str, repl: str | None) -> str:
+    if category == "sequence":
+        if repl is None:
+            return 'write the steps in the order they happen, joined by "then" or "once"'
+        return f'write "{repl}"'
+    if category == "loop":
+        if repl is None:
+            return 'end the iteration with "until ..." or write "the procedure repeats until ..."'
+        return f'write "{repl}"'
+    return f'write "{repl}"' if repl else 'write "if" or "in case"'
+
+
+def _is_marker(tokens: list[Token]) -> bool:
+    """Does the phrase open a clause ("after the ring is grasped") rather than stand alone ("afterwards")?"""
+    return any(t.dep_ == "mark" for t in tokens) or (
+        tokens[-1].dep_ in ("advmod", "prep") and tokens[-1].head.dep_ == "advcl" and tokens[-1].i < tokens[-1].head.i
+    )
+
+
+def _derive(category: str, tokens: list[Token], vocab: CheckVocab) -> str | None:
+    """A rewrite from the category alone, for a phrase the profile gives none for."""
+    if category == "condition":
+        return vocab.condition.allowed[0] if vocab.condition.allowed else None
+    if category == "sequence":
+        want = "once" if _is_marker(tokens) else "then"
+        return want if want in vocab.sequence.allowed else None
+    if category == "loop" and _is_marker(tokens) and "until" in vocab.loop.allowed:
+        return "until not"
+    return None
+
+
+def _is_complement(tokens: list[Token]) -> bool:
+    """ "checks whether the ring is on the peg": a complement clause, not a condition.
+
+    A marker right after a verb that has no object opens that verb's complement; the small model
+    labels it ccomp or advcl alike.
+    """
+    ids = {t.i for t in tokens}
+    for t in tokens:
+        clause = t.head
+        governor = clause.head
+        if t.dep_ != "mark" or clause.dep_ not in ("ccomp", "advcl") or governor.i in ids:
+            continue
+        if governor.pos_ in ("VERB", "AUX") and t.i == governor.i + 1:
+            return not any(c.dep_ in ("dobj", "attr", "acomp") for c in governor.children)
+    return False
+
+
+def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
+    """condition-connector, sequence-connector and loop-connector findings in one sentence."""
+    text = doc.text
+    other = phrase_pattern(list(vocab.otherwise))
+    has_otherwise = bool(other and other.search(text))
+    prep_phrases = [tuple(p.split()) for p in vocab.not_connectors]
+    phrases = vocab.connector_phrases()
+    categories: dict[tuple[str, ...], set[str]] = {}
+    for words, category in phrases:
+        categories.setdefault(words, set()).add(category)
+    taken: set[int] = set()
+    for i in range(len(doc)):
+        if i in taken or any(_match_at(doc, i, p) for p in prep_phrases):
+            continue
+        tok = doc[i]
+        for words, category in phrases:
+            verb = False
+            if not _match_at(doc, i, words):
+                if not (len(words) == 1 and tok.pos_ == "VERB" and tok.lemma_.lower() == words[0]):
+                    continue
+                verb = True
+            cats = categories[words]
+            if len(cats) > 1:
+                # "as long as", "while": a condition before an otherwise, else a duration (a loop).
+                wanted = (
+                    "condition" if has_otherwise and "condition" in cats else ("loop" if "loop" in cats else category)
+                )
+                if category != wanted:
+                    continue
+            tokens = [doc[i + k] for k in range(len(words))]
+            phrase = " ".join(words)
+            repl = vocab.rewrites[phrase] if phrase in vocab.rewrites else _derive(category, tokens, vocab)
+            if tok.pos_ == "VERB" and len(words) == 1:
+                # "keeps pulling" is the verb rules' business; "iterates" alone becomes "repeats".
+                if any(c.dep_ == "xcomp" for c in tok.children) or repl is None or " " in repl:
+                    break
+                verb = True
+            if not verb and not _is_connector(tokens):
+                continue
+            if category == "condition" and _is_complement(tokens):
+                continue
+            taken.update(t.i for t in tokens)
+            yield _finding(doc, tokens, category, repl, verb)
+            break
+
+
+def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, verb: bool) -> Finding:
+    from core.check.grammar import person_of
+
+    start = tokens[0].idx
+    end = tokens[-1].idx + len(tokens[-1].text)
+    found = doc.text[start:end]
+    rule = f"{category}-connector"
+    suggestion: str | None = None
+    s_end = end
+    if repl is not None:
+        word, _, negation = repl.partition(" ")
+        if verb:
+            suggestion = inflect.match_case(inflect.present(repl, person_of(tokens[0])), found)
+        elif negation.strip() == "not":
+            head = _clause_head(tokens)
+            if head is not None:
+                clause = clause_tokens(head, {t.i for t in tokens})
+                body = negate(clause, head)
+                if body is not None and clause:
+                    s_end = clause[-1].idx + len(clause[-1].text)
+                    suggestion = f"{inflect.match_case(word, found)} {body}"
+        else:
+            suggestion = inflect.match_case(repl, found)
+    advice = f'write "{suggestion}"' if suggestion is not None else _advice(category, None)
+    return finding(rule, start, s_end, suggestion, found=found, advice=advice)

@@ -1,0 +1,276 @@
+"""The checker over a whole document: sentence-local findings plus the rules that need context.
+
+Sentence-local work (:mod:`core.check.sentence`) is cached by sentence text; what needs the rest
+of the document (the setup, the previous sentence for an otherwise, co-reference, the planner's
+problems) is cheap and recomputed on every call, so a result never goes stale after an edit.
+"""
+
+from __future__ import annotations
+
+import bisect
+import re
+import threading
+from collections import OrderedDict
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
+from typing import Any
+
+from core.check.base import CheckVocab, Finding, finding, vocab_of
+from core.check.rules import CATALOGUE
+from core.check.sentence import Mention, SentenceFacts, sentence_facts
+from core.types import Diagnostic, DocumentResult, Sentence, Setup
+
+_CACHE_SIZE = 4096
+
+
+@dataclass(frozen=True)
+class ConditionProblem:
+    """A condition the planner cannot read from the world (from ``core.planning.compile_templates``)."""
+
+    sentence: int  # index of the sentence the template came from
+    message: str  # e.g. 'does not know what "shiny(ring)" means'
+    atom: str | None = None  # e.g. "shiny(ring)"
+
+
+def as_problem(item: Any) -> ConditionProblem | None:
+    """Accept the planner's problem objects, dicts or (sentence, message[, atom]) tuples."""
+    if isinstance(item, ConditionProblem):
+        return item
+    if isinstance(item, dict):
+        sentence, message, atom = item.get("sentence"), item.get("message"), item.get("atom")
+    elif isinstance(item, tuple | list):
+        sentence, message = item[0], item[1]
+        atom = item[2] if len(item) > 2 else None
+    else:
+        sentence = getattr(item, "sentence", None)
+        message = getattr(item, "message", None)
+        atom = getattr(item, "atom", None)
+    if not isinstance(sentence, int) or message is None:
+        return None
+    return ConditionProblem(sentence, str(message), None if atom is None else str(atom))
+
+
+class LineIndex:
+    """1-based line and column of a character offset."""
+
+    def __init__(self, text: str) -> None:
+        self._starts = [0] + [m.end() for m in re.finditer("\n", text)]
+
+    def position(self, offset: int) -> tuple[int, int]:
+        line = bisect.bisect_right(self._starts, offset) - 1
+        return line + 1, offset - self._starts[line] + 1
+
+
+class Checker:
+    """Checks documents with one analyzer's profile; keeps the per-sentence cache between calls."""
+
+    def __init__(self, analyzer: Any = None) -> None:
+        if analyzer is None:
+            from core.pipeline import default_analyzer
+
+            analyzer = default_analyzer()
+        self.analyzer = analyzer
+        profile = getattr(analyzer, "profile", None)
+        if profile is None:
+            from core.profile import default_profile
+
+            profile = default_profile()
+        self.vocab: CheckVocab = vocab_of(profile)
+        self._facts: OrderedDict[str, SentenceFacts] = OrderedDict()
+        self._lock = threading.Lock()
+
+    # -- sentence-local -------------------------------------------------------------------
+    def facts(self, sentence: Sentence) -> SentenceFacts:
+        key = sentence.text
+        with self._lock:
+            hit = self._facts.get(key)
+            if hit is not None:
+                self._facts.move_to_end(key)
+                return hit
+        doc = self.analyzer.parse(sentence.text)
+        facts = sentence_facts(doc, self.vocab)
+        with self._lock:
+            self._facts[key] = facts
+            while len(self._facts) > _CACHE_SIZE:
+                self._facts.popitem(last=False)
+        return facts
+
+    # -- document -------------------------------------------------------------------------
+    def check(self, doc: DocumentResult, problems: Iterable[Any] | None = None) -> DocumentResult:
+        lines = LineIndex(doc.text)
+        facts = [None if s.kind == "setup" else self.facts(s) for s in doc.sentences]
+        per_sentence: list[list[Finding]] = []
+        for i, s in enumerate(doc.sentences):
+            f = facts[i]
+            found: list[Finding] = [] if f is None else list(f.findings)
+            if f is not None:
+                found.extend(self._context_findings(doc, i, s, f, facts))
+            per_sentence.append(found)
+        for p in problems or ():
+            prob = as_problem(p)
+            if prob is not None and 0 <= prob.sentence < len(doc.sentences):
+                per_sentence[prob.sentence].append(_condition_finding(doc.sentences[prob.sentence], prob))
+        sentences = []
+        for s, found in zip(doc.sentences, per_sentence):
+            diags = tuple(_diagnostic(f, s.start, lines) for f in _dedupe(found))
+            sentences.append(replace(s, diagnostics=diags) if diags != s.diagnostics else s)
+        doc_diags = tuple(_setup_diagnostics(doc, lines))
+        return replace(doc, sentences=tuple(sentences), diagnostics=doc_diags)
+
+    def _context_findings(
+        self, doc: DocumentResult, i: int, s: Sentence, f: SentenceFacts, facts: Sequence[SentenceFacts | None]
+    ) -> list[Finding]:
+        out: list[Finding] = []
+        # otherwise-without-condition: an if / in case before it here, or in the previous sentence.
+        prev = facts[i - 1] if i > 0 else None
+        for start, end in f.otherwise:
+            if any(c < start for c in f.condition_before) or (prev is not None and prev.has_condition):
+                continue
+            found = s.text[start:end]
+            out.append(finding("otherwise-without-condition", start, end, None, found=found))
+        out.extend(_agent_findings(doc.setup, s, f, self.vocab))
+        out.extend(_pronoun_findings(doc, s))
+        errors = any(CATALOGUE[x.rule].severity == "error" for x in (*f.findings, *out))
+        if not s.actions and not f.has_main_verb and f.looks_procedural and not errors:
+            what = "no main action in this step"
+            out.append(
+                finding("no-action", 0, len(s.text.rstrip()), None, what=what, hint='"the first arm reaches the ring"')
+            )
+        return out
+
+
+def _dedupe(found: list[Finding]) -> list[Finding]:
+    seen: set[tuple[str, int, int]] = set()
+    out = []
+    for f in sorted(found, key=lambda f: (f.start, f.end, f.rule)):
+        key = (f.rule, f.start, f.end)
+        if key not in seen:
+            seen.add(key)
+            out.append(f)
+    return out
+
+
+def _diagnostic(f: Finding, offset: int, lines: LineIndex) -> Diagnostic:
+    start, end = offset + f.start, offset + f.end
+    line, column = lines.position(start)
+    return Diagnostic(f.rule, CATALOGUE[f.rule].severity, start, end, line, column, f.message, f.suggestion)
+
+
+def _declared(setup: Setup) -> tuple[set[int], set[str], set[str]]:
+    ordinals = {a.ordinal for a in setup.arms}
+    instruments = {i.replace("_", " ").lower() for a in setup.arms for i in a.instruments}
+    aliases = {al.lower() for a in setup.arms for al in a.aliases}
+    return ordinals, instruments, aliases
+
+
+def _is_known(m: Mention, setup: Setup, vocab: CheckVocab) -> bool:
+    ordinals, instruments, aliases = _declared(setup)
+    words = " ".join([*m.modifiers, m.head]).lower()
+    if words in aliases or m.text.lower() in aliases:
+        return True
+    numbers = [vocab.ordinals[w] for w in m.modifiers if w in vocab.ordinals]
+    if m.head in vocab.arm_nouns:
+        if numbers:
+            return all(n in ordinals for n in numbers)
+        instrument_mods = [w for w in m.modifiers if w in vocab.instrument_nouns]
+        if instrument_mods:  # "the camera arm"
+            return all(w in instruments for w in instrument_mods)
+        return bool(setup.arms)
+    # an instrument: declared if some arm carries it (under any of its names)
+    name = " ".join(w for w in m.modifiers if w not in vocab.ordinals and w not in ("other", "and", ","))
+    candidates = {m.head, f"{name} {m.head}".strip()}
+    if any(c in instruments for c in candidates):
+        return not numbers or all(n in ordinals for n in numbers)
+    return any(c in aliases for c in candidates)
+
+
+def _agent_findings(setup: Setup, s: Sentence, f: SentenceFacts, vocab: CheckVocab) -> list[Finding]:
+    if not setup.arms:
+        return []  # the setup rule already says the arms are missing
+    out: list[Finding] = []
+    spans: set[tuple[int, int]] = set()
+    for m in f.mentions:
+        if not _is_known(m, setup, vocab):
+            spans.add((m.start, m.end))
+    for a in s.actions:
+        if a.extra.get("unknown_agent") and a.agent_span is not None:
+            spans.add((a.agent_span.start - s.start, a.agent_span.end - s.start))
+    declared = ", ".join(a.id.replace("_", " ") for a in setup.arms)
+    for start, end in sorted(spans):
+        if 0 <= start < end <= len(s.text):
+            out.append(
+                finding("unknown-agent", start, end, None, found=s.text[start:end], declared=f" (declared: {declared})")
+            )
+    return out
+
+
+def _pronoun_findings(doc: DocumentResult, s: Sentence) -> list[Finding]:
+    out: list[Finding] = []
+    for a in s.actions:
+        flag = a.extra.get("unresolved_pronoun")
+        if not flag:
+            continue
+        span = flag if hasattr(flag, "start") else a.object_span
+        if span is None:
+            continue
+        role = "agent" if a.agent_span is not None and a.agent_span.start == span.start else "object"
+        start, end = span.start - s.start, span.end - s.start
+        if 0 <= start < end <= len(s.text):
+            out.append(finding("unresolved-pronoun", start, end, None, found=s.text[start:end], role=role))
+    return out
+
+
+def _condition_finding(s: Sentence, prob: ConditionProblem) -> Finding:
+    start, end = 0, len(s.text.rstrip())
+    name = (prob.atom or "").split("(")[0].strip()
+    words = [w for w in re.split(r"[_\s]+", name) if w]
+    if words:
+        m = re.search(r"\b" + r"\W+".join(re.escape(w) for w in words) + r"\b", s.text, re.IGNORECASE)
+        if m is not None:
+            start, end = m.start(), m.end()
+    return finding("unknown-condition", start, end, None, found=prob.message)
+
+
+def _setup_diagnostics(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic]:
+    if not doc.sentences or doc.setup.arms:
+        return []
+    first = doc.sentences[0]
+    if doc.setup.paragraph is None:
+        what = (
+            "the text has no setup paragraph: start with one that declares the arms and their "
+            'instruments, e.g. "The robot has three arms. The first arm holds a gripper."'
+        )
+    else:
+        what = (
+            "the first paragraph declares no arms and instruments; say how many arms there are and "
+            'what each carries, e.g. "The robot has three arms. The first arm holds a gripper."'
+        )
+    f = finding("setup", 0, len(first.text.rstrip()), None, what=what)
+    return [_diagnostic(f, first.start, lines)]
+
+
+# -- the module-level entry point ---------------------------------------------------------
+_checkers: dict[int, tuple[Any, Checker]] = {}
+_checkers_lock = threading.Lock()
+
+
+def checker_for(analyzer: Any = None) -> Checker:
+    """One :class:`Checker` per analyzer, so the sentence cache survives between calls."""
+    if analyzer is None:
+        from core.pipeline import default_analyzer
+
+        analyzer = default_analyzer()
+    with _checkers_lock:
+        hit = _checkers.get(id(analyzer))
+        if hit is None or hit[0] is not analyzer:
+            hit = (analyzer, Checker(analyzer))
+            _checkers[id(analyzer)] = hit
+        return hit[1]
+
+
+def check(doc: DocumentResult, analyzer: Any = None, problems: Iterable[Any] | None = None) -> DocumentResult:
+    """``doc`` with every diagnostic filled: per sentence, and the document-level ``setup`` one.
+
+    ``problems`` are the planner's unknown conditions (see :class:`ConditionProblem`).
+    """
+    return checker_for(analyzer).check(doc, problems)

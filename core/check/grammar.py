@@ -1,0 +1,207 @@
+"""The verb rules: tense, modal and verb-form, read from the dependency parse of one sentence.
+
+A main action is the head of a main clause (the root, and the verbs joined to it by coordination,
+a semicolon or an otherwise-branch); verbs inside condition, temporal and relative clauses are not
+actions and are left alone. Each rule rewrites the whole verb group ("had reached", "should be
+placed", "keeps pulling") to the present tense that agrees with its subject, so that accepting
+the suggestion gives a sentence that passes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+from spacy.tokens import Doc, Token
+
+from core.check import inflect
+from core.check.base import CheckVocab, Finding, finding
+
+MODALS = {"should", "must", "can", "ca", "could", "may", "might", "would", "ought"}
+FUTURE = {"will", "shall", "'ll", "wo", "sha"}
+SEMI_MODALS = {"have", "need"}  # "has to grasp", "needs to grasp"
+_NORMAL = {"ca": "can", "wo": "will", "sha": "shall", "'ll": "will"}
+_CLAUSE_LINKS = {"conj", "ccomp", "parataxis"}
+_SUBJECTS = {"nsubj", "nsubjpass", "csubj", "csubjpass", "expl"}
+_PLURAL_PRONOUNS = {"they", "we", "you", "i", "these", "those", "both"}
+
+
+def is_verb(tok: Token) -> bool:
+    return tok.pos_ in ("VERB", "AUX") or tok.tag_.startswith("VB") or tok.tag_ == "MD"
+
+
+def main_verbs(doc: Doc) -> list[Token]:
+    """Heads of the main clauses, in text order."""
+    out: list[Token] = []
+    seen: set[int] = set()
+
+    def visit(tok: Token) -> None:
+        if tok.i in seen:
+            return
+        seen.add(tok.i)
+        if is_verb(tok):
+            out.append(tok)
+        for child in tok.children:
+            if child.dep_ in _CLAUSE_LINKS and is_verb(child):
+                visit(child)
+
+    for tok in doc:
+        if tok.dep_ == "ROOT" or tok.head.i == tok.i:
+            visit(tok)
+    return sorted(out, key=lambda t: t.i)
+
+
+def subject_of(verb: Token) -> Token | None:
+    tok: Token | None = verb
+    while tok is not None:
+        for child in tok.children:
+            if child.dep_ in _SUBJECTS:
+                return child
+        tok = tok.head if tok.dep_ in ("conj", "xcomp") and tok.head.i != tok.i else None
+    return None
+
+
+def person_of(verb: Token) -> inflect.Person:
+    subj = subject_of(verb)
+    if subj is None:
+        # "Grasp the ring." / "... and lift it.": an imperative; a subjectless passive stays 3sg.
+        return "3sg" if any(c.dep_ == "auxpass" for c in verb.children) else "imperative"
+    if subj.tag_ in ("NNS", "NNPS") or subj.lower_ in _PLURAL_PRONOUNS:
+        return "plural"
+    if any(c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN", "PRON") for c in subj.children):
+        return "plural"
+    return "3sg"
+
+
+@dataclass
+class VerbGroup:
+    """A main verb with its auxiliaries: the span a suggestion replaces."""
+
+    head: Token  # the clause head the auxiliaries hang on ("keeps", "has", "reached")
+    action: Token  # the verb that names the action ("pulling", "grasp", "reached")
+    tokens: list[Token]  # every token of the group, in order (aux, neg, head, particles, action)
+
+    @property
+    def start(self) -> int:
+        return self.tokens[0].idx
+
+    @property
+    def end(self) -> int:
+        last = self.tokens[-1]
+        return last.idx + len(last.text)
+
+    def auxes(self) -> list[Token]:
+        return [c for t in (self.head, self.action) for c in t.children if c.dep_ in ("aux", "auxpass")]
+
+    @property
+    def negated(self) -> bool:
+        return any(c.dep_ == "neg" for t in (self.head, self.action) for c in t.children)
+
+    @property
+    def passive(self) -> bool:
+        return any(c.dep_ == "auxpass" for c in self.action.children) or (
+            self.action.tag_ == "VBN" and any(a.lemma_ == "be" for a in self.action.children if a.dep_ == "aux")
+        )
+
+
+def _group(head: Token, action: Token) -> VerbGroup:
+    members = {head.i, action.i}
+    for tok in (head, action):
+        for c in tok.children:
+            if c.dep_ in ("aux", "auxpass", "neg") and c.i < action.i:
+                members.add(c.i)
+            if tok is head and head is not action and c.dep_ == "prt":
+                members.add(c.i)
+    lo, hi = min(members), max(members)
+    doc = head.doc
+    return VerbGroup(head, action, [doc[i] for i in range(lo, hi + 1)])
+
+
+def rewrite(group: VerbGroup, person: inflect.Person) -> str:
+    """The group in the present tense: dropped auxiliaries, kept adverbs, inflected verb."""
+    dropped = {t.i for t in group.tokens if t.dep_ in ("aux", "auxpass", "neg", "prt")}
+    dropped.add(group.head.i)
+    dropped.add(group.action.i)
+    kept = [t.text for t in group.tokens if t.i not in dropped]
+    action = group.action
+    lemma = action.lemma_.lower() if action.lemma_ else inflect.lemma_of(action.text)
+    if lemma in ("", "-pron-") or lemma == action.lower_ and action.tag_ in ("VBD", "VBN", "VBG"):
+        lemma = inflect.lemma_of(action.text)
+    if group.passive:
+        core = f"{inflect.be(person)}{' not' if group.negated else ''} {action.text}"
+    elif group.negated:
+        core = f"{inflect.do(person)} not {lemma}"
+    else:
+        core = inflect.present(lemma, person)
+    text = " ".join([*kept, core])
+    original = group.head.doc.text[group.start : group.end]
+    return inflect.match_case(text, original) if group.start == 0 else text
+
+
+def _xcomp(tok: Token, tags: tuple[str, ...], with_to: bool) -> Token | None:
+    for c in tok.children:
+        if c.dep_ == "xcomp" and c.tag_ in tags:
+            has_to = any(a.dep_ == "aux" and a.lower_ == "to" for a in c.children)
+            if has_to == with_to:
+                return c
+    return None
+
+
+def verb_findings(doc: Doc, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
+    """tense, modal, verb-form (and loop-connector for "keep ... -ing") on the main verbs."""
+    for head in main_verbs(doc):
+        yield from _verb_group_findings(head, vocab, has_loop)
+
+
+def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
+    lemma = head.lemma_.lower()
+    action = head
+    aspect = False
+    semi_modal: str | None = None
+    going_to = False
+    if lemma in vocab.aspect_verbs:
+        inner = _xcomp(head, ("VBG",), with_to=False) or _xcomp(head, ("VB",), with_to=True)
+        if inner is not None:
+            action, aspect = inner, True
+    elif lemma in SEMI_MODALS:
+        inner = _xcomp(head, ("VB",), with_to=True)
+        if inner is not None:
+            action, semi_modal = inner, f"{head.text} to"
+    elif lemma == "go" and head.tag_ == "VBG":
+        inner = _xcomp(head, ("VB",), with_to=True)
+        if inner is not None and any(a.lemma_ == "be" for a in head.children if a.dep_ == "aux"):
+            action, going_to = inner, True
+    alemma = action.lemma_.lower()
+    passive_head = any(a.dep_ == "auxpass" for a in head.children) or head.tag_ == "VBN"
+    if action is head and (alemma in ("be", "have") or alemma in vocab.state_verbs) and not passive_head:
+        return
+    if alemma in vocab.state_verbs:
+        return
+    group = _group(head, action)
+    found = head.doc.text[group.start : group.end]
+    person = person_of(head)
+    fix = rewrite(group, person)
+    auxes = group.auxes()
+    modal = next((a for a in auxes if a.tag_ == "MD" and a.lower_ in MODALS), None)
+    if modal is not None or semi_modal is not None:
+        name = semi_modal or _NORMAL.get(modal.lower_, modal.lower_)  # type: ignore[union-attr]
+        yield finding("modal", group.start, group.end, fix, found=found, modal=name, fix=fix)
+    what: str | None = None
+    if going_to or any(a.lower_ in FUTURE for a in auxes):
+        what = "future tense"
+    elif any(a.lemma_ == "have" and a.dep_ == "aux" for a in auxes) and semi_modal is None:
+        what = "past perfect tense" if any(a.tag_ == "VBD" for a in auxes if a.lemma_ == "have") else "perfect tense"
+    elif semi_modal is None and (
+        head.tag_ == "VBD"
+        or any(a.tag_ == "VBD" for a in auxes)
+        or (head.tag_ == "VBN" and not auxes and (subject_of(head) is not None or head.dep_ == "ROOT"))
+    ):
+        what = "past tense"
+    if what is not None:
+        yield finding("tense", group.start, group.end, fix, found=found, what=what, fix=fix)
+    progressive = action.tag_ == "VBG" or any(a.tag_ == "VBG" and a.dep_ == "auxpass" for a in auxes)
+    if progressive and (aspect or not going_to):
+        yield finding("verb-form", group.start, group.end, fix, found=found, fix=fix)
+    if aspect and not has_loop:
+        advice = f'write "{fix}" and end the iteration with "until ..."'
+        yield finding("loop-connector", group.start, group.end, fix, found=found, advice=advice)

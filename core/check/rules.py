@@ -1,0 +1,194 @@
+"""The rule catalogue: every diagnostic the checker can give, with a stable id, in one place.
+
+The command line, the editor's help screen, the docs and the tests all refer to these entries, the
+way spaCy keeps its error codes in one module. A rule's vocabulary (which connectors are forbidden,
+what replaces them) lives in the domain profile, not here: this module only says what a rule means.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from core.types import Severity
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One language constraint the checker enforces."""
+
+    id: str  # stable, used in output and in tests, e.g. "tense"
+    severity: Severity
+    message: str  # str.format template filled by the rule, e.g. '"{found}" is {what}; write "{fix}"'
+    explanation: str  # a few sentences for the help screen
+    example: str  # a sentence that breaks the rule
+    fixed_example: str  # the same sentence, fixed
+    rewrite: str | None = None  # how the suggestion rewrites the span, None when the checker cannot
+
+    def format(self, **fields: Any) -> str:
+        return self.message.format(**fields)
+
+
+_RULES = (
+    Rule(
+        id="tense",
+        severity="error",
+        message='"{found}" is {what}; write "{fix}"',
+        explanation=(
+            "An action is written in the present tense or the imperative. Past, perfect and future "
+            "forms do not say what the robot does at each step."
+        ),
+        example="The first arm grasped the ring.",
+        fixed_example="The first arm grasps the ring.",
+        rewrite="the verb group in the present tense, agreeing with its subject (or the imperative)",
+    ),
+    Rule(
+        id="modal",
+        severity="error",
+        message='"{found}" carries the modal "{modal}"; write "{fix}"',
+        explanation=(
+            "Modals (should, must, can, could, may, might, would) make an action optional or "
+            "uncertain. A procedure states what happens: drop the modal and write the present tense."
+        ),
+        example="The camera should identify a ring.",
+        fixed_example="The camera identifies a ring.",
+        rewrite="the verb group without the modal, in the present tense",
+    ),
+    Rule(
+        id="verb-form",
+        severity="error",
+        message='"{found}" makes an -ing form the main action; write "{fix}"',
+        explanation=(
+            "The main action is a finite verb in the present tense (or the imperative), never an "
+            '-ing form: "is identifying" becomes "identifies", "keeps pulling" becomes "pulls".'
+        ),
+        example="The camera is identifying a ring.",
+        fixed_example="The camera identifies a ring.",
+        rewrite="the -ing verb as a present-tense finite verb",
+    ),
+    Rule(
+        id="condition-connector",
+        severity="error",
+        message='"{found}" introduces a condition; {advice}',
+        explanation=(
+            'A condition is introduced only by "if" or "in case", and its alternative by "otherwise". '
+            '"When", "whenever", "unless", "provided that" and the like are not understood.'
+        ),
+        example="When the needle is close to the first arm, the first arm grasps it.",
+        fixed_example="If the needle is close to the first arm, the first arm grasps it.",
+        rewrite='"if" or "in case"; "unless X" becomes "if not X"',
+    ),
+    Rule(
+        id="sequence-connector",
+        severity="error",
+        message='"{found}" orders the steps; {advice}',
+        explanation=(
+            'The order of steps is given only by "then" (the next step) and "once" (after a state is '
+            'reached). "After", "before", "afterwards", "subsequently", "next" and the like are not '
+            "understood."
+        ),
+        example="Afterwards, the arm moves to the home position.",
+        fixed_example="Then, the arm moves to the home position.",
+        rewrite='"then" or "once" where the order stays the same; none for "before"',
+    ),
+    Rule(
+        id="loop-connector",
+        severity="error",
+        message='"{found}" gives an iteration; {advice}',
+        explanation=(
+            'An iteration is given only by "until" (an action goes on until a condition holds) and by '
+            '"repeat" ("the procedure repeats until ..."). "While", "as long as", "keep ... -ing" and '
+            '"again and again" are not understood.'
+        ),
+        example="The gripper lifts the tissue while the region of interest is not visible.",
+        fixed_example="The gripper lifts the tissue until the region of interest is visible.",
+        rewrite='"until" with the condition negated ("while X is hidden" -> "until X is not hidden")',
+    ),
+    Rule(
+        id="otherwise-without-condition",
+        severity="error",
+        message='"{found}" has no "if" or "in case" before it in this or the previous sentence',
+        explanation=(
+            '"Otherwise" negates the condition of an "if" or "in case" in the same or the previous '
+            "sentence. Without one there is nothing to negate."
+        ),
+        example="The first arm reaches the ring. Otherwise, the second arm reaches it.",
+        fixed_example=(
+            "If the ring is close to the first arm, the first arm reaches it. Otherwise, the second arm reaches it."
+        ),
+    ),
+    Rule(
+        id="unknown-agent",
+        severity="warning",
+        message='"{found}" is not declared in the setup{declared}',
+        explanation=(
+            "Every arm or instrument that acts must be declared in the first paragraph, with the "
+            "instrument docked on it. An undeclared one cannot be mapped to an arm."
+        ),
+        example="The fourth arm grasps the ring.",
+        fixed_example="The first arm grasps the ring.",
+    ),
+    Rule(
+        id="unresolved-pronoun",
+        severity="warning",
+        message='"{found}" refers to nothing before it; name the {role} instead',
+        explanation=(
+            'A pronoun ("it", "they", "them") stands for the nearest earlier phrase in the same role. '
+            "With no such phrase before it, the object or agent stays unknown."
+        ),
+        example="The camera identifies it.",
+        fixed_example="The camera identifies a ring.",
+    ),
+    Rule(
+        id="no-action",
+        severity="error",
+        message="{what}; write the step with a present-tense verb, e.g. {hint}",
+        explanation=(
+            "A sentence that reads as a step (it has a connector such as then, if or until, or it "
+            "names an arm or an instrument) needs a main action: a verb in the present tense or the "
+            "imperative."
+        ),
+        example="Then, the ring on the peg.",
+        fixed_example="Then, the gripper places the ring on the peg.",
+    ),
+    Rule(
+        id="setup",
+        severity="error",
+        message="{what}",
+        explanation=(
+            "The first paragraph describes the robot: its arms, numbered by ordinals, and the "
+            'instrument docked on each ("The first arm and the second arm are equipped with '
+            'grippers, and a camera is mounted on the third arm."). Agents are resolved through it.'
+        ),
+        example="The robot picks up the ring.",
+        fixed_example=(
+            "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+            "and a camera is mounted on the third arm.\n\nThe first arm picks up the ring."
+        ),
+    ),
+    Rule(
+        id="unknown-condition",
+        severity="warning",
+        message="{found}",
+        explanation=(
+            "The planner knows a fixed set of conditions (close to, on, visible, reached, held). A "
+            "condition outside that set compiles but can never be read from the world, so the rule "
+            "that depends on it never fires."
+        ),
+        example="If the ring is shiny, the first arm reaches it.",
+        fixed_example="If the ring is close to the first arm, the first arm reaches it.",
+    ),
+    Rule(
+        id="long-sentence",
+        severity="warning",
+        message="this sentence has {words} words; {what}",
+        explanation=(
+            "Very long sentences are hard to read and slow to analyse. Beyond a limit the checker "
+            "looks only at the beginning of the sentence: split it into steps."
+        ),
+        example="The gripper grasps the ring and lifts it and moves it and ... (hundreds of words).",
+        fixed_example="The gripper grasps the ring. Then, the gripper lifts it.",
+    ),
+)
+
+CATALOGUE: dict[str, Rule] = {r.id: r for r in _RULES}

@@ -1,0 +1,137 @@
+"""Everything the checker learns from one sentence alone, cached by the sentence's text.
+
+The verb and connector rules are sentence-local, and so is the groundwork of the document-level
+rules (which nouns name an agent, whether the sentence states a condition or an otherwise).
+Computing that once per distinct sentence text is what makes a re-check after an edit cheap.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from spacy.tokens import Doc, Token
+
+from core.check.base import CheckVocab, Finding, finding
+from core.check.connectors import connector_findings, phrase_pattern
+from core.check.grammar import is_verb, main_verbs, verb_findings
+
+# Beyond this many words a sentence gets a long-sentence warning; the rules still run on it.
+LONG_SENTENCE_WORDS = 120
+_AGENT_PREPS = {"with", "via", "by", "through"}
+
+
+@dataclass(frozen=True)
+class Mention:
+    """A noun phrase naming an arm or an instrument in an agent position (sentence offsets)."""
+
+    start: int
+    end: int
+    text: str  # as written, without the determiner: "fourth arm", "scalpel"
+    head: str  # head lemma: "arm", "scalpel"
+    modifiers: tuple[str, ...]  # lower-case words before the head: ("fourth",), ("needle",)
+
+
+@dataclass(frozen=True)
+class SentenceFacts:
+    findings: tuple[Finding, ...]  # tense, modal, verb-form, connectors, long-sentence
+    mentions: tuple[Mention, ...]  # candidates for unknown-agent
+    has_condition: bool  # an if / in case (or a forbidden condition connector) in the sentence
+    otherwise: tuple[tuple[int, int], ...]  # where "otherwise" occurs
+    condition_before: tuple[int, ...]  # start offsets of condition connectors
+    has_main_verb: bool
+    looks_procedural: bool  # a connector or an arm/instrument noun: reads as a step
+    words: int
+
+
+def _np_span(noun: Token) -> tuple[int, int, list[Token]]:
+    toks = [t for t in noun.subtree if t.i <= noun.i and t.dep_ not in ("det", "poss", "predet")]
+    toks = [t for t in toks if t.i >= (toks[0].i if toks else noun.i)]
+    # keep the contiguous run that ends at the head
+    run: list[Token] = []
+    for t in reversed(toks):
+        if run and t.i != run[0].i - 1:
+            break
+        run.insert(0, t)
+    first = run[0] if run else noun
+    return first.idx, noun.idx + len(noun.text), run or [noun]
+
+
+def _agent_nouns(doc: Doc, vocab: CheckVocab) -> list[Token]:
+    nouns: list[Token] = []
+    verbs = main_verbs(doc)
+    for v in list(verbs):
+        for c in v.children:
+            if c.dep_ == "xcomp" and is_verb(c):
+                verbs.append(c)
+    for v in verbs:
+        for c in v.children:
+            if c.dep_ in ("nsubj", "nsubjpass") or c.dep_ == "dobj" and v.lemma_.lower() in vocab.use_verbs:
+                nouns.append(c)
+            elif c.dep_ in ("agent", "prep") and c.lower_ in _AGENT_PREPS | {"by"}:
+                nouns.extend(p for p in c.children if p.dep_ == "pobj")
+            elif c.dep_ == "advcl" and c.lemma_.lower() in vocab.use_verbs:  # "using the arm"
+                nouns.extend(p for p in c.children if p.dep_ == "dobj")
+    out: list[Token] = []
+    for n in nouns:
+        out.append(n)
+        out.extend(c for c in n.conjuncts if c.i > n.i)
+    return out
+
+
+def _mentions(doc: Doc, vocab: CheckVocab) -> tuple[Mention, ...]:
+    known = vocab.arm_nouns | vocab.instrument_nouns
+    out: list[Mention] = []
+    seen: set[int] = set()
+    for noun in _agent_nouns(doc, vocab):
+        lemma = noun.lemma_.lower() or noun.lower_
+        if noun.i in seen or (lemma not in known and noun.lower_ not in known):
+            continue
+        seen.add(noun.i)
+        start, end, toks = _np_span(noun)
+        mods = tuple(t.lower_ for t in toks if t.i < noun.i)
+        out.append(Mention(start, end, doc.text[start:end], lemma, mods))
+    return tuple(out)
+
+
+def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -> SentenceFacts:
+    """Run the sentence-local rules on a parsed sentence."""
+    text = doc.text
+    loop_allowed = phrase_pattern(list(vocab.loop.allowed))
+    has_loop = bool(loop_allowed and loop_allowed.search(text))
+    findings: list[Finding] = []
+    findings.extend(verb_findings(doc, vocab, has_loop))
+    findings.extend(connector_findings(doc, vocab))
+    words = sum(1 for t in doc if not t.is_punct and not t.is_space)
+    if words > LONG_SENTENCE_WORDS:
+        findings.append(finding("long-sentence", 0, len(text.rstrip()), None, words=words, what="split it into steps"))
+    findings.sort(key=lambda f: (f.start, f.end, f.rule))
+
+    cond = phrase_pattern([*vocab.condition.allowed, *vocab.condition.forbidden])
+    cond_starts = tuple(m.start() for m in cond.finditer(text)) if cond else ()
+    other = phrase_pattern(list(vocab.otherwise))
+    otherwise = tuple((m.start(), m.end()) for m in other.finditer(text)) if other else ()
+    every = phrase_pattern(
+        [
+            *vocab.condition.allowed,
+            *vocab.condition.forbidden,
+            *vocab.sequence.allowed,
+            *vocab.sequence.forbidden,
+            *vocab.loop.allowed,
+            *vocab.loop.forbidden,
+            *vocab.otherwise,
+        ]
+    )
+    has_connector = bool(every and every.search(text))
+    mentions = _mentions(doc, vocab)
+    has_main_verb = bool(main_verbs(doc))
+    names_agent = any((t.lemma_.lower() in vocab.arm_nouns | vocab.instrument_nouns | vocab.surgeon_nouns) for t in doc)
+    return SentenceFacts(
+        findings=tuple(findings),
+        mentions=mentions,
+        has_condition=bool(cond_starts),
+        otherwise=otherwise,
+        condition_before=cond_starts,
+        has_main_verb=has_main_verb,
+        looks_procedural=has_connector or names_agent or procedural_hint,
+        words=words,
+    )

@@ -1,0 +1,152 @@
+"""``automate check FILE...``: the language-constraint checker as a linter (and a pre-commit hook).
+
+Exit status: 0 when no file has an error, 1 when one has, 2 for a usage or read error.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from core.commands._common import add_format, console, error, print_json, read_files
+from core.textio import InputError
+from core.types import Diagnostic, DocumentResult
+
+_STYLE = {"error": "bold red", "warning": "bold yellow", "info": "bold cyan"}
+_CONTEXT = 70  # characters of a long line shown on either side of a diagnostic
+
+
+def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    parser = sub.add_parser(
+        "check",
+        help="check procedure texts against the domain language constraints",
+        description=(
+            "Check procedure texts against the language constraints of the domain profile. "
+            "Exit status: 0 when no file has an error, 1 when one has, 2 for a usage or read error."
+        ),
+    )
+    parser.add_argument("files", nargs="*", metavar="FILE", help="procedure text files (UTF-8)")
+    add_format(parser)
+    parser.add_argument("--rules", action="store_true", help="list the rule catalogue and exit")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.rules:
+        return _print_rules(args.format)
+    if not args.files:
+        error("check: give at least one FILE (or --rules)")
+        return 2
+    status = 0
+    results: list[DocumentResult] = []
+    loaded = []
+    for item in read_files(args.files):
+        if isinstance(item, InputError):
+            error(str(item))
+            status = 2
+        elif not item.text.strip():
+            error(f"{item.path}: is empty; there is nothing to check")
+            status = 2
+        else:
+            loaded.append(item)
+    if loaded:
+        try:
+            from core.check import check
+            from core.pipeline import Analyzer
+
+            analyzer = Analyzer()
+            for item in loaded:
+                results.append(check(analyzer.analyze(item.text, path=item.path), analyzer))
+        except (OSError, ImportError) as exc:  # the spaCy model or a dependency is missing
+            error(f"cannot load the language pipeline: {exc}")
+            return 2
+    if args.format == "json":
+        print_json({"documents": [_doc_json(d) for d in results]})
+    else:
+        _print_text(results)
+    if status == 0 and any(d.severity == "error" for r in results for d in r.all_diagnostics):
+        status = 1
+    return status
+
+
+def _doc_json(doc: DocumentResult) -> dict[str, Any]:
+    return {"path": doc.path, "diagnostics": [d.to_json() for d in doc.all_diagnostics]}
+
+
+def _excerpt(text: str, d: Diagnostic) -> tuple[str, int, int]:
+    """The source line of ``d`` (cut around the span when long) and the caret columns in it."""
+    line_start = text.rfind("\n", 0, d.start) + 1
+    line_end = text.find("\n", d.start)
+    if line_end < 0:
+        line_end = len(text)
+    lo, hi = d.start - line_start, min(d.end, line_end) - line_start
+    line = text[line_start:line_end]
+    prefix = suffix = ""
+    cut_lo = max(0, lo - _CONTEXT)
+    cut_hi = min(len(line), max(hi, lo + 1) + _CONTEXT)
+    if cut_lo > 0:
+        prefix = "…"
+    if cut_hi < len(line):
+        suffix = "…"
+    shown = prefix + line[cut_lo:cut_hi] + suffix
+    caret_lo = lo - cut_lo + len(prefix)
+    caret_hi = min(hi, cut_hi) - cut_lo + len(prefix)
+    return shown, caret_lo, max(caret_hi, caret_lo + 1)
+
+
+def _print_text(results: list[DocumentResult]) -> None:
+    from rich.text import Text
+
+    out = console()
+    counts = {"error": 0, "warning": 0, "info": 0}
+    for doc in results:
+        for d in doc.all_diagnostics:
+            counts[d.severity] += 1
+            head = Text(f"{doc.path}:{d.line}:{d.column}: ", style="bold")
+            head.append(f"{d.severity}[{d.rule}]", style=_STYLE[d.severity])
+            head.append(f": {d.message}")
+            out.print(head)
+            shown, lo, hi = _excerpt(doc.text, d)
+            out.print(Text("    " + shown))
+            carets = Text("    " + " " * lo)
+            carets.append("^" + "~" * (hi - lo - 1), style=_STYLE[d.severity])
+            if d.suggestion is not None:
+                carets.append(f"  suggestion: {d.suggestion}", style="green")
+            out.print(carets)
+    files = len(results)
+    summary = ", ".join(f"{n} {k}{'s' if n != 1 else ''}" for k, n in counts.items() if n)
+    out.print(Text(f"{summary or 'no problems'} in {files} file{'s' if files != 1 else ''}", style="dim"))
+
+
+def _print_rules(fmt: str) -> int:
+    from core.check import CATALOGUE
+
+    if fmt == "json":
+        print_json(
+            {
+                "rules": [
+                    {
+                        "id": r.id,
+                        "severity": r.severity,
+                        "message": r.message,
+                        "explanation": r.explanation,
+                        "example": r.example,
+                        "fixed_example": r.fixed_example,
+                        "rewrite": r.rewrite,
+                    }
+                    for r in CATALOGUE.values()
+                ]
+            }
+        )
+        return 0
+    from rich.text import Text
+
+    out = console()
+    for r in CATALOGUE.values():
+        head = Text(f"{r.id}", style="bold")
+        head.append(f" ({r.severity})", style=_STYLE[r.severity])
+        out.print(head)
+        out.print(Text(f"    {r.explanation}"))
+        out.print(Text(f"    breaks it: {r.example}", style="red"))
+        out.print(Text(f"    fixed:     {r.fixed_example}", style="green"))
+    return 0
