@@ -128,7 +128,7 @@ class Executor:
     def _sensed_scenario(self) -> dict[str, Any]:
         base = self.scenario.to_json()
         base.pop("state", None)
-        return self.world.sensed_scenario(base)  # type: ignore[attr-defined,no-any-return]
+        return self.world.sensed_scenario(base)
 
     def _not_reached(self, why: str) -> str:
         if self.task == "tissue":
@@ -151,7 +151,7 @@ class Executor:
             self.recorder.step(w.time, f"step {index}: {label}{src}", _template(self.doc, sentence, action))
         start = w.time
         outcome = primitive(w, self.task, action)(agent, args)
-        sensed = w.sense()  # type: ignore[attr-defined]
+        sensed = w.sense()
         self.trace.append(StepRecord(index, action, agent, args, sentence, start, w.time, outcome, sensed))
         if self.recorder is not None:
             self.recorder.text(self.recorder.paths.sensing, f"after step {index}: {outcome}")
@@ -193,13 +193,13 @@ def simulate(
             Path(rrd_path).parent.mkdir(parents=True, exist_ok=True)
             recorder = Recorder(rrd_path, world.model, images=images, name=str(data.get("name", "")))
             rec = recorder
-            world.observers.append(lambda w: rec.frame(w.data, w.scalars()))  # type: ignore[attr-defined]
-            recorder.frame(world.data, world.scalars())  # type: ignore[attr-defined]
+            world.observers.append(lambda w: rec.frame(w.data, w.scalars()))
+            recorder.frame(world.data, world.scalars())
         limit = max_replans if max_replans is not None else (3 if task == "peg" else int(data.get("n", 5)) ** 2)
         executor = Executor(doc, task, scenario, world, program, timeout, limit, recorder, progress)
         world.reset_clock()
         executor.run()
-        success = world.success() if isinstance(world, TissueWorld) else world.goal()
+        success = world.success()
         if not success:
             reason = executor._not_reached("the run ended")
     except SimError as exc:
@@ -209,9 +209,15 @@ def simulate(
     exposure = world.exposure() if isinstance(world, TissueWorld) else None
     if recorder is not None:
         summary = "success" if success else f"failed: {reason}"
-        if recorder is not None:
-            recorder.text(recorder.paths.outcome, summary, level="INFO" if success else "ERROR")
+        recorder.text(recorder.paths.outcome, summary, level="INFO" if success else "ERROR")
         recorder.close()
+    elif rrd_path is not None and reason is not None:
+        from sim.recording import write_failure
+
+        try:
+            write_failure(rrd_path, reason)
+        except OSError as exc:
+            reason += f" (and the recording could not be written: {exc})"
     if success and reason is None and exposure is not None:
         reason = f"ROI exposure {exposure:.0%}"
     trace = tuple(executor.trace) if executor is not None else ()

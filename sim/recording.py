@@ -63,9 +63,7 @@ class Recorder:
         self.frames = 0
         self._next_image = 0.0
         self._renderer: Any = None
-        self._moving = [
-            b for b in range(1, model.nbody) if model.body_mocapid[b] >= 0 or model.body_dofnum[b] > 0
-        ]
+        self._moving = [b for b in range(1, model.nbody) if model.body_mocapid[b] >= 0 or model.body_dofnum[b] > 0]
         self._flex_bodies = {int(b) for b in model.flex_vertbodyid} if model.nflex else set()
         self._log_static()
 
@@ -84,7 +82,9 @@ class Recorder:
             colour = _rgba(rgba)
             q = rr.Quaternion(xyzw=_xyzw(quat))
             if kind == mujoco.mjtGeom.mjGEOM_BOX:
-                arch: Any = rr.Boxes3D(half_sizes=[size], centers=[pos], quaternions=[q], colors=[colour], fill_mode="solid")
+                arch: Any = rr.Boxes3D(
+                    half_sizes=[size], centers=[pos], quaternions=[q], colors=[colour], fill_mode="solid"
+                )
             elif kind == mujoco.mjtGeom.mjGEOM_PLANE:
                 half = [size[0] or 0.2, size[1] or 0.2, 0.0005]
                 arch = rr.Boxes3D(half_sizes=[half], centers=[pos], colors=[colour], fill_mode="solid")
@@ -160,3 +160,60 @@ class Recorder:
             self._renderer = None
         self.rec.flush()
         self.rec.disconnect()
+
+
+def write_failure(path: str | Path, reason: str) -> None:
+    """A recording for a run that never got a scene: it still says why it stopped."""
+    rec = rr.RecordingStream("automate")
+    rec.save(str(path))
+    rec.set_time(PATHS.timeline, duration=0.0)
+    rec.log(PATHS.outcome, rr.TextLog(f"failed: {reason}", level="ERROR"))
+    rec.flush()
+    rec.disconnect()
+
+
+@dataclass(frozen=True)
+class RecordingSummary:
+    """What a saved recording holds, read back with the SDK's own reader."""
+
+    entities: frozenset[str]
+    static_entities: frozenset[str]
+    time_points: int  # distinct sim_time values
+    texts: dict[str, list[str]]  # entity -> TextLog texts, in time order
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "entities": sorted(self.entities),
+            "static_entities": sorted(self.static_entities),
+            "time_points": self.time_points,
+            "texts": self.texts,
+        }
+
+
+def read_recording(path: str | Path) -> RecordingSummary:
+    from rerun.chunk import RrdReader
+
+    entities: set[str] = set()
+    static: set[str] = set()
+    times: set[int] = set()
+    texts: dict[str, list[tuple[int, str]]] = {}
+    for chunk in RrdReader(str(path)).stream():
+        entity = str(chunk.entity_path)
+        entities.add(entity)
+        if chunk.is_static:
+            static.add(entity)
+        batch = chunk.to_record_batch()
+        names = batch.schema.names
+        stamps: list[int] = []
+        if PATHS.timeline in names:
+            col = batch.column(PATHS.timeline).cast("int64")
+            stamps = [int(v) for v in col.to_pylist() if v is not None]
+            times.update(stamps)
+        if "TextLog:text" in names:
+            rows = batch.column("TextLog:text").to_pylist()
+            for k, row in enumerate(rows):
+                for text in row if isinstance(row, list) else [row]:
+                    if text is not None:
+                        texts.setdefault(entity, []).append((stamps[k] if k < len(stamps) else 0, str(text)))
+    ordered = {e: [t for _, t in sorted(v, key=lambda p: p[0])] for e, v in texts.items()}
+    return RecordingSummary(frozenset(entities), frozenset(static), len(times), ordered)

@@ -12,6 +12,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -81,6 +82,23 @@ class World:
         self.observe_every = 0.04  # seconds of sim time between observer calls (25 Hz)
         self._next_observe = 0.0
         mujoco.mj_forward(self.model, self.data)
+
+    # -- what each task world provides -------------------------------------------------------------
+    def goal(self) -> bool:
+        """The task's goal as the sensors read it (all rings on their pegs; the ROI visible)."""
+        raise NotImplementedError
+
+    def success(self) -> bool:
+        return self.goal()
+
+    def sense(self) -> dict[str, Any]:
+        raise NotImplementedError
+
+    def sensed_scenario(self, scn: dict[str, Any]) -> dict[str, Any]:
+        raise NotImplementedError
+
+    def scalars(self) -> dict[str, float]:
+        return {}
 
     # -- stepping ---------------------------------------------------------------------------------
     @property
