@@ -22,6 +22,10 @@ FINGER_OPEN = 0.006
 MAX_PENETRATION = 0.004  # metres; deeper than this and the contact solver has lost the plot
 
 
+def _quiet_warning(message: str) -> None:
+    """MuJoCo's own warnings go nowhere: the guards in :meth:`World.check` turn them into reasons."""
+
+
 class SimError(Exception):
     """The run cannot go on; ``str(err)`` is the one-line reason shown to the user."""
 
@@ -69,6 +73,7 @@ class World:
     """A compiled MuJoCo model and its data, stepped with guards and watched by observers."""
 
     def __init__(self, xml: str, wall_budget_s: float = 120.0) -> None:
+        mujoco.set_mju_user_warning(_quiet_warning)
         try:
             self.model = mujoco.MjModel.from_xml_string(xml)
         except ValueError as exc:  # mujoco raises ValueError for compile errors
@@ -81,6 +86,7 @@ class World:
         self.observers: list[Callable[[World], None]] = []
         self.observe_every = 0.04  # seconds of sim time between observer calls (25 Hz)
         self._next_observe = 0.0
+        self._last_time = 0.0
         mujoco.mj_forward(self.model, self.data)
 
     # -- what each task world provides -------------------------------------------------------------
@@ -116,14 +122,20 @@ class World:
         m, d = self.model, self.data
         for _ in range(n):
             mujoco.mj_step(m, d)
-            if d.time >= self._next_observe:
+            if d.time >= self._next_observe or d.time < self._last_time:
                 self._next_observe = d.time + self.observe_every
+                self._last_time = float(d.time)
                 self.check()
                 for obs in self.observers:
                     obs(self)
 
     def check(self) -> None:
         d = self.data
+        for kind in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC):
+            if d.warning[kind].number > 0:  # MuJoCo resets the state on NaN/Inf and counts it here
+                raise SimError(
+                    f"the simulation became unstable (NaN or huge values in the state near t={self._last_time:.2f} s)"
+                )
         if not (np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()):
             raise SimError(f"the simulation became unstable (NaN in the state at t={d.time:.2f} s)")
         if d.ncon:
