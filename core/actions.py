@@ -1,0 +1,502 @@
+"""Sentence-local analysis: the parse, the main actions of each clause, their roles and grammatical facts.
+
+Everything here depends on the sentence text alone, so the pipeline caches it by text.
+
+Main actions are verbs (POS ``VERB``) that head a main clause: the root, a coordinated verb, a
+clause joined by a semicolon. Auxiliaries and modals are never actions. Verbs inside a condition
+or temporal clause ("If the ring **is** close"), relative clauses ("the arm that **holds** the
+ring"), infinitives of purpose ("a ring to **grasp**"), participles and gerunds used as modifiers
+("**grasping** point", "**using** the gripper") are not actions. *use*/*employ*/*exploit*/*utilize*
+are not actions either: the infinitive they introduce is ("uses the first arm to **reach** it"),
+and their object becomes the manner (the agent).
+
+Choice for grammatical violations: a main verb in the wrong form (-ing as in "is identifying",
+with a modal as in "should grasp", in the past or the future) is *kept* as an Action with its
+facts set (``form="ing"``, ``modal="should"``, ``tense="past"``/``"future"``) rather than
+silently dropped, so that the sentence still counts as procedural and the checker can point at
+the verb (``verb_span``) and say what is wrong.
+
+Whitespace: the parser sees the sentence with runs of white space collapsed to one space (a
+double space makes the small model mis-tag the next word); ``offsets`` maps every character of
+that text back to the original sentence, so all spans stay exact. A frequent tagging error, a
+known action verb read as a plural noun after "and" ("opens the gripper and moves/NNS to ..."),
+is repaired by re-parsing with an unambiguous verb in its place and keeping the original words.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+from core.conditions import LocalCondition, build_condition
+from core.profile import DomainProfile
+from core.roles import ClauseRegion, NounRef, RoleLabeller, clause_regions, noun_head, noun_ref
+from core.synonyms import canonical_action
+
+_WS = re.compile(r"\s+")
+_INDEFINITE = frozenset(
+    {"a", "an", "some", "several", "many", "few", "various", "two", "three", "four", "five", "six", "eight"}
+)
+
+
+@dataclass(frozen=True)
+class ParsedSentence:
+    text: str  # the sentence as written
+    norm_text: str  # white space collapsed: what the parser saw
+    offsets: tuple[int, ...]  # norm char index -> sentence char index (len(norm_text) + 1 entries)
+    doc: Any  # spacy.tokens.Doc of norm_text
+
+
+@dataclass(frozen=True)
+class LocalAction:
+    token: int
+    verb: str  # lemma as written ("attain", "pick up")
+    action: str  # canonical action ("reach")
+    verb_span: tuple[int, int]  # sentence-relative char offsets
+    roles: dict[str, tuple[int, int]]  # role -> sentence-relative char offsets
+    arg0: NounRef | None
+    arg1: NounRef | None
+    arg2: NounRef | None
+    manner: tuple[NounRef, ...]  # arms/instruments/anything named in with/via/using/"uses X to"
+    tense: str
+    modal: str | None
+    form: str
+    passive: bool
+    imperative: bool
+    condition: LocalCondition | None = None  # if / in case / when ...
+    otherwise: bool = False
+    next: bool = False  # then / once
+    until: LocalCondition | None = None
+    loop: bool = False  # a repeat of the procedure
+    state: bool = False  # a pure state verb: the sentence describes, it does not act
+    connectors: tuple[tuple[str, str], ...] = ()  # (role, marker) in text order
+    use_verb: str | None = None  # "use" when introduced by a use-verb
+    coordination: str | None = None  # "and"/"or" joining this action to the previous one
+
+
+@dataclass(frozen=True)
+class SentenceLocal:
+    parsed: ParsedSentence
+    actions: tuple[LocalAction, ...]
+    conditions: tuple[LocalCondition, ...]  # every condition clause, in text order
+    regions: tuple[ClauseRegion, ...]
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def text(self) -> str:
+        return self.parsed.text
+
+    @property
+    def doc(self) -> Any:
+        return self.parsed.doc
+
+
+# -- parsing -------------------------------------------------------------------------------
+
+
+def normalise_whitespace(text: str) -> tuple[str, tuple[int, ...]]:
+    out: list[str] = []
+    offsets: list[int] = []
+    pos = 0
+    for m in _WS.finditer(text):
+        for k in range(pos, m.start()):
+            out.append(text[k])
+            offsets.append(k)
+        out.append(" ")
+        offsets.append(m.start())
+        pos = m.end()
+    for k in range(pos, len(text)):
+        out.append(text[k])
+        offsets.append(k)
+    offsets.append(len(text))
+    return "".join(out), tuple(offsets)
+
+
+def _third_person_forms(profile: DomainProfile) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for v in profile.verb_to_action:
+        if v.endswith(("s", "sh", "ch", "x", "z", "o")):
+            out[v + "es"] = v
+        elif v.endswith("y") and v[-2:-1] not in "aeiou":
+            out[v[:-1] + "ies"] = v
+        else:
+            out[v + "s"] = v
+    return out
+
+
+_FORMS: dict[str, dict[str, str]] = {}
+
+
+def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
+    """Tokens the tagger read as nouns although they are known action verbs: index -> base verb."""
+    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    out: dict[int, str] = {}
+    for t in doc:
+        low = t.lower_
+        nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
+        if t.pos_ in ("NOUN", "PROPN") and t.tag_ in ("NNS", "NNPS") and low in forms and t.i > 0:
+            prev = doc[t.i - 1].lower_
+            if (
+                prev in ("and", "or", "then", ",")
+                and nxt is not None
+                and nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART")
+            ):
+                out[t.i] = forms[low]
+        elif t.i == 0 and t.pos_ in ("NOUN", "PROPN", "ADJ") and low in profile.verb_to_action and nxt is not None:
+            if nxt.pos_ in ("DET", "PRON"):
+                out[t.i] = low
+    return out
+
+
+def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> ParsedSentence:
+    """Parse one sentence (``doc``: its parse of the normalised text, when already batched)."""
+    norm, offsets = normalise_whitespace(text)
+    if doc is None:
+        doc = nlp(norm)
+    fixes = _repairs(doc, profile)
+    if fixes:
+        from spacy.tokens import Doc
+
+        words = [t.text for t in doc]
+        spaces = [bool(t.whitespace_) for t in doc]
+        subst = list(words)
+        for i in fixes:
+            subst[i] = "Grasp" if i == 0 else "grasps"
+        doc2 = nlp(Doc(nlp.vocab, words=subst, spaces=spaces))
+        lemmas = [fixes.get(t.i, t.lemma_) for t in doc2]
+        tags = [t.tag_ if t.i not in fixes else ("VB" if t.i == 0 else "VBZ") for t in doc2]
+        pos = [t.pos_ if t.i not in fixes else "VERB" for t in doc2]
+        doc = Doc(
+            nlp.vocab,
+            words=words,
+            spaces=spaces,
+            heads=[t.head.i for t in doc2],
+            deps=[t.dep_ for t in doc2],
+            pos=pos,
+            tags=tags,
+            lemmas=lemmas,
+            morphs=[str(t.morph) for t in doc2],
+        )
+    return ParsedSentence(text, norm, offsets, doc)
+
+
+def parsed_from_doc(doc: Any) -> ParsedSentence:
+    """Wrap a hand-built ``Doc`` (tests) as if the parser had produced it."""
+    text = doc.text
+    return ParsedSentence(text, text, tuple(range(len(text) + 1)), doc)
+
+
+# -- main predicates --------------------------------------------------------------------------
+
+
+def _is_main(t: Any, profile: DomainProfile) -> bool:
+    cur = t
+    for _ in range(len(t.doc)):
+        d = cur.dep_
+        if d == "ROOT":
+            return True
+        head = cur.head
+        if d == "conj":
+            cur = head
+            continue
+        if d in ("ccomp", "parataxis") and (
+            any(c.dep_ in ("nsubj", "nsubjpass") for c in cur.children) or cur.tag_ == "VB"
+        ):
+            cur = head
+            continue
+        if d in ("xcomp", "advcl") and head.lemma_.lower() in profile.use_verbs and cur.tag_ in ("VB", "VBZ", "VBP"):
+            cur = head
+            continue
+        if d == "advcl" and not any(c.dep_ == "mark" for c in cur.children) and cur.tag_ in ("VBZ", "VBP"):
+            if any(c.dep_ in ("nsubj", "nsubjpass") for c in cur.children):
+                cur = head
+                continue
+        if d == "dep" and cur.tag_ in ("VBZ", "VBP"):
+            cur = head
+            continue
+        return False
+    return False
+
+
+def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfile) -> tuple[list[int], dict[int, int]]:
+    """Main action verbs, and for verbs introduced by a use-verb the use-verb's index."""
+    in_region = {i for r in regions for i in range(r.start, r.end)}
+    preds: list[int] = []
+    introduced: dict[int, int] = {}
+    for t in doc:
+        if t.i in in_region or t.pos_ != "VERB":
+            continue
+        if t.tag_ in ("VBN", "VBG") and t.dep_ in ("amod", "compound", "acl", "nmod"):
+            continue
+        if not _is_main(t, profile):
+            continue
+        if t.lemma_.lower() in profile.use_verbs:
+            continue
+        use = t.head if t.dep_ in ("xcomp", "advcl") and t.head.lemma_.lower() in profile.use_verbs else None
+        if use is not None:
+            introduced[t.i] = use.i
+        preds.append(t.i)
+    return preds, introduced
+
+
+# -- grammatical facts ------------------------------------------------------------------------
+
+
+def facts(v: Any) -> tuple[str, str | None, str, bool, bool]:
+    """(tense, modal, form, passive, imperative) of a main verb."""
+    auxes = [c for c in v.children if c.dep_ in ("aux", "auxpass")]
+    src = v
+    if not auxes and v.dep_ == "conj":
+        # "should grasp the ring and lift it": the conjunct shares the head's auxiliaries
+        src = v.head
+        while src.dep_ == "conj" and not any(c.dep_ in ("aux", "auxpass") for c in src.children):
+            src = src.head
+        auxes = [c for c in src.children if c.dep_ in ("aux", "auxpass")]
+    passive = any(c.dep_ in ("nsubjpass", "auxpass") for c in v.children) or (
+        v.tag_ == "VBN" and any(c.dep_ == "auxpass" for c in auxes)
+    )
+    modal = next((c.lower_ for c in auxes if c.tag_ == "MD"), None)
+    has_subject = any(c.dep_ in ("nsubj", "nsubjpass", "expl", "csubj") for c in v.children) or (
+        src is not v and any(c.dep_ in ("nsubj", "nsubjpass") for c in src.children)
+    )
+    if modal in ("will", "shall", "'ll", "wo"):
+        tense = "future"
+    elif any(c.lemma_.lower() == "have" for c in auxes) and v.tag_ == "VBN":
+        tense = "perfect"
+    elif v.tag_ == "VBD" or any(c.tag_ == "VBD" for c in auxes):
+        tense = "past"
+    elif not has_subject and v.tag_ == "VB" and not auxes and v.dep_ in ("ROOT", "conj", "ccomp", "parataxis"):
+        tense = "imperative"
+    else:
+        tense = "present"
+    if v.tag_ == "VBG":
+        form = "ing"
+    elif v.tag_ == "VB" and any(c.lower_ == "to" for c in auxes):
+        form = "infinitive"
+    else:
+        form = "finite"
+    return tense, modal, form, passive, tense == "imperative"
+
+
+# -- the analysis -----------------------------------------------------------------------------
+
+
+def _char_span(parsed: ParsedSentence, lo: int, hi: int) -> tuple[int, int]:
+    doc, off = parsed.doc, parsed.offsets
+    first, last = doc[lo], doc[hi - 1]
+    return off[first.idx], off[last.idx + len(last.text) - 1] + 1
+
+
+def _is_indefinite(doc: Any, head_i: int) -> bool:
+    h = doc[head_i]
+    dets = [c.lower_ for c in h.children if c.dep_ in ("det", "nummod", "quantmod")]
+    if any(d in _INDEFINITE or d.isdigit() for d in dets):
+        return True
+    return not dets and h.tag_ in ("NNS", "NNPS")
+
+
+class SentenceAnalyser:
+    """Runs the sentence-local steps on a parse: regions, predicates, roles, conditions, facts."""
+
+    def __init__(self, profile: DomainProfile, labeller: RoleLabeller) -> None:
+        self.profile = profile
+        self.labeller = labeller
+
+    def analyse(self, parsed: ParsedSentence) -> SentenceLocal:
+        p = self.profile
+        doc, text, off = parsed.doc, parsed.text, list(parsed.offsets)
+        if len(doc) == 0:
+            return SentenceLocal(parsed, (), (), ())
+        regions = clause_regions(doc, p)
+        preds, introduced = main_predicates(doc, regions, p)
+        labelled = self.labeller.label(doc, preds, regions)
+        conds: dict[tuple[int, int], LocalCondition] = {}
+        for r in regions:
+            if r.category in ("condition", "sequence", "loop", "other"):
+                conds[(r.start, r.end)] = build_condition(doc, r.start, r.end, r.marker, r.marker_end, p, off, text)
+
+        def ref(i: int | None) -> NounRef | None:
+            if i is None:
+                return None
+            h = noun_head(doc[i])
+            if h.pos_ not in ("NOUN", "PROPN", "PRON", "NUM", "ADJ"):
+                return None
+            return noun_ref(doc, h, p, off, text)
+
+        by_pred = {r.predicate: r for r in labelled}
+        arg0_of: dict[int, NounRef | None] = {}
+        out: list[LocalAction] = []
+        for pr in labelled:
+            v = doc[pr.predicate]
+            tense, modal, form, passive, imperative = facts(v)
+            arg0 = ref(pr.heads.get("ARG0"))
+            arg1 = ref(pr.heads.get("ARG1"))
+            arg2 = ref(pr.heads.get("ARG2"))
+            spans = dict(pr.spans)
+            manner = [r for r in (ref(i) for i in pr.manner_heads) if r is not None]
+            use_verb = None
+            if pr.predicate in introduced:
+                use = doc[introduced[pr.predicate]]
+                use_verb = use.lemma_.lower()
+                u_obj = next((c for c in use.children if c.dep_ == "dobj"), None)
+                if u_obj is not None:
+                    r0 = ref(u_obj.i)
+                    if r0 is not None:
+                        manner.insert(0, r0)
+                        spans.setdefault("ARGM-MNR", (u_obj.left_edge.i, u_obj.right_edge.i + 1))
+                if arg0 is None:
+                    u_subj = next((c for c in use.children if c.dep_ == "nsubj"), None)
+                    if u_subj is not None:
+                        arg0 = ref(u_subj.i)
+                        spans["ARG0"] = (u_subj.left_edge.i, u_subj.right_edge.i + 1)
+                    tense, modal, form, passive, imperative = (*facts(use)[:3], passive, facts(use)[4])
+            if arg0 is None and not passive and v.dep_ == "conj":
+                h = v.head
+                while h.dep_ == "conj" and h.i not in arg0_of:
+                    h = h.head
+                if h.i in arg0_of:
+                    arg0 = arg0_of[h.i]
+                    if arg0 is not None and "ARG0" in by_pred.get(h.i, pr).spans:
+                        spans["ARG0"] = by_pred[h.i].spans["ARG0"]
+                elif h.pos_ == "VERB":
+                    s0 = next((c for c in h.children if c.dep_ == "nsubj"), None)
+                    if s0 is not None:
+                        arg0 = ref(s0.i)
+                        spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
+                imperative = imperative and arg0 is None
+                if arg0 is not None and tense == "imperative":
+                    tense = "present"
+            # "releases the tissue and the camera selects": split a subject coordination the parser
+            # built across two clauses.
+            if arg0 is not None and arg0.conjuncts and out and out[-1].arg1 is None:
+                first_tok = doc[arg0.token]
+                prev_v = out[-1].token
+                if prev_v < first_tok.i and all(
+                    doc[k].pos_ in ("DET", "ADJ", "NOUN") for k in range(prev_v + 1, first_tok.i)
+                ):
+                    last = arg0.conjuncts[-1]
+                    out[-1] = _replace(out[-1], arg1=_strip_conj(arg0))
+                    arg0 = last
+            if arg1 is None and not passive:
+                # "grasps and lifts the ring": the object is shared by the coordinated verbs
+                for c in v.children:
+                    if c.dep_ == "conj" and c.pos_ == "VERB" and c.i in by_pred:
+                        h1 = by_pred[c.i].heads.get("ARG1")
+                        if h1 is not None and all(
+                            doc[k].pos_ in ("CCONJ", "PUNCT", "ADV") for k in range(v.i + 1, c.i)
+                        ):
+                            arg1 = ref(h1)
+                            spans["ARG1"] = by_pred[c.i].spans["ARG1"]
+                        break
+            arg0_of[pr.predicate] = arg0
+            lemma = v.lemma_.lower()
+            verb = lemma
+            prt = next((c.lower_ for c in v.children if c.dep_ == "prt"), None)
+            action = None
+            if prt and f"{lemma} {prt}" in p.phrasal_actions:
+                verb = f"{lemma} {prt}"
+                action = p.phrasal_actions[verb]
+            if lemma == "let" and any(c.lower_ == "go" for c in v.children):
+                verb, action = "let go", "release"
+            if action is None:
+                action = canonical_action(lemma, p)
+            # connectors
+            condition = None
+            until = None
+            nxt = False
+            otherwise = False
+            connectors: list[tuple[str, str]] = []
+            for role, (marker, s, e) in sorted(pr.connectors.items(), key=lambda kv: kv[1][1]):
+                connectors.append((role, marker))
+                region = conds.get((s, e))
+                if marker == "otherwise":
+                    otherwise = True
+                elif marker in ("until", "till"):
+                    until = region
+                elif marker in ("then", "once") or (
+                    region is not None and region.marker in ("once", "as soon as", "after")
+                ):
+                    nxt = nxt or marker in ("then", "once", "as soon as", "after")
+                    if region is not None and marker not in ("once",):
+                        condition = condition or region
+                elif region is not None and category_cond(marker, p):
+                    condition = condition or region
+            loop = action == "repeat"
+            if loop and (arg1 is None or arg1.head in p.repeat_objects or passive):
+                subj = arg1 if passive else (arg1 or arg0)
+                if subj is not None and subj.head in p.repeat_objects:
+                    arg1 = subj
+                if passive or (arg0 is not None and arg0.head in p.repeat_objects):
+                    arg0 = None
+            # state verbs: the sentence describes the scene
+            agentive = (
+                (arg0 is not None and (arg0.agentive or arg0.is_person or arg0.pronoun or arg0.is_robot))
+                or any(m.agentive for m in manner)
+                or imperative
+                or use_verb is not None
+            )
+            has_connector = bool(connectors)
+            state = lemma in p.state_verbs
+            if lemma in p.state_unless_agent and not agentive:
+                state = True
+            if (
+                passive
+                and not agentive
+                and not has_connector
+                and arg1 is not None
+                and _is_indefinite(doc, arg1.token)
+                and not loop
+            ):
+                state = True
+            verb_lo, verb_hi = v.i, v.i + 1
+            if prt:
+                verb_hi = max(c.i for c in v.children if c.dep_ == "prt") + 1
+            out.append(
+                LocalAction(
+                    token=v.i,
+                    verb=verb,
+                    action=action,
+                    verb_span=_char_span(parsed, verb_lo, verb_hi)
+                    if verb_hi == verb_lo + 1
+                    else (_char_span(parsed, v.i, v.i + 1)[0], _char_span(parsed, verb_hi - 1, verb_hi)[1]),
+                    roles={k: _char_span(parsed, s, e) for k, (s, e) in spans.items() if e > s},
+                    arg0=arg0,
+                    arg1=arg1,
+                    arg2=arg2,
+                    manner=tuple(manner),
+                    tense=tense,
+                    modal=modal,
+                    form=form,
+                    passive=passive,
+                    imperative=imperative,
+                    condition=condition,
+                    otherwise=otherwise,
+                    next=nxt,
+                    until=until,
+                    loop=loop,
+                    state=state,
+                    connectors=tuple(connectors),
+                    use_verb=use_verb,
+                    coordination=next((c.lower_ for c in v.children if c.dep_ == "cc"), None)
+                    if v.dep_ != "conj"
+                    else next((c.lower_ for c in v.head.children if c.dep_ == "cc"), None),
+                )
+            )
+        return SentenceLocal(parsed, tuple(out), tuple(conds[k] for k in sorted(conds)), tuple(regions))
+
+
+def category_cond(marker: str, profile: DomainProfile) -> bool:
+    return any(marker in profile.connector_words("condition", w) for w in ("allowed", "forbidden"))
+
+
+def _replace(a: LocalAction, **kw: Any) -> LocalAction:
+    from dataclasses import replace
+
+    return replace(a, **kw)
+
+
+def _strip_conj(r: NounRef) -> NounRef:
+    from dataclasses import replace
+
+    return replace(r, conjuncts=())

@@ -1,0 +1,87 @@
+"""Agents: which arm does an action, through the setup's aliases.
+
+Robot as agent: the subject (ARG0) names an arm or an instrument. Surgeon as agent: the subject
+is a person (or the sentence is an imperative, or a passive without a robot by-agent), and the arm
+is the instrument named in a manner/instrument phrase ("via the camera", "with the gripper",
+"using the arm", "with help of the arm") or in "uses X to". An ARG1 is never the agent of its own
+action. An alias that fits several arms ("the gripper" when two arms carry grippers, "the arm",
+"the other arm") leaves the agent unresolved (None, rendered as the variable ``Agent``); an arm
+the setup does not declare ("the fourth arm") is unresolved too and flagged ``unknown``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from core.profile import DomainProfile
+from core.roles import NounRef
+from core.types import Setup
+
+
+@dataclass(frozen=True)
+class AgentResolution:
+    agent: str | None
+    ref: NounRef | None  # the phrase that named it
+    ambiguous: bool = False
+    unknown: bool = False
+    candidates: tuple[str, ...] = ()
+
+
+def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentResolution:
+    """The arm a single arm/instrument phrase names, if it names exactly one."""
+    if ref.conjuncts:
+        parts = [resolve_ref(r, setup, profile) for r in (ref, *ref.conjuncts) if r.agentive]
+        ids = tuple(dict.fromkeys(p.agent for p in parts if p.agent))
+        if len(ids) == 1 and all(p.agent for p in parts):
+            return AgentResolution(ids[0], ref)
+        return AgentResolution(None, ref, ambiguous=True, candidates=ids)
+    declared = setup.arm_ids
+    if ref.is_arm:
+        if ref.ordinals and not ref.other:
+            arm_id = profile.arm_id(ref.ordinals[0])
+            if declared and arm_id not in declared:
+                return AgentResolution(None, ref, unknown=True)
+            return AgentResolution(arm_id, ref)
+        if ref.instrument:
+            ids = tuple(a.id for a in setup.arms if ref.instrument in a.instruments)
+            if len(ids) == 1:
+                return AgentResolution(ids[0], ref)
+            return AgentResolution(None, ref, ambiguous=bool(ids), unknown=not ids, candidates=ids)
+        if len(setup.arms) == 1 and not ref.other:
+            return AgentResolution(setup.arms[0].id, ref)
+        return AgentResolution(None, ref, ambiguous=True, candidates=tuple(sorted(declared)))
+    if ref.instrument:
+        carriers = [a for a in setup.arms if ref.instrument in a.instruments]
+        if ref.ordinals and not ref.other:
+            o = ref.ordinals[0]
+            same = [a for a in carriers if a.ordinal == o]
+            if same:
+                return AgentResolution(same[0].id, ref)
+            if 0 < o <= len(carriers):
+                return AgentResolution(carriers[o - 1].id, ref)
+            return AgentResolution(None, ref, unknown=True)
+        ids = tuple(a.id for a in carriers)
+        if len(ids) == 1 and not ref.other:
+            return AgentResolution(ids[0], ref)
+        if not ids and setup.arms:
+            return AgentResolution(None, ref, unknown=True)
+        return AgentResolution(None, ref, ambiguous=True, candidates=ids)
+    return AgentResolution(None, None)
+
+
+def resolve_agent(
+    arg0: NounRef | None,
+    arg1: NounRef | None,
+    manner: tuple[NounRef, ...],
+    setup: Setup,
+    profile: DomainProfile,
+) -> AgentResolution:
+    """Robot as agent first (an arm/instrument subject), then the surgeon's instrument phrases."""
+    if arg0 is not None and arg0.agentive:
+        return resolve_ref(arg0, setup, profile)
+    for m in manner:
+        if arg1 is not None and m.token == arg1.token:
+            continue  # an ARG1 is never the agent of its own action
+        if m.agentive:
+            return resolve_ref(m, setup, profile)
+    return AgentResolution(None, arg0 if arg0 is not None and not arg0.is_person else None)

@@ -1,0 +1,227 @@
+"""Condition clauses become atoms with arguments: "the ring is close to the first arm" → ``close_to(ring, first_arm)``.
+
+A clause is split into sub-clauses at ``and`` / ``or`` / commas that separate two predicates
+(joined with ∧, or ∨ as soon as one ``or`` is among them), and each sub-clause becomes one atom,
+negated when it holds a negation. The atom conventions (CONTRACTS.md): ``X is close to Y`` →
+``close_to(X, Y)``, ``X is on Y`` → ``on(X, Y)``, ``X is visible`` → ``visible(X)``, ``X is
+reached`` → ``reached(X)``, ``X is held (by Y)`` → ``held(X[, Y])``. Work is done on the token
+sequence of the clause rather than on its dependency tree, because the small parser often splits
+a long until-clause into unrelated fragments.
+
+Arguments are placeholders ``#k`` pointing at :class:`~core.roles.NounRef` k: arm aliases and
+pronouns can only be resolved at document level (setup, co-reference), see
+:func:`substitute`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from core import ltl
+from core.profile import DomainProfile
+from core.roles import NounRef, noun_ref
+
+_COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear"})
+
+
+@dataclass(frozen=True)
+class LocalCondition:
+    formula: ltl.Formula  # atoms' arguments are "#k" placeholders into refs
+    refs: tuple[NounRef, ...]
+    marker: str
+    start: int  # char offsets of the whole clause in the sentence
+    end: int
+
+
+def _has_predicate(toks: list[Any]) -> bool:
+    return any(t.pos_ in ("VERB", "AUX") for t in toks)
+
+
+def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
+    """Split at connectives that separate predicates; return chunks and "and"/"or"."""
+    chunks: list[list[Any]] = []
+    cur: list[Any] = []
+    op = "and"
+    i = 0
+    while i < len(toks):
+        t = toks[i]
+        if t.lower_ in ("and", "or", ",") and _has_predicate(cur):
+            rest: list[Any] = []
+            for w in toks[i + 1 :]:
+                if w.lower_ in ("and", "or", ","):
+                    break
+                rest.append(w)
+            if _has_predicate(rest):
+                chunks.append(cur)
+                cur = []
+                if t.lower_ == "or":
+                    op = "or"
+                i += 1
+                continue
+        cur.append(t)
+        i += 1
+    if cur:
+        chunks.append(cur)
+    # "A, B or C": an "or" between later chunks decides, even when the first split was a comma.
+    return [c for c in chunks if any(not w.is_punct for w in c)], op
+
+
+class _Builder:
+    def __init__(self, doc: Any, profile: DomainProfile, offsets: list[int], sentence: str) -> None:
+        self.doc, self.profile, self.offsets, self.sentence = doc, profile, offsets, sentence
+        self.refs: list[NounRef] = []
+
+    def ref(self, tok: Any) -> str:
+        r = noun_ref(self.doc, tok, self.profile, self.offsets, self.sentence)
+        for k, old in enumerate(self.refs):
+            if old.token == r.token:
+                return f"#{k}"
+        self.refs.append(r)
+        return f"#{len(self.refs) - 1}"
+
+    @staticmethod
+    def _nouns(toks: list[Any]) -> list[Any]:
+        return [t for t in toks if t.pos_ in ("NOUN", "PROPN", "PRON") and t.dep_ not in ("compound", "poss", "nmod")]
+
+    def _subject(self, toks: list[Any], pred_i: int) -> Any | None:
+        for t in toks:
+            if t.dep_ in ("nsubj", "nsubjpass", "expl") and t.i < pred_i and t.pos_ in ("NOUN", "PROPN", "PRON"):
+                return t
+        before = [t for t in self._nouns(toks) if t.i < pred_i and t.dep_ not in ("pobj",)]
+        if before:
+            return before[-1]
+        before = [t for t in self._nouns(toks) if t.i < pred_i]
+        return before[-1] if before else None
+
+    def _object_after(self, toks: list[Any], after: int) -> tuple[str | None, Any | None]:
+        """The first preposition after ``after`` and the noun it governs."""
+        prep = None
+        for t in toks:
+            if t.i <= after:
+                continue
+            if t.pos_ == "ADP" and prep is None:
+                prep = t.lower_
+            if t.pos_ in ("NOUN", "PROPN", "PRON") and t.dep_ not in ("compound", "poss", "nmod"):
+                return prep, t
+        return prep, None
+
+    def atom(self, toks: list[Any]) -> ltl.Formula:
+        p = self.profile
+        negated = any(t.lower_ in p.negations or t.dep_ == "neg" for t in toks)
+        toks = [
+            t for t in toks if not t.is_punct and t.lower_ not in ("still", "yet", "already", "also", "longer", "fully")
+        ]
+        verbs = [t for t in toks if t.pos_ == "VERB"]
+        cops = [t for t in toks if t.pos_ == "AUX" and t.lemma_.lower() in _COPULA]
+        f: ltl.Formula | None = None
+        if verbs:
+            v = verbs[0]
+            subj = self._subject(toks, v.i)
+            aux_be = any(t.i < v.i and t.lemma_.lower() in ("be", "get") for t in toks if t.pos_ == "AUX")
+            if v.tag_ == "VBN" and (aux_be or not any(t.dep_ == "nsubj" for t in toks)):
+                word = v.lower_
+                name = p.condition_predicates.get(word, p.condition_predicates.get(v.lemma_.lower(), word))
+                args = [self.ref(subj)] if subj is not None else []
+                prep, obj = self._object_after(toks, v.i)
+                if name in p.location_predicates.values() and (obj is None or prep not in p.location_predicates):
+                    name = word  # "placed" without a place stays "placed"
+                if obj is not None and prep in p.location_predicates and name in p.location_predicates.values() or obj is not None and prep == "by":
+                    args.append(self.ref(obj))
+                f = ltl.Atom(name, tuple(args))
+            else:
+                lemma = v.lemma_.lower()
+                name = p.canonical_verb(lemma) or lemma
+                args = [self.ref(subj)] if subj is not None else []
+                obj = next((t for t in toks if t.dep_ in ("dobj", "attr") and t.head.i == v.i), None)
+                if obj is None:
+                    _prep, obj = self._object_after(toks, v.i)
+                if obj is not None:
+                    args.append(self.ref(obj))
+                f = ltl.Atom(name, tuple(args))
+        elif cops:
+            c = cops[0]
+            subj = self._subject(toks, c.i)
+            args = [self.ref(subj)] if subj is not None else []
+            after = [t for t in toks if t.i > c.i]
+            adj = next(
+                (
+                    t
+                    for t in after
+                    if t.pos_ in ("ADJ", "VERB") or (t.pos_ == "ADV" and t.lower_ in p.condition_predicates)
+                ),
+                None,
+            )
+            if adj is not None:
+                word = adj.lower_
+                name = p.condition_predicates.get(
+                    word, p.condition_predicates.get(adj.lemma_.lower(), adj.lemma_.lower())
+                )
+                _prep, obj = self._object_after(toks, adj.i)
+                if obj is not None:
+                    args.append(self.ref(obj))
+                f = ltl.Atom(name, tuple(args))
+            else:
+                prep, obj = self._object_after(toks, c.i)
+                name = p.location_predicates.get(prep or "", prep or "be")
+                if obj is not None:
+                    args.append(self.ref(obj))
+                f = ltl.Atom(name, tuple(args))
+        else:
+            nouns = self._nouns(toks)
+            if nouns:
+                f = ltl.Atom(noun_ref(self.doc, nouns[-1], p, self.offsets, self.sentence).norm)
+            elif toks:
+                f = ltl.Atom(toks[-1].lemma_.lower())
+            else:
+                f = ltl.Atom("true")
+        return ltl.Not(f) if negated else f
+
+
+def build_condition(
+    doc: Any,
+    start: int,
+    end: int,
+    marker: str,
+    marker_end: int,
+    profile: DomainProfile,
+    offsets: list[int],
+    sentence: str,
+) -> LocalCondition:
+    """The condition formula of the clause in tokens ``[start, end)`` (marker tokens excluded)."""
+    toks = [t for t in doc[marker_end:end]]
+    b = _Builder(doc, profile, offsets, sentence)
+    chunks, op = _split(toks)
+    parts = [b.atom(c) for c in chunks] or [ltl.Atom("true")]
+    formula: ltl.Formula = (
+        parts[0] if len(parts) == 1 else (ltl.Or(tuple(parts)) if op == "or" else ltl.And(tuple(parts)))
+    )
+    s = offsets[doc[start].idx]
+    last = doc[end - 1]
+    e = offsets[last.idx + len(last.text) - 1] + 1
+    return LocalCondition(formula, tuple(b.refs), marker, s, e)
+
+
+def substitute(f: ltl.Formula, resolve: Callable[[str], ltl.Term]) -> ltl.Formula:
+    """Replace ``#k`` placeholders (and any other argument) through ``resolve``."""
+    match f:
+        case ltl.Atom(name, args):
+            return ltl.Atom(name, tuple(resolve(a) if isinstance(a, str) else a for a in args))
+        case ltl.Not(o):
+            return ltl.Not(substitute(o, resolve))
+        case ltl.Next(o):
+            return ltl.Next(substitute(o, resolve))
+        case ltl.Always(o):
+            return ltl.Always(substitute(o, resolve))
+        case ltl.Eventually(o):
+            return ltl.Eventually(substitute(o, resolve))
+        case ltl.And(os):
+            return ltl.And(tuple(substitute(o, resolve) for o in os))
+        case ltl.Or(os):
+            return ltl.Or(tuple(substitute(o, resolve) for o in os))
+        case ltl.Until(a, b):
+            return ltl.Until(substitute(a, resolve), substitute(b, resolve))
+        case ltl.Implies(a, b):
+            return ltl.Implies(substitute(a, resolve), substitute(b, resolve))
+    raise TypeError(f"not a formula: {f!r}")

@@ -1,0 +1,102 @@
+"""Rule-based segmentation into paragraphs and sentences with exact character offsets.
+
+It runs on every keystroke of the editor, so it is plain string scanning, not the parser.
+Paragraphs are separated by blank lines (lines holding only white space). A sentence ends at
+``.``, ``!`` or ``?`` (plus closing quotes/brackets) followed by white space or the end of the
+paragraph, except after a known abbreviation ("e.g.", "Fig.") or a single initial; a decimal such
+as "1.5 mL" never ends a sentence because no white space follows its point. A semicolon does not
+end a sentence. Every span satisfies ``text[start:end] == span_text`` and has no leading or
+trailing white space.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from core.profile import default_profile
+
+_BLANK_LINE = re.compile(r"\n[ \t\f\v]*\n(?:[ \t\f\v]*\n)*")
+_END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
+
+
+@dataclass(frozen=True)
+class SentenceSpan:
+    index: int
+    start: int
+    end: int
+    paragraph: int
+    text: str
+
+
+@dataclass(frozen=True)
+class ParagraphSpan:
+    index: int
+    start: int
+    end: int
+
+
+def _strip(text: str, start: int, end: int) -> tuple[int, int]:
+    while start < end and text[start].isspace():
+        start += 1
+    while end > start and text[end - 1].isspace():
+        end -= 1
+    return start, end
+
+
+def paragraphs(text: str) -> list[ParagraphSpan]:
+    out: list[ParagraphSpan] = []
+    pos = 0
+    for m in _BLANK_LINE.finditer(text):
+        s, e = _strip(text, pos, m.start())
+        if e > s:
+            out.append(ParagraphSpan(len(out), s, e))
+        pos = m.end()
+    s, e = _strip(text, pos, len(text))
+    if e > s:
+        out.append(ParagraphSpan(len(out), s, e))
+    return out
+
+
+def _is_abbreviation(text: str, start: int, dot: int, abbreviations: frozenset[str]) -> bool:
+    """Whether the period at ``dot`` closes an abbreviation rather than a sentence."""
+    i = dot
+    while i > start and not text[i - 1].isspace() and text[i - 1] not in "(\"'[":
+        i -= 1
+    word = text[i : dot + 1].lower()
+    if word in abbreviations:
+        return True
+    # A single capital initial ("J. Smith"), but not a lone word like "A." at the end.
+    core = word[:-1]
+    return len(core) == 1 and core.isalpha() and text[i].isupper() and dot + 2 < len(text)
+
+
+def sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[SentenceSpan]:
+    abbreviations = default_profile().abbreviations
+    out: list[SentenceSpan] = []
+    pos = para.start
+    region = text[para.start : para.end]
+    for m in _END.finditer(region):
+        end = para.start + m.end()
+        dot = para.start + m.start()
+        if text[dot] == "." and m.end() - m.start() == 1 and _is_abbreviation(text, pos, dot, abbreviations):
+            # "e.g. The" would still be rare; keep going unless the abbreviation ends the paragraph.
+            if end < para.end:
+                continue
+        s, e = _strip(text, pos, end)
+        if e > s:
+            out.append(SentenceSpan(first_index + len(out), s, e, para.index, text[s:e]))
+        pos = end
+    s, e = _strip(text, pos, para.end)
+    if e > s:
+        out.append(SentenceSpan(first_index + len(out), s, e, para.index, text[s:e]))
+    return out
+
+
+def segment(text: str) -> tuple[list[ParagraphSpan], list[SentenceSpan]]:
+    """Paragraphs and sentences of ``text``, sentences numbered across the whole document."""
+    paras = paragraphs(text)
+    sents: list[SentenceSpan] = []
+    for p in paras:
+        sents.extend(sentences_in(text, p, len(sents)))
+    return paras, sents

@@ -1,0 +1,421 @@
+"""The pipeline: procedure text in, a :class:`~core.types.DocumentResult` out (setup, kinds, actions, templates).
+
+Two passes with different costs, so that the live editor can re-analyse on every edit:
+
+* **Sentence-local, cached by sentence text** (:meth:`Analyzer.sentence_analysis`): the parse
+  (:meth:`Analyzer.parse`), the main actions, their roles, condition atoms with placeholder
+  arguments and the grammatical facts. Nothing here depends on other sentences, so the cache key is
+  the sentence text exactly as written (``SentenceSpan.text``); an edit of one sentence re-parses
+  that sentence only. Two LRU caches hold them: ``_parsed`` and ``_local`` (``cache_info()``).
+* **Document-level, re-run on every call** (:meth:`Analyzer.resolve`): segmentation, setup
+  linking (itself cached by the setup paragraph's text), sentence kinds, agent mapping through the
+  setup's aliases, co-reference, otherwise → the previous if's condition, templates and absolute
+  offsets. It is pure Python over cached data (about a millisecond per sentence).
+
+The analyser is safe for one worker thread plus the main thread: the caches are guarded by one
+lock and every call into spaCy by another.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import OrderedDict
+from collections.abc import Sequence
+from typing import Any
+
+from core import ltl, nlp
+from core.actions import LocalAction, ParsedSentence, SentenceAnalyser, SentenceLocal, parse_text
+from core.agents import resolve_agent, resolve_ref
+from core.conditions import LocalCondition, substitute
+from core.coref import CorefHistory
+from core.document import segment
+from core.kinds import ProceduralScorer, decide_kind
+from core.profile import DomainProfile, default_profile
+from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller
+from core.setup_extract import extract_setup, looks_like_setup
+from core.templates import action_atom, build_template
+from core.types import Action, DocumentResult, Paragraph, Sentence, Setup, Span
+
+CACHE_SIZE = 8192
+
+
+class _LRU:
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self.data: OrderedDict[Any, Any] = OrderedDict()
+        self.hits = 0
+        self.misses = 0
+
+    def get(self, key: Any) -> Any:
+        if key in self.data:
+            self.data.move_to_end(key)
+            self.hits += 1
+            return self.data[key]
+        self.misses += 1
+        return None
+
+    def put(self, key: Any, value: Any) -> None:
+        self.data[key] = value
+        self.data.move_to_end(key)
+        while len(self.data) > self.size:
+            self.data.popitem(last=False)
+
+
+class Analyzer:
+    def __init__(
+        self,
+        profile: DomainProfile | None = None,
+        scorer: ProceduralScorer | None = None,
+        labeller: RoleLabeller | None = None,
+        cache_size: int = CACHE_SIZE,
+    ) -> None:
+        self.profile = profile or default_profile()
+        self.scorer = scorer
+        self.labeller: RoleLabeller = labeller or DependencyRoleLabeller(self.profile)
+        self._analyser = SentenceAnalyser(self.profile, self.labeller)
+        self._lock = threading.RLock()  # caches
+        self._nlp_lock = threading.Lock()  # spaCy calls
+        self._parsed = _LRU(cache_size)
+        self._local = _LRU(cache_size)
+        self._scores = _LRU(cache_size)
+        self._setups = _LRU(64)
+
+    # -- plugging ----------------------------------------------------------------------------
+    def set_scorer(self, scorer: ProceduralScorer | None) -> None:
+        with self._lock:
+            self.scorer = scorer
+            self._scores = _LRU(self._scores.size)
+
+    def cache_info(self) -> dict[str, int]:
+        with self._lock:
+            return {
+                "parsed": len(self._parsed.data),
+                "local": len(self._local.data),
+                "hits": self._local.hits,
+                "misses": self._local.misses,
+            }
+
+    def clear_cache(self) -> None:
+        with self._lock:
+            self._parsed = _LRU(self._parsed.size)
+            self._local = _LRU(self._local.size)
+            self._setups = _LRU(64)
+
+    # -- sentence-local (cached by text) -----------------------------------------------------
+    def parsed(self, text: str) -> ParsedSentence:
+        with self._lock:
+            hit = self._parsed.get(text)
+        if hit is not None:
+            return hit  # type: ignore[no-any-return]
+        model = nlp.load()
+        with self._nlp_lock:
+            ps = parse_text(model, text, self.profile)
+        with self._lock:
+            self._parsed.put(text, ps)
+        return ps
+
+    def parse(self, sentence_text: str) -> Any:
+        """The spaCy ``Doc`` of one sentence (cached by text). White space runs are collapsed to
+        one space before parsing; ``parsed(text).offsets`` maps its characters back."""
+        return self.parsed(sentence_text).doc
+
+    def _parse_many(self, texts: Sequence[str]) -> None:
+        from core.actions import normalise_whitespace
+
+        with self._lock:
+            todo = [t for t in dict.fromkeys(texts) if t not in self._parsed.data]
+        if not todo:
+            return
+        model = nlp.load()
+        with self._nlp_lock:
+            norms = [normalise_whitespace(t)[0] for t in todo]
+            docs = list(model.pipe(norms, batch_size=64))
+            out = [parse_text(model, t, self.profile, doc=d) for t, d in zip(todo, docs)]
+        with self._lock:
+            for t, ps in zip(todo, out):
+                self._parsed.put(t, ps)
+
+    def sentence_analysis(self, text: str) -> SentenceLocal:
+        with self._lock:
+            hit = self._local.get(text)
+        if hit is not None:
+            return hit  # type: ignore[no-any-return]
+        local = self._analyser.analyse(self.parsed(text))
+        with self._lock:
+            self._local.put(text, local)
+        return local
+
+    def analyse_parsed(self, parsed: ParsedSentence) -> SentenceLocal:
+        """Sentence-local analysis of a given parse (hand-built ``Doc`` in tests); not cached."""
+        return self._analyser.analyse(parsed)
+
+    # -- document level ------------------------------------------------------------------------
+    def analyze(self, text: str, path: str | None = None) -> DocumentResult:
+        paras, sents = segment(text)
+        self._parse_many([s.text for s in sents])
+        locals_ = [self.sentence_analysis(s.text) for s in sents]
+        return self.resolve(text, paras, sents, locals_, path)
+
+    def _setup(self, paras: list[Any], sents: list[Any], locals_: list[SentenceLocal]) -> Setup:
+        if not paras:
+            return Setup((), None)
+        first = [(s, loc) for s, loc in zip(sents, locals_) if s.paragraph == paras[0].index]
+        key = tuple((s.text, s.start) for s, _ in first)
+        with self._lock:
+            hit = self._setups.get(key)
+        if hit is not None:
+            return hit  # type: ignore[no-any-return]
+        parsed = [loc.parsed for _, loc in first]
+        if looks_like_setup(parsed, self.profile):
+            setup = extract_setup(parsed, [s.start for s, _ in first], paras[0].index, self.profile)
+        else:
+            setup = Setup((), None)
+        with self._lock:
+            self._setups.put(key, setup)
+        return setup
+
+    def _scores_for(self, texts: list[str]) -> dict[str, float]:
+        scorer = self.scorer
+        if scorer is None or not texts:
+            return {}
+        with self._lock:
+            cached = {t: self._scores.data[t] for t in texts if t in self._scores.data}
+        todo = [t for t in dict.fromkeys(texts) if t not in cached]
+        if todo:
+            values = scorer.score(todo)
+            with self._lock:
+                for t, v in zip(todo, values):
+                    self._scores.put(t, float(v))
+                    cached[t] = float(v)
+        return cached
+
+    def resolve(
+        self, text: str, paras: list[Any], sents: list[Any], locals_: list[SentenceLocal], path: str | None = None
+    ) -> DocumentResult:
+        """The cheap document-level pass over sentence-local analyses (see the module docstring)."""
+        setup = self._setup(paras, sents, locals_)
+        scores = self._scores_for([s.text for s in sents if s.paragraph != setup.paragraph])
+        history = CorefHistory()
+        last_condition: ltl.Formula | None = None
+        last_agent: str | None = None
+        out: list[Sentence] = []
+        for s, local in zip(sents, locals_):
+            in_setup = setup.paragraph is not None and s.paragraph == setup.paragraph
+            acting = [a for a in local.actions if not a.state]
+            kind = decide_kind(in_setup, bool(acting), bool(local.actions) and not acting, scores.get(s.text))
+            actions: list[Action] = []
+            resolved_conds: dict[int, ltl.Formula] = {}
+
+            def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
+                def resolve(arg: str) -> ltl.Term:
+                    if not arg.startswith("#"):
+                        return arg
+                    ref = cond.refs[int(arg[1:])]
+                    if ref.agentive:
+                        res = resolve_ref(ref, setup, self.profile)
+                        return res.agent if res.agent else ltl.Var("Agent")
+                    if ref.pronoun:
+                        return history.resolve("ARG1") or ref.norm
+                    return ref.norm
+
+                return resolve
+
+            events: list[tuple[int, int, Any]] = [(c.start, 0, c) for c in local.conditions]
+            if kind == "procedural":
+                events += [(a.verb_span[0], 1, a) for a in acting]
+            elif not in_setup:
+                for a in local.actions:
+                    for r in (a.arg0, a.arg1):
+                        if r is not None and not r.agentive and not r.pronoun and not r.is_person:
+                            history.add("ARG1", r.norm, False, s.index)
+            for _pos, kind_of, item in sorted(events, key=lambda e: (e[0], e[1])):
+                if kind_of == 0:
+                    cond: LocalCondition = item
+                    f = substitute(cond.formula, term_resolver(cond))
+                    resolved_conds[id(cond)] = f
+                    for a in ltl.atoms(cond.formula):
+                        # the subject of a state ("the ring is close to ...") is its ARG1
+                        if a.args and isinstance(a.args[0], str) and a.args[0].startswith("#"):
+                            r = cond.refs[int(a.args[0][1:])]
+                            if not r.agentive and not r.pronoun:
+                                history.add("ARG1", r.norm, False, s.index)
+                    continue
+                la: LocalAction = item
+                act, last_condition, last_agent = self._action(
+                    la, s, setup, history, resolved_conds, last_condition, last_agent, local, term_resolver
+                )
+                actions.append(act)
+            if kind != "procedural":
+                actions = []
+            # the last if-condition of the sentence is what a later "otherwise" negates
+            for c in local.conditions:
+                if c.marker in self.profile.connector_words("condition") or c.marker in self.profile.connector_words(
+                    "condition", "forbidden"
+                ):
+                    last_condition = resolved_conds.get(id(c), last_condition)
+            out.append(
+                Sentence(
+                    index=s.index,
+                    start=s.start,
+                    end=s.end,
+                    paragraph=s.paragraph,
+                    text=s.text,
+                    kind=kind,
+                    actions=tuple(actions),
+                    templates=tuple(a.template for a in actions),
+                    score=scores.get(s.text),
+                )
+            )
+        return DocumentResult(
+            text=text,
+            paragraphs=tuple(Paragraph(p.index, p.start, p.end) for p in paras),
+            sentences=tuple(out),
+            setup=setup,
+            path=path,
+        )
+
+    def _action(
+        self,
+        la: LocalAction,
+        s: Any,
+        setup: Setup,
+        history: CorefHistory,
+        resolved_conds: dict[int, ltl.Formula],
+        last_condition: ltl.Formula | None,
+        last_agent: str | None,
+        local: SentenceLocal,
+        resolver: Any,
+    ) -> tuple[Action, ltl.Formula | None, str | None]:
+        p = self.profile
+        base = s.start
+        extra: dict[str, Any] = {}
+
+        def span(rel: tuple[int, int]) -> Span:
+            return Span(s.text[rel[0] : rel[1]], base + rel[0], base + rel[1])
+
+        def ref_span(r: NounRef | None) -> Span | None:
+            return None if r is None else span((r.start, r.end))
+
+        arg0 = la.arg0
+        agent: str | None
+        agent_ref: NounRef | None
+        if arg0 is not None and arg0.pronoun and not la.passive:
+            agent, agent_ref = last_agent, arg0  # "it grasps the ring": the previous agent
+            res = None
+        else:
+            res = resolve_agent(arg0, la.arg1, la.manner, setup, p)
+            agent, agent_ref = res.agent, res.ref
+            if res.unknown:
+                extra["unknown_agent"] = True
+            if res.ambiguous:
+                extra["ambiguous_agent"] = True
+                if res.candidates:
+                    extra["agent_candidates"] = list(res.candidates)
+        obj: str | None = None
+        obj_ref = la.arg1
+        # "moves the second arm to the ring": the moved arm acts, the destination is the object
+        if (
+            la.action == "move"
+            and obj_ref is not None
+            and obj_ref.is_arm
+            and la.arg2 is not None
+            and (arg0 is None or not arg0.agentive)
+        ):
+            r2 = resolve_ref(obj_ref, setup, p)
+            if agent is None:
+                agent, agent_ref = r2.agent, obj_ref
+            obj_ref = la.arg2
+        elif obj_ref is None:
+            obj_ref = la.arg2
+        if la.loop:
+            obj = "procedure"
+            agent = None
+        elif obj_ref is not None:
+            if obj_ref.pronoun:
+                role = "ARG1" if obj_ref is la.arg1 else "ARG2"
+                exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
+                obj = history.resolve(role, exclude=exclude)
+                if obj is None:
+                    extra["unresolved_pronoun"] = obj_ref.text
+                    obj = obj_ref.norm
+            elif obj_ref.agentive and obj_ref.is_arm:
+                r1 = resolve_ref(obj_ref, setup, p)
+                obj = r1.agent or obj_ref.norm
+            else:
+                obj = obj_ref.norm
+        if arg0 is not None and arg0.pronoun and agent is None and not la.passive:
+            extra["unresolved_pronoun"] = arg0.text
+        # conditions
+        condition: ltl.Formula | None = None
+        if la.condition is not None:
+            condition = resolved_conds.get(id(la.condition))
+        if la.otherwise:
+            prev = None
+            for c in local.conditions:
+                if c.start < la.verb_span[0] and c.marker in (
+                    *p.connector_words("condition"),
+                    *p.connector_words("condition", "forbidden"),
+                ):
+                    prev = resolved_conds.get(id(c), prev)
+            prev = prev if prev is not None else last_condition
+            if prev is not None:
+                neg = ltl.Not(prev)
+                condition = neg if condition is None else ltl.And((neg, condition))
+            else:
+                extra["otherwise_without_if"] = True
+        until = None
+        if la.until is not None:
+            until = resolved_conds.get(id(la.until))
+            if until is None:  # a trailing until-clause comes after its verb
+                until = substitute(la.until.formula, resolver(la.until))
+                resolved_conds[id(la.until)] = until
+        atom = action_atom(la.action, agent, obj, with_agent=not la.loop)
+        template = build_template(atom, condition, la.next, until, la.loop)
+        if la.connectors:
+            extra["connectors"] = [m for _r, m in la.connectors]
+        if la.use_verb:
+            extra["use_verb"] = la.use_verb
+        if la.coordination:
+            extra["coordination"] = la.coordination
+        act = Action(
+            verb=la.verb,
+            action=la.action,
+            agent=agent,
+            object=obj,
+            roles={k: span(v) for k, v in la.roles.items()},
+            template=template,
+            verb_span=span(la.verb_span),
+            condition=condition,
+            tense=la.tense,
+            modal=la.modal,
+            form=la.form,
+            passive=la.passive,
+            agent_span=ref_span(agent_ref) if agent_ref is not None else None,
+            object_span=ref_span(obj_ref),
+            extra=extra,
+        )
+        # co-reference memory
+        if agent_ref is not None or agent is not None:
+            history.add("ARG0", agent or (agent_ref.norm if agent_ref else "?"), True, s.index)
+        if la.arg1 is not None and obj is not None and not la.loop and not (la.arg1.agentive and la.arg1.is_arm):
+            history.add("ARG1", obj if la.arg1 is obj_ref else la.arg1.norm, False, s.index)
+        if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
+            history.add("ARG2", la.arg2.norm, False, s.index)
+        return act, last_condition, agent or last_agent
+
+
+_default: Analyzer | None = None
+_default_lock = threading.Lock()
+
+
+def default_analyzer() -> Analyzer:
+    global _default
+    with _default_lock:
+        if _default is None:
+            _default = Analyzer()
+        return _default
+
+
+def analyze(text: str, path: str | None = None) -> DocumentResult:
+    """Analyse with the module-level default :class:`Analyzer` (lazy model load, thread-safe)."""
+    return default_analyzer().analyze(text, path)

@@ -1,0 +1,129 @@
+"""The domain profile: the constrained language's vocabulary as data, shared by extractor and checker.
+
+Connectors, docking verbs, use-verbs, instruments, canonical actions and noun-phrase
+normalisation are the domain's words, not the program's logic, so they live in
+``core/profiles/<name>.json`` and this module only loads them into a frozen dataclass with a few
+look-up helpers. The checker reads the same object (``connectors`` with ``allowed``/``forbidden``
+per category).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+PROFILES_DIR = Path(__file__).parent / "profiles"
+
+
+@dataclass(frozen=True)
+class DomainProfile:
+    name: str
+    arm_nouns: frozenset[str]
+    robot_nouns: frozenset[str]
+    person_nouns: frozenset[str]
+    instrument_nouns: tuple[str, ...]  # may be multi-word ("needle driver"), longest first
+    instrument_canonical: dict[str, str]
+    ordinals: dict[str, int]
+    ordinal_ids: dict[int, str]
+    cardinals: dict[str, int]
+    docking_verbs: frozenset[str]
+    docking_seed_synsets: tuple[str, ...]
+    use_verbs: frozenset[str]
+    manner_preps: tuple[str, ...]
+    destination_preps: frozenset[str]
+    location_preps: frozenset[str]
+    connectors: dict[str, dict[str, tuple[str, ...]]]  # category -> {"allowed": (...), "forbidden": (...)}
+    temporal_advmods: frozenset[str]
+    actions: dict[str, tuple[str, ...]]  # canonical -> verb synonyms (canonical first)
+    phrasal_actions: dict[str, str]  # "pick up" -> "grasp"
+    state_verbs: frozenset[str]
+    state_unless_agent: frozenset[str]
+    repeat_objects: frozenset[str]
+    noun_phrases: dict[str, str]
+    condition_predicates: dict[str, str]
+    location_predicates: dict[str, str]
+    negations: frozenset[str]
+    abbreviations: frozenset[str]
+    typos: dict[str, str]
+    verb_to_action: dict[str, str] = field(default_factory=dict)
+
+    # -- look-ups ---------------------------------------------------------------------------
+    def canonical_verb(self, lemma: str) -> str | None:
+        """The canonical action for a verb lemma from the profile's own lists, or None."""
+        return self.verb_to_action.get(lemma.lower())
+
+    def arm_id(self, ordinal: int) -> str:
+        return self.ordinal_ids.get(ordinal, f"arm_{ordinal}")
+
+    def instrument(self, words: str) -> str | None:
+        """The canonical instrument named by ``words`` (lemmas, lower case), or None."""
+        w = words.lower().strip()
+        for name in self.instrument_nouns:
+            if w == name or w.endswith(" " + name):
+                return self.instrument_canonical.get(name, name)
+        return None
+
+    def connector_words(self, category: str, which: str = "allowed") -> tuple[str, ...]:
+        return self.connectors.get(category, {}).get(which, ())
+
+    @property
+    def all_action_verbs(self) -> frozenset[str]:
+        return frozenset(self.verb_to_action)
+
+
+def _from_json(data: dict[str, Any]) -> DomainProfile:
+    actions = {k: tuple(v) for k, v in data["actions"].items()}
+    verb_to_action: dict[str, str] = {}
+    for canonical, verbs in actions.items():
+        verb_to_action.setdefault(canonical, canonical)
+        for v in verbs:
+            if "_" not in v:
+                verb_to_action.setdefault(v, canonical)
+    instruments = sorted(data["instrument_nouns"], key=lambda s: (-len(s.split()), s))
+    return DomainProfile(
+        name=data["name"],
+        arm_nouns=frozenset(data["arm_nouns"]),
+        robot_nouns=frozenset(data["robot_nouns"]),
+        person_nouns=frozenset(data["person_nouns"]),
+        instrument_nouns=tuple(instruments),
+        instrument_canonical=dict(data.get("instrument_canonical", {})),
+        ordinals={k: int(v) for k, v in data["ordinals"].items()},
+        ordinal_ids={int(k): v for k, v in data["ordinal_ids"].items()},
+        cardinals={k: int(v) for k, v in data["cardinals"].items()},
+        docking_verbs=frozenset(data["docking_verbs"]),
+        docking_seed_synsets=tuple(data.get("docking_seed_synsets", ())),
+        use_verbs=frozenset(data["use_verbs"]),
+        manner_preps=tuple(sorted(data["manner_preps"], key=lambda s: -len(s))),
+        destination_preps=frozenset(data["destination_preps"]),
+        location_preps=frozenset(data["location_preps"]),
+        connectors={cat: {k: tuple(v) for k, v in entry.items()} for cat, entry in data["connectors"].items()},
+        temporal_advmods=frozenset(data["temporal_advmods"]),
+        actions=actions,
+        phrasal_actions=dict(data.get("phrasal_actions", {})),
+        state_verbs=frozenset(data["state_verbs"]),
+        state_unless_agent=frozenset(data["state_unless_agent"]),
+        repeat_objects=frozenset(data["repeat_objects"]),
+        noun_phrases=dict(data["noun_phrases"]),
+        condition_predicates=dict(data["condition_predicates"]),
+        location_predicates=dict(data["location_predicates"]),
+        negations=frozenset(data["negations"]),
+        abbreviations=frozenset(data["abbreviations"]),
+        typos=dict(data.get("typos", {})),
+        verb_to_action=verb_to_action,
+    )
+
+
+def load_profile(name_or_path: str | Path = "surgical") -> DomainProfile:
+    """Load a profile by name (``core/profiles/<name>.json``) or from a JSON file path."""
+    p = Path(name_or_path)
+    if not p.suffix:
+        p = PROFILES_DIR / f"{name_or_path}.json"
+    return _from_json(json.loads(p.read_text(encoding="utf-8")))
+
+
+@cache
+def default_profile() -> DomainProfile:
+    return load_profile("surgical")

@@ -1,0 +1,555 @@
+"""PropBank-style semantic roles derived from the dependency parse, behind a ``RoleLabeller`` interface.
+
+No PropBank labeller with weights can be installed offline, so :class:`DependencyRoleLabeller`
+reads roles off the parse: ``nsubj`` → ARG0, ``dobj`` → ARG1, passive ``nsubjpass`` → ARG1 and
+the ``by`` agent → ARG0 (the small English model has no Voice feature, so passive is read from
+``nsubjpass``/``auxpass``), destination/source prepositions → ARG2, ``with``/``via``/``using``
+phrases → ARGM-MNR, ``at``/``near`` → ARGM-LOC, condition clauses (if/in case/when) → ARGM-ADV,
+``otherwise`` → ARGM-DIS, temporal and loop markers (then/first/once/until) → ARGM-TMP.
+
+Clause-level connectors are assigned by position inside a *segment* (a stretch between
+semicolons, or starting at "otherwise") rather than by the attachment the parser chose, because
+the small model often attaches an if-clause or an until-clause to the wrong verb: a clause that
+opens a segment governs every main verb after it in that segment, a trailing clause governs the
+nearest main verb before it, and an until-clause runs to the end of its segment. A neural
+labeller can replace this one by implementing :class:`RoleLabeller`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from core.profile import DomainProfile
+
+PRONOUNS = frozenset({"it", "they", "them", "itself", "themselves", "this", "these", "those", "one"})
+_NP_LEFT_DEPS = frozenset(
+    {"det", "amod", "compound", "nummod", "poss", "nmod", "quantmod", "predet", "advmod", "npadvmod"}
+)
+_DETERMINERS = frozenset(
+    {
+        "the",
+        "a",
+        "an",
+        "this",
+        "that",
+        "these",
+        "those",
+        "its",
+        "their",
+        "his",
+        "her",
+        "our",
+        "your",
+        "my",
+        "all",
+        "each",
+        "every",
+        "some",
+        "any",
+        "both",
+        "another",
+        "other",
+        "its own",
+        "same",
+        "one",
+        "no",
+        "next",
+        "still",
+        "current",
+        "given",
+        "new",
+        "remaining",
+        "further",
+    }
+)
+_OTHER_WORDS = frozenset({"other", "another", "remaining", "opposite", "free", "idle"})
+
+
+@dataclass(frozen=True)
+class NounRef:
+    """A noun phrase as the pipeline needs it: where it is, what it names, and whether it names an arm."""
+
+    start: int  # char offsets relative to the sentence text
+    end: int
+    text: str
+    head: str  # head lemma, lower case
+    norm: str  # normalised name: "ring", "roi", "first_arm", "gripper", "it"
+    token: int  # head token index in the parse
+    ordinals: tuple[int, ...] = ()
+    instrument: str | None = None  # canonical instrument named by the phrase ("gripper")
+    is_arm: bool = False
+    is_person: bool = False
+    is_robot: bool = False
+    pronoun: bool = False
+    other: bool = False  # "the other arm", "another gripper"
+    relative: bool = False  # "the arm that holds the ring"
+    plural: bool = False
+    conjuncts: tuple[NounRef, ...] = ()
+
+    @property
+    def agentive(self) -> bool:
+        """Names an arm or an instrument (a candidate robot agent)."""
+        return self.is_arm or self.instrument is not None
+
+
+@dataclass(frozen=True)
+class PredicateRoles:
+    """The roles of one predicate: token ranges ``[start, end)`` and the head token of each argument."""
+
+    predicate: int
+    spans: dict[str, tuple[int, int]]
+    heads: dict[str, int]
+    manner_heads: tuple[int, ...] = ()  # every noun named in a manner/instrument phrase, in order
+    connectors: dict[str, tuple[str, int, int]] = field(default_factory=dict)  # role -> (marker, region start, end)
+
+
+class RoleLabeller(Protocol):
+    def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]: ...
+
+
+# -- clause regions --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ClauseRegion:
+    """A subordinate clause introduced by a marker: "if the ring is close to the first arm"."""
+
+    marker: str  # "if", "in case", "once", "until", "when", ...
+    category: str  # "condition" | "sequence" | "loop" | "otherwise" | "other"
+    start: int  # token range [start, end) of the whole clause, marker included
+    end: int
+    segment: int
+    marker_start: int = 0
+    marker_end: int = 0
+
+
+def segments(doc: Any) -> list[int]:
+    """Segment number of each token: a new segment starts after ``;``/``:`` and at "otherwise"."""
+    seg = 0
+    out: list[int] = []
+    for t in doc:
+        if t.lower_ == "otherwise" and out:
+            seg += 1
+        out.append(seg)
+        if t.text in (";", ":"):
+            seg += 1
+    return out
+
+
+def _marker_of(doc: Any, t: Any, profile: DomainProfile) -> tuple[str, int] | None:
+    """The (possibly multi-word) marker starting at token ``t``, with its length in tokens."""
+    words = [w.lower_ for w in doc[t.i : t.i + 4]]
+    known: list[str] = []
+    for cat in profile.connectors.values():
+        for which in ("allowed", "forbidden"):
+            known.extend(cat.get(which, ()))
+    for m in sorted(set(known), key=lambda s: -len(s.split())):
+        parts = m.split()
+        if words[: len(parts)] == parts:
+            return m, len(parts)
+    return None
+
+
+def category_of(marker: str, profile: DomainProfile) -> str:
+    for cat, entry in profile.connectors.items():
+        if marker in entry.get("allowed", ()):
+            return cat
+    for cat, entry in profile.connectors.items():
+        if marker in entry.get("forbidden", ()):
+            return cat
+    return "other"
+
+
+def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
+    """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
+    segs = segments(doc)
+    out: list[ClauseRegion] = []
+    n = len(doc)
+    covered_upto = -1
+    for t in doc:
+        if t.i <= covered_upto:
+            continue
+        is_mark = (
+            t.dep_ == "mark" or (t.i == 0 or doc[t.i - 1].text in (",", ";", ":")) or t.lower_ in ("until", "once")
+        )
+        if not is_mark or t.pos_ not in ("SCONJ", "ADP", "ADV"):
+            continue
+        found = _marker_of(doc, t, profile)
+        if found is None:
+            continue
+        marker, length = found
+        if marker in ("repeat", "keep", "continue", "loop", "iterate", "otherwise", "then", "next"):
+            continue
+        if marker in ("after", "before", "following") and t.dep_ != "mark":
+            continue  # "after" as a preposition ("after the grasp") opens no clause
+        category = category_of(marker, profile)
+        seg = segs[t.i]
+        seg_end = max(i for i in range(n) if segs[i] == seg) + 1
+        # The clause's own verb is the head of the marker (or of the marker's last word).
+        last = doc[t.i + length - 1]
+        clause_head = t.head if t.dep_ == "mark" else last.head if last.dep_ == "mark" else None
+        if clause_head is None:
+            # "in case": "case" is a pobj; the clause verb hangs below it or next to it.
+            for w in doc[t.i + length : seg_end]:
+                if w.pos_ in ("VERB", "AUX"):
+                    clause_head = w
+                    break
+        if marker in ("until", "till") or clause_head is None:
+            end = seg_end
+        else:
+            sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i]
+            end = max([t.i + length, *sub]) + 1
+            # The clause runs at least to the first comma after its verb when it opens the segment.
+            if end < seg_end and doc[end].text != ",":
+                for k in range(end, seg_end):
+                    if doc[k].text == ",":
+                        if not any(
+                            doc[j].pos_ == "VERB" and doc[j].dep_ in ("ROOT", "conj", "ccomp") for j in range(end, k)
+                        ):
+                            end = k
+                        break
+        while end > t.i + length and doc[end - 1].is_punct:
+            end -= 1
+        out.append(ClauseRegion(marker, category, t.i, end, seg, t.i, t.i + length))
+        covered_upto = t.i + length - 1
+    return out
+
+
+# -- noun phrases ----------------------------------------------------------------------------
+
+
+def _np_tokens(head: Any) -> list[Any]:
+    """The head and its left modifiers (det/amod/compound/...), recursively; no clauses."""
+    toks = [head]
+    for c in head.lefts:
+        if c.dep_ in _NP_LEFT_DEPS or (c.dep_ == "conj" and c.pos_ == "ADJ"):
+            toks.extend(w for w in c.subtree if w.i < head.i)
+    return sorted(set(toks), key=lambda w: w.i)
+
+
+def _ordinals_of(tokens: list[Any], profile: DomainProfile) -> list[int]:
+    out = []
+    for w in tokens:
+        v = profile.ordinals.get(w.lower_)
+        if v is not None:
+            out.append(v)
+    return out
+
+
+def noun_ref(
+    doc: Any, head: Any, profile: DomainProfile, offsets: list[int], sentence: str, with_conjuncts: bool = True
+) -> NounRef:
+    """Describe the noun phrase headed by ``head``; ``offsets`` maps parse chars to ``sentence`` chars."""
+    toks = _np_tokens(head)
+    # "region of interest", "height of the peg": an of-phrase joins the name when the profile knows it.
+    of_words: list[Any] = []
+    for c in head.rights:
+        if c.dep_ == "prep" and c.lower_ == "of":
+            of_words = [c, *[w for w in c.subtree if w.i > c.i and w.dep_ not in ("det",)]]
+            break
+    lemmas = [w.lemma_.lower() if w.i == head.i else w.lower_ for w in toks if w.lower_ not in _DETERMINERS]
+    lemmas = [w for w in lemmas if w not in ("'s", "’s")]
+    surface = [w.lower_ for w in toks if w.lower_ not in _DETERMINERS]
+    norm = None
+    phrase_toks = toks
+    for words in (
+        [*surface, *[w.lower_ for w in of_words]],
+        [*lemmas, *[w.lower_ for w in of_words]],
+    ):
+        for k in range(len(words)):
+            cand = " ".join(words[k:]).replace(" - ", "-")
+            if cand in profile.noun_phrases and of_words and words[k:][-1] == of_words[-1].lower_:
+                norm = profile.noun_phrases[cand]
+                phrase_toks = sorted({*toks, *of_words}, key=lambda w: w.i)
+                break
+        if norm:
+            break
+    if norm is None:
+        for k in range(len(surface)):
+            cand = " ".join(surface[k:]).replace(" - ", "-")
+            cand_lemma = " ".join(lemmas[k:]).replace(" - ", "-")
+            if cand in profile.noun_phrases:
+                norm = profile.noun_phrases[cand]
+                break
+            if cand_lemma in profile.noun_phrases:
+                norm = profile.noun_phrases[cand_lemma]
+                break
+    head_lemma = head.lemma_.lower() if head.pos_ != "PRON" else head.lower_
+    if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
+        head_lemma = head.lower_[:-1]
+    ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)
+    is_arm = head_lemma in profile.arm_nouns
+    mods = " ".join(w.lemma_.lower() for w in toks if w.dep_ == "compound" or w.i == head.i)
+    instrument = profile.instrument(mods) or profile.instrument(head_lemma)
+    if is_arm:
+        compound_instr = [profile.instrument(w.lemma_.lower()) for w in toks if w.dep_ in ("compound", "amod", "nmod")]
+        instrument = next((i for i in compound_instr if i), None)
+    pronoun = head.pos_ == "PRON" and head.lower_ in PRONOUNS
+    if norm is None:
+        if pronoun:
+            norm = head.lower_
+        elif is_arm and ordinals:
+            norm = profile.arm_id(ordinals[0])
+        elif instrument and not is_arm:
+            norm = instrument.replace(" ", "_")
+        else:
+            norm = head_lemma.replace(" ", "_")
+    left = min(w.i for w in phrase_toks)
+    right = max(w.i for w in phrase_toks)
+    start = offsets[doc[left].idx]
+    end = offsets[doc[right].idx + len(doc[right].text) - 1] + 1
+    conj: tuple[NounRef, ...] = ()
+    if with_conjuncts:
+        conj = tuple(
+            noun_ref(doc, c, profile, offsets, sentence, with_conjuncts=False)
+            for c in head.conjuncts
+            if c.pos_ in ("NOUN", "PROPN", "PRON")
+        )
+    return NounRef(
+        start=start,
+        end=end,
+        text=sentence[start:end],
+        head=head_lemma,
+        norm=norm,
+        token=head.i,
+        ordinals=tuple(ordinals),
+        instrument=instrument,
+        is_arm=is_arm,
+        is_person=head_lemma in profile.person_nouns,
+        is_robot=head_lemma in profile.robot_nouns,
+        pronoun=pronoun,
+        other=any(w.lower_ in _OTHER_WORDS for w in toks),
+        relative=any(c.dep_ in ("relcl", "acl") for c in head.rights),
+        plural=head.tag_ in ("NNS", "NNPS") or head.lower_ in ("they", "them"),
+        conjuncts=conj,
+    )
+
+
+def noun_head(tok: Any) -> Any:
+    """The noun a role token stands for: itself, or the object of a preposition/gerund below it."""
+    if tok.pos_ in ("NOUN", "PROPN", "PRON", "NUM"):
+        return tok
+    if tok.pos_ == "ADJ" and tok.lower_ in ("first", "second", "third", "fourth", "fifth"):
+        return tok
+    for c in tok.children:
+        if c.dep_ in ("pobj", "dobj", "pcomp"):
+            return noun_head(c)
+    for c in tok.children:
+        if c.dep_ == "prep":
+            return noun_head(c)
+    return tok
+
+
+# -- the dependency labeller -----------------------------------------------------------------
+
+
+def _subtree_range(tok: Any, stop: frozenset[int] = frozenset()) -> tuple[int, int]:
+    idx = [w.i for w in tok.subtree if w.i not in stop]
+    lo, hi = min(idx), max(idx) + 1
+    doc = tok.doc
+    while hi > lo + 1 and doc[hi - 1].is_punct:
+        hi -= 1
+    while lo < hi - 1 and doc[lo].is_punct:
+        lo += 1
+    return lo, hi
+
+
+_MULTI_PREPS = ("with the help of", "by means of", "with help of", "next to", "out of", "close to", "on top of")
+
+
+def _prep_phrase(doc: Any, prep: Any) -> str:
+    """The preposition's words: "with", "by means of", "with help of", "next to"."""
+    words = [w.lower_ for w in doc[prep.i : prep.i + 4]]
+    for m in _MULTI_PREPS:
+        parts = m.split()
+        if words[: len(parts)] == parts:
+            return m
+    return prep.lower_
+
+
+class DependencyRoleLabeller:
+    """Roles from the dependency parse plus positional clause regions (see the module docstring)."""
+
+    def __init__(self, profile: DomainProfile) -> None:
+        self.profile = profile
+
+    def _prep_role(self, phrase: str) -> str:
+        p = self.profile
+        if phrase in p.manner_preps or phrase.startswith(("by means", "with help", "with the help")):
+            return "ARGM-MNR"
+        if phrase in p.destination_preps:
+            return "ARG2"
+        if phrase in p.location_preps:
+            return "ARGM-LOC"
+        return "ARGM-ADV"
+
+    def core_roles(self, doc: Any, v: Any) -> PredicateRoles:
+        spans: dict[str, tuple[int, int]] = {}
+        heads: dict[str, int] = {}
+        manner: list[int] = []
+        passive = any(c.dep_ in ("nsubjpass", "auxpass") for c in v.children)
+        clause_children = {
+            c.i for c in v.children if c.dep_ in ("conj", "cc", "ccomp", "parataxis", "advcl", "punct", "mark")
+        }
+        stop = frozenset(w.i for c in v.children if c.i in clause_children for w in c.subtree)
+
+        def put(role: str, tok: Any, rng: tuple[int, int] | None = None) -> None:
+            if role in spans:
+                return
+            spans[role] = rng or _subtree_range(tok, stop)
+            heads[role] = noun_head(tok).i
+
+        for c in v.children:
+            d = c.dep_
+            if d in ("nsubj", "csubj") and not passive:
+                put("ARG0", c)
+            elif d == "nsubjpass" or (d == "nsubj" and passive):
+                put("ARG1", c)
+            elif d == "agent":
+                obj = noun_head(c)
+                put("ARG0", obj, _subtree_range(c, stop))
+                heads["ARG0"] = obj.i
+            elif d in ("dobj", "attr") or (d == "dative" and "ARG1" in spans):
+                put("ARG1", c)
+            elif d == "dative":
+                put("ARG2", c)
+            elif d == "prt":
+                pass
+            elif d == "prep" or (
+                d == "advmod"
+                and any(g.dep_ == "prep" for g in c.children)
+                and c.lower_ in ("far", "away", "close", "back", "up", "down")
+            ):
+                prep = c if d == "prep" else next(g for g in c.children if g.dep_ == "prep")
+                phrase = _prep_phrase(doc, prep)
+                role = self._prep_role(phrase)
+                if prep.lower_ == "by" and passive and "ARG0" not in spans:
+                    role = "ARG0"
+                obj = noun_head(prep)
+                if role == "ARGM-MNR":
+                    manner.append(obj.i)
+                    manner.extend(w.i for w in obj.conjuncts)
+                if role in spans:
+                    role = {"ARG2": "ARG3", "ARGM-MNR": "ARGM-MNR", "ARGM-LOC": "ARGM-LOC"}.get(role, role)
+                if role not in spans:
+                    spans[role] = _subtree_range(c, stop)
+                    heads[role] = obj.i
+            elif (
+                d in ("advcl", "ccomp", "xcomp", "acl", "dep")
+                and c.tag_ == "VBG"
+                and c.lemma_.lower() in self.profile.use_verbs
+            ):
+                # "... using the gripper": a manner phrase, not an action
+                obj = next((g for g in c.children if g.dep_ == "dobj"), None)
+                subj = next((g for g in c.children if g.dep_ == "nsubj"), None)
+                if subj is not None and not any(g.dep_ == "dobj" for g in v.children):
+                    put("ARG1", subj, (subj.left_edge.i, subj.right_edge.i + 1))  # "extracts it using ..."
+                if obj is not None:
+                    manner.append(obj.i)
+                    if "ARGM-MNR" not in spans:
+                        spans["ARGM-MNR"] = _subtree_range(c)
+                        heads["ARGM-MNR"] = obj.i
+            elif d == "neg":
+                spans["ARGM-NEG"] = (c.i, c.i + 1)
+            elif d == "aux" and c.tag_ == "MD":
+                spans["ARGM-MOD"] = (c.i, c.i + 1)
+            elif d == "advmod":
+                low = c.lower_
+                if low == "otherwise":
+                    spans["ARGM-DIS"] = (c.i, c.i + 1)
+                elif low in self.profile.temporal_advmods:
+                    spans.setdefault("ARGM-TMP", (c.i, c.i + 1))
+                elif c.pos_ == "ADV" and low not in ("not",):
+                    spans.setdefault("ARGM-MNR" if low.endswith("ly") else "ARGM-ADV", (c.i, c.i + 1))
+        # A manner phrase the parser hung lower ("moves the tissue toward the centre of the flap
+        # with the gripper": "with" under "flap") still names the instrument.
+        for w in v.subtree:
+            if w.i in stop or w.head.i == v.i or w.dep_ != "prep":
+                continue
+            if any(
+                a.dep_ in ("relcl", "acl", "advcl")
+                for a in w.ancestors
+                if a.i != v.i and v.i in {x.i for x in a.ancestors}
+            ):
+                continue
+            phrase = _prep_phrase(doc, w)
+            if self._prep_role(phrase) == "ARGM-MNR" and phrase != "by":
+                obj = noun_head(w)
+                if obj.i not in manner:
+                    manner.append(obj.i)
+                    if "ARGM-MNR" not in spans:
+                        spans["ARGM-MNR"] = _subtree_range(w, stop)
+                        heads["ARGM-MNR"] = obj.i
+        return PredicateRoles(v.i, spans, heads, tuple(manner))
+
+    def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]:
+        segs = segments(doc)
+        out: list[PredicateRoles] = []
+        base = {p: self.core_roles(doc, doc[p]) for p in predicates}
+        # Positional connectors: regions and adverbs govern predicates of their segment.
+        governs: dict[int, dict[str, tuple[str, int, int]]] = {p: {} for p in predicates}
+        role_of = {
+            "condition": "ARGM-ADV",
+            "sequence": "ARGM-TMP",
+            "loop": "ARGM-TMP",
+            "otherwise": "ARGM-DIS",
+            "other": "ARGM-ADV",
+        }
+        for r in regions:
+            same = [p for p in predicates if segs[p] == r.segment and not (r.start <= p < r.end)]
+            after = [p for p in same if p >= r.end]
+            before = [p for p in same if p < r.start]
+            if r.marker in ("until", "till"):
+                targets = before[-1:] or after[:1]
+            elif before and not any(doc[k].text == "," for k in range(before[-1], r.start)) and not after:
+                targets = before[-1:]
+            elif after:
+                targets = after
+            else:
+                targets = before[-1:]
+            role = role_of.get(r.category, "ARGM-ADV")
+            for p in targets:
+                key = role
+                if key in governs[p]:
+                    key = role + "-2" if role + "-2" not in governs[p] else role + "-3"
+                governs[p][key] = (r.marker, r.start, r.end)
+        in_region = {i for r in regions for i in range(r.start, r.end)}
+        for t in doc:
+            low = t.lower_
+            if t.i in in_region or t.pos_ not in ("ADV", "ADJ", "SCONJ", "CCONJ", "PROPN", "NOUN"):
+                continue
+            if low == "otherwise" or (
+                low in self.profile.temporal_advmods
+                and t.dep_ in ("advmod", "npadvmod", "ROOT", "dep", "amod", "intj", "prep")
+            ):
+                if low != "otherwise" and t.dep_ == "amod" and t.head.pos_ == "NOUN":
+                    continue  # "the first arm"
+                if low in ("first", "second", "third") and t.head.pos_ == "NOUN" and t.dep_ != "advmod":
+                    continue
+                same = [p for p in predicates if segs[p] == segs[t.i]]
+                after = [p for p in same if p > t.i]
+                # Up to the next temporal adverb of the segment.
+                nxt = [
+                    k
+                    for k in range(t.i + 1, len(doc))
+                    if segs[k] == segs[t.i]
+                    and doc[k].lower_ in self.profile.temporal_advmods
+                    and doc[k].dep_ == "advmod"
+                ]
+                if nxt:
+                    after = [p for p in after if p < nxt[0]]
+                targets = after or [p for p in same if p < t.i][-1:]
+                role = "ARGM-DIS" if low == "otherwise" else "ARGM-TMP"
+                for p in targets:
+                    key = role if role not in governs[p] else role + "-2"
+                    if key in governs[p]:
+                        continue
+                    governs[p][key] = (low, t.i, t.i + 1)
+        for p in predicates:
+            b = base[p]
+            spans = {k: v for k, v in b.spans.items() if k not in ("ARGM-TMP", "ARGM-DIS")}
+            for key, (_m, s, e) in governs[p].items():
+                spans[key] = (s, e)
+            out.append(PredicateRoles(p, spans, b.heads, b.manner_heads, governs[p]))
+        return out

@@ -1,0 +1,154 @@
+"""The robot setup from the first paragraph: which ordinal arms exist and which instrument each carries.
+
+Arms come from ordinals ("the first and second arms", "the third arm") and from counts ("three
+arms" declares first..third). Docking is a clause whose verb is a docking verb of the profile
+(equip, mount, hold, carry, have ... mounted on, or a WordNet synonym of one) and which names both
+arms and instruments; every arm of the clause gets every instrument of it ("the first and second
+arms are equipped with grippers" → both get "gripper"), or they pair up one to one when the
+counts match and the instruments differ. Aliases follow: the ordinal name, the instrument, the
+ordinal instrument ("first gripper") and the instrument arm ("camera arm").
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from core.actions import ParsedSentence
+from core.profile import DomainProfile
+from core.synonyms import wordnet_synonyms
+from core.types import Arm, Setup, Span
+
+_ORD_WORDS = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth", 7: "seventh", 8: "eighth"}
+
+
+def looks_like_setup(parsed: list[ParsedSentence], profile: DomainProfile) -> bool:
+    """A paragraph is the setup when it talks about arms (the constraint says it comes first)."""
+    return any(t.lemma_.lower() in profile.arm_nouns or t.lower_ in profile.arm_nouns for ps in parsed for t in ps.doc)
+
+
+def _instrument_at(tok: Any, profile: DomainProfile) -> str | None:
+    words = [c.lemma_.lower() for c in tok.lefts if c.dep_ == "compound"] + [tok.lemma_.lower()]
+    return profile.instrument(" ".join(words)) or profile.instrument(tok.lemma_.lower())
+
+
+def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> bool:
+    if lemma in profile.docking_verbs:
+        return True
+    if lemma not in cache:
+        cache[lemma] = bool(
+            wordnet_synonyms(lemma) & profile.docking_verbs - {"have", "hold", "carry", "support", "bear"}
+        )
+    return cache[lemma]
+
+
+def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: int, profile: DomainProfile) -> Setup:
+    """``parsed``: the setup paragraph's sentences; ``starts``: their offsets in the document."""
+    ordinals: dict[int, Span | None] = {}
+    count = 0
+    links: dict[int, list[str]] = {}
+    last_arms: list[int] = []
+    wn_cache: dict[str, bool] = {}
+
+    def add_link(o: int, instr: str) -> None:
+        lst = links.setdefault(o, [])
+        if instr not in lst:
+            lst.append(instr)
+
+    for ps, base in zip(parsed, starts):
+        doc, off = ps.doc, ps.offsets
+        # arms mentioned, with ordinals
+        for t in doc:
+            low = t.lower_
+            if (
+                t.lemma_.lower() in profile.arm_nouns
+                or low in profile.arm_nouns
+                or low.rstrip("s") in profile.arm_nouns
+            ):
+                for c in t.children:
+                    if c.dep_ == "nummod":
+                        n = profile.cardinals.get(c.lower_) or (int(c.text) if c.text.isdigit() else 0)
+                        if c.text.isdigit() and any(w.dep_ == "det" for w in t.children):
+                            ordinals.setdefault(int(c.text), None)  # "arm 1"
+                        else:
+                            count = max(count, n)
+            o = profile.ordinals.get(low)
+            if o is not None and (
+                t.head.lemma_.lower() in profile.arm_nouns or t.dep_ in ("pobj", "conj", "nsubj", "nsubjpass", "dobj")
+            ):
+                if o not in ordinals or ordinals[o] is None:
+                    head = t.head if t.head.lemma_.lower() in profile.arm_nouns else t
+                    s = off[doc[min(t.i, head.i)].idx]
+                    last = doc[max(t.i, head.i)]
+                    e = off[last.idx + len(last.text) - 1] + 1
+                    ordinals[o] = Span(ps.text[s:e], base + s, base + e)
+        # docking clauses
+        for v in doc:
+            if v.pos_ not in ("VERB", "AUX") or not _is_docking(v.lemma_.lower(), profile, wn_cache):
+                continue
+            own = {
+                w.i
+                for c in v.children
+                if c.dep_ == "conj"
+                and c.pos_ in ("VERB", "AUX")
+                and any(g.dep_ in ("nsubj", "nsubjpass") for g in c.children)
+                for w in c.subtree
+            }
+            clause = [w for w in v.subtree if w.i not in own]
+            arms: list[int] = []
+            instruments: list[str] = []
+            plural_arms = False
+            pronoun = False
+            for w in clause:
+                low = w.lower_
+                o = profile.ordinals.get(low)
+                if o is not None and (
+                    w.head.lemma_.lower() in profile.arm_nouns or w.head.pos_ != "NOUN" or w.dep_ in ("pobj", "conj")
+                ):
+                    if o not in arms:
+                        arms.append(o)
+                elif (
+                    w.lemma_.lower() in profile.arm_nouns
+                    and w.tag_ in ("NNS", "NNPS")
+                    and not any(profile.ordinals.get(c.lower_) for c in w.subtree)
+                ):
+                    plural_arms = True
+                elif w.pos_ == "PRON" and low in ("it", "them", "they"):
+                    pronoun = True
+                if w.pos_ in ("NOUN", "PROPN") and w.dep_ != "compound":
+                    instr = _instrument_at(w, profile)
+                    if instr and w.lemma_.lower() not in profile.arm_nouns and instr not in instruments:
+                        instruments.append(instr)
+                    elif w.lemma_.lower() in profile.arm_nouns:
+                        for c in w.lefts:
+                            ci = profile.instrument(c.lemma_.lower())
+                            if ci and ci not in instruments:
+                                instruments.append(ci)
+            if not arms and plural_arms:
+                arms = sorted(ordinals) or list(range(1, count + 1))
+            if not arms and pronoun:
+                arms = list(last_arms)
+            if not instruments or not arms:
+                if arms:
+                    last_arms = arms
+                continue
+            last_arms = arms
+            if len(arms) == len(instruments) > 1:
+                for o, instr in zip(arms, instruments):
+                    add_link(o, instr)
+            else:
+                for o in arms:
+                    for instr in instruments:
+                        add_link(o, instr)
+    for n in range(1, count + 1):
+        ordinals.setdefault(n, None)
+    for o in links:
+        ordinals.setdefault(o, None)
+    arms_out: list[Arm] = []
+    for o in sorted(ordinals):
+        instr = tuple(links.get(o, ()))
+        word = _ORD_WORDS.get(o, f"arm {o}")
+        aliases = [f"{word} arm", f"arm {o}"]
+        for i in instr:
+            aliases += [i, f"{word} {i}", f"{i} arm"]
+        arms_out.append(Arm(profile.arm_id(o), o, instr, tuple(dict.fromkeys(aliases)), ordinals[o]))
+    return Setup(tuple(arms_out), paragraph)

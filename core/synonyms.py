@@ -1,0 +1,62 @@
+"""Verb → canonical action: the profile's own synonym lists first, then WordNet 3.0 synsets.
+
+"attains" is not in the profile's list for *reach*, but WordNet puts *attain* and *reach* in one
+synset, so it maps to ``reach``. WordNet is only loaded (once, ~5 s) the first time a verb outside
+the profile turns up; results are cached per lemma.
+"""
+
+from __future__ import annotations
+
+import threading
+
+from core import nlp
+from core.profile import DomainProfile
+
+_cache: dict[tuple[str, str], str | None] = {}
+_lock = threading.Lock()
+
+
+def wordnet_action(lemma: str, profile: DomainProfile) -> str | None:
+    """The canonical action sharing a WordNet verb synset with ``lemma`` (most frequent sense first)."""
+    key = (profile.name, lemma)
+    with _lock:
+        if key in _cache:
+            return _cache[key]
+    try:
+        wn = nlp.wordnet()
+        synsets = wn.synsets(lemma, pos="v")
+    except Exception:  # a broken WordNet install must not break the analysis
+        synsets = []
+    found: str | None = None
+    for syn in synsets:
+        names = [n.lower() for n in syn.lemma_names()]
+        # the canonical names themselves win over their synonyms within one synset
+        hit = next((n for n in names if n in profile.actions), None)
+        if hit is None:
+            hit = next((profile.verb_to_action[n] for n in names if n in profile.verb_to_action), None)
+        if hit is not None:
+            found = hit
+            break
+    with _lock:
+        _cache[key] = found
+    return found
+
+
+def canonical_action(lemma: str, profile: DomainProfile, use_wordnet: bool = True) -> str:
+    lemma = lemma.lower()
+    hit = profile.canonical_verb(lemma)
+    if hit is not None:
+        return hit
+    if use_wordnet:
+        hit = wordnet_action(lemma, profile)
+        if hit is not None:
+            return hit
+    return lemma
+
+
+def wordnet_synonyms(lemma: str) -> frozenset[str]:
+    """Every verb lemma sharing a synset with ``lemma`` (used for docking verbs)."""
+    try:
+        return frozenset(n.lower() for s in nlp.wordnet().synsets(lemma, pos="v") for n in s.lemma_names())
+    except Exception:
+        return frozenset()

@@ -1,0 +1,41 @@
+"""The LTL template of an action, from its connectors (``core.ltl`` AST).
+
+*if / in case* → ``condition → action`` (rendered ``action ← condition``); *otherwise* →
+``¬condition → action`` with the condition of the if in the same or the previous sentence;
+*then / once* → ``○ action``; *until* → ``action U condition``; a repeat of the procedure without
+an until → ``repeat(procedure) U goal``. Nesting, outermost first: ○, →, U.
+"""
+
+from __future__ import annotations
+
+from core import ltl
+
+GOAL = ltl.Atom("goal")
+
+
+def action_atom(action: str, agent: str | None, obj: str | None, with_agent: bool = True) -> ltl.Atom:
+    args: list[ltl.Term] = []
+    if with_agent:
+        args.append(agent if agent is not None else ltl.Var("Agent"))
+    if obj is not None:
+        args.append(obj)
+    return ltl.Atom(action, tuple(args))
+
+
+def build_template(
+    atom: ltl.Formula,
+    condition: ltl.Formula | None = None,
+    next_: bool = False,
+    until: ltl.Formula | None = None,
+    loop: bool = False,
+) -> ltl.Formula:
+    f: ltl.Formula = atom
+    if until is not None:
+        f = ltl.Until(f, until)
+    elif loop:
+        f = ltl.Until(f, GOAL)
+    if condition is not None:
+        f = ltl.Implies(condition, f)
+    if next_:
+        f = ltl.Next(f)
+    return f
