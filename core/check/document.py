@@ -17,7 +17,7 @@ from typing import Any
 
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.rules import CATALOGUE
-from core.check.sentence import Mention, SentenceFacts, sentence_facts
+from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
 from core.types import Diagnostic, DocumentResult, Sentence, Setup
 
 _CACHE_SIZE = 4096
@@ -87,8 +87,12 @@ class Checker:
             if hit is not None:
                 self._facts.move_to_end(key)
                 return hit
-        doc = self.analyzer.parse(sentence.text)
-        facts = sentence_facts(doc, self.vocab)
+        parsed = getattr(self.analyzer, "parsed", None)
+        if parsed is not None:  # the pipeline parses white-space-normalised text: map offsets back
+            ps = parsed(sentence.text)
+            facts = remap(sentence_facts(ps.doc, self.vocab), ps.offsets)
+        else:
+            facts = sentence_facts(self.analyzer.parse(sentence.text), self.vocab)
         with self._lock:
             self._facts[key] = facts
             while len(self._facts) > _CACHE_SIZE:
@@ -196,7 +200,13 @@ def _agent_findings(setup: Setup, s: Sentence, f: SentenceFacts, vocab: CheckVoc
         if a.extra.get("unknown_agent") and a.agent_span is not None:
             spans.add((a.agent_span.start - s.start, a.agent_span.end - s.start))
     declared = ", ".join(a.id.replace("_", " ") for a in setup.arms)
-    for start, end in sorted(spans):
+    merged: list[tuple[int, int]] = []
+    for start, end in sorted(spans, key=lambda se: (se[0], -se[1])):
+        if merged and start < merged[-1][1]:  # the same phrase, with and without its determiner
+            merged[-1] = (merged[-1][0], max(end, merged[-1][1]))
+        else:
+            merged.append((start, end))
+    for start, end in merged:
         if 0 <= start < end <= len(s.text):
             out.append(
                 finding("unknown-agent", start, end, None, found=s.text[start:end], declared=f" (declared: {declared})")
@@ -210,10 +220,14 @@ def _pronoun_findings(doc: DocumentResult, s: Sentence) -> list[Finding]:
         flag = a.extra.get("unresolved_pronoun")
         if not flag:
             continue
-        span = flag if hasattr(flag, "start") else a.object_span
-        if span is None:
+        if hasattr(flag, "start"):
+            span, role = flag, "object"
+        elif a.agent_span is not None and a.agent_span.text == flag and a.agent_span != a.object_span:
+            span, role = a.agent_span, "agent"
+        elif a.object_span is not None:
+            span, role = a.object_span, "object"
+        else:
             continue
-        role = "agent" if a.agent_span is not None and a.agent_span.start == span.start else "object"
         start, end = span.start - s.start, span.end - s.start
         if 0 <= start < end <= len(s.text):
             out.append(finding("unresolved-pronoun", start, end, None, found=s.text[start:end], role=role))

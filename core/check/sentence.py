@@ -7,7 +7,7 @@ Computing that once per distinct sentence text is what makes a re-check after an
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from spacy.tokens import Doc, Token
 
@@ -134,4 +134,28 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
         has_main_verb=has_main_verb,
         looks_procedural=has_connector or names_agent or procedural_hint,
         words=words,
+    )
+
+
+def remap(facts: SentenceFacts, offsets: tuple[int, ...]) -> SentenceFacts:
+    """Facts found on the parser's white-space-normalised text, moved to the text as written.
+
+    ``offsets[i]`` is the written offset of normalised character ``i`` (one extra entry at the end).
+    """
+    if all(o == i for i, o in enumerate(offsets)):
+        return facts
+    last = len(offsets) - 1
+
+    def start(i: int) -> int:
+        return offsets[min(max(i, 0), last)]
+
+    def end(i: int) -> int:
+        return offsets[min(i - 1, last)] + 1 if i > 0 else offsets[0]
+
+    return replace(
+        facts,
+        findings=tuple(replace(f, start=start(f.start), end=end(f.end)) for f in facts.findings),
+        mentions=tuple(replace(m, start=start(m.start), end=end(m.end)) for m in facts.mentions),
+        otherwise=tuple((start(a), end(b)) for a, b in facts.otherwise),
+        condition_before=tuple(start(a) for a in facts.condition_before),
     )

@@ -73,22 +73,17 @@ def _doc_json(doc: DocumentResult) -> dict[str, Any]:
     return {"path": doc.path, "diagnostics": [d.to_json() for d in doc.all_diagnostics]}
 
 
-def _excerpt(text: str, d: Diagnostic) -> tuple[str, int, int]:
-    """The source line of ``d`` (cut around the span when long) and the caret columns in it."""
-    line_start = text.rfind("\n", 0, d.start) + 1
-    line_end = text.find("\n", d.start)
-    if line_end < 0:
-        line_end = len(text)
-    lo, hi = d.start - line_start, min(d.end, line_end) - line_start
-    line = text[line_start:line_end]
-    prefix = suffix = ""
+def _excerpt(doc: DocumentResult, d: Diagnostic) -> tuple[str, int, int]:
+    """The sentence of ``d`` on one line (cut around the span when long) and the caret columns."""
+    sentence = doc.sentence_at(d.start)
+    lo_abs, hi_abs = (sentence.start, sentence.end) if sentence is not None else (d.start, d.end)
+    text = doc.text[lo_abs:hi_abs].replace("\n", " ").replace("\t", " ")
+    lo, hi = d.start - lo_abs, min(d.end, hi_abs) - lo_abs
     cut_lo = max(0, lo - _CONTEXT)
-    cut_hi = min(len(line), max(hi, lo + 1) + _CONTEXT)
-    if cut_lo > 0:
-        prefix = "…"
-    if cut_hi < len(line):
-        suffix = "…"
-    shown = prefix + line[cut_lo:cut_hi] + suffix
+    cut_hi = min(len(text), max(hi, lo + 1) + _CONTEXT)
+    prefix = "…" if cut_lo > 0 else ""
+    suffix = "…" if cut_hi < len(text) else ""
+    shown = prefix + text[cut_lo:cut_hi] + suffix
     caret_lo = lo - cut_lo + len(prefix)
     caret_hi = min(hi, cut_hi) - cut_lo + len(prefix)
     return shown, caret_lo, max(caret_hi, caret_lo + 1)
@@ -105,14 +100,14 @@ def _print_text(results: list[DocumentResult]) -> None:
             head = Text(f"{doc.path}:{d.line}:{d.column}: ", style="bold")
             head.append(f"{d.severity}[{d.rule}]", style=_STYLE[d.severity])
             head.append(f": {d.message}")
-            out.print(head)
-            shown, lo, hi = _excerpt(doc.text, d)
-            out.print(Text("    " + shown))
+            out.print(head, soft_wrap=True)
+            shown, lo, hi = _excerpt(doc, d)
+            out.print(Text("    " + shown), soft_wrap=True)
             carets = Text("    " + " " * lo)
             carets.append("^" + "~" * (hi - lo - 1), style=_STYLE[d.severity])
             if d.suggestion is not None:
                 carets.append(f"  suggestion: {d.suggestion}", style="green")
-            out.print(carets)
+            out.print(carets, soft_wrap=True)
     files = len(results)
     summary = ", ".join(f"{n} {k}{'s' if n != 1 else ''}" for k, n in counts.items() if n)
     out.print(Text(f"{summary or 'no problems'} in {files} file{'s' if files != 1 else ''}", style="dim"))
@@ -145,7 +140,7 @@ def _print_rules(fmt: str) -> int:
     for r in CATALOGUE.values():
         head = Text(f"{r.id}", style="bold")
         head.append(f" ({r.severity})", style=_STYLE[r.severity])
-        out.print(head)
+        out.print(head, soft_wrap=True)
         out.print(Text(f"    {r.explanation}"))
         out.print(Text(f"    breaks it: {r.example}", style="red"))
         out.print(Text(f"    fixed:     {r.fixed_example}", style="green"))
