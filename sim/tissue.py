@@ -21,7 +21,8 @@ from sim.world import Arm, SimError, World, finger_actuators_xml, finger_xml
 FLAP = 0.1  # flap side (m); flap coordinates (u, v) in [0,1]^2 map onto [-FLAP/2, FLAP/2]^2
 VERTS = 11  # flex vertices per side
 FLAP_Z = 0.002
-MAX_HEIGHT = 0.04  # "the maximum height" (m) of the grasped point above the anatomy
+MAX_HEIGHT = 0.06  # "the maximum height" (m) of the grasped point above the anatomy
+LEVELS = 3  # lift steps to the maximum height (the planner's lift levels)
 MAX_FORCE = 1.0  # "the maximum force" (N) on the grasp
 SUCCESS = 0.7  # ROI exposure that counts as success (as in the original)
 VISIBLE = 0.9  # exposure at which the camera reports the ROI visible (the stop condition of lift/move)
@@ -100,6 +101,10 @@ class TissueWorld(World):
         self.current: tuple[int, int] | None = None
         self.tried: list[tuple[int, int]] = [tuple(c) for c in scn.get("state", {}).get("tried", [])]  # type: ignore[misc]
         self.held: tuple[str, tuple[int, int]] | None = None
+        self.level = 0  # lift levels done on the current grasp
+        self.moved = False  # moved toward the centre on the current grasp
+        self._grasp_z = FLAP_Z
+        self._ap_centre = to_world(float(np.mean([a[0] for a in aps])), float(np.mean([a[1] for a in aps])))
         self.last_stop = ""
         self._exposure_cache = (-1.0, 0.0)
         self.wait(0.3)  # the flap settles on the anatomy
@@ -221,7 +226,11 @@ class TissueWorld(World):
         }
 
     def sensed_scenario(self, scn: dict[str, Any]) -> dict[str, Any]:
-        return {**scn, "state": {"tried": [list(t) for t in self.tried], "visible": self.visible()}}
+        state: dict[str, Any] = {"tried": [list(t) for t in self.tried], "visible": self.visible()}
+        if self.held is not None:
+            arm_id, point = self.held
+            state["grasp"] = {"arm": arm_id, "point": list(point), "height": self.level, "moved": self.moved}
+        return {**scn, "state": state}
 
     def scalars(self) -> dict[str, float]:
         out = {f"opening/{a}": self.opening(arm) for a, arm in self.arms.items()}
@@ -292,13 +301,15 @@ class TissueWorld(World):
             raise SimError(f"{arm.id} closed {gap * 1000:.0f} mm away from point {list(point)}: grasp missed")
         self.activate_weld(self.connect[(arm.id, self.point_vertex[point])], arm)
         self.held = (arm.id, point)
+        self.level, self.moved = 0, False
+        self._grasp_z = float(self.hand_pos(arm)[2])
         self.wait(0.05)
         return f"{arm.id} holds the tissue at point {list(point)}"
 
     def _stop_lift(self) -> bool:
         if self.visible():
             self.last_stop = "visible(roi)"
-        elif self.height() >= MAX_HEIGHT:
+        elif self.height() >= MAX_HEIGHT - 0.002:
             self.last_stop = "reached(max_height)"
         elif self.force() >= MAX_FORCE:
             self.last_stop = "reached(max_force)"
@@ -307,18 +318,27 @@ class TissueWorld(World):
         return True
 
     def do_lift(self, agent: str | None, args: tuple[str, ...]) -> str:
-        """Lift until the maximum height, the maximum force or a visible ROI (the text's until)."""
+        """One lift level: up and back toward the attachment points (the flap peels back like a
+        retractor pulls it), stopping early at the maximum force or a visible ROI (the text's until)."""
         if self.held is None:
             raise SimError("lift: the gripper holds no tissue")
         arm = self.arms[self.held[0]]
         self.last_stop = ""
-        if not self._stop_lift():
+        if self.level < LEVELS and not self._stop_lift():
+            self.level += 1
+            rise = MAX_HEIGHT / LEVELS
             p = self.hand_pos(arm)
-            target = np.array([p[0], p[1], FLAP_Z + MAX_HEIGHT + 0.01])
+            back = self._ap_centre - p
+            back[2] = 0.0
+            norm = float(np.linalg.norm(back))
+            back = back / norm * min(rise, norm) if norm > 1e-9 else np.zeros(3)
+            target = np.array([p[0], p[1], self._grasp_z + self.level * rise]) + back
             self.move_hand(arm, target, speed=LIFT_SPEED, what="lift", stop=self._stop_lift)
             if not self.last_stop:
                 self._stop_lift()
-        return f"lifted to {self.height() * 1000:.0f} mm, force {self.force():.2f} N, until {self.last_stop or 'top'}"
+        return f"lifted to level {self.level} ({self.height() * 1000:.0f} mm), force {self.force():.2f} N" + (
+            f", {self.last_stop}" if self.last_stop else ""
+        )
 
     do_raise = do_lift
     do_retract = do_lift
@@ -345,6 +365,7 @@ class TissueWorld(World):
             return False
 
         self.last_stop = ""
+        self.moved = True
         self.move_hand(arm, target, speed=LIFT_SPEED, what="the flap centre", stop=stop)
         return f"moved toward the centre, exposure {self.exposure():.0%}" + (
             f", until {self.last_stop}" if self.last_stop else ""
@@ -357,6 +378,7 @@ class TissueWorld(World):
         point = self.held[1]
         self.release_welds(arm)
         self.held = None
+        self.level, self.moved = 0, False
         if point not in self.tried:
             self.tried.append(point)
         self.set_fingers(arm, True, 0.1)

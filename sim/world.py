@@ -131,7 +131,11 @@ class World:
 
     def check(self) -> None:
         d = self.data
-        for kind in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC):
+        for kind in (
+            mujoco.mjtWarning.mjWARN_BADQPOS,
+            mujoco.mjtWarning.mjWARN_BADQVEL,
+            mujoco.mjtWarning.mjWARN_BADQACC,
+        ):
             if d.warning[kind].number > 0:  # MuJoCo resets the state on NaN/Inf and counts it here
                 raise SimError(
                     f"the simulation became unstable (NaN or huge values in the state near t={self._last_time:.2f} s)"
