@@ -1,0 +1,408 @@
+"""The template compiler: LTL templates of a procedure text become time-indexed ASP rules.
+
+Each template is normalised into one flow step: an action ``name(agent, word)`` (agent None when
+the text leaves it open: the lifted ``Agent``), an optional condition (``→``/``←``, with ``¬`` from
+*otherwise*), ``○`` (follows the previous step, the default order of the text), and an optional
+``U`` condition (the action repeats until it holds). ``repeat(procedure) U C`` is the loop: the
+flow restarts until C holds. The rules it writes are run by ``flow.lp`` over the domain
+knowledge (``peg.lp``, ``tissue.lp``). Every rule carries the index of its sentence, so each plan
+step can point back to the text.
+
+Atoms the domain gives no meaning to are reported as :class:`Problem` (sentence, offsets,
+message) so that the checker and the editor can show them where they were written.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+
+import clingo
+
+from core import ltl
+from core.types import DocumentResult
+
+HERE = Path(__file__).parent
+TASKS = ("peg", "tissue")
+KNOWN_ARMS = ("first_arm", "second_arm", "third_arm")
+LOOP_ACTIONS = frozenset({"repeat"})
+AGENT_VAR = "A"
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A template the planner cannot use, at the sentence that produced it."""
+
+    sentence: int | None
+    start: int | None
+    end: int | None
+    message: str
+    atom: str = ""
+
+    def to_json(self) -> dict[str, object]:
+        return {"sentence": self.sentence, "start": self.start, "end": self.end, "message": self.message}
+
+
+@dataclass(frozen=True)
+class FlowTemplate:
+    index: int  # position in the flow
+    sentence: int | None
+    action: str
+    agent: str | None  # None: lifted (any arm that can)
+    word: str  # the object word ("ring", "peg", "home", ...)
+    guard: ltl.Formula | None
+    until: ltl.Formula | None
+    next: bool
+    source: ltl.Formula
+
+
+@dataclass(frozen=True)
+class Loop:
+    sentence: int | None
+    condition: ltl.Formula | None  # None: "the procedure is repeated" -> until the goal
+
+
+@dataclass(frozen=True)
+class CompiledProgram:
+    task: str
+    flow: tuple[FlowTemplate, ...]
+    loop: Loop | None
+    rules: tuple[str, ...]  # the generated ASP, one rule or fact per entry, in flow order
+    problems: tuple[Problem, ...] = ()
+    asp: str = ""  # rules with #program parts and sentence comments
+    meta: dict[str, str] = field(default_factory=dict, compare=False)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+
+@dataclass(frozen=True)
+class DomainVocabulary:
+    knows: frozenset[tuple[str, str]]  # (action, word)
+    defines: frozenset[str]  # condition signatures, e.g. "close_to(ring,arm)"
+    defines_all: frozenset[str]
+
+
+def domain_path(task: str) -> Path:
+    return HERE / f"{task}.lp"
+
+
+@cache
+def vocabulary(task: str) -> DomainVocabulary:
+    """The actions and condition atoms the domain file gives a meaning to (its knows/defines facts)."""
+    ctl = clingo.Control(["--warn=none"])
+    text = domain_path(task).read_text(encoding="utf-8")
+    base = text.split("#program step(t).")[0]
+    ctl.add("base", [], base)
+    ctl.ground([("base", [])])
+    knows: set[tuple[str, str]] = set()
+    defines: set[str] = set()
+    defines_all: set[str] = set()
+    for a in ctl.symbolic_atoms:
+        s = a.symbol
+        if s.name == "knows" and len(s.arguments) == 2:
+            knows.add((str(s.arguments[0]), str(s.arguments[1])))
+        elif s.name == "defines":
+            defines.add(str(s.arguments[0]))
+        elif s.name == "defines_all":
+            defines_all.add(str(s.arguments[0]))
+    return DomainVocabulary(frozenset(knows), frozenset(defines), frozenset(defines_all))
+
+
+_IDENT = re.compile(r"[^a-z0-9_]+")
+
+
+def constant(word: str) -> str:
+    """A word as an ASP constant: lower case, non-word characters to ``_``."""
+    c = _IDENT.sub("_", word.strip().lower()).strip("_") or "none"
+    return c if c[0].isalpha() else f"w_{c}"
+
+
+def _is_agent(t: ltl.Term, arms: frozenset[str]) -> bool:
+    return isinstance(t, ltl.Var) or t in arms
+
+
+def _term(t: ltl.Term, agent: str | None) -> str:
+    if isinstance(t, ltl.Var):
+        return agent if agent is not None else AGENT_VAR
+    return constant(t)
+
+
+def _signature(a: ltl.Atom, arms: frozenset[str]) -> str:
+    if not a.args:
+        return constant(a.name)
+    inner = ",".join("arm" if _is_agent(t, arms) else constant(str(t)) for t in a.args)
+    return f"{constant(a.name)}({inner})"
+
+
+def _has_var(f: ltl.Formula) -> bool:
+    return any(isinstance(t, ltl.Var) for a in ltl.atoms(f) for t in a.args)
+
+
+def _conj(a: ltl.Formula | None, b: ltl.Formula) -> ltl.Formula:
+    return b if a is None else ltl.And((a, b))
+
+
+def templates_of(doc: DocumentResult) -> list[tuple[int, ltl.Formula]]:
+    """The templates of the procedural sentences, with their sentence index, in text order."""
+    return [(s.index, t) for s in doc.sentences if s.kind == "procedural" for t in s.templates]
+
+
+class _Builder:
+    def __init__(self, task: str, arms: frozenset[str], spans: dict[int, tuple[int, int]]):
+        self.task = task
+        self.arms = arms
+        self.spans = spans
+        self.vocab = vocabulary(task)
+        self.flow: list[FlowTemplate] = []
+        self.loop: Loop | None = None
+        self.problems: list[Problem] = []
+
+    def problem(self, sentence: int | None, message: str, atom: str = "") -> None:
+        start, end = self.spans.get(sentence, (None, None)) if sentence is not None else (None, None)
+        p = Problem(sentence, start, end, message, atom)
+        if p not in self.problems:
+            self.problems.append(p)
+
+    # -- normalisation: one formula -> flow templates
+    def add(self, sentence: int | None, f: ltl.Formula) -> None:
+        self._walk(sentence, f, f, None, False)
+
+    def _walk(self, s: int | None, f: ltl.Formula, source: ltl.Formula, guard: ltl.Formula | None, nxt: bool) -> None:
+        match f:
+            case ltl.Next(o):
+                self._walk(s, o, source, guard, True)
+            case ltl.Always(o) | ltl.Eventually(o):
+                self._walk(s, o, source, guard, nxt)
+            case ltl.Implies(a, c):
+                self._walk(s, c, source, _conj(guard, a), nxt)
+            case ltl.And(os):
+                for o in os:
+                    self._walk(s, o, source, guard, nxt)
+            case ltl.Until(ltl.Atom(name), right) if name in LOOP_ACTIONS:
+                self._loop(s, right)
+            case ltl.Until(left, right):
+                if isinstance(left, ltl.Atom):
+                    self._action(s, left, source, guard, right, nxt)
+                else:
+                    self.problem(
+                        s,
+                        f"the planner cannot repeat `{ltl.unicode(left)}`: only a single action can go on until a condition",
+                        ltl.unicode(f),
+                    )
+            case ltl.Atom(name) if name in LOOP_ACTIONS:
+                self._loop(s, None)
+            case ltl.Atom():
+                self._action(s, f, source, guard, None, nxt)
+            case ltl.Or(_):
+                self.problem(
+                    s,
+                    f"the planner cannot choose between alternative actions `{ltl.unicode(f)}`; write one action per clause",
+                    ltl.unicode(f),
+                )
+            case _:
+                self.problem(s, f"the planner cannot execute `{ltl.unicode(f)}`", ltl.unicode(f))
+
+    def _loop(self, s: int | None, cond: ltl.Formula | None) -> None:
+        if cond is not None:
+            self._check_condition(s, cond, loop=True)
+        if self.loop is None:
+            self.loop = Loop(s, cond)
+
+    def _action(
+        self,
+        s: int | None,
+        a: ltl.Atom,
+        source: ltl.Formula,
+        guard: ltl.Formula | None,
+        until: ltl.Formula | None,
+        nxt: bool,
+    ) -> None:
+        args = list(a.args)
+        agent: str | None = None
+        if args and _is_agent(args[0], self.arms):
+            first = args.pop(0)
+            agent = None if isinstance(first, ltl.Var) else str(first)
+        word = constant(str(args[0])) if args else "none"
+        name = constant(a.name)
+        if agent is not None and agent not in KNOWN_ARMS:
+            self.problem(
+                s, f"the scenario has no `{agent}`: the robot's arms are {', '.join(KNOWN_ARMS)}", ltl.unicode(a)
+            )
+            return
+        if (name, word) not in self.vocab.knows:
+            shown = f"{name}({word})" if args else name
+            self.problem(s, f"the planner does not know how to `{shown}` in the {self.task} task", shown)
+            return
+        for cond in (guard, until):
+            if cond is not None:
+                self._check_condition(s, cond, loop=False)
+        self.flow.append(FlowTemplate(len(self.flow), s, name, agent, word, guard, until, nxt, source))
+
+    def _check_condition(self, s: int | None, cond: ltl.Formula, loop: bool) -> None:
+        for atom in ltl.atoms(cond):
+            sig = _signature(atom, self.arms)
+            if sig in self.vocab.defines or (loop and sig in self.vocab.defines_all):
+                continue
+            self.problem(s, f"the planner does not know what `{ltl.unicode(atom)}` means", ltl.unicode(atom))
+
+    # -- rules
+    def rules(self) -> tuple[list[str], list[str], list[str]]:
+        """(facts for base, rules for step(t), their comments by position)"""
+        base: list[str] = []
+        step: list[str] = []
+        for ft in self.flow:
+            ag = ft.agent if ft.agent is not None else "any"
+            sent = ft.sentence if ft.sentence is not None else "none"
+            base.append(f"tpl({ft.index},{sent},{ft.action},{ag},{ft.word}).")
+            if ft.until is not None:
+                base.append(f"until({ft.index}).")
+            cond = ft.guard
+            if ft.until is not None:
+                cond = _conj(cond, ltl.Not(ft.until))
+            k = ft.index
+            if cond is None:
+                step.append(f"want({k},t) :- pos({k},t).")
+                continue
+            lifted = _has_var(cond) and ft.agent is None
+            aux = _Aux(k, ft.agent, lifted)
+            body = aux.body(cond)
+            step.extend(aux.rules)
+            if lifted:
+                base.append(f"agent_guard({k}).")
+                step.append(f"want_a({k},{AGENT_VAR},t) :- cand({k},{AGENT_VAR},t), {', '.join(body)}.")
+            else:
+                step.append(f"want({k},t) :- pos({k},t), {', '.join(body)}.")
+        base.append(f"ntpl({len(self.flow)}).")
+        if self.loop is not None:
+            base.append("loop.")
+            if self.loop.condition is None:
+                step.append("loop_cond(t) :- goal(t).")
+            else:
+                aux = _Aux("loop", None, False, loop_vocab=self.vocab, arms=self.arms)
+                body = aux.body(self.loop.condition)
+                step.extend(aux.rules)
+                step.append(f"loop_cond(t) :- {', '.join(body)}.")
+        return base, step, []
+
+
+class _Aux:
+    """Turns a condition formula into rule-body literals, with auxiliary atoms for ∨ and ¬(...)."""
+
+    def __init__(
+        self,
+        key: int | str,
+        agent: str | None,
+        lifted: bool,
+        loop_vocab: DomainVocabulary | None = None,
+        arms: frozenset[str] = frozenset(),
+    ):
+        self.key = key
+        self.agent = agent
+        self.lifted = lifted
+        self.rules: list[str] = []
+        self.count = 0
+        self.loop_vocab = loop_vocab
+        self.arms = arms
+
+    def _head(self) -> str:
+        self.count += 1
+        name = f"c_{self.key}_{self.count}"
+        return f"{name}({AGENT_VAR},t)" if self.lifted else f"{name}(t)"
+
+    def _safe(self) -> list[str]:
+        return [f"cand({self.key},{AGENT_VAR},t)"] if self.lifted else []
+
+    def _atom(self, a: ltl.Atom) -> str:
+        args = ",".join(_term(t, self.agent) for t in a.args)
+        term = f"{constant(a.name)}({args})" if a.args else constant(a.name)
+        pred = "cond"
+        if self.loop_vocab is not None and _signature(a, self.arms) in self.loop_vocab.defines_all:
+            pred = "cond_all"
+        return f"{pred}({term},t)"
+
+    def body(self, f: ltl.Formula) -> list[str]:
+        match f:
+            case ltl.Atom():
+                return [self._atom(f)]
+            case ltl.Not(ltl.Atom() as a):
+                return [*self._safe(), f"not {self._atom(a)}"]
+            case ltl.Not(ltl.Not(o)):
+                return self.body(o)
+            case ltl.Not(o):
+                head = self._define(o)
+                return [*self._safe(), f"not {head}"]
+            case ltl.And(os):
+                out: list[str] = []
+                for o in os:
+                    out.extend(x for x in self.body(o) if x not in out)
+                return out
+            case ltl.Or(_) | ltl.Implies(_, _):
+                return [self._define(f)]
+            case ltl.Next(o) | ltl.Always(o) | ltl.Eventually(o):
+                return self.body(o)
+            case ltl.Until(_, r):
+                return self.body(r)
+        raise TypeError(f"not a condition: {f!r}")
+
+    def _define(self, f: ltl.Formula) -> str:
+        head = self._head()
+        match f:
+            case ltl.Or(os):
+                for o in os:
+                    self.rules.append(f"{head} :- {', '.join(self._with_safe(self.body(o)))}.")
+            case ltl.Implies(a, c):
+                self.rules.append(f"{head} :- {', '.join(self._with_safe(self.body(ltl.Not(a))))}.")
+                self.rules.append(f"{head} :- {', '.join(self._with_safe(self.body(c)))}.")
+            case _:
+                self.rules.append(f"{head} :- {', '.join(self._with_safe(self.body(f)))}.")
+        return head
+
+    def _with_safe(self, body: list[str]) -> list[str]:
+        safe = self._safe()
+        return body if not safe or safe[0] in body else [*safe, *body]
+
+
+def compile_templates(
+    source: DocumentResult | Iterable[tuple[int | None, ltl.Formula]],
+    task: str,
+    arms: Sequence[str] | None = None,
+) -> CompiledProgram:
+    """Compile the templates of a document (or ``(sentence, formula)`` pairs) for ``task``."""
+    if task not in TASKS:
+        raise ValueError(f"unknown task {task!r} (expected one of {', '.join(TASKS)})")
+    spans: dict[int, tuple[int, int]] = {}
+    if isinstance(source, DocumentResult):
+        pairs: list[tuple[int | None, ltl.Formula]] = list(templates_of(source))
+        spans = {s.index: (s.start, s.end) for s in source.sentences}
+        arm_ids = frozenset(source.setup.arm_ids) | frozenset(KNOWN_ARMS)
+    else:
+        pairs = list(source)
+        arm_ids = frozenset(arms or ()) | frozenset(KNOWN_ARMS)
+    b = _Builder(task, arm_ids, spans)
+    for s, f in pairs:
+        b.add(s, f)
+    if not b.flow and not b.problems:
+        b.problem(None, "the text gives the planner no action to do (no procedural sentence with a template)")
+    base, step, _ = b.rules()
+    comments = {ft.index: f"% s{ft.sentence}: {ltl.spot(ft.source)}" for ft in b.flow}
+    lines = ["#program base."]
+    for ft in b.flow:
+        lines.append(comments[ft.index])
+        lines.extend(r for r in base if r.startswith(f"tpl({ft.index},") or r == f"until({ft.index}).")
+    lines.extend(r for r in base if not r.startswith(("tpl(", "until(")))
+    lines.append("#program step(t).")
+    lines.extend(step)
+    return CompiledProgram(task, tuple(b.flow), b.loop, tuple(base + step), tuple(b.problems), "\n".join(lines) + "\n")
+
+
+@cache
+def program_text(task: str, program: str) -> str:
+    """The fixed ASP of a task: flow interpreter + domain (templates), or the expert encoding."""
+    if program == "expert":
+        return (HERE / f"expert_{task}.lp").read_text(encoding="utf-8")
+    return (HERE / "flow.lp").read_text(encoding="utf-8") + "\n" + domain_path(task).read_text(encoding="utf-8")

@@ -1,0 +1,166 @@
+"""Incremental solving with Clingo under a wall-clock budget.
+
+Python only grounds, assigns externals and solves: ``base`` once, then ``step(t)`` and
+``check(t)`` for t = 0, 1, 2, ... with ``query(t)`` true at the current horizon only, until a model
+exists, the horizon bound is reached, or time runs out. Solving is asynchronous so that the
+budget holds inside one hard search, a watchdog thread calls ``Control.interrupt`` at the
+deadline (synchronous solve calls cost far less than ``solve(async_=True)`` + ``wait`` for the
+many tiny solves of a horizon loop); grounding is checked between steps. Model symbols are copied out inside ``on_model``.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+import clingo
+
+Status = Literal["found", "unsatisfiable", "timeout"]
+
+
+@dataclass
+class SolveOutcome:
+    status: Status
+    horizon: int
+    symbols: tuple[clingo.Symbol, ...] = ()
+    ground_s: float = 0.0  # wall time inside Control.ground
+    solve_s: float = 0.0  # Clingo's own solve time, summed over the horizon's solve calls
+    clingo_total_s: float = 0.0  # Clingo's summary.times.total
+    solve_calls: int = 0
+    atoms: int = 0
+    rules: int = 0
+    dead_at: int | None = None  # horizon at which the liveness probe found the flow stuck
+    control: clingo.Control | None = field(default=None, repr=False)
+
+
+def _float(stats: object, *keys: str) -> float:
+    try:
+        v: object = stats
+        for k in keys:
+            v = v[k]  # type: ignore[index]
+        return float(v)  # type: ignore[arg-type]
+    except (KeyError, TypeError, ValueError):
+        return 0.0
+
+
+class _Watchdog(threading.Thread):
+    """Interrupts the solver once the deadline has passed (repeatedly, until stopped), so that a
+    synchronous solve call never outlives the budget; synchronous calls are much cheaper than
+    asynchronous ones for the many small solves of an incremental horizon."""
+
+    def __init__(self, ctl: clingo.Control, deadline: float):
+        super().__init__(daemon=True)
+        self.ctl = ctl
+        self.deadline = deadline
+        self.done = threading.Event()
+
+    def run(self) -> None:
+        while not self.done.wait(max(0.0, self.deadline - time.perf_counter())):
+            self.ctl.interrupt()
+            if self.done.wait(0.05):
+                break
+
+    def stop(self) -> None:
+        self.done.set()
+        self.join()
+
+
+def solve_incremental(
+    program: str,
+    facts: str,
+    max_horizon: int,
+    timeout: float,
+    *,
+    liveness_every: int = 0,
+    keep_control: bool = False,
+    on_step: Callable[[int], None] | None = None,
+    options: Sequence[str] = (),
+) -> SolveOutcome:
+    """Solve ``program`` + ``facts`` incrementally. ``liveness_every`` > 0 probes every k horizons
+    whether ``live(t)`` can still hold (template program), and stops early when it cannot."""
+    deadline = time.perf_counter() + timeout
+    ctl = clingo.Control(["--warn=none", *options])
+    ctl.add("base", [], facts)
+    ctl.add("base", [], program)
+    out = SolveOutcome("unsatisfiable", 0)
+    t0 = time.perf_counter()
+    ctl.ground([("base", [])])
+    out.ground_s += time.perf_counter() - t0
+
+    found: list[tuple[clingo.Symbol, ...]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        found.append(tuple(model.symbols(shown=True)))
+
+    def run(assumptions: list[tuple[clingo.Symbol, bool]] | None = None) -> str:
+        if time.perf_counter() >= deadline:
+            return "timeout"
+        result = ctl.solve(on_model=on_model, assumptions=assumptions or [])  # type: ignore[arg-type]
+        out.solve_s += _float(ctl.statistics, "summary", "times", "solve")
+        out.solve_calls += 1
+        if result.interrupted:
+            return "timeout"
+        return "sat" if result.satisfiable else "unsat"
+
+    watchdog = _Watchdog(ctl, deadline)
+    watchdog.start()
+    status: Status = "unsatisfiable"
+    for t in range(max_horizon + 1):
+        if time.perf_counter() >= deadline:
+            status = "timeout"
+            break
+        if on_step is not None:
+            on_step(t)
+        t0 = time.perf_counter()
+        ctl.ground([("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])])
+        out.ground_s += time.perf_counter() - t0
+        if t > 0:
+            ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
+        ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+        out.horizon = t
+        r = run()
+        if r == "sat":
+            status = "found"
+            break
+        if r == "timeout":
+            status = "timeout"
+            break
+        if liveness_every and t > 0 and t % liveness_every == 0:
+            ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), False)
+            r = run([(clingo.Function("live", [clingo.Number(t)]), True)])
+            ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+            if r == "timeout":
+                status = "timeout"
+                break
+            if r == "unsat":
+                out.dead_at = t
+                break
+    watchdog.stop()
+    out.status = status
+    if status == "found" and found:
+        out.symbols = found[-1]
+    out.clingo_total_s = _float(ctl.statistics, "summary", "times", "total")
+    out.atoms = int(_float(ctl.statistics, "problem", "lp", "atoms"))
+    out.rules = int(_float(ctl.statistics, "problem", "lp", "rules"))
+    if keep_control:
+        out.control = ctl
+    return out
+
+
+def solve_relaxed(ctl: clingo.Control, horizon: int, timeout: float) -> tuple[clingo.Symbol, ...] | None:
+    """One model of the program with the goal switched off at ``horizon`` (for explanations)."""
+    ctl.assign_external(clingo.Function("query", [clingo.Number(horizon)]), False)
+    found: list[tuple[clingo.Symbol, ...]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        found.append(tuple(model.symbols(atoms=True)))
+
+    with ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[call-overload]
+        if not handle.wait(max(timeout, 0.01)):
+            handle.cancel()
+            handle.wait()
+            return None
+    return found[-1] if found else None

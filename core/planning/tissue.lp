@@ -1,0 +1,89 @@
+% tissue.lp -- commonsense knowledge of tissue retraction, read by the template program.
+%
+% The world: gripper arms (arm/1) and a camera (camera/1); grasp points p(I,J) on the flap, those
+% far enough from the attachment points ranked by that distance (rank/2, 1 = farthest); who
+% reaches which point (preach/2); the planner's model of the flap, computed from the geometry
+% in tissue_model.py: force(P,H) (the force limit is reached at lift level H when lifting at P),
+% vis(P,H,M) (the ROI becomes visible at level H, M = 1 after moving toward the centre, 0 before);
+% maxh/1; the initial state init/1 and init_visible when the ROI is already seen.
+% Fluents: sel(P) (the point the camera selected), at(Arm,P), grasp(Arm,P), height(H), moved,
+% tried(P) (a point already lifted without success).
+%
+% "A grasping point far from the attachment points" is the farthest point not yet tried.
+
+#program base.
+holds(F,0) :- init(F).
+maxrank(M) :- M = #max{ K : rank(_,K) }.
+
+knows(select,point). knows(reach,point). knows(grasp,tissue). knows(grasp,point). knows(lift,tissue).
+knows(move,tissue). knows(release,tissue). knows(identify,point). knows(locate,roi).
+defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)).
+defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
+defines_all(visible(roi)).
+
+#program step(t).
+% -- the camera's choice: the farthest untried point
+untried(P,t) :- rank(P,_), not holds(tried(P),t).
+lower(K+1,t) :- untried(P,t), rank(P,K).
+lower(K+1,t) :- lower(K,t), maxrank(M), K < M.
+best(P,t) :- untried(P,t), rank(P,K), not lower(K,t).
+
+% -- what the words denote in state t
+denotes(point,P,t) :- holds(sel(P),t).
+denotes(tissue,tissue,t).
+denotes(roi,roi,t).
+grasped(t) :- holds(grasp(_,_),t).
+busy(A,t) :- holds(grasp(A,_),t).
+level(H,t) :- holds(height(H),t).
+level(0,t) :- not holds(height(_),t).
+force_reached(t) :- holds(grasp(_,P),t), level(H,t), force(P,F), H >= F.
+visible(t) :- holds(grasp(_,P),t), level(H,t), vis(P,V,0), H >= V.
+visible(t) :- holds(grasp(_,P),t), level(H,t), holds(moved,t), vis(P,V,1), H >= V.
+visible(t) :- init_visible, t = 0.
+goal(t) :- visible(t).
+
+% -- condition atoms
+cond(close_to(point,A),t)  :- denotes(point,P,t), preach(P,A).
+cond(visible(roi),t)       :- visible(t).
+cond(reached(max_height),t) :- grasped(t), level(H,t), maxh(H).
+cond(reached(max_force),t) :- force_reached(t).
+cond(held(tissue),t)       :- grasped(t).
+cond(held(tissue,A),t)     :- busy(A,t).
+cond(reached(point),t)     :- denotes(point,P,t), holds(at(_,P),t).
+cond_all(visible(roi),t)   :- visible(t).
+
+% -- what an action named in the text needs, in state t
+poss(select,C,point,t)   :- camera(C), best(_,t).
+poss(identify,C,point,t) :- camera(C), best(_,t).
+poss(locate,C,roi,t)     :- camera(C).
+poss(reach,A,point,t)    :- arm(A), denotes(point,P,t), preach(P,A), not busy(A,t).
+poss(grasp,A,tissue,t)   :- arm(A), denotes(point,P,t), holds(at(A,P),t), not grasped(t).
+poss(grasp,A,point,t)    :- poss(grasp,A,tissue,t).
+poss(lift,A,tissue,t)    :- busy(A,t), level(H,t), maxh(M), H < M, not force_reached(t).
+poss(move,A,tissue,t)    :- busy(A,t), level(H,t), H > 0, not holds(moved,t).
+poss(release,A,tissue,t) :- busy(A,t).
+
+% -- the concrete action of step t
+occ(select(C,P),t)  :- do(select,C,point,t), best(P,t-1).
+occ(select(C,P),t)  :- do(identify,C,point,t), best(P,t-1).
+occ(locate(C,roi),t) :- do(locate,C,roi,t).
+occ(reach(A,P),t)   :- do(reach,A,point,t), denotes(point,P,t-1).
+occ(grasp(A,P),t)   :- do(grasp,A,_,t), holds(at(A,P),t-1).
+occ(lift(A,tissue),t) :- do(lift,A,tissue,t).
+occ(move(A,tissue),t) :- do(move,A,tissue,t).
+occ(release(A,tissue),t) :- do(release,A,tissue,t).
+
+% -- effects
+holds(sel(P),t)     :- occ(select(_,P),t).
+ab(sel(Q),t)        :- occ(select(_,P),t), holds(sel(Q),t-1), Q != P.
+holds(at(A,P),t)    :- occ(reach(A,P),t).
+ab(at(A,Q),t)       :- occ(reach(A,P),t), holds(at(A,Q),t-1), Q != P.
+holds(grasp(A,P),t) :- occ(grasp(A,P),t).
+holds(height(H+1),t) :- occ(lift(_,_),t), level(H,t-1).
+ab(height(H),t)     :- occ(lift(_,_),t), holds(height(H),t-1).
+holds(moved,t)      :- occ(move(_,_),t).
+holds(tried(P),t)   :- occ(release(A,_),t), holds(grasp(A,P),t-1).
+ab(grasp(A,P),t)    :- occ(release(A,_),t), holds(grasp(A,P),t-1).
+ab(height(H),t)     :- occ(release(_,_),t), holds(height(H),t-1).
+ab(moved,t)         :- occ(release(_,_),t).
+holds(F,t) :- holds(F,t-1), not ab(F,t).
