@@ -1,0 +1,159 @@
+"""Deterministic training and the SPKS metrics (accuracy, macro-F1, weighted-F1, confusion matrix).
+
+Training is seeded end to end (initial head, adapter init, dropout, batch order), runs with a fixed
+number of threads and torch's deterministic algorithms, so that ``automate train-classifier``
+gives back the shipped weights on the same data. The epoch count and learning rates were chosen on
+a validation part of train (``fold == 1`` below), never on test.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from core.classifier.data import Example
+from core.classifier.model import Classifier, Hyper
+
+Log = Callable[[str], None]
+
+
+def fold(text: str) -> int:
+    """The README's hash, mod 5: 0 is test; train is folds 1-4 and fold 1 is the validation part."""
+    return int(hashlib.sha1(text.encode("utf-8")).hexdigest(), 16) % 5
+
+
+@dataclass(frozen=True)
+class Metrics:
+    n: int
+    accuracy: float
+    macro_f1: float
+    weighted_f1: float
+    confusion: tuple[tuple[int, int], tuple[int, int]]  # rows true (non-proc, proc), cols predicted
+    per_class: dict[str, dict[str, float]]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "n": self.n,
+            "accuracy": round(self.accuracy, 4),
+            "macro_f1": round(self.macro_f1, 4),
+            "weighted_f1": round(self.weighted_f1, 4),
+            "confusion": {
+                "labels": ["non-procedural", "procedural"],
+                "rows_true_cols_predicted": [list(r) for r in self.confusion],
+            },
+            "per_class": {k: {m: round(v, 4) for m, v in d.items()} for k, d in self.per_class.items()},
+        }
+
+    def table(self) -> str:
+        (tn, fp), (fn, tp) = self.confusion
+        lines = [
+            f"accuracy {self.accuracy:.4f}   macro-F1 {self.macro_f1:.4f}   weighted-F1 {self.weighted_f1:.4f}   (n={self.n})",
+            "confusion (rows true, columns predicted):",
+            f"  {'':16}{'non-proc':>10}{'proc':>10}",
+            f"  {'non-procedural':16}{tn:>10}{fp:>10}",
+            f"  {'procedural':16}{fn:>10}{tp:>10}",
+        ]
+        for name, d in self.per_class.items():
+            lines.append(
+                f"  {name:16} precision {d['precision']:.3f}  recall {d['recall']:.3f}  F1 {d['f1']:.3f}  support {int(d['support'])}"
+            )
+        return "\n".join(lines)
+
+
+def metrics(y_true: Sequence[int], y_pred: Sequence[int]) -> Metrics:
+    cm = [[0, 0], [0, 0]]
+    for t, p in zip(y_true, y_pred):
+        cm[t][p] += 1
+    n = len(y_true)
+    per: dict[str, dict[str, float]] = {}
+    f1s, supports = [], []
+    for c, name in ((0, "non-procedural"), (1, "procedural")):
+        tp = cm[c][c]
+        pred = cm[0][c] + cm[1][c]
+        support = cm[c][0] + cm[c][1]
+        prec = tp / pred if pred else 0.0
+        rec = tp / support if support else 0.0
+        f1 = 2 * prec * rec / (prec + rec) if prec + rec else 0.0
+        per[name] = {"precision": prec, "recall": rec, "f1": f1, "support": float(support)}
+        f1s.append(f1)
+        supports.append(support)
+    return Metrics(
+        n=n,
+        accuracy=(cm[0][0] + cm[1][1]) / n if n else 0.0,
+        macro_f1=sum(f1s) / 2,
+        weighted_f1=sum(f * s for f, s in zip(f1s, supports)) / n if n else 0.0,
+        confusion=((cm[0][0], cm[0][1]), (cm[1][0], cm[1][1])),
+        per_class=per,
+    )
+
+
+def evaluate(clf: Classifier, examples: Sequence[Example]) -> Metrics:
+    probs = clf.probabilities([e.text for e in examples])
+    return metrics([e.label for e in examples], [int(p >= 0.5) for p in probs])
+
+
+def deterministic(threads: int) -> None:
+    import torch
+
+    torch.set_num_threads(threads)
+    torch.use_deterministic_algorithms(True)
+
+
+def train(
+    examples: Sequence[Example],
+    hyper: Hyper,
+    log: Log = lambda _msg: None,
+    stop_after_epochs: int | None = None,
+    on_epoch: Callable[[int, Classifier], None] | None = None,
+) -> Classifier:
+    """Fine-tune adapters + head on ``examples``.
+
+    ``stop_after_epochs`` stops early while keeping the full run's learning-rate schedule, so the
+    result is exactly the full run's state after that many epochs (the reduced reproduction test).
+    """
+    import torch
+
+    deterministic(hyper.threads)
+    clf = Classifier.fresh(hyper)
+    params = clf.trainable()
+    adapters = [p for k, p in params.items() if not k.startswith("head.")]
+    opt = torch.optim.AdamW(
+        [
+            {"params": adapters, "lr": hyper.lr},
+            {"params": list(clf.head.parameters()), "lr": hyper.head_lr},
+        ],
+        weight_decay=hyper.weight_decay,
+    )
+    per_epoch = (len(examples) + hyper.batch_size - 1) // hyper.batch_size
+    total = hyper.epochs * per_epoch
+    warm = max(1, int(hyper.warmup * total))
+
+    def schedule(step: int) -> float:
+        return step / warm if step < warm else max(0.0, (total - step) / max(1, total - warm))
+
+    sched = torch.optim.lr_scheduler.LambdaLR(opt, schedule)
+    gen = torch.Generator().manual_seed(hyper.seed)
+    texts = [e.text for e in examples]
+    labels = torch.tensor([e.label for e in examples])
+    epochs = hyper.epochs if stop_after_epochs is None else min(hyper.epochs, stop_after_epochs)
+    for epoch in range(1, epochs + 1):
+        t0 = time.monotonic()
+        clf.model.train()
+        perm = torch.randperm(len(texts), generator=gen).tolist()
+        total_loss = 0.0
+        for b in range(0, len(perm), hyper.batch_size):
+            idx = perm[b : b + hyper.batch_size]
+            loss = torch.nn.functional.cross_entropy(clf.logits([texts[i] for i in idx], train=True), labels[idx])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            sched.step()
+            total_loss += float(loss) * len(idx)
+        clf.model.eval()
+        log(f"epoch {epoch}/{hyper.epochs}: loss {total_loss / len(texts):.4f} ({time.monotonic() - t0:.0f} s)")
+        if on_epoch is not None:
+            on_epoch(epoch, clf)
+    return clf

@@ -1,0 +1,93 @@
+"""``automate train-classifier``: reproduce the shipped classifier weights from the SPKS data."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from core.commands._common import add_format, error, print_json
+
+
+def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser(
+        "train-classifier",
+        help="train the procedural-sentence classifier",
+        description=(
+            "Fine-tune LoRA adapters and a linear head on all-MiniLM-L6-v2 with the SPKS train split, "
+            "deterministically (seeded, fixed threads), then print the metrics on the SPKS test split."
+        ),
+    )
+    p.add_argument("--data", required=True, help="the SPKS directory (or its SPKS.txt), e.g. ../shared/data/spks")
+    p.add_argument("--out", help="directory for head.safetensors + meta.json (default: the shipped weights)")
+    p.add_argument(
+        "--validate",
+        action="store_true",
+        help="train on folds 2-4 of train and report on the validation fold 1 instead (for choosing settings)",
+    )
+    p.add_argument("--epochs", type=int, help="override the number of epochs (the shipped weights use the default)")
+    add_format(p)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from core.classifier.data import DataError, describe, load_spks
+    from core.classifier.model import WEIGHTS_DIR, Hyper
+    from core.classifier.train import evaluate, fold, train
+
+    try:
+        split = load_spks(args.data)
+    except DataError as exc:
+        error(str(exc))
+        return 2
+    hyper = Hyper() if args.epochs is None else Hyper(epochs=args.epochs)
+    if args.epochs is not None and args.epochs < 1:
+        error("--epochs must be at least 1")
+        return 2
+    quiet = args.format == "json"
+
+    def log(msg: str) -> None:
+        if not quiet:
+            print(msg, file=sys.stderr, flush=True)
+
+    log(describe(split))
+    train_set, eval_set, eval_name = split.train, split.test, "test"
+    if args.validate:
+        train_set = tuple(e for e in split.train if fold(e.text) != 1)
+        eval_set = tuple(e for e in split.train if fold(e.text) == 1)
+        eval_name = "validation (train fold 1)"
+    t0 = time.monotonic()
+    checkpoints: dict[str, dict[str, float]] = {}
+
+    def on_epoch(epoch: int, clf: object) -> None:
+        # The reduced reproduction test replays epoch 1 and compares with this figure.
+        if epoch == 1 and not args.validate:
+            m = evaluate(clf, split.test)  # type: ignore[arg-type]
+            checkpoints["1"] = {"test_macro_f1": round(m.macro_f1, 4), "test_accuracy": round(m.accuracy, 4)}
+
+    clf = train(train_set, hyper, log=log, on_epoch=on_epoch)
+    seconds = time.monotonic() - t0
+    m = evaluate(clf, eval_set)
+    meta = {
+        "data": {"file": "SPKS.txt", "sha256": split.sha256, "train": len(train_set), "evaluated_on": eval_name},
+        "seed": hyper.seed,
+        "train_seconds": round(seconds, 1),
+        "metrics": {"test" if not args.validate else "validation": m.to_json()},
+        "checkpoints": checkpoints,
+        "command": "automate train-classifier --data ../shared/data/spks",
+    }
+    out = Path(args.out) if args.out else WEIGHTS_DIR
+    if args.validate and not args.out:
+        out = Path("classifier-validate")
+    path = clf.save(out, meta)
+    if quiet:
+        print_json({"weights": str(path), **meta})
+    else:
+        print(f"trained in {seconds / 60:.1f} min; weights: {path} ({path.stat().st_size / 1e6:.2f} MB)")
+        print(f"{eval_name}:")
+        print(m.table())
+    sys.stdout.flush()
+    _ = json  # json output goes through print_json
+    return 0
