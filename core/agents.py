@@ -36,6 +36,10 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
             return AgentResolution(ids[0], ref)
         return AgentResolution(None, ref, ambiguous=True, candidates=ids)
     declared = setup.arm_ids
+    if ref.is_arm and len(set(ref.ordinals)) > 1:
+        # "the first and second arms": several agents, none of them alone
+        ids = tuple(profile.arm_id(o) for o in dict.fromkeys(ref.ordinals))
+        return AgentResolution(None, ref, ambiguous=True, candidates=ids)
     if ref.is_arm:
         if ref.ordinals and not ref.other:
             arm_id = profile.arm_id(ref.ordinals[0])

@@ -127,7 +127,13 @@ class _Builder:
                 prep, obj = self._object_after(toks, v.i)
                 if name in p.location_predicates.values() and (obj is None or prep not in p.location_predicates):
                     name = word  # "placed" without a place stays "placed"
-                if obj is not None and prep in p.location_predicates and name in p.location_predicates.values() or obj is not None and prep == "by":
+                if (
+                    obj is not None
+                    and prep in p.location_predicates
+                    and name in p.location_predicates.values()
+                    or obj is not None
+                    and prep == "by"
+                ):
                     args.append(self.ref(obj))
                 f = ltl.Atom(name, tuple(args))
             else:

@@ -299,9 +299,11 @@ class Analyzer:
         arg0 = la.arg0
         agent: str | None
         agent_ref: NounRef | None
-        if arg0 is not None and arg0.pronoun and not la.passive:
+        res = None
+        if la.loop:
+            agent, agent_ref = None, None
+        elif arg0 is not None and arg0.pronoun and not la.passive:
             agent, agent_ref = last_agent, arg0  # "it grasps the ring": the previous agent
-            res = None
         else:
             res = resolve_agent(arg0, la.arg1, la.manner, setup, p)
             agent, agent_ref = res.agent, res.ref

@@ -329,6 +329,11 @@ def noun_ref(
 def noun_head(tok: Any) -> Any:
     """The noun a role token stands for: itself, or the object of a preposition/gerund below it."""
     if tok.pos_ in ("NOUN", "PROPN", "PRON", "NUM"):
+        if tok.lemma_.lower() in ("help", "means", "aid", "assistance", "support", "use"):
+            # "with (the) help of the first arm", "by means of the gripper"
+            for c in tok.children:
+                if c.dep_ == "prep" and c.lower_ == "of":
+                    return noun_head(c)
         return tok
     if tok.pos_ == "ADJ" and tok.lower_ in ("first", "second", "third", "fourth", "fifth"):
         return tok

@@ -41,6 +41,40 @@ def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> b
     return cache[lemma]
 
 
+_BOUNDARY = frozenset({",", ";", ":", "and", "while", "whereas", "but", "."})
+
+
+def _clauses(doc: Any) -> list[list[Any]]:
+    """Split a setup sentence at commas/conjunctions; a verbless piece joins its neighbour.
+
+    "The first arm | and the second arm are equipped with grippers" joins forward (nothing with a
+    verb before it); "Grippers are mounted on the first | and the second arm" joins backward.
+    """
+    pieces: list[list[Any]] = [[]]
+    for t in doc:
+        if t.lower_ in _BOUNDARY and t.pos_ in ("PUNCT", "CCONJ", "SCONJ"):
+            if pieces[-1]:
+                pieces.append([])
+            continue
+        pieces[-1].append(t)
+    pieces = [p for p in pieces if p]
+    out: list[list[Any]] = []
+    carry: list[Any] = []
+    for p in pieces:
+        has_verb = any(w.pos_ in ("VERB", "AUX") for w in p)
+        if not has_verb:
+            if out:
+                out[-1].extend(p)
+            else:
+                carry.extend(p)
+            continue
+        out.append(carry + p)
+        carry = []
+    if carry:
+        out.append(carry)
+    return out
+
+
 def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: int, profile: DomainProfile) -> Setup:
     """``parsed``: the setup paragraph's sentences; ``starts``: their offsets in the document."""
     ordinals: dict[int, Span | None] = {}
@@ -74,47 +108,35 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             o = profile.ordinals.get(low)
             if o is not None and (
                 t.head.lemma_.lower() in profile.arm_nouns or t.dep_ in ("pobj", "conj", "nsubj", "nsubjpass", "dobj")
-            ):
-                if o not in ordinals or ordinals[o] is None:
-                    head = t.head if t.head.lemma_.lower() in profile.arm_nouns else t
-                    s = off[doc[min(t.i, head.i)].idx]
-                    last = doc[max(t.i, head.i)]
-                    e = off[last.idx + len(last.text) - 1] + 1
-                    ordinals[o] = Span(ps.text[s:e], base + s, base + e)
-        # docking clauses
-        for v in doc:
-            if v.pos_ not in ("VERB", "AUX") or not _is_docking(v.lemma_.lower(), profile, wn_cache):
-                continue
-            own = {
-                w.i
-                for c in v.children
-                if c.dep_ == "conj"
-                and c.pos_ in ("VERB", "AUX")
-                and any(g.dep_ in ("nsubj", "nsubjpass") for g in c.children)
-                for w in c.subtree
-            }
-            clause = [w for w in v.subtree if w.i not in own]
+            ) and (o not in ordinals or ordinals[o] is None):
+                head = t.head if t.head.lemma_.lower() in profile.arm_nouns else t
+                s = off[doc[min(t.i, head.i)].idx]
+                last = doc[max(t.i, head.i)]
+                e = off[last.idx + len(last.text) - 1] + 1
+                ordinals[o] = Span(ps.text[s:e], base + s, base + e)
+        # docking clauses, found by position (the parser often mis-attaches long setup sentences)
+        for chunk in _clauses(doc):
+            verbs = [w for w in chunk if w.pos_ in ("VERB", "AUX")]
+            docking = any(_is_docking(w.lemma_.lower(), profile, wn_cache) for w in verbs)
             arms: list[int] = []
             instruments: list[str] = []
-            plural_arms = False
-            pronoun = False
-            for w in clause:
+            pronoun = plural_arms = False
+            for k, w in enumerate(chunk):
                 low = w.lower_
                 o = profile.ordinals.get(low)
-                if o is not None and (
-                    w.head.lemma_.lower() in profile.arm_nouns or w.head.pos_ != "NOUN" or w.dep_ in ("pobj", "conj")
+                nxt = chunk[k + 1] if k + 1 < len(chunk) else None
+                if o is not None and not (
+                    nxt is not None and _instrument_at(nxt, profile) and nxt.lemma_.lower() not in profile.arm_nouns
                 ):
                     if o not in arms:
                         arms.append(o)
-                elif (
-                    w.lemma_.lower() in profile.arm_nouns
-                    and w.tag_ in ("NNS", "NNPS")
-                    and not any(profile.ordinals.get(c.lower_) for c in w.subtree)
-                ):
+                elif w.lemma_.lower() in profile.arm_nouns and w.tag_ in ("NNS", "NNPS"):
                     plural_arms = True
                 elif w.pos_ == "PRON" and low in ("it", "them", "they"):
                     pronoun = True
-                if w.pos_ in ("NOUN", "PROPN") and w.dep_ != "compound":
+                if w.pos_ in ("NOUN", "PROPN") and not (
+                    nxt is not None and w.dep_ == "compound" and nxt.pos_ == "NOUN"
+                ):
                     instr = _instrument_at(w, profile)
                     if instr and w.lemma_.lower() not in profile.arm_nouns and instr not in instruments:
                         instruments.append(instr)
@@ -123,15 +145,15 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             ci = profile.instrument(c.lemma_.lower())
                             if ci and ci not in instruments:
                                 instruments.append(ci)
+                                docking = True  # "the camera arm"
             if not arms and plural_arms:
                 arms = sorted(ordinals) or list(range(1, count + 1))
             if not arms and pronoun:
                 arms = list(last_arms)
-            if not instruments or not arms:
-                if arms:
-                    last_arms = arms
+            if arms:
+                last_arms = arms
+            if not instruments or not arms or not docking:
                 continue
-            last_arms = arms
             if len(arms) == len(instruments) > 1:
                 for o, instr in zip(arms, instruments):
                     add_link(o, instr)

@@ -35,7 +35,18 @@ def build_template(
     elif loop:
         f = ltl.Until(f, GOAL)
     if condition is not None:
-        f = ltl.Implies(condition, f)
+        f = ltl.Implies(simplify(condition), f)
     if next_:
         f = ltl.Next(f)
+    return f
+
+
+def simplify(f: ltl.Formula) -> ltl.Formula:
+    """Remove double negations ("otherwise" of "if ... not ...")."""
+    if isinstance(f, ltl.Not) and isinstance(f.operand, ltl.Not):
+        return simplify(f.operand.operand)
+    if isinstance(f, ltl.And):
+        return ltl.And(tuple(simplify(o) for o in f.operands))
+    if isinstance(f, ltl.Or):
+        return ltl.Or(tuple(simplify(o) for o in f.operands))
     return f
