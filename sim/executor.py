@@ -83,12 +83,15 @@ class Executor:
         self.recorder, self.progress = recorder, progress
         self.trace: list[StepRecord] = []
         self.replans = 0
+        self.plan_s = 0.0
         self._total = 0
 
     def _plan(self, scn: Any) -> tuple[Any, ...]:
         from core.planning import plan
 
+        t0 = time.perf_counter()
         res = plan(self.doc, self.task, scn, program=self.program, timeout=self.timeout)
+        self.plan_s += time.perf_counter() - t0
         if res.status != "found":
             why = res.explanation or res.status
             when = "" if not self.trace else f" after {len(self.trace)} steps (re-plan {self.replans})"
@@ -232,4 +235,5 @@ def simulate(
         reason=reason,
         task=task,
         trace=trace,
+        plan_s=executor.plan_s if executor is not None else 0.0,
     )

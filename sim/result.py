@@ -31,12 +31,15 @@ class SimResult:
     exposure: float | None  # tissue: final ROI exposure in [0, 1]; peg: None
     rrd: str | None
     reason: str | None = None  # why it failed, or a short summary of why it succeeded
+    plan_s: float = 0.0  # wall time spent in the planner (part of wall_s)
     task: str = ""
     trace: tuple[StepRecord, ...] = ()
 
     @property
     def real_time_factor(self) -> float:
-        return self.sim_time_s / self.wall_s if self.wall_s > 0 else 0.0
+        """Simulated seconds per wall second of simulation (planner time left out)."""
+        sim_wall = self.wall_s - self.plan_s
+        return self.sim_time_s / sim_wall if sim_wall > 0 else 0.0
 
     def to_json(self) -> dict[str, Any]:
         return {

@@ -104,6 +104,7 @@ class TissueWorld(World):
         self.level = 0  # lift levels done on the current grasp
         self.moved = False  # moved toward the centre on the current grasp
         self._grasp_z = FLAP_Z
+        self._grasp_start = np.zeros(3)
         self._ap_centre = to_world(float(np.mean([a[0] for a in aps])), float(np.mean([a[1] for a in aps])))
         self.last_stop = ""
         self._exposure_cache = (-1.0, 0.0)
@@ -303,6 +304,7 @@ class TissueWorld(World):
         self.held = (arm.id, point)
         self.level, self.moved = 0, False
         self._grasp_z = float(self.hand_pos(arm)[2])
+        self._grasp_start = self.hand_pos(arm)
         self.wait(0.05)
         return f"{arm.id} holds the tissue at point {list(point)}"
 
@@ -351,9 +353,18 @@ class TissueWorld(World):
             return f"{arm.id} at home"
         arm = self.arms[self.held[0]]
         p = self.hand_pos(arm)
-        centre = to_world(0.5, 0.5, p[2])
-        target = centre + 0.8 * (centre - p)
-        target[2] = p[2]
+        # Along the peel line (grasp point -> APs), to the point nearest the flap centre; if the
+        # fold is already past it, a little further: moving never unfolds the flap.
+        start = self._grasp_start
+        line = self._ap_centre - start
+        line[2] = 0.0
+        norm = float(np.linalg.norm(line))
+        line = line / norm if norm > 1e-9 else np.zeros(3)
+        centre = to_world(0.5, 0.5, 0.0)
+        s_hand = float((p - start) @ line)
+        s_target = max(float((centre - start) @ line), s_hand + 0.02)
+        target = start + line * s_target
+        target[2] = p[2] + 0.01
 
         def stop() -> bool:
             if self.visible():
