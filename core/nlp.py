@@ -35,7 +35,8 @@ def load() -> Any:
             # A typo keeps its text (offsets stay exact) but gets the norm the tagger learnt from.
             for wrong, right in default_profile().typos.items():
                 for form in (wrong, wrong.capitalize()):
-                    nlp.tokenizer.add_special_case(form, [{ORTH: form, NORM: right}])
+                    tokenizer: Any = nlp.tokenizer
+                    tokenizer.add_special_case(form, [{ORTH: form, NORM: right}])
             _nlp = nlp
     return _nlp
 

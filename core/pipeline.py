@@ -233,10 +233,11 @@ class Analyzer:
                     cond: LocalCondition = item
                     f = substitute(cond.formula, term_resolver(cond))
                     resolved_conds[id(cond)] = f
-                    for a in ltl.atoms(cond.formula):
+                    for atom in ltl.atoms(cond.formula):
                         # the subject of a state ("the ring is close to ...") is its ARG1
-                        if a.args and isinstance(a.args[0], str) and a.args[0].startswith("#"):
-                            r = cond.refs[int(a.args[0][1:])]
+                        first_arg = atom.args[0] if atom.args else None
+                        if isinstance(first_arg, str) and first_arg.startswith("#"):
+                            r = cond.refs[int(first_arg[1:])]
                             if not r.agentive and not r.pronoun:
                                 history.add("ARG1", r.norm, False, s.index)
                     continue

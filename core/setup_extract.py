@@ -167,10 +167,10 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         ordinals.setdefault(o, None)
     arms_out: list[Arm] = []
     for o in sorted(ordinals):
-        instr = tuple(links.get(o, ()))
+        carried = tuple(links.get(o, ()))
         word = _ORD_WORDS.get(o, f"arm {o}")
         aliases = [f"{word} arm", f"arm {o}"]
-        for i in instr:
+        for i in carried:
             aliases += [i, f"{word} {i}", f"{i} arm"]
-        arms_out.append(Arm(profile.arm_id(o), o, instr, tuple(dict.fromkeys(aliases)), ordinals[o]))
+        arms_out.append(Arm(profile.arm_id(o), o, carried, tuple(dict.fromkeys(aliases)), ordinals[o]))
     return Setup(tuple(arms_out), paragraph)

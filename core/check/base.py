@@ -60,6 +60,8 @@ class CheckVocab:
     surgeon_nouns: frozenset[str] = frozenset()
     not_connectors: tuple[str, ...] = ()  # prepositions that start with a connector word: "next to"
     ordinals: Mapping[str, int] = field(default_factory=dict)
+    # third-person forms of the profile's action verbs ("moves"): a verb the tagger took for a noun
+    action_forms: frozenset[str] = frozenset()
 
     @property
     def aspect_verbs(self) -> frozenset[str]:
@@ -106,4 +108,11 @@ def vocab_of(profile: Any) -> CheckVocab:
         surgeon_nouns=_words(getattr(profile, "person_nouns", ()) or ()),
         not_connectors=tuple(p.lower() for p in preps if " " in p),
         ordinals=dict(getattr(profile, "ordinals", {}) or {}),
+        action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
     )
+
+
+def _third_person(verbs: Iterable[str]) -> frozenset[str]:
+    from core.check.inflect import present
+
+    return frozenset(present(v, "3sg") for v in verbs if v.isalpha())

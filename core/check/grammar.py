@@ -172,10 +172,9 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         if inner is not None and any(a.lemma_ == "be" for a in head.children if a.dep_ == "aux"):
             action, going_to = inner, True
     alemma = action.lemma_.lower()
-    if head.tag_ == "VBG" and not any(c.dep_ in ("aux", "auxpass") for c in head.children):
-        # "extracts it using the gripper" misparsed as a clause: a participle, not a main action
-        if lemma in vocab.use_verbs or head.dep_ == "ccomp":
-            return
+    bare_participle = head.tag_ == "VBG" and not any(c.dep_ in ("aux", "auxpass") for c in head.children)
+    if bare_participle and (lemma in vocab.use_verbs or head.dep_ == "ccomp"):
+        return  # "extracts it using the gripper" misparsed as a clause: a participle, not an action
     passive_head = any(a.dep_ == "auxpass" for a in head.children) or head.tag_ == "VBN"
     if action is head and (alemma in ("be", "have") or alemma in vocab.state_verbs) and not passive_head:
         return

@@ -1,8 +1,9 @@
 """Verb inflection for suggestions: the present-tense form that agrees with its subject.
 
 A suggestion must be text an author can accept as is, so "will reach" becomes "reaches" after "the
-gripper", "reach" after "the grippers" and "Reach" in an imperative. lemminflect knows the
-irregular verbs; a regular-morphology fallback covers verbs it does not know.
+gripper", "reach" after "the grippers" and "Reach" in an imperative. The base form comes from the
+parser's lemmatiser (it knows the irregular past forms); from the base form, the present tense is
+regular in English except for "be" and "have", so no inflection lexicon is needed.
 """
 
 from __future__ import annotations
@@ -24,12 +25,16 @@ def _regular_3sg(lemma: str) -> str:
     return lemma + "s"
 
 
-def lemma_of(word: str, tag: str = "") -> str:
-    """The base form of a verb as written ("grasped" -> "grasp"), for hand-typed words."""
-    from lemminflect import getLemma
-
-    lemmas = getLemma(word.lower(), upos="VERB")
-    return lemmas[0] if lemmas else word.lower()
+def lemma_of(word: str) -> str:
+    """The base form of a regular past or -ing form typed without a parse ("grasped" -> "grasp")."""
+    w = word.lower()
+    for suffix, repl in (("ied", "y"), ("ying", "y"), ("ed", ""), ("ing", "")):
+        if w.endswith(suffix) and len(w) > len(suffix) + 2:
+            stem = w[: -len(suffix)] + repl
+            if len(stem) > 2 and stem[-1] == stem[-2] and stem[-1] not in "lsz":
+                stem = stem[:-1]  # "gripped" -> "grip"
+            return stem
+    return w
 
 
 def present(lemma: str, person: Person) -> str:
@@ -41,10 +46,7 @@ def present(lemma: str, person: Person) -> str:
         return lemma
     if lemma == "have":
         return "has"
-    from lemminflect import getInflection
-
-    forms = getInflection(lemma, tag="VBZ")
-    return forms[0] if forms else _regular_3sg(lemma)
+    return _regular_3sg(lemma)
 
 
 def be(person: Person) -> str:

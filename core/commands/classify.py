@@ -32,6 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument(
         "--threshold", type=float, default=0.5, help="score at or above which a sentence is procedural (default 0.5)"
     )
+    p.add_argument("--weights", metavar="DIR", help="weights directory (default: the shipped core/classifier/weights)")
     add_format(p)
     p.set_defaults(func=run)
 
@@ -55,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
         if status == 0 and args.format == "json":
             print_json({"sentences": []})
         return status
-    scorer = TransformerScorer()
+    scorer = TransformerScorer(args.weights)
     try:
         scores = scorer.score([s for _, s in items])
     except WeightsError as exc:

@@ -75,8 +75,8 @@ def _print_text(doc: DocumentResult, lifted: bool = False) -> None:
     table.add_column("arm", style="bold")
     table.add_column("instruments")
     table.add_column("aliases", style="dim")
-    for a in doc.setup.arms:
-        table.add_row(a.id, ", ".join(a.instruments) or "-", ", ".join(a.aliases))
+    for arm in doc.setup.arms:
+        table.add_row(arm.id, ", ".join(arm.instruments) or "-", ", ".join(arm.aliases))
     if not doc.setup.arms:
         table.add_row("(none)", "-", "no setup paragraph found")
     con.print(table)

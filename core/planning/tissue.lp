@@ -1,15 +1,15 @@
 % tissue.lp -- commonsense knowledge of tissue retraction, read by the template program.
 %
-% The world: gripper arms (arm/1) and a camera (camera/1); grasp points p(I,J) on the flap, those
-% far enough from the attachment points ranked by that distance (rank/2, 1 = farthest); who
-% reaches which point (preach/2); the planner's model of the flap, computed from the geometry
+% The world: gripper arms (arm/1) and a camera (camera/1); grasp points p(I,J) on the flap; who
+% reaches which point (preach/2), the camera's order of choice among the points far enough
+% from the APs (rank/2: nearest the ROI first); the planner's model of the flap, computed from the geometry
 % in tissue_model.py: force(P,H) (the force limit is reached at lift level H when lifting at P),
 % vis(P,H,M) (the ROI becomes visible at level H, M = 1 after moving toward the centre, 0 before);
 % maxh/1; the initial state init/1 and init_visible when the ROI is already seen.
 % Fluents: sel(P) (the point the camera selected), at(Arm,P), grasp(Arm,P), height(H), moved,
 % tried(P) (a point already lifted without success).
 %
-% "A grasping point far from the attachment points" is the farthest point not yet tried.
+% "A grasping point far from the attachment points" is the first untried point in rank order.
 
 #program base.
 holds(F,0) :- init(F).
@@ -22,7 +22,7 @@ defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). d
 defines_all(visible(roi)).
 
 #program step(t).
-% -- the camera's choice: the farthest untried point
+% -- the camera's choice: the first untried point in rank order
 untried(P,t) :- rank(P,_), not holds(tried(P),t).
 lower(K+1,t) :- untried(P,t), rank(P,K).
 lower(K+1,t) :- lower(K,t), maxrank(M), K < M.

@@ -62,10 +62,11 @@ def vis_level(scn: TissueScenario, c: Cell, moved: bool) -> int | None:
 
 
 def select_order(scn: TissueScenario) -> list[Cell]:
-    """Eligible points, farthest from the APs first (ties by position): the camera's choice of "a
-    grasping point far from the attachment points"."""
+    """The camera's order of choice for "a grasping point far from the attachment points": only
+    points far enough from every AP, the one nearest the ROI it must uncover first (ties by
+    position)."""
     pts = [c for c in scn.cells() if eligible(scn, c)]
-    return sorted(pts, key=lambda c: (-round(ap_distance(scn, c), 9), c))
+    return sorted(pts, key=lambda c: (round(roi_distance(scn, c), 9), c))
 
 
 def solvable(scn: TissueScenario) -> bool:

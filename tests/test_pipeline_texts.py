@@ -1,0 +1,260 @@
+"""What the pipeline extracts from each shipped text, sentence by sentence (kind, actions, templates).
+
+Each row: (kind, [(action, agent, object, operators, Unicode template), ...]) for one sentence, in
+text order. These are the targets in CONTRACTS.md; a change here is a change of behaviour.
+"""
+
+from pathlib import Path
+
+import pytest
+
+from core import ltl
+from core.pipeline import Analyzer
+
+TEXTS = Path(__file__).resolve().parent.parent / "texts"
+
+pytestmark = pytest.mark.model
+
+EXPECTED = {
+    "needle_handoff_robot.txt": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", "needle", (), "identify(third_arm, needle)")]),
+        (
+            "procedural",
+            [
+                (
+                    "grasp",
+                    "first_arm",
+                    "needle",
+                    ("implies",),
+                    "grasp(first_arm, needle) ← close_to(needle, first_arm)",
+                ),
+                (
+                    "reach",
+                    "second_arm",
+                    "needle",
+                    ("implies", "not"),
+                    "reach(second_arm, needle) ← ¬close_to(needle, first_arm)",
+                ),
+                (
+                    "grasp",
+                    "second_arm",
+                    "needle",
+                    ("implies", "not"),
+                    "grasp(second_arm, needle) ← ¬close_to(needle, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("lift", None, "needle", ("next",), "○ lift(Agent, needle)")]),
+        (
+            "procedural",
+            [
+                ("grasp", None, "needle", ("next",), "○ grasp(Agent, needle)"),
+                ("release", "first_arm", "needle", ("next",), "○ release(first_arm, needle)"),
+            ],
+        ),
+        ("procedural", [("move", "second_arm", "needle", ("next",), "○ move(second_arm, needle)")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U held(needle, second_arm)")]),
+    ],
+    "peg_transfer_robot.txt": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        (
+            "procedural",
+            [
+                ("reach", "first_arm", "ring", ("implies",), "reach(first_arm, ring) ← close_to(ring, first_arm)"),
+                (
+                    "reach",
+                    "second_arm",
+                    "ring",
+                    ("implies", "not"),
+                    "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("grasp", None, "ring", ("next",), "○ grasp(Agent, ring)")]),
+        ("procedural", [("extract", None, "ring", ("implies",), "extract(Agent, ring) ← on(ring, peg)")]),
+        (
+            "procedural",
+            [("transfer", None, "ring", ("implies", "not"), "transfer(Agent, ring) ← ¬close_to(peg, Agent)")],
+        ),
+        ("procedural", [("reach", None, "peg", ("next",), "○ reach(Agent, peg)")]),
+        ("procedural", [("place", None, "ring", ("next",), "○ place(Agent, ring)")]),
+        (
+            "procedural",
+            [
+                ("open", None, "gripper", ("next",), "○ open(Agent, gripper)"),
+                ("move", None, "home", ("next",), "○ move(Agent, home)"),
+            ],
+        ),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U on(ring, peg)")]),
+    ],
+    "peg_transfer_surgeon.txt": [
+        ("setup", []),
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        (
+            "procedural",
+            [
+                ("reach", "first_arm", "ring", ("implies",), "reach(first_arm, ring) ← close_to(ring, first_arm)"),
+                (
+                    "reach",
+                    "second_arm",
+                    "ring",
+                    ("implies", "not"),
+                    "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("grasp", None, "ring", ("next",), "○ grasp(Agent, ring)")]),
+        ("procedural", [("extract", None, "ring", ("implies",), "extract(Agent, ring) ← on(ring, peg)")]),
+        (
+            "procedural",
+            [("transfer", None, "ring", ("implies", "not"), "transfer(Agent, ring) ← ¬close_to(peg, Agent)")],
+        ),
+        ("procedural", [("reach", None, "peg", ("next",), "○ reach(Agent, peg)")]),
+        ("procedural", [("place", None, "ring", ("next",), "○ place(Agent, ring)")]),
+        (
+            "procedural",
+            [
+                ("open", None, "gripper", ("next",), "○ open(Agent, gripper)"),
+                ("move", None, "home", ("next",), "○ move(Agent, home)"),
+            ],
+        ),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U on(ring, peg)")]),
+    ],
+    "tissue_retraction_robot.txt": [
+        ("setup", []),
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("select", "third_arm", "point", (), "select(third_arm, point)")]),
+        (
+            "procedural",
+            [
+                ("reach", "first_arm", "point", ("implies",), "reach(first_arm, point) ← close_to(point, first_arm)"),
+                (
+                    "reach",
+                    "second_arm",
+                    "point",
+                    ("implies", "not"),
+                    "reach(second_arm, point) ← ¬close_to(point, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("grasp", None, "tissue", ("next",), "○ grasp(Agent, tissue)")]),
+        (
+            "procedural",
+            [
+                (
+                    "lift",
+                    None,
+                    "tissue",
+                    ("until", "or"),
+                    "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))",
+                )
+            ],
+        ),
+        ("procedural", [("move", None, "tissue", ("implies", "not"), "move(Agent, tissue) ← ¬visible(roi)")]),
+        (
+            "procedural",
+            [
+                ("release", None, "tissue", ("implies", "not"), "release(Agent, tissue) ← ¬visible(roi)"),
+                ("select", "third_arm", "point", ("implies", "not"), "select(third_arm, point) ← ¬visible(roi)"),
+            ],
+        ),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U visible(roi)")]),
+    ],
+    "tissue_retraction_surgeon.txt": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("select", "third_arm", "point", (), "select(third_arm, point)")]),
+        (
+            "procedural",
+            [
+                ("reach", "first_arm", "point", ("implies",), "reach(first_arm, point) ← close_to(point, first_arm)"),
+                (
+                    "reach",
+                    "second_arm",
+                    "point",
+                    ("implies", "not"),
+                    "reach(second_arm, point) ← ¬close_to(point, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("grasp", None, "tissue", ("next",), "○ grasp(Agent, tissue)")]),
+        (
+            "procedural",
+            [
+                (
+                    "lift",
+                    None,
+                    "tissue",
+                    ("until", "or"),
+                    "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))",
+                )
+            ],
+        ),
+        ("procedural", [("move", None, "tissue", ("implies", "not"), "move(Agent, tissue) ← ¬visible(roi)")]),
+        (
+            "procedural",
+            [
+                ("release", None, "tissue", ("implies", "not"), "release(Agent, tissue) ← ¬visible(roi)"),
+                ("select", "third_arm", "point", ("implies", "not"), "select(third_arm, point) ← ¬visible(roi)"),
+            ],
+        ),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U visible(roi)")]),
+    ],
+}
+
+
+@pytest.fixture(scope="module")
+def analyzer() -> Analyzer:
+    return Analyzer()
+
+
+def rows(analyzer: Analyzer, text: str) -> list[tuple[str, list[tuple[object, ...]]]]:
+    doc = analyzer.analyze(text)
+    return [
+        (
+            s.kind,
+            [(a.action, a.agent, a.object, tuple(a.operators), ltl.unicode(a.template)) for a in s.actions],
+        )
+        for s in doc.sentences
+    ]
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_shipped_text_sentence_by_sentence(analyzer: Analyzer, name: str) -> None:
+    got = rows(analyzer, (TEXTS / name).read_text(encoding="utf-8"))
+    want = EXPECTED[name]
+    assert len(got) == len(want)
+    for i, (g, w) in enumerate(zip(got, want)):
+        assert g == w, f"sentence {i}"
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_setup_links_two_grippers_or_drivers_and_a_camera(analyzer: Analyzer, name: str) -> None:
+    doc = analyzer.analyze((TEXTS / name).read_text(encoding="utf-8"))
+    arms = {a.id: a.instruments for a in doc.setup.arms}
+    tool = "needle driver" if "needle" in name else "gripper"
+    assert arms == {"first_arm": (tool,), "second_arm": (tool,), "third_arm": ("camera",)}
+    assert "camera arm" in doc.setup.arm("third_arm").aliases  # type: ignore[union-attr]
+
+
+def test_lifted_templates_use_the_agent_variable(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze((TEXTS / "peg_transfer_robot.txt").read_text(encoding="utf-8"))
+    reach = doc.sentences[5].actions[0].template
+    assert ltl.unicode(ltl.lift(reach, doc.setup.arm_ids)) == "reach(Agent, ring) ← close_to(ring, Agent)"
+    assert ltl.spot(reach) == '"close_to(ring,first_arm)" -> "reach(first_arm,ring)"'
