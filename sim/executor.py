@@ -107,10 +107,15 @@ class Executor:
         while True:
             self._total = len(self.trace) + len(steps)
             replan = False
-            for step in steps:
+            for k, step in enumerate(steps):
                 if self.task == "tissue" and self._done():
                     break  # "until the ROI is visible": the rest of the plan is not needed
                 self._execute(step)
+                nxt = steps[k + 1] if k + 1 < len(steps) else None
+                # An until-action ("lifts ... until the maximum height, the maximum force or the ROI
+                # visible") ends on what is sensed, not on the planner's prediction of it.
+                while (nxt is None or nxt.action != step.action) and w.continues(step.action):
+                    self._execute(step, note="continued until a sensed stop")
                 if self.task == "tissue" and step.action in RELEASES and not self._done():
                     replan = True  # the loop goes on from what the camera sees now
                     break
@@ -140,11 +145,12 @@ class Executor:
         missing = [c for c, ok in home.items() if not ok]
         return f"{why}: the {', '.join(missing)} ring(s) are not on their pegs"
 
-    def _execute(self, step: Any) -> None:
+    def _execute(self, step: Any, note: str = "") -> None:
         w = self.world
         index = len(self.trace) + 1
         action, agent, args = str(step.action), step.agent, tuple(str(a) for a in step.args)
-        label = f"{action}({', '.join([agent or 'Agent', *args])})"
+        label = f"{action}({', '.join([agent or 'Agent', *args])})" + (f" [{note}]" if note else "")
+        self._total = max(self._total, index)
         if self.progress is not None:
             self.progress(index - 1, self._total, label)
         sentence = getattr(step, "sentence", None)

@@ -16,6 +16,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from sim.primitives import PRIMITIVES
 from sim.world import Arm, SimError, World, finger_actuators_xml, finger_xml
 
 FLAP = 0.1  # flap side (m); flap coordinates (u, v) in [0,1]^2 map onto [-FLAP/2, FLAP/2]^2
@@ -341,6 +342,11 @@ class TissueWorld(World):
         return f"lifted to level {self.level} ({self.height() * 1000:.0f} mm), force {self.force():.2f} N" + (
             f", {self.last_stop}" if self.last_stop else ""
         )
+
+    def continues(self, action: str) -> bool:
+        if PRIMITIVES["tissue"].get(action) != "lift" or self.held is None:
+            return False
+        return self.level < LEVELS and not self._stop_lift()
 
     do_raise = do_lift
     do_retract = do_lift

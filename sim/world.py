@@ -106,6 +106,10 @@ class World:
     def scalars(self) -> dict[str, float]:
         return {}
 
+    def continues(self, action: str) -> bool:
+        """Whether an until-action must go on because its stop condition is not sensed yet."""
+        return False
+
     # -- stepping ---------------------------------------------------------------------------------
     @property
     def time(self) -> float:

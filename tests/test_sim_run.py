@@ -1,0 +1,151 @@
+"""Whole runs: plan → MuJoCo → sensing → recording, and how bad input ends (never a traceback)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from sim import simulate
+from sim.recording import PATHS, read_recording
+
+ONE_RING = {
+    "task": "peg",
+    "name": "peg-one-ring",
+    "seed": 0,
+    "pegs": [
+        {"id": "red", "color": "red", "reach": ["second_arm"]},
+        {"id": "green", "color": "green", "reach": ["first_arm", "second_arm"]},
+        {"id": "blue", "color": "blue", "reach": ["first_arm"]},
+        {"id": "yellow", "color": "yellow", "reach": ["second_arm"]},
+        {"id": "grey_1", "color": "grey", "reach": ["first_arm"]},
+        {"id": "grey_2", "color": "grey", "reach": ["first_arm", "second_arm"]},
+        {"id": "grey_3", "color": "grey", "reach": ["second_arm"]},
+        {"id": "grey_4", "color": "grey", "reach": ["first_arm"]},
+    ],
+    "rings": [{"color": "red", "at": "grey_1", "reach": ["first_arm"]}],
+}
+
+
+def test_a_recorded_peg_run_reads_back_with_the_plan_poses_and_outcome(tmp_path: Path) -> None:
+    rrd = tmp_path / "run.rrd"
+    seen: list[tuple[int, int, str]] = []
+    r = simulate(None, "peg", ONE_RING, program="expert", rrd=rrd, progress=lambda d, t, s: seen.append((d, t, s)))
+    assert r.success, r.reason
+    assert r.steps >= 5 and r.replans == 0 and r.exposure is None
+    assert r.sim_time_s > 1.0 and r.rrd == str(rrd)
+    assert seen and seen[-1][0] == r.steps == seen[-1][1]
+    # the ring really went through extraction (on grey_1 -> held -> red peg)
+    actions = [s.action for s in r.trace]
+    assert "extract" in actions and "transfer" in actions
+    summary = read_recording(rrd)
+    for body in ("ring_red", "first_arm", "second_arm"):
+        assert "/" + PATHS.body(body) in summary.entities
+    assert "/" + PATHS.body("board") in summary.static_entities
+    assert summary.time_points > r.sim_time_s / 0.04 * 0.9  # 25 Hz poses on sim_time
+    steps = summary.texts["/" + PATHS.plan]
+    assert len(steps) == r.steps and steps[0].startswith("step 1: identify(third_arm, ring_red)")
+    assert summary.texts["/" + PATHS.outcome] == ["success"]
+    assert any(k.startswith("/" + PATHS.scalars) for k in summary.entities)
+
+
+def test_rerun_cli_verifies_the_recording(tmp_path: Path) -> None:
+    rrd = tmp_path / "run.rrd"
+    assert simulate(None, "peg", ONE_RING, program="expert", rrd=rrd).success
+    rerun = Path(sys.executable).parent / "rerun"
+    proc = subprocess.run([str(rerun), "rrd", "verify", str(rrd)], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr[-500:]
+
+
+def test_a_missing_scenario_ends_with_a_reason_in_result_and_recording(tmp_path: Path) -> None:
+    rrd = tmp_path / "fail.rrd"
+    r = simulate(None, "peg", str(tmp_path / "nope.json"), program="expert", rrd=rrd)
+    assert not r.success and r.steps == 0
+    assert "nope.json" in (r.reason or "")
+    texts = read_recording(rrd).texts["/" + PATHS.outcome]
+    assert texts and texts[0].startswith("failed:") and "nope.json" in texts[0]
+
+
+def test_a_plan_impossible_in_the_physics_stops_with_a_reason() -> None:
+    # The scenario claims the second arm reaches the ring, but it lies around a peg only the first arm reaches.
+    bad = json.loads(json.dumps(ONE_RING))
+    bad["rings"] = [{"color": "red", "at": "grey_1", "reach": ["second_arm"]}]
+    r = simulate(None, "peg", bad, program="expert")
+    assert not r.success
+    assert "out of reach" in (r.reason or "") or "planner" in (r.reason or "")
+
+
+def test_unknown_task_is_a_reason_not_a_crash() -> None:
+    r = simulate(None, "juggling", ONE_RING)
+    assert not r.success and "unknown task" in (r.reason or "")
+
+
+def _automate(*args: str) -> subprocess.CompletedProcess[str]:
+    exe = Path(sys.executable).parent / "automate"
+    return subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=300)
+
+
+def test_cli_json_output_has_the_contract_keys(tmp_path: Path) -> None:
+    scn = tmp_path / "s.json"
+    scn.write_text(json.dumps(ONE_RING))
+    proc = _automate(
+        "simulate",
+        "texts/peg_transfer_robot.txt",
+        "--task",
+        "peg",
+        "--scenario",
+        str(scn),
+        "--program",
+        "expert",
+        "--format",
+        "json",
+    )
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    assert {"success", "steps", "replans", "sim_time_s", "wall_s", "exposure", "rrd"} <= set(out)
+    assert out["success"] is True and out["rrd"] is None and out["exposure"] is None
+
+
+def test_cli_bad_input_is_one_line_and_no_traceback(tmp_path: Path) -> None:
+    proc = _automate("simulate", str(tmp_path / "none.txt"), "--task", "peg", "--scenario", "x.json")
+    assert proc.returncode == 2 and proc.stderr.startswith("automate: error:") and "Traceback" not in proc.stderr
+    proc = _automate(
+        "simulate",
+        "texts/peg_transfer_robot.txt",
+        "--task",
+        "peg",
+        "--scenario",
+        str(tmp_path / "none.json"),
+        "--program",
+        "expert",
+        "--format",
+        "json",
+    )
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr
+    assert json.loads(proc.stdout)["success"] is False
+    assert proc.stderr.strip().splitlines()[-1].startswith("automate: error:")
+
+
+@pytest.mark.model
+def test_template_program_tissue_run_from_the_shipped_text() -> None:
+    from core.pipeline import analyze
+    from core.textio import read_text
+
+    doc = analyze(read_text("texts/tissue_retraction_robot.txt").text)
+    cells = [[i, j] for i in range(5) for j in range(5)]
+    scn = {
+        "task": "tissue",
+        "name": "tissue-test",
+        "n": 5,
+        "aps": [[0.0, 0.2], [0.0, 0.8]],
+        "roi": {"x": 0.75, "y": 0.5, "r": 0.12},
+        "reach": {"first_arm": [c for c in cells if c[0] <= 2], "second_arm": [c for c in cells if c[0] >= 2]},
+    }
+    r = simulate(doc, "tissue", scn, program="templates")
+    assert r.success, r.reason
+    assert r.exposure is not None and r.exposure >= 0.7
+    assert [s.action for s in r.trace][:3] == ["select", "reach", "grasp"]
+    assert all(s.sentence is not None for s in r.trace)
