@@ -10,7 +10,7 @@ import time
 from collections.abc import Iterable
 from datetime import datetime
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, TypeVar
 
 from textual import on, work
 from textual.app import App, ComposeResult, SystemCommand
@@ -19,6 +19,7 @@ from textual.containers import Horizontal, Vertical
 from textual.events import AppFocus
 from textual.screen import Screen
 from textual.timer import Timer
+from textual.widget import Widget
 from textual.widgets import Footer, TabbedContent, TabPane, TextArea
 from textual.worker import Worker, WorkerState, get_current_worker
 
@@ -54,6 +55,8 @@ from automate_tui.widgets.status_bar import StatusBar
 from automate_tui.widgets.status_line import StatusLine
 from automate_tui.widgets.templates_panel import TemplatesPanel
 from core.types import Diagnostic, DocumentResult, Sentence
+
+W = TypeVar("W", bound=Widget)
 
 EDITOR_KEYS = [
     ("ctrl+z / ctrl+y", "undo / redo"),
@@ -130,13 +133,17 @@ class AutomateEditApp(App[int]):
         yield StatusBar(id="status-bar")
         yield Footer()
 
+    def part(self, kind: type[W]) -> W:
+        """A widget of the main screen, also while a dialog is on top (``query_one`` looks there)."""
+        return self.screen_stack[0].query_one(kind)
+
     @property
     def editor(self) -> ProcedureEditor:
-        return self.query_one(ProcedureEditor)
+        return self.part(ProcedureEditor)
 
     @property
     def status(self) -> StatusBar:
-        return self.query_one(StatusBar)
+        return self.part(StatusBar)
 
     def on_mount(self) -> None:
         self.editor.cursor_blink = self.cursor_blink
@@ -195,8 +202,8 @@ class AutomateEditApp(App[int]):
         self.status.state = "up to date" if current else "parsing"
         diagnostics = doc.all_diagnostics
         self.editor.set_diagnostics(diagnostics, doc.text)
-        self.query_one(DiagnosticsPanel).show(diagnostics)
-        self.query_one(SetupPanel).show(doc.setup)
+        self.part(DiagnosticsPanel).show(diagnostics)
+        self.part(SetupPanel).show(doc.setup)
         self.status.errors = sum(d.severity == "error" for d in diagnostics)
         self.status.warnings = sum(d.severity == "warning" for d in diagnostics)
         self._shown_key = None
@@ -238,15 +245,21 @@ class AutomateEditApp(App[int]):
 
     def _follow_cursor(self) -> None:
         editor = self.editor
-        self.query_one(StatusLine).show(editor.diagnostics_at(editor.cursor_offset))
         sentence = self.current_sentence()
-        actions = self.query_one(ActionsTable)
+        where = ""
+        if sentence is not None:
+            n = len(sentence.actions)
+            where = f"sentence {sentence.index + 1} · {sentence.kind} · {n} action{'s' if n != 1 else ''}"
+            if sentence.score is not None:
+                where += f" · P(procedural) {sentence.score:.2f}"
+        self.part(StatusLine).show(editor.diagnostics_at(editor.cursor_offset), where)
+        actions = self.part(ActionsTable)
         key = (id(self.result), sentence.index if sentence else None, actions.whole_document)
         if key == self._shown_key:
             return
         self._shown_key = key
         actions.show(self.result, sentence)
-        self.query_one(TemplatesPanel).show(self.result, sentence.index if sentence else None)
+        self.part(TemplatesPanel).show(self.result, sentence.index if sentence else None)
 
     def _sentence_location(self, index: int) -> tuple[int, int] | None:
         if self.result is None or not (0 <= index < len(self.result.sentences)):
@@ -282,7 +295,7 @@ class AutomateEditApp(App[int]):
             self.editor.scroll_to(y=max(0, offset.y - 2), animate=False)
 
     def action_toggle_scope(self) -> None:
-        actions = self.query_one(ActionsTable)
+        actions = self.part(ActionsTable)
         actions.whole_document = not actions.whole_document
         self._shown_key = None
         self._follow_cursor()
@@ -290,7 +303,7 @@ class AutomateEditApp(App[int]):
     # -- diagnostics: navigate and fix -----------------------------------------------------------
     def _target_diagnostic(self) -> tuple[Diagnostic, int, int] | None:
         live = self.editor.live_diagnostics()
-        panel = self.query_one(DiagnosticsPanel)
+        panel = self.part(DiagnosticsPanel)
         if panel.has_focus and panel.current is not None:
             return next((t for t in live if t[0] == panel.current), None)
         here = self.editor.diagnostics_at(self.editor.cursor_offset)
@@ -310,10 +323,11 @@ class AutomateEditApp(App[int]):
             return
         editor = self.editor
         loc0, loc1 = editor.offset_to_location(start), editor.offset_to_location(end)
+        old = editor.document.get_text_range(loc0, loc1)
         editor.replace(d.suggestion, loc0, loc1)
         editor.move_cursor(editor.offset_to_location(start + len(d.suggestion)))
         editor.focus()
-        self.notify(f"fixed [{d.rule}]: {editor.document.get_text_range(loc0, loc1)!r} → {d.suggestion!r}", timeout=3)
+        self.notify(f"fixed [{d.rule}]: {old!r} → {d.suggestion!r}", timeout=3)
 
     def _jump(self, forward: bool) -> None:
         live = sorted(self.editor.live_diagnostics(), key=lambda t: t[1])
@@ -414,6 +428,18 @@ class AutomateEditApp(App[int]):
 
         self.push_screen(ConfirmScreen(question, choices, cancel="keep"), answered)
 
+    def notify(
+        self,
+        message: str,
+        *,
+        title: str = "",
+        severity: Literal["information", "warning", "error"] = "information",
+        timeout: float | None = None,
+        markup: bool = False,
+    ) -> None:
+        """Notifications quote the user's text and rule ids in brackets: no markup by default."""
+        super().notify(message, title=title, severity=severity, timeout=timeout, markup=markup)
+
     # -- help and commands ------------------------------------------------------------------------
     def key_help(self) -> list[tuple[str, str]]:
         keys = [(b.key, b.description or b.action) for b in self.BINDINGS if isinstance(b, Binding)]
@@ -454,12 +480,13 @@ class AutomateEditApp(App[int]):
         if request is None:
             return
         self.last_plan = request
+        self.bridge.set_task(request.task)
         self.post_message(PlanStarted(request))
         self.run_plan(request, self.editor.text)
 
     def on_plan_started(self, message: PlanStarted) -> None:
-        self.query_one(TabbedContent).active = "tab-plan"
-        self.query_one(PlanPanel).planning(message.request)
+        self.part(TabbedContent).active = "tab-plan"
+        self.part(PlanPanel).planning(message.request)
 
     @work(thread=True, exclusive=True, group="plan", exit_on_error=False)
     def run_plan(self, request: PlanRequest, text: str) -> None:
@@ -474,7 +501,8 @@ class AutomateEditApp(App[int]):
 
     def on_plan_ready(self, message: PlanReady) -> None:
         self.plan_result = message.result
-        self.query_one(PlanPanel).show_plan(message.request, message.result, message.elapsed_s)
+        self.part(PlanPanel).show_plan(message.request, message.result, message.elapsed_s)
+        self.post_message(AnalysisRequested(self.editor.text, self.version))  # with the planner's problems
 
     # -- simulate ---------------------------------------------------------------------------------
     def default_rrd(self, task: str) -> str:
@@ -510,8 +538,8 @@ class AutomateEditApp(App[int]):
         )
 
     def _simulate(self, request: PlanRequest, rrd: str) -> None:
-        self.query_one(TabbedContent).active = "tab-plan"
-        self.query_one(PlanPanel).sim_started(rrd)
+        self.part(TabbedContent).active = "tab-plan"
+        self.part(PlanPanel).sim_started(rrd)
         self.run_simulation(request, self.editor.text, rrd)
 
     @work(thread=True, exclusive=True, group="simulate", exit_on_error=False)
@@ -533,34 +561,38 @@ class AutomateEditApp(App[int]):
         self.post_message(SimFinished(request, result, str(getattr(result, "rrd", None) or rrd)))
 
     def on_sim_progress(self, message: SimProgress) -> None:
-        self.query_one(PlanPanel).sim_progress(message.done, message.total, message.label)
+        self.part(PlanPanel).sim_progress(message.done, message.total, message.label)
 
     def on_sim_finished(self, message: SimFinished) -> None:
         self.sim_result = message.result
-        self.query_one(PlanPanel).sim_finished(message.result, message.rrd)
+        self.part(PlanPanel).sim_finished(message.result, message.rrd)
         self.notify(f"recorded {message.rrd} — open it with: rerun {message.rrd}", timeout=8)
 
     # -- export ------------------------------------------------------------------------------------
     def action_export(self) -> None:
         p = self.buffer.path
-        self.push_screen(
-            PathDialog(
-                "Export to BASE.ltl (Unicode), BASE.spot (Spot), BASE.lp (ASP) and BASE.json (extract). BASE:",
-                str(p.with_suffix("")),
-                "Export",
-            ),
-            self._export_chosen,
+        dialog = PathDialog(
+            "Export to BASE.ltl (Unicode), BASE.spot (Spot), BASE.lp (ASP) and BASE.json (extract). BASE:",
+            str(p.with_suffix("")),
+            "Export",
+            task=self.last_plan.task if self.last_plan else self._guess_task(),
         )
 
-    def _export_chosen(self, base: str | None) -> None:
-        if base:
-            self.run_export(self.editor.text, base)
+        def chosen(base: str | None) -> None:
+            if base:
+                self.run_export(self.editor.text, base, dialog.chosen_task)
+
+        self.push_screen(dialog, chosen)
+
+    def _guess_task(self) -> str:
+        text = self.editor.text.lower()
+        return "tissue" if text.count("tissue") + text.count("flap") > text.count("ring") + text.count("peg") else "peg"
 
     @work(thread=True, exclusive=True, group="export", exit_on_error=False)
-    def run_export(self, text: str, base: str) -> None:
+    def run_export(self, text: str, base: str, task: str) -> None:
         try:
             doc = self.bridge.analyze(text, str(self.buffer.path))
-            paths, problems = self.bridge.export(doc, base)
+            paths, problems = self.bridge.export(doc, base, task)
         except Exception as exc:
             self.post_message(WorkerFailed("export", _error_text(exc)))
             return
@@ -581,9 +613,9 @@ class AutomateEditApp(App[int]):
         if message.job == "analysis":
             self.status.state = "error"
         elif message.job == "plan":
-            self.query_one(PlanPanel).failed(f"plan failed: {message.error}")
+            self.part(PlanPanel).failed(f"plan failed: {message.error}")
         elif message.job == "simulation":
-            self.query_one(PlanPanel).sim_failed(f"simulation failed: {message.error}")
+            self.part(PlanPanel).sim_failed(f"simulation failed: {message.error}")
         self.notify(f"{message.job} failed: {message.error}", severity="error", timeout=10)
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:

@@ -75,6 +75,9 @@ class CoreBridge:
         self._session: Any = None
         self._analyzer: Any = None
         self.scorer_name: str | None = None
+        self.path: str | None = None
+        self.task: str | None = None
+        self._last_problems: tuple[Any, ...] = ()
 
     # -- analysis -------------------------------------------------------------------------
     def model_loaded(self) -> bool:
@@ -88,11 +91,11 @@ class CoreBridge:
     def _ensure_session(self) -> Any:
         if self._session is None:
             from core.pipeline import Analyzer
-
             from core.session import AnalysisSession
 
-            self._analyzer = Analyzer()
-            self._session = AnalysisSession(analyzer=self._analyzer)
+            if self._analyzer is None:
+                self._analyzer = Analyzer()
+            self._session = AnalysisSession(analyzer=self._analyzer, path=self.path)
         return self._session
 
     def analyze(self, text: str, path: str | None = None) -> DocumentResult:
@@ -105,31 +108,56 @@ class CoreBridge:
         self, text: str, path: str | None = None, cancelled: Callable[[], bool] | None = None
     ) -> DocumentResult | None:
         """Like :meth:`analyze`, but ``cancelled`` is asked once the lock is ours: a newer edit
-        makes this one moot, and it returns None without analysing."""
+        makes this one moot, and it returns None without analysing.
+
+        When a task is known (the user planned for one), the planner's problems with the
+        templates (conditions it cannot read) go back to the checker as diagnostics.
+        """
         with self._lock:
             if cancelled is not None and cancelled():
                 return None
-            doc: DocumentResult = self._ensure_session().update(text)
-        if path is not None and doc.path is None:
-            from dataclasses import replace
-
-            doc = replace(doc, path=path)
+            if path is not None:
+                self.path = path
+            session = self._ensure_session()
+            doc: DocumentResult = session.update(text)
+            if self.task is not None:
+                problems = self._problems(doc, self.task)
+                if problems != self._last_problems:
+                    self._last_problems = problems
+                    doc = session.update(text, problems=problems)
         return doc
 
+    @staticmethod
+    def _problems(doc: DocumentResult, task: str) -> tuple[Any, ...]:
+        from core.planning import compile_templates
+
+        return tuple(compile_templates(doc, task).problems)
+
+    def set_task(self, task: str | None) -> None:
+        """The task the text is for; its planner problems are checked live from now on."""
+        with self._lock:
+            if task != self.task:
+                self.task = task
+                self._last_problems = ()
+
     def load_scorer(self) -> str:
-        """Load the procedural-sentence classifier and plug it into the analyzer; return its name."""
+        """Load the procedural-sentence classifier and plug it into the analyzer; return its name.
+
+        Raises if the weights are missing; the analysis then keeps the rule-based sentence kinds.
+        """
         from core.classifier import TransformerScorer
 
         scorer = TransformerScorer()
-        warm = getattr(scorer, "score", None)
-        if callable(warm):
-            warm(["The first arm grasps the ring."])
+        scorer.load()
+        scorer.score(["The first arm grasps the ring."])
         with self._lock:
-            self._ensure_session()
+            if self._analyzer is None:
+                from core.pipeline import Analyzer
+
+                self._analyzer = Analyzer()
             self._analyzer.set_scorer(scorer)
-            reset = getattr(self._session, "reset", None)
-            if callable(reset):
-                reset()
+            self._session = None  # the next update re-derives every sentence kind with the scores
+            self._last_problems = ()
         self.scorer_name = type(scorer).__name__
         return self.scorer_name
 
@@ -167,8 +195,9 @@ class CoreBridge:
         return simulate(doc, task, scn, program="templates", rrd=rrd, images=False, progress=progress)
 
     # -- export ---------------------------------------------------------------------------------
-    def export(self, doc: DocumentResult, base: str) -> tuple[list[str], list[str]]:
-        """Write ``BASE.ltl`` (Unicode), ``BASE.spot`` (Spot), ``BASE.lp`` (ASP), ``BASE.json``."""
+    def export(self, doc: DocumentResult, base: str, task: str) -> tuple[list[str], list[str]]:
+        """Write ``BASE.ltl`` (Unicode), ``BASE.spot`` (Spot), ``BASE.lp`` (the ASP program the
+        templates compile to for ``task``) and ``BASE.json`` (what ``automate extract`` prints)."""
         from core import ltl
 
         written: list[str] = []
@@ -182,29 +211,16 @@ class CoreBridge:
         spot.write_text("".join(f"{ltl.spot(t)}\n" for _, t in templates), encoding="utf-8")
         written.append(str(spot))
         js = stem.with_name(stem.name + ".json")
-        js.write_text(json.dumps(document_to_json(doc), ensure_ascii=False, indent=2) + "\n", encoding="utf-8")
+        extract = {"documents": [document_to_json(doc)]}  # the shape `automate extract --format json` prints
+        js.write_text(json.dumps(extract, ensure_ascii=False, indent=2) + "\n", encoding="utf-8")
         written.append(str(js))
-        try:
-            from core.planning import compile_templates
-        except ImportError as exc:
-            problems.append(f"ASP program not written: the planner is not available ({exc})")
-            return written, problems
-        compiled = compile_templates(doc)
-        asp, messages = _asp_parts(compiled)
+        from core.planning import compile_templates
+
+        compiled = compile_templates(doc, task)
         lp = stem.with_name(stem.name + ".lp")
-        lp.write_text(asp if asp.endswith("\n") else asp + "\n", encoding="utf-8")
+        lp.write_text(compiled.asp if compiled.asp.endswith("\n") else compiled.asp + "\n", encoding="utf-8")
         written.append(str(lp))
-        problems.extend(messages)
+        for p in compiled.problems:
+            where = f"sentence {p.sentence + 1}: " if p.sentence is not None else ""
+            problems.append(f"{where}{p.message}")
         return written, problems
-
-
-def _asp_parts(compiled: Any) -> tuple[str, list[str]]:
-    """``compile_templates`` gives the ASP text and the per-template problems; accept its shapes."""
-    if isinstance(compiled, str):
-        return compiled, []
-    if isinstance(compiled, tuple) and compiled and isinstance(compiled[0], str):
-        probs = compiled[1] if len(compiled) > 1 else []
-        return compiled[0], [str(p) for p in probs]
-    asp = getattr(compiled, "program", None) or getattr(compiled, "asp", None) or getattr(compiled, "text", None)
-    probs = getattr(compiled, "problems", None) or getattr(compiled, "messages", None) or []
-    return str(asp if asp is not None else compiled), [str(p) for p in probs]

@@ -26,8 +26,8 @@ class DiagnosticsPanel(DataTable[Text | str]):
 
     def on_mount(self) -> None:
         self.add_column("where", key="where", width=7)
-        self.add_column("severity", key="severity", width=8)
-        self.add_column("rule", key="rule", width=16)
+        self.add_column("severity", key="severity", width=7)
+        self.add_column("rule", key="rule", width=19)
         self.add_column("message", key="message")
         self.border_title = "Diagnostics"
 
@@ -37,7 +37,7 @@ class DiagnosticsPanel(DataTable[Text | str]):
         self.clear()
         for i, d in enumerate(self.diagnostics):
             colour = SEVERITY_COLOUR.get(d.severity, "")
-            message = d.message if d.suggestion is None else f"{d.message}  → {fix_label(d.suggestion)}"
+            message = d.message
             self.add_row(
                 f"{d.line}:{d.column}",
                 Text(d.severity, style=f"bold {colour}"),

@@ -164,13 +164,12 @@ class ProcedureEditor(TextArea):
         gutter_style = (
             (theme.cursor_line_gutter_style if on_cursor_line else theme.gutter_style) if theme else None
         ) or Style()
-        base = (theme.base_style if theme else None) or Style()
         number = f"{line_index + self.line_number_start:>{width - 2}}"
         gutter = Strip(
             [
-                Segment(number, base + gutter_style),
-                Segment(MARKERS[severity], base + gutter_style + MARKER_STYLE[severity]),
-                Segment(" ", base + gutter_style),
+                Segment(number, gutter_style),
+                Segment(MARKERS[severity], gutter_style + MARKER_STYLE[severity]),
+                Segment(" ", gutter_style),
             ],
             cell_length=width,
         )
