@@ -266,7 +266,7 @@ class _Builder:
                 cond = _conj(cond, ltl.Not(ft.until))
             k = ft.index
             if cond is None:
-                step.append(f"want({k},t) :- pos({k},t).")
+                step.append(f"want({k},t).")
                 continue
             lifted = _has_var(cond) and ft.agent is None
             aux = _Aux(k, ft.agent, lifted)
@@ -274,9 +274,9 @@ class _Builder:
             step.extend(aux.rules)
             if lifted:
                 base.append(f"agent_guard({k}).")
-                step.append(f"want_a({k},{AGENT_VAR},t) :- cand({k},{AGENT_VAR},t), {', '.join(body)}.")
+                step.append(f"ok({k},{AGENT_VAR},t) :- poss({ft.action},{AGENT_VAR},{ft.word},t), {', '.join(body)}.")
             else:
-                step.append(f"want({k},t) :- pos({k},t), {', '.join(body)}.")
+                step.append(f"want({k},t) :- {', '.join(body)}.")
         base.append(f"ntpl({len(self.flow)}).")
         if self.loop is not None:
             base.append("loop.")
@@ -315,7 +315,7 @@ class _Aux:
         return f"{name}({AGENT_VAR},t)" if self.lifted else f"{name}(t)"
 
     def _safe(self) -> list[str]:
-        return [f"cand({self.key},{AGENT_VAR},t)"] if self.lifted else []
+        return [f"agent({AGENT_VAR})"] if self.lifted else []
 
     def _atom(self, a: ltl.Atom) -> str:
         args = ",".join(_term(t, self.agent) for t in a.args)
