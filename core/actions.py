@@ -233,7 +233,13 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             continue
         if t.lemma_.lower() in profile.use_verbs:
             continue
-        use = t.head if t.dep_ in ("xcomp", "advcl") and t.head.lemma_.lower() in profile.use_verbs else None
+        use = (
+            t.head
+            if t.head.lemma_.lower() in profile.use_verbs
+            and t.head.i < t.i
+            and (t.dep_ in ("xcomp", "advcl") or (t.dep_ == "ccomp" and any(c.lower_ == "to" for c in t.children)))
+            else None
+        )
         if use is not None:
             introduced[t.i] = use.i
         preds.append(t.i)
@@ -326,6 +332,7 @@ class SentenceAnalyser:
 
         by_pred = {r.predicate: r for r in labelled}
         arg0_of: dict[int, NounRef | None] = {}
+        manner_of: dict[int, list[NounRef]] = {}
         out: list[LocalAction] = []
         for pr in labelled:
             v = doc[pr.predicate]
@@ -340,6 +347,11 @@ class SentenceAnalyser:
                 use = doc[introduced[pr.predicate]]
                 use_verb = use.lemma_.lower()
                 u_obj = next((c for c in use.children if c.dep_ == "dobj"), None)
+                own_subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
+                if u_obj is None and own_subj is not None:
+                    # "employs the camera to locate": the parser made the instrument the subject
+                    u_obj, arg0 = own_subj, None
+                    spans.pop("ARG0", None)
                 if u_obj is not None:
                     r0 = ref(u_obj.i)
                     if r0 is not None:
@@ -365,6 +377,9 @@ class SentenceAnalyser:
                         arg0 = ref(s0.i)
                         spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
                 imperative = imperative and arg0 is None
+                if not manner and arg0 is not None and not arg0.agentive and h.i in manner_of:
+                    # "grasps the ring with the first arm and lifts it": the instrument is shared
+                    manner = list(manner_of[h.i])
                 if arg0 is not None and tense == "imperative":
                     tense = "present"
             # "releases the tissue and the camera selects": split a subject coordination the parser
@@ -390,6 +405,7 @@ class SentenceAnalyser:
                             spans["ARG1"] = by_pred[c.i].spans["ARG1"]
                         break
             arg0_of[pr.predicate] = arg0
+            manner_of[pr.predicate] = manner
             lemma = v.lemma_.lower()
             verb = lemma
             prt = next((c.lower_ for c in v.children if c.dep_ == "prt"), None)

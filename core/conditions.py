@@ -123,6 +123,8 @@ class _Builder:
             if v.tag_ == "VBN" and (aux_be or not any(t.dep_ == "nsubj" for t in toks)):
                 word = v.lower_
                 name = p.condition_predicates.get(word, p.condition_predicates.get(v.lemma_.lower(), word))
+                if word in p.negated_predicates:  # "is hidden" -> ¬visible
+                    name, negated = p.negated_predicates[word], not negated
                 args = [self.ref(subj)] if subj is not None else []
                 prep, obj = self._object_after(toks, v.i)
                 if name in p.location_predicates.values() and (obj is None or prep not in p.location_predicates):
@@ -155,7 +157,8 @@ class _Builder:
                 (
                     t
                     for t in after
-                    if t.pos_ in ("ADJ", "VERB") or (t.pos_ == "ADV" and t.lower_ in p.condition_predicates)
+                    if t.pos_ in ("ADJ", "VERB")
+                    or (t.pos_ == "ADV" and (t.lower_ in p.condition_predicates or t.lower_ in p.negated_predicates))
                 ),
                 None,
             )
@@ -164,6 +167,8 @@ class _Builder:
                 name = p.condition_predicates.get(
                     word, p.condition_predicates.get(adj.lemma_.lower(), adj.lemma_.lower())
                 )
+                if word in p.negated_predicates:  # "is far from" -> ¬close_to
+                    name, negated = p.negated_predicates[word], not negated
                 _prep, obj = self._object_after(toks, adj.i)
                 if obj is not None:
                     args.append(self.ref(obj))
@@ -182,7 +187,9 @@ class _Builder:
                 f = ltl.Atom(toks[-1].lemma_.lower())
             else:
                 f = ltl.Atom("true")
-        return ltl.Not(f) if negated else f
+        if negated:
+            return f.operand if isinstance(f, ltl.Not) else ltl.Not(f)
+        return f
 
 
 def build_condition(

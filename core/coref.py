@@ -1,8 +1,13 @@
 """Co-reference of *it / they / them*: the nearest earlier phrase that played the same role.
 
 Candidates are kept in text order across the document (this sentence first, then the ones
-before). A condition clause's subject counts as an ARG1 (the theme of a state: "If *the ring* is
-close ..., the first arm reaches *it*"). Arms and instruments are never antecedents of an object
+before). Phrases inside condition clauses are not candidates for a main action's pronoun
+("If the region of interest is still hidden, the surgeon releases *it*" → the tissue released
+before, not the region); they are kept under the role ``COND`` and used only when no main
+action's phrase is available (the first sentence of a procedure). The exception is the subject
+of a *physical* condition in the same sentence ("If *the peg* is far from the first arm, the
+second arm reaches *it*"), recorded as ``ARG1c``; perceptual or threshold conditions (visible,
+hidden, reached) never supply an object. Arms and instruments are never antecedents of an object
 pronoun, and an action's own ARG1 is not the antecedent of a pronoun in its ARG2 ("places the
 ring on *it*").
 """
@@ -27,12 +32,19 @@ class CorefHistory:
     def add(self, role: str, norm: str, agentive: bool, sentence: int) -> None:
         self.mentions.append(Mention(role, norm, agentive, sentence))
 
-    def resolve(self, role: str, exclude: set[str] | None = None, agentive: bool = False) -> str | None:
-        """Nearest earlier non-pronoun mention in ``role`` (ARG2 falls back to ARG1 mentions)."""
+    def resolve(
+        self, role: str, exclude: set[str] | None = None, agentive: bool = False, sentence: int | None = None
+    ) -> str | None:
+        """Nearest earlier non-pronoun mention in ``role`` (ARG2 falls back to ARG1 mentions).
+
+        ``ARG1c`` mentions (the subject of a physical condition such as "the peg is far from the
+        first arm") count as ARG1 only within their own ``sentence``.
+        """
         exclude = exclude or set()
         roles = (role,) if role != "ARG2" else ("ARG2", "ARG1")
         for wanted in roles:
             for m in reversed(self.mentions):
-                if m.role == wanted and m.agentive == agentive and m.norm not in exclude:
+                ok = m.role == wanted or (wanted == "ARG1" and m.role == "ARG1c" and m.sentence == sentence)
+                if ok and m.agentive == agentive and m.norm not in exclude:
                     return m.norm
         return None

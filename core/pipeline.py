@@ -215,7 +215,7 @@ class Analyzer:
                         res = resolve_ref(ref, setup, self.profile)
                         return res.agent if res.agent else ltl.Var("Agent")
                     if ref.pronoun:
-                        return history.resolve("ARG1") or ref.norm
+                        return history.resolve("ARG1", sentence=s_index) or history.resolve("COND") or ref.norm
                     return ref.norm
 
                 return resolve
@@ -239,7 +239,8 @@ class Analyzer:
                         if isinstance(first_arg, str) and first_arg.startswith("#"):
                             r = cond.refs[int(first_arg[1:])]
                             if not r.agentive and not r.pronoun:
-                                history.add("ARG1", r.norm, False, s.index)
+                                physical = atom.name not in self.profile.perceptual_predicates
+                                history.add("ARG1c" if physical else "COND", r.norm, False, s.index)
                     continue
                 la: LocalAction = item
                 act, last_condition, last_agent = self._action(
@@ -337,7 +338,9 @@ class Analyzer:
             if obj_ref.pronoun:
                 role = "ARG1" if obj_ref is la.arg1 else "ARG2"
                 exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
-                obj = history.resolve(role, exclude=exclude)
+                obj = history.resolve(role, exclude=exclude, sentence=s.index) or history.resolve(
+                    "COND", exclude=exclude
+                )
                 if obj is None:
                     extra["unresolved_pronoun"] = obj_ref.text
                     obj = obj_ref.norm
@@ -352,6 +355,11 @@ class Analyzer:
         condition: ltl.Formula | None = None
         if la.condition is not None:
             condition = resolved_conds.get(id(la.condition))
+            if condition is None:  # a trailing if-clause comes after its verb: "reaches the ring if it is close"
+                if obj is not None and la.arg1 is not None and not la.arg1.pronoun:
+                    history.add("ARG1", obj, False, s.index)
+                condition = substitute(la.condition.formula, resolver(la.condition))
+                resolved_conds[id(la.condition)] = condition
         if la.otherwise:
             prev = None
             for c in local.conditions:

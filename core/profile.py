@@ -45,6 +45,8 @@ class DomainProfile:
     noun_phrases: dict[str, str]
     condition_predicates: dict[str, str]
     location_predicates: dict[str, str]
+    negated_predicates: dict[str, str]  # antonyms: "hidden" -> "visible" gives ¬visible(x)
+    perceptual_predicates: frozenset[str]  # their subjects are never the antecedent of a pronoun object
     negations: frozenset[str]
     abbreviations: frozenset[str]
     typos: dict[str, str]
@@ -109,6 +111,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         noun_phrases=dict(data["noun_phrases"]),
         condition_predicates=dict(data["condition_predicates"]),
         location_predicates=dict(data["location_predicates"]),
+        negated_predicates=dict(data.get("negated_predicates", {})),
+        perceptual_predicates=frozenset(data.get("perceptual_predicates", ())),
         negations=frozenset(data["negations"]),
         abbreviations=frozenset(data["abbreviations"]),
         typos=dict(data.get("typos", {})),

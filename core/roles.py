@@ -195,7 +195,8 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                 if w.pos_ in ("VERB", "AUX"):
                     clause_head = w
                     break
-        if marker in ("until", "till") or clause_head is None:
+        opens_segment = all(doc[k].is_punct or doc[k].pos_ in ("ADV", "CCONJ") for k in range(t.i) if segs[k] == seg)
+        if (marker in ("until", "till") and not opens_segment) or clause_head is None:
             end = seg_end
         else:
             sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i]

@@ -27,8 +27,12 @@ def looks_like_setup(parsed: list[ParsedSentence], profile: DomainProfile) -> bo
 
 
 def _instrument_at(tok: Any, profile: DomainProfile) -> str | None:
-    words = [c.lemma_.lower() for c in tok.lefts if c.dep_ == "compound"] + [tok.lemma_.lower()]
-    return profile.instrument(" ".join(words)) or profile.instrument(tok.lemma_.lower())
+    mods = [c.lemma_.lower() for c in tok.lefts if c.dep_ == "compound"]
+    for head in (tok.lemma_.lower(), tok.lower_):
+        hit = profile.instrument(" ".join([*mods, head])) or profile.instrument(head)
+        if hit:
+            return hit
+    return None
 
 
 def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> bool:
@@ -44,34 +48,60 @@ def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> b
 _BOUNDARY = frozenset({",", ";", ":", "and", "while", "whereas", "but", "."})
 
 
-def _clauses(doc: Any) -> list[list[Any]]:
-    """Split a setup sentence at commas/conjunctions; a verbless piece joins its neighbour.
+def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
+    """Split a setup sentence at commas/conjunctions into clauses; ``(tokens, gapped)``.
 
-    "The first arm | and the second arm are equipped with grippers" joins forward (nothing with a
-    verb before it); "Grippers are mounted on the first | and the second arm" joins backward.
+    A piece without a verb joins a neighbour: forward when it is a dangling ordinal ("the first |
+    and the second arm hold grippers") or a sentence-initial subject ("The first arm | and the
+    second arm are equipped ..."), backward when the previous piece ends in a dangling ordinal or
+    otherwise ("Grippers are mounted on the first | and the second arm"). A verbless piece naming
+    both an arm and an instrument is a gapped clause of its own ("..., the second arm a camera").
     """
     pieces: list[list[Any]] = [[]]
+    strong: list[bool] = [True]  # whether the boundary before the piece is ";" / ":" (or the start)
     for t in doc:
         if t.lower_ in _BOUNDARY and t.pos_ in ("PUNCT", "CCONJ", "SCONJ"):
             if pieces[-1]:
                 pieces.append([])
+                strong.append(t.text in (";", ":"))
+            else:
+                strong[-1] = strong[-1] or t.text in (";", ":")
             continue
         pieces[-1].append(t)
-    pieces = [p for p in pieces if p]
-    out: list[list[Any]] = []
+    if not pieces[-1]:
+        pieces.pop()
+        strong.pop()
+
+    def has_verb(p: list[Any]) -> bool:
+        return any(w.pos_ in ("VERB", "AUX") for w in p)
+
+    def dangling(p: list[Any]) -> bool:
+        return bool(p) and p[-1].lower_ in profile.ordinals
+
+    def names(p: list[Any]) -> tuple[bool, bool]:
+        arm = any(w.lemma_.lower() in profile.arm_nouns for w in p)
+        instr = any(_instrument_at(w, profile) for w in p if w.pos_ in ("NOUN", "PROPN"))
+        return arm, instr
+
+    out: list[tuple[list[Any], bool]] = []
     carry: list[Any] = []
-    for p in pieces:
-        has_verb = any(w.pos_ in ("VERB", "AUX") for w in p)
-        if not has_verb:
-            if out:
-                out[-1].extend(p)
-            else:
-                carry.extend(p)
+    for k, p in enumerate(pieces):
+        if has_verb(p):
+            out.append((carry + p, False))
+            carry = []
             continue
-        out.append(carry + p)
-        carry = []
+        arm, instr = names(p)
+        prev_ok = bool(out) and not strong[k] and not carry
+        if arm and instr and not carry:
+            out.append((p, True))
+        elif prev_ok and dangling(out[-1][0]):
+            out[-1][0].extend(p)
+        elif dangling(p) or not prev_ok or (not out and k + 1 < len(pieces)):
+            carry.extend(p)
+        else:
+            out[-1][0].extend(p)
     if carry:
-        out.append(carry)
+        out.append((carry, False))
     return out
 
 
@@ -106,21 +136,28 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                         else:
                             count = max(count, n)
             o = profile.ordinals.get(low)
-            if o is not None and (
-                t.head.lemma_.lower() in profile.arm_nouns or t.dep_ in ("pobj", "conj", "nsubj", "nsubjpass", "dobj")
-            ) and (o not in ordinals or ordinals[o] is None):
+            if (
+                o is not None
+                and (
+                    t.head.lemma_.lower() in profile.arm_nouns
+                    or t.dep_ in ("pobj", "conj", "nsubj", "nsubjpass", "dobj")
+                )
+                and (o not in ordinals or ordinals[o] is None)
+            ):
                 head = t.head if t.head.lemma_.lower() in profile.arm_nouns else t
                 s = off[doc[min(t.i, head.i)].idx]
                 last = doc[max(t.i, head.i)]
                 e = off[last.idx + len(last.text) - 1] + 1
                 ordinals[o] = Span(ps.text[s:e], base + s, base + e)
         # docking clauses, found by position (the parser often mis-attaches long setup sentences)
-        for chunk in _clauses(doc):
+        prev_docking = False
+        for chunk, gapped in _clauses(doc, profile):
             verbs = [w for w in chunk if w.pos_ in ("VERB", "AUX")]
-            docking = any(_is_docking(w.lemma_.lower(), profile, wn_cache) for w in verbs)
+            docking = any(_is_docking(w.lemma_.lower(), profile, wn_cache) for w in verbs) or (gapped and prev_docking)
+            prev_docking = docking
             arms: list[int] = []
             instruments: list[str] = []
-            pronoun = plural_arms = False
+            pronoun = plural_arms = other_arms = False
             for k, w in enumerate(chunk):
                 low = w.lower_
                 o = profile.ordinals.get(low)
@@ -130,8 +167,14 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 ):
                     if o not in arms:
                         arms.append(o)
-                elif w.lemma_.lower() in profile.arm_nouns and w.tag_ in ("NNS", "NNPS"):
+                elif w.lemma_.lower() in profile.arm_nouns and (
+                    w.tag_ in ("NNS", "NNPS") or any(c.lower_ in ("each", "every", "all", "both") for c in w.lefts)
+                ):
                     plural_arms = True
+                    other_arms = other_arms or any(c.lower_ in ("other", "remaining") for c in w.lefts)
+                    first_n = [c for c in w.lefts if c.dep_ == "nummod" and c.lower_ in profile.cardinals]
+                    if first_n and any(c.lower_ == "first" for c in w.lefts):
+                        arms.extend(o for o in range(1, profile.cardinals[first_n[0].lower_] + 1) if o not in arms)
                 elif w.pos_ == "PRON" and low in ("it", "them", "they"):
                     pronoun = True
                 if w.pos_ in ("NOUN", "PROPN") and not (
@@ -147,7 +190,9 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                                 instruments.append(ci)
                                 docking = True  # "the camera arm"
             if not arms and plural_arms:
-                arms = sorted(ordinals) or list(range(1, count + 1))
+                arms = sorted(set(ordinals) | set(range(1, count + 1)))
+                if other_arms:  # "the other two arms": those without an instrument so far
+                    arms = [o for o in arms if o not in links]
             if not arms and pronoun:
                 arms = list(last_arms)
             if arms:
