@@ -416,7 +416,9 @@ class SentenceAnalyser:
             if lemma == "let" and any(c.lower_ == "go" for c in v.children):
                 verb, action = "let go", "release"
             if action is None:
-                action = canonical_action(lemma, p)
+                # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
+                quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs
+                action = canonical_action(lemma, p, use_wordnet=not quiet)
             # connectors
             condition = None
             until = None

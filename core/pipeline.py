@@ -145,6 +145,15 @@ class Analyzer:
             self._local.put(text, local)
         return local
 
+    def prime(self, doc: Any) -> None:
+        """Put a ready parse (e.g. a hand-built ``Doc``) in the cache under its text, so that
+        :meth:`analyze` uses it instead of the model (tests, or another parser)."""
+        from core.actions import parsed_from_doc
+
+        with self._lock:
+            self._parsed.put(doc.text, parsed_from_doc(doc))
+            self._local.data.pop(doc.text, None)
+
     def analyse_parsed(self, parsed: ParsedSentence) -> SentenceLocal:
         """Sentence-local analysis of a given parse (hand-built ``Doc`` in tests); not cached."""
         return self._analyser.analyse(parsed)
@@ -166,7 +175,15 @@ class Analyzer:
         if hit is not None:
             return hit  # type: ignore[no-any-return]
         parsed = [loc.parsed for _, loc in first]
-        if looks_like_setup(parsed, self.profile):
+        # A first paragraph that acts ("Then, the ring is grasped by the second arm.") is no setup.
+        p = self.profile
+        acting = [
+            a
+            for _, loc in first
+            for a in loc.actions
+            if a.verb not in p.docking_verbs and a.verb not in p.state_verbs and a.verb not in p.state_unless_agent
+        ]
+        if looks_like_setup(parsed, self.profile) and not acting:
             setup = extract_setup(parsed, [s.start for s, _ in first], paras[0].index, self.profile)
         else:
             setup = Setup((), None)

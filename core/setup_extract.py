@@ -38,6 +38,8 @@ def _instrument_at(tok: Any, profile: DomainProfile) -> str | None:
 def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> bool:
     if lemma in profile.docking_verbs:
         return True
+    if lemma in profile.state_verbs or lemma in profile.use_verbs:
+        return False
     if lemma not in cache:
         cache[lemma] = bool(
             wordnet_synonyms(lemma) & profile.docking_verbs - {"have", "hold", "carry", "support", "bear"}
@@ -153,7 +155,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         prev_docking = False
         for chunk, gapped in _clauses(doc, profile):
             verbs = [w for w in chunk if w.pos_ in ("VERB", "AUX")]
-            docking = any(_is_docking(w.lemma_.lower(), profile, wn_cache) for w in verbs) or (gapped and prev_docking)
+            docking = any(
+                _is_docking(w.lemma_.lower(), profile, wn_cache)
+                for w in verbs
+                if w.pos_ == "VERB" or w.lemma_ == "have"
+            ) or (gapped and prev_docking)
             prev_docking = docking
             arms: list[int] = []
             instruments: list[str] = []

@@ -1,0 +1,84 @@
+"""Segmentation keeps exact offsets whatever the white space, and only ends sentences where it should."""
+
+import random
+
+from core.document import paragraphs, segment
+
+
+def check_offsets(text: str) -> None:
+    paras, sents = segment(text)
+    for p in paras:
+        assert text[p.start : p.end].strip() == text[p.start : p.end]
+    for s in sents:
+        assert text[s.start : s.end] == s.text
+        assert s.text == s.text.strip() and s.text
+
+
+def test_two_paragraphs_and_sentences_with_offsets() -> None:
+    text = "The robot has three arms.  The first arm holds a gripper.\n\nThen,\tthe arm lifts it. It stops."
+    paras, sents = segment(text)
+    assert [(p.start, p.end) for p in paras] == [(0, 57), (59, len(text))]
+    assert [s.text for s in sents] == [
+        "The robot has three arms.",
+        "The first arm holds a gripper.",
+        "Then,\tthe arm lifts it.",
+        "It stops.",
+    ]
+    assert [s.paragraph for s in sents] == [0, 0, 1, 1]
+    assert [s.index for s in sents] == [0, 1, 2, 3]
+    check_offsets(text)
+
+
+def test_abbreviations_decimals_and_semicolons_do_not_end_sentences() -> None:
+    text = "Move the tool 1.5 mm toward the peg, e.g. the red one (see Fig. 2); otherwise, stop. Then open it."
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "Move the tool 1.5 mm toward the peg, e.g. the red one (see Fig. 2); otherwise, stop.",
+        "Then open it.",
+    ]
+
+
+def test_blank_lines_with_spaces_separate_paragraphs_single_newlines_do_not() -> None:
+    text = "  The robot has\ntwo arms.\n   \n\t\nThe first arm grasps the ring!\nIs it held? Yes."
+    paras = paragraphs(text)
+    assert len(paras) == 2
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "The robot has\ntwo arms.",
+        "The first arm grasps the ring!",
+        "Is it held?",
+        "Yes.",
+    ]
+    check_offsets(text)
+
+
+def test_text_without_final_period_and_empty_text() -> None:
+    assert segment("") == ([], [])
+    assert segment(" \n\n \n") == ([], [])
+    _, sents = segment("The first arm grasps the ring")
+    assert [s.text for s in sents] == ["The first arm grasps the ring"]
+
+
+def test_quotes_and_brackets_after_the_period_stay_in_the_sentence() -> None:
+    _, sents = segment('The camera says "done." Then the arm (the first.) moves.')
+    assert [s.text for s in sents] == ['The camera says "done."', "Then the arm (the first.)", "moves."]
+
+
+def test_random_white_space_keeps_exact_offsets() -> None:
+    rng = random.Random(7)
+    words = ["The", "first", "arm", "grasps", "the", "ring", "e.g.", "1.5", "mL", "then;", "it", "Fig."]
+    gaps = [" ", "  ", "\t", " \t ", "\n", "   "]
+    for _ in range(300):
+        parts: list[str] = []
+        for _s in range(rng.randint(1, 6)):
+            n = rng.randint(1, 8)
+            sent = "".join(rng.choice(words) + rng.choice(gaps) for _ in range(n)).rstrip() + rng.choice(
+                [".", "!", "?", ""]
+            )
+            parts.append(sent)
+            parts.append(rng.choice(gaps + ["\n\n", "\n \n", "\n\t\n\n"]))
+        text = rng.choice(["", " ", "\n"]) + "".join(parts)
+        check_offsets(text)
+        _, sents = segment(text)
+        joined = "".join(text[s.start : s.end] for s in sents)
+        assert "".join(joined.split()) == "".join(text.split())
