@@ -115,27 +115,44 @@ class AutomateEditApp(App[int]):
         self._asking_disk = False
         self._scorer_started = False
         self._shown_key: tuple[int, int | None, bool] | None = None
+        self._parts: dict[type[Widget], Widget] = {}
 
     # -- layout -------------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
+        parts: list[Widget] = [
+            ProcedureEditor(self.buffer.text, id="editor"),
+            StatusLine(id="status-line"),
+            DiagnosticsPanel(id="diagnostics"),
+            SetupPanel(id="setup"),
+            ActionsTable(id="actions"),
+            TemplatesPanel(id="templates"),
+            PlanPanel(id="plan"),
+            StatusBar(id="status-bar"),
+        ]
+        self._parts = {type(w): w for w in parts}
+        editor, status_line, diagnostics, setup, actions, templates, plan, status_bar = parts
         with Horizontal(id="main"):
             with Vertical(id="left"):
-                yield ProcedureEditor(self.buffer.text, id="editor")
-                yield StatusLine(id="status-line")
-                yield DiagnosticsPanel(id="diagnostics")
+                yield editor
+                yield status_line
+                yield diagnostics
             with TabbedContent(id="right"):
                 with TabPane("Analysis", id="tab-analysis"):
-                    yield SetupPanel(id="setup")
-                    yield ActionsTable(id="actions")
-                    yield TemplatesPanel(id="templates")
+                    yield setup
+                    yield actions
+                    yield templates
                 with TabPane("Plan", id="tab-plan"):
-                    yield PlanPanel(id="plan")
-        yield StatusBar(id="status-bar")
+                    yield plan
+        yield status_bar
         yield Footer()
 
     def part(self, kind: type[W]) -> W:
         """A widget of the main screen, also while a dialog is on top (``query_one`` looks there)."""
-        return self.screen_stack[0].query_one(kind)
+        widget = self._parts.get(kind)
+        if widget is None:
+            return self.screen_stack[0].query_one(kind)
+        assert isinstance(widget, kind)
+        return widget
 
     @property
     def editor(self) -> ProcedureEditor:

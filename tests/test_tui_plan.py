@@ -146,7 +146,7 @@ async def test_export_writes_templates_program_and_json(tmp_path: Path) -> None:
         app.screen.query_one(Input).value = str(base)
         await pilot.click("#go")
         await wait_for(pilot, lambda: (tmp_path / "out.json").exists() and (tmp_path / "out.lp").exists())
-    data = json.loads((tmp_path / "out.json").read_text(encoding="utf-8"))
+    data = json.loads((tmp_path / "out.json").read_text(encoding="utf-8"))["documents"][0]
     assert data["setup"]["arms"] and data["sentences"]
     uni = (tmp_path / "out.ltl").read_text(encoding="utf-8")
     spot = (tmp_path / "out.spot").read_text(encoding="utf-8")
