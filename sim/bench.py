@@ -34,6 +34,8 @@ FIELDS = [
     "sim_time_s",
     "wall_s",
     "plan_s",
+    "cpu_s",
+    "plan_cpu_s",
     "exposure",
     "reason",
 ]
@@ -147,6 +149,8 @@ def run(args: argparse.Namespace) -> int:
                         "sim_time_s": round(r.sim_time_s, 3),
                         "wall_s": round(r.wall_s, 3),
                         "plan_s": round(r.plan_s, 3),
+                        "cpu_s": round(r.cpu_s, 3),
+                        "plan_cpu_s": round(r.plan_cpu_s, 3),
                         "exposure": None if r.exposure is None else round(r.exposure, 4),
                         "reason": "" if r.success else (r.reason or ""),
                     }
@@ -177,6 +181,7 @@ def summarise(rows: list[dict[str, Any]], task: str, programs: list[str]) -> dic
         ok = [r for r in mine if r["success"]]
         sim_t = sum(r["sim_time_s"] for r in mine)
         sim_wall = sum(r["wall_s"] - r["plan_s"] for r in mine)
+        sim_cpu = sum(r["cpu_s"] - r["plan_cpu_s"] for r in mine)
         entry: dict[str, Any] = {
             "runs": len(mine),
             "success": len(ok),
@@ -185,6 +190,7 @@ def summarise(rows: list[dict[str, Any]], task: str, programs: list[str]) -> dic
             "median_wall_s": statistics.median(r["wall_s"] for r in mine),
             "median_sim_time_s": statistics.median(r["sim_time_s"] for r in mine),
             "real_time_factor": sim_t / sim_wall if sim_wall > 0 else None,
+            "cpu_real_time_factor": sim_t / sim_cpu if sim_cpu > 0 else None,
             "original": ORIGINAL.get((task, program)),
             "failures": [f"{r['scenario']}: {r['reason']}" for r in mine if not r["success"]][:10],
         }
@@ -207,7 +213,7 @@ def _print(summary: dict[str, Any]) -> None:
             line += f", exposure {e['exposure_mean']:.1%} ± {e['exposure_std']:.1%}"
         line += f", re-planned {e['replanned']}, median wall {e['median_wall_s']:.2f} s"
         if e["real_time_factor"]:
-            line += f", {e['real_time_factor']:.1f}x real time"
+            line += f", {e['real_time_factor']:.1f}x real time (wall; {e['cpu_real_time_factor']:.1f}x per CPU second)"
         c.print(line)
         c.print(f"          original: {e['original']}")
         for f in e["failures"]:

@@ -84,14 +84,16 @@ class Executor:
         self.trace: list[StepRecord] = []
         self.replans = 0
         self.plan_s = 0.0
+        self.plan_cpu_s = 0.0
         self._total = 0
 
     def _plan(self, scn: Any) -> tuple[Any, ...]:
         from core.planning import plan
 
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = plan(self.doc, self.task, scn, program=self.program, timeout=self.timeout)
         self.plan_s += time.perf_counter() - t0
+        self.plan_cpu_s += time.process_time() - c0
         if res.status != "found":
             why = res.explanation or res.status
             when = "" if not self.trace else f" after {len(self.trace)} steps (re-plan {self.replans})"
@@ -181,7 +183,7 @@ def simulate(
     max_replans: int | None = None,
 ) -> SimResult:
     """Plan ``task`` for scenario ``scn`` (path, dict or loaded scenario) and run it in MuJoCo."""
-    wall0 = time.perf_counter()
+    wall0, cpu0 = time.perf_counter(), time.process_time()
     world: World | None = None
     recorder: Any = None
     executor: Executor | None = None
@@ -242,4 +244,6 @@ def simulate(
         task=task,
         trace=trace,
         plan_s=executor.plan_s if executor is not None else 0.0,
+        cpu_s=time.process_time() - cpu0,
+        plan_cpu_s=executor.plan_cpu_s if executor is not None else 0.0,
     )

@@ -32,6 +32,8 @@ class SimResult:
     rrd: str | None
     reason: str | None = None  # why it failed, or a short summary of why it succeeded
     plan_s: float = 0.0  # wall time spent in the planner (part of wall_s)
+    cpu_s: float = 0.0  # CPU time of the whole run (this process), planner included
+    plan_cpu_s: float = 0.0  # CPU time spent in the planner
     task: str = ""
     trace: tuple[StepRecord, ...] = ()
 
@@ -40,6 +42,12 @@ class SimResult:
         """Simulated seconds per wall second of simulation (planner time left out)."""
         sim_wall = self.wall_s - self.plan_s
         return self.sim_time_s / sim_wall if sim_wall > 0 else 0.0
+
+    @property
+    def cpu_real_time_factor(self) -> float:
+        """Simulated seconds per CPU second of simulation: the figure unaffected by other load."""
+        cpu = self.cpu_s - self.plan_cpu_s
+        return self.sim_time_s / cpu if cpu > 0 else 0.0
 
     def to_json(self) -> dict[str, Any]:
         return {

@@ -27,7 +27,10 @@ LEVELS = 3  # lift steps to the maximum height (the planner's lift levels)
 MAX_FORCE = 1.0  # "the maximum force" (N) on the grasp
 SUCCESS = 0.7  # ROI exposure that counts as success (as in the original)
 VISIBLE = 0.9  # exposure at which the camera reports the ROI visible (the stop condition of lift/move)
-CAMERA = np.array([0.0, 0.0, 0.3])
+CAMERA = np.array([0.0, 0.0, 0.3])  # the overhead view (and the recorded camera image)
+# The camera arm aims the endoscope: besides the overhead view it can look from low around the
+# ROI (radius, height in m, 8 azimuths), under a raised flap. Exposure is that of its best view.
+VIEW_RADIUS, VIEW_HEIGHT, VIEW_AZIMUTHS = 0.2, 0.05, 8
 LIFT_SPEED = 0.02
 HAND_GROUP = 1
 
@@ -76,7 +79,9 @@ class TissueWorld(World):
             raise SimError("the tissue scenario needs n >= 1")
         self.reach = {a: {(int(c[0]), int(c[1])) for c in cells} for a, cells in dict(scn.get("reach", {})).items()}
         self.pins = sorted({vertex_id(*nearest_vertex(u, v)) for u, v in aps})
-        self.samples = roi_samples(self.roi)
+        self.samples = roi_samples(self.roi, 7)
+        self.views = self._views()
+        self.best_view = 0
         if len(self.samples) == 0:
             raise SimError("the ROI has no area")
         self.point_vertex: dict[tuple[int, int], int] = {}
@@ -105,8 +110,6 @@ class TissueWorld(World):
         self.level = 0  # lift levels done on the current grasp
         self.moved = False  # moved toward the centre on the current grasp
         self._grasp_z = FLAP_Z
-        self._grasp_start = np.zeros(3)
-        self._ap_centre = to_world(float(np.mean([a[0] for a in aps])), float(np.mean([a[1] for a in aps])))
         self.last_stop = ""
         self._exposure_cache = (-1.0, 0.0)
         self.wait(0.3)  # the flap settles on the anatomy
@@ -171,30 +174,53 @@ class TissueWorld(World):
 </mujoco>"""
 
     # -- sensing ----------------------------------------------------------------------------------
-    def exposure(self) -> float:
-        """Fraction of ROI sample points with a clear line of sight from the camera."""
-        if self._exposure_cache[0] == self.data.time:
-            return self._exposure_cache[1]
+    def _views(self) -> list[np.ndarray]:
+        c = to_world(float(self.roi["x"]), float(self.roi["y"]))
+        views = [CAMERA.copy()]
+        for k in range(VIEW_AZIMUTHS):
+            a = 2 * math.pi * k / VIEW_AZIMUTHS
+            views.append(c + np.array([VIEW_RADIUS * math.cos(a), VIEW_RADIUS * math.sin(a), VIEW_HEIGHT]))
+        return views
+
+    def view_exposure(self, cam: np.ndarray, beat: float = -1.0) -> float:
+        """Fraction of ROI sample points with a clear line of sight from ``cam`` (flap and grippers);
+        gives up early (returning a lower bound) once it cannot exceed ``beat``."""
         m, d = self.model, self.data
         groups = np.zeros(6, np.uint8)
         groups[HAND_GROUP] = 1
         gid = np.zeros(1, np.int32)
         vid = np.zeros(1, np.int32)
         seen = 0
-        for p in self.samples:
-            vec = p - CAMERA
+        total = len(self.samples)
+        for k, p in enumerate(self.samples):
+            if seen + (total - k) <= beat * total:
+                break
+            vec = p - cam
             dist = float(np.linalg.norm(vec))
             vec = vec / dist
-            hit = mujoco.mj_rayFlex(m, d, 0, False, False, True, False, self.flex_id, CAMERA, vec, vid)
+            hit = mujoco.mj_rayFlex(m, d, 0, False, False, True, False, self.flex_id, cam, vec, vid)
             if 0 <= hit < dist - 5e-4:
                 continue
-            hit = mujoco.mj_ray(m, d, CAMERA, vec, groups, True, -1, gid)
+            hit = mujoco.mj_ray(m, d, cam, vec, groups, True, -1, gid)
             if 0 <= hit < dist - 5e-4:
                 continue
             seen += 1
-        value = seen / len(self.samples)
-        self._exposure_cache = (self.data.time, value)
-        return value
+        return seen / total
+
+    def exposure(self) -> float:
+        """ROI exposure from the camera's best view (ray casts, no renderer)."""
+        if self._exposure_cache[0] == self.data.time:
+            return self._exposure_cache[1]
+        best, best_view = 0.0, 0
+        for k, cam in enumerate(self.views):
+            e = self.view_exposure(cam, best)
+            if e > best:
+                best, best_view = e, k
+            if best >= 1.0:
+                break
+        self.best_view = best_view
+        self._exposure_cache = (self.data.time, best)
+        return best
 
     def visible(self) -> bool:
         return self.exposure() >= VISIBLE
@@ -239,6 +265,7 @@ class TissueWorld(World):
         out["lift_height"] = self.height()
         out["force"] = self.force()
         out["exposure"] = self.exposure()
+        out["camera_view"] = float(self.best_view)
         return out
 
     # -- helpers ----------------------------------------------------------------------------------
@@ -305,7 +332,6 @@ class TissueWorld(World):
         self.held = (arm.id, point)
         self.level, self.moved = 0, False
         self._grasp_z = float(self.hand_pos(arm)[2])
-        self._grasp_start = self.hand_pos(arm)
         self.wait(0.05)
         return f"{arm.id} holds the tissue at point {list(point)}"
 
@@ -321,8 +347,7 @@ class TissueWorld(World):
         return True
 
     def do_lift(self, agent: str | None, args: tuple[str, ...]) -> str:
-        """One lift level: up and back toward the attachment points (the flap peels back like a
-        retractor pulls it), stopping early at the maximum force or a visible ROI (the text's until)."""
+        """One lift level straight up, stopping early at the maximum force or a visible ROI."""
         if self.held is None:
             raise SimError("lift: the gripper holds no tissue")
         arm = self.arms[self.held[0]]
@@ -331,11 +356,7 @@ class TissueWorld(World):
             self.level += 1
             rise = MAX_HEIGHT / LEVELS
             p = self.hand_pos(arm)
-            back = self._ap_centre - p
-            back[2] = 0.0
-            norm = float(np.linalg.norm(back))
-            back = back / norm * min(rise, norm) if norm > 1e-9 else np.zeros(3)
-            target = np.array([p[0], p[1], self._grasp_z + self.level * rise]) + back
+            target = np.array([p[0], p[1], self._grasp_z + self.level * rise])
             self.move_hand(arm, target, speed=LIFT_SPEED, what="lift", stop=self._stop_lift)
             if not self.last_stop:
                 self._stop_lift()
@@ -352,25 +373,16 @@ class TissueWorld(World):
     do_retract = do_lift
 
     def do_move(self, agent: str | None, args: tuple[str, ...]) -> str:
-        """Move the held tissue toward (and over) the flap centre: the flap folds back."""
+        """Move the held tissue toward the centre of the flap, at its height."""
         if self.held is None:
             arm = self._arm(agent)
             self.move_hand(arm, arm.home, what="home")
             return f"{arm.id} at home"
         arm = self.arms[self.held[0]]
         p = self.hand_pos(arm)
-        # Along the peel line (grasp point -> APs), to the point nearest the flap centre; if the
-        # fold is already past it, a little further: moving never unfolds the flap.
-        start = self._grasp_start
-        line = self._ap_centre - start
-        line[2] = 0.0
-        norm = float(np.linalg.norm(line))
-        line = line / norm if norm > 1e-9 else np.zeros(3)
-        centre = to_world(0.5, 0.5, 0.0)
-        s_hand = float((p - start) @ line)
-        s_target = max(float((centre - start) @ line), s_hand + 0.02)
-        target = start + line * s_target
-        target[2] = p[2] + 0.01
+        target = to_world(0.5, 0.5, p[2])
+        if float(np.linalg.norm(target[:2] - p[:2])) < 0.005:
+            return "already over the centre of the flap"
 
         def stop() -> bool:
             if self.visible():

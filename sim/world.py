@@ -189,7 +189,7 @@ class World:
         dist = float(np.linalg.norm(target - start))
         duration = max(min_time, dist / speed)
         steps = max(1, int(math.ceil(duration / self.dt)))
-        check_every = max(1, int(round(0.02 / self.dt)))
+        check_every = max(1, int(round(0.04 / self.dt)))
         for k in range(1, steps + 1):
             s = min_jerk(k / steps)
             self.data.mocap_pos[arm.mocap] = start + s * (target - start)
