@@ -63,7 +63,8 @@ def _is_connector(tokens: list[Token]) -> bool:
 
 def clause_tokens(head: Token, skip: set[int]) -> list[Token]:
     """The clause of ``head`` without the connector tokens and trailing punctuation."""
-    toks = [t for t in head.subtree if t.i not in skip]
+    doc = head.doc
+    toks = [doc[i] for i in range(head.left_edge.i, head.right_edge.i + 1) if i not in skip]
     while toks and toks[-1].text in _CLAUSE_END_PUNCT:
         toks.pop()
     return toks
@@ -194,7 +195,7 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
 
     start = tokens[0].idx
     end = tokens[-1].idx + len(tokens[-1].text)
-    found = doc.text[start:end]
+    found = doc[tokens[0].i : tokens[-1].i + 1].text
     rule = f"{category}-connector"
     suggestion: str | None = None
     s_end = end

@@ -34,26 +34,23 @@ def main_verbs(doc: Doc) -> list[Token]:
     """Heads of the main clauses, in text order."""
     out: list[Token] = []
     seen: set[int] = set()
-
-    def visit(tok: Token) -> None:
+    stack = [t for t in doc if t.dep_ == "ROOT" or t.head.i == t.i]
+    while stack:
+        tok = stack.pop()
         if tok.i in seen:
-            return
+            continue
         seen.add(tok.i)
         if is_verb(tok):
             out.append(tok)
-        for child in tok.children:
-            if child.dep_ in _CLAUSE_LINKS and is_verb(child):
-                visit(child)
-
-    for tok in doc:
-        if tok.dep_ == "ROOT" or tok.head.i == tok.i:
-            visit(tok)
+        stack.extend(c for c in tok.children if c.dep_ in _CLAUSE_LINKS and is_verb(c))
     return sorted(out, key=lambda t: t.i)
 
 
 def subject_of(verb: Token) -> Token | None:
     tok: Token | None = verb
-    while tok is not None:
+    for _ in range(50):  # a long chain of "and ... and" is not walked to its start
+        if tok is None:
+            break
         for child in tok.children:
             if child.dep_ in _SUBJECTS:
                 return child
@@ -80,6 +77,10 @@ class VerbGroup:
     head: Token  # the clause head the auxiliaries hang on ("keeps", "has", "reached")
     action: Token  # the verb that names the action ("pulling", "grasp", "reached")
     tokens: list[Token]  # every token of the group, in order (aux, neg, head, particles, action)
+
+    @property
+    def text(self) -> str:
+        return self.head.doc[self.tokens[0].i : self.tokens[-1].i + 1].text  # type: ignore[no-any-return]
 
     @property
     def start(self) -> int:
@@ -134,8 +135,7 @@ def rewrite(group: VerbGroup, person: inflect.Person) -> str:
     else:
         core = inflect.present(lemma, person)
     text = " ".join([*kept, core])
-    original = group.head.doc.text[group.start : group.end]
-    return inflect.match_case(text, original) if group.start == 0 else text
+    return inflect.match_case(text, group.text) if group.start == 0 else text
 
 
 def _xcomp(tok: Token, tags: tuple[str, ...], with_to: bool) -> Token | None:
@@ -181,7 +181,7 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
     if alemma in vocab.state_verbs:
         return
     group = _group(head, action)
-    found = head.doc.text[group.start : group.end]
+    found = group.text
     person = person_of(head)
     fix = rewrite(group, person)
     auxes = group.auxes()

@@ -17,6 +17,8 @@ from core.check.grammar import is_verb, main_verbs, verb_findings
 
 # Beyond this many words a sentence gets a long-sentence warning; the rules still run on it.
 LONG_SENTENCE_WORDS = 120
+# Beyond this many tokens only the beginning is checked, so that a runaway sentence costs little.
+MAX_CHECKED_TOKENS = 1000
 _AGENT_PREPS = {"with", "via", "by", "through"}
 
 
@@ -44,8 +46,8 @@ class SentenceFacts:
 
 
 def _np_span(noun: Token) -> tuple[int, int, list[Token]]:
-    toks = [t for t in noun.subtree if t.i <= noun.i and t.dep_ not in ("det", "poss", "predet")]
-    toks = [t for t in toks if t.i >= (toks[0].i if toks else noun.i)]
+    doc = noun.doc
+    toks = [doc[i] for i in range(noun.left_edge.i, noun.i + 1) if doc[i].dep_ not in ("det", "poss", "predet")]
     # keep the contiguous run that ends at the head
     run: list[Token] = []
     for t in reversed(toks):
@@ -72,9 +74,15 @@ def _agent_nouns(doc: Doc, vocab: CheckVocab) -> list[Token]:
             elif c.dep_ == "advcl" and c.lemma_.lower() in vocab.use_verbs:  # "using the arm"
                 nouns.extend(p for p in c.children if p.dep_ == "dobj")
     out: list[Token] = []
-    for n in nouns:
+    queue = list(nouns)
+    seen: set[int] = set()
+    while queue:  # the subjects and their coordinated nouns ("the first and the fourth arm")
+        n = queue.pop(0)
+        if n.i in seen:
+            continue
+        seen.add(n.i)
         out.append(n)
-        out.extend(c for c in n.conjuncts if c.i > n.i)
+        queue.extend(c for c in n.children if c.dep_ == "conj")
     return out
 
 
@@ -89,21 +97,28 @@ def _mentions(doc: Doc, vocab: CheckVocab) -> tuple[Mention, ...]:
         seen.add(noun.i)
         start, end, toks = _np_span(noun)
         mods = tuple(t.lower_ for t in toks if t.i < noun.i)
-        out.append(Mention(start, end, doc.text[start:end], lemma, mods))
+        out.append(Mention(start, end, doc[toks[0].i : noun.i + 1].text, lemma, mods))
     return tuple(out)
 
 
 def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -> SentenceFacts:
     """Run the sentence-local rules on a parsed sentence."""
+    words = sum(1 for t in doc if not t.is_punct and not t.is_space)
+    truncated = len(doc) > MAX_CHECKED_TOKENS
+    full_length = len(doc.text.rstrip())
+    if truncated:
+        doc = doc[:MAX_CHECKED_TOKENS].as_doc()
     text = doc.text
     loop_allowed = phrase_pattern(list(vocab.loop.allowed))
     has_loop = bool(loop_allowed and loop_allowed.search(text))
     findings: list[Finding] = []
     findings.extend(verb_findings(doc, vocab, has_loop))
     findings.extend(connector_findings(doc, vocab))
-    words = sum(1 for t in doc if not t.is_punct and not t.is_space)
     if words > LONG_SENTENCE_WORDS:
-        findings.append(finding("long-sentence", 0, len(text.rstrip()), None, words=words, what="split it into steps"))
+        what = "split it into steps"
+        if truncated:
+            what += f" (only its first {MAX_CHECKED_TOKENS} tokens were checked)"
+        findings.append(finding("long-sentence", 0, full_length, None, words=words, what=what))
     findings.sort(key=lambda f: (f.start, f.end, f.rule))
 
     cond = phrase_pattern([*vocab.condition.allowed, *vocab.condition.forbidden])

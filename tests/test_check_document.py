@@ -1,0 +1,163 @@
+"""The checker on whole documents with the real pipeline: shipped texts, round trips, context rules."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from core.check import CATALOGUE, check
+from core.types import Diagnostic, DocumentResult
+
+pytestmark = pytest.mark.model
+
+TEXTS = sorted((Path(__file__).parent.parent / "texts").glob("*.txt"))
+SETUP = (
+    "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+    "and a camera is mounted on the third arm.\n\n"
+)
+LEAD = "The camera identifies a ring. "
+
+
+@pytest.fixture(scope="module")
+def analyzer():  # type: ignore[no-untyped-def]
+    from core.pipeline import Analyzer
+
+    return Analyzer()
+
+
+def run(analyzer, text: str) -> DocumentResult:  # type: ignore[no-untyped-def]
+    return check(analyzer.analyze(text), analyzer)
+
+
+def in_last_sentence(doc: DocumentResult) -> list[Diagnostic]:
+    last = doc.sentences[-1]
+    return [d for d in doc.all_diagnostics if last.start <= d.start <= last.end]
+
+
+@pytest.mark.parametrize("path", TEXTS, ids=[p.name for p in TEXTS])
+def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ignore[no-untyped-def]
+    doc = run(analyzer, path.read_text(encoding="utf-8"))
+    errors = [(d.rule, d.line, d.column, d.message) for d in doc.all_diagnostics if d.severity == "error"]
+    assert errors == []
+    assert doc.sentences and all(d.rule in CATALOGUE for d in doc.all_diagnostics)
+
+
+ROUND_TRIPS = [
+    ("The first arm grasped the ring.", "tense", "The first arm grasps the ring."),
+    ("The first arm had reached the ring.", "tense", "The first arm reaches the ring."),
+    ("The grippers will open.", "tense", "The grippers open."),
+    ("Then, the ring will be placed on the peg by the gripper.", "tense", None),
+    ("The gripper should grasp the ring.", "modal", "The gripper grasps the ring."),
+    ("The first arm can reach it.", "modal", "The first arm reaches it."),
+    ("The gripper must not release the ring.", "modal", "The gripper does not release the ring."),
+    ("The gripper is grasping the ring.", "verb-form", "The gripper grasps the ring."),
+    ("The surgeon keeps pulling the ring until it is on the peg.", "verb-form", None),
+    ("When the ring is close to the first arm, the first arm reaches it.", "condition-connector", None),
+    ("Whenever the ring is on a peg, the gripper extracts it.", "condition-connector", None),
+    ("Unless the ring is close to the first arm, the second arm reaches it.", "condition-connector", None),
+    ("After the ring is grasped, the gripper lifts it.", "sequence-connector", None),
+    ("Afterwards, the arm moves to the home position.", "sequence-connector", None),
+    ("Next, the gripper grasps the ring.", "sequence-connector", "Then, the gripper grasps the ring."),
+    ("As soon as the peg is reached, the gripper places the ring.", "sequence-connector", None),
+    ("The gripper lifts the ring while the peg is not visible.", "loop-connector", None),
+    ("The gripper keeps lifting the ring.", "loop-connector", None),
+]
+
+
+@pytest.mark.parametrize(("sentence", "rule", "fixed"), ROUND_TRIPS, ids=[f"{r}:{s[:30]}" for s, r, _ in ROUND_TRIPS])
+def test_suggestion_round_trip(analyzer, sentence: str, rule: str, fixed: str | None) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + LEAD + sentence
+    doc = run(analyzer, text)
+    hits = [d for d in in_last_sentence(doc) if d.rule == rule]
+    assert hits, f"{rule} did not fire on {sentence!r}: {doc.all_diagnostics}"
+    d = hits[0]
+    assert d.severity == CATALOGUE[rule].severity
+    assert d.suggestion is not None
+    new_text = text[: d.start] + d.suggestion + text[d.end :]
+    if fixed is not None:
+        assert new_text == SETUP + LEAD + fixed
+    after = run(analyzer, new_text)
+    assert [x for x in in_last_sentence(after) if x.rule == rule] == []
+
+
+def test_diagnostic_positions_are_exact(analyzer) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + "The camera identifies a ring.\n  Then,   the gripper   grasped the ring."
+    doc = run(analyzer, text)
+    (d,) = [d for d in doc.all_diagnostics if d.rule == "tense"]
+    assert text[d.start : d.end] == "grasped"
+    line_text = text.split("\n")[d.line - 1]
+    assert line_text[d.column - 1 :].startswith("grasped")
+    assert d.message == '"grasped" is past tense; write "grasps"'
+
+
+def test_otherwise_needs_a_condition_here_or_in_the_previous_sentence(analyzer) -> None:  # type: ignore[no-untyped-def]
+    bad = run(analyzer, SETUP + "The first arm reaches the ring. Otherwise, the second arm reaches it.")
+    assert [d.rule for d in in_last_sentence(bad)] == ["otherwise-without-condition"]
+    ok = run(
+        analyzer,
+        SETUP
+        + "If the ring is close to the first arm, the first arm reaches it. Otherwise, the second arm reaches it.",
+    )
+    assert [d for d in ok.all_diagnostics if d.rule == "otherwise-without-condition"] == []
+    same = run(
+        analyzer,
+        SETUP
+        + "If the ring is close to the first arm, the first arm reaches it; otherwise, the second arm reaches it.",
+    )
+    assert same.all_diagnostics == []
+
+
+def test_unknown_agents_are_warnings_on_the_phrase(analyzer) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + LEAD + "The fourth arm grasps the ring. The surgeon cuts the thread with the scalpel."
+    doc = run(analyzer, text)
+    found = [(d.rule, d.severity, text[d.start : d.end]) for d in doc.all_diagnostics]
+    assert ("unknown-agent", "warning", "The fourth arm") in found
+    assert any(r == "unknown-agent" and "scalpel" in span for r, _, span in found)
+    known = run(analyzer, SETUP + LEAD + "The camera arm locates the peg. The gripper grasps the ring.")
+    assert [d for d in known.all_diagnostics if d.rule == "unknown-agent"] == []
+
+
+def test_unresolved_pronoun_is_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + "The camera identifies it."
+    doc = run(analyzer, text)
+    (d,) = doc.all_diagnostics
+    assert (d.rule, d.severity, text[d.start : d.end]) == ("unresolved-pronoun", "warning", "it")
+    assert run(analyzer, SETUP + LEAD + "The first arm reaches it.").all_diagnostics == []
+
+
+def test_no_action_fires_on_a_step_without_a_verb_only(analyzer) -> None:  # type: ignore[no-untyped-def]
+    doc = run(analyzer, SETUP + LEAD + "Then, the ring on the peg.")
+    assert [d.rule for d in in_last_sentence(doc)] == ["no-action"]
+    calm = run(analyzer, SETUP + LEAD + "A board holds four pegs. If the ring is not visible, the camera moves.")
+    assert [d for d in calm.all_diagnostics if d.severity == "error"] == []
+
+
+def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]
+    text = "The gripper grasps the ring. Then, the gripper lifts it."
+    doc = run(analyzer, text)
+    setup = [d for d in doc.diagnostics if d.rule == "setup"]
+    assert len(setup) == 1 and setup[0].severity == "error" and (setup[0].line, setup[0].column) == (1, 1)
+    assert run(analyzer, SETUP + LEAD).diagnostics == ()
+
+
+def test_planner_problems_become_unknown_condition_warnings(analyzer) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + "If the ring is shiny, the first arm reaches it."
+    doc = analyzer.analyze(text)
+    out = check(
+        doc,
+        analyzer,
+        problems=[{"sentence": 2, "message": 'does not know what "shiny(ring)" means', "atom": "shiny(ring)"}],
+    )
+    (d,) = out.all_diagnostics
+    assert d.rule == "unknown-condition" and d.severity == "warning"
+    assert text[d.start : d.end] == "shiny" and "shiny(ring)" in d.message
+    # a tuple works too, and an out-of-range index is ignored
+    assert len(check(doc, analyzer, problems=[(2, "unknown"), (99, "x")]).all_diagnostics) == 1
+
+
+def test_a_ten_thousand_word_sentence_is_checked(analyzer) -> None:  # type: ignore[no-untyped-def]
+    long = " ".join(["the gripper grasps the ring and"] * 1667) + " lifts it."
+    doc = run(analyzer, SETUP + "Then, " + long)
+    rules = {d.rule for d in doc.all_diagnostics}
+    assert "long-sentence" in rules
