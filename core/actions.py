@@ -143,9 +143,14 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                 and nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART")
             ):
                 out[t.i] = forms[low]
-        elif t.i == 0 and t.pos_ in ("NOUN", "PROPN", "ADJ") and low in profile.verb_to_action and nxt is not None:
-            if nxt.pos_ in ("DET", "PRON"):
-                out[t.i] = low
+        elif (
+            t.i == 0
+            and t.pos_ in ("NOUN", "PROPN", "ADJ")
+            and low in profile.verb_to_action
+            and nxt is not None
+            and nxt.pos_ in ("DET", "PRON")
+        ):
+            out[t.i] = low  # an imperative read as a noun: "Place the ring ..."
     return out
 
 
@@ -208,10 +213,14 @@ def _is_main(t: Any, profile: DomainProfile) -> bool:
         if d in ("xcomp", "advcl") and head.lemma_.lower() in profile.use_verbs and cur.tag_ in ("VB", "VBZ", "VBP"):
             cur = head
             continue
-        if d == "advcl" and not any(c.dep_ == "mark" for c in cur.children) and cur.tag_ in ("VBZ", "VBP"):
-            if any(c.dep_ in ("nsubj", "nsubjpass") for c in cur.children):
-                cur = head
-                continue
+        if (
+            d == "advcl"
+            and not any(c.dep_ == "mark" for c in cur.children)
+            and cur.tag_ in ("VBZ", "VBP")
+            and any(c.dep_ in ("nsubj", "nsubjpass") for c in cur.children)
+        ):
+            cur = head
+            continue
         if d == "dep" and cur.tag_ in ("VBZ", "VBP"):
             cur = head
             continue

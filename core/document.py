@@ -79,10 +79,13 @@ def sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[S
     for m in _END.finditer(region):
         end = para.start + m.end()
         dot = para.start + m.start()
-        if text[dot] == "." and m.end() - m.start() == 1 and _is_abbreviation(text, pos, dot, abbreviations):
-            # "e.g. The" would still be rare; keep going unless the abbreviation ends the paragraph.
-            if end < para.end:
-                continue
+        if (
+            text[dot] == "."
+            and m.end() - m.start() == 1
+            and end < para.end
+            and _is_abbreviation(text, pos, dot, abbreviations)
+        ):
+            continue  # "e.g. the red one": an abbreviation, unless it ends the paragraph
         s, e = _strip(text, pos, end)
         if e > s:
             out.append(SentenceSpan(first_index + len(out), s, e, para.index, text[s:e]))

@@ -104,6 +104,9 @@ class Action:
             "modal": self.modal,
             "form": self.form,
             "passive": self.passive,
+            "agent_span": self.agent_span.to_json() if self.agent_span else None,
+            "object_span": self.object_span.to_json() if self.object_span else None,
+            "extra": dict(self.extra),
         }
 
 
@@ -198,9 +201,18 @@ class DocumentResult:
 
 
 def document_to_json(doc: DocumentResult) -> dict[str, Any]:
+    """The DOC object of ``automate extract --format json``; lifted templates use the setup's arm ids."""
+    arm_ids = doc.setup.arm_ids
+    sentences = []
+    for s in doc.sentences:
+        js = s.to_json()
+        js["templates_lifted"] = [ltl.unicode(ltl.lift(t, arm_ids)) for t in s.templates]
+        for a, ja in zip(s.actions, js["actions"]):
+            ja["template_lifted"] = ltl.unicode(ltl.lift(a.template, arm_ids))
+        sentences.append(js)
     return {
         "path": doc.path,
         "setup": doc.setup.to_json(),
-        "sentences": [s.to_json() for s in doc.sentences],
+        "sentences": sentences,
         "diagnostics": [d.to_json() for d in doc.diagnostics],
     }

@@ -96,4 +96,4 @@ def _print_text(doc: DocumentResult, lifted: bool = False) -> None:
                 line.append(f"  [{', '.join(a.operators)}]", style="dim")
             con.print(line)
             f = ltl.lift(a.template, doc.setup.arm_ids) if lifted else a.template
-            con.print(Text("        " + ltl.unicode(f), style="magenta"))
+            con.print(Text("        " + ltl.unicode(f), style="magenta"), soft_wrap=True)
