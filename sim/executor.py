@@ -39,7 +39,7 @@ def _load(scn: Any, task: str) -> Any:
     return loaded
 
 
-def _template(doc: Any, sentence: int | None, action: str) -> str | None:
+def _template(doc: Any, sentence: int | None, action: str, agent: str | None = None) -> str | None:
     if doc is None or sentence is None:
         return None
     from core import ltl
@@ -47,8 +47,9 @@ def _template(doc: Any, sentence: int | None, action: str) -> str | None:
     sent = next((s for s in doc.sentences if s.index == sentence), None)
     if sent is None:
         return None
-    matching = [ltl.unicode(a.template) for a in sent.actions if a.action == action]
-    texts = matching or [ltl.unicode(t) for t in sent.templates]
+    matching = [a for a in sent.actions if a.action == action]
+    mine = [a for a in matching if a.agent == agent] or matching
+    texts = [ltl.unicode(a.template) for a in mine] or [ltl.unicode(t) for t in sent.templates]
     return "  ∧  ".join(texts) if texts else None
 
 
@@ -159,7 +160,7 @@ class Executor:
         if self.recorder is not None:
             text = _sentence_text(self.doc, sentence)
             src = f" — sentence {sentence}: {text}" if sentence is not None else ""
-            self.recorder.step(w.time, f"step {index}: {label}{src}", _template(self.doc, sentence, action))
+            self.recorder.step(w.time, f"step {index}: {label}{src}", _template(self.doc, sentence, action, agent))
         start = w.time
         outcome = primitive(w, self.task, action)(agent, args)
         sensed = w.sense()

@@ -130,7 +130,7 @@ def test_cli_bad_input_is_one_line_and_no_traceback(tmp_path: Path) -> None:
 
 
 @pytest.mark.model
-def test_template_program_tissue_run_from_the_shipped_text() -> None:
+def test_template_program_tissue_run_from_the_shipped_text(tmp_path: Path) -> None:
     from core.pipeline import analyze
     from core.textio import read_text
 
@@ -140,12 +140,17 @@ def test_template_program_tissue_run_from_the_shipped_text() -> None:
         "task": "tissue",
         "name": "tissue-test",
         "n": 5,
-        "aps": [[0.0, 0.2], [0.0, 0.8]],
-        "roi": {"x": 0.75, "y": 0.5, "r": 0.12},
+        "aps": [[0.0467, 0.3355], [0.9836, 0.2618], [0.1819, 0.0069], [0.0325, 0.964], [0.6916, 0.926]],
+        "roi": {"x": 0.431, "y": 0.7413, "r": 0.1598},
         "reach": {"first_arm": [c for c in cells if c[0] <= 2], "second_arm": [c for c in cells if c[0] >= 2]},
     }
-    r = simulate(doc, "tissue", scn, program="templates")
+    r = simulate(doc, "tissue", scn, program="templates", rrd=tmp_path / "t.rrd")
     assert r.success, r.reason
+    summary = read_recording(tmp_path / "t.rrd")
+    ltl_texts = summary.texts["/" + PATHS.ltl]
+    assert any(t.startswith("lift(Agent, tissue) U") for t in ltl_texts), ltl_texts
+    assert any("/" + PATHS.scalar("exposure") == e for e in summary.entities)
+    assert "/" + PATHS.flap in summary.entities
     assert r.exposure is not None and r.exposure >= 0.7
     assert [s.action for s in r.trace][:3] == ["select", "reach", "grasp"]
     assert all(s.sentence is not None for s in r.trace)
