@@ -96,7 +96,7 @@ def vocabulary(task: str) -> DomainVocabulary:
     """The actions and condition atoms the domain file gives a meaning to (its knows/defines facts)."""
     ctl = clingo.Control(["--warn=none"])
     text = domain_path(task).read_text(encoding="utf-8")
-    base = text.split("#program step(t).")[0]
+    base = text.split("#program decide(t).")[0]
     ctl.add("base", [], base)
     ctl.ground([("base", [])])
     knows: set[tuple[str, str]] = set()
@@ -266,7 +266,7 @@ class _Builder:
                 cond = _conj(cond, ltl.Not(ft.until))
             k = ft.index
             if cond is None:
-                step.append(f"want({k},t).")
+                base.append(f"plain({k}).")
                 continue
             lifted = _has_var(cond) and ft.agent is None
             aux = _Aux(k, ft.agent, lifted)
@@ -393,9 +393,10 @@ def compile_templates(
     lines = ["#program base."]
     for ft in b.flow:
         lines.append(comments[ft.index])
-        lines.extend(r for r in base if r.startswith(f"tpl({ft.index},") or r == f"until({ft.index}).")
-    lines.extend(r for r in base if not r.startswith(("tpl(", "until(")))
-    lines.append("#program step(t).")
+        own = (f"tpl({ft.index},", f"until({ft.index}).", f"plain({ft.index}).", f"agent_guard({ft.index}).")
+        lines.extend(r for r in base if r.startswith(own))
+    lines.extend(r for r in base if not r.startswith(("tpl(", "until(", "plain(", "agent_guard(")))
+    lines.append("#program decide(t).")
     lines.extend(step)
     return CompiledProgram(task, tuple(b.flow), b.loop, tuple(base + step), tuple(b.problems), "\n".join(lines) + "\n")
 
@@ -406,3 +407,58 @@ def program_text(task: str, program: str) -> str:
     if program == "expert":
         return (HERE / f"expert_{task}.lp").read_text(encoding="utf-8")
     return (HERE / "flow.lp").read_text(encoding="utf-8") + "\n" + domain_path(task).read_text(encoding="utf-8")
+
+
+_STATEMENT_END = re.compile(r"\.[ \t]*(?:%.*)?$")
+_HEAD_COND = re.compile(r"^(cond|cond_all)\((\w+)(?:\(([^()]*)\))?,t\)")
+_HEAD_POSS = re.compile(r"^poss\((\w+),\w+,(\w+),t\)")
+_BODY_DO = re.compile(r":-\s*do\((\w+),\w+,(\w+),t\)")
+
+
+def _statements(text: str) -> list[str]:
+    """Split ASP text into statements (a statement ends with a full stop at the end of a line)."""
+    out: list[str] = []
+    cur: list[str] = []
+    for line in text.splitlines():
+        cur.append(line)
+        code = line.split("%", 1)[0].rstrip()
+        if code.startswith("#") or (code and _STATEMENT_END.search(code) and not code.endswith("..")) or not code and not any(x.split("%", 1)[0].strip() for x in cur):
+            out.append("\n".join(cur))
+            cur = []
+    if cur:
+        out.append("\n".join(cur))
+    return out
+
+
+def _sig(name: str, args: str | None) -> str:
+    if args is None:
+        return name
+    parts = [a.strip() for a in args.split(",")]
+    return f"{name}({','.join('arm' if a[:1].isupper() or a == '_' else a for a in parts)})"
+
+
+def focused_program(task: str, compiled: CompiledProgram) -> str:
+    """Flow + domain knowledge restricted to what the text uses: the meaning of the condition
+    atoms and the actions its templates mention (the rest of the domain is never needed)."""
+    conds: set[str] = set()
+    acts = {(ft.action, ft.word) for ft in compiled.flow}
+    for f in [*(ft.guard for ft in compiled.flow), *(ft.until for ft in compiled.flow)]:
+        if f is not None:
+            conds.update(_signature(a, frozenset(KNOWN_ARMS)) for a in ltl.atoms(f))
+    if compiled.loop is not None and compiled.loop.condition is not None:
+        conds.update(_signature(a, frozenset(KNOWN_ARMS)) for a in ltl.atoms(compiled.loop.condition))
+    action_names = {a for a, _ in acts}
+    kept: list[str] = []
+    for st in _statements(program_text(task, "templates")):
+        code = "\n".join(line.split("%", 1)[0] for line in st.splitlines()).strip()
+        m = _HEAD_COND.match(code)
+        if m and _sig(m.group(2), m.group(3)) not in conds:
+            continue
+        m = _HEAD_POSS.match(code)
+        if m and (m.group(1), m.group(2)) not in acts:
+            continue
+        m = _BODY_DO.search(code)
+        if m and code.startswith("occ(") and m.group(1) not in action_names:
+            continue
+        kept.append(st)
+    return "\n".join(kept) + "\n"

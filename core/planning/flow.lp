@@ -4,6 +4,7 @@
 %   tpl(K, Sentence, Action, Agent, Word)   Agent is an arm, or `any` when the text leaves it open
 %   until(K)                                "... until C": the action repeats while C does not hold
 %   agent_guard(K)                          the condition names the (lifted) agent
+%   plain(K)                                no condition: the template always asks for its action
 %   ntpl(M)   loop                          M templates; `loop` when the text repeats the procedure
 % and into rules for want(K,t) (the text asks for template K's action in state t: its condition
 % holds), ok(K,A,t) for conditions that name the agent, and loop_cond(t).
@@ -16,8 +17,11 @@
 % A wanted action that no agent can do blocks the flow: the plan then fails, and the explanation
 % names the sentence. Time: state t is after step t; the action of step t is decided on state t-1.
 %
-% The flow is deterministic and stratified (want/ok depend on the state only, never on the
-% position), so the grounder computes the whole plan; the solver only confirms it.
+% Each time step is grounded in three parts, each its own ground call: step(t) (the action of
+% step t and what it undoes), state(t) (effects and inertia), decide(t) (what the text asks for
+% next). Every part only reads atoms of earlier calls negatively, and want/ok depend on the state,
+% never on the flow position, so each call is stratified: the grounder computes the whole plan
+% as facts and the solver only confirms it.
 
 #program base.
 pos(0,0).
@@ -32,9 +36,12 @@ fired(K,t) :- fire(K,_,t).
 acted(t) :- fired(_,t).
 do(N,A,O,t) :- fire(K,A,t), tpl(K,_,N,_,O).
 sent(t,S) :- fire(K,_,t), tpl(K,S,_,_,_), S != none.
+
+#program state(t).
 lastag(A,t) :- fire(_,A,t).
 lastag(A,t) :- lastag(A,t-1), not acted(t).
 
+#program decide(t).
 % -- where the flow is after step t
 pos(K+1,t) :- fired(K,t), not until(K).
 pos(K,t)   :- fired(K,t), until(K).
@@ -44,19 +51,23 @@ at(K,t)    :- pos(K,t), want(K,t).
 ended(t)   :- pos(M,t), ntpl(M), loop_cond(t).
 ended(t)   :- pos(M,t), ntpl(M), not loop.
 
-% -- who can do a template's action in state t
-ok(K,A,t) :- tpl(K,_,N,any,O), poss(N,A,O,t), not agent_guard(K).
-ok(K,A,t) :- tpl(K,_,N,A,O), A != any, poss(N,A,O,t), not agent_guard(K).
+% -- who can do a template's action in state t (ok/3 for conditions that name the agent comes
+%    from the compiler and never depends on the flow position)
 want(K,t) :- ok(K,_,t), agent_guard(K).
-able(K,t) :- ok(K,_,t).
+want(K,t) :- plain(K).
+can(K,A,t) :- at(K,t), ok(K,A,t).
+can(K,A,t) :- at(K,t), tpl(K,_,N,any,O), poss(N,A,O,t), not agent_guard(K).
+can(K,A,t) :- at(K,t), tpl(K,_,N,A,O), A != any, poss(N,A,O,t), not agent_guard(K).
+able(K,t) :- can(K,_,t).
 blocked(K,t) :- at(K,t), not able(K,t).
-pref(K,t) :- ok(K,A,t), lastag(A,t).
-earlier(K,A,t) :- ok(K,A,t), ok(K,B,t), agent_rank(A,I), agent_rank(B,J), J < I.
-pick(K,A,t) :- at(K,t), ok(K,A,t), lastag(A,t).
-pick(K,A,t) :- at(K,t), ok(K,A,t), not pref(K,t), not earlier(K,A,t).
+pref(K,t) :- can(K,A,t), lastag(A,t).
+earlier(K,A,t) :- can(K,A,t), can(K,B,t), agent_rank(A,I), agent_rank(B,J), J < I.
+pick(K,A,t) :- can(K,A,t), lastag(A,t).
+pick(K,A,t) :- can(K,A,t), not pref(K,t), not earlier(K,A,t).
 
-live(t) :- at(K,t), able(K,t).
+live(t) :- able(_,t).
 done(t) :- ended(t), goal(t).
+done(0) :- goal(0).   % nothing to do when the goal already holds
 
 #program check(t).
 #external query(t).

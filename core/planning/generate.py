@@ -41,7 +41,11 @@ def holding_arm(reach: tuple[str, ...]) -> str:
 
 
 def needs_transfer(scn: PegScenario) -> bool:
-    return any(holding_arm(r.reach) not in (scn.peg(r.color).reach if scn.peg(r.color) else ()) for r in scn.rings)
+    def peg_reach(colour: str) -> tuple[str, ...]:
+        p = scn.peg(colour)
+        return p.reach if p is not None else ()
+
+    return any(holding_arm(r.reach) not in peg_reach(r.color) for r in scn.rings)
 
 
 def needs_extract(scn: PegScenario) -> bool:

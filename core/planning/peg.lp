@@ -8,7 +8,8 @@
 %
 % This file says what each action needs and does, and what the words and condition atoms of a
 % procedure mean in a state. It does not say in which order to act: that is the text's job.
-% Actions of step t are decided on state t-1 and change it into state t (inertia otherwise).
+% Actions of step t are decided on state t-1 (decide) and change it into state t (step: what
+% the action ends, state: effects and inertia).
 
 #program base.
 holds(F,0) :- init(F).
@@ -22,7 +23,7 @@ defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(rea
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
 defines_all(on(ring,peg)). defines_all(placed(ring)).
 
-#program step(t).
+#program decide(t).
 % -- what the words denote in state t
 denotes(ring,R,t) :- holds(current(R),t).
 denotes(peg,P,t)  :- holds(current(R),t), target(R,P).
@@ -68,6 +69,7 @@ poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 poss(move,A,home,t)     :- arm(A), not busy(A,t), not holds(at(A,home),t).
 
+#program step(t).
 % -- the concrete action of step t (entities resolved on state t-1)
 occ(identify(C,R),t) :- do(identify,C,ring,t), next_ring(R,t-1).
 occ(reach(A,X),t)      :- do(reach,A,O,t), denotes(O,X,t-1), O != gripper.
@@ -79,26 +81,29 @@ occ(open(A,gripper),t) :- do(open,A,gripper,t).
 occ(open(A,gripper),t) :- do(release,A,ring,t).
 occ(move(A,home),t)    :- do(move,A,home,t).
 
-% -- effects
-holds(current(R),t) :- occ(identify(_,R),t).
+% -- what the action of step t ends
 ab(current(Q),t)    :- occ(identify(_,R),t), holds(current(Q),t-1), Q != R.
-holds(at(A,X),t)    :- occ(reach(A,X),t).
-holds(at(A,home),t) :- occ(move(A,home),t).
 moved(A,t) :- occ(reach(A,_),t).
 moved(A,t) :- occ(move(A,_),t).
 moved(B,t) :- occ(transfer(_,_,B),t).
 ab(at(A,Y),t) :- moved(A,t), holds(at(A,Y),t-1).
-holds(hold(A,R),t)  :- occ(grasp(A,R),t).
-holds(closed(A),t)  :- occ(grasp(A,_),t).
 ab(board(R),t)      :- occ(grasp(_,R),t).
 ab(on(R,P),t)       :- occ(extract(_,R),t), holds(on(R,P),t-1).
+ab(hold(A,R),t)     :- occ(transfer(A,R,_),t).
+ab(closed(A),t)     :- occ(transfer(A,_,_),t).
+ab(closed(A),t)     :- occ(open(A,_),t).
+ab(hold(A,R),t)     :- occ(open(A,_),t), holds(hold(A,R),t-1).
+
+#program state(t).
+% -- effects and inertia
+holds(current(R),t) :- occ(identify(_,R),t).
+holds(at(A,X),t)    :- occ(reach(A,X),t).
+holds(at(A,home),t) :- occ(move(A,home),t).
+holds(hold(A,R),t)  :- occ(grasp(A,R),t).
+holds(closed(A),t)  :- occ(grasp(A,_),t).
 holds(hold(B,R),t)  :- occ(transfer(_,R,B),t).
 holds(closed(B),t)  :- occ(transfer(_,_,B),t).
 holds(at(B,R),t)    :- occ(transfer(_,R,B),t).
-ab(hold(A,R),t)     :- occ(transfer(A,R,_),t).
-ab(closed(A),t)     :- occ(transfer(A,_,_),t).
 holds(on(R,P),t)    :- occ(place(_,R,P),t).
-ab(closed(A),t)     :- occ(open(A,_),t).
-ab(hold(A,R),t)     :- occ(open(A,_),t), holds(hold(A,R),t-1).
 holds(board(R),t)   :- occ(open(A,_),t), holds(hold(A,R),t-1), not holds(on(R,_),t-1), not occ(place(A,R,_),t).
 holds(F,t) :- holds(F,t-1), not ab(F,t).

@@ -17,7 +17,7 @@ import clingo
 
 from core import ltl
 from core.planning import solver
-from core.planning.compiler import CompiledProgram, Problem, compile_templates, program_text
+from core.planning.compiler import CompiledProgram, Problem, compile_templates, focused_program, program_text
 from core.planning.facts import PlanStep, scenario_facts, steps_from_symbols
 from core.planning.scenario import PegScenario, Scenario, TissueScenario
 from core.types import DocumentResult
@@ -92,7 +92,7 @@ def plan(
             msg = "; ".join(_where(p) + p.message for p in compiled.problems)
             stats = {"ground_s": 0.0, "solve_s": 0.0, "horizon": 0, "compile_s": time.perf_counter() - start}
             return PlanResult("unsatisfiable", (), stats, msg, compiled.problems, program, task)
-        text = program_text(task, "templates") + "\n" + compiled.asp
+        text = focused_program(task, compiled) + "\n" + compiled.asp
     else:
         text = program_text(task, "expert")
     bound = max_horizon(scn, program)
@@ -103,6 +103,7 @@ def plan(
         max(0.0, timeout - (time.perf_counter() - start)),
         liveness_every=5 if program == "templates" else 0,
         keep_control=program == "templates",
+        parts=("step", "state", "decide") if program == "templates" else ("step",),
     )
     stats = {
         "ground_s": round(out.ground_s, 6),

@@ -1,7 +1,7 @@
 """Incremental solving with Clingo under a wall-clock budget.
 
-Python only grounds, assigns externals and solves: ``base`` once, then ``step(t)`` and
-``check(t)`` for t = 0, 1, 2, ... with ``query(t)`` true at the current horizon only, until a model
+Python only grounds, assigns externals and solves: ``base`` once, then the parts of step t
+(``step(t)``, or ``step/state/decide(t)`` for the template program) and ``check(t)`` for t = 0, 1, 2, ... with ``query(t)`` true at the current horizon only, until a model
 exists, the horizon bound is reached, or time runs out. Solving is asynchronous so that the
 budget holds inside one hard search, a watchdog thread calls ``Control.interrupt`` at the
 deadline (synchronous solve calls cost far less than ``solve(async_=True)`` + ``wait`` for the
@@ -78,9 +78,12 @@ def solve_incremental(
     keep_control: bool = False,
     on_step: Callable[[int], None] | None = None,
     options: Sequence[str] = (),
+    parts: Sequence[str] = ("step",),
 ) -> SolveOutcome:
-    """Solve ``program`` + ``facts`` incrementally. ``liveness_every`` > 0 probes every k horizons
-    whether ``live(t)`` can still hold (template program), and stops early when it cannot."""
+    """Solve ``program`` + ``facts`` incrementally. ``parts`` are the program parts of one time step,
+    each grounded in its own call (in order; ``check(t)`` goes with the last). ``liveness_every``
+    > 0 probes every k horizons whether ``live(t)`` can still hold (template program), and stops
+    early when it cannot."""
     deadline = time.perf_counter() + timeout
     ctl = clingo.Control(["--warn=none", *options])
     ctl.add("base", [], facts)
@@ -115,7 +118,9 @@ def solve_incremental(
         if on_step is not None:
             on_step(t)
         t0 = time.perf_counter()
-        ctl.ground([("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])])
+        for part in parts[:-1]:
+            ctl.ground([(part, [clingo.Number(t)])])
+        ctl.ground([(parts[-1], [clingo.Number(t)]), ("check", [clingo.Number(t)])])
         out.ground_s += time.perf_counter() - t0
         if t > 0:
             ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))

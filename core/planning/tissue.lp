@@ -21,7 +21,7 @@ defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)
 defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
 defines_all(visible(roi)).
 
-#program step(t).
+#program decide(t).
 % -- the camera's choice: the first untried point in rank order
 untried(P,t) :- rank(P,_), not holds(tried(P),t).
 lower(K+1,t) :- untried(P,t), rank(P,K).
@@ -58,11 +58,12 @@ poss(identify,C,point,t) :- camera(C), best(_,t).
 poss(locate,C,roi,t)     :- camera(C).
 poss(reach,A,point,t)    :- arm(A), denotes(point,P,t), preach(P,A), not busy(A,t).
 poss(grasp,A,tissue,t)   :- arm(A), denotes(point,P,t), holds(at(A,P),t), not grasped(t).
-poss(grasp,A,point,t)    :- poss(grasp,A,tissue,t).
+poss(grasp,A,point,t)    :- arm(A), denotes(point,P,t), holds(at(A,P),t), not grasped(t).
 poss(lift,A,tissue,t)    :- busy(A,t), level(H,t), maxh(M), H < M, not force_reached(t).
 poss(move,A,tissue,t)    :- busy(A,t), level(H,t), H > 0, not holds(moved,t).
 poss(release,A,tissue,t) :- busy(A,t).
 
+#program step(t).
 % -- the concrete action of step t
 occ(select(C,P),t)  :- do(select,C,point,t), best(P,t-1).
 occ(select(C,P),t)  :- do(identify,C,point,t), best(P,t-1).
@@ -73,17 +74,20 @@ occ(lift(A,tissue),t) :- do(lift,A,tissue,t).
 occ(move(A,tissue),t) :- do(move,A,tissue,t).
 occ(release(A,tissue),t) :- do(release,A,tissue,t).
 
-% -- effects
-holds(sel(P),t)     :- occ(select(_,P),t).
+% -- what the action of step t ends
 ab(sel(Q),t)        :- occ(select(_,P),t), holds(sel(Q),t-1), Q != P.
-holds(at(A,P),t)    :- occ(reach(A,P),t).
 ab(at(A,Q),t)       :- occ(reach(A,P),t), holds(at(A,Q),t-1), Q != P.
-holds(grasp(A,P),t) :- occ(grasp(A,P),t).
-holds(height(H+1),t) :- occ(lift(_,_),t), level(H,t-1).
 ab(height(H),t)     :- occ(lift(_,_),t), holds(height(H),t-1).
-holds(moved,t)      :- occ(move(_,_),t).
-holds(tried(P),t)   :- occ(release(A,_),t), holds(grasp(A,P),t-1).
 ab(grasp(A,P),t)    :- occ(release(A,_),t), holds(grasp(A,P),t-1).
 ab(height(H),t)     :- occ(release(_,_),t), holds(height(H),t-1).
 ab(moved,t)         :- occ(release(_,_),t).
+
+#program state(t).
+% -- effects and inertia
+holds(sel(P),t)     :- occ(select(_,P),t).
+holds(at(A,P),t)    :- occ(reach(A,P),t).
+holds(grasp(A,P),t) :- occ(grasp(A,P),t).
+holds(height(H+1),t) :- occ(lift(_,_),t), level(H,t-1).
+holds(moved,t)      :- occ(move(_,_),t).
+holds(tried(P),t)   :- occ(release(A,_),t), holds(grasp(A,P),t-1).
 holds(F,t) :- holds(F,t-1), not ab(F,t).

@@ -1,0 +1,148 @@
+"""Planning end to end on hand-built templates (no language model): both programs find plans that
+the validator accepts, unsatisfiable texts say which sentence blocks them, the time limit holds,
+and re-planning from a sensed state works."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+
+from core.ltl import Atom, Implies, Next, Not, Or, Until, Var
+from core.planning import compile_templates, load_scenario, plan, validate_plan, with_state
+from core.planning import tissue_model as tm
+
+ROOT = Path(__file__).resolve().parents[1]
+A = Var("Agent")
+
+PEG = [
+    (4, Atom("identify", ("third_arm", "ring"))),
+    (5, Implies(Atom("close_to", ("ring", "first_arm")), Atom("reach", ("first_arm", "ring")))),
+    (5, Implies(Not(Atom("close_to", ("ring", "first_arm"))), Atom("reach", ("second_arm", "ring")))),
+    (6, Next(Atom("grasp", (A, "ring")))),
+    (7, Implies(Atom("on", ("ring", "peg")), Atom("extract", (A, "ring")))),
+    (8, Implies(Not(Atom("close_to", ("peg", A))), Atom("transfer", (A, "ring")))),
+    (9, Next(Atom("reach", (A, "peg")))),
+    (10, Next(Atom("place", (A, "ring")))),
+    (11, Next(Atom("open", (A, "gripper")))),
+    (11, Next(Atom("move", (A, "home")))),
+    (12, Until(Atom("repeat", ("procedure",)), Atom("on", ("ring", "peg")))),
+]
+TISSUE = [
+    (5, Atom("select", ("third_arm", "point"))),
+    (6, Implies(Atom("close_to", ("point", "first_arm")), Atom("reach", ("first_arm", "point")))),
+    (6, Implies(Not(Atom("close_to", ("point", "first_arm"))), Atom("reach", ("second_arm", "point")))),
+    (7, Next(Atom("grasp", (A, "tissue")))),
+    (
+        8,
+        Until(
+            Atom("lift", (A, "tissue")),
+            Or((Atom("reached", ("max_height",)), Atom("reached", ("max_force",)), Atom("visible", ("roi",)))),
+        ),
+    ),
+    (9, Implies(Not(Atom("visible", ("roi",))), Atom("move", (A, "tissue")))),
+    (10, Implies(Not(Atom("visible", ("roi",))), Atom("release", (A, "tissue")))),
+    (10, Implies(Not(Atom("visible", ("roi",))), Atom("select", ("third_arm", "point")))),
+    (11, Until(Atom("repeat", ("procedure",)), Atom("visible", ("roi",)))),
+]
+
+
+def peg(name: str):
+    return load_scenario(ROOT / "scenarios" / "peg" / f"{name}.json")
+
+
+@pytest.mark.parametrize("name", ["peg-000", "peg-001", "peg-004", "peg-010"])
+@pytest.mark.parametrize("program", ["templates", "expert"])
+def test_peg_plans_validate(name: str, program: str) -> None:
+    scn = peg(name)
+    res = plan(compile_templates(PEG, "peg"), "peg", scn, program=program, timeout=60)
+    assert res.status == "found", res.explanation
+    v = validate_plan(scn, res.plan)
+    assert v.ok, v.reason
+    assert res.stats["horizon"] == len(res.plan)
+    sentences = {s.sentence for s in res.plan}
+    assert sentences <= set(range(4, 12)) if program == "templates" else sentences == {None}
+
+
+def test_template_plan_follows_the_text() -> None:
+    scn = peg("peg-003")
+    res = plan(compile_templates(PEG, "peg"), "peg", scn)
+    assert [s.action for s in res.plan][:3] == ["identify", "reach", "grasp"]
+    assert [s.action for s in res.plan][-2:] == ["open", "move"]
+    assert res.plan[0].sentence == 4 and res.plan[-1].sentence == 11
+
+
+@pytest.mark.parametrize("program", ["templates", "expert"])
+def test_tissue_plans_validate(program: str) -> None:
+    for f in sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[:3]:
+        scn = load_scenario(f)
+        res = plan(compile_templates(TISSUE, "tissue"), "tissue", scn, program=program, timeout=60)
+        assert res.status == "found", res.explanation
+        assert validate_plan(scn, res.plan).ok
+
+
+def test_tissue_replans_from_a_sensed_state() -> None:
+    scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
+    compiled = compile_templates(TISSUE, "tissue")
+    first = plan(compiled, "tissue", scn)
+    point = first.plan[0].args[0]
+    i, j = (int(v) for v in point[2:-1].split(","))
+    later = with_state(scn, {"tried": [[i, j]], "visible": False})
+    again = plan(compiled, "tissue", later)
+    if tm.solvable(later):
+        assert again.status == "found"
+        assert again.plan[0].args[0] != point
+        assert validate_plan(later, again.plan).ok
+    else:
+        assert again.status == "unsatisfiable"
+    seen = with_state(scn, {"tried": [], "visible": True})
+    assert plan(compiled, "tissue", seen).plan == ()
+
+
+def test_missing_transfer_sentence_blocks_with_explanation() -> None:
+    no_transfer = [p for p in PEG if p[0] != 8]
+    scn = peg("peg-003")  # its ring must be handed over
+    res = plan(compile_templates(no_transfer, "peg"), "peg", scn, timeout=30)
+    assert res.status == "unsatisfiable"
+    assert "sentence 10" in res.explanation  # reach(Agent, peg): index 9 -> "sentence 10"
+    assert "cannot reach peg" in res.explanation
+
+
+def test_loop_that_stops_early_is_explained() -> None:
+    early = [p for p in PEG if p[0] != 12] + [(12, Until(Atom("repeat", ("procedure",)), Atom("on", ("ring", "peg"))))]
+    early[-1] = (12, Until(Atom("repeat", ("procedure",)), Atom("held", ("ring",))))
+    scn = peg("peg-000")
+    res = plan(compile_templates(early, "peg"), "peg", scn, timeout=30)
+    assert res.status == "unsatisfiable"
+    assert res.explanation
+
+
+def test_unknown_atom_refuses_to_plan() -> None:
+    bad = PEG + [(13, Implies(Atom("shiny", ("ring",)), Atom("grasp", (A, "ring"))))]
+    res = plan(compile_templates(bad, "peg"), "peg", peg("peg-000"))
+    assert res.status == "unsatisfiable"
+    assert "does not know what `shiny(ring)` means" in res.explanation
+    assert res.problems[0].sentence == 13
+
+
+def test_timeout_is_honoured() -> None:
+    scn = peg(next(f"peg-{k:03d}" for k in range(100) if len(peg(f"peg-{k:03d}").rings) == 4))
+    t = time.perf_counter()
+    res = plan(None, "peg", scn, program="expert", timeout=0.2)
+    elapsed = time.perf_counter() - t
+    assert res.status == "timeout"
+    assert elapsed < 1.5
+    assert "time limit" in res.explanation
+
+
+@pytest.mark.model
+def test_real_text_plans_a_four_ring_scenario() -> None:
+    from core.pipeline import analyze
+
+    text = (ROOT / "texts" / "peg_transfer_robot.txt").read_text(encoding="utf-8")
+    doc = analyze(text)
+    scn = peg(next(f"peg-{k:03d}" for k in range(100) if len(peg(f"peg-{k:03d}").rings) == 4))
+    res = plan(doc, "peg", scn)
+    assert res.status == "found" and validate_plan(scn, res.plan).ok
+    assert all(s.sentence is not None for s in res.plan)
