@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -37,6 +38,15 @@ async def settle(app: AutomateEditApp, pilot: Pilot[int], timeout_s: float = 60.
             await pilot.pause()
             return
     raise AssertionError(f"analysis never caught up: state {app.status.state!r}")
+
+
+async def until(pilot: Pilot[int], predicate: Callable[[], bool], timeout_s: float = 20.0) -> None:
+    waited = 0.0
+    while not predicate():
+        assert waited < timeout_s, "timed out"
+        await pilot.pause(0.05)
+        waited += 0.05
+    await pilot.pause()
 
 
 def copy_text(tmp_path: Path, name: str = "peg_transfer_robot.txt") -> Path:
@@ -187,12 +197,12 @@ async def test_change_on_disk_is_detected_and_reloaded(tmp_path: Path) -> None:
     path = copy_text(tmp_path)
     app = make_app(path)
     async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot)
         path.write_text("The robot has one arm.\n", encoding="utf-8")
         app.check_disk()
-        await pilot.pause()
-        assert isinstance(app.screen, ConfirmScreen)
+        await until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
         await pilot.click("#answer-reload")
-        await pilot.pause()
+        await until(pilot, lambda: not isinstance(app.screen, ConfirmScreen))
         assert app.editor.text == "The robot has one arm.\n"
         assert not app.status.modified
 

@@ -26,7 +26,7 @@ class DiagnosticsPanel(DataTable[Text | str]):
 
     def on_mount(self) -> None:
         self.add_column("where", key="where", width=7)
-        self.add_column("severity", key="severity", width=7)
+        self.add_column("severity", key="severity", width=8)
         self.add_column("rule", key="rule", width=19)
         self.add_column("message", key="message")
         self.border_title = "Diagnostics"
