@@ -53,6 +53,13 @@ def _template(doc: Any, sentence: int | None, action: str, agent: str | None = N
     return "  ∧  ".join(texts) if texts else None
 
 
+def _sentence_of(doc: Any, action: str) -> int | None:
+    """The first sentence of the text whose actions include ``action`` (None without a text)."""
+    if doc is None:
+        return None
+    return next((s.index for s in doc.sentences for a in s.actions if a.action == action), None)
+
+
 def _sentence_text(doc: Any, sentence: int | None) -> str:
     if doc is None or sentence is None:
         return ""
@@ -131,10 +138,39 @@ class Executor:
             if not replan and not steps:
                 raise SimError(self._not_reached("the planner returned an empty plan"))
             self.replans += 1
-            sensed = self._sensed_scenario()
-            if self.recorder is not None:
-                self.recorder.text(self.recorder.paths.sensing, f"re-plan {self.replans} from {sensed.get('state')}")
+            steps = self._replan()
+
+    def _holding(self) -> str | None:
+        held = getattr(self.world, "held", None)
+        return None if held is None else str(held[0])
+
+    def _replan(self) -> tuple[Any, ...]:
+        sensed = self._sensed_scenario()
+        if self.recorder is not None:
+            self.recorder.text(self.recorder.paths.sensing, f"re-plan {self.replans} from {sensed.get('state')}")
+        arm = self._holding()
+        try:
             steps = self._plan(_load(sensed, self.task))
+        except SimError:
+            if arm is None:
+                raise
+            steps = ()
+        if steps or arm is None:
+            return steps
+        # No plan goes on from the held flap: take the text's otherwise-branch as the planner's
+        # protocol asks ("if the ROI is still not visible, the gripper releases the tissue"), then
+        # plan again from what is sensed, with the point among the tried ones.
+        from core.planning import PlanStep
+
+        self._execute(
+            PlanStep(0, "release", arm, ("tissue",), _sentence_of(self.doc, "release")), note="ROI still not visible"
+        )
+        if self._done():
+            return ()
+        sensed = self._sensed_scenario()
+        if self.recorder is not None:
+            self.recorder.text(self.recorder.paths.sensing, f"re-plan {self.replans} from {sensed.get('state')}")
+        return self._plan(_load(sensed, self.task))
 
     def _sensed_scenario(self) -> dict[str, Any]:
         base = self.scenario.to_json()
