@@ -146,3 +146,30 @@ def test_real_text_plans_a_four_ring_scenario() -> None:
     res = plan(doc, "peg", scn)
     assert res.status == "found" and validate_plan(scn, res.plan).ok
     assert all(s.sentence is not None for s in res.plan)
+
+
+@pytest.mark.parametrize("program", ["templates", "expert"])
+def test_replan_while_holding_the_flap_continues_the_procedure(program: str) -> None:
+    scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
+    compiled = compile_templates(TISSUE, "tissue")
+    reach = plan(compiled, "tissue", scn).plan[1]
+    i, j = (int(v) for v in reach.args[0][2:-1].split(","))
+    # sensed: lifted to the top, ROI still hidden (the model had predicted it visible)
+    state = {"tried": [], "visible": False, "grasp": {"arm": reach.agent, "point": [i, j], "height": 3, "moved": False}}
+    later = with_state(scn, state)
+    res = plan(compiled, "tissue", later, program=program)
+    assert res.status == "found" and res.plan, res.explanation
+    assert res.plan[0].action == "move"  # not a new select: the flow resumes after the lift
+    assert validate_plan(later, res.plan).ok
+
+
+def test_replan_with_a_held_ring_resumes_after_the_grasp() -> None:
+    scn = peg("peg-003")
+    state = {
+        "rings": [{"color": "red", "at": "held", "reach": ["first_arm"], "held_by": "second_arm"}],
+        "arms": {"second_arm": {"at": "ring_red", "gripper": "closed"}},
+    }
+    later = with_state(scn, state)
+    res = plan(compile_templates(PEG, "peg"), "peg", later)
+    assert [s.action for s in res.plan][:2] == ["transfer", "reach"]
+    assert validate_plan(later, res.plan).ok

@@ -422,7 +422,12 @@ def _statements(text: str) -> list[str]:
     for line in text.splitlines():
         cur.append(line)
         code = line.split("%", 1)[0].rstrip()
-        if code.startswith("#") or (code and _STATEMENT_END.search(code) and not code.endswith("..")) or not code and not any(x.split("%", 1)[0].strip() for x in cur):
+        if (
+            code.startswith("#")
+            or (code and _STATEMENT_END.search(code) and not code.endswith(".."))
+            or not code
+            and not any(x.split("%", 1)[0].strip() for x in cur)
+        ):
             out.append("\n".join(cur))
             cur = []
     if cur:

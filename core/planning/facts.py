@@ -75,7 +75,7 @@ def peg_facts(scn: PegScenario) -> str:
         elif r.at != "held":
             out.append(f"init(on({r.id},{r.at})).")
         if r.held_by is not None:
-            out.append(f"init(hold({r.held_by},{r.id})).")
+            out.append(f"init(hold({r.held_by},{r.id})). init(current({r.id})).")
     for arm, st in scn.arms:
         out.append(f"init(at({arm},{st.at})).")
         if st.gripper == "closed":
@@ -95,7 +95,7 @@ def tissue_facts(scn: TissueScenario) -> str:
         if f is not None:
             out.append(f"force({p},{f}).")
         for moved in (False, True):
-            v = tm.vis_level(scn, c, moved)
+            v = tm.sensed_vis_level(scn, c, moved)
             if v is not None:
                 out.append(f"vis({p},{v},{int(moved)}).")
     out.extend(f"init(tried({point_arg(c)}))." for c in sorted(scn.tried))

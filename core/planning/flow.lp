@@ -24,7 +24,6 @@
 % as facts and the solver only confirms it.
 
 #program base.
-pos(0,0).
 agent(A) :- arm(A).
 agent(A) :- camera(A).
 agent_rank(first_arm,1). agent_rank(second_arm,2). agent_rank(third_arm,3).
@@ -42,6 +41,17 @@ lastag(A,t) :- fire(_,A,t).
 lastag(A,t) :- lastag(A,t-1), not acted(t).
 
 #program decide(t).
+% -- where the flow starts: at the first template, or, in a sensed state where some actions of the
+%    text are already done (achieved/3 from the domain: the flap is held, the ring is grasped),
+%    right after the last of them in text order
+started(K,t) :- t = 0, achieved(N,O,t), tpl(K,_,N,_,O).
+passed(K,t) :- started(K,t), started(K2,t), K2 > K.
+resume(K,t) :- started(K,t), not passed(K,t).
+resumed(t) :- resume(_,t).
+pos(0,t)   :- t = 0, not resumed(t).
+pos(K+1,t) :- resume(K,t), not until(K).
+pos(K,t)   :- resume(K,t), until(K).
+
 % -- where the flow is after step t
 pos(K+1,t) :- fired(K,t), not until(K).
 pos(K,t)   :- fired(K,t), until(K).

@@ -56,6 +56,13 @@ cond(open(gripper),t)    :- arm(A), not holds(closed(A),t).
 cond_all(on(ring,peg),t) :- goal(t).
 cond_all(placed(ring),t) :- goal(t).
 
+% -- actions already done in a sensed state (where a re-planned flow resumes)
+achieved(grasp,ring,t)   :- denotes(ring,R,t), held(R,t).
+achieved(extract,ring,t) :- denotes(ring,R,t), held(R,t), not holds(on(R,_),t).
+achieved(reach,peg,t)    :- denotes(ring,R,t), denotes(peg,P,t), holds(hold(A,R),t), holds(at(A,P),t).
+achieved(place,ring,t)   :- denotes(ring,R,t), held(R,t), placed_held(R,t).
+placed_held(R,t) :- holds(on(R,P),t), target(R,P).
+
 % -- what an action named in the text needs, in state t (the agent is lifted: any arm that can)
 poss(identify,C,ring,t) :- camera(C), next_ring(_,t).
 poss(reach,A,ring,t)    :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).

@@ -52,6 +52,11 @@ cond(held(tissue,A),t)     :- busy(A,t).
 cond(reached(point),t)     :- denotes(point,P,t), holds(at(_,P),t).
 cond_all(visible(roi),t)   :- visible(t).
 
+% -- actions already done in a sensed state (where a re-planned flow resumes)
+achieved(grasp,tissue,t) :- grasped(t).
+achieved(lift,tissue,t)  :- grasped(t), level(H,t), H > 0.
+achieved(move,tissue,t)  :- grasped(t), holds(moved,t).
+
 % -- what an action named in the text needs, in state t
 poss(select,C,point,t)   :- camera(C), best(_,t).
 poss(identify,C,point,t) :- camera(C), best(_,t).

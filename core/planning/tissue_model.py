@@ -61,6 +61,25 @@ def vis_level(scn: TissueScenario, c: Cell, moved: bool) -> int | None:
     return next((h for h in range(1, MAX_HEIGHT + 1) if visible_after(scn, c, h, moved)), None)
 
 
+def sensed_vis_level(scn: TissueScenario, c: Cell, moved: bool) -> int | None:
+    """:func:`vis_level` corrected by what was sensed: if the scenario's state holds the flap at
+    ``c`` at some height with the ROI sensed hidden, the model was wrong there, so visibility at
+    this point needs at least one level more than that height (for the sensed ``moved``, and also
+    unmoved when the sensed flap was moved: moving only ever widens the patch)."""
+    v = vis_level(scn, c, moved)
+    g = scn.grasp
+    refuted = g is not None and not scn.visible and g.point == c and (g.moved == moved or g.moved)
+    if v is not None and g is not None and refuted and v <= g.height:
+        return g.height + 1 if g.height + 1 <= MAX_HEIGHT else None
+    return v
+
+
+def sensed_visible_after(scn: TissueScenario, c: Cell, height: int, moved: bool) -> bool:
+    """:func:`visible_after` corrected by the sensed state (see :func:`sensed_vis_level`)."""
+    v = sensed_vis_level(scn, c, moved)
+    return v is not None and height >= v
+
+
 def select_order(scn: TissueScenario) -> list[Cell]:
     """The camera's order of choice for "a grasping point far from the attachment points": only
     points far enough from every AP, the one nearest the ROI it must uncover first (ties by

@@ -60,6 +60,7 @@ class _PegWorld:
                 w.board.add(r.id)
             if r.held_by:
                 w.held_by[r.id] = r.held_by
+                w.current = r.id
         for arm, st in scn.arms:
             w.at[arm] = st.at
             if st.gripper == "closed":
@@ -227,7 +228,7 @@ class _TissueWorld:
     def visible(self) -> bool:
         if self.grasp is None:
             return self.scn.visible and self.selected is None
-        return tm.visible_after(self.scn, self.grasp[1], self.height, self.moved)
+        return tm.sensed_visible_after(self.scn, self.grasp[1], self.height, self.moved)
 
     def apply(self, s: PlanStep) -> None:
         a = s.agent
