@@ -381,6 +381,7 @@ class TissueWorld(World):
         arm = self.arms[self.held[0]]
         p = self.hand_pos(arm)
         target = to_world(0.5, 0.5, p[2])
+        self.moved = True
         if float(np.linalg.norm(target[:2] - p[:2])) < 0.005:
             return "already over the centre of the flap"
 

@@ -154,3 +154,26 @@ def test_template_program_tissue_run_from_the_shipped_text(tmp_path: Path) -> No
     assert r.exposure is not None and r.exposure >= 0.7
     assert [s.action for s in r.trace][:3] == ["select", "reach", "grasp"]
     assert all(s.sentence is not None for s in r.trace)
+
+
+def test_the_tissue_loop_really_happens_from_what_the_camera_sees() -> None:
+    # Lifting the centre of a flap pinned all round does not expose this ROI: the run moves toward
+    # the centre, lets go, re-plans with the point tried and retracts elsewhere.
+    cells = [[i, j] for i in range(5) for j in range(5)]
+    scn = {
+        "task": "tissue",
+        "name": "tissue-loop",
+        "n": 5,
+        "aps": [[0.0364, 0.783], [0.9596, 0.8394], [0.0205, 0.396], [0.0647, 0.0391]],
+        "roi": {"x": 0.5946, "y": 0.5503, "r": 0.0821},
+        "reach": {"first_arm": [c for c in cells if c[0] <= 2], "second_arm": [c for c in cells if c[0] >= 2]},
+    }
+    r = simulate(None, "tissue", scn, program="expert")
+    assert r.success, r.reason
+    assert r.replans >= 1 and r.exposure is not None and r.exposure >= 0.7
+    actions = [s.action for s in r.trace]
+    assert "release" in actions
+    selected = [s.args[0] for s in r.trace if s.action == "select"]
+    assert len(set(selected)) >= 2  # another point was chosen after the first one failed
+    first_release = actions.index("release")
+    assert r.trace[first_release].sensed["exposure"] < 0.9
