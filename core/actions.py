@@ -135,6 +135,16 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
     for t in doc:
         low = t.lower_
         nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
+        if (
+            t.pos_ in ("NOUN", "PROPN")
+            and t.tag_ in ("NNS", "NNPS")
+            and low in forms
+            and t.i > 0
+            and _verbless_clause(doc, t)
+        ):
+            # "Then the first arm transfers/NNS the ring", "the camera moves/NNS.": no verb but this one
+            out[t.i] = forms[low]
+            continue
         if t.pos_ in ("NOUN", "PROPN") and t.tag_ in ("NNS", "NNPS") and low in forms and t.i > 0:
             prev = doc[t.i - 1].lower_
             if (
@@ -152,6 +162,20 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
         ):
             out[t.i] = low  # an imperative read as a noun: "Place the ring ..."
     return out
+
+
+def _verbless_clause(doc: Any, t: Any) -> bool:
+    """``t`` follows a noun and nothing from the last comma/semicolon to the end is a finite verb."""
+    prev = doc[t.i - 1]
+    if prev.pos_ not in ("NOUN", "PROPN") or prev.tag_ in ("NNS", "NNPS"):
+        return False
+    nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
+    if nxt is not None and nxt.pos_ not in ("DET", "ADP", "PRON", "ADV", "PART", "PUNCT", "NUM", "ADJ"):
+        return False
+    start = max([k + 1 for k in range(t.i) if doc[k].text in (",", ";", ":")], default=0)
+    return not any(
+        w.pos_ in ("VERB", "AUX") and w.tag_ in ("VBZ", "VBP", "VBD", "MD") for w in doc[start:] if w.i != t.i
+    )
 
 
 def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> ParsedSentence:
@@ -195,13 +219,18 @@ def parsed_from_doc(doc: Any) -> ParsedSentence:
 # -- main predicates --------------------------------------------------------------------------
 
 
-def _is_main(t: Any, profile: DomainProfile) -> bool:
+def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozenset()) -> bool:
     cur = t
     for _ in range(len(t.doc)):
         d = cur.dep_
         if d == "ROOT":
             return True
         head = cur.head
+        if d == "relcl" and head.i in in_region and cur is t:
+            # "If the ring is close to the first arm the first arm grasps it": a main clause the
+            # parser hung under the condition's last noun as a relative clause
+            subj = next((c for c in cur.children if c.dep_ == "nsubj"), None)
+            return subj is not None and subj.tag_ not in ("WDT", "WP") and subj.lower_ not in ("that", "which", "who")
         if d == "conj":
             cur = head
             continue
@@ -238,7 +267,7 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             continue
         if t.tag_ in ("VBN", "VBG") and t.dep_ in ("amod", "compound", "acl", "nmod"):
             continue
-        if not _is_main(t, profile):
+        if not _is_main(t, profile, frozenset(in_region)):
             continue
         if t.lemma_.lower() in profile.use_verbs:
             continue

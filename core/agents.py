@@ -11,7 +11,7 @@ the setup does not declare ("the fourth arm") is unresolved too and flagged ``un
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from core.profile import DomainProfile
 from core.roles import NounRef
@@ -30,7 +30,7 @@ class AgentResolution:
 def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentResolution:
     """The arm a single arm/instrument phrase names, if it names exactly one."""
     if ref.conjuncts:
-        parts = [resolve_ref(r, setup, profile) for r in (ref, *ref.conjuncts) if r.agentive]
+        parts = [resolve_ref(r, setup, profile) for r in (replace(ref, conjuncts=()), *ref.conjuncts) if r.agentive]
         ids = tuple(dict.fromkeys(p.agent for p in parts if p.agent))
         if len(ids) == 1 and all(p.agent for p in parts):
             return AgentResolution(ids[0], ref)

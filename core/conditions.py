@@ -152,33 +152,62 @@ class _Builder:
             c = cops[0]
             subj = self._subject(toks, c.i)
             args = [self.ref(subj)] if subj is not None else []
-            after = [t for t in toks if t.i > c.i]
-            adj = next(
-                (
-                    t
-                    for t in after
-                    if t.pos_ in ("ADJ", "VERB")
-                    or (t.pos_ == "ADV" and (t.lower_ in p.condition_predicates or t.lower_ in p.negated_predicates))
-                ),
-                None,
-            )
-            if adj is not None:
-                word = adj.lower_
-                name = p.condition_predicates.get(
-                    word, p.condition_predicates.get(adj.lemma_.lower(), adj.lemma_.lower())
-                )
-                if word in p.negated_predicates:  # "is far from" -> ¬close_to
-                    name, negated = p.negated_predicates[word], not negated
-                _prep, obj = self._object_after(toks, adj.i)
-                if obj is not None:
-                    args.append(self.ref(obj))
-                f = ltl.Atom(name, tuple(args))
+            after = [t for t in toks if t.i > c.i and t.dep_ != "neg" and t.lower_ not in p.negations]
+            first = after[0] if after else None
+            if first is not None and first.pos_ == "ADP" and first.lower_ in p.location_predicates:
+                # "X is on a grey peg or on the board": one atom per place, joined as written
+                places: list[ltl.Formula] = []
+                joiner = "or"
+                for k, t in enumerate(after):
+                    if t.lower_ in ("or", "and"):
+                        joiner = t.lower_
+                    if t.pos_ == "ADP" and t.lower_ in p.location_predicates:
+                        obj = next(
+                            (
+                                w
+                                for w in after[k + 1 :]
+                                if w.pos_ in ("NOUN", "PROPN", "PRON") and w.dep_ not in ("compound", "poss")
+                            ),
+                            None,
+                        )
+                        place_args = [*args, self.ref(obj)] if obj is not None else list(args)
+                        places.append(ltl.Atom(p.location_predicates[t.lower_], tuple(place_args)))
+                if len(places) == 1:
+                    f = places[0]
+                else:
+                    f = ltl.Or(tuple(places)) if joiner == "or" else ltl.And(tuple(places))
             else:
-                prep, obj = self._object_after(toks, c.i)
-                name = p.location_predicates.get(prep or "", prep or "be")
-                if obj is not None:
-                    args.append(self.ref(obj))
-                f = ltl.Atom(name, tuple(args))
+                adj = next(
+                    (
+                        t
+                        for t in after
+                        if (
+                            t.pos_ in ("ADJ", "VERB")
+                            and not (t.dep_ == "amod" and t.head.pos_ in ("NOUN", "PROPN") and t.head.i > t.i)
+                        )
+                        or (
+                            t.pos_ == "ADV" and (t.lower_ in p.condition_predicates or t.lower_ in p.negated_predicates)
+                        )
+                    ),
+                    None,
+                )
+                if adj is not None:
+                    word = adj.lower_
+                    name = p.condition_predicates.get(
+                        word, p.condition_predicates.get(adj.lemma_.lower(), adj.lemma_.lower())
+                    )
+                    if word in p.negated_predicates:  # "is far from" -> ¬close_to
+                        name, negated = p.negated_predicates[word], not negated
+                    _prep, obj = self._object_after(toks, adj.i)
+                    if obj is not None:
+                        args.append(self.ref(obj))
+                    f = ltl.Atom(name, tuple(args))
+                else:
+                    prep, obj = self._object_after(toks, c.i)
+                    name = p.location_predicates.get(prep or "", prep or "be")
+                    if obj is not None:
+                        args.append(self.ref(obj))
+                    f = ltl.Atom(name, tuple(args))
         else:
             nouns = self._nouns(toks)
             if nouns:

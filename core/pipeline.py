@@ -140,7 +140,11 @@ class Analyzer:
             hit = self._local.get(text)
         if hit is not None:
             return hit  # type: ignore[no-any-return]
-        local = self._analyser.analyse(self.parsed(text))
+        parsed = self.parsed(text)
+        try:
+            local = self._analyser.analyse(parsed)
+        except Exception as exc:  # one odd sentence must not sink the document
+            local = SentenceLocal(parsed, (), (), (), {"error": f"{type(exc).__name__}: {exc}"})
         with self._lock:
             self._local.put(text, local)
         return local

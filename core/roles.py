@@ -161,6 +161,35 @@ def category_of(marker: str, profile: DomainProfile) -> str:
     return "other"
 
 
+def _cut_main_clause(doc: Any, start: int, end: int, profile: DomainProfile) -> int:
+    """End a condition clause before a main clause the parser put inside it.
+
+    "If the ring is close to the first arm the first arm grasps it, ..." (no comma): after the
+    condition's own predicate, an arm/instrument/person phrase followed by a finite verb starts
+    the main clause.
+    """
+    preds = [k for k in range(start, end) if doc[k].pos_ in ("VERB", "AUX")]
+    if not preds:
+        return end
+    for k in range(preds[0] + 1, end):
+        w = doc[k]
+        if w.pos_ != "VERB" or w.tag_ not in ("VBZ", "VBP"):
+            continue
+        j = k - 1
+        while j > preds[0] and doc[j].pos_ in ("ADV", "PART"):
+            j -= 1
+        head = doc[j]
+        lemma = head.lemma_.lower()
+        named = lemma in profile.arm_nouns or lemma in profile.person_nouns or lemma in profile.robot_nouns
+        if not (named or profile.instrument(lemma)):
+            continue
+        lo = j
+        while lo - 1 > preds[0] and doc[lo - 1].pos_ in ("DET", "ADJ", "NUM") and doc[lo].pos_ != "DET":
+            lo -= 1
+        return lo
+    return end
+
+
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
     segs = segments(doc)
@@ -210,6 +239,8 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                         ):
                             end = k
                         break
+        if marker not in ("until", "till"):
+            end = _cut_main_clause(doc, t.i + length, end, profile)
         while end > t.i + length and doc[end - 1].is_punct:
             end -= 1
         out.append(ClauseRegion(marker, category, t.i, end, seg, t.i, t.i + length))
@@ -329,6 +360,10 @@ def noun_ref(
 
 def noun_head(tok: Any) -> Any:
     """The noun a role token stands for: itself, or the object of a preposition/gerund below it."""
+    if tok.dep_ in ("prep", "agent") or tok.pos_ == "ADP":
+        for c in tok.children:
+            if c.dep_ in ("pobj", "pcomp"):
+                return noun_head(c)
     if tok.pos_ in ("NOUN", "PROPN", "PRON", "NUM"):
         if tok.lemma_.lower() in ("help", "means", "aid", "assistance", "support", "use"):
             # "with (the) help of the first arm", "by means of the gripper"
@@ -468,10 +503,34 @@ class DependencyRoleLabeller:
                     spans.setdefault("ARGM-TMP", (c.i, c.i + 1))
                 elif c.pos_ == "ADV" and low not in ("not",):
                     spans.setdefault("ARGM-MNR" if low.endswith("ly") else "ARGM-ADV", (c.i, c.i + 1))
+        if "ARG0" not in spans and not passive and v.tag_ in ("VBZ", "VBP", "VBD"):
+            # a finite verb without a subject in the parse ("the camera/compound moves"): the noun
+            # right before it is the subject
+            k = v.i - 1
+            while k >= 0 and doc[k].pos_ in ("ADV", "PART"):
+                k -= 1
+            if k >= 0 and doc[k].pos_ in ("NOUN", "PROPN", "PRON") and doc[k].dep_ != "pobj":
+                lo = k
+                while (
+                    lo > 0 and doc[lo - 1].pos_ in ("DET", "ADJ", "NOUN", "NUM", "PROPN") and doc[lo - 1].dep_ != "pobj"
+                ):
+                    lo -= 1
+                spans["ARG0"] = (lo, k + 1)
+                heads["ARG0"] = k
         # A manner phrase the parser hung lower ("moves the tissue toward the centre of the flap
         # with the gripper": "with" under "flap") still names the instrument.
         for w in v.subtree:
-            if w.i in stop or w.head.i == v.i or w.dep_ != "prep":
+            if w.i in stop or w.head.i == v.i:
+                continue
+            if w.tag_ == "VBG" and w.lemma_.lower() in self.profile.use_verbs:
+                # "The surgeon, using the first arm, grasps ...": hung under the subject
+                obj = next((g for g in w.children if g.dep_ == "dobj"), None)
+                if obj is not None and obj.i not in manner:
+                    manner.append(obj.i)
+                    spans.setdefault("ARGM-MNR", _subtree_range(w, stop))
+                    heads.setdefault("ARGM-MNR", obj.i)
+                continue
+            if w.dep_ != "prep":
                 continue
             if any(
                 a.dep_ in ("relcl", "acl", "advcl")

@@ -28,15 +28,17 @@ def wordnet_action(lemma: str, profile: DomainProfile) -> str | None:
     except Exception:  # a broken WordNet install must not break the analysis
         synsets = []
     found: str | None = None
+    # A canonical action name sharing any synset wins ("attain" ~ reach.v.02); a mere synonym
+    # from the profile's lists counts only in the verb's most frequent sense, because rarer senses
+    # drift ("receive" ~ find in receive.v.02 would make it *identify*).
     for syn in synsets:
-        names = [n.lower() for n in syn.lemma_names()]
-        # the canonical names themselves win over their synonyms within one synset
-        hit = next((n for n in names if n in profile.actions), None)
-        if hit is None:
-            hit = next((profile.verb_to_action[n] for n in names if n in profile.verb_to_action), None)
+        hit = next((n.lower() for n in syn.lemma_names() if n.lower() in profile.actions), None)
         if hit is not None:
             found = hit
             break
+    if found is None and synsets:
+        names = [n.lower() for n in synsets[0].lemma_names()]
+        found = next((profile.verb_to_action[n] for n in names if n in profile.verb_to_action), None)
     with _lock:
         _cache[key] = found
     return found
