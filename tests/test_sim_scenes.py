@@ -136,3 +136,22 @@ def test_tissue_point_out_of_reach_stops_with_a_reason() -> None:
     w.do_select("third_arm", ("p_0_0",))
     with pytest.raises(SimError, match="out of reach of second_arm"):
         w.do_reach("second_arm", ())
+
+
+def test_deep_penetration_is_caught() -> None:
+    import mujoco
+
+    w = PegWorld(PEG_SCENARIO)
+    j = w.model.joint("ring_red").id
+    adr = w.model.jnt_qposadr[j]
+    w.data.qpos[adr + 2] = -0.006  # the ring sunk into the board
+    mujoco.mj_forward(w.model, w.data)
+    with pytest.raises(SimError, match="penetration"):
+        w.check()
+
+
+def test_the_wall_clock_budget_stops_a_run() -> None:
+    w = PegWorld(PEG_SCENARIO)
+    w.wall_budget_s = 0.0
+    with pytest.raises(SimError, match="wall-clock budget"):
+        w.do_reach("first_arm", ("ring_blue",))
