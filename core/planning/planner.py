@@ -172,17 +172,17 @@ def explain(
     if ended:
         t = ended[0]
         if compiled.loop is None:
-            return f"the procedure ends after step {t} without repeating, and then not yet {goal_name}"
+            return f"the procedure ends after step {t} without repeating, before {goal_name}"
         return (
             f"{_sentence_ref(doc, compiled.loop.sentence)}: the loop stops after step {t} because its condition "
-            f"holds, but not yet {goal_name}"
+            f"holds, before {goal_name}"
         )
     acted = {a.arguments[0].number for a in by_name.get("acted", [])}
     last = max(acted) if acted else 0
     if last < horizon:
         return (
-            f"after step {last} no sentence of the procedure applies any more (every condition is false) "
-            f"and not yet {goal_name}"
+            f"after step {last} no sentence of the procedure applies any more (every condition is false), "
+            f"before {goal_name}"
         )
     if isinstance(scn, TissueScenario):
         return f"no plan within {horizon} steps: the planner's model predicts no grasp point that exposes the region of interest"

@@ -348,6 +348,10 @@ def why_not(scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str |
         if args is None:
             reasons.append(f"there is no {word} to {action}")
             continue
+        needs = agent is None and isinstance(w, _PegWorld) and _needs_ring(action, word) and w.current
+        if needs and isinstance(w, _PegWorld) and w.held_by.get(w.current or "") != a:
+            reasons.append(f"{a} does not hold {w.current}")
+            continue
         try:
             w2 = _world(scn)
             for s in prefix:
@@ -356,9 +360,14 @@ def why_not(scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str |
         except _Fail as exc:
             reasons.append(str(exc))
         else:
-            reasons.append(f"{a} could, but not as the text orders it")
+            reasons.append(f"{a} could, but the text does not ask for it at this point")
     uniq = list(dict.fromkeys(reasons))
-    return "; ".join(uniq)
+    return ("no arm can: " if agent is None and len(uniq) > 1 else "") + "; ".join(uniq)
+
+
+def _needs_ring(action: str, word: str) -> bool:
+    """Actions of the peg domain that only the arm holding the ring in focus can do."""
+    return (action, word) in {("reach", "peg"), ("extract", "ring"), ("transfer", "ring"), ("place", "ring")}
 
 
 def _resolve(w: _PegWorld | _TissueWorld, action: str, agent: str, word: str) -> tuple[str, ...] | None:
