@@ -26,7 +26,7 @@ MAX_HEIGHT = 0.06  # "the maximum height" (m) of the grasped point above the ana
 LEVELS = 3  # lift steps to the maximum height (the planner's lift levels)
 MAX_FORCE = 1.0  # "the maximum force" (N) on the grasp
 SUCCESS = 0.7  # ROI exposure that counts as success (as in the original)
-VISIBLE = 0.9  # exposure at which the camera reports the ROI visible (the stop condition of lift/move)
+VISIBLE = 0.95  # exposure at which the camera reports the ROI visible (the stop condition of lift/move)
 CAMERA = np.array([0.0, 0.0, 0.3])  # the overhead view (and the recorded camera image)
 # The camera arm aims the endoscope: besides the overhead view it can look from low around the
 # ROI (radius, height in m, 8 azimuths), under a raised flap. Exposure is that of its best view.
