@@ -11,7 +11,7 @@ import bisect
 import re
 import threading
 from collections import OrderedDict
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -77,6 +77,8 @@ class Checker:
             profile = default_profile()
         self.vocab: CheckVocab = vocab_of(profile)
         self._facts: OrderedDict[str, SentenceFacts] = OrderedDict()
+        self._findings: OrderedDict[tuple[Any, ...], tuple[Finding, ...]] = OrderedDict()
+        self._setups: dict[Setup, int] = {}
         self._lock = threading.Lock()
 
     # -- sentence-local -------------------------------------------------------------------
@@ -101,32 +103,74 @@ class Checker:
 
     # -- document -------------------------------------------------------------------------
     def check(self, doc: DocumentResult, problems: Iterable[Any] | None = None) -> DocumentResult:
-        lines = LineIndex(doc.text)
-        facts = [None if s.kind == "setup" else self.facts(s) for s in doc.sentences]
-        per_sentence: list[list[Finding]] = []
-        for i, s in enumerate(doc.sentences):
-            f = facts[i]
-            found: list[Finding] = [] if f is None else list(f.findings)
-            if f is not None:
-                found.extend(self._context_findings(doc, i, s, f, facts))
-            per_sentence.append(found)
+        lines: LineIndex | None = None
+        setup_token = self._setup_token(doc.setup)
+        extra: dict[int, list[Finding]] = {}
         for p in problems or ():
             prob = as_problem(p)
             if prob is not None and 0 <= prob.sentence < len(doc.sentences):
-                per_sentence[prob.sentence].append(_condition_finding(doc.sentences[prob.sentence], prob))
+                extra.setdefault(prob.sentence, []).append(_condition_finding(doc.sentences[prob.sentence], prob))
         sentences = []
-        for s, found in zip(doc.sentences, per_sentence):
-            diags = tuple(_diagnostic(f, s.start, lines) for f in _dedupe(found))
+        prev: SentenceFacts | None = None
+        for i, s in enumerate(doc.sentences):
+            f = None if s.kind == "setup" else self.facts(s)
+            found: tuple[Finding, ...] = ()
+            if f is not None:
+                found = self._sentence_findings(doc, s, f, prev, setup_token)
+            if i in extra:
+                found = tuple(_dedupe([*found, *extra[i]]))
+            prev = f
+            if not found and not s.diagnostics:
+                sentences.append(s)
+                continue
+            if lines is None:
+                lines = LineIndex(doc.text)
+            diags = tuple(_diagnostic(x, s.start, lines) for x in found)
             sentences.append(replace(s, diagnostics=diags) if diags != s.diagnostics else s)
+        if lines is None:
+            lines = LineIndex(doc.text)
         doc_diags = tuple(_setup_diagnostics(doc, lines))
         return replace(doc, sentences=tuple(sentences), diagnostics=doc_diags)
 
+    def _setup_token(self, setup: Setup) -> int:
+        with self._lock:
+            if setup not in self._setups and len(self._setups) >= 256:
+                self._setups.clear()  # tokens are reused from here: forget what was keyed on them
+                self._findings.clear()
+            return self._setups.setdefault(setup, len(self._setups))
+
+    def _sentence_findings(
+        self, doc: DocumentResult, s: Sentence, f: SentenceFacts, prev: SentenceFacts | None, setup_token: int
+    ) -> tuple[Finding, ...]:
+        """All findings of one sentence, memoised on everything they depend on."""
+        flagged = tuple(
+            (
+                bool(a.extra.get("unknown_agent")),
+                str(a.extra.get("unresolved_pronoun") or ""),
+                None if a.agent_span is None else (a.agent_span.start - s.start, a.agent_span.end - s.start),
+                None if a.object_span is None else (a.object_span.start - s.start, a.object_span.end - s.start),
+            )
+            for a in s.actions
+            if a.extra.get("unknown_agent") or a.extra.get("unresolved_pronoun")
+        )
+        key = (s.text, prev is not None and prev.has_condition, setup_token, bool(s.actions), flagged)
+        with self._lock:
+            hit = self._findings.get(key)
+            if hit is not None:
+                self._findings.move_to_end(key)
+                return hit
+        found = tuple(_dedupe([*f.findings, *self._context_findings(doc, s, f, prev)]))
+        with self._lock:
+            self._findings[key] = found
+            while len(self._findings) > _CACHE_SIZE:
+                self._findings.popitem(last=False)
+        return found
+
     def _context_findings(
-        self, doc: DocumentResult, i: int, s: Sentence, f: SentenceFacts, facts: Sequence[SentenceFacts | None]
+        self, doc: DocumentResult, s: Sentence, f: SentenceFacts, prev: SentenceFacts | None
     ) -> list[Finding]:
         out: list[Finding] = []
         # otherwise-without-condition: an if / in case before it here, or in the previous sentence.
-        prev = facts[i - 1] if i > 0 else None
         for start, end in f.otherwise:
             if any(c < start for c in f.condition_before) or (prev is not None and prev.has_condition):
                 continue

@@ -40,7 +40,8 @@ def main_verbs(doc: Doc) -> list[Token]:
         if tok.i in seen:
             continue
         seen.add(tok.i)
-        if is_verb(tok):
+        # a subordinate clause left as the root of a fragment ("If the ring is close, the arm.") is no main clause
+        if is_verb(tok) and not any(c.dep_ == "mark" for c in tok.children):
             out.append(tok)
         stack.extend(c for c in tok.children if c.dep_ in _CLAUSE_LINKS and is_verb(c))
     return sorted(out, key=lambda t: t.i)
