@@ -96,7 +96,7 @@ def vocabulary(task: str) -> DomainVocabulary:
     """The actions and condition atoms the domain file gives a meaning to (its knows/defines facts)."""
     ctl = clingo.Control(["--warn=none"])
     text = domain_path(task).read_text(encoding="utf-8")
-    base = text.split("#program decide(t).")[0]
+    base = text.split("#program base.", 1)[1].split("#program", 1)[0]
     ctl.add("base", [], base)
     ctl.ground([("base", [])])
     knows: set[tuple[str, str]] = set()

@@ -19,7 +19,7 @@
 %
 % Each time step is grounded in three parts, each its own ground call: step(t) (the action of
 % step t and what it undoes), state(t) (effects and inertia), decide(t) (what the text asks for
-% next). Every part only reads atoms of earlier calls negatively, and want/ok depend on the state,
+% next); start (where the flow begins) is grounded once, before decide(0). Every part only reads atoms of earlier calls negatively, and want/ok depend on the state,
 % never on the flow position, so each call is stratified: the grounder computes the whole plan
 % as facts and the solver only confirms it.
 
@@ -27,6 +27,18 @@
 agent(A) :- arm(A).
 agent(A) :- camera(A).
 agent_rank(first_arm,1). agent_rank(second_arm,2). agent_rank(third_arm,3).
+
+#program start.
+% -- where the flow starts (grounded once, before decide(0)): at the first template, or, in a
+%    sensed state where some actions of the text are already done (achieved/3 from the domain:
+%    the flap is held, the ring is grasped), right after the last of them in text order
+started(K) :- achieved(N,O), tpl(K,_,N,_,O).
+passed(K) :- started(K), started(K2), K2 > K.
+resume(K) :- started(K), not passed(K).
+resumed :- resume(_).
+pos(0,0)   :- not resumed.
+pos(K+1,0) :- resume(K), not until(K).
+pos(K,0)   :- resume(K), until(K).
 
 #program step(t).
 % -- the action of step t: the one the flow stopped at in state t-1, by the picked agent
@@ -41,17 +53,6 @@ lastag(A,t) :- fire(_,A,t).
 lastag(A,t) :- lastag(A,t-1), not acted(t).
 
 #program decide(t).
-% -- where the flow starts: at the first template, or, in a sensed state where some actions of the
-%    text are already done (achieved/3 from the domain: the flap is held, the ring is grasped),
-%    right after the last of them in text order
-started(K,t) :- t = 0, achieved(N,O,t), tpl(K,_,N,_,O).
-passed(K,t) :- started(K,t), started(K2,t), K2 > K.
-resume(K,t) :- started(K,t), not passed(K,t).
-resumed(t) :- resume(_,t).
-pos(0,t)   :- t = 0, not resumed(t).
-pos(K+1,t) :- resume(K,t), not until(K).
-pos(K,t)   :- resume(K,t), until(K).
-
 % -- where the flow is after step t
 pos(K+1,t) :- fired(K,t), not until(K).
 pos(K,t)   :- fired(K,t), until(K).

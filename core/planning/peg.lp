@@ -56,13 +56,6 @@ cond(open(gripper),t)    :- arm(A), not holds(closed(A),t).
 cond_all(on(ring,peg),t) :- goal(t).
 cond_all(placed(ring),t) :- goal(t).
 
-% -- actions already done in a sensed state (where a re-planned flow resumes)
-achieved(grasp,ring,t)   :- denotes(ring,R,t), held(R,t).
-achieved(extract,ring,t) :- denotes(ring,R,t), held(R,t), not holds(on(R,_),t).
-achieved(reach,peg,t)    :- denotes(ring,R,t), denotes(peg,P,t), holds(hold(A,R),t), holds(at(A,P),t).
-achieved(place,ring,t)   :- denotes(ring,R,t), held(R,t), placed_held(R,t).
-placed_held(R,t) :- holds(on(R,P),t), target(R,P).
-
 % -- what an action named in the text needs, in state t (the agent is lifted: any arm that can)
 poss(identify,C,ring,t) :- camera(C), next_ring(_,t).
 poss(reach,A,ring,t)    :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).
@@ -75,6 +68,13 @@ poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),
 poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 poss(move,A,home,t)     :- arm(A), not busy(A,t), not holds(at(A,home),t).
+
+#program start.
+% -- actions of the text already done in a sensed state (the flow resumes after them)
+achieved(grasp,ring)   :- holds(current(R),0), holds(hold(_,R),0).
+achieved(extract,ring) :- holds(current(R),0), holds(hold(_,R),0), not holds(on(R,_),0).
+achieved(reach,peg)    :- holds(current(R),0), target(R,P), holds(hold(A,R),0), holds(at(A,P),0).
+achieved(place,ring)   :- holds(current(R),0), target(R,P), holds(hold(_,R),0), holds(on(R,P),0).
 
 #program step(t).
 % -- the concrete action of step t (entities resolved on state t-1)

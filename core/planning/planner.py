@@ -104,6 +104,7 @@ def plan(
         liveness_every=5 if program == "templates" else 0,
         keep_control=program == "templates",
         parts=("step", "state", "decide") if program == "templates" else ("step",),
+        start_parts=("start",) if program == "templates" else (),
     )
     stats = {
         "ground_s": round(out.ground_s, 6),

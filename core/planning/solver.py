@@ -79,9 +79,11 @@ def solve_incremental(
     on_step: Callable[[int], None] | None = None,
     options: Sequence[str] = (),
     parts: Sequence[str] = ("step",),
+    start_parts: Sequence[str] = (),
 ) -> SolveOutcome:
     """Solve ``program`` + ``facts`` incrementally. ``parts`` are the program parts of one time step,
-    each grounded in its own call (in order; ``check(t)`` goes with the last). ``liveness_every``
+    each grounded in its own call (in order; ``check(t)`` goes with the last); ``start_parts``
+    (no parameter) are grounded once, at t = 0, right before the last part. ``liveness_every``
     > 0 probes every k horizons whether ``live(t)`` can still hold (template program), and stops
     early when it cannot."""
     deadline = time.perf_counter() + timeout
@@ -120,6 +122,9 @@ def solve_incremental(
         t0 = time.perf_counter()
         for part in parts[:-1]:
             ctl.ground([(part, [clingo.Number(t)])])
+        if t == 0:
+            for part in start_parts:
+                ctl.ground([(part, [])])
         ctl.ground([(parts[-1], [clingo.Number(t)]), ("check", [clingo.Number(t)])])
         out.ground_s += time.perf_counter() - t0
         if t > 0:

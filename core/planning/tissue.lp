@@ -52,11 +52,6 @@ cond(held(tissue,A),t)     :- busy(A,t).
 cond(reached(point),t)     :- denotes(point,P,t), holds(at(_,P),t).
 cond_all(visible(roi),t)   :- visible(t).
 
-% -- actions already done in a sensed state (where a re-planned flow resumes)
-achieved(grasp,tissue,t) :- grasped(t).
-achieved(lift,tissue,t)  :- grasped(t), level(H,t), H > 0.
-achieved(move,tissue,t)  :- grasped(t), holds(moved,t).
-
 % -- what an action named in the text needs, in state t
 poss(select,C,point,t)   :- camera(C), best(_,t).
 poss(identify,C,point,t) :- camera(C), best(_,t).
@@ -67,6 +62,12 @@ poss(grasp,A,point,t)    :- arm(A), denotes(point,P,t), holds(at(A,P),t), not gr
 poss(lift,A,tissue,t)    :- busy(A,t), level(H,t), maxh(M), H < M, not force_reached(t).
 poss(move,A,tissue,t)    :- busy(A,t), level(H,t), H > 0, not holds(moved,t).
 poss(release,A,tissue,t) :- busy(A,t).
+
+#program start.
+% -- actions of the text already done in a sensed state (the flow resumes after them)
+achieved(grasp,tissue) :- holds(grasp(_,_),0).
+achieved(lift,tissue)  :- holds(grasp(_,_),0), holds(height(H),0), H > 0.
+achieved(move,tissue)  :- holds(grasp(_,_),0), holds(moved,0).
 
 #program step(t).
 % -- the concrete action of step t
