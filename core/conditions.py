@@ -191,7 +191,11 @@ class _Builder:
                     ),
                     None,
                 )
-                if adj is not None:
+                if adj is not None and adj.lower_ in p.threshold_adjectives and subj is not None:
+                    # "the force is maximal" -> reached(max_force)
+                    limit = p.threshold_adjectives[adj.lower_] + "_" + self.refs[int(args[0][1:])].norm
+                    f = ltl.Atom("reached", (limit,))
+                elif adj is not None:
                     word = adj.lower_
                     name = p.condition_predicates.get(
                         word, p.condition_predicates.get(adj.lemma_.lower(), adj.lemma_.lower())

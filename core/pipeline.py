@@ -228,6 +228,8 @@ class Analyzer:
             resolved_conds: dict[int, ltl.Formula] = {}
 
             def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
+                subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
+
                 def resolve(arg: str) -> ltl.Term:
                     if not arg.startswith("#"):
                         return arg
@@ -235,6 +237,9 @@ class Analyzer:
                     if ref.agentive:
                         res = resolve_ref(ref, setup, self.profile)
                         return res.agent if res.agent else ltl.Var("Agent")
+                    if ref.pronoun and arg not in subjects:
+                        # "... if it is close to *it*": a pronoun in the relation's second place is the arm
+                        return history.resolve("ARG0", agentive=True) or ltl.Var("Agent")
                     if ref.pronoun:
                         return history.resolve("ARG1", sentence=s_index) or history.resolve("COND") or ref.norm
                     return ref.norm
@@ -379,6 +384,8 @@ class Analyzer:
             if condition is None:  # a trailing if-clause comes after its verb: "reaches the ring if it is close"
                 if obj is not None and la.arg1 is not None and not la.arg1.pronoun:
                     history.add("ARG1", obj, False, s.index)
+                if agent is not None:
+                    history.add("ARG0", agent, True, s.index)
                 condition = substitute(la.condition.formula, resolver(la.condition))
                 resolved_conds[id(la.condition)] = condition
         if la.otherwise:

@@ -47,6 +47,7 @@ class DomainProfile:
     location_predicates: dict[str, str]
     negated_predicates: dict[str, str]  # antonyms: "hidden" -> "visible" gives ¬visible(x)
     perceptual_predicates: frozenset[str]  # their subjects are never the antecedent of a pronoun object
+    threshold_adjectives: dict[str, str]  # "the force is maximal" -> reached(max_force)
     negations: frozenset[str]
     abbreviations: frozenset[str]
     typos: dict[str, str]
@@ -113,6 +114,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         location_predicates=dict(data["location_predicates"]),
         negated_predicates=dict(data.get("negated_predicates", {})),
         perceptual_predicates=frozenset(data.get("perceptual_predicates", ())),
+        threshold_adjectives=dict(data.get("threshold_adjectives", {})),
         negations=frozenset(data["negations"]),
         abbreviations=frozenset(data["abbreviations"]),
         typos=dict(data.get("typos", {})),

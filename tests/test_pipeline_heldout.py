@@ -17,7 +17,128 @@ H1 = "The robot has three arms. The first and second arms are equipped with grip
 
 H2 = "The setup has three arms: the first arm holds a needle driver, the second arm carries a needle driver and the third arm has a camera mounted on it.\n\nFirst, the camera locates the needle. Then, the first and second arms open the needle drivers. If the needle is close to the first arm, the first arm grasps it; otherwise, the second arm reaches the needle. Once the needle is held, the surgeon uses the second arm to pull the thread until the knot is tight. The camera selects the next needle and the procedure repeats until all needles are placed. The needle is passed to the second arm. The first needle driver hands the needle over to the second needle driver. The procedure is repeated.\n"
 
+H3 = "The robot has three arms: the first and the second arm hold grippers and the third arm holds a camera.\n\nThe camera selects a grasping point. In case the region of interest is not visible, the surgeon pulls the tissue toward the centre with the gripper. If the region of interest is still hidden, the surgeon releases it. If the peg is far from the first arm, the second arm reaches it. Until the region of interest is visible, the gripper lifts the tissue. The first arm reaches the ring if it is close to it. The surgeon grasps the ring with the first arm and lifts it until the maximum height is reached. Next, the second arm takes the ring. The surgeon then places the ring on the peg with the second gripper. After the ring is placed, the first arm returns to the home position. When the ring is on the peg, the second arm opens its gripper. The first arm holds the ring while the second arm grasps it. The surgeon employs the camera to locate the ring. Repeat the procedure until all rings are on their pegs. The surgeon pulls the thread with the second needle driver.\n"
+
+H4 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe region of interest is under the flap. Each peg has a colour. There are four rings on the board. The pegs are arranged in two rows. The tissue is soft and attached to the anatomy.\n\nThe surgeon, using the first arm, grasps the ring. With the second arm, the surgeon lifts the tissue. Via the camera, the surgeon identifies the ring. If the ring is close to the first arm the first arm grasps it, otherwise the second arm grasps it. The ring is reached with the first arm if it is close to the first arm; otherwise it is reached with the second arm. In case the needle is not visible, the camera moves. The first arm opens its gripper. The second arm closes the gripper on the ring. Then the first arm transfers the ring to the second arm. The second arm receives the ring. The first gripper hands the needle to the second gripper. Once the ring is extracted, it is moved toward the target peg by the gripper. The camera frames the tissue. The surgeon repeats the steps above until the region of interest is exposed. Lift the tissue with the first arm until the force is maximal. The first arm grasps the ring and the second arm grasps the needle. The first arm and the second arm open the grippers. If the ring is on a grey peg or on the board, the first arm grasps it. If the ring is close to the first arm and it is not held, the first arm reaches it. The process is repeated for each ring. Until all rings are placed, the procedure repeats. The surgeon retracts the tissue with the second gripper. The first arm pulls the needle out of the tissue. The second arm pushes the needle into the tissue. The first arm cuts the thread with the scissors. The camera follows the first arm.\n"
+
 EXPECTED = {
+    "H3": [
+        ("setup", []),
+        ("procedural", [("select", "third_arm", "point", (), "select(third_arm, point)")]),
+        ("procedural", [("pull", None, "tissue", ("implies", "not"), "pull(Agent, tissue) ← ¬visible(roi)")]),
+        ("procedural", [("release", None, "tissue", ("implies", "not"), "release(Agent, tissue) ← ¬visible(roi)")]),
+        (
+            "procedural",
+            [("reach", "second_arm", "peg", ("implies", "not"), "reach(second_arm, peg) ← ¬close_to(peg, first_arm)")],
+        ),
+        ("procedural", [("lift", None, "tissue", ("until",), "lift(Agent, tissue) U visible(roi)")]),
+        ("procedural", [("reach", "first_arm", "ring", ("implies",), "reach(first_arm, ring) ← close_to(ring, first_arm)")]),
+        (
+            "procedural",
+            [
+                ("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)"),
+                ("lift", "first_arm", "ring", ("until",), "lift(first_arm, ring) U reached(max_height)"),
+            ],
+        ),
+        ("procedural", [("grasp", "second_arm", "ring", (), "grasp(second_arm, ring)")]),
+        ("procedural", [("place", "second_arm", "ring", ("next",), "○ place(second_arm, ring)")]),
+        (
+            "procedural",
+            [("move", "first_arm", "home", ("next", "implies"), "○ (move(first_arm, home) ← placed(ring))")],
+        ),
+        ("procedural", [("open", "second_arm", "gripper", ("implies",), "open(second_arm, gripper) ← on(ring, peg)")]),
+        ("procedural", [("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)")]),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U on(ring, peg)")]),
+        ("procedural", [("pull", None, "thread", (), "pull(Agent, thread)")]),
+    ],
+    "H4": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)")]),
+        ("procedural", [("lift", "second_arm", "tissue", (), "lift(second_arm, tissue)")]),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        (
+            "procedural",
+            [
+                ("grasp", "first_arm", "ring", ("implies",), "grasp(first_arm, ring) ← close_to(ring, first_arm)"),
+                (
+                    "grasp",
+                    "second_arm",
+                    "ring",
+                    ("implies", "not"),
+                    "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+                ),
+            ],
+        ),
+        (
+            "procedural",
+            [
+                ("reach", "first_arm", "ring", ("implies",), "reach(first_arm, ring) ← close_to(ring, first_arm)"),
+                (
+                    "reach",
+                    "second_arm",
+                    "ring",
+                    ("implies", "not"),
+                    "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("move", "third_arm", None, ("implies", "not"), "move(third_arm) ← ¬visible(needle)")]),
+        ("procedural", [("open", "first_arm", "gripper", (), "open(first_arm, gripper)")]),
+        ("procedural", [("close", "second_arm", "gripper", (), "close(second_arm, gripper)")]),
+        ("procedural", [("transfer", "first_arm", "ring", ("next",), "○ transfer(first_arm, ring)")]),
+        ("procedural", [("receive", "second_arm", "ring", (), "receive(second_arm, ring)")]),
+        ("procedural", [("transfer", "first_arm", "needle", (), "transfer(first_arm, needle)")]),
+        ("procedural", [("move", None, "ring", ("next",), "○ move(Agent, ring)")]),
+        ("procedural", [("identify", "third_arm", "tissue", (), "identify(third_arm, tissue)")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U visible(roi)")]),
+        ("procedural", [("lift", "first_arm", "tissue", ("until",), "lift(first_arm, tissue) U reached(max_force)")]),
+        (
+            "procedural",
+            [
+                ("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)"),
+                ("grasp", "second_arm", "needle", (), "grasp(second_arm, needle)"),
+            ],
+        ),
+        ("procedural", [("open", None, "gripper", (), "open(Agent, gripper)")]),
+        (
+            "procedural",
+            [
+                (
+                    "grasp",
+                    "first_arm",
+                    "ring",
+                    ("implies", "or"),
+                    "grasp(first_arm, ring) ← on(ring, peg) ∨ on(ring, board)",
+                )
+            ],
+        ),
+        (
+            "procedural",
+            [
+                (
+                    "reach",
+                    "first_arm",
+                    "ring",
+                    ("implies", "and", "not"),
+                    "reach(first_arm, ring) ← close_to(ring, first_arm) ∧ ¬held(ring)",
+                )
+            ],
+        ),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U goal")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U placed(ring)")]),
+        ("procedural", [("retract", "second_arm", "tissue", (), "retract(second_arm, tissue)")]),
+        ("procedural", [("pull", "first_arm", "needle", (), "pull(first_arm, needle)")]),
+        ("procedural", [("push", "second_arm", "needle", (), "push(second_arm, needle)")]),
+        ("procedural", [("cut", "first_arm", "thread", (), "cut(first_arm, thread)")]),
+        ("procedural", [("identify", "third_arm", "first_arm", (), "identify(third_arm, first_arm)")]),
+    ],
     "H1": [
         ("setup", []),
         ("setup", []),
@@ -119,7 +240,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
