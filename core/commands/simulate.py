@@ -108,5 +108,3 @@ def _print_text(result: Any) -> None:
         out.print(f"ROI exposure {result.exposure:.1%}")
     if result.rrd:
         out.print(f"recording: {result.rrd}")
-    if result.reason and result.success:
-        out.print(result.reason)
