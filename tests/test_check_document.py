@@ -144,16 +144,27 @@ def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:
 def test_planner_problems_become_unknown_condition_warnings(analyzer) -> None:  # type: ignore[no-untyped-def]
     text = SETUP + "If the ring is shiny, the first arm reaches it."
     doc = analyzer.analyze(text)
-    out = check(
-        doc,
-        analyzer,
-        problems=[{"sentence": 2, "message": 'does not know what "shiny(ring)" means', "atom": "shiny(ring)"}],
-    )
+    problem = {"sentence": 2, "message": "the planner does not know what `shiny(ring)` means", "atom": "shiny(ring)"}
+    out = check(doc, analyzer, problems=[problem])
     (d,) = out.all_diagnostics
     assert d.rule == "unknown-condition" and d.severity == "warning"
     assert text[d.start : d.end] == "shiny" and "shiny(ring)" in d.message
-    # a tuple works too, and an out-of-range index is ignored
-    assert len(check(doc, analyzer, problems=[(2, "unknown"), (99, "x")]).all_diagnostics) == 1
+    # a problem that is not about a condition of the sentence is a planner warning on the sentence
+    (p,) = check(
+        doc, analyzer, problems=[(2, "the planner does not know how to `fly(ring)`", "fly(ring)")]
+    ).all_diagnostics
+    assert p.rule == "planner" and text[p.start : p.end] == doc.sentences[2].text
+    assert check(doc, analyzer, problems=[(99, "x")]).all_diagnostics == []
+
+
+def test_the_planners_own_problems_are_accepted(analyzer) -> None:  # type: ignore[no-untyped-def]
+    compile_templates = pytest.importorskip("core.planning").compile_templates
+    text = SETUP + "The camera identifies a ring. If the ring is shiny, the first arm reaches it."
+    doc = analyzer.analyze(text)
+    problems = compile_templates(doc, "peg").problems
+    out = check(doc, analyzer, problems=problems)
+    rules = {(d.rule, text[d.start : d.end]) for d in out.all_diagnostics}
+    assert ("unknown-condition", "shiny") in rules
 
 
 def test_a_ten_thousand_word_sentence_is_checked(analyzer) -> None:  # type: ignore[no-untyped-def]

@@ -15,6 +15,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from typing import Any
 
+from core import ltl
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.rules import CATALOGUE
 from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
@@ -25,10 +26,14 @@ _CACHE_SIZE = 4096
 
 @dataclass(frozen=True)
 class ConditionProblem:
-    """A condition the planner cannot read from the world (from ``core.planning.compile_templates``)."""
+    """A template the planner cannot use (``core.planning.compile_templates(...).problems``).
+
+    About one of the sentence's condition atoms it becomes ``unknown-condition`` ("does not know
+    what `shiny(ring)` means"); anything else (an unknown action, a missing arm) ``planner``.
+    """
 
     sentence: int  # index of the sentence the template came from
-    message: str  # e.g. 'does not know what "shiny(ring)" means'
+    message: str  # e.g. "the planner does not know what `shiny(ring)` means"
     atom: str | None = None  # e.g. "shiny(ring)"
 
 
@@ -278,15 +283,28 @@ def _pronoun_findings(doc: DocumentResult, s: Sentence) -> list[Finding]:
     return out
 
 
+def _condition_atoms(s: Sentence) -> set[str]:
+    out: set[str] = set()
+    for a in s.actions:
+        for atom in ltl.atoms(a.template):
+            if atom.name != a.action:
+                out.add(ltl.unicode(atom))
+    return out
+
+
 def _condition_finding(s: Sentence, prob: ConditionProblem) -> Finding:
+    """``unknown-condition`` on the condition's words when the problem is about a condition atom of
+    the sentence, else a ``planner`` warning on the whole sentence."""
     start, end = 0, len(s.text.rstrip())
-    name = (prob.atom or "").split("(")[0].strip()
+    atom = (prob.atom or "").strip("` ")
+    rule = "unknown-condition" if atom and atom in _condition_atoms(s) else "planner"
+    name = atom.split("(")[0].strip()
     words = [w for w in re.split(r"[_\s]+", name) if w]
-    if words:
+    if rule == "unknown-condition" and words:
         m = re.search(r"\b" + r"\W+".join(re.escape(w) for w in words) + r"\b", s.text, re.IGNORECASE)
         if m is not None:
             start, end = m.start(), m.end()
-    return finding("unknown-condition", start, end, None, found=prob.message)
+    return finding(rule, start, end, None, found=prob.message)
 
 
 def _setup_diagnostics(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic]:

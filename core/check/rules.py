@@ -179,6 +179,18 @@ _RULES = (
         fixed_example="If the ring is close to the first arm, the first arm reaches it.",
     ),
     Rule(
+        id="planner",
+        severity="warning",
+        message="{found}",
+        explanation=(
+            "The sentence is valid language, but the planner of the chosen task cannot use its "
+            "template: an action it does not know for this task, an arm the scenario lacks, or a "
+            'construction it cannot execute (alternative actions joined by "or").'
+        ),
+        example="If the ring is on a peg, the gripper paints the ring.",
+        fixed_example="If the ring is on a peg, the gripper extracts the ring.",
+    ),
+    Rule(
         id="long-sentence",
         severity="warning",
         message="this sentence has {words} words; {what}",
