@@ -75,7 +75,8 @@ def test_a_plan_impossible_in_the_physics_stops_with_a_reason() -> None:
     bad["rings"] = [{"color": "red", "at": "grey_1", "reach": ["second_arm"]}]
     r = simulate(None, "peg", bad, program="expert")
     assert not r.success
-    assert "out of reach" in (r.reason or "") or "planner" in (r.reason or "")
+    assert "out of reach of second_arm" in (r.reason or "")
+    assert r.steps >= 1  # it got as far as trying, in the physics
 
 
 def test_unknown_task_is_a_reason_not_a_crash() -> None:
