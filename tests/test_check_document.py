@@ -167,8 +167,23 @@ def test_the_planners_own_problems_are_accepted(analyzer) -> None:  # type: igno
     assert ("unknown-condition", "shiny") in rules
 
 
-def test_a_ten_thousand_word_sentence_is_checked(analyzer) -> None:  # type: ignore[no-untyped-def]
-    long = " ".join(["the gripper grasps the ring and"] * 1667) + " lifts it."
-    doc = run(analyzer, SETUP + "Then, " + long)
-    rules = {d.rule for d in doc.all_diagnostics}
-    assert "long-sentence" in rules
+def test_a_ten_thousand_word_sentence_is_checked_not_hung_on() -> None:
+    """The checker's own work on one sentence is bounded (the parse of 10,000 words takes ~2 s)."""
+    import time
+
+    from core import nlp
+    from core.check.base import vocab_of
+    from core.check.sentence import MAX_CHECKED_TOKENS, sentence_facts
+    from core.profile import default_profile
+
+    long = "Then, " + " ".join(["the gripper grasped the ring and"] * 1667) + " lifts it."
+    doc = nlp.load()(long)
+    assert len(doc) > 10_000
+    t = time.perf_counter()
+    facts = sentence_facts(doc, vocab_of(default_profile()))
+    elapsed = time.perf_counter() - t
+    rules = [f.rule for f in facts.findings]
+    assert "long-sentence" in rules and "tense" in rules  # checked, within the first tokens
+    (warning,) = [f for f in facts.findings if f.rule == "long-sentence"]
+    assert f"first {MAX_CHECKED_TOKENS} tokens" in warning.message and warning.end == len(long)
+    assert elapsed < 10  # generous for a loaded CI machine; it is well under a second alone
