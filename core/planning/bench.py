@@ -244,6 +244,11 @@ def summarise(rows: list[Row], task: str, n: int) -> dict[str, Any]:
         "ratio_trend": round(trend, 4),
         "ratio_against": "template plan length" if task == "peg" else "grid size N",
     }
+    if task == "tissue":
+        lens = [float(t.plan_len) for t, e in pairs if e.time_s > 0]
+        out["ratio_trend_plan_len"] = (
+            round(float(spearmanr(ratios, lens).statistic), 4) if len(set(lens)) > 1 and len(ratios) > 2 else None
+        )
     groups: dict[int, list[float]] = {}
     for (t, _e), r in zip([(t, e) for t, e in pairs if e.time_s > 0], ratios):
         groups.setdefault(int(getattr(t, xkey)), []).append(r)
