@@ -198,7 +198,10 @@ class Executor:
             src = f" — sentence {sentence}: {text}" if sentence is not None else ""
             self.recorder.step(w.time, f"step {index}: {label}{src}", _template(self.doc, sentence, action, agent))
         start = w.time
-        outcome = primitive(w, self.task, action)(agent, args)
+        try:
+            outcome = primitive(w, self.task, action)(agent, args)
+        except SimError as exc:
+            raise SimError(f"step {index} {label}: {exc}") from None
         sensed = w.sense()
         self.trace.append(StepRecord(index, action, agent, args, sentence, start, w.time, outcome, sensed))
         if self.recorder is not None:
