@@ -79,12 +79,14 @@ class Analyzer:
         self._local = _LRU(cache_size)
         self._scores = _LRU(cache_size)
         self._setups = _LRU(64)
+        self._resolved = _LRU(cache_size)  # context-free sentences' document-level results
 
     # -- plugging ----------------------------------------------------------------------------
     def set_scorer(self, scorer: ProceduralScorer | None) -> None:
         with self._lock:
             self.scorer = scorer
             self._scores = _LRU(self._scores.size)
+            self._resolved = _LRU(self._resolved.size)
 
     def cache_info(self) -> dict[str, int]:
         with self._lock:
@@ -100,6 +102,7 @@ class Analyzer:
             self._parsed = _LRU(self._parsed.size)
             self._local = _LRU(self._local.size)
             self._setups = _LRU(64)
+            self._resolved = _LRU(self._resolved.size)
 
     # -- sentence-local (cached by text) -----------------------------------------------------
     def parsed(self, text: str) -> ParsedSentence:
@@ -222,78 +225,38 @@ class Analyzer:
         out: list[Sentence] = []
         for s, local in zip(sents, locals_):
             in_setup = setup.paragraph is not None and s.paragraph == setup.paragraph
-            acting = [a for a in local.actions if not a.state]
-            kind = decide_kind(in_setup, bool(acting), bool(local.actions) and not acting, scores.get(s.text))
-            actions: list[Action] = []
-            resolved_conds: dict[int, ltl.Formula] = {}
-
-            def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
-                subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
-
-                def resolve(arg: str) -> ltl.Term:
-                    if not arg.startswith("#"):
-                        return arg
-                    ref = cond.refs[int(arg[1:])]
-                    if ref.agentive:
-                        res = resolve_ref(ref, setup, self.profile)
-                        return res.agent if res.agent else ltl.Var("Agent")
-                    if ref.pronoun and arg not in subjects:
-                        # "... if it is close to *it*": a pronoun in the relation's second place is the arm
-                        return history.resolve("ARG0", agentive=True) or ltl.Var("Agent")
-                    if ref.pronoun:
-                        return history.resolve("ARG1", sentence=s_index) or history.resolve("COND") or ref.norm
-                    return ref.norm
-
-                return resolve
-
-            events: list[tuple[int, int, Any]] = [(c.start, 0, c) for c in local.conditions]
-            if kind == "procedural":
-                events += [(a.verb_span[0], 1, a) for a in acting]
-            elif not in_setup:
-                for a in local.actions:
-                    for r in (a.arg0, a.arg1):
-                        if r is not None and not r.agentive and not r.pronoun and not r.is_person:
-                            history.add("ARG1", r.norm, False, s.index)
-            for _pos, kind_of, item in sorted(events, key=lambda e: (e[0], e[1])):
-                if kind_of == 0:
-                    cond: LocalCondition = item
-                    f = substitute(cond.formula, term_resolver(cond))
-                    resolved_conds[id(cond)] = f
-                    for atom in ltl.atoms(cond.formula):
-                        # the subject of a state ("the ring is close to ...") is its ARG1
-                        first_arg = atom.args[0] if atom.args else None
-                        if isinstance(first_arg, str) and first_arg.startswith("#"):
-                            r = cond.refs[int(first_arg[1:])]
-                            if not r.agentive and not r.pronoun:
-                                physical = atom.name not in self.profile.perceptual_predicates
-                                history.add("ARG1c" if physical else "COND", r.norm, False, s.index)
-                    continue
-                la: LocalAction = item
-                act, last_condition, last_agent = self._action(
-                    la, s, setup, history, resolved_conds, last_condition, last_agent, local, term_resolver
-                )
-                actions.append(act)
-            if kind != "procedural":
-                actions = []
-            # the last if-condition of the sentence is what a later "otherwise" negates
-            for c in local.conditions:
-                if c.marker in self.profile.connector_words("condition") or c.marker in self.profile.connector_words(
-                    "condition", "forbidden"
-                ):
-                    last_condition = resolved_conds.get(id(c), last_condition)
-            out.append(
-                Sentence(
-                    index=s.index,
-                    start=s.start,
-                    end=s.end,
-                    paragraph=s.paragraph,
-                    text=s.text,
-                    kind=kind,
-                    actions=tuple(actions),
-                    templates=tuple(a.template for a in actions),
-                    score=scores.get(s.text),
-                )
+            score = scores.get(s.text)
+            key = (s.text, s.start, s.index, s.paragraph, id(setup), in_setup, score)
+            contextual = _contextual(local)
+            hit = None if contextual else self._resolved.get(key)
+            if hit is not None and hit[4] is setup:
+                # A sentence that reads no context (no pronoun, no otherwise) resolves the same
+                # way every time: replay what it adds to the context instead of recomputing it.
+                sentence, mentions, cond_out, agent_out, _setup = hit
+                for role, norm, agentive in mentions:
+                    history.add(role, norm, agentive, s.index)
+                last_condition = last_condition if cond_out is _UNCHANGED else cond_out
+                last_agent = last_agent if agent_out is _UNCHANGED else agent_out
+                out.append(sentence)
+                continue
+            before = len(history.mentions)
+            sentence, cond_out, agent_out = self._resolve_sentence(
+                s, local, setup, history, last_condition, last_agent, in_setup, score
             )
+            if not contextual:
+                mentions = tuple((m.role, m.norm, m.agentive) for m in history.mentions[before:])
+                self._resolved.put(
+                    key,
+                    (
+                        sentence,
+                        mentions,
+                        _UNCHANGED if cond_out is last_condition else cond_out,
+                        _UNCHANGED if agent_out is last_agent else agent_out,
+                        setup,  # keeps the setup alive, so that its id in the key stays its own
+                    ),
+                )
+            last_condition, last_agent = cond_out, agent_out
+            out.append(sentence)
         return DocumentResult(
             text=text,
             paragraphs=tuple(Paragraph(p.index, p.start, p.end) for p in paras),
@@ -301,6 +264,91 @@ class Analyzer:
             setup=setup,
             path=path,
         )
+
+    def _resolve_sentence(
+        self,
+        s: Any,
+        local: SentenceLocal,
+        setup: Setup,
+        history: CorefHistory,
+        last_condition: ltl.Formula | None,
+        last_agent: str | None,
+        in_setup: bool,
+        score: float | None,
+    ) -> tuple[Sentence, ltl.Formula | None, str | None]:
+        acting = [a for a in local.actions if not a.state]
+        kind = decide_kind(in_setup, bool(acting), bool(local.actions) and not acting, score)
+        actions: list[Action] = []
+        resolved_conds: dict[int, ltl.Formula] = {}
+
+        def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
+            subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
+
+            def resolve(arg: str) -> ltl.Term:
+                if not arg.startswith("#"):
+                    return arg
+                ref = cond.refs[int(arg[1:])]
+                if ref.agentive:
+                    res = resolve_ref(ref, setup, self.profile)
+                    return res.agent if res.agent else ltl.Var("Agent")
+                if ref.pronoun and arg not in subjects:
+                    # "... if it is close to *it*": a pronoun in the relation's second place is the arm
+                    return history.resolve("ARG0", agentive=True) or ltl.Var("Agent")
+                if ref.pronoun:
+                    return history.resolve("ARG1", sentence=s_index) or history.resolve("COND") or ref.norm
+                return ref.norm
+
+            return resolve
+
+        events: list[tuple[int, int, Any]] = [(c.start, 0, c) for c in local.conditions]
+        if kind == "procedural":
+            events += [(a.verb_span[0], 1, a) for a in acting]
+        elif not in_setup:
+            for a in local.actions:
+                for r in (a.arg0, a.arg1):
+                    if r is not None and not r.agentive and not r.pronoun and not r.is_person:
+                        history.add("ARG1", r.norm, False, s.index)
+        for _pos, kind_of, item in sorted(events, key=lambda e: (e[0], e[1])):
+            if kind_of == 0:
+                cond: LocalCondition = item
+                f = substitute(cond.formula, term_resolver(cond))
+                resolved_conds[id(cond)] = f
+                for atom in ltl.atoms(cond.formula):
+                    # the subject of a state ("the ring is close to ...") is its ARG1
+                    first_arg = atom.args[0] if atom.args else None
+                    if isinstance(first_arg, str) and first_arg.startswith("#"):
+                        r = cond.refs[int(first_arg[1:])]
+                        if not r.agentive and not r.pronoun:
+                            physical = atom.name not in self.profile.perceptual_predicates
+                            history.add("ARG1c" if physical else "COND", r.norm, False, s.index)
+                continue
+            la: LocalAction = item
+            act, last_condition, last_agent = self._action(
+                la, s, setup, history, resolved_conds, last_condition, last_agent, local, term_resolver
+            )
+            actions.append(act)
+        if kind != "procedural":
+            actions = []
+        # the last if-condition of the sentence is what a later "otherwise" negates
+        conditional = (
+            *self.profile.connector_words("condition"),
+            *self.profile.connector_words("condition", "forbidden"),
+        )
+        for c in local.conditions:
+            if c.marker in conditional:
+                last_condition = resolved_conds.get(id(c), last_condition)
+        sentence = Sentence(
+            index=s.index,
+            start=s.start,
+            end=s.end,
+            paragraph=s.paragraph,
+            text=s.text,
+            kind=kind,
+            actions=tuple(actions),
+            templates=tuple(a.template for a in actions),
+            score=score,
+        )
+        return sentence, last_condition, last_agent
 
     def _action(
         self,
@@ -441,6 +489,20 @@ class Analyzer:
         if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
             history.add("ARG2", la.arg2.norm, False, s.index)
         return act, last_condition, agent or last_agent
+
+
+_UNCHANGED: Any = object()
+
+
+def _contextual(local: SentenceLocal) -> bool:
+    """Whether the sentence's document-level result depends on earlier sentences (pronouns, otherwise)."""
+    cached = local.extra.get("contextual")
+    if cached is None:
+        cached = any(
+            a.otherwise or any(r is not None and r.pronoun for r in (a.arg0, a.arg1, a.arg2)) for a in local.actions
+        ) or any(r.pronoun for c in local.conditions for r in c.refs)
+        local.extra["contextual"] = cached
+    return bool(cached)
 
 
 _default: Analyzer | None = None
