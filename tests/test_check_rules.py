@@ -208,3 +208,23 @@ def test_otherwise_and_condition_positions() -> None:
 def test_a_fragment_with_a_connector_looks_procedural_but_has_no_main_verb() -> None:
     facts = sentence_facts(parse("Then, the ring."), VOCAB)
     assert facts.looks_procedural and not facts.has_main_verb
+
+
+def test_every_forbidden_connector_has_a_rewrite_entry() -> None:
+    forbidden = {p for conn in (VOCAB.condition, VOCAB.sequence, VOCAB.loop) for p in conn.forbidden}
+    assert forbidden <= set(VOCAB.rewrites), sorted(forbidden - set(VOCAB.rewrites))
+    assert VOCAB.rewrites["unless"] == "if not" and VOCAB.rewrites["before"] is None
+
+
+def test_shipped_profile_rewrites_unless_and_before_safely() -> None:
+    got = findings("Unless the ring is close to the first arm, the second arm reaches it.")
+    assert got == [
+        (
+            "condition-connector",
+            "Unless the ring is close to the first arm",
+            "If the ring is not close to the first arm",
+        )
+    ]
+    assert findings("Before the gripper grasps the ring, the camera locates it.") == [
+        ("sequence-connector", "Before", None)
+    ]

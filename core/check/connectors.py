@@ -176,7 +176,7 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
             tokens = [doc[i + k] for k in range(len(words))]
             phrase = " ".join(words)
             repl = vocab.rewrites[phrase] if phrase in vocab.rewrites else _derive(category, tokens, vocab)
-            if tok.pos_ == "VERB" and len(words) == 1:
+            if category == "loop" and tok.pos_ == "VERB" and len(words) == 1:
                 # "keeps pulling" is the verb rules' business; "iterates" alone becomes "repeats".
                 if any(c.dep_ == "xcomp" for c in tok.children) or repl is None or " " in repl:
                     break
