@@ -192,7 +192,7 @@ _RULES = (
     ),
     Rule(
         id="long-sentence",
-        severity="warning",
+        severity="info",
         message="this sentence has {words} words; {what}",
         explanation=(
             "Very long sentences are hard to read and slow to analyse. Beyond a limit the checker "
