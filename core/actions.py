@@ -384,7 +384,8 @@ class SentenceAnalyser:
             if pr.predicate in introduced:
                 use = doc[introduced[pr.predicate]]
                 use_verb = use.lemma_.lower()
-                u_obj = next((c for c in use.children if c.dep_ == "dobj"), None)
+                # "uses the second arm to ...", or in the passive "the second arm is used to ..."
+                u_obj = next((c for c in use.children if c.dep_ in ("dobj", "nsubjpass")), None)
                 own_subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
                 if u_obj is None and own_subj is not None:
                     # "employs the camera to locate": the parser made the instrument the subject

@@ -346,3 +346,31 @@ def test_one_sentence_edit_reuses_the_other_sentences_from_the_cache() -> None:
     an.analyze(text.replace(USE.text, PURPOSE.text))
     after = an.cache_info()
     assert after["misses"] - before["misses"] == 1  # only the edited sentence is analysed again
+
+
+class FixedScorer:
+    """A stand-in classifier: P(procedural) by sentence text."""
+
+    def __init__(self, scores: dict[str, float]) -> None:
+        self.scores = scores
+        self.calls = 0
+
+    def score(self, texts: list[str]) -> list[float]:  # type: ignore[override]
+        self.calls += 1
+        return [self.scores.get(t, 0.9) for t in texts]
+
+
+def test_a_plugged_scorer_is_one_signal_and_state_sentences_stay_descriptive() -> None:
+    an, text = document(PASSIVE, USE, scene=(SCENE,))
+    scorer = FixedScorer({SCENE.text: 0.99, USE.text: 0.02})
+    an.set_scorer(scorer)
+    doc = an.analyze(text)
+    by_text = {s.text: s for s in doc.sentences}
+    assert by_text[SCENE.text].kind == "descriptive" and by_text[SCENE.text].score == 0.99
+    assert by_text[USE.text].kind == "descriptive" and by_text[USE.text].actions == ()
+    assert by_text[PASSIVE.text].kind == "procedural" and by_text[PASSIVE.text].score == 0.9
+    assert all(s.score is None for s in doc.sentences if s.kind == "setup")
+    an.analyze(text)
+    assert scorer.calls == 1  # scores are cached by sentence text
+    an.set_scorer(None)
+    assert {s.text: s.kind for s in an.analyze(text).sentences}[USE.text] == "procedural"

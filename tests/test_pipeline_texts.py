@@ -16,6 +16,39 @@ TEXTS = Path(__file__).resolve().parent.parent / "texts"
 pytestmark = pytest.mark.model
 
 EXPECTED = {
+    "suturing_surgeon.txt": [
+        ("setup", []),
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", "needle", (), "identify(third_arm, needle)")]),
+        (
+            "procedural",
+            [
+                (
+                    "grasp",
+                    "first_arm",
+                    "needle",
+                    ("implies",),
+                    "grasp(first_arm, needle) ← close_to(needle, first_arm)",
+                ),
+                (
+                    "grasp",
+                    "second_arm",
+                    "needle",
+                    ("implies", "not"),
+                    "grasp(second_arm, needle) ← ¬close_to(needle, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("insert", "first_arm", "needle", ("next",), "○ insert(first_arm, needle)")]),
+        ("procedural", [("grasp", "second_arm", "needle", ("next",), "○ grasp(second_arm, needle)")]),
+        ("procedural", [("release", "first_arm", "needle", ("next",), "○ release(first_arm, needle)")]),
+        ("procedural", [("pull", "second_arm", "needle", ("until",), "pull(second_arm, needle) U tight(thread)")]),
+        ("procedural", [("transfer", None, "needle", ("next",), "○ transfer(Agent, needle)")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U placed(stitch)")]),
+    ],
     "needle_handoff_robot.txt": [
         ("setup", []),
         ("setup", []),
