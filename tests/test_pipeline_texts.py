@@ -281,7 +281,7 @@ def test_shipped_text_sentence_by_sentence(analyzer: Analyzer, name: str) -> Non
 def test_setup_links_two_grippers_or_drivers_and_a_camera(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze((TEXTS / name).read_text(encoding="utf-8"))
     arms = {a.id: a.instruments for a in doc.setup.arms}
-    tool = "needle driver" if "needle" in name else "gripper"
+    tool = "needle driver" if name in ("needle_handoff_robot.txt", "suturing_surgeon.txt") else "gripper"
     assert arms == {"first_arm": (tool,), "second_arm": (tool,), "third_arm": ("camera",)}
     assert "camera arm" in doc.setup.arm("third_arm").aliases  # type: ignore[union-attr]
 
