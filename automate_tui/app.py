@@ -72,7 +72,7 @@ def _error_text(exc: BaseException) -> str:
 
 
 class AutomateEditApp(App[int]):
-    CSS_PATH = "app.tcss"
+    CSS_PATH = str(Path(__file__).with_name("app.tcss"))
     TITLE = "automate-edit"
     BINDINGS = [
         Binding("ctrl+s", "save", "Save", priority=True),
@@ -93,7 +93,7 @@ class AutomateEditApp(App[int]):
         *,
         bridge: CoreBridge | None = None,
         load_classifier: bool = True,
-        debounce_s: float = 0.08,
+        debounce_s: float = 0.06,
         watch_interval_s: float = 2.0,
         cursor_blink: bool = True,
     ) -> None:
@@ -114,7 +114,7 @@ class AutomateEditApp(App[int]):
         self._last_edit = time.perf_counter()
         self._asking_disk = False
         self._scorer_started = False
-        self._shown_key: tuple[int, int | None, bool] | None = None
+        self._shown_key: tuple[object, ...] | None = None
         self._parts: dict[type[Widget], Widget] = {}
 
     # -- layout -------------------------------------------------------------------------------
@@ -271,7 +271,9 @@ class AutomateEditApp(App[int]):
                 where += f" · P(procedural) {sentence.score:.2f}"
         self.part(StatusLine).show(editor.diagnostics_at(editor.cursor_offset), where)
         actions = self.part(ActionsTable)
-        key = (id(self.result), sentence.index if sentence else None, actions.whole_document)
+        # Re-render the panels only when what they show changed (not on every keystroke).
+        templates = tuple(self.result.templates) if self.result is not None else ()
+        key = (sentence, actions.whole_document, templates)
         if key == self._shown_key:
             return
         self._shown_key = key

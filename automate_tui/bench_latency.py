@@ -2,7 +2,7 @@
 
 ``python -m automate_tui.bench_latency FILE [--runs N]`` opens FILE headless, waits for the
 models, then N times types a sentence at a typist's pace (40 ms a key) at the end of the text and
-records the time from the last key to the moment the result of that text is rendered. Prints
+records the time from the last key to the moment the result of that text is on screen. Prints
 the median and the worst; model loading is reported separately.
 """
 
@@ -44,6 +44,7 @@ async def measure(path: Path, runs: int, key_delay_s: float) -> dict[str, float 
             target = app.version
             while app.applied_version < target:
                 await asyncio.sleep(0.002)
+            await pilot.pause()  # and the screen repainted with it
             latencies.append(time.perf_counter() - last_key)
     return {"first_analysis_s": first, "latencies_s": latencies}
 

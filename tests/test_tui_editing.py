@@ -91,7 +91,7 @@ async def test_typed_modal_is_marked_listed_and_fixed(tmp_path: Path) -> None:
         # With the cursor on it, the status line says what is wrong and what to write.
         app.editor.move_cursor((row_index, col + 1))
         await pilot.pause()
-        status = str(app.query_one(StatusLine).render())
+        status = app.query_one(StatusLine).plain
         assert "modal" in status and modal.suggestion is not None
 
         # The fix key applies the suggestion; the diagnostic goes away after the re-analysis.

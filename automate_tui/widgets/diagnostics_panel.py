@@ -23,6 +23,7 @@ class DiagnosticsPanel(DataTable[Text | str]):
     def __init__(self, **kwargs: object) -> None:
         super().__init__(cursor_type="row", zebra_stripes=False, **kwargs)  # type: ignore[arg-type]
         self.diagnostics: list[Diagnostic] = []
+        self._shown = False
 
     def on_mount(self) -> None:
         self.add_column("where", key="where", width=7)
@@ -32,6 +33,9 @@ class DiagnosticsPanel(DataTable[Text | str]):
         self.border_title = "Diagnostics"
 
     def show(self, diagnostics: list[Diagnostic]) -> None:
+        if self._shown and list(diagnostics) == self.diagnostics:
+            return
+        self._shown = True
         keep = self.cursor_row
         self.diagnostics = list(diagnostics)
         self.clear()

@@ -13,7 +13,12 @@ class SetupPanel(Static):
         self.border_title = "Setup"
         self.update("(waiting for the analysis)")
 
+    shown: Setup | None = None
+
     def show(self, setup: Setup) -> None:
+        if setup == self.shown:
+            return
+        self.shown = setup
         if not setup.arms:
             self.update("No arms found: the first paragraph should declare the arms and their instruments.")
             return
