@@ -61,17 +61,16 @@ def _percentile(values: list[float], q: float) -> float:
 
 
 def _cold(path: Path, runs: int) -> list[float]:
-    code = (
-        "import sys, time; t = time.perf_counter();"
-        "from core.pipeline import Analyzer; from core.check import check;"
-        "an = Analyzer(); text = open(sys.argv[1], encoding='utf-8').read();"
-        "check(an.analyze(text), an); print(time.perf_counter() - t)"
-    )
+    """Wall time of ``automate check FILE`` in a fresh process: start-up, imports, model, check."""
     out = []
     for _ in range(runs):
         t = time.perf_counter()
-        subprocess.run([sys.executable, "-c", code, str(path)], check=True, capture_output=True, text=True)
-        out.append(time.perf_counter() - t)  # interpreter start-up and imports included
+        proc = subprocess.run(
+            [sys.executable, "-m", "core.cli", "check", str(path), "--format", "json"], capture_output=True, text=True
+        )
+        out.append(time.perf_counter() - t)
+        if proc.returncode not in (0, 1):
+            raise RuntimeError(f"automate check failed: {proc.stderr.strip()}")
     return out
 
 
@@ -147,7 +146,9 @@ def _run(args: argparse.Namespace) -> int:
     print(f"document: {res['sentences']} sentences, {res['characters']} characters")
     if res["cold_s"]:
         runs = ", ".join(f"{r:.2f}" for r in res["cold_s"]["runs"])
-        print(f"full check, cold (new process, model load included): median {res['cold_s']['median']:.2f} s  [{runs}]")
+        print(
+            f"full check, cold (`automate check FILE`, new process): median {res['cold_s']['median']:.2f} s  [{runs}]"
+        )
     print(f"full check, warm (model loaded, empty caches):       median {res['warm_full_s']['median']:.3f} s")
     print(f"full check, cached (same text again):                median {res['cached_full_ms']['median']:.1f} ms")
     print(

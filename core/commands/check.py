@@ -6,6 +6,7 @@ Exit status: 0 when no file has an error, 1 when one has, 2 for a usage or read 
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
 from core.commands._common import add_format, console, error, print_json, read_files
@@ -31,6 +32,19 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     parser.set_defaults(func=run)
 
 
+def _spacy_without_torch() -> None:
+    """Import spaCy without letting thinc import torch (seconds of a cold start; the checker never
+    uses it). Only when neither is loaded yet; torch stays importable afterwards."""
+    if "spacy" in sys.modules or "torch" in sys.modules:
+        return
+    sys.modules["torch"] = None  # type: ignore[assignment]  # makes `import torch` fail in thinc.compat
+    try:
+        import spacy  # noqa: F401
+    finally:
+        if sys.modules.get("torch", 0) is None:
+            del sys.modules["torch"]
+
+
 def run(args: argparse.Namespace) -> int:
     if args.rules:
         return _print_rules(args.format)
@@ -51,6 +65,7 @@ def run(args: argparse.Namespace) -> int:
             loaded.append(item)
     if loaded:
         try:
+            _spacy_without_torch()
             from core.check import check
             from core.pipeline import Analyzer
 
