@@ -173,25 +173,44 @@ class Analyzer:
         return self.resolve(text, paras, sents, locals_, path)
 
     def _setup(self, paras: list[Any], sents: list[Any], locals_: list[SentenceLocal]) -> Setup:
-        if not paras:
+        """The setup: the first paragraph with a verb (a title line before it is skipped). When
+        that paragraph also holds procedure sentences, only its leading setup-like run counts."""
+        p = self.profile
+        by_para: dict[int, list[tuple[Any, SentenceLocal]]] = {}
+        for s, loc in zip(sents, locals_):
+            by_para.setdefault(s.paragraph, []).append((s, loc))
+        first: list[tuple[Any, SentenceLocal]] = []
+        for para in paras:
+            group = by_para.get(para.index, [])
+            if any(t.pos_ in ("VERB", "AUX") for _, loc in group for t in loc.doc):
+                first = group
+                break
+        if not first:
             return Setup((), None)
-        first = [(s, loc) for s, loc in zip(sents, locals_) if s.paragraph == paras[0].index]
         key = tuple((s.text, s.start) for s, _ in first)
         with self._lock:
             hit = self._setups.get(key)
         if hit is not None:
             return hit  # type: ignore[no-any-return]
-        parsed = [loc.parsed for _, loc in first]
-        # A first paragraph that acts ("Then, the ring is grasped by the second arm.") is no setup.
-        p = self.profile
-        acting = [
-            a
-            for _, loc in first
-            for a in loc.actions
-            if a.verb not in p.docking_verbs and a.verb not in p.state_verbs and a.verb not in p.state_unless_agent
-        ]
-        if looks_like_setup(parsed, self.profile) and not acting:
-            setup = extract_setup(parsed, [s.start for s, _ in first], paras[0].index, self.profile)
+
+        def acts(loc: SentenceLocal) -> bool:
+            # an action that is neither docking nor a state ("Then, the ring is grasped ...")
+            return any(
+                a.verb not in p.docking_verbs and a.verb not in p.state_verbs and a.verb not in p.state_unless_agent
+                for a in loc.actions
+            ) or any(r.category in ("condition", "sequence", "loop", "otherwise") for r in loc.regions)
+
+        run = first
+        if any(acts(loc) for _, loc in first):
+            run = []
+            for s, loc in first:
+                if acts(loc) or not looks_like_setup([loc.parsed], p):
+                    break
+                run.append((s, loc))
+        parsed = [loc.parsed for _, loc in run]
+        if run and looks_like_setup(parsed, p):
+            setup = extract_setup(parsed, [s.start for s, _ in run], run[0][0].paragraph, p)
+            setup = Setup(setup.arms, setup.paragraph, tuple(s.index for s, _ in run))
         else:
             setup = Setup((), None)
         with self._lock:
@@ -218,13 +237,13 @@ class Analyzer:
     ) -> DocumentResult:
         """The cheap document-level pass over sentence-local analyses (see the module docstring)."""
         setup = self._setup(paras, sents, locals_)
-        scores = self._scores_for([s.text for s in sents if s.paragraph != setup.paragraph])
+        scores = self._scores_for([s.text for s in sents if not setup.contains(s.index, s.paragraph)])
         history = CorefHistory()
         last_condition: ltl.Formula | None = None
         last_agent: str | None = None
         out: list[Sentence] = []
         for s, local in zip(sents, locals_):
-            in_setup = setup.paragraph is not None and s.paragraph == setup.paragraph
+            in_setup = setup.contains(s.index, s.paragraph)
             score = scores.get(s.text)
             key = (s.text, s.start, s.index, s.paragraph, id(setup), in_setup, score)
             contextual = _contextual(local)

@@ -317,6 +317,16 @@ def noun_ref(
     if is_arm:
         compound_instr = [profile.instrument(w.lemma_.lower()) for w in toks if w.dep_ in ("compound", "amod", "nmod")]
         instrument = next((i for i in compound_instr if i), None)
+        for c in head.rights:
+            # "the arm with the camera", "the arm holding/that holds the camera"
+            if instrument is not None:
+                break
+            if c.dep_ == "prep" and c.lower_ == "with":
+                obj = next((g for g in c.children if g.dep_ == "pobj"), None)
+                instrument = profile.instrument(obj.lemma_.lower()) if obj is not None else None
+            elif c.dep_ in ("acl", "relcl") and c.lemma_.lower() in profile.docking_verbs:
+                obj = next((g for g in c.children if g.dep_ == "dobj"), None)
+                instrument = profile.instrument(obj.lemma_.lower()) if obj is not None else None
     pronoun = head.pos_ == "PRON" and head.lower_ in PRONOUNS
     if norm is None:
         if pronoun:

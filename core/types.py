@@ -52,6 +52,15 @@ class Arm:
 class Setup:
     arms: tuple[Arm, ...] = ()
     paragraph: int | None = 0  # index of the setup paragraph, None if the text has none
+    # indices of the sentences that make up the setup (the whole paragraph, or its leading
+    # run when the procedure starts in the same paragraph); empty when unknown
+    sentences: tuple[int, ...] = ()
+
+    def contains(self, sentence_index: int, paragraph: int) -> bool:
+        """Whether a sentence belongs to the setup (kind ``setup``)."""
+        if self.sentences:
+            return sentence_index in self.sentences
+        return self.paragraph is not None and paragraph == self.paragraph
 
     def arm(self, arm_id: str) -> Arm | None:
         return next((a for a in self.arms if a.id == arm_id), None)
@@ -61,7 +70,11 @@ class Setup:
         return frozenset(a.id for a in self.arms)
 
     def to_json(self) -> dict[str, Any]:
-        return {"arms": [a.to_json() for a in self.arms]}
+        return {
+            "arms": [a.to_json() for a in self.arms],
+            "paragraph": self.paragraph,
+            "sentences": list(self.sentences),
+        }
 
 
 @dataclass(frozen=True)
