@@ -156,6 +156,8 @@ def test_documented_pre_commit_config_is_valid_yaml() -> None:
 def test_plain_git_hook_blocks_a_bad_commit_and_lets_a_good_one_through(tmp_path: Path) -> None:
     env = dict(os.environ)
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    if shutil.which("automate", path=env["PATH"]) is None:
+        pytest.skip("the automate command is not installed")
     env.update(GIT_AUTHOR_NAME="t", GIT_AUTHOR_EMAIL="t@e", GIT_COMMITTER_NAME="t", GIT_COMMITTER_EMAIL="t@e")
     env.pop("GIT_DIR", None)
     env.pop("GIT_INDEX_FILE", None)

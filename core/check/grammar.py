@@ -165,7 +165,7 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         if inner is not None:
             action, aspect = inner, True
     elif lemma in SEMI_MODALS:
-        inner = _xcomp(head, ("VB",), with_to=True)
+        inner = _xcomp(head, ("VB", "VBN"), with_to=True)
         if inner is not None:
             action, semi_modal = inner, f"{head.text} to"
     elif lemma == "go" and head.tag_ == "VBG":
