@@ -109,6 +109,17 @@ def _median(v: list[float]) -> float:
     return float(statistics.median(v)) if v else float("nan")
 
 
+def _finite(x: Any) -> Any:
+    """NaN (no data, e.g. a trend over a single N) becomes null, so the summary is valid JSON."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_finite(v) for v in x]
+    return x
+
+
 def run(args: argparse.Namespace) -> int:
     from core.planning import ScenarioError, compile_templates, load_scenario, plan, validate_plan
     from core.planning.scenario import PegScenario
@@ -261,7 +272,7 @@ def summarise(rows: list[Row], task: str, n: int) -> dict[str, Any]:
             if e.time_s > 0:
                 rg.setdefault(t.size, []).append(t.time_s / e.time_s)
         out["ratio_by_rings"] = {str(k): round(_median(v), 4) for k, v in sorted(rg.items())}
-    return out
+    return _finite(out)
 
 
 def _write(rows: list[Row], summary: dict[str, Any], out: Path, task: str) -> None:
@@ -389,7 +400,9 @@ def _print_summary(s: dict[str, Any], out: Path) -> None:
         )
     con = console()
     con.print(t)
-    con.print(f"ratio template/expert: median {s['ratio_median']}, Spearman vs {s['ratio_against']} {s['ratio_trend']}")
+    con.print(
+        f"ratio template/expert: median {s['ratio_median']}, Spearman vs {s['ratio_against']}: {s['ratio_trend']}"
+    )
     key = next(k for k in s if k.startswith("ratio_by_") and k != "ratio_by_rings")
     con.print(f"{key}: {s[key]}")
     if "ratio_by_rings" in s:
