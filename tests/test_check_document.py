@@ -56,6 +56,11 @@ ROUND_TRIPS = [
     ("When the ring is close to the first arm, the first arm reaches it.", "condition-connector", None),
     ("Whenever the ring is on a peg, the gripper extracts it.", "condition-connector", None),
     ("Unless the ring is close to the first arm, the second arm reaches it.", "condition-connector", None),
+    (
+        "If the ring is close to the first arm, the first arm reaches it; else, the second arm reaches it.",
+        "condition-connector",
+        "If the ring is close to the first arm, the first arm reaches it; otherwise, the second arm reaches it.",
+    ),
     ("After the ring is grasped, the gripper lifts it.", "sequence-connector", None),
     ("Afterwards, the arm moves to the home position.", "sequence-connector", None),
     ("Next, the gripper grasps the ring.", "sequence-connector", "Then, the gripper grasps the ring."),

@@ -52,6 +52,7 @@ class CheckVocab:
     sequence: Connectors
     loop: Connectors
     otherwise: tuple[str, ...] = ("otherwise",)
+    otherwise_forbidden: tuple[str, ...] = ()  # "else", "if not": an alternative branch in other words
     # What a forbidden connector becomes: a phrase, "x not" (x, with the clause negated), or None
     # (no safe rewrite). A phrase missing here gets a rewrite derived from its category and syntax.
     rewrites: Mapping[str, str | None] = field(default_factory=dict)
@@ -76,6 +77,7 @@ class CheckVocab:
         for category, conn in (("condition", self.condition), ("sequence", self.sequence), ("loop", self.loop)):
             for phrase in conn.forbidden:
                 out.append((tuple(phrase.split()), category))
+        out.extend((tuple(p.split()), "otherwise") for p in self.otherwise_forbidden)
         out.sort(key=lambda item: -len(item[0]))
         return out
 
@@ -102,6 +104,7 @@ def vocab_of(profile: Any) -> CheckVocab:
         sequence=category("sequence"),
         loop=category("loop"),
         otherwise=otherwise,
+        otherwise_forbidden=category("otherwise").forbidden,
         rewrites={str(k).lower(): (None if v is None else str(v)) for k, v in dict(rewrites).items()},
         state_verbs=_words(getattr(profile, "state_verbs", ()) or ()),
         use_verbs=_words(getattr(profile, "use_verbs", ()) or ()),

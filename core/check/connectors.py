@@ -144,6 +144,12 @@ def _is_complement(tokens: list[Token]) -> bool:
     return False
 
 
+def _stands_alone(doc: Doc, tokens: list[Token]) -> bool:
+    """ "If not, ..." / "else" / "alternatively": the phrase is a clause of its own."""
+    after = tokens[-1].i + 1
+    return (after < len(doc) and doc[after].is_punct) or tokens[-1].dep_ in ("advmod", "cc", "intj")
+
+
 def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     """condition-connector, sequence-connector and loop-connector findings in one sentence."""
     text = doc.text
@@ -183,6 +189,8 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
                 verb = True
             if not verb and not _is_connector(tokens):
                 continue
+            if category == "otherwise" and not _stands_alone(doc, tokens):
+                continue  # "if not visible" is a condition, not an "otherwise" in other words
             if category == "condition" and _is_complement(tokens):
                 continue
             taken.update(t.i for t in tokens)
@@ -196,7 +204,8 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
     start = tokens[0].idx
     end = tokens[-1].idx + len(tokens[-1].text)
     found = doc[tokens[0].i : tokens[-1].i + 1].text
-    rule = f"{category}-connector"
+    # an alternative branch in other words than "otherwise" breaks the condition constraint
+    rule = "condition-connector" if category == "otherwise" else f"{category}-connector"
     suggestion: str | None = None
     s_end = end
     if repl is not None:
@@ -214,4 +223,5 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
         else:
             suggestion = inflect.match_case(repl, found)
     advice = f'write "{suggestion}"' if suggestion is not None else _advice(category, None)
-    return finding(rule, start, s_end, suggestion, found=found, advice=advice)
+    what = "the alternative of a condition" if category == "otherwise" else "a condition"
+    return finding(rule, start, s_end, suggestion, found=found, advice=advice, what=what)

@@ -69,7 +69,7 @@ _RULES = (
     Rule(
         id="condition-connector",
         severity="error",
-        message='"{found}" introduces a condition; {advice}',
+        message='"{found}" introduces {what}; {advice}',
         explanation=(
             'A condition is introduced only by "if" or "in case", and its alternative by "otherwise". '
             '"When", "whenever", "unless", "provided that" and the like are not understood.'
