@@ -27,6 +27,11 @@ class AgentResolution:
     candidates: tuple[str, ...] = ()
 
 
+def _carries(instruments: tuple[str, ...], name: str, profile: DomainProfile) -> bool:
+    kind = profile.instrument_class(name)
+    return any(profile.instrument_class(i) == kind for i in instruments)
+
+
 def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentResolution:
     """The arm a single arm/instrument phrase names, if it names exactly one."""
     if ref.conjuncts:
@@ -47,7 +52,7 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
                 return AgentResolution(None, ref, unknown=True)
             return AgentResolution(arm_id, ref)
         if ref.instrument:
-            ids = tuple(a.id for a in setup.arms if ref.instrument in a.instruments)
+            ids = tuple(a.id for a in setup.arms if _carries(a.instruments, ref.instrument, profile))
             if len(ids) == 1:
                 return AgentResolution(ids[0], ref)
             return AgentResolution(None, ref, ambiguous=bool(ids), unknown=not ids, candidates=ids)
@@ -55,7 +60,7 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
             return AgentResolution(setup.arms[0].id, ref)
         return AgentResolution(None, ref, ambiguous=True, candidates=tuple(sorted(declared)))
     if ref.instrument:
-        carriers = [a for a in setup.arms if ref.instrument in a.instruments]
+        carriers = [a for a in setup.arms if _carries(a.instruments, ref.instrument, profile)]
         if ref.ordinals and not ref.other:
             o = ref.ordinals[0]
             same = [a for a in carriers if a.ordinal == o]

@@ -198,7 +198,9 @@ class Analyzer:
             return any(
                 a.verb not in p.docking_verbs and a.verb not in p.state_verbs and a.verb not in p.state_unless_agent
                 for a in loc.actions
-            ) or any(r.category in ("condition", "sequence", "loop", "otherwise") for r in loc.regions)
+            ) or any(r.marker in allowed for r in loc.regions)
+
+        allowed = {m for cat in ("condition", "sequence", "loop") for m in p.connector_words(cat)}
 
         run = first
         if any(acts(loc) for _, loc in first):

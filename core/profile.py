@@ -25,7 +25,8 @@ class DomainProfile:
     robot_nouns: frozenset[str]
     person_nouns: frozenset[str]
     instrument_nouns: tuple[str, ...]  # may be multi-word ("needle driver"), longest first
-    instrument_canonical: dict[str, str]
+    instrument_canonical: dict[str, str]  # spelling variants: "scissor" -> "scissors"
+    instrument_classes: dict[str, str]  # same kind of tool, for alias matching: "grasper" -> "gripper"
     ordinals: dict[str, int]
     ordinal_ids: dict[int, str]
     cardinals: dict[str, int]
@@ -69,6 +70,10 @@ class DomainProfile:
                 return self.instrument_canonical.get(name, name)
         return None
 
+    def instrument_class(self, name: str) -> str:
+        """The kind of tool an instrument name is, so "the camera" finds an arm with an endoscope."""
+        return self.instrument_classes.get(name, name)
+
     def connector_words(self, category: str, which: str = "allowed") -> tuple[str, ...]:
         return self.connectors.get(category, {}).get(which, ())
 
@@ -93,6 +98,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         person_nouns=frozenset(data["person_nouns"]),
         instrument_nouns=tuple(instruments),
         instrument_canonical=dict(data.get("instrument_canonical", {})),
+        instrument_classes=dict(data.get("instrument_classes", {})),
         ordinals={k: int(v) for k, v in data["ordinals"].items()},
         ordinal_ids={int(k): v for k, v in data["ordinal_ids"].items()},
         cardinals={k: int(v) for k, v in data["cardinals"].items()},

@@ -311,6 +311,14 @@ def noun_ref(
     if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
         head_lemma = head.lower_[:-1]
     ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)
+    if not ordinals and head.lemma_.lower() in profile.arm_nouns:
+        for c in head.rights:  # "arm 2", "arm two"
+            if c.dep_ == "nummod":
+                n = profile.cardinals.get(c.lower_) or (int(c.text) if c.text.isdigit() else 0)
+                if n:
+                    ordinals = [n]
+                    toks = sorted({*toks, c}, key=lambda w: w.i)
+                    phrase_toks = sorted({*phrase_toks, c}, key=lambda w: w.i)
     is_arm = head_lemma in profile.arm_nouns
     mods = " ".join(w.lemma_.lower() for w in toks if w.dep_ == "compound" or w.i == head.i)
     instrument = profile.instrument(mods) or profile.instrument(head_lemma)

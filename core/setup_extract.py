@@ -133,8 +133,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 for c in t.children:
                     if c.dep_ == "nummod":
                         n = profile.cardinals.get(c.lower_) or (int(c.text) if c.text.isdigit() else 0)
-                        if c.text.isdigit() and any(w.dep_ == "det" for w in t.children):
-                            ordinals.setdefault(int(c.text), None)  # "arm 1"
+                        if c.i > t.i and n:
+                            ordinals.setdefault(n, None)  # "arm 1", "arm one"
                         else:
                             count = max(count, n)
             o = profile.ordinals.get(low)
@@ -167,6 +167,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             for k, w in enumerate(chunk):
                 low = w.lower_
                 o = profile.ordinals.get(low)
+                if o is None and w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns and w.i > w.head.i:
+                    o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"
                 nxt = chunk[k + 1] if k + 1 < len(chunk) else None
                 if o is not None and not (
                     nxt is not None and _instrument_at(nxt, profile) and nxt.lemma_.lower() not in profile.arm_nouns
@@ -223,5 +225,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         aliases = [f"{word} arm", f"arm {o}"]
         for i in carried:
             aliases += [i, f"{word} {i}", f"{i} arm"]
+            kind = profile.instrument_class(i)
+            if kind != i:
+                aliases += [kind, f"{kind} arm"]
         arms_out.append(Arm(profile.arm_id(o), o, carried, tuple(dict.fromkeys(aliases)), ordinals[o]))
     return Setup(tuple(arms_out), paragraph)

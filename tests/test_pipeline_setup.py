@@ -1,0 +1,93 @@
+"""Setup extraction over the many ways a first paragraph can dock instruments on ordinal arms."""
+
+import pytest
+
+from core.pipeline import Analyzer
+
+pytestmark = pytest.mark.model
+
+G, C, N = ("gripper",), ("camera",), ("needle driver",)
+
+CASES = [
+    (
+        "The robot has three arms: the first and the second arm hold grippers and the third arm holds a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The first arm holds a gripper, the second arm a gripper and the third arm a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The first and second arms are equipped with grippers, and the third arm with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "Grippers are mounted on the first and the second arm, and the third arm is equipped with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The first and second arms have grippers mounted on them. The third arm holds a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The third arm has a camera mounted on it. The other two arms carry grippers.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The system consists of three arms. Both the first and the second arm are fitted with a gripper. "
+        "The third arm is outfitted with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    ("The robot has two arms. Each arm is equipped with a gripper.", {"first_arm": G, "second_arm": G}),
+    (
+        "The first, second and third arms hold a gripper, a needle driver and a camera respectively.",
+        {"first_arm": G, "second_arm": N, "third_arm": C},
+    ),
+    (
+        "There are three arms. The first arm carries scissors. The second arm bears forceps. The third arm supports a camera.",
+        {"first_arm": ("scissors",), "second_arm": ("forceps",), "third_arm": C},
+    ),
+    (
+        "The robot has four arms. The first three arms are equipped with grippers and the fourth arm holds a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": G, "fourth_arm": C},
+    ),
+    (
+        "The setup has three arms: the first arm holds a needle driver, the second arm carries a needle driver "
+        "and the third arm has a camera mounted on it.",
+        {"first_arm": N, "second_arm": N, "third_arm": C},
+    ),
+    (
+        "The robot is composed of three arms. Arm one and arm two are equipped with graspers, "
+        "while arm three carries an endoscope.",
+        {"first_arm": ("grasper",), "second_arm": ("grasper",), "third_arm": ("endoscope",)},
+    ),
+]
+
+
+@pytest.fixture(scope="module")
+def analyzer() -> Analyzer:
+    return Analyzer()
+
+
+@pytest.mark.parametrize(("setup", "want"), CASES)
+def test_setup_links(analyzer: Analyzer, setup: str, want: dict[str, tuple[str, ...]]) -> None:
+    doc = analyzer.analyze(setup + "\n\nThe first arm grasps the ring.")
+    assert {a.id: a.instruments for a in doc.setup.arms} == want
+    assert all(s.kind == "setup" and not s.actions for s in doc.sentences[:-1])
+    assert doc.sentences[-1].kind == "procedural"
+
+
+def test_instrument_kinds_resolve_aliases(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze(CASES[-1][0] + "\n\nThe camera locates the peg. The first grasper releases the ring.")
+    assert [a.agent for s in doc.sentences[2:] for a in s.actions] == ["third_arm", "first_arm"]
+
+
+def test_title_line_and_procedure_in_the_setup_paragraph(analyzer: Analyzer) -> None:
+    text = (
+        "Peg transfer\n\nThe robot has three arms. The first and second arms hold grippers. "
+        "The camera is mounted on the third arm. Then, the camera identifies the ring."
+    )
+    doc = analyzer.analyze(text)
+    assert [s.kind for s in doc.sentences] == ["descriptive", "setup", "setup", "setup", "procedural"]
+    assert doc.setup.sentences == (1, 2, 3)
+    assert doc.sentences[-1].actions[0].agent == "third_arm"
