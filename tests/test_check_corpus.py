@@ -19,6 +19,7 @@ SETUP = (
     "and a camera is mounted on the third arm.\n\nA board holds four pegs.\n\n"
 )
 LEAD = "The camera identifies a ring. "
+ARMS_ONLY = SETUP.split("\n\n")[0] + "\n\n"  # no scene paragraph: nothing for a pronoun to refer to
 
 # (sentence, the rule it breaks), each after LEAD
 INVALID = [
@@ -200,14 +201,14 @@ def diagnostics(analyzer, text: str, start: int) -> list[tuple[str, str, str]]: 
 
 def test_violations_are_caught_with_the_right_rule(analyzer) -> None:  # type: ignore[no-untyped-def]
     missed = []
-    cases = [(SETUP + LEAD, s, r) for s, r in INVALID] + [(SETUP, s, r) for s, r in FIRST]
+    cases = [(SETUP + LEAD, s, r) for s, r in INVALID] + [(ARMS_ONLY, s, r) for s, r in FIRST]
     for prefix, sentence, rule in cases:
         found = diagnostics(analyzer, prefix + sentence, len(prefix))
         if not any(d[0] == rule for d in found):
             missed.append((sentence, rule, found))
     rate = 1 - len(missed) / len(cases)
     assert rate >= 0.90, missed
-    assert len(missed) <= 4, missed  # today: 3 (see the report); a regression shows here first
+    assert len(missed) <= 2, missed  # today: 1 ("as long as" is a condition only, in the profile)
 
 
 def test_valid_sentences_get_no_error(analyzer) -> None:  # type: ignore[no-untyped-def]
