@@ -156,6 +156,8 @@ VALID = [
     "The procedure repeats.",
     "If the ring slips, the gripper grasps it again.",
     "The region of interest becomes visible.",
+    "The first and second arms cut the thread.",
+    "Then, the arms put the rings on the pegs.",
 ]
 VALID += [
     "The flap is attached to the anatomy at points that are far from the region of interest.",

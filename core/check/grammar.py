@@ -201,7 +201,7 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         or (head.tag_ == "VBN" and not auxes and (subject_of(head) is not None or head.dep_ == "ROOT"))
     ):
         what = "past tense"
-    if what is not None:
+    if what is not None and fix.lower() != found.lower():  # "the scissors cut": past and present alike
         yield finding("tense", group.start, group.end, fix, found=found, what=what, fix=fix)
     progressive = action.tag_ == "VBG" or any(a.tag_ == "VBG" and a.dep_ == "auxpass" for a in auxes)
     if progressive and (aspect or not going_to):
