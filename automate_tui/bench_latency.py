@@ -23,17 +23,24 @@ SENTENCES = (
 )
 
 
-async def measure(path: Path, runs: int, key_delay_s: float) -> dict[str, float | list[float]]:
+async def measure(
+    path: Path, runs: int, key_delay_s: float, classifier: bool = False
+) -> dict[str, float | list[float]]:
     from automate_tui.app import AutomateEditApp
     from automate_tui.file_buffer import FileBuffer
 
-    app = AutomateEditApp(FileBuffer.open(path), load_classifier=False, cursor_blink=False)
+    app = AutomateEditApp(FileBuffer.open(path), load_classifier=classifier, cursor_blink=False)
     latencies: list[float] = []
     async with app.run_test(size=(160, 45)) as pilot:
         t0 = time.perf_counter()
         while not (app.applied_version == app.version and app.status.state == "up to date"):
             await pilot.pause(0.01)
         first = time.perf_counter() - t0
+        if classifier:
+            while not app.status.extra.startswith(("classifier:", "no classifier")):
+                await pilot.pause(0.05)
+            while not (app.applied_version == app.version and app.status.state == "up to date"):
+                await pilot.pause(0.01)
         for i in range(runs):
             doc = app.editor.document
             app.editor.move_cursor((doc.line_count - 1, len(doc.get_line(doc.line_count - 1))))
@@ -54,11 +61,12 @@ def main() -> None:
     parser.add_argument("file")
     parser.add_argument("--runs", type=int, default=9)
     parser.add_argument("--key-delay-ms", type=float, default=40.0)
+    parser.add_argument("--classifier", action="store_true", help="also load the transformer sentence classifier")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         copy = Path(tmp) / Path(args.file).name
         shutil.copy(args.file, copy)
-        out = asyncio.run(measure(copy, args.runs, args.key_delay_ms / 1000))
+        out = asyncio.run(measure(copy, args.runs, args.key_delay_ms / 1000, args.classifier))
     lat = sorted(out["latencies_s"])  # type: ignore[arg-type]
     print(f"first analysis (model loading included): {out['first_analysis_s']:.2f} s")
     print(

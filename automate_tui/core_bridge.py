@@ -145,6 +145,12 @@ class CoreBridge:
 
         Raises if the weights are missing; the analysis then keeps the rule-based sentence kinds.
         """
+        import torch
+
+        # The editor scores a sentence or two at a time, next to the parser and the UI: one
+        # intra-op thread. With the default (all cores) the OpenMP workers spin against the
+        # other threads, and one sentence took 1.6 s instead of 50 ms on a busy 2-core machine.
+        torch.set_num_threads(1)
         from core.classifier import TransformerScorer
 
         scorer = TransformerScorer()

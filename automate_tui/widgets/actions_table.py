@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import VerticalScroll
@@ -12,17 +11,17 @@ from core.types import Action, DocumentResult, Sentence
 
 
 def _roles(action: Action) -> Text:
-    t = Text()
+    t = Text(overflow="fold")
     for i, (k, v) in enumerate(action.roles.items()):
         if i:
-            t.append("; ")
+            t.append("  ")
         t.append(k, style="dim")
         t.append(f" {v.text}")
     return t
 
 
 class ActionsTable(VerticalScroll):
-    """A wrapped table (roles can be long), scrollable when the document has many actions."""
+    """One row per action (sentence, action, agent, object, operators) with its roles wrapped under it."""
 
     def __init__(self, **kwargs: object) -> None:
         super().__init__(**kwargs)  # type: ignore[arg-type]
@@ -36,27 +35,30 @@ class ActionsTable(VerticalScroll):
         self.border_title = "Actions"
 
     def show(self, doc: DocumentResult | None, sentence: Sentence | None) -> None:
-        table = Table(box=None, expand=True, pad_edge=False, header_style="bold")
-        table.add_column("#", width=3, no_wrap=True)
-        table.add_column("action", no_wrap=True)
-        table.add_column("agent", no_wrap=True)
-        table.add_column("object", no_wrap=True)
-        table.add_column("ops", no_wrap=True)
-        table.add_column("roles", ratio=1, overflow="fold")
-        self.rows = []
+        items: list[tuple[tuple[str, ...], Action]] = []
         if doc is not None:
             sentences = list(doc.sentences) if self.whole_document or sentence is None else [sentence]
             for s in sentences:
                 for a in s.actions:
                     name = a.action if a.action == a.verb else f"{a.action} ({a.verb})"
                     ops = ", ".join(a.operators) or "-"
-                    row = (str(s.index + 1), name, a.agent or "?", a.object or "-", ops)
-                    self.rows.append(row)
-                    agent = Text(row[2], style="italic #f0c05a") if a.agent is None else row[2]
-                    table.add_row(row[0], row[1], agent, row[3], row[4], _roles(a))
+                    items.append(((str(s.index + 1), name, a.agent or "?", a.object or "-", ops), a))
+        self.rows = [row for row, _ in items]
         body = self.query_one("#actions-body", Static)
-        if self.rows:
-            body.update(table)
+        if items:
+            header = ("#", "action", "agent", "object", "operators")
+            widths = [max(len(r[i]) for r in [header, *self.rows]) for i in range(len(header))]
+            out = Text(no_wrap=False)
+            out.append("  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip() + "\n", style="bold")
+            for row, a in items:
+                for i, (cell, w) in enumerate(zip(row, widths)):
+                    style = "italic #f0c05a" if i == 2 and a.agent is None else ("bold" if i == 1 else "")
+                    out.append(cell.ljust(w) + ("  " if i < len(row) - 1 else ""), style=style)
+                out.append("\n" + " " * (widths[0] + 2))
+                out.append_text(_roles(a))
+                out.append("\n")
+            out.rstrip()
+            body.update(out)
         elif sentence is not None and not self.whole_document:
             body.update(Text(f"no action in this {sentence.kind} sentence", style="dim"))
         else:

@@ -12,6 +12,10 @@ from core.types import Diagnostic
 SEVERITY_COLOUR = {"error": "#ff6b6b", "warning": "#f0c05a", "info": "#6cb6ff"}
 
 
+def plural(n: int, word: str) -> str:
+    return f"{n} {word}{'' if n == 1 else 's'}"
+
+
 def fix_label(suggestion: str) -> str:
     """How a suggested replacement reads to a person: an empty one deletes the span."""
     return "delete it" if suggestion == "" else repr(suggestion)
@@ -53,7 +57,7 @@ class DiagnosticsPanel(DataTable[Text | str]):
             self.move_cursor(row=min(max(keep, 0), len(self.diagnostics) - 1), scroll=False)
         errors = sum(d.severity == "error" for d in diagnostics)
         warnings = sum(d.severity == "warning" for d in diagnostics)
-        self.border_title = f"Diagnostics ({errors} errors, {warnings} warnings)"
+        self.border_title = f"Diagnostics ({plural(errors, 'error')}, {plural(warnings, 'warning')})"
 
     @property
     def current(self) -> Diagnostic | None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from rich.text import Text
@@ -66,7 +67,7 @@ class PlanPanel(Vertical):
 
     def planning(self, request: PlanRequest) -> None:
         self.busy(True)
-        self.status(Text(f"planning {request.task} on {request.scenario} …", style="bold #6cb6ff"))
+        self.status(Text(f"planning {request.task} on {Path(request.scenario).stem} …", style="bold #6cb6ff"))
         self.query_one(PlanSteps).show([])
         self.query_one("#plan-explanation", Static).update("")
 
@@ -77,11 +78,16 @@ class PlanPanel(Vertical):
         colour = {"found": "#7bd88f", "unsatisfiable": "#ff6b6b", "timeout": "#f0c05a"}.get(status, "")
         head = Text()
         head.append(f"{status}", style=f"bold {colour}")
-        head.append(f"  {request.task} · {request.scenario} · {len(steps)} steps · {elapsed_s:.2f} s")
+        head.append(f"  {request.task} · {Path(request.scenario).stem} · {len(steps)} steps · {elapsed_s:.2f} s")
         self.status(head)
         self.query_one(PlanSteps).show(steps)
-        explanation = getattr(result, "explanation", None)
-        self.query_one("#plan-explanation", Static).update(Text(explanation, style="#f0c05a") if explanation else "")
+        explanation = Text()
+        if getattr(result, "explanation", None):
+            explanation.append(result.explanation, style="#f0c05a")
+        for p in getattr(result, "problems", ()) or ():
+            where = f"sentence {p.sentence + 1}: " if getattr(p, "sentence", None) is not None else ""
+            explanation.append(f"\n• {where}{p.message}", style="#f0c05a")
+        self.query_one("#plan-explanation", Static).update(explanation)
 
     def failed(self, message: str) -> None:
         self.busy(False)
