@@ -77,6 +77,8 @@ class CheckVocab:
         for category, conn in (("condition", self.condition), ("sequence", self.sequence), ("loop", self.loop)):
             for phrase in conn.forbidden:
                 out.append((tuple(phrase.split()), category))
+                # longer forms the rewrite table knows ("after that" of "after") are matched first
+                out.extend((tuple(k.split()), category) for k in self.rewrites if k.startswith(phrase + " "))
         out.extend((tuple(p.split()), "otherwise") for p in self.otherwise_forbidden)
         out.sort(key=lambda item: -len(item[0]))
         return out

@@ -19,6 +19,7 @@ from core.check.base import CheckVocab, Finding, finding
 # A connector phrase is never a noun, an adjective in a noun phrase, or a noun phrase's object.
 _NOT_CONNECTOR_DEPS = {"amod", "compound", "nsubj", "nsubjpass", "dobj", "pobj", "attr", "poss", "nmod"}
 _CLAUSE_END_PUNCT = {",", ";", ":", ".", "!", "?"}
+_SUBORDINATORS = {"if", "in case", "once", "until"}  # rewrites that must open a clause
 
 
 def phrase_pattern(phrases: tuple[str, ...] | list[str]) -> re.Pattern[str] | None:
@@ -220,8 +221,9 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
                 if body is not None and clause:
                     s_end = clause[-1].idx + len(clause[-1].text)
                     suggestion = f"{inflect.match_case(word, found)} {body}"
-        else:
+        elif repl not in _SUBORDINATORS or _is_marker(tokens):
             suggestion = inflect.match_case(repl, found)
+        # else "After the transfer, ...": "once" needs a clause after it, not a noun phrase
     advice = f'write "{suggestion}"' if suggestion is not None else _advice(category, None)
     what = "the alternative of a condition" if category == "otherwise" else "a condition"
     return finding(rule, start, s_end, suggestion, found=found, advice=advice, what=what)
