@@ -63,6 +63,7 @@ class CheckVocab:
     surgeon_nouns: frozenset[str] = frozenset()
     not_connectors: tuple[str, ...] = ()  # prepositions that start with a connector word: "next to"
     ordinals: Mapping[str, int] = field(default_factory=dict)
+    instrument_classes: Mapping[str, str] = field(default_factory=dict)  # "endoscope" -> "camera"
     # third-person forms of the profile's action verbs ("moves"): a verb the tagger took for a noun
     action_forms: frozenset[str] = frozenset()
 
@@ -70,6 +71,10 @@ class CheckVocab:
     def aspect_verbs(self) -> frozenset[str]:
         """The verbs of "keeps pulling": the single-word forbidden loop connectors."""
         return frozenset(p for p in self.loop.forbidden if " " not in p)
+
+    def instrument_kind(self, name: str) -> str:
+        """The kind of tool ``name`` is ("endoscope" -> "camera"), itself when the profile says nothing."""
+        return self.instrument_classes.get(name, name)
 
     def connector_phrases(self) -> list[tuple[tuple[str, ...], str]]:
         """Every forbidden phrase as (words, category), longest first."""
@@ -115,6 +120,9 @@ def vocab_of(profile: Any) -> CheckVocab:
         surgeon_nouns=_words(getattr(profile, "person_nouns", ()) or ()),
         not_connectors=tuple(p.lower() for p in preps if " " in p),
         ordinals=dict(getattr(profile, "ordinals", {}) or {}),
+        instrument_classes={
+            str(k).lower(): str(v).lower() for k, v in (getattr(profile, "instrument_classes", {}) or {}).items()
+        },
         action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
     )
 

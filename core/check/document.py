@@ -209,15 +209,16 @@ def _diagnostic(f: Finding, offset: int, lines: LineIndex) -> Diagnostic:
     return Diagnostic(f.rule, CATALOGUE[f.rule].severity, start, end, line, column, f.message, f.suggestion)
 
 
-def _declared(setup: Setup) -> tuple[set[int], set[str], set[str]]:
+def _declared(setup: Setup, vocab: CheckVocab) -> tuple[set[int], set[str], set[str]]:
     ordinals = {a.ordinal for a in setup.arms}
-    instruments = {i.replace("_", " ").lower() for a in setup.arms for i in a.instruments}
+    names = {i.replace("_", " ").lower() for a in setup.arms for i in a.instruments}
+    instruments = names | {vocab.instrument_kind(n) for n in names}
     aliases = {al.lower() for a in setup.arms for al in a.aliases}
     return ordinals, instruments, aliases
 
 
 def _is_known(m: Mention, setup: Setup, vocab: CheckVocab) -> bool:
-    ordinals, instruments, aliases = _declared(setup)
+    ordinals, instruments, aliases = _declared(setup, vocab)
     words = " ".join([*m.modifiers, m.head]).lower()
     if words in aliases or m.text.lower() in aliases:
         return True
@@ -227,11 +228,12 @@ def _is_known(m: Mention, setup: Setup, vocab: CheckVocab) -> bool:
             return all(n in ordinals for n in numbers)
         instrument_mods = [w for w in m.modifiers if w in vocab.instrument_nouns]
         if instrument_mods:  # "the camera arm"
-            return all(w in instruments for w in instrument_mods)
+            return all(vocab.instrument_kind(w) in instruments for w in instrument_mods)
         return bool(setup.arms)
     # an instrument: declared if some arm carries it (under any of its names)
     name = " ".join(w for w in m.modifiers if w not in vocab.ordinals and w not in ("other", "and", ","))
     candidates = {m.head, f"{name} {m.head}".strip()}
+    candidates |= {vocab.instrument_kind(c) for c in candidates}
     if any(c in instruments for c in candidates):
         return not numbers or all(n in ordinals for n in numbers)
     return any(c in aliases for c in candidates)
