@@ -72,6 +72,7 @@ class LocalAction:
     state: bool = False  # a pure state verb: the sentence describes, it does not act
     connectors: tuple[tuple[str, str], ...] = ()  # (role, marker) in text order
     use_verb: str | None = None  # "use" when introduced by a use-verb
+    source: NounRef | None = None  # "from the first arm": the giver of a transfer
     coordination: str | None = None  # "and"/"or" joining this action to the previous one
 
 
@@ -242,6 +243,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d in ("xcomp", "advcl") and head.lemma_.lower() in profile.use_verbs and cur.tag_ in ("VB", "VBZ", "VBP"):
             cur = head
             continue
+        if d in ("ccomp", "xcomp") and head.lemma_.lower() in profile.causative_verbs and cur.tag_ == "VB":
+            cur = head
+            continue
         if (
             d == "advcl"
             and not any(c.dep_ == "mark" for c in cur.children)
@@ -270,6 +274,15 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
         if not _is_main(t, profile, frozenset(in_region)):
             continue
         if t.lemma_.lower() in profile.use_verbs:
+            continue
+        if t.lemma_.lower() in profile.causative_verbs and any(
+            c.dep_ in ("ccomp", "xcomp") and c.pos_ == "VERB" and c.tag_ == "VB" and c.i > t.i for c in t.children
+        ):
+            continue  # "makes the second arm release the ring": the action is "release"
+        causer = t.head if t.head.lemma_.lower() in profile.causative_verbs and t.dep_ in ("ccomp", "xcomp") else None
+        if causer is not None and t.tag_ == "VB" and causer.i < t.i:
+            introduced[t.i] = causer.i
+            preds.append(t.i)
             continue
         use = (
             t.head
@@ -386,6 +399,8 @@ class SentenceAnalyser:
                 use_verb = use.lemma_.lower()
                 # "uses the second arm to ...", or in the passive "the second arm is used to ..."
                 u_obj = next((c for c in use.children if c.dep_ in ("dobj", "nsubjpass")), None)
+                if use.lemma_.lower() in p.causative_verbs:
+                    u_obj = None  # the caused verb's own subject is the one who acts
                 own_subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
                 if u_obj is None and own_subj is not None:
                     # "employs the camera to locate": the parser made the instrument the subject
@@ -467,8 +482,8 @@ class SentenceAnalyser:
             for role, (marker, s, e) in sorted(pr.connectors.items(), key=lambda kv: kv[1][1]):
                 connectors.append((role, marker))
                 region = conds.get((s, e))
-                if marker == "otherwise":
-                    otherwise = True
+                if marker == "otherwise" or marker in p.connector_words("otherwise", "forbidden"):
+                    otherwise = True  # "if not", "else" too (the checker flags them)
                 elif marker in ("until", "till"):
                     until = region
                 elif marker in ("then", "once") or (
@@ -506,6 +521,11 @@ class SentenceAnalyser:
                 and not loop
             ):
                 state = True
+            source = None
+            for c in v.children:
+                if c.dep_ == "prep" and c.lower_ == "from":
+                    source = ref(noun_head(c).i)
+                    break
             verb_lo, verb_hi = v.i, v.i + 1
             if prt:
                 verb_hi = max(c.i for c in v.children if c.dep_ == "prt") + 1
@@ -535,6 +555,7 @@ class SentenceAnalyser:
                     state=state,
                     connectors=tuple(connectors),
                     use_verb=use_verb,
+                    source=source,
                     coordination=next((c.lower_ for c in v.children if c.dep_ == "cc"), None)
                     if v.dep_ != "conj"
                     else next((c.lower_ for c in v.head.children if c.dep_ == "cc"), None),

@@ -410,6 +410,12 @@ class Analyzer:
                 extra["ambiguous_agent"] = True
                 if res.candidates:
                     extra["agent_candidates"] = list(res.candidates)
+        if agent is None and la.action == "transfer" and la.source is not None and la.source.agentive:
+            # "the ring is passed from the first arm to the second arm": the giver acts
+            r_src = resolve_ref(la.source, setup, p)
+            if r_src.agent is not None:
+                agent, agent_ref = r_src.agent, la.source
+                extra.pop("ambiguous_agent", None)
         obj: str | None = None
         obj_ref = la.arg1
         # "moves the second arm to the ring": the moved arm acts, the destination is the object
@@ -424,6 +430,14 @@ class Analyzer:
             if agent is None:
                 agent, agent_ref = r2.agent, obj_ref
             obj_ref = la.arg2
+        elif (
+            obj_ref is None
+            and la.action in ("open", "close")
+            and arg0 is not None
+            and arg0.instrument
+            and not arg0.is_arm
+        ):
+            obj_ref = arg0  # "the second gripper opens" = the arm opens its gripper
         elif obj_ref is None:
             obj_ref = la.arg2
         if la.loop:

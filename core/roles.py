@@ -311,6 +311,14 @@ def noun_ref(
     if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
         head_lemma = head.lower_[:-1]
     ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)
+    if not ordinals and not is_arm_head(head, profile):
+        for c in head.rights:  # "the gripper of the first arm"
+            if c.dep_ == "prep" and c.lower_ == "of":
+                arm = next((g for g in c.children if g.dep_ == "pobj" and g.lemma_.lower() in profile.arm_nouns), None)
+                if arm is not None:
+                    ordinals = _ordinals_of([w for w in arm.lefts], profile)
+                    if ordinals:
+                        phrase_toks = sorted({*phrase_toks, *arm.subtree, c}, key=lambda w: w.i)
     if not ordinals and head.lemma_.lower() in profile.arm_nouns:
         for c in head.rights:  # "arm 2", "arm two"
             if c.dep_ == "nummod":
@@ -374,6 +382,10 @@ def noun_ref(
         plural=head.tag_ in ("NNS", "NNPS") or head.lower_ in ("they", "them"),
         conjuncts=conj,
     )
+
+
+def is_arm_head(tok: Any, profile: DomainProfile) -> bool:
+    return tok.lemma_.lower() in profile.arm_nouns
 
 
 def noun_head(tok: Any) -> Any:
@@ -537,6 +549,7 @@ class DependencyRoleLabeller:
                 heads["ARG0"] = k
         # A manner phrase the parser hung lower ("moves the tissue toward the centre of the flap
         # with the gripper": "with" under "flap") still names the instrument.
+        deep: list[Any] = []
         for w in v.subtree:
             if w.i in stop or w.head.i == v.i:
                 continue
@@ -550,13 +563,19 @@ class DependencyRoleLabeller:
                 continue
             if w.dep_ != "prep":
                 continue
-            if any(
-                a.dep_ in ("relcl", "acl", "advcl")
+            clauses = [
+                "acl" if a.dep_ == "relcl" and any(c.lower_ == "to" for c in a.children) else a.dep_
                 for a in w.ancestors
                 if a.i != v.i and v.i in {x.i for x in a.ancestors}
-            ):
+            ]  # a to-infinitive relative ("the ring to be moved") counts as an acl
+            if any(d in ("relcl", "advcl") for d in clauses):
                 continue
             phrase = _prep_phrase(doc, w)
+            if "acl" in clauses:
+                # "identifies the ring to be moved with the camera": a last resort, see below
+                if self._prep_role(phrase) == "ARGM-MNR" and phrase != "by":
+                    deep.append(w)
+                continue
             if self._prep_role(phrase) == "ARGM-MNR" and phrase != "by":
                 obj = noun_head(w)
                 if obj.i not in manner:
@@ -564,6 +583,11 @@ class DependencyRoleLabeller:
                     if "ARGM-MNR" not in spans:
                         spans["ARGM-MNR"] = _subtree_range(w, stop)
                         heads["ARGM-MNR"] = obj.i
+        if not manner and deep:
+            w = deep[0]
+            manner.append(noun_head(w).i)
+            spans.setdefault("ARGM-MNR", _subtree_range(w, stop))
+            heads.setdefault("ARGM-MNR", noun_head(w).i)
         return PredicateRoles(v.i, spans, heads, tuple(manner))
 
     def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]:

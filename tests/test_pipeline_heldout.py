@@ -21,7 +21,53 @@ H3 = "The robot has three arms: the first and the second arm hold grippers and t
 
 H4 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe region of interest is under the flap. Each peg has a colour. There are four rings on the board. The pegs are arranged in two rows. The tissue is soft and attached to the anatomy.\n\nThe surgeon, using the first arm, grasps the ring. With the second arm, the surgeon lifts the tissue. Via the camera, the surgeon identifies the ring. If the ring is close to the first arm the first arm grasps it, otherwise the second arm grasps it. The ring is reached with the first arm if it is close to the first arm; otherwise it is reached with the second arm. In case the needle is not visible, the camera moves. The first arm opens its gripper. The second arm closes the gripper on the ring. Then the first arm transfers the ring to the second arm. The second arm receives the ring. The first gripper hands the needle to the second gripper. Once the ring is extracted, it is moved toward the target peg by the gripper. The camera frames the tissue. The surgeon repeats the steps above until the region of interest is exposed. Lift the tissue with the first arm until the force is maximal. The first arm grasps the ring and the second arm grasps the needle. The first arm and the second arm open the grippers. If the ring is on a grey peg or on the board, the first arm grasps it. If the ring is close to the first arm and it is not held, the first arm reaches it. The process is repeated for each ring. Until all rings are placed, the procedure repeats. The surgeon retracts the tissue with the second gripper. The first arm pulls the needle out of the tissue. The second arm pushes the needle into the tissue. The first arm cuts the thread with the scissors. The camera follows the first arm.\n"
 
+H5 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nFour rings are placed on the pegs of a board.\n\nThe surgeon identifies the ring to be moved with the camera. The surgeon takes the ring with the gripper of the first arm. The first arm's gripper lifts the ring. If the ring is nearer to the second arm, the second arm approaches it. If not, the first arm approaches it. Otherwise, the first arm waits. The ring is then passed from the first arm to the second arm. The second arm puts it on the target peg. If the ring is reachable by the first arm, the first arm grasps it. The surgeon makes the second arm release the ring. Once it is on the peg, the ring is released. The second gripper opens and the second arm goes back to the home position. The task is repeated for all the rings until each ring is on the peg of its colour.\n"
+
 EXPECTED = {
+    "H5": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        ("procedural", [("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)")]),
+        ("procedural", [("lift", "first_arm", "ring", (), "lift(first_arm, ring)")]),
+        (
+            "procedural",
+            [("reach", "second_arm", "ring", ("implies",), "reach(second_arm, ring) ← close_to(ring, second_arm)")],
+        ),
+        (
+            "procedural",
+            [
+                (
+                    "reach",
+                    "first_arm",
+                    "ring",
+                    ("implies", "not"),
+                    "reach(first_arm, ring) ← ¬close_to(ring, second_arm)",
+                )
+            ],
+        ),
+        (
+            "procedural",
+            [("wait", "first_arm", None, ("implies", "not"), "wait(first_arm) ← ¬close_to(ring, second_arm)")],
+        ),
+        ("procedural", [("transfer", "first_arm", "ring", ("next",), "○ transfer(first_arm, ring)")]),
+        ("procedural", [("place", "second_arm", "ring", (), "place(second_arm, ring)")]),
+        (
+            "procedural",
+            [("grasp", "first_arm", "ring", ("implies",), "grasp(first_arm, ring) ← reachable(ring, first_arm)")],
+        ),
+        ("procedural", [("release", "second_arm", "ring", (), "release(second_arm, ring)")]),
+        ("procedural", [("release", None, "ring", ("next",), "○ release(Agent, ring)")]),
+        (
+            "procedural",
+            [
+                ("open", "second_arm", "gripper", (), "open(second_arm, gripper)"),
+                ("move", "second_arm", "home", (), "move(second_arm, home)"),
+            ],
+        ),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U on(ring, peg)")]),
+    ],
     "H3": [
         ("setup", []),
         ("procedural", [("select", "third_arm", "point", (), "select(third_arm, point)")]),
@@ -32,7 +78,10 @@ EXPECTED = {
             [("reach", "second_arm", "peg", ("implies", "not"), "reach(second_arm, peg) ← ¬close_to(peg, first_arm)")],
         ),
         ("procedural", [("lift", None, "tissue", ("until",), "lift(Agent, tissue) U visible(roi)")]),
-        ("procedural", [("reach", "first_arm", "ring", ("implies",), "reach(first_arm, ring) ← close_to(ring, first_arm)")]),
+        (
+            "procedural",
+            [("reach", "first_arm", "ring", ("implies",), "reach(first_arm, ring) ← close_to(ring, first_arm)")],
+        ),
         (
             "procedural",
             [
@@ -156,11 +205,14 @@ EXPECTED = {
         ("procedural", [("lift", "first_arm", "ring", ("next",), "○ lift(first_arm, ring)")]),
         ("procedural", [("lift", "second_arm", "ring", (), "lift(second_arm, ring)")]),
         ("procedural", [("grasp", "second_arm", "ring", (), "grasp(second_arm, ring)")]),
-        ("procedural", [("open", "first_arm", None, ("implies", "not"), "open(first_arm) ← ¬held(ring)")]),
+        (
+            "procedural",
+            [("open", "first_arm", "gripper", ("implies", "not"), "open(first_arm, gripper) ← ¬held(ring)")],
+        ),
         (
             "procedural",
             [
-                ("close", "second_arm", None, (), "close(second_arm)"),
+                ("close", "second_arm", "gripper", (), "close(second_arm, gripper)"),
                 ("release", "first_arm", "ring", ("implies",), "release(first_arm, ring) ← held(ring)"),
             ],
         ),
@@ -240,7 +292,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
