@@ -465,11 +465,7 @@ class AutomateEditApp(App[int]):
         return [*keys, ("ctrl+p", "command palette"), *EDITOR_KEYS]
 
     def action_help(self) -> None:
-        try:
-            catalogue, error = self.bridge.catalogue(), ""
-        except Exception as exc:
-            catalogue, error = None, f"The rule catalogue is not available ({_error_text(exc)})."
-        self.push_screen(HelpScreen(catalogue, self.key_help(), error))
+        self.push_screen(HelpScreen(self.bridge.catalogue, self.key_help()))
 
     def get_system_commands(self, screen: Screen[Any]) -> Iterable[SystemCommand]:
         yield from super().get_system_commands(screen)

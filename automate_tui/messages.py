@@ -131,3 +131,12 @@ class ExportDone(Message):
         super().__init__()
         self.paths = paths
         self.problems = problems
+
+
+class CatalogueReady(Message):
+    """The rule catalogue, imported off the UI thread (None and ``error`` if it could not be)."""
+
+    def __init__(self, catalogue: dict[str, Any] | None, error: str = "") -> None:
+        super().__init__()
+        self.catalogue = catalogue
+        self.error = error

@@ -215,6 +215,8 @@ async def test_help_lists_every_rule_of_the_catalogue(tmp_path: Path) -> None:
         await pilot.press("f1")
         await pilot.pause()
         assert isinstance(app.screen, HelpScreen)
+        help_screen = app.screen
+        await until(pilot, lambda: help_screen.catalogue is not None)
         rules = str(app.screen.query_one("#help-rules").render())
         keys = str(app.screen.query_one("#help-keys").render())
         for rule_id, rule in CATALOGUE.items():

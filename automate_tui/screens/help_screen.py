@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from rich.text import Text
+from textual import work
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import VerticalScroll
 from textual.screen import ModalScreen
 from textual.widgets import Static
+
+from automate_tui.messages import CatalogueReady
 
 
 def rules_text(catalogue: dict[str, Any]) -> Text:
@@ -34,30 +38,49 @@ def rules_text(catalogue: dict[str, Any]) -> Text:
 def bindings_text(bindings: list[tuple[str, str]]) -> Text:
     t = Text()
     for key, description in bindings:
-        t.append(f"  {key:<14}", style="bold #6cb6ff")
+        t.append(f"  {key:<18}", style="bold #6cb6ff")
         t.append(f"{description}\n")
     return t
 
 
 class HelpScreen(ModalScreen[None]):
+    """Keys at once; the rules as soon as the catalogue is imported (in a thread: importing the
+    checker imports spaCy, which must never block the UI while the models load)."""
+
     BINDINGS = [Binding("escape,q,f1", "close", "Close")]
 
-    def __init__(self, catalogue: dict[str, Any] | None, bindings: list[tuple[str, str]], error: str = "") -> None:
+    def __init__(self, load_catalogue: Callable[[], dict[str, Any]], bindings: list[tuple[str, str]]) -> None:
         super().__init__()
-        self.catalogue = catalogue
+        self.load_catalogue = load_catalogue
         self.key_bindings = bindings
-        self.error = error
+        self.catalogue: dict[str, Any] | None = None
 
     def compose(self) -> ComposeResult:
         with VerticalScroll(classes="dialog help"):
             yield Static(Text("Keys", style="bold underline"))
             yield Static(bindings_text(self.key_bindings), id="help-keys")
             yield Static(Text("Language rules", style="bold underline"))
-            if self.catalogue:
-                yield Static(rules_text(self.catalogue), id="help-rules")
-            else:
-                yield Static(self.error or "The rule catalogue is not available.", id="help-rules")
+            yield Static(Text("loading the rule catalogue …", style="dim"), id="help-rules")
             yield Static(Text("escape closes this screen", style="dim"))
+
+    def on_mount(self) -> None:
+        self.fetch()
+
+    @work(thread=True, exit_on_error=False)
+    def fetch(self) -> None:
+        try:
+            catalogue = self.load_catalogue()
+        except Exception as exc:
+            self.post_message(
+                CatalogueReady(None, f"The rule catalogue is not available ({type(exc).__name__}: {exc}).")
+            )
+            return
+        self.post_message(CatalogueReady(catalogue))
+
+    def on_catalogue_ready(self, message: CatalogueReady) -> None:
+        self.catalogue = message.catalogue
+        rules = self.query_one("#help-rules", Static)
+        rules.update(rules_text(message.catalogue) if message.catalogue else message.error)
 
     def action_close(self) -> None:
         self.dismiss(None)
