@@ -8,8 +8,10 @@ is not), and builds a suggestion that keeps the meaning: "unless X" becomes "if"
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Iterator
+from typing import Any
 
 from spacy.tokens import Doc, Token
 
@@ -24,6 +26,11 @@ _SUBORDINATORS = {"if", "in case", "once", "until"}  # rewrites that must open a
 
 def phrase_pattern(phrases: tuple[str, ...] | list[str]) -> re.Pattern[str] | None:
     """A case-insensitive whole-word regex for any of ``phrases`` (None when there are none)."""
+    return _phrase_pattern(tuple(phrases))
+
+
+@functools.lru_cache(maxsize=64)
+def _phrase_pattern(phrases: tuple[str, ...]) -> re.Pattern[str] | None:
     words = sorted({p.strip().lower() for p in phrases if p.strip()}, key=len, reverse=True)
     if not words:
         return None
@@ -151,22 +158,41 @@ def _stands_alone(doc: Doc, tokens: list[Token]) -> bool:
     return (after < len(doc) and doc[after].is_punct) or tokens[-1].dep_ in ("advmod", "cc", "intj")
 
 
+_INDEX: dict[int, Any] = {}
+
+
+def _phrase_index(vocab: CheckVocab) -> Any:
+    """(prepositions by first word, forbidden phrases by first word, categories of each phrase)."""
+    hit = _INDEX.get(id(vocab))
+    if hit is not None and hit[0] is vocab:
+        return hit[1]
+    preps: dict[str, list[tuple[str, ...]]] = {}
+    for p in vocab.not_connectors:
+        words = tuple(p.split())
+        preps.setdefault(words[0], []).append(words)
+    by_first: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+    categories: dict[tuple[str, ...], set[str]] = {}
+    for words, category in vocab.connector_phrases():
+        by_first.setdefault(words[0], []).append((words, category))
+        categories.setdefault(words, set()).add(category)
+    index = (preps, by_first, categories)
+    _INDEX[id(vocab)] = (vocab, index)
+    return index
+
+
 def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     """condition-connector, sequence-connector and loop-connector findings in one sentence."""
     text = doc.text
     other = phrase_pattern(list(vocab.otherwise))
     has_otherwise = bool(other and other.search(text))
-    prep_phrases = [tuple(p.split()) for p in vocab.not_connectors]
-    phrases = vocab.connector_phrases()
-    categories: dict[tuple[str, ...], set[str]] = {}
-    for words, category in phrases:
-        categories.setdefault(words, set()).add(category)
+    prep_phrases, by_first, categories = _phrase_index(vocab)
     taken: set[int] = set()
     for i in range(len(doc)):
-        if i in taken or any(_match_at(doc, i, p) for p in prep_phrases):
-            continue
         tok = doc[i]
-        for words, category in phrases:
+        candidates = by_first.get(tok.lower_, []) + by_first.get(tok.lemma_.lower(), [])
+        if not candidates or i in taken or any(_match_at(doc, i, p) for p in prep_phrases.get(tok.lower_, ())):
+            continue
+        for words, category in sorted(set(candidates), key=lambda c: -len(c[0])):
             verb = False
             if not _match_at(doc, i, words):
                 if not (len(words) == 1 and tok.pos_ == "VERB" and tok.lemma_.lower() == words[0]):
