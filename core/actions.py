@@ -521,6 +521,10 @@ class SentenceAnalyser:
                 and not loop
             ):
                 state = True
+            if action not in p.actions and not agentive and not has_connector:
+                # a verb outside the domain's actions, said of a thing ("Grey pegs serve as
+                # obstacles", "The ring falls on the board"): the sentence describes
+                state = True
             source = None
             for c in v.children:
                 if c.dep_ == "prep" and c.lower_ == "from":

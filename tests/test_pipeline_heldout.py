@@ -23,7 +23,24 @@ H4 = "The robot has three arms. The first arm and the second arm are equipped wi
 
 H5 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nFour rings are placed on the pegs of a board.\n\nThe surgeon identifies the ring to be moved with the camera. The surgeon takes the ring with the gripper of the first arm. The first arm's gripper lifts the ring. If the ring is nearer to the second arm, the second arm approaches it. If not, the first arm approaches it. Otherwise, the first arm waits. The ring is then passed from the first arm to the second arm. The second arm puts it on the target peg. If the ring is reachable by the first arm, the first arm grasps it. The surgeon makes the second arm release the ring. Once it is on the peg, the ring is released. The second gripper opens and the second arm goes back to the home position. The task is repeated for all the rings until each ring is on the peg of its colour.\n"
 
+H6 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe board has eight pegs. Each ring fits on a peg. Grey pegs serve as obstacles. The camera provides a view of the board. The rings are red, green, blue and yellow. A ring falls on the board. The flap is connected to the anatomy by ligaments. The region of interest lies beneath the flap. The tissue is held in place at the attachment points. Four grey pegs surround the coloured pegs.\n\nThe camera identifies a ring.\n"
+
 EXPECTED = {
+    "H6": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+    ],
     "H5": [
         ("setup", []),
         ("setup", []),
@@ -292,7 +309,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
