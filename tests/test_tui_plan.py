@@ -153,3 +153,27 @@ async def test_export_writes_templates_program_and_json(tmp_path: Path) -> None:
     assert "←" in uni and "->" in spot
     assert uni.count("\n") == spot.count("\n") > 0
     assert (tmp_path / "out.lp").read_text(encoding="utf-8").strip()
+
+
+async def test_plan_from_the_standard_suite(tmp_path: Path) -> None:
+    from textual.widgets import Select
+
+    from automate_tui.core_bridge import list_scenarios
+
+    suite = list_scenarios("peg")
+    if not suite:
+        pytest.skip("no standard peg suite under scenarios/")
+    app = make_app(tmp_path)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("f5")
+        await pilot.pause()
+        dialog = app.screen
+        assert isinstance(dialog, PlanDialog)
+        select = dialog.query_one("#suite", Select)
+        select.value = suite[0].path
+        await pilot.pause()
+        assert dialog.query_one("#path", Input).value == suite[0].path
+        await pilot.click("#go")
+        await wait_for(pilot, lambda: app.plan_result is not None)
+        assert app.plan_result.status == "found"
+        assert Path(suite[0].path).stem in str(app.query_one("#plan-status").render())
