@@ -11,11 +11,14 @@ is always the same as a fresh full analysis of ``text``.
 from __future__ import annotations
 
 import threading
+from collections import OrderedDict
 from collections.abc import Iterable
 from typing import Any
 
 from core.check.document import Checker, checker_for
 from core.types import DocumentResult
+
+_RECENT = 8  # results kept for undo and redo
 
 
 class AnalysisSession:
@@ -30,7 +33,7 @@ class AnalysisSession:
         self.path = path
         self.checker: Checker = checker_for(analyzer)
         self._lock = threading.Lock()
-        self._text: str | None = None
+        self._recent: OrderedDict[tuple[Any, ...], DocumentResult] = OrderedDict()
         self._problems: tuple[Any, ...] = ()
         self._result: DocumentResult | None = None
         self._changed: tuple[int, ...] = ()
@@ -48,16 +51,25 @@ class AnalysisSession:
     def update(self, text: str, problems: Iterable[Any] | None = None) -> DocumentResult:
         """The whole document's result for ``text``, diagnostics included.
 
-        ``problems`` are the planner's unknown conditions; ``None`` keeps the last ones given.
+        ``problems`` are the planner's unknown conditions; ``None`` keeps the last ones given. A text
+        seen in one of the last few updates (an undo) is answered from memory, as long as the
+        analyzer's scorer is the same one.
         """
         with self._lock:
             probs = self._problems if problems is None else tuple(problems)
-            if text == self._text and probs == self._problems and self._result is not None:
-                self._changed = ()
-                return self._result
+            key = (text, probs, id(getattr(self.analyzer, "scorer", None)))
             before = {s.text for s in self._result.sentences} if self._result is not None else set()
+            hit = self._recent.get(key)
+            if hit is not None:
+                self._recent.move_to_end(key)
+                self._changed = tuple(s.index for s in hit.sentences if s.text not in before)
+                self._problems, self._result = probs, hit
+                return hit
             doc = self.analyzer.analyze(text, path=self.path)
             result = self.checker.check(doc, probs)
             self._changed = tuple(s.index for s in result.sentences if s.text not in before)
-            self._text, self._problems, self._result = text, probs, result
+            self._problems, self._result = probs, result
+            self._recent[key] = result
+            while len(self._recent) > _RECENT:
+                self._recent.popitem(last=False)
             return result

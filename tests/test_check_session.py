@@ -126,3 +126,24 @@ def test_unchanged_text_returns_the_same_result(fresh_analyzer) -> None:  # type
     session = AnalysisSession(fresh_analyzer())
     a = session.update(BASE)
     assert session.update(BASE) is a and session.changed == ()
+
+
+def test_undo_is_answered_from_memory_but_a_new_scorer_is_not(fresh_analyzer) -> None:  # type: ignore[no-untyped-def]
+    an = fresh_analyzer()
+    session = AnalysisSession(an)
+    a = session.update(BASE)
+    edited = BASE.replace("grasps the ring", "grasped the ring")
+    session.update(edited)
+    assert session.update(BASE) is a  # undo
+    assert session.changed != ()  # the sentence came back
+
+    class AllDescriptive:
+        def score(self, texts):  # type: ignore[no-untyped-def]
+            return [0.0 for _ in texts]
+
+    an.set_scorer(AllDescriptive())
+    try:
+        b = session.update(BASE)
+        assert b is not a and all(s.kind != "procedural" for s in b.sentences)
+    finally:
+        an.set_scorer(None)
