@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from core.profile import default_profile
 
-_BLANK_LINE = re.compile(r"\n[ \t\f\v]*\n(?:[ \t\f\v]*\n)*")
+_BLANK_LINE = re.compile(r"\r?\n[ \t\f\v\r]*\n(?:[ \t\f\v\r]*\n)*")
 _END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
 
 

@@ -82,3 +82,11 @@ def test_random_white_space_keeps_exact_offsets() -> None:
         _, sents = segment(text)
         joined = "".join(text[s.start : s.end] for s in sents)
         assert "".join(joined.split()) == "".join(text.split())
+
+
+def test_crlf_text_still_splits_paragraphs_with_exact_offsets() -> None:
+    text = "The robot has two arms.\r\n\r\nThe first arm grasps the ring.\r\nThen it lifts it.\r\n"
+    paras, sents = segment(text)
+    assert len(paras) == 2
+    assert [s.text for s in sents] == ["The robot has two arms.", "The first arm grasps the ring.", "Then it lifts it."]
+    check_offsets(text)
