@@ -60,3 +60,15 @@ def test_bench_planning_runs_and_writes_outputs(tmp_path: Path, capsys: pytest.C
     assert code == 0
     assert out["scenarios"] == 3 and out["programs"]["expert"]["validated"] == 3
     assert {p.name for p in tmp_path.iterdir()} >= {"runs.csv", "summary.json", "time.png", "ratio.png"}
+
+
+def test_single_size_summary_and_plots_have_no_trend(tmp_path: Path) -> None:
+    from core.planning.bench import _plots
+
+    rows = [_row("a", "templates", 5, 0.01), _row("a", "expert", 5, 0.02), _row("b", "templates", 5, 0.01)]
+    rows += [_row("b", "expert", 5, 0.03)]
+    s = summarise(rows, "tissue", 2)
+    assert s["ratio_trend"] is None  # one grid size: no trend, and valid JSON (no NaN)
+    json.dumps(s, allow_nan=False)
+    _plots(rows, s, tmp_path, "tissue")
+    assert (tmp_path / "ratio.png").exists()

@@ -361,7 +361,11 @@ def _plots(rows: list[Row], summary: dict[str, Any], out: Path, task: str) -> No
     ax.set_yscale("log")
     ax.set_xlabel(xlabel + (" (template plan)" if task == "peg" else ""))
     ax.set_ylabel("time ratio template / expert")
-    ax.set_title(f"{task}: ratio median {summary['ratio_median']:.3g}, Spearman {summary['ratio_trend']:.2f}")
+    med, trend = summary["ratio_median"], summary["ratio_trend"]
+    title = f"{task}: ratio median {med:.3g}" if med is not None else f"{task}: no ratio"
+    if trend is not None:
+        title += f", Spearman {trend:.2f}"
+    ax.set_title(title)
     fig.tight_layout()
     fig.savefig(out / "ratio.png", dpi=120)
     plt.close(fig)
