@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from bisect import bisect_right
+from collections.abc import Callable
 
 
 class LineIndex:
@@ -36,14 +37,25 @@ def shift_map(old: str, new: str) -> tuple[int, int, int]:
     if ``o >= old_end``, and falls inside the edit otherwise. Used to keep diagnostics on
     their words while the next analysis is on its way.
     """
+    if old == new:
+        return len(old), len(old), len(new)
     n = min(len(old), len(new))
-    prefix = 0
-    while prefix < n and old[prefix] == new[prefix]:
-        prefix += 1
-    suffix = 0
-    while suffix < n - prefix and old[len(old) - 1 - suffix] == new[len(new) - 1 - suffix]:
-        suffix += 1
+    prefix = _common(lambda k: old[:k] == new[:k], n)
+    limit = n - prefix
+    suffix = _common(lambda k: old[len(old) - k :] == new[len(new) - k :], limit)
     return prefix, len(old) - suffix, len(new) - suffix
+
+
+def _common(same: Callable[[int], bool], n: int) -> int:
+    """The largest k <= n with same(k), for a monotone predicate; slice compares run in C."""
+    lo, hi = 0, n
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if same(mid):
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
 
 
 def map_span(start: int, end: int, shift: tuple[int, int, int]) -> tuple[int, int] | None:

@@ -222,3 +222,21 @@ async def test_help_lists_every_rule_of_the_catalogue(tmp_path: Path) -> None:
         for rule_id, rule in CATALOGUE.items():
             assert rule_id in rules and rule.example in rules
         assert "ctrl+f" in keys and "f5" in keys
+
+
+async def test_save_asks_before_overwriting_a_file_changed_on_disk(tmp_path: Path) -> None:
+    path = copy_text(tmp_path)
+    app = AutomateEditApp(FileBuffer.open(path), load_classifier=False, cursor_blink=False, watch_interval_s=3600)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press(*"Mine. ")
+        path.write_text("Theirs.\n", encoding="utf-8")
+        await pilot.press("ctrl+s")
+        await until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+        await pilot.press("escape")  # cancel: their file stays
+        await until(pilot, lambda: not isinstance(app.screen, ConfirmScreen))
+        assert path.read_text(encoding="utf-8") == "Theirs.\n"
+        await pilot.press("ctrl+s")
+        await until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+        await pilot.click("#answer-overwrite")
+        await until(pilot, lambda: not isinstance(app.screen, ConfirmScreen))
+    assert path.read_text(encoding="utf-8").startswith("Mine. The robot")
