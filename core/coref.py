@@ -23,17 +23,23 @@ class Mention:
     norm: str
     agentive: bool
     sentence: int
+    plural: bool = False
 
 
 @dataclass
 class CorefHistory:
     mentions: list[Mention] = field(default_factory=list)
 
-    def add(self, role: str, norm: str, agentive: bool, sentence: int) -> None:
-        self.mentions.append(Mention(role, norm, agentive, sentence))
+    def add(self, role: str, norm: str, agentive: bool, sentence: int, plural: bool = False) -> None:
+        self.mentions.append(Mention(role, norm, agentive, sentence, plural))
 
     def resolve(
-        self, role: str, exclude: set[str] | None = None, agentive: bool = False, sentence: int | None = None
+        self,
+        role: str,
+        exclude: set[str] | None = None,
+        agentive: bool = False,
+        sentence: int | None = None,
+        plural: bool | None = None,
     ) -> str | None:
         """Nearest earlier non-pronoun mention in ``role`` (ARG2 falls back to ARG1 mentions).
 
@@ -42,9 +48,13 @@ class CorefHistory:
         """
         exclude = exclude or set()
         roles = (role,) if role != "ARG2" else ("ARG2", "ARG1")
-        for wanted in roles:
-            for m in reversed(self.mentions):
-                ok = m.role == wanted or (wanted == "ARG1" and m.role == "ARG1c" and m.sentence == sentence)
-                if ok and m.agentive == agentive and m.norm not in exclude:
-                    return m.norm
+        # number agreement first ("them" -> "the needle and the thread"), then any number
+        for agree in (True, False) if plural is not None else (False,):
+            for wanted in roles:
+                for m in reversed(self.mentions):
+                    ok = m.role == wanted or (wanted == "ARG1" and m.role == "ARG1c" and m.sentence == sentence)
+                    if agree and m.plural != plural:
+                        continue
+                    if ok and m.agentive == agentive and m.norm not in exclude:
+                        return m.norm
         return None

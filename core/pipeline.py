@@ -447,9 +447,9 @@ class Analyzer:
             if obj_ref.pronoun:
                 role = "ARG1" if obj_ref is la.arg1 else "ARG2"
                 exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
-                obj = history.resolve(role, exclude=exclude, sentence=s.index) or history.resolve(
-                    "COND", exclude=exclude
-                )
+                obj = history.resolve(
+                    role, exclude=exclude, sentence=s.index, plural=obj_ref.plural
+                ) or history.resolve("COND", exclude=exclude)
                 if obj is None:
                     extra["unresolved_pronoun"] = obj_ref.text
                     obj = obj_ref.norm
@@ -520,7 +520,8 @@ class Analyzer:
         if agent_ref is not None or agent is not None:
             history.add("ARG0", agent or (agent_ref.norm if agent_ref else "?"), True, s.index)
         if la.arg1 is not None and obj is not None and not la.loop and not (la.arg1.agentive and la.arg1.is_arm):
-            history.add("ARG1", obj if la.arg1 is obj_ref else la.arg1.norm, False, s.index)
+            plural_mention = la.arg1.plural or bool(la.arg1.conjuncts)
+            history.add("ARG1", obj if la.arg1 is obj_ref else la.arg1.norm, False, s.index, plural_mention)
         if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
             history.add("ARG2", la.arg2.norm, False, s.index)
         return act, last_condition, agent or last_agent

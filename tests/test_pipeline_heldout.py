@@ -25,7 +25,74 @@ H5 = "The robot has three arms. The first arm and the second arm are equipped wi
 
 H6 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe board has eight pegs. Each ring fits on a peg. Grey pegs serve as obstacles. The camera provides a view of the board. The rings are red, green, blue and yellow. A ring falls on the board. The flap is connected to the anatomy by ligaments. The region of interest lies beneath the flap. The tissue is held in place at the attachment points. Four grey pegs surround the coloured pegs.\n\nThe camera identifies a ring.\n"
 
+H7 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nA flap of fat covers the region of interest.\n\nSelect a grasping point with the camera. If the grasping point is close to the first arm, reach it with the first arm; otherwise, reach it with the second arm. Grasp the tissue. Lift the tissue until the maximum force is reached or the region of interest is visible. If the region of interest is not visible, move the tissue towards the center of the flap. Release the tissue if the region of interest is still hidden. Repeat until the region of interest is visible.\n"
+
+H8 = "The robot has three arms. The first and second arms are equipped with needle drivers. The third arm is equipped with a camera.\n\nThe camera locates the needle and the thread. The first arm reaches the needle. It then grasps it. The second arm takes the thread and pulls it. They are released by the arms once the knot is tight. The needle is grasped by the first arm; then it is moved to the second arm. If it is held by the second arm, the first arm opens its needle driver. The surgeon locates them with the camera.\n"
+
 EXPECTED = {
+    "H8": [
+        ("setup", []),
+        ("setup", []),
+        ("setup", []),
+        ("procedural", [("identify", "third_arm", "needle", (), "identify(third_arm, needle)")]),
+        ("procedural", [("reach", "first_arm", "needle", (), "reach(first_arm, needle)")]),
+        ("procedural", [("grasp", "first_arm", "needle", ("next",), "○ grasp(first_arm, needle)")]),
+        (
+            "procedural",
+            [
+                ("grasp", "second_arm", "thread", (), "grasp(second_arm, thread)"),
+                ("pull", "second_arm", "thread", (), "pull(second_arm, thread)"),
+            ],
+        ),
+        ("procedural", [("release", None, "needle", ("next",), "○ release(Agent, needle)")]),
+        (
+            "procedural",
+            [
+                ("grasp", "first_arm", "needle", (), "grasp(first_arm, needle)"),
+                ("move", None, "needle", ("next",), "○ move(Agent, needle)"),
+            ],
+        ),
+        (
+            "procedural",
+            [
+                (
+                    "open",
+                    "first_arm",
+                    "needle_driver",
+                    ("implies",),
+                    "open(first_arm, needle_driver) ← held(needle, second_arm)",
+                )
+            ],
+        ),
+        ("procedural", [("identify", "third_arm", "needle", (), "identify(third_arm, needle)")]),
+    ],
+    "H7": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("procedural", [("select", "third_arm", "point", (), "select(third_arm, point)")]),
+        (
+            "procedural",
+            [
+                ("reach", "first_arm", "point", ("implies",), "reach(first_arm, point) ← close_to(point, first_arm)"),
+                (
+                    "reach",
+                    "second_arm",
+                    "point",
+                    ("implies", "not"),
+                    "reach(second_arm, point) ← ¬close_to(point, first_arm)",
+                ),
+            ],
+        ),
+        ("procedural", [("grasp", None, "tissue", (), "grasp(Agent, tissue)")]),
+        (
+            "procedural",
+            [("lift", None, "tissue", ("until", "or"), "lift(Agent, tissue) U (reached(max_force) ∨ visible(roi))")],
+        ),
+        ("procedural", [("move", None, "tissue", ("implies", "not"), "move(Agent, tissue) ← ¬visible(roi)")]),
+        ("procedural", [("release", None, "tissue", ("implies", "not"), "release(Agent, tissue) ← ¬visible(roi)")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U visible(roi)")]),
+    ],
     "H6": [
         ("setup", []),
         ("setup", []),
@@ -309,7 +376,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
