@@ -198,6 +198,10 @@ def summarise(rows: list[dict[str, Any]], task: str, programs: list[str]) -> dic
         if exp:
             entry["exposure_mean"] = statistics.fmean(exp)
             entry["exposure_std"] = statistics.pstdev(exp) if len(exp) > 1 else 0.0
+            won = [r["exposure"] for r in ok if r["exposure"] is not None]
+            if won:
+                entry["exposure_success_mean"] = statistics.fmean(won)
+                entry["exposure_success_std"] = statistics.pstdev(won) if len(won) > 1 else 0.0
         out["programs"][program] = entry
     return out
 
@@ -211,6 +215,8 @@ def _print(summary: dict[str, Any]) -> None:
         line = f"{program:9s} success {e['success']}/{e['runs']} ({e['success_rate']:.0%})"
         if "exposure_mean" in e:
             line += f", exposure {e['exposure_mean']:.1%} ± {e['exposure_std']:.1%}"
+            if "exposure_success_mean" in e:
+                line += f" (successful runs {e['exposure_success_mean']:.1%} ± {e['exposure_success_std']:.1%})"
         line += f", re-planned {e['replanned']}, median wall {e['median_wall_s']:.2f} s"
         if e["real_time_factor"]:
             line += f", {e['real_time_factor']:.1f}x real time (wall; {e['cpu_real_time_factor']:.1f}x per CPU second)"

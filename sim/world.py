@@ -40,7 +40,7 @@ class Arm:
     actuators: tuple[int, int]
     home: np.ndarray
     xlim: tuple[float, float]  # workspace along x (the arms face each other across the board)
-    zlim: tuple[float, float] = (0.0, 0.2)
+    zlim: tuple[float, float] = (-0.01, 0.2)  # a flex vertex may sit a hair below the anatomy
     welded: set[int] = field(default_factory=set)  # active equality ids this hand holds
 
 
