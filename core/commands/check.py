@@ -14,7 +14,7 @@ from core.textio import InputError
 from core.types import Diagnostic, DocumentResult
 
 _STYLE = {"error": "bold red", "warning": "bold yellow", "info": "bold cyan"}
-_CONTEXT = 70  # characters of a long line shown on either side of a diagnostic
+_CONTEXT = 100  # characters of a long line shown on either side of a diagnostic
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
