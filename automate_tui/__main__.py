@@ -53,8 +53,12 @@ def main(argv: list[str] | None = None) -> int:
     from automate_tui.app import AutomateEditApp
 
     app = AutomateEditApp(buffer, load_classifier=not args.no_classifier)
-    code = app.run()
-    return int(code or 0)
+    code = int(app.run() or 0)
+    # The text is saved (or the user chose not to) and no recording is being written (quit asks
+    # first). Tearing down spaCy and torch object by object takes seconds: skip it.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
 
 
 if __name__ == "__main__":

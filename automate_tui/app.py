@@ -397,7 +397,29 @@ class AutomateEditApp(App[int]):
         self.notify(f"saved {path}", timeout=2)
         return True
 
+    def busy_jobs(self) -> list[str]:
+        """Jobs that write files or compute something the user asked for, still running."""
+        return sorted({w.group for w in self.workers if w.group in ("plan", "simulate", "export") and w.is_running})
+
     async def action_quit(self) -> None:
+        busy = self.busy_jobs()
+        if busy:
+
+            def answered_busy(answer: str | None) -> None:
+                if answer == "quit":
+                    self.call_later(self._quit_checking_changes)
+
+            self.push_screen(
+                ConfirmScreen(
+                    f"{', '.join(busy)} still running (a recording would be cut short). Quit anyway?",
+                    [("cancel", "Keep running"), ("quit", "Quit")],
+                ),
+                answered_busy,
+            )
+            return
+        self._quit_checking_changes()
+
+    def _quit_checking_changes(self) -> None:
         if not self.status.modified:
             self.exit(0)
             return
@@ -595,6 +617,7 @@ class AutomateEditApp(App[int]):
 
         def chosen(base: str | None) -> None:
             if base:
+                self.bridge.set_task(dialog.chosen_task)
                 self.run_export(self.editor.text, base, dialog.chosen_task)
 
         self.push_screen(dialog, chosen)
@@ -614,6 +637,7 @@ class AutomateEditApp(App[int]):
         self.post_message(ExportDone(paths, problems))
 
     def on_export_done(self, message: ExportDone) -> None:
+        self.post_message(AnalysisRequested(self.editor.text, self.version))  # with the planner's problems
         text = "exported " + ", ".join(message.paths)
         if message.problems:
             text += f"\n{len(message.problems)} problem(s): " + "; ".join(message.problems[:3])

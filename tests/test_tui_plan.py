@@ -13,6 +13,7 @@ from textual.widgets import Input
 from automate_tui.app import AutomateEditApp
 from automate_tui.core_bridge import CoreBridge
 from automate_tui.file_buffer import FileBuffer
+from automate_tui.screens.confirm_screen import ConfirmScreen
 from automate_tui.screens.path_dialog import PathDialog
 from automate_tui.screens.plan_dialog import PlanDialog
 from automate_tui.widgets.plan_panel import PlanSteps
@@ -177,3 +178,28 @@ async def test_plan_from_the_standard_suite(tmp_path: Path) -> None:
         await wait_for(pilot, lambda: app.plan_result is not None)
         assert app.plan_result.status == "found"
         assert Path(suite[0].path).stem in str(app.query_one("#plan-status").render())
+
+
+class SlowPlanner(CoreBridge):
+    """The real planner, slowed down so that a quit arrives while it runs."""
+
+    def plan(self, doc, task, scenario, timeout=30.0):  # type: ignore[no-untyped-def]
+        import time
+
+        time.sleep(1.5)
+        return super().plan(doc, task, scenario, timeout)
+
+
+async def test_quit_while_planning_asks(tmp_path: Path) -> None:
+    scenario = write_scenario(tmp_path, ONE_RING)
+    app = make_app(tmp_path, bridge=SlowPlanner(load_classifier=False))
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("f5")
+        await pilot.pause()
+        await choose_scenario(app, pilot, scenario)
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+        assert isinstance(app.screen, ConfirmScreen) and "plan still running" in app.screen.question
+        await pilot.press("escape")
+        await wait_for(pilot, lambda: app.plan_result is not None)
+        assert app.return_value is None
