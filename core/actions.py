@@ -246,6 +246,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d in ("ccomp", "xcomp") and head.lemma_.lower() in profile.causative_verbs and cur.tag_ == "VB":
             cur = head
             continue
+        if d == "xcomp" and head.lemma_.lower() in profile.aspectual_verbs:
+            cur = head
+            continue
         if (
             d == "advcl"
             and not any(c.dep_ == "mark" for c in cur.children)
@@ -279,6 +282,10 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             c.dep_ in ("ccomp", "xcomp") and c.pos_ == "VERB" and c.tag_ == "VB" and c.i > t.i for c in t.children
         ):
             continue  # "makes the second arm release the ring": the action is "release"
+        if t.lemma_.lower() in profile.aspectual_verbs and any(
+            c.dep_ == "xcomp" and c.pos_ == "VERB" and c.i > t.i for c in t.children
+        ):
+            continue  # "keeps lifting the tissue": the action is "lift" (the checker flags "keep")
         causer = t.head if t.head.lemma_.lower() in profile.causative_verbs and t.dep_ in ("ccomp", "xcomp") else None
         if causer is not None and t.tag_ == "VB" and causer.i < t.i:
             introduced[t.i] = causer.i
@@ -417,6 +424,18 @@ class SentenceAnalyser:
                         arg0 = ref(u_subj.i)
                         spans["ARG0"] = (u_subj.left_edge.i, u_subj.right_edge.i + 1)
                     tense, modal, form, passive, imperative = (*facts(use)[:3], passive, facts(use)[4])
+            aspect = None
+            if v.dep_ == "xcomp" and v.head.lemma_.lower() in p.aspectual_verbs:
+                # "the gripper keeps lifting the tissue": subject, tense and modal are the aspect verb's
+                asp = v.head
+                aspect = asp.lemma_.lower()
+                if arg0 is None:
+                    s0 = next((c for c in asp.children if c.dep_ == "nsubj"), None)
+                    if s0 is not None:
+                        arg0 = ref(s0.i)
+                        spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
+                a_tense, a_modal, _a_form, _a_passive, a_imp = facts(asp)
+                tense, modal, imperative = a_tense, a_modal, a_imp
             if arg0 is None and not passive and v.dep_ == "conj":
                 h = v.head
                 while h.dep_ == "conj" and h.i not in arg0_of:
@@ -479,6 +498,8 @@ class SentenceAnalyser:
             nxt = False
             otherwise = False
             connectors: list[tuple[str, str]] = []
+            if aspect is not None and aspect in p.connector_words("loop", "forbidden"):
+                connectors.append(("ARGM-TMP", aspect))  # "keeps lifting": a loop the checker flags
             for role, (marker, s, e) in sorted(pr.connectors.items(), key=lambda kv: kv[1][1]):
                 connectors.append((role, marker))
                 region = conds.get((s, e))
@@ -486,6 +507,11 @@ class SentenceAnalyser:
                     otherwise = True  # "if not", "else" too (the checker flags them)
                 elif marker in ("until", "till"):
                     until = region
+                elif marker == "then" and any(
+                    r.category == "condition" and r.end <= s and all(doc[k].is_punct for k in range(r.end, s))
+                    for r in regions
+                ):
+                    pass  # "If the ring is close, then the arm grasps it": the if's "then", not a step
                 elif marker in ("then", "once") or (
                     region is not None and region.marker in ("once", "as soon as", "after")
                 ):

@@ -5,18 +5,23 @@ setup paragraph and has a main action that is not a pure state verb ("A flap of 
 a region of interest" is descriptive).
 
 With a :class:`ProceduralScorer` (the SPKS-trained ``core.classifier.TransformerScorer``) the
-decision is, in this order:
+score is evidence against the rule's verdict, and it must be strong to overturn it:
 
 1. a sentence of the setup paragraph is ``setup``;
 2. a sentence whose only verbs describe a state (``state_only``: "A flap of tissue covers a region
-   of interest", "4 rings are placed on a base") is ``descriptive``, whatever the score: the model
-   was trained on surgical prose, where such sentences are rare, and the rule is sure of them;
-3. a confident model decides: score ≥ ``THRESHOLD + MARGIN`` is ``procedural``, score ≤
-   ``THRESHOLD - MARGIN`` is ``descriptive``;
-4. near ``THRESHOLD`` the model is unsure and the rule breaks the tie: ``procedural`` iff the
-   sentence has a main action that is not a state verb.
+   of interest", "4 rings are placed on a base") is ``descriptive``, whatever the score;
+3. a sentence with a main action is ``procedural`` unless the model is sure it is not
+   (score < ``VETO`` = 0.05): advice or an outcome phrased with an action verb;
+4. a sentence without a main action is ``descriptive`` unless the model is sure it is procedural
+   (score > ``1 - VETO``): a step the parser did not see as one;
+5. ``THRESHOLD`` (0.5) is what ``automate classify`` uses on its own.
 
-The raw score is kept in ``Sentence.score`` so that a reader (or the editor) can see why.
+Why the rule weighs this much: the model was trained on surgical textbook prose, and on the
+constrained robot-task texts it is out of domain. On ``texts/`` it gives 0.98 to "A flap of fat
+tissue covers a region of interest" and 0.09 to "The camera identifies a ring and its target peg",
+while the rule gets both right; a tie-breaker at 0.5 ± 0.15 got such sentences wrong. In log-odds
+terms the rule is a prior of ±logit(0.95) ≈ ±2.9 added to the model's logit, decided at 0.
+The raw score is kept in ``Sentence.score`` so that a reader (or the editor) can see it.
 """
 
 from __future__ import annotations
@@ -27,7 +32,7 @@ from typing import Protocol
 from core.types import SentenceKind
 
 THRESHOLD = 0.5
-MARGIN = 0.15  # |score - THRESHOLD| below this: the model is unsure and the rule decides
+VETO = 0.05  # the model overturns the rule only when it is this sure (score < VETO or > 1 - VETO)
 
 
 class ProceduralScorer(Protocol):
@@ -40,7 +45,6 @@ def decide_kind(in_setup: bool, has_action: bool, state_only: bool, score: float
         return "setup"
     if state_only:
         return "descriptive"
-    rule: SentenceKind = "procedural" if has_action else "descriptive"
-    if score is None or abs(score - THRESHOLD) < MARGIN:
-        return rule
-    return "procedural" if score >= THRESHOLD else "descriptive"
+    if has_action:
+        return "descriptive" if score is not None and score < VETO else "procedural"
+    return "procedural" if score is not None and score > 1.0 - VETO else "descriptive"

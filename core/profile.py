@@ -34,6 +34,7 @@ class DomainProfile:
     docking_seed_synsets: tuple[str, ...]
     use_verbs: frozenset[str]
     causative_verbs: frozenset[str]  # "the surgeon makes the second arm release the ring"
+    aspectual_verbs: frozenset[str]  # "keeps lifting", "starts to pull": the action is the complement
     manner_preps: tuple[str, ...]
     destination_preps: frozenset[str]
     location_preps: frozenset[str]
@@ -107,6 +108,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         docking_seed_synsets=tuple(data.get("docking_seed_synsets", ())),
         use_verbs=frozenset(data["use_verbs"]),
         causative_verbs=frozenset(data.get("causative_verbs", ())),
+        aspectual_verbs=frozenset(data.get("aspectual_verbs", ())),
         manner_preps=tuple(sorted(data["manner_preps"], key=lambda s: -len(s))),
         destination_preps=frozenset(data["destination_preps"]),
         location_preps=frozenset(data["location_preps"]),

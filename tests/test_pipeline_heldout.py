@@ -29,7 +29,27 @@ H7 = "The robot has three arms. The first arm and the second arm are equipped wi
 
 H8 = "The robot has three arms. The first and second arms are equipped with needle drivers. The third arm is equipped with a camera.\n\nThe camera locates the needle and the thread. The first arm reaches the needle. It then grasps it. The second arm takes the thread and pulls it. They are released by the arms once the knot is tight. The needle is grasped by the first arm; then it is moved to the second arm. If it is held by the second arm, the first arm opens its needle driver. The surgeon locates them with the camera.\n"
 
+H9 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nIf the ring is close to the first arm, then the first arm grasps it. Then, if the ring is on a peg, the gripper extracts it. The first arm grasps the ring and then lifts it. The gripper keeps lifting the tissue. The surgeon continues to move the tissue with the second arm.\n"
+
 EXPECTED = {
+    "H9": [
+        ("setup", []),
+        ("setup", []),
+        (
+            "procedural",
+            [("grasp", "first_arm", "ring", ("implies",), "grasp(first_arm, ring) ← close_to(ring, first_arm)")],
+        ),
+        ("procedural", [("extract", None, "ring", ("next", "implies"), "○ (extract(Agent, ring) ← on(ring, peg))")]),
+        (
+            "procedural",
+            [
+                ("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)"),
+                ("lift", "first_arm", "ring", ("next",), "○ lift(first_arm, ring)"),
+            ],
+        ),
+        ("procedural", [("lift", None, "tissue", (), "lift(Agent, tissue)")]),
+        ("procedural", [("move", "second_arm", "tissue", (), "move(second_arm, tissue)")]),
+    ],
     "H8": [
         ("setup", []),
         ("setup", []),
@@ -376,7 +396,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [

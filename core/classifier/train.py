@@ -99,6 +99,7 @@ def deterministic(threads: int) -> None:
     import torch
 
     torch.set_num_threads(threads)
+    torch.set_flush_denormal(True)
     torch.use_deterministic_algorithms(True)
 
 
@@ -138,6 +139,10 @@ def train(
     gen = torch.Generator().manual_seed(hyper.seed)
     texts = [e.text for e in examples]
     labels = torch.tensor([e.label for e in examples])
+    class_weight = None
+    if hyper.balanced:
+        counts = torch.bincount(labels, minlength=2).clamp(min=1).to(torch.float32)
+        class_weight = len(labels) / (2 * counts)
     epochs = hyper.epochs if stop_after_epochs is None else min(hyper.epochs, stop_after_epochs)
     for epoch in range(1, epochs + 1):
         t0 = time.monotonic()
@@ -146,12 +151,13 @@ def train(
         total_loss = 0.0
         for b in range(0, len(perm), hyper.batch_size):
             idx = perm[b : b + hyper.batch_size]
-            loss = torch.nn.functional.cross_entropy(clf.logits([texts[i] for i in idx], train=True), labels[idx])
+            logits = clf.logits([texts[i] for i in idx], train=True)
+            loss = torch.nn.functional.cross_entropy(logits, labels[idx], weight=class_weight)
             opt.zero_grad()
             loss.backward()
             opt.step()
             sched.step()
-            total_loss += float(loss) * len(idx)
+            total_loss += float(loss.detach()) * len(idx)
         clf.model.eval()
         log(f"epoch {epoch}/{hyper.epochs}: loss {total_loss / len(texts):.4f} ({time.monotonic() - t0:.0f} s)")
         if on_epoch is not None:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -89,5 +88,4 @@ def run(args: argparse.Namespace) -> int:
         print(f"{eval_name}:")
         print(m.table())
     sys.stdout.flush()
-    _ = json  # json output goes through print_json
     return 0
