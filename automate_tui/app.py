@@ -116,6 +116,7 @@ class AutomateEditApp(App[int]):
         self._scorer_started = False
         self._shown_key: tuple[object, ...] | None = None
         self._parts: dict[type[Widget], Widget] = {}
+        self._last_analysis_error = ""
 
     # -- layout -------------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -212,6 +213,7 @@ class AutomateEditApp(App[int]):
         if message.version < self.applied_version:
             return
         self.applied_version = message.version
+        self._last_analysis_error = ""
         doc = self.result = message.result
         current = message.version == self.version
         if current:
@@ -651,6 +653,9 @@ class AutomateEditApp(App[int]):
             return
         if message.job == "analysis":
             self.status.state = "error"
+            if message.error == self._last_analysis_error:
+                return  # the same failure on every keystroke: said once
+            self._last_analysis_error = message.error
         elif message.job == "plan":
             self.part(PlanPanel).failed(f"plan failed: {message.error}")
         elif message.job == "simulation":
