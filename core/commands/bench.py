@@ -8,6 +8,7 @@ import importlib
 # kind -> (module with register(subparsers), help)
 BENCHES: dict[str, tuple[str, str]] = {
     "analysis": ("core.bench_analysis", "analysis time of a 200-sentence document, cold, warm and incremental"),
+    "check": ("core.check.bench", "checker: cold check, warm full check, one-character edit re-analysis"),
     "classifier": ("core.classifier.bench", "classifier latency (cold, cached) and added memory"),
     "planning": ("core.planning.bench", "template program against the expert program on the scenario suites"),
     "simulation": ("sim.bench", "the scenario suites run through the simulation with both programs"),
