@@ -184,3 +184,15 @@ def test_plain_git_hook_blocks_a_bad_commit_and_lets_a_good_one_through(tmp_path
     (tmp_path / "README").write_text("x", encoding="utf-8")
     git("add", "README")
     assert git("commit", "-q", "-m", "readme").returncode == 0
+
+
+def test_excerpt_of_a_huge_sentence_is_cut_around_the_span() -> None:
+    from core.commands.check import _excerpt
+    from core.types import Diagnostic, DocumentResult, Sentence, Setup
+
+    text = "Then, " + "the gripper grasps the ring and " * 1000 + "lifts it."
+    doc = DocumentResult(text, (), (Sentence(0, 0, len(text), 0, text),), Setup())
+    shown, lo, hi = _excerpt(doc, Diagnostic("long-sentence", "info", 0, len(text), 1, 1, "x"))
+    assert len(shown) < 400 and (lo, hi) == (0, 300) and shown.endswith("…")
+    shown, lo, hi = _excerpt(doc, Diagnostic("tense", "error", 5000, 5007, 1, 5001, "x"))
+    assert shown.startswith("…") and shown[lo:hi] == text[5000:5007]

@@ -95,7 +95,7 @@ def _excerpt(doc: DocumentResult, d: Diagnostic) -> tuple[str, int, int]:
     text = doc.text[lo_abs:hi_abs].replace("\n", " ").replace("\t", " ")
     lo, hi = d.start - lo_abs, min(d.end, hi_abs) - lo_abs
     cut_lo = max(0, lo - _CONTEXT)
-    cut_hi = min(len(text), max(hi, lo + 1) + _CONTEXT)
+    cut_hi = min(len(text), min(max(hi, lo + 1), lo + 2 * _CONTEXT) + _CONTEXT)  # a long span is cut too
     prefix = "…" if cut_lo > 0 else ""
     suffix = "…" if cut_hi < len(text) else ""
     shown = prefix + text[cut_lo:cut_hi] + suffix
