@@ -1,0 +1,123 @@
+"""``automate classify`` as a user runs it: scores for any input, quiet stderr, clear weight errors."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from core.classifier.data import default_location
+from core.classifier.model import WEIGHTS_DIR
+
+REPO = Path(__file__).resolve().parents[1]
+SPKS = default_location(REPO)
+
+
+def automate(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "core.cli", *args], capture_output=True, text=True, cwd=REPO, timeout=300
+    )
+
+
+@pytest.mark.model
+def test_classify_lines_scores_awkward_input_quietly(tmp_path: Path) -> None:
+    long_sentence = "Grasp the tissue and retract it " + "very " * 2000 + "gently."
+    lines = [
+        "Then, the gripper grasps the ring.",
+        "",
+        "   ",
+        "Complications are rare in experienced hands.",
+        long_sentence,
+        "La pince saisit l'anneau et le place sur la tige.",
+        "🤖 🔧 ✂️",
+        "...",
+    ]
+    f = tmp_path / "in.txt"
+    f.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    proc = automate("classify", "--lines", str(f), "--format", "json")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr == "", "no warnings or progress noise on a normal run"
+    rows = json.loads(proc.stdout)["sentences"]
+    assert [r["text"] for r in rows] == [line.strip() for line in lines if line.strip()]
+    for r in rows:
+        assert set(r) >= {"text", "procedural", "score"}
+        assert 0.0 <= r["score"] <= 1.0
+        assert r["procedural"] == (r["score"] >= 0.5)
+    by_text = {r["text"]: r for r in rows}
+    assert by_text["Then, the gripper grasps the ring."]["procedural"] is True
+    assert by_text["Complications are rare in experienced hands."]["procedural"] is False
+
+
+@pytest.mark.model
+def test_classify_segments_a_document_into_sentences(tmp_path: Path) -> None:
+    f = tmp_path / "doc.txt"
+    f.write_text(
+        "The robot has two arms.\n\nThe first arm grasps the needle. Then, it pulls the thread.\n", encoding="utf-8"
+    )
+    proc = automate("classify", str(f))
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr == ""
+    out = proc.stdout.strip().splitlines()
+    assert len(out) == 3
+    assert out[1].endswith("The first arm grasps the needle.")
+    assert "procedural" in out[1].split()[1]
+
+
+def test_missing_weights_name_the_training_command(tmp_path: Path) -> None:
+    f = tmp_path / "in.txt"
+    f.write_text("Cut the suture.\n", encoding="utf-8")
+    proc = automate("classify", "--lines", str(f), "--weights", str(tmp_path / "nowhere"))
+    assert proc.returncode != 0
+    assert proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("automate: error:")
+    assert "automate train-classifier --data" in lines[0]
+
+
+def test_corrupt_weights_name_the_training_command(tmp_path: Path) -> None:
+    bad = tmp_path / "weights"
+    shutil.copytree(WEIGHTS_DIR, bad)
+    data = (bad / "head.safetensors").read_bytes()
+    (bad / "head.safetensors").write_bytes(data[: len(data) // 3])
+    f = tmp_path / "in.txt"
+    f.write_text("Cut the suture.\n", encoding="utf-8")
+    proc = automate("classify", "--lines", str(f), "--weights", str(bad))
+    assert proc.returncode != 0
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "corrupt" in lines[0] and "automate train-classifier" in lines[0]
+    assert "Traceback" not in proc.stderr
+
+
+def test_unreadable_file_is_one_line(tmp_path: Path) -> None:
+    proc = automate("classify", "--lines", str(tmp_path / "missing.txt"))
+    assert proc.returncode != 0
+    assert proc.stderr.strip().splitlines() == [f"automate: error: {tmp_path / 'missing.txt'}: no such file"]
+
+
+def test_shipped_weights_are_small_and_documented() -> None:
+    weights = WEIGHTS_DIR / "head.safetensors"
+    assert weights.stat().st_size <= 10 * 1024 * 1024
+    meta = json.loads((WEIGHTS_DIR / "meta.json").read_text(encoding="utf-8"))
+    assert meta["weights_sha256"] == hashlib.sha256(weights.read_bytes()).hexdigest()
+    assert len(meta["data"]["sha256"]) == 64 and meta["data"]["train"] == 1757
+    assert meta["metrics"]["test"]["n"] == 420
+
+
+@pytest.mark.model
+@pytest.mark.skipif(not (SPKS / "SPKS.txt").is_file(), reason=f"SPKS data not found at {SPKS} (set AUTOMATE_SPKS)")
+def test_shipped_weights_score_what_meta_json_reports() -> None:
+    from core.classifier.data import load_spks
+    from core.classifier.model import load
+    from core.classifier.train import evaluate
+
+    meta = json.loads((WEIGHTS_DIR / "meta.json").read_text(encoding="utf-8"))
+    got = evaluate(load(), load_spks(SPKS).test).to_json()
+    want = meta["metrics"]["test"]
+    assert got["confusion"] == want["confusion"]
+    for k in ("accuracy", "macro_f1", "weighted_f1"):
+        assert got[k] == pytest.approx(want[k], abs=1e-3)

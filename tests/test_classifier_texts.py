@@ -1,0 +1,57 @@
+"""On the shipped robot-task texts, the classifier-backed kinds say what a reader would.
+
+Every text has a setup paragraph, a scene paragraph and a procedure paragraph: setup sentences
+come out ``setup``, scene sentences ``descriptive`` and every procedure sentence ``procedural``,
+with the model's raw score kept on each non-setup sentence.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from core.classifier import TransformerScorer
+from core.kinds import decide_kind
+
+TEXTS = sorted((Path(__file__).resolve().parents[1] / "texts").glob("*.txt"))
+
+
+@pytest.fixture(scope="module")
+def analyzer():  # type: ignore[no-untyped-def]
+    from core.pipeline import Analyzer
+
+    return Analyzer(scorer=TransformerScorer())
+
+
+@pytest.mark.model
+@pytest.mark.parametrize("path", TEXTS, ids=[p.stem for p in TEXTS])
+def test_setup_and_scene_are_not_procedural_and_actions_are(path: Path, analyzer) -> None:  # type: ignore[no-untyped-def]
+    doc = analyzer.analyze(path.read_text(encoding="utf-8"), path=str(path))
+    paragraphs = sorted({s.paragraph for s in doc.sentences})
+    assert len(paragraphs) == 3, "setup, scene, procedure"
+    setup, scene, procedure = paragraphs
+    wrong = []
+    for s in doc.sentences:
+        want = {setup: "setup", scene: "descriptive", procedure: "procedural"}[s.paragraph]
+        if s.kind != want:
+            wrong.append(f"{s.kind} (score {s.score}), want {want}: {s.text}")
+        if s.paragraph != setup:
+            assert s.score is not None and 0.0 <= s.score <= 1.0, "the raw model score is kept"
+    assert not wrong, "\n".join(wrong)
+
+
+def test_combination_rules() -> None:
+    # The setup paragraph wins over everything.
+    assert decide_kind(True, True, False, 0.99) == "setup"
+    # Only state verbs: descriptive even when the model is sure it is procedural.
+    assert decide_kind(False, False, True, 0.999) == "descriptive"
+    # A rule-found action stands unless the model is sure it is not a step.
+    assert decide_kind(False, True, False, 0.2) == "procedural"
+    assert decide_kind(False, True, False, 0.01) == "descriptive"
+    # No action: descriptive unless the model is sure it is a step.
+    assert decide_kind(False, False, False, 0.8) == "descriptive"
+    assert decide_kind(False, False, False, 0.99) == "procedural"
+    # No model: the rule alone.
+    assert decide_kind(False, True, False, None) == "procedural"
+    assert decide_kind(False, False, False, None) == "descriptive"
