@@ -30,10 +30,18 @@ def build_document(n_sentences: int = 200) -> str:
         body += [s.text for s in sents if s.paragraph > 0]
     if not body:
         body = ["The first arm grasps the ring."]
+    # Each pass over the texts varies the nouns ("the red ring", "the blue needle"), so that the
+    # document holds mostly distinct sentences and the cold figure measures real parsing.
+    colours = ["", "red ", "blue ", "green ", "yellow ", "grey ", "small ", "large ", "left ", "right "]
+    nouns = ("ring", "needle", "tissue", "point", "peg", "flap", "thread")
     out: list[str] = []
     k = 0
     while len(out) < n_sentences - 2:
-        out.append(body[k % len(body)])
+        sentence = body[k % len(body)]
+        colour = colours[(k // len(body)) % len(colours)]
+        for noun in nouns:
+            sentence = sentence.replace(f"the {noun}", f"the {colour}{noun}")
+        out.append(sentence)
         k += 1
     paras = [" ".join(out[i : i + 8]) for i in range(0, len(out), 8)]
     return "\n\n".join([setup, *paras]) + "\n"

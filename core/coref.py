@@ -29,9 +29,11 @@ class Mention:
 @dataclass
 class CorefHistory:
     mentions: list[Mention] = field(default_factory=list)
+    state: int = 0  # a running hash of the mentions, so a cache can key on "same context so far"
 
     def add(self, role: str, norm: str, agentive: bool, sentence: int, plural: bool = False) -> None:
         self.mentions.append(Mention(role, norm, agentive, sentence, plural))
+        self.state = hash((self.state, role, norm, agentive, sentence, plural))
 
     def resolve(
         self,

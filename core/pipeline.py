@@ -247,15 +247,18 @@ class Analyzer:
         for s, local in zip(sents, locals_):
             in_setup = setup.contains(s.index, s.paragraph)
             score = scores.get(s.text)
-            key = (s.text, s.start, s.index, s.paragraph, id(setup), in_setup, score)
             contextual = _contextual(local)
-            hit = None if contextual else self._resolved.get(key)
+            key: tuple[Any, ...] = (s.text, s.start, s.index, s.paragraph, id(setup), in_setup, score)
+            if contextual:
+                # pronouns and "otherwise" read the context: key on it too (a running hash)
+                key = (*key, history.state, last_condition, last_agent)
+            hit = self._resolved.get(key)
             if hit is not None and hit[4] is setup:
                 # A sentence that reads no context (no pronoun, no otherwise) resolves the same
                 # way every time: replay what it adds to the context instead of recomputing it.
                 sentence, mentions, cond_out, agent_out, _setup = hit
-                for role, norm, agentive in mentions:
-                    history.add(role, norm, agentive, s.index)
+                for role, norm, agentive, plural in mentions:
+                    history.add(role, norm, agentive, s.index, plural)
                 last_condition = last_condition if cond_out is _UNCHANGED else cond_out
                 last_agent = last_agent if agent_out is _UNCHANGED else agent_out
                 out.append(sentence)
@@ -264,18 +267,17 @@ class Analyzer:
             sentence, cond_out, agent_out = self._resolve_sentence(
                 s, local, setup, history, last_condition, last_agent, in_setup, score
             )
-            if not contextual:
-                mentions = tuple((m.role, m.norm, m.agentive) for m in history.mentions[before:])
-                self._resolved.put(
-                    key,
-                    (
-                        sentence,
-                        mentions,
-                        _UNCHANGED if cond_out is last_condition else cond_out,
-                        _UNCHANGED if agent_out is last_agent else agent_out,
-                        setup,  # keeps the setup alive, so that its id in the key stays its own
-                    ),
-                )
+            mentions = tuple((m.role, m.norm, m.agentive, m.plural) for m in history.mentions[before:])
+            self._resolved.put(
+                key,
+                (
+                    sentence,
+                    mentions,
+                    _UNCHANGED if cond_out is last_condition else cond_out,
+                    _UNCHANGED if agent_out is last_agent else agent_out,
+                    setup,  # keeps the setup alive, so that its id in the key stays its own
+                ),
+            )
             last_condition, last_agent = cond_out, agent_out
             out.append(sentence)
         return DocumentResult(
