@@ -460,3 +460,13 @@ def test_spans_are_exact_offsets_into_the_text(analyzer: Analyzer) -> None:
                 assert text[a.verb_span.start : a.verb_span.end] == a.verb_span.text
                 for span in a.roles.values():
                     assert text[span.start : span.end] == span.text
+
+
+def test_cached_results_follow_an_edit_of_the_antecedent(analyzer: Analyzer) -> None:
+    setup = "The robot has two arms. The first arm and the second arm hold grippers.\n\n"
+    before = analyzer.analyze(setup + "The first arm reaches the ring. Then, the second arm grasps it.")
+    after = analyzer.analyze(setup + "The first arm reaches the needle. Then, the second arm grasps it.")
+    again = analyzer.analyze(setup + "The first arm reaches the ring. Then, the second arm grasps it.")
+    assert before.sentences[-1].actions[0].object == "ring"
+    assert after.sentences[-1].actions[0].object == "needle"
+    assert again == before
