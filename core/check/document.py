@@ -10,6 +10,7 @@ from __future__ import annotations
 import bisect
 import re
 import threading
+import weakref
 from collections import OrderedDict
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
@@ -74,7 +75,7 @@ class Checker:
             from core.pipeline import default_analyzer
 
             analyzer = default_analyzer()
-        self.analyzer = analyzer
+        self._analyzer = weakref.ref(analyzer)  # the analyzer owns its checker (see checker_for)
         profile = getattr(analyzer, "profile", None)
         if profile is None:
             from core.profile import default_profile
@@ -85,6 +86,13 @@ class Checker:
         self._findings: OrderedDict[tuple[Any, ...], tuple[Finding, ...]] = OrderedDict()
         self._setups: dict[Setup, int] = {}
         self._lock = threading.Lock()
+
+    @property
+    def analyzer(self) -> Any:
+        analyzer = self._analyzer()
+        if analyzer is None:
+            raise RuntimeError("the analyzer of this checker no longer exists")
+        return analyzer
 
     # -- sentence-local -------------------------------------------------------------------
     def facts(self, sentence: Sentence) -> SentenceFacts:
@@ -328,22 +336,23 @@ def _setup_diagnostics(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic
 
 
 # -- the module-level entry point ---------------------------------------------------------
-_checkers: dict[int, tuple[Any, Checker]] = {}
+_checkers: weakref.WeakKeyDictionary[Any, Checker] = weakref.WeakKeyDictionary()
 _checkers_lock = threading.Lock()
 
 
 def checker_for(analyzer: Any = None) -> Checker:
-    """One :class:`Checker` per analyzer, so the sentence cache survives between calls."""
+    """One :class:`Checker` per analyzer, so the sentence cache survives between calls (and goes
+    with the analyzer when it is dropped)."""
     if analyzer is None:
         from core.pipeline import default_analyzer
 
         analyzer = default_analyzer()
     with _checkers_lock:
-        hit = _checkers.get(id(analyzer))
-        if hit is None or hit[0] is not analyzer:
-            hit = (analyzer, Checker(analyzer))
-            _checkers[id(analyzer)] = hit
-        return hit[1]
+        hit = _checkers.get(analyzer)
+        if hit is None:
+            hit = Checker(analyzer)
+            _checkers[analyzer] = hit
+        return hit
 
 
 def check(doc: DocumentResult, analyzer: Any = None, problems: Iterable[Any] | None = None) -> DocumentResult:
