@@ -263,7 +263,7 @@ def _np_tokens(head: Any) -> list[Any]:
 def _ordinals_of(tokens: list[Any], profile: DomainProfile) -> list[int]:
     out = []
     for w in tokens:
-        v = profile.ordinals.get(w.lower_)
+        v = profile.ordinals.get(w.lower_) or profile.ordinals.get(profile.typos.get(w.lower_, ""))
         if v is not None:
             out.append(v)
     return out
@@ -308,6 +308,8 @@ def noun_ref(
                 norm = profile.noun_phrases[cand_lemma]
                 break
     head_lemma = head.lemma_.lower() if head.pos_ != "PRON" else head.lower_
+    if head.lower_ in profile.typos:  # "gripepr" -> "gripper"
+        head_lemma = profile.typos[head.lower_]
     if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
         head_lemma = head.lower_[:-1]
     ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)

@@ -28,7 +28,9 @@ def looks_like_setup(parsed: list[ParsedSentence], profile: DomainProfile) -> bo
 
 def _instrument_at(tok: Any, profile: DomainProfile) -> str | None:
     mods = [c.lemma_.lower() for c in tok.lefts if c.dep_ == "compound"]
-    for head in (tok.lemma_.lower(), tok.lower_):
+    for head in (tok.lemma_.lower(), tok.lower_, profile.typos.get(tok.lower_, "")):
+        if not head:
+            continue
         hit = profile.instrument(" ".join([*mods, head])) or profile.instrument(head)
         if hit:
             return hit
@@ -165,7 +167,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             instruments: list[str] = []
             pronoun = plural_arms = other_arms = False
             for k, w in enumerate(chunk):
-                low = w.lower_
+                low = profile.typos.get(w.lower_, w.lower_)
                 o = profile.ordinals.get(low)
                 if o is None and w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns and w.i > w.head.i:
                     o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"

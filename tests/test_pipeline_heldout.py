@@ -31,7 +31,17 @@ H8 = "The robot has three arms. The first and second arms are equipped with need
 
 H9 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nIf the ring is close to the first arm, then the first arm grasps it. Then, if the ring is on a peg, the gripper extracts it. The first arm grasps the ring and then lifts it. The gripper keeps lifting the tissue. The surgeon continues to move the tissue with the second arm.\n"
 
+H10 = "The robot has three arms. The fisrt arm and the secodn arm are equipped with grippers, and the thrid arm holds a camrea.\n\nTeh fisrt arm grasps teh ring. The secodn gripepr releases the ring. Then teh camrea locates the peg.  The  second arm\tgrasps it.\n"
+
 EXPECTED = {
+    "H10": [
+        ("setup", []),
+        ("setup", []),
+        ("procedural", [("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)")]),
+        ("procedural", [("release", "second_arm", "ring", (), "release(second_arm, ring)")]),
+        ("procedural", [("identify", "third_arm", "peg", ("next",), "○ identify(third_arm, peg)")]),
+        ("procedural", [("grasp", "second_arm", "peg", (), "grasp(second_arm, peg)")]),
+    ],
     "H9": [
         ("setup", []),
         ("setup", []),
@@ -396,7 +406,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9", "H10"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
