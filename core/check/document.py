@@ -192,7 +192,9 @@ class Checker:
         out.extend(_agent_findings(doc.setup, s, f, self.vocab))
         out.extend(_pronoun_findings(doc, s))
         errors = any(CATALOGUE[x.rule].severity == "error" for x in (*f.findings, *out))
-        if not s.actions and not f.has_main_verb and f.looks_procedural and not errors:
+        # a heading ("Peg transfer with the first arm") is no step: a step ends like a sentence
+        ends_like_a_sentence = s.text.rstrip()[-1:] in (".", "!", "?", ";", ":")
+        if not s.actions and not f.has_main_verb and f.looks_procedural and not errors and ends_like_a_sentence:
             what = "no main action in this step"
             out.append(
                 finding("no-action", 0, len(s.text.rstrip()), None, what=what, hint='"the first arm reaches the ring"')
