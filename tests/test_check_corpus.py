@@ -157,6 +157,8 @@ VALID = [
     "If the ring slips, the gripper grasps it again.",
     "The region of interest becomes visible.",
     "The first and second arms cut the thread.",
+    "Four rings have been placed on the grey pegs.",
+    "The flap was attached to the anatomy before the procedure.",
     "Then, the arms put the rings on the pegs.",
 ]
 VALID += [

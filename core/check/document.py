@@ -23,6 +23,8 @@ from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
 from core.types import Diagnostic, DocumentResult, Sentence, Setup
 
 _CACHE_SIZE = 4096
+# rules about how a step is written; a scene sentence with no agent in it is no step
+_STEP_RULES = frozenset({"tense", "modal", "verb-form", "sequence-connector"})
 
 
 @dataclass(frozen=True)
@@ -166,13 +168,17 @@ class Checker:
             for a in s.actions
             if a.extra.get("unknown_agent") or a.extra.get("unresolved_pronoun")
         )
-        key = (s.text, prev is not None and prev.has_condition, setup_token, bool(s.actions), flagged)
+        key = (s.text, s.kind, prev is not None and prev.has_condition, setup_token, bool(s.actions), flagged)
         with self._lock:
             hit = self._findings.get(key)
             if hit is not None:
                 self._findings.move_to_end(key)
                 return hit
-        found = tuple(_dedupe([*f.findings, *self._context_findings(doc, s, f, prev)]))
+        local = f.findings
+        if s.kind == "descriptive" and not f.names_agent:
+            # a scene, not a step ("Four rings have been placed on the pegs before the task")
+            local = tuple(x for x in local if x.rule not in _STEP_RULES)
+        found = tuple(_dedupe([*local, *self._context_findings(doc, s, f, prev)]))
         with self._lock:
             self._findings[key] = found
             while len(self._findings) > _CACHE_SIZE:

@@ -42,6 +42,7 @@ class SentenceFacts:
     condition_before: tuple[int, ...]  # start offsets of condition connectors
     has_main_verb: bool
     looks_procedural: bool  # a connector or an arm/instrument noun: reads as a step
+    names_agent: bool  # an arm, an instrument or the surgeon is named
     words: int
 
 
@@ -151,6 +152,7 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
         condition_before=cond_starts,
         has_main_verb=has_main_verb,
         looks_procedural=has_connector or names_agent or procedural_hint,
+        names_agent=names_agent,
         words=words,
     )
 
