@@ -210,6 +210,8 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
         marker, length = found
         if marker in ("repeat", "keep", "continue", "loop", "iterate", "otherwise", "then", "next"):
             continue
+        if marker in profile.temporal_advmods or (marker == "after" and t.pos_ == "ADV"):
+            continue  # "Afterwards, the arm ...": an adverb, it opens no clause
         if marker in ("after", "before", "following") and t.dep_ != "mark":
             continue  # "after" as a preposition ("after the grasp") opens no clause
         category = category_of(marker, profile)

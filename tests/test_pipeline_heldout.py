@@ -33,7 +33,31 @@ H9 = "The robot has three arms. The first arm and the second arm are equipped wi
 
 H10 = "The robot has three arms. The fisrt arm and the secodn arm are equipped with grippers, and the thrid arm holds a camrea.\n\nTeh fisrt arm grasps teh ring. The secodn gripepr releases the ring. Then teh camrea locates the peg.  The  second arm\tgrasps it.\n"
 
+H11 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe first arm grasps the ring or the second arm grasps it. Steps two to four are repeated until all rings are placed. The first arm moves toward the ring. Afterwards, the second arm places the ring onto its peg. Finally, the camera identifies the ring. The first arm goes to the ring and picks it up.\n"
+
 EXPECTED = {
+    "H11": [
+        ("setup", []),
+        ("setup", []),
+        (
+            "procedural",
+            [
+                ("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)"),
+                ("grasp", "second_arm", "ring", (), "grasp(second_arm, ring)"),
+            ],
+        ),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U placed(ring)")]),
+        ("procedural", [("move", "first_arm", "ring", (), "move(first_arm, ring)")]),
+        ("procedural", [("place", "second_arm", "ring", (), "place(second_arm, ring)")]),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        (
+            "procedural",
+            [
+                ("move", "first_arm", "ring", (), "move(first_arm, ring)"),
+                ("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)"),
+            ],
+        ),
+    ],
     "H10": [
         ("setup", []),
         ("setup", []),
@@ -406,7 +430,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9", "H10"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9", "H10", "H11"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
