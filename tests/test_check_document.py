@@ -67,6 +67,7 @@ ROUND_TRIPS = [
     ("As soon as the peg is reached, the gripper places the ring.", "sequence-connector", None),
     ("The gripper lifts the ring while the peg is not visible.", "loop-connector", None),
     ("The gripper keeps lifting the ring.", "loop-connector", None),
+    ("Then, teh gripper grasps the ring.", "spelling", "Then, the gripper grasps the ring."),
 ]
 
 

@@ -228,3 +228,9 @@ def test_shipped_profile_rewrites_unless_and_before_safely() -> None:
     assert findings("Before the gripper grasps the ring, the camera locates it.") == [
         ("sequence-connector", "Before", None)
     ]
+
+
+def test_known_typos_are_spelling_hints_with_the_fix() -> None:
+    doc = spacy.blank("en")("Teh gripper grasps the ring untill it is held.")
+    got = [(f.rule, doc.text[f.start : f.end], f.suggestion) for f in sentence_facts(doc, VOCAB).findings]
+    assert got == [("spelling", "Teh", "The"), ("spelling", "untill", "until")]

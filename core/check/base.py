@@ -64,6 +64,7 @@ class CheckVocab:
     not_connectors: tuple[str, ...] = ()  # prepositions that start with a connector word: "next to"
     ordinals: Mapping[str, int] = field(default_factory=dict)
     instrument_classes: Mapping[str, str] = field(default_factory=dict)  # "endoscope" -> "camera"
+    typos: Mapping[str, str] = field(default_factory=dict)  # "teh" -> "the"
     # third-person forms of the profile's action verbs ("moves"): a verb the tagger took for a noun
     action_forms: frozenset[str] = frozenset()
 
@@ -123,6 +124,7 @@ def vocab_of(profile: Any) -> CheckVocab:
         instrument_classes={
             str(k).lower(): str(v).lower() for k, v in (getattr(profile, "instrument_classes", {}) or {}).items()
         },
+        typos={str(k).lower(): str(v) for k, v in (getattr(profile, "typos", {}) or {}).items()},
         action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
     )
 

@@ -191,6 +191,18 @@ _RULES = (
         fixed_example="If the ring is on a peg, the gripper extracts the ring.",
     ),
     Rule(
+        id="spelling",
+        severity="info",
+        message='"{found}" looks like a typo; write "{fix}"',
+        explanation=(
+            'A misspelt word the domain profile knows ("teh", "fisrt", "gripepr"). The '
+            "analysis reads it as meant, but the text is clearer spelt right."
+        ),
+        example="The fisrt arm grasps teh ring.",
+        fixed_example="The first arm grasps the ring.",
+        rewrite="the word spelt right",
+    ),
+    Rule(
         id="long-sentence",
         severity="info",
         message="this sentence has {words} words; {what}",

@@ -11,6 +11,7 @@ from dataclasses import dataclass, replace
 
 from spacy.tokens import Doc, Token
 
+from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
 from core.check.connectors import connector_findings, phrase_pattern
 from core.check.grammar import is_verb, main_verbs, verb_findings
@@ -115,6 +116,11 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
     findings: list[Finding] = []
     findings.extend(verb_findings(doc, vocab, has_loop))
     findings.extend(connector_findings(doc, vocab))
+    for t in doc:
+        fix = vocab.typos.get(t.lower_)
+        if fix is not None:
+            fix = inflect.match_case(fix, t.text)
+            findings.append(finding("spelling", t.idx, t.idx + len(t.text), fix, found=t.text, fix=fix))
     if words > LONG_SENTENCE_WORDS:
         what = "split it into steps"
         if truncated:
