@@ -169,7 +169,8 @@ class AutomateEditApp(App[int]):
         self.status.file_name = str(self.buffer.path)
         self.sub_title = str(self.buffer.path)
         self.set_interval(self.watch_interval_s, self.check_disk)
-        self.post_message(AnalysisRequested(self.editor.text, self.version))
+        # Paint first: the first analysis imports spaCy, which holds the GIL for a while.
+        self.call_after_refresh(lambda: self.post_message(AnalysisRequested(self.editor.text, self.version)))
 
     # -- live analysis: edit → message → worker → message → widgets ----------------------------
     @on(TextArea.Changed, "#editor")
