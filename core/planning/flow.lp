@@ -27,6 +27,12 @@
 agent(A) :- arm(A).
 agent(A) :- camera(A).
 agent_rank(first_arm,1). agent_rank(second_arm,2). agent_rank(third_arm,3).
+% time-independent tables, so that each step grounds few rules (the cost is per rule and step)
+outranks(B,A) :- agent_rank(A,I), agent_rank(B,J), J < I.
+cand(K,N,A,O) :- tpl(K,_,N,any,O), agent(A), not agent_guard(K).
+cand(K,N,A,O) :- tpl(K,_,N,A,O), A != any, not agent_guard(K).
+tact(K,N,O) :- tpl(K,_,N,_,O).
+tsent(K,S) :- tpl(K,S,_,_,_), S != none.
 
 #program start.
 % -- where the flow starts (grounded once, before decide(0)): at the first template, or, in a
@@ -39,14 +45,15 @@ resumed :- resume(_).
 pos(0,0)   :- not resumed.
 pos(K+1,0) :- resume(K), not until(K).
 pos(K,0)   :- resume(K), until(K).
+done(0) :- goal(0).   % nothing to do when the goal already holds (start is grounded with decide(0))
 
 #program step(t).
 % -- the action of step t: the one the flow stopped at in state t-1, by the picked agent
-fire(K,A,t) :- at(K,t-1), pick(K,A,t-1).
+fire(K,A,t) :- pick(K,A,t-1).
 fired(K,t) :- fire(K,_,t).
 acted(t) :- fired(_,t).
-do(N,A,O,t) :- fire(K,A,t), tpl(K,_,N,_,O).
-sent(t,S) :- fire(K,_,t), tpl(K,S,_,_,_), S != none.
+do(N,A,O,t) :- fire(K,A,t), tact(K,N,O).
+sent(t,S) :- fire(K,_,t), tsent(K,S).
 
 #program state(t).
 lastag(A,t) :- fire(_,A,t).
@@ -67,18 +74,14 @@ ended(t)   :- pos(M,t), ntpl(M), not loop.
 want(K,t) :- ok(K,_,t), agent_guard(K).
 want(K,t) :- plain(K).
 can(K,A,t) :- at(K,t), ok(K,A,t).
-can(K,A,t) :- at(K,t), tpl(K,_,N,any,O), poss(N,A,O,t), not agent_guard(K).
-can(K,A,t) :- at(K,t), tpl(K,_,N,A,O), A != any, poss(N,A,O,t), not agent_guard(K).
+can(K,A,t) :- at(K,t), cand(K,N,A,O), poss(N,A,O,t).
 able(K,t) :- can(K,_,t).
 blocked(K,t) :- at(K,t), not able(K,t).
 pref(K,t) :- can(K,A,t), lastag(A,t).
-earlier(K,A,t) :- can(K,A,t), can(K,B,t), agent_rank(A,I), agent_rank(B,J), J < I.
+earlier(K,A,t) :- can(K,A,t), can(K,B,t), outranks(B,A).
 pick(K,A,t) :- can(K,A,t), lastag(A,t).
 pick(K,A,t) :- can(K,A,t), not pref(K,t), not earlier(K,A,t).
-
-live(t) :- able(_,t).
 done(t) :- ended(t), goal(t).
-done(0) :- goal(0).   % nothing to do when the goal already holds
 
 #program check(t).
 #external query(t).

@@ -27,8 +27,6 @@ defines_all(on(ring,peg)). defines_all(placed(ring)).
 % -- what the words denote in state t
 denotes(ring,R,t) :- holds(current(R),t).
 denotes(peg,P,t)  :- holds(current(R),t), target(R,P).
-denotes(gripper,gripper,t).
-denotes(home,home,t).
 held(R,t) :- holds(hold(_,R),t).
 busy(A,t) :- holds(hold(A,_),t).
 placed(R,t) :- holds(on(R,P),t), target(R,P), not held(R,t).
@@ -79,7 +77,7 @@ achieved(place,ring)   :- holds(current(R),0), target(R,P), holds(hold(_,R),0), 
 #program step(t).
 % -- the concrete action of step t (entities resolved on state t-1)
 occ(identify(C,R),t) :- do(identify,C,ring,t), next_ring(R,t-1).
-occ(reach(A,X),t)      :- do(reach,A,O,t), denotes(O,X,t-1), O != gripper.
+occ(reach(A,X),t)      :- do(reach,A,O,t), denotes(O,X,t-1).
 occ(grasp(A,R),t)      :- do(grasp,A,ring,t), denotes(ring,R,t-1).
 occ(extract(A,R),t)    :- do(extract,A,ring,t), denotes(ring,R,t-1).
 occ(transfer(A,R,B),t) :- do(transfer,A,ring,t), denotes(ring,R,t-1), arm(B), B != A.
@@ -88,29 +86,44 @@ occ(open(A,gripper),t) :- do(open,A,gripper,t).
 occ(open(A,gripper),t) :- do(release,A,ring,t).
 occ(move(A,home),t)    :- do(move,A,home,t).
 
-% -- what the action of step t ends
-ab(current(Q),t)    :- occ(identify(_,R),t), holds(current(Q),t-1), Q != R.
-moved(A,t) :- occ(reach(A,_),t).
-moved(A,t) :- occ(move(A,_),t).
-moved(B,t) :- occ(transfer(_,_,B),t).
-ab(at(A,Y),t) :- moved(A,t), holds(at(A,Y),t-1).
-ab(board(R),t)      :- occ(grasp(_,R),t).
-ab(on(R,P),t)       :- occ(extract(_,R),t), holds(on(R,P),t-1).
-ab(hold(A,R),t)     :- occ(transfer(A,R,_),t).
-ab(closed(A),t)     :- occ(transfer(A,_,_),t).
-ab(closed(A),t)     :- occ(open(A,_),t).
-ab(hold(A,R),t)     :- occ(open(A,_),t), holds(hold(A,R),t-1).
+% -- what the action of step t ends and makes true: time-independent tables of the ground
+%    actions (base), read by two generic rules (one rule per step instead of one per effect:
+%    grounding cost is per rule and step, so the tables are grounded once)
+ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
 
 #program state(t).
 % -- effects and inertia
-holds(current(R),t) :- occ(identify(_,R),t).
-holds(at(A,X),t)    :- occ(reach(A,X),t).
-holds(at(A,home),t) :- occ(move(A,home),t).
-holds(hold(A,R),t)  :- occ(grasp(A,R),t).
-holds(closed(A),t)  :- occ(grasp(A,_),t).
-holds(hold(B,R),t)  :- occ(transfer(_,R,B),t).
-holds(closed(B),t)  :- occ(transfer(_,_,B),t).
-holds(at(B,R),t)    :- occ(transfer(_,R,B),t).
-holds(on(R,P),t)    :- occ(place(_,R,P),t).
-holds(board(R),t)   :- occ(open(A,_),t), holds(hold(A,R),t-1), not holds(on(R,_),t-1), not occ(place(A,R,_),t).
+holds(F,t) :- occ(X,t), adds(X,F).
+holds(board(R),t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not holds(on(R,_),t-1).
 holds(F,t) :- holds(F,t-1), not ab(F,t).
+
+#program base.
+% -- the effects of each ground action: adds(X,F) makes F true; wipes(X,K) ends every fluent of
+%    kind K (kind/2) that held before (the add wins when the action re-asserts it)
+place(X) :- ring(X). place(X) :- peg(X). place(home).
+kind(at(A,X),at(A)) :- arm(A), place(X).
+kind(at(A,X),at(A)) :- init(at(A,X)).
+kind(current(R),current) :- ring(R).
+kind(on(R,P),on(R)) :- ring(R), peg(P).
+kind(hold(A,R),hold(A)) :- arm(A), ring(R).
+kind(closed(A),closed(A)) :- arm(A).
+kind(board(R),board(R)) :- ring(R).
+adds(identify(C,R),current(R)) :- camera(C), ring(R).
+wipes(identify(C,R),current) :- camera(C), ring(R).
+adds(reach(A,X),at(A,X)) :- arm(A), place(X).
+wipes(reach(A,X),at(A)) :- arm(A), place(X).
+adds(move(A,home),at(A,home)) :- arm(A).
+wipes(move(A,home),at(A)) :- arm(A).
+adds(grasp(A,R),hold(A,R)) :- arm(A), ring(R).
+adds(grasp(A,R),closed(A)) :- arm(A), ring(R).
+wipes(grasp(A,R),board(R)) :- arm(A), ring(R).
+wipes(extract(A,R),on(R)) :- arm(A), ring(R).
+adds(transfer(A,R,B),hold(B,R)) :- arm(A), arm(B), A != B, ring(R).
+adds(transfer(A,R,B),closed(B)) :- arm(A), arm(B), A != B, ring(R).
+adds(transfer(A,R,B),at(B,R)) :- arm(A), arm(B), A != B, ring(R).
+wipes(transfer(A,R,B),hold(A)) :- arm(A), arm(B), A != B, ring(R).
+wipes(transfer(A,R,B),closed(A)) :- arm(A), arm(B), A != B, ring(R).
+wipes(transfer(A,R,B),at(B)) :- arm(A), arm(B), A != B, ring(R).
+adds(place(A,R,P),on(R,P)) :- arm(A), ring(R), peg(P).
+wipes(open(A,gripper),closed(A)) :- arm(A).
+wipes(open(A,gripper),hold(A)) :- arm(A).

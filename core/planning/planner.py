@@ -96,16 +96,11 @@ def plan(
     else:
         text = program_text(task, "expert")
     bound = max_horizon(scn, program)
-    out = solver.solve_incremental(
-        text,
-        facts,
-        bound,
-        max(0.0, timeout - (time.perf_counter() - start)),
-        liveness_every=5 if program == "templates" else 0,
-        keep_control=program == "templates",
-        parts=("step", "state", "decide") if program == "templates" else ("step",),
-        start_parts=("start",) if program == "templates" else (),
-    )
+    budget = max(0.0, timeout - (time.perf_counter() - start))
+    if program == "templates":
+        out = solver.solve_flow(text, facts, bound, budget)
+    else:
+        out = solver.solve_incremental(text, facts, bound, budget)
     stats = {
         "ground_s": round(out.ground_s, 6),
         "solve_s": round(out.solve_s, 6),

@@ -1,5 +1,9 @@
 """Incremental solving with Clingo under a wall-clock budget.
 
+The template program is deterministic and stratified per ground call, so :func:`solve_flow` lets
+the grounder compute it step by step and solves once, at the end (no solve call per horizon).
+The expert program is a search problem: :func:`solve_incremental`.
+
 Python only grounds, assigns externals and solves: ``base`` once, then the parts of step t
 (``step(t)``, or ``step/state/decide(t)`` for the template program) and ``check(t)`` for t = 0, 1, 2, ... with ``query(t)`` true at the current horizon only, until a model
 exists, the horizon bound is reached, or time runs out. Solving is asynchronous so that the
@@ -157,6 +161,100 @@ def solve_incremental(
     out.rules = int(_float(ctl.statistics, "problem", "lp", "rules"))
     if keep_control:
         out.control = ctl
+    return out
+
+
+def _lookup(ctl: clingo.Control, name: str, t: int) -> bool | None:
+    """Whether ``name(t)`` is a fact (True), absent (False), or undecided by the grounder (None)."""
+    a = ctl.symbolic_atoms[clingo.Function(name, [clingo.Number(t)])]
+    if a is None:
+        return False
+    return True if a.is_fact else None
+
+
+def solve_flow(
+    program: str,
+    facts: str,
+    max_horizon: int,
+    timeout: float,
+    *,
+    parts: Sequence[str] = ("step", "state", "decide"),
+    start_parts: Sequence[str] = ("start",),
+) -> SolveOutcome:
+    """Run a deterministic (stratified) flow program step by step: the grounder computes each
+    step's state as facts, so no solve call is needed per horizon. After step t's parts are
+    grounded, ``done(t)`` and ``acted(t)`` are looked up: ``done(t)`` a fact means the plan is
+    complete (one solve then confirms it and yields the model); ``acted(t)`` absent (t > 0) means
+    the flow stopped (nothing can happen any more), so there is no plan. Should the grounder leave
+    either undecided (a program that is not stratified), the step falls back to a solve call with
+    ``query(t)``, as in :func:`solve_incremental`. The control is kept for explanations."""
+    deadline = time.perf_counter() + timeout
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], facts)
+    ctl.add("base", [], program)
+    out = SolveOutcome("unsatisfiable", 0)
+    t0 = time.perf_counter()
+    ctl.ground([("base", [])])
+    out.ground_s += time.perf_counter() - t0
+    found: list[tuple[clingo.Symbol, ...]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        found.append(tuple(model.symbols(shown=True)))
+
+    watchdog = _Watchdog(ctl, deadline)
+    watchdog.start()
+    status: Status = "unsatisfiable"
+
+    def solve_at(t: int) -> str:
+        ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+        result = ctl.solve(on_model=on_model)  # type: ignore[arg-type]
+        out.solve_s += _float(ctl.statistics, "summary", "times", "solve")
+        out.solve_calls += 1
+        if result.interrupted:
+            return "timeout"
+        if result.satisfiable:
+            return "sat"
+        ctl.release_external(clingo.Function("query", [clingo.Number(t)]))
+        return "unsat"
+
+    for t in range(max_horizon + 1):
+        if time.perf_counter() >= deadline:
+            status = "timeout"
+            break
+        t0 = time.perf_counter()
+        for part in parts[:-1]:
+            ctl.ground([(part, [clingo.Number(t)])])
+        last = [
+            (parts[-1], [clingo.Number(t)]),
+            *((p, []) for p in (start_parts if t == 0 else ())),
+            ("check", [clingo.Number(t)]),
+        ]
+        ctl.ground(last)
+        out.ground_s += time.perf_counter() - t0
+        out.horizon = t
+        done = _lookup(ctl, "done", t)
+        acted = True if t == 0 else _lookup(ctl, "acted", t)
+        if done is False and acted is False:
+            break  # the flow stopped before the goal
+        if done is False and acted is True:
+            continue
+        r = solve_at(t)
+        if r == "sat":
+            status = "found"
+            break
+        if r == "timeout":
+            status = "timeout"
+            break
+        if acted is False:
+            break
+    watchdog.stop()
+    out.status = status
+    if status == "found" and found:
+        out.symbols = found[-1]
+    out.clingo_total_s = _float(ctl.statistics, "summary", "times", "total")
+    out.atoms = int(_float(ctl.statistics, "problem", "lp", "atoms"))
+    out.rules = int(_float(ctl.statistics, "problem", "lp", "rules"))
+    out.control = ctl
     return out
 
 

@@ -30,8 +30,6 @@ best(P,t) :- untried(P,t), rank(P,K), not lower(K,t).
 
 % -- what the words denote in state t
 denotes(point,P,t) :- holds(sel(P),t).
-denotes(tissue,tissue,t).
-denotes(roi,roi,t).
 grasped(t) :- holds(grasp(_,_),t).
 busy(A,t) :- holds(grasp(A,_),t).
 level(H,t) :- holds(height(H),t).
@@ -80,20 +78,34 @@ occ(lift(A,tissue),t) :- do(lift,A,tissue,t).
 occ(move(A,tissue),t) :- do(move,A,tissue,t).
 occ(release(A,tissue),t) :- do(release,A,tissue,t).
 
-% -- what the action of step t ends
-ab(sel(Q),t)        :- occ(select(_,P),t), holds(sel(Q),t-1), Q != P.
-ab(at(A,Q),t)       :- occ(reach(A,P),t), holds(at(A,Q),t-1), Q != P.
-ab(height(H),t)     :- occ(lift(_,_),t), holds(height(H),t-1).
-ab(grasp(A,P),t)    :- occ(release(A,_),t), holds(grasp(A,P),t-1).
-ab(height(H),t)     :- occ(release(_,_),t), holds(height(H),t-1).
-ab(moved,t)         :- occ(release(_,_),t).
+% -- what the action of step t ends: a time-independent table (base) read by one generic rule
+%    (grounding cost is per rule and step, so the table is grounded once)
+ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
 
 #program state(t).
 % -- effects and inertia
-holds(sel(P),t)     :- occ(select(_,P),t).
-holds(at(A,P),t)    :- occ(reach(A,P),t).
-holds(grasp(A,P),t) :- occ(grasp(A,P),t).
+holds(F,t) :- occ(X,t), adds(X,F).
 holds(height(H+1),t) :- occ(lift(_,_),t), level(H,t-1).
-holds(moved,t)      :- occ(move(_,_),t).
 holds(tried(P),t)   :- occ(release(A,_),t), holds(grasp(A,P),t-1).
 holds(F,t) :- holds(F,t-1), not ab(F,t).
+
+#program base.
+% -- the effects of each ground action: adds(X,F) makes F true; wipes(X,K) ends every fluent of
+%    kind K (kind/2) that held before (the add wins when the action re-asserts it)
+level_value(0..H) :- maxh(H).
+kind(sel(P),sel) :- point(P).
+kind(at(A,P),at(A)) :- arm(A), point(P).
+kind(grasp(A,P),grasp(A)) :- arm(A), point(P).
+kind(height(H),height) :- level_value(H).
+kind(height(H),height) :- init(height(H)).
+kind(moved,moved).
+adds(select(C,P),sel(P)) :- camera(C), point(P).
+wipes(select(C,P),sel) :- camera(C), point(P).
+adds(reach(A,P),at(A,P)) :- arm(A), point(P).
+wipes(reach(A,P),at(A)) :- arm(A), point(P).
+adds(grasp(A,P),grasp(A,P)) :- arm(A), point(P).
+adds(move(A,tissue),moved) :- arm(A).
+wipes(lift(A,tissue),height) :- arm(A).
+wipes(release(A,tissue),grasp(A)) :- arm(A).
+wipes(release(A,tissue),height) :- arm(A).
+wipes(release(A,tissue),moved) :- arm(A).
