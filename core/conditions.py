@@ -113,8 +113,11 @@ class _Builder:
         toks = [
             t for t in toks if not t.is_punct and t.lower_ not in ("still", "yet", "already", "also", "longer", "fully")
         ]
-        verbs = [t for t in toks if t.pos_ == "VERB"]
-        cops = [t for t in toks if t.pos_ == "AUX" and t.lemma_.lower() in _COPULA]
+        # "becomes/remains visible": a copular verb, not an event
+        cops = [t for t in toks if t.pos_ in ("AUX", "VERB") and t.lemma_.lower() in _COPULA]
+        verbs = [t for t in toks if t.pos_ == "VERB" and t not in cops]
+        if verbs and cops and cops[0].pos_ == "VERB" and not any(v.tag_ == "VBN" for v in verbs):
+            verbs = []
         f: ltl.Formula | None = None
         if verbs:
             v = verbs[0]
@@ -147,6 +150,10 @@ class _Builder:
                     _prep, obj = self._object_after(toks, v.i)
                 if obj is not None:
                     args.append(self.ref(obj))
+                if name == "reach" and obj is not None:
+                    # "until it reaches the maximum height" = "until the maximum height is reached"
+                    args = [args[-1]]
+                    name = "reached"
                 f = ltl.Atom(name, tuple(args))
         elif cops:
             c = cops[0]

@@ -35,7 +35,22 @@ H10 = "The robot has three arms. The fisrt arm and the secodn arm are equipped w
 
 H11 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe first arm grasps the ring or the second arm grasps it. Steps two to four are repeated until all rings are placed. The first arm moves toward the ring. Afterwards, the second arm places the ring onto its peg. Finally, the camera identifies the ring. The first arm goes to the ring and picks it up.\n"
 
+H12 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe camera chooses a grasping point that is far from the attachment points. The arm closest to the point reaches it. The gripper raises the flap until it reaches the maximum height. The gripper pulls the flap until the region of interest becomes visible. The gripper lifts the flap until the region of interest can be seen. If the ring gets close to the first arm, the first arm grasps it.\n"
+
 EXPECTED = {
+    "H12": [
+        ("setup", []),
+        ("setup", []),
+        ("procedural", [("select", "third_arm", "point", (), "select(third_arm, point)")]),
+        ("procedural", [("reach", None, "point", (), "reach(Agent, point)")]),
+        ("procedural", [("lift", None, "flap", ("until",), "lift(Agent, flap) U reached(max_height)")]),
+        ("procedural", [("pull", None, "flap", ("until",), "pull(Agent, flap) U visible(roi)")]),
+        ("procedural", [("lift", None, "flap", ("until",), "lift(Agent, flap) U visible(roi)")]),
+        (
+            "procedural",
+            [("grasp", "first_arm", "ring", ("implies",), "grasp(first_arm, ring) ← close_to(ring, first_arm)")],
+        ),
+    ],
     "H11": [
         ("setup", []),
         ("setup", []),
@@ -430,7 +445,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9", "H10", "H11"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9", "H10", "H11", "H12"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
