@@ -112,6 +112,12 @@ class TissueWorld(World):
         self._grasp_z = FLAP_Z
         self.last_stop = ""
         self._exposure_cache = (-1.0, 0.0)
+        self._visible_cache = (-1.0, False)
+        self._view_rays = self._rays()
+        self._ray_groups = np.zeros(6, np.uint8)
+        self._ray_groups[HAND_GROUP] = 1
+        self._ray_vid = np.zeros(1, np.int32)
+        self._ray_gid = np.zeros(1, np.int32)
         self.wait(0.3)  # the flap settles on the anatomy
 
     # -- building ---------------------------------------------------------------------------------
@@ -153,7 +159,7 @@ class TissueWorld(World):
         )
         acts = finger_actuators_xml("first_arm") + finger_actuators_xml("second_arm")
         return f"""<mujoco model="tissue_retraction">
-<option timestep="0.005" integrator="implicitfast" cone="elliptic" iterations="20" ls_iterations="10"/>
+<option timestep="0.005" integrator="implicitfast" cone="elliptic" solver="CG" iterations="20" ls_iterations="10"/>
 <visual><global offwidth="640" offheight="480"/></visual>
 <worldbody>
 <light pos="0 0 0.6" dir="0 0 -1"/>
@@ -182,48 +188,69 @@ class TissueWorld(World):
             views.append(c + np.array([VIEW_RADIUS * math.cos(a), VIEW_RADIUS * math.sin(a), VIEW_HEIGHT]))
         return views
 
-    def view_exposure(self, cam: np.ndarray, beat: float = -1.0) -> float:
-        """Fraction of ROI sample points with a clear line of sight from ``cam`` (flap and grippers);
-        gives up early (returning a lower bound) once it cannot exceed ``beat``."""
+    def _rays(self) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """Per view: the camera position, unit directions to every ROI sample and their distances."""
+        out = []
+        for cam in self.views:
+            vec = self.samples - cam
+            dist = np.linalg.norm(vec, axis=1)
+            out.append((np.array(cam, dtype=float), vec / dist[:, None], dist - 5e-4))
+        return out
+
+    def _view_seen(self, view: int, need: int = 0) -> int:
+        """ROI samples with a clear line of sight from view ``view`` (flap and grippers). With ``need``,
+        gives up (returning a lower bound) as soon as ``need`` can no longer be reached."""
         m, d = self.model, self.data
-        groups = np.zeros(6, np.uint8)
-        groups[HAND_GROUP] = 1
-        gid = np.zeros(1, np.int32)
-        vid = np.zeros(1, np.int32)
-        seen = 0
-        total = len(self.samples)
-        for k, p in enumerate(self.samples):
-            if seen + (total - k) <= beat * total:
+        cam, dirs, dist = self._view_rays[view]
+        groups, vid, gid = self._ray_groups, self._ray_vid, self._ray_gid
+        seen, total = 0, len(dirs)
+        for k in range(total):
+            if seen + (total - k) < need:
                 break
-            vec = p - cam
-            dist = float(np.linalg.norm(vec))
-            vec = vec / dist
+            vec = dirs[k]
             hit = mujoco.mj_rayFlex(m, d, 0, False, False, True, False, self.flex_id, cam, vec, vid)
-            if 0 <= hit < dist - 5e-4:
+            if 0 <= hit < dist[k]:
                 continue
             hit = mujoco.mj_ray(m, d, cam, vec, groups, True, -1, gid)
-            if 0 <= hit < dist - 5e-4:
+            if 0 <= hit < dist[k]:
                 continue
             seen += 1
-        return seen / total
+        return seen
+
+    def _view_order(self) -> list[int]:
+        return [self.best_view] + [k for k in range(len(self.views)) if k != self.best_view]
 
     def exposure(self) -> float:
         """ROI exposure from the camera's best view (ray casts, no renderer)."""
         if self._exposure_cache[0] == self.data.time:
             return self._exposure_cache[1]
-        best, best_view = 0.0, 0
-        for k, cam in enumerate(self.views):
-            e = self.view_exposure(cam, best)
-            if e > best:
-                best, best_view = e, k
-            if best >= 1.0:
+        total = len(self.samples)
+        best, best_view = -1, self.best_view
+        for k in self._view_order():
+            seen = self._view_seen(k, best + 1)
+            if seen > best:
+                best, best_view = seen, k
+            if best >= total:
                 break
         self.best_view = best_view
-        self._exposure_cache = (self.data.time, best)
-        return best
+        self._exposure_cache = (self.data.time, best / total)
+        return best / total
 
     def visible(self) -> bool:
-        return self.exposure() >= VISIBLE
+        """Whether the camera reports the ROI visible: some view sees at least ``VISIBLE`` of it. Cheaper
+        than :meth:`exposure` while the ROI is hidden: a view is dropped at its first few hidden samples."""
+        if self._exposure_cache[0] == self.data.time:
+            return self._exposure_cache[1] >= VISIBLE
+        if self._visible_cache[0] == self.data.time:
+            return self._visible_cache[1]
+        need = math.ceil(VISIBLE * len(self.samples) - 1e-9)
+        out = False
+        for k in self._view_order():
+            if self._view_seen(k, need) >= need:
+                self.best_view, out = k, True
+                break
+        self._visible_cache = (self.data.time, out)
+        return out
 
     def goal(self) -> bool:
         return self.visible()

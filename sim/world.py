@@ -237,8 +237,9 @@ class World:
     def weld_force(self, eq: int) -> float:
         """Magnitude of the constraint force an active equality carries (N): the force estimate."""
         d = self.data
-        rows = (d.efc_type[: d.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY) & (d.efc_id[: d.nefc] == eq)
+        ne = int(d.ne)  # equality rows come first in the constraint list
+        rows = (d.efc_type[:ne] == mujoco.mjtConstraint.mjCNSTR_EQUALITY) & (d.efc_id[:ne] == eq)
         if not rows.any():
             return 0.0
-        f = d.efc_force[: d.nefc][rows]
+        f = d.efc_force[:ne][rows]
         return float(np.linalg.norm(f[:3]))
