@@ -40,8 +40,8 @@ def run_bench(repeats: int = 20) -> dict[str, float]:
     from core.classifier import TransformerScorer
     from core.classifier.encoder import quiet
 
+    base = rss_mb()  # before torch and transformers are imported: they count as added too
     quiet()
-    base = rss_mb()
     scorer = TransformerScorer()
     t0 = time.perf_counter()
     scorer.score([SENTENCES[0]])
@@ -66,7 +66,7 @@ def run_bench(repeats: int = 20) -> dict[str, float]:
         "uncached_batch10_per_sentence_ms": round(100 * statistics.median(batches), 2),
         "cached_single_ms": round(1000 * statistics.median(cached), 4),
         "rss_before_mb": round(base, 1),
-        "rss_added_by_load_mb": round(loaded - base, 1),
+        "rss_added_mb": round(loaded - base, 1),
         "rss_after_mb": round(rss_mb(), 1),
         "repeats": repeats,
     }

@@ -33,7 +33,7 @@ class Hyper:
     rank: int = 16
     alpha: float = 32.0
     targets: tuple[str, ...] = ("query", "key", "value", "attn_out", "intermediate", "output")
-    epochs: int = 3
+    epochs: int = 2
     batch_size: int = 16
     lr: float = 1e-3
     head_lr: float = 1e-3

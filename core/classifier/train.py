@@ -2,8 +2,13 @@
 
 Training is seeded end to end (initial head, adapter init, dropout, batch order), runs with a fixed
 number of threads and torch's deterministic algorithms, so that ``automate train-classifier``
-gives back the shipped weights on the same data. The epoch count and learning rates were chosen on
-a validation part of train (``fold == 1`` below), never on test.
+gives back the shipped weights on the same data. The settings were chosen on a validation part of
+train (``fold == 1`` below: trained on folds 2-4, 1,322 sentences; validated on 435), never on
+test. Validation macro-F1 of what was tried (fold 1 unless said): frozen encoder + logistic
+regression 0.78 (4-fold mean), 0.81 on layer-4 states, 0.84 with TF-IDF features added (0.80 on
+fold 1); full fine-tuning of the top 1/2/3 layers 0.81/0.83/0.82; LoRA r=8 on four linears 0.82;
+LoRA r=16 on all six linears 0.82 after 3 epochs, 0.83 with the class-balanced loss, 0.84 with it
+after 2 epochs (the shipped settings); averaging LoRA with the TF-IDF model lowered it (0.82-0.83).
 """
 
 from __future__ import annotations
