@@ -216,6 +216,33 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 for o in arms:
                     for instr in instruments:
                         add_link(o, instr)
+    if not ordinals:
+        # "two gripper arms and a camera arm": no ordinals, so number the arms in the order named
+        sequential: dict[int, list[str]] = {}
+        next_o = 1
+        for ps in parsed:
+            for t in ps.doc:
+                if t.lemma_.lower() not in profile.arm_nouns:
+                    continue
+                kind = next(
+                    (profile.instrument(c.lemma_.lower()) for c in t.lefts if c.dep_ in ("compound", "amod")), None
+                )
+                if kind is None:
+                    continue
+                n = next(
+                    (
+                        profile.cardinals.get(c.lower_) or (int(c.text) if c.text.isdigit() else 0)
+                        for c in t.lefts
+                        if c.dep_ == "nummod"
+                    ),
+                    1,
+                )
+                for o in range(next_o, next_o + max(n, 1)):
+                    sequential.setdefault(o, []).append(kind)
+                next_o += max(n, 1)
+        if sequential:
+            links = sequential
+            count = max(count, len(links))
     for n in range(1, count + 1):
         ordinals.setdefault(n, None)
     for o in links:

@@ -9,6 +9,7 @@ pytestmark = pytest.mark.model
 G, C, N = ("gripper",), ("camera",), ("needle driver",)
 
 CASES = [
+    ("The robot has two gripper arms and a camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
     (
         "The robot has three arms: the first and the second arm hold grippers and the third arm holds a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
