@@ -90,11 +90,14 @@ occ(move(A,home),t)    :- do(move,A,home,t).
 %    actions (base), read by two generic rules (one rule per step instead of one per effect:
 %    grounding cost is per rule and step, so the tables are grounded once)
 ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
+% opening the gripper drops a ring that is not on a peg onto the board (read on state t-1 here,
+% so that state(t) never reads state t-1 negatively and grounds in one call with decide(t))
+lands(R,t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not holds(on(R,_),t-1).
 
 #program state(t).
 % -- effects and inertia
 holds(F,t) :- occ(X,t), adds(X,F).
-holds(board(R),t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not holds(on(R,_),t-1).
+holds(board(R),t) :- lands(R,t).
 holds(F,t) :- holds(F,t-1), not ab(F,t).
 
 #program base.

@@ -178,11 +178,14 @@ def solve_flow(
     max_horizon: int,
     timeout: float,
     *,
-    parts: Sequence[str] = ("step", "state", "decide"),
+    groups: Sequence[Sequence[str]] = (("step",), ("state", "decide")),
     start_parts: Sequence[str] = ("start",),
 ) -> SolveOutcome:
     """Run a deterministic (stratified) flow program step by step: the grounder computes each
-    step's state as facts, so no solve call is needed per horizon. After step t's parts are
+    step's state as facts, so no solve call is needed per horizon. ``groups`` are the ground
+    calls of one step, in order, each a list of parts grounded together (``start_parts`` and
+    ``check(t)`` go with the last group; at t = 0 only for the start); every call must be
+    stratified on its own. After step t's parts are
     grounded, ``done(t)`` and ``acted(t)`` are looked up: ``done(t)`` a fact means the plan is
     complete (one solve then confirms it and yields the model); ``acted(t)`` absent (t > 0) means
     the flow stopped (nothing can happen any more), so there is no plan. Should the grounder leave
@@ -222,14 +225,12 @@ def solve_flow(
             status = "timeout"
             break
         t0 = time.perf_counter()
-        for part in parts[:-1]:
-            ctl.ground([(part, [clingo.Number(t)])])
-        last = [
-            (parts[-1], [clingo.Number(t)]),
-            *((p, []) for p in (start_parts if t == 0 else ())),
-            ("check", [clingo.Number(t)]),
-        ]
-        ctl.ground(last)
+        num = [clingo.Number(t)]
+        for group in groups[:-1]:
+            ctl.ground([(part, num) for part in group])
+        last = [(part, num) for part in groups[-1]]
+        last += [(part, []) for part in (start_parts if t == 0 else ())]
+        ctl.ground([*last, ("check", num)])
         out.ground_s += time.perf_counter() - t0
         out.horizon = t
         done = _lookup(ctl, "done", t)

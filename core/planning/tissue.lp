@@ -81,11 +81,14 @@ occ(release(A,tissue),t) :- do(release,A,tissue,t).
 % -- what the action of step t ends: a time-independent table (base) read by one generic rule
 %    (grounding cost is per rule and step, so the table is grounded once)
 ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
+% lifting raises the flap one level above state t-1 (read here, so that state(t) never reads the
+% levels of state t-1 and grounds in one call with decide(t))
+raised(H+1,t) :- occ(lift(_,_),t), level(H,t-1).
 
 #program state(t).
 % -- effects and inertia
 holds(F,t) :- occ(X,t), adds(X,F).
-holds(height(H+1),t) :- occ(lift(_,_),t), level(H,t-1).
+holds(height(H),t) :- raised(H,t).
 holds(tried(P),t)   :- occ(release(A,_),t), holds(grasp(A,P),t-1).
 holds(F,t) :- holds(F,t-1), not ab(F,t).
 
