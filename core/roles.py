@@ -231,7 +231,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             end = seg_end
         else:
             sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i]
-            end = max([t.i + length, *sub]) + 1
+            end = min(max([t.i + length - 1, *sub]) + 1, seg_end)
             # The clause runs at least to the first comma after its verb when it opens the segment.
             if end < seg_end and doc[end].text != ",":
                 for k in range(end, seg_end):

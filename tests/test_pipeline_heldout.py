@@ -519,3 +519,19 @@ def test_cached_results_follow_an_edit_of_the_antecedent(analyzer: Analyzer) -> 
     assert before.sentences[-1].actions[0].object == "ring"
     assert after.sentences[-1].actions[0].object == "needle"
     assert again == before
+
+
+def test_word_soup_never_breaks_offsets_or_the_analysis(analyzer: Analyzer) -> None:
+    import random
+
+    words = (H1 + " if otherwise ; , it them until then once in case not e.g. 1.5 ( ) … “ ”").split()
+    rng = random.Random(11)
+    for _ in range(60):
+        text = " ".join(rng.choice(words) for _ in range(rng.randint(1, 30)))
+        doc = analyzer.analyze(text)
+        for s in doc.sentences:
+            assert text[s.start : s.end] == s.text
+            assert not analyzer.sentence_analysis(s.text).extra.get("error"), s.text
+            for a in s.actions:
+                assert text[a.verb_span.start : a.verb_span.end] == a.verb_span.text
+                assert all(text[r.start : r.end] == r.text for r in a.roles.values())
