@@ -32,6 +32,9 @@ outranks(B,A) :- agent_rank(A,I), agent_rank(B,J), J < I.
 cand(K,N,A,O) :- tpl(K,_,N,any,O), agent(A), not agent_guard(K).
 cand(K,N,A,O) :- tpl(K,_,N,A,O), A != any, not agent_guard(K).
 tact(K,N,O) :- tpl(K,_,N,_,O).
+after(K,K+1) :- tpl(K,_,_,_,_), not until(K).   % where the flow goes after template K acted
+after(K,K) :- until(K).
+tk(K) :- tpl(K,_,_,_,_).
 tsent(K,S) :- tpl(K,S,_,_,_), S != none.
 
 #program start.
@@ -50,8 +53,7 @@ done(0) :- goal(0).   % nothing to do when the goal already holds (start is grou
 #program step(t).
 % -- the action of step t: the one the flow stopped at in state t-1, by the picked agent
 fire(K,A,t) :- pick(K,A,t-1).
-fired(K,t) :- fire(K,_,t).
-acted(t) :- fired(_,t).
+acted(t) :- fire(_,_,t).
 do(N,A,O,t) :- fire(K,A,t), tact(K,N,O).
 sent(t,S) :- fire(K,_,t), tsent(K,S).
 
@@ -61,9 +63,8 @@ lastag(A,t) :- lastag(A,t-1), not acted(t).
 
 #program decide(t).
 % -- where the flow is after step t
-pos(K+1,t) :- fired(K,t), not until(K).
-pos(K,t)   :- fired(K,t), until(K).
-pos(K+1,t) :- pos(K,t), tpl(K,_,_,_,_), not want(K,t).
+pos(J,t)   :- fire(K,_,t), after(K,J).
+pos(K+1,t) :- pos(K,t), tk(K), not want(K,t).
 pos(0,t)   :- pos(M,t), ntpl(M), loop, not loop_cond(t).
 at(K,t)    :- pos(K,t), want(K,t).
 ended(t)   :- pos(M,t), ntpl(M), loop_cond(t).
@@ -75,8 +76,8 @@ want(K,t) :- ok(K,_,t), agent_guard(K).
 want(K,t) :- plain(K).
 can(K,A,t) :- at(K,t), ok(K,A,t).
 can(K,A,t) :- at(K,t), cand(K,N,A,O), poss(N,A,O,t).
-able(K,t) :- can(K,_,t).
-blocked(K,t) :- at(K,t), not able(K,t).
+% (a template at which the flow stands with no agent that can act, at(K,t) without can(K,_,t),
+%  blocks the flow: planner.explain reads that from the atoms)
 pref(K,t) :- can(K,A,t), lastag(A,t).
 earlier(K,A,t) :- can(K,A,t), can(K,B,t), outranks(B,A).
 pick(K,A,t) :- can(K,A,t), lastag(A,t).

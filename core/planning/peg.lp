@@ -30,10 +30,11 @@ denotes(peg,P,t)  :- holds(current(R),t), target(R,P).
 held(R,t) :- holds(hold(_,R),t).
 busy(A,t) :- holds(hold(A,_),t).
 placed(R,t) :- holds(on(R,P),t), target(R,P), not held(R,t).
-goal(t) :- placed(R,t) : ring(R).
+unplaced(t) :- ring(R), not placed(R,t).
+goal(t) :- not unplaced(t).
 % "a ring": the camera takes the rings still to place in the order it lists them (order/2)
-waiting(R,t) :- ring(R), not placed(R,t), not holds(current(R),t).
-waiting(R,t) :- holds(current(R),t), not placed(R,t), not held(R,t).
+inhand(R,t) :- holds(current(R),t), held(R,t).
+waiting(R,t) :- ring(R), not placed(R,t), not inhand(R,t).
 later(I+1,t) :- waiting(R,t), order(R,I).
 later(I+1,t) :- later(I,t), order(_,I).
 next_ring(R,t) :- waiting(R,t), order(R,I), not later(I,t).

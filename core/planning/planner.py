@@ -156,7 +156,14 @@ def explain(
     flow = {ft.index: ft for ft in compiled.flow}
     goal_name = "every ring is on its own peg" if isinstance(scn, PegScenario) else "the region of interest is visible"
 
-    blocked = sorted((a.arguments[1].number, a.arguments[0].number) for a in by_name.get("blocked", []))
+    able = {(a.arguments[0].number, a.arguments[2].number) for a in by_name.get("can", [])}
+    blocked = sorted(
+        (a.arguments[1].number, a.arguments[0].number)
+        for a in by_name.get("at", [])
+        if len(a.arguments) == 2
+        and all(x.type == clingo.SymbolType.Number for x in a.arguments)
+        and (a.arguments[0].number, a.arguments[1].number) not in able
+    )
     if blocked:
         t, k = blocked[0]
         ft = flow[k]
