@@ -357,7 +357,8 @@ def _is_indefinite(doc: Any, head_i: int) -> bool:
     dets = [c.lower_ for c in h.children if c.dep_ in ("det", "nummod", "quantmod")]
     if any(d in _INDEFINITE or d.isdigit() for d in dets):
         return True
-    return not dets and h.tag_ in ("NNS", "NNPS")
+    # "Rings are placed", "The rings are placed on the board": a plural passive subject is the scene
+    return h.tag_ in ("NNS", "NNPS") and all(d in ("the", "all", "some") for d in dets)
 
 
 class SentenceAnalyser:
@@ -477,6 +478,30 @@ class SentenceAnalyser:
                             arg1 = ref(h1)
                             spans["ARG1"] = by_pred[c.i].spans["ARG1"]
                         break
+            if arg1 is None and v.dep_ == "conj" and v.tag_ == "VBN" and v.head.pos_ == "VERB":
+                # "The ring is grasped and lifted": the passive conjunct shares the subject
+                h = v.head
+                subj = next((c for c in h.children if c.dep_ in ("nsubjpass", "nsubj")), None)
+                if subj is not None and (h.tag_ == "VBN" or any(c.dep_ == "auxpass" for c in h.children)):
+                    arg1 = ref(subj.i)
+                    spans["ARG1"] = (subj.left_edge.i, subj.right_edge.i + 1)
+                    passive = True
+            if arg1 is None and arg2 is None:
+                # "returns home": an adverb the profile knows as a place
+                for c in v.children:
+                    if c.dep_ in ("advmod", "npadvmod") and c.lower_ in p.noun_phrases:
+                        arg2 = ref(c.i) if c.pos_ in ("NOUN", "PROPN") else None
+                        if arg2 is None:
+                            arg2 = NounRef(
+                                start=off[c.idx],
+                                end=off[c.idx + len(c.text) - 1] + 1,
+                                text=text[off[c.idx] : off[c.idx + len(c.text) - 1] + 1],
+                                head=c.lower_,
+                                norm=p.noun_phrases[c.lower_],
+                                token=c.i,
+                            )
+                        spans["ARG2"] = (c.i, c.i + 1)
+                        break
             arg0_of[pr.predicate] = arg0
             manner_of[pr.predicate] = manner
             lemma = v.lemma_.lower()
@@ -536,7 +561,7 @@ class SentenceAnalyser:
             )
             has_connector = bool(connectors)
             state = lemma in p.state_verbs
-            if lemma in p.state_unless_agent and not agentive:
+            if lemma in p.state_unless_agent and not agentive and not (passive and has_connector):
                 state = True
             if (
                 passive

@@ -37,7 +37,46 @@ H11 = "The robot has three arms. The first arm and the second arm are equipped w
 
 H12 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nThe camera chooses a grasping point that is far from the attachment points. The arm closest to the point reaches it. The gripper raises the flap until it reaches the maximum height. The gripper pulls the flap until the region of interest becomes visible. The gripper lifts the flap until the region of interest can be seen. If the ring gets close to the first arm, the first arm grasps it.\n"
 
+H13 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nFour rings are placed on a base. The rings are placed on the board. The camera identifies the ring. If the ring is close to the first arm, it is reached by the first arm; otherwise, it is reached by the second arm. The ring is then grasped and lifted by the gripper. In case the target peg is far from the gripper, the ring is handed over to the other gripper. The ring is placed on its peg and released. Then the arm returns home. The whole procedure is repeated for every ring.\n"
+
 EXPECTED = {
+    "H13": [
+        ("setup", []),
+        ("setup", []),
+        ("descriptive", []),
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        (
+            "procedural",
+            [
+                ("reach", "first_arm", "ring", ("implies",), "reach(first_arm, ring) ← close_to(ring, first_arm)"),
+                (
+                    "reach",
+                    "second_arm",
+                    "ring",
+                    ("implies", "not"),
+                    "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+                ),
+            ],
+        ),
+        (
+            "procedural",
+            [
+                ("grasp", None, "ring", ("next",), "○ grasp(Agent, ring)"),
+                ("lift", None, "ring", ("next",), "○ lift(Agent, ring)"),
+            ],
+        ),
+        (
+            "procedural",
+            [("transfer", None, "ring", ("implies", "not"), "transfer(Agent, ring) ← ¬close_to(peg, Agent)")],
+        ),
+        (
+            "procedural",
+            [("place", None, "ring", (), "place(Agent, ring)"), ("release", None, "ring", (), "release(Agent, ring)")],
+        ),
+        ("procedural", [("move", None, "home", ("next",), "○ move(Agent, home)")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U goal")]),
+    ],
     "H12": [
         ("setup", []),
         ("setup", []),
@@ -445,7 +484,7 @@ def analyzer() -> Analyzer:
     return Analyzer()
 
 
-@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9", "H10", "H11", "H12"])
+@pytest.mark.parametrize("name", ["H1", "H2", "H3", "H4", "H5", "H6", "H7", "H8", "H9", "H10", "H11", "H12", "H13"])
 def test_held_out_sentences(analyzer: Analyzer, name: str) -> None:
     doc = analyzer.analyze(globals()[name])
     got = [
