@@ -118,7 +118,7 @@ class Executor:
             self._total = len(self.trace) + len(steps)
             replan = False
             for k, step in enumerate(steps):
-                if self.task == "tissue" and self._done():
+                if self.task == "tissue" and self._done() and not w.continues(step.action):
                     break  # "until the ROI is visible": the rest of the plan is not needed
                 self._execute(step)
                 nxt = steps[k + 1] if k + 1 < len(steps) else None

@@ -1,7 +1,8 @@
 """The tissue-retraction scene built from a scenario, its motion primitives and what it senses.
 
 The flap is a MuJoCo ``flexcomp`` 2D grid lying on the anatomy, pinned at the vertices nearest the
-attachment points (APs), over a region of interest (ROI) drawn on the anatomy. A grasp switches on
+attachment points (APs), over a region of interest (ROI) drawn on the anatomy; weak horizontal
+springs tie each vertex to its bed, so a released flap slides back instead of staying folded. A grasp switches on
 a ``connect`` equality between the hand and the flex vertex nearest the chosen grid point. ROI
 exposure is the fraction of ROI sample points the camera sees: rays from the camera
 (``mj_rayFlex`` for the flap, ``mj_ray`` for the rigid grippers), no renderer needed.
@@ -26,12 +27,17 @@ MAX_HEIGHT = 0.06  # "the maximum height" (m) of the grasped point above the ana
 LEVELS = 3  # lift steps to the maximum height (the planner's lift levels)
 MAX_FORCE = 1.0  # "the maximum force" (N) on the grasp
 SUCCESS = 0.7  # ROI exposure that counts as success (as in the original)
-VISIBLE = 0.95  # exposure at which the camera reports the ROI visible (the stop condition of lift/move)
+VISIBLE = 0.95  # exposure at which the camera reports the ROI visible (the goal; the stop of the move)
+# A lift goes on until the whole ROI is in view (or the maximum height or force), not merely until
+# the camera would call it visible: it stops at a clear view, and only a flap that is still below
+# VISIBLE afterwards counts as "still not visible" for the text's otherwise-branch.
+FULL_VIEW = 1.0
 CAMERA = np.array([0.0, 0.0, 0.3])  # the overhead view (and the recorded camera image)
 # The camera arm aims the endoscope: besides the overhead view it can look from low around the
 # ROI (radius, height in m, 8 azimuths), under a raised flap. Exposure is that of its best view.
 VIEW_RADIUS, VIEW_HEIGHT, VIEW_AZIMUTHS = 0.2, 0.05, 8
 LIFT_SPEED = 0.02
+BED_STIFFNESS = 0.5  # N/m per flap vertex and horizontal axis (see TissueWorld._bed_springs)
 HAND_GROUP = 1
 
 
@@ -112,15 +118,31 @@ class TissueWorld(World):
         self._grasp_z = FLAP_Z
         self.last_stop = ""
         self._exposure_cache = (-1.0, 0.0)
-        self._visible_cache = (-1.0, False)
+        self._visible_cache: dict[tuple[float, float], bool] = {}
         self._view_rays = self._rays()
         self._ray_groups = np.zeros(6, np.uint8)
         self._ray_groups[HAND_GROUP] = 1
         self._ray_vid = np.zeros(1, np.int32)
         self._ray_gid = np.zeros(1, np.int32)
         self.wait(0.3)  # the flap settles on the anatomy
+        self._bed_springs()
 
     # -- building ---------------------------------------------------------------------------------
+    def _bed_springs(self) -> None:
+        """Tie every flap vertex to where it settled on its bed with a weak horizontal spring: the
+        connective tissue under the flap. Without it a released flap stays where it was dragged
+        (folded, shifted) and every later grasp starts from that crumpled state; with it a released
+        flap slides back. Vertical motion is left to gravity and the grasp, so lifting is unchanged
+        but for the small pull of the springs on the tissue drawn in under the tent."""
+        m, d = self.model, self.data
+        for j in range(m.njnt):
+            if m.jnt_type[j] != mujoco.mjtJoint.mjJNT_SLIDE or abs(float(m.jnt_axis[j][2])) > 0.5:
+                continue
+            if not m.body(int(m.jnt_bodyid[j])).name.startswith("flap_"):
+                continue
+            m.jnt_stiffness[j] = BED_STIFFNESS
+            m.qpos_spring[m.jnt_qposadr[j]] = d.qpos[m.jnt_qposadr[j]]
+
     def _grasp_vertex(self, i: int, j: int) -> int:
         u, v = (i + 0.5) / self.n, (j + 0.5) / self.n
         ix, iy = nearest_vertex(u, v)
@@ -236,20 +258,24 @@ class TissueWorld(World):
         self._exposure_cache = (self.data.time, best / total)
         return best / total
 
-    def visible(self) -> bool:
-        """Whether the camera reports the ROI visible: some view sees at least ``VISIBLE`` of it. Cheaper
-        than :meth:`exposure` while the ROI is hidden: a view is dropped at its first few hidden samples."""
+    def visible(self, threshold: float | None = None) -> bool:
+        """Whether some view sees at least ``threshold`` (default ``VISIBLE``) of the ROI. Cheaper than
+        :meth:`exposure` while the ROI is hidden: a view is dropped at its first few hidden samples."""
+        level = VISIBLE if threshold is None else threshold
         if self._exposure_cache[0] == self.data.time:
-            return self._exposure_cache[1] >= VISIBLE
-        if self._visible_cache[0] == self.data.time:
-            return self._visible_cache[1]
-        need = math.ceil(VISIBLE * len(self.samples) - 1e-9)
+            return self._exposure_cache[1] >= level - 1e-9
+        key = (self.data.time, level)
+        if key in self._visible_cache:
+            return self._visible_cache[key]
+        need = math.ceil(level * len(self.samples) - 1e-9)
         out = False
         for k in self._view_order():
             if self._view_seen(k, need) >= need:
                 self.best_view, out = k, True
                 break
-        self._visible_cache = (self.data.time, out)
+        if len(self._visible_cache) > 8:
+            self._visible_cache.clear()
+        self._visible_cache[key] = out
         return out
 
     def goal(self) -> bool:
@@ -363,7 +389,7 @@ class TissueWorld(World):
         return f"{arm.id} holds the tissue at point {list(point)}"
 
     def _stop_lift(self) -> bool:
-        if self.visible():
+        if self.visible(FULL_VIEW):
             self.last_stop = "visible(roi)"
         elif self.height() >= MAX_HEIGHT - 0.002:
             self.last_stop = "reached(max_height)"
