@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 import clingo
@@ -413,6 +413,7 @@ _STATEMENT_END = re.compile(r"\.[ \t]*(?:%.*)?$")
 _HEAD_COND = re.compile(r"^(cond|cond_all)\((\w+)(?:\(([^()]*)\))?,t\)")
 _HEAD_POSS = re.compile(r"^poss\((\w+),\w+,(\w+),t\)")
 _BODY_DO = re.compile(r":-\s*do\((\w+),\w+,(\w+),t\)")
+_VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all)\([^.%]*\)\.\s*)+$")
 
 
 def _statements(text: str) -> list[str]:
@@ -442,9 +443,12 @@ def _sig(name: str, args: str | None) -> str:
     return f"{name}({','.join('arm' if a[:1].isupper() or a == '_' else a for a in parts)})"
 
 
+@lru_cache(maxsize=64)
 def focused_program(task: str, compiled: CompiledProgram) -> str:
     """Flow + domain knowledge restricted to what the text uses: the meaning of the condition
-    atoms and the actions its templates mention (the rest of the domain is never needed)."""
+    atoms and the actions its templates mention (the rest of the domain is never needed). The
+    vocabulary facts (knows/defines) are for the compiler only and are left out too: every
+    statement of the program costs a little in each of the many ground calls of a plan."""
     conds: set[str] = set()
     acts = {(ft.action, ft.word) for ft in compiled.flow}
     for f in [*(ft.guard for ft in compiled.flow), *(ft.until for ft in compiled.flow)]:
@@ -456,6 +460,8 @@ def focused_program(task: str, compiled: CompiledProgram) -> str:
     kept: list[str] = []
     for st in _statements(program_text(task, "templates")):
         code = "\n".join(line.split("%", 1)[0] for line in st.splitlines()).strip()
+        if _VOCABULARY.match(code):
+            continue
         m = _HEAD_COND.match(code)
         if m and _sig(m.group(2), m.group(3)) not in conds:
             continue
