@@ -1,15 +1,19 @@
-"""Incremental solving with Clingo under a wall-clock budget.
+"""Solving with Clingo under a wall-clock budget.
 
-The template program is deterministic and stratified per ground call, so :func:`solve_flow` lets
-the grounder compute it step by step and solves once, at the end (no solve call per horizon).
-The expert program is a search problem: :func:`solve_incremental`.
+The expert program is a search problem, solved incrementally (:func:`solve_incremental`): ``base``
+once, then ``step(t)`` and ``check(t)`` for t = 0, 1, 2, ... with ``query(t)`` true at the current
+horizon only, until a model exists, the horizon bound is reached, or time runs out.
 
-Python only grounds, assigns externals and solves: ``base`` once, then the parts of step t
-(``step(t)``, or ``step/state/decide(t)`` for the template program) and ``check(t)`` for t = 0, 1, 2, ... with ``query(t)`` true at the current horizon only, until a model
-exists, the horizon bound is reached, or time runs out. Solving is asynchronous so that the
-budget holds inside one hard search, a watchdog thread calls ``Control.interrupt`` at the
-deadline (synchronous solve calls cost far less than ``solve(async_=True)`` + ``wait`` for the
-many tiny solves of a horizon loop); grounding is checked between steps. Model symbols are copied out inside ``on_model``.
+The template program is deterministic and every one of its ground calls is stratified, so
+:func:`solve_flow` lets the grounder compute it step by step (``step(t)``, then ``state(t)`` and
+``decide(t)`` together: two ground calls a step), reads ``done(t)``/``acted(t)`` from the symbolic
+atoms, and solves once, at the end. Grounding cost is per non-ground rule and ground call, far
+more than per ground instance, which is why the encodings keep per-step rules few and generic.
+
+A watchdog thread calls ``Control.interrupt`` at the deadline, so that the budget holds inside one
+hard search (synchronous solve calls cost far less than ``solve(async_=True)`` + ``wait`` for the
+many tiny solves of a horizon loop); grounding is checked between steps. Model symbols are copied
+out inside ``on_model``.
 """
 
 from __future__ import annotations
@@ -183,11 +187,11 @@ def solve_flow(
 ) -> SolveOutcome:
     """Run a deterministic (stratified) flow program step by step: the grounder computes each
     step's state as facts, so no solve call is needed per horizon. ``groups`` are the ground
-    calls of one step, in order, each a list of parts grounded together (``start_parts`` and
-    ``check(t)`` go with the last group; at t = 0 only for the start); every call must be
+    calls of one step, in order, each a list of parts grounded together (``start_parts`` go with
+    the last group at t = 0); every call must be
     stratified on its own. After step t's parts are
     grounded, ``done(t)`` and ``acted(t)`` are looked up: ``done(t)`` a fact means the plan is
-    complete (one solve then confirms it and yields the model); ``acted(t)`` absent (t > 0) means
+    complete (``check(t)`` is grounded, and one solve confirms the plan and yields the model); ``acted(t)`` absent (t > 0) means
     the flow stopped (nothing can happen any more), so there is no plan. Should the grounder leave
     either undecided (a program that is not stratified), the step falls back to a solve call with
     ``query(t)``, as in :func:`solve_incremental`. The control is kept for explanations."""
@@ -209,6 +213,10 @@ def solve_flow(
     status: Status = "unsatisfiable"
 
     def solve_at(t: int) -> str:
+        # the goal check of horizon t is grounded only when it is asked (usually once, at the end)
+        t0 = time.perf_counter()
+        ctl.ground([("check", [clingo.Number(t)])])
+        out.ground_s += time.perf_counter() - t0
         ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
         result = ctl.solve(on_model=on_model)  # type: ignore[arg-type]
         out.solve_s += _float(ctl.statistics, "summary", "times", "solve")
@@ -230,7 +238,7 @@ def solve_flow(
             ctl.ground([(part, num) for part in group])
         last = [(part, num) for part in groups[-1]]
         last += [(part, []) for part in (start_parts if t == 0 else ())]
-        ctl.ground([*last, ("check", num)])
+        ctl.ground(last)
         out.ground_s += time.perf_counter() - t0
         out.horizon = t
         done = _lookup(ctl, "done", t)
