@@ -17,11 +17,14 @@
 % A wanted action that no agent can do blocks the flow: the plan then fails, and the explanation
 % names the sentence. Time: state t is after step t; the action of step t is decided on state t-1.
 %
-% Each time step is grounded in three parts, each its own ground call: step(t) (the action of
-% step t and what it undoes), state(t) (effects and inertia), decide(t) (what the text asks for
-% next); start (where the flow begins) is grounded once, before decide(0). Every part only reads atoms of earlier calls negatively, and want/ok depend on the state,
-% never on the flow position, so each call is stratified: the grounder computes the whole plan
-% as facts and the solver only confirms it.
+% Each time step is grounded in two ground calls: step(t) (the action of step t and what it
+% undoes), then state(t) and decide(t) together (effects and inertia, then what the text asks for
+% next); start (where the flow begins) goes with the call of decide(0). Within a call, no atom
+% depends negatively on an atom of its own recursive component (state(t) reads state t-1 only
+% positively; whatever needs state t-1 negatively is in step(t)), and want/ok depend on the
+% state, never on the flow position, so each call is stratified: the grounder computes the plan
+% as facts and the solver only confirms it (solver.solve_flow). Grounding costs per non-ground
+% rule and call, so what does not change with time is in base tables (cand/3, after/2, ...).
 
 #program base.
 agent(A) :- arm(A).
