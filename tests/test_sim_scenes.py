@@ -131,6 +131,24 @@ def test_tissue_flap_covers_the_roi_and_lifting_exposes_it() -> None:
     assert w.held is None and w.force() == 0.0 and not w.arms["second_arm"].welded
 
 
+def test_a_released_flap_slides_back_onto_its_bed() -> None:
+    # The ROI far from the grasped point: lifting and dragging never expose it, so the flap is dragged
+    # all the way toward the centre; let go, it must lie where it started, not stay folded there.
+    w = TissueWorld(tissue_scenario((0.1, 0.9, 0.06)))
+    rest = np.array(w.data.flexvert_xpos)
+    w.do_select("third_arm", ("p(4,2)",))
+    w.do_reach("second_arm", ())
+    w.do_grasp("second_arm", ())
+    for _ in range(3):
+        w.do_lift("second_arm", ())
+    w.do_move("second_arm", ())
+    assert np.abs(np.array(w.data.flexvert_xpos) - rest)[:, :2].max() > 0.01  # really dragged
+    w.do_release("second_arm", ())
+    now = np.array(w.data.flexvert_xpos)
+    assert np.abs(now - rest)[:, :2].max() < 0.003
+    assert now[:, 2].max() < 0.004  # no fold left standing
+
+
 def test_tissue_point_out_of_reach_stops_with_a_reason() -> None:
     w = TissueWorld(tissue_scenario())
     w.do_select("third_arm", ("p_0_0",))
