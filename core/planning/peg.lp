@@ -29,6 +29,7 @@ denotes(ring,R,t) :- holds(current(R),t).
 denotes(peg,P,t)  :- holds(current(R),t), target(R,P).
 held(R,t) :- holds(hold(_,R),t).
 busy(A,t) :- holds(hold(A,_),t).
+onpeg(R,t) :- holds(on(R,_),t).
 placed(R,t) :- holds(on(R,P),t), target(R,P), not held(R,t).
 unplaced(t) :- ring(R), not placed(R,t).
 goal(t) :- not unplaced(t).
@@ -42,7 +43,7 @@ next_ring(R,t) :- waiting(R,t), order(R,I), not later(I,t).
 % -- condition atoms, about the ring in hand (cond/2) or about every ring (cond_all/2, loops)
 cond(close_to(ring,A),t) :- denotes(ring,R,t), rreach(R,A).
 cond(close_to(peg,A),t)  :- denotes(peg,P,t), preach(P,A).
-cond(on(ring,peg),t)     :- denotes(ring,R,t), holds(on(R,_),t).
+cond(on(ring,peg),t)     :- denotes(ring,R,t), onpeg(R,t).
 cond(on(ring,board),t)   :- denotes(ring,R,t), holds(board(R),t).
 cond(held(ring),t)       :- denotes(ring,R,t), held(R,t).
 cond(held(ring,A),t)     :- denotes(ring,R,t), holds(hold(A,R),t).
@@ -59,11 +60,11 @@ cond_all(placed(ring),t) :- goal(t).
 poss(identify,C,ring,t) :- camera(C), next_ring(_,t).
 poss(reach,A,ring,t)    :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).
 poss(grasp,A,ring,t)    :- arm(A), denotes(ring,R,t), holds(at(A,R),t), not holds(closed(A),t), not held(R,t).
-poss(extract,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t), holds(on(R,_),t).
-poss(transfer,A,ring,t) :- denotes(ring,R,t), holds(hold(A,R),t), not holds(on(R,_),t),
+poss(extract,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t), onpeg(R,t).
+poss(transfer,A,ring,t) :- denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t),
                            arm(B), B != A, not holds(closed(B),t).
-poss(reach,A,peg,t)     :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),t), not holds(on(R,_),t), preach(P,A).
-poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), peg(P), not holds(on(R,_),t).
+poss(reach,A,peg,t)     :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t), preach(P,A).
+poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), peg(P), not onpeg(R,t).
 poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 poss(move,A,home,t)     :- arm(A), not busy(A,t), not holds(at(A,home),t).
@@ -93,7 +94,7 @@ occ(move(A,home),t)    :- do(move,A,home,t).
 ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
 % opening the gripper drops a ring that is not on a peg onto the board (read on state t-1 here,
 % so that state(t) never reads state t-1 negatively and grounds in one call with decide(t))
-lands(R,t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not holds(on(R,_),t-1).
+lands(R,t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not onpeg(R,t-1).
 
 #program state(t).
 % -- effects and inertia
