@@ -121,62 +121,68 @@ def _atom_text(a: Atom, sep: str = ", ") -> str:
     return f"{a.name}({sep.join(_term(t) for t in a.args)})"
 
 
-def _wrap(child: Formula, parent_prec: int, render: object) -> str:
-    text = render(child)  # type: ignore[operator]
-    if _PRECEDENCE[type(child)] <= parent_prec and not isinstance(child, Atom):
-        return f"({text})"
-    return str(text)
+@dataclass(frozen=True)
+class _Syntax:
+    """The symbols of one rendering; Unicode writes an implication backwards (``action ← condition``)."""
+
+    not_: str
+    next_: str
+    always: str
+    eventually: str
+    and_: str
+    or_: str
+    until: str
+    implies: str
+    backwards_implication: bool
+    quote_atoms: bool
+    arg_sep: str
+
+
+_UNICODE = _Syntax("¬", "○ ", "□ ", "◇ ", " ∧ ", " ∨ ", " U ", " ← ", True, False, ", ")
+_SPOT = _Syntax("!", "X ", "G ", "F ", " & ", " | ", " U ", " -> ", False, True, ",")
+
+
+def _render(f: Formula, syn: _Syntax) -> str:
+    p = _PRECEDENCE[type(f)]
+
+    def wrap(child: Formula, parent_prec: int) -> str:
+        text = _render(child, syn)
+        if _PRECEDENCE[type(child)] <= parent_prec and not isinstance(child, Atom):
+            return f"({text})"
+        return text
+
+    match f:
+        case Atom():
+            text = _atom_text(f, sep=syn.arg_sep)
+            return f'"{text}"' if syn.quote_atoms and f.args else text
+        case Not(operand):
+            return syn.not_ + wrap(operand, p - 1)
+        case Next(operand):
+            return syn.next_ + wrap(operand, p - 1)
+        case Always(operand):
+            return syn.always + wrap(operand, p - 1)
+        case Eventually(operand):
+            return syn.eventually + wrap(operand, p - 1)
+        case And(operands):
+            return syn.and_.join(wrap(o, p) for o in operands)
+        case Or(operands):
+            return syn.or_.join(wrap(o, p) for o in operands)
+        case Until(left, right):
+            return f"{wrap(left, p)}{syn.until}{wrap(right, p)}"
+        case Implies(antecedent, consequent):
+            first, second = (consequent, antecedent) if syn.backwards_implication else (antecedent, consequent)
+            return f"{wrap(first, p)}{syn.implies}{wrap(second, p)}"
+    raise TypeError(f"not a formula: {f!r}")
 
 
 def unicode(f: Formula) -> str:
     """Render for people: ``○ grasp(Agent, ring)``, ``reach(first_arm, ring) ← close_to(ring, first_arm)``."""
-    p = _PRECEDENCE[type(f)]
-    match f:
-        case Atom():
-            return _atom_text(f)
-        case Not(operand):
-            return "¬" + _wrap(operand, p - 1, unicode)
-        case Next(operand):
-            return "○ " + _wrap(operand, p - 1, unicode)
-        case Always(operand):
-            return "□ " + _wrap(operand, p - 1, unicode)
-        case Eventually(operand):
-            return "◇ " + _wrap(operand, p - 1, unicode)
-        case And(operands):
-            return " ∧ ".join(_wrap(o, p, unicode) for o in operands)
-        case Or(operands):
-            return " ∨ ".join(_wrap(o, p, unicode) for o in operands)
-        case Until(left, right):
-            return f"{_wrap(left, p, unicode)} U {_wrap(right, p, unicode)}"
-        case Implies(antecedent, consequent):
-            return f"{_wrap(consequent, p, unicode)} ← {_wrap(antecedent, p, unicode)}"
-    raise TypeError(f"not a formula: {f!r}")
+    return _render(f, _UNICODE)
 
 
 def spot(f: Formula) -> str:
     """Render in Spot/LTLf syntax; atoms with arguments are double-quoted propositions."""
-    p = _PRECEDENCE[type(f)]
-    match f:
-        case Atom():
-            text = _atom_text(f, sep=",")
-            return f'"{text}"' if f.args else text
-        case Not(operand):
-            return "!" + _wrap(operand, p - 1, spot)
-        case Next(operand):
-            return "X " + _wrap(operand, p - 1, spot)
-        case Always(operand):
-            return "G " + _wrap(operand, p - 1, spot)
-        case Eventually(operand):
-            return "F " + _wrap(operand, p - 1, spot)
-        case And(operands):
-            return " & ".join(_wrap(o, p, spot) for o in operands)
-        case Or(operands):
-            return " | ".join(_wrap(o, p, spot) for o in operands)
-        case Until(left, right):
-            return f"{_wrap(left, p, spot)} U {_wrap(right, p, spot)}"
-        case Implies(antecedent, consequent):
-            return f"{_wrap(antecedent, p, spot)} -> {_wrap(consequent, p, spot)}"
-    raise TypeError(f"not a formula: {f!r}")
+    return _render(f, _SPOT)
 
 
 def lift(f: Formula, agents: frozenset[str] | set[str], var: str = "Agent") -> Formula:
