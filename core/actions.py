@@ -40,6 +40,9 @@ _INDEFINITE = frozenset(
 )
 
 
+MAX_TOKENS = 1000  # the sentence-local analysis reads at most this many tokens of a sentence
+
+
 @dataclass(frozen=True)
 class ParsedSentence:
     text: str  # the sentence as written
@@ -243,6 +246,12 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d in ("xcomp", "advcl") and head.lemma_.lower() in profile.use_verbs and cur.tag_ in ("VB", "VBZ", "VBP"):
             cur = head
             continue
+        if _use_relcl(cur, profile) is not None:
+            cur = head.head  # "employs the first arm to pick up the needle": parsed as "arm to pick"
+            continue
+        if d == "xcomp" and cur.lower_ == "go" and head.lemma_.lower() == "let":
+            cur = head
+            continue
         if d in ("ccomp", "xcomp") and head.lemma_.lower() in profile.causative_verbs and cur.tag_ == "VB":
             cur = head
             continue
@@ -264,6 +273,51 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
     return False
 
 
+def _names_arms(v: Any, profile: DomainProfile) -> bool:
+    """The verb's object (or the noun of its "of" phrase) is an arm noun ("has three arms")."""
+    for c in v.children:
+        if c.dep_ in ("dobj", "attr", "nsubjpass") and c.lemma_.lower() in profile.arm_nouns:
+            return True
+        if c.dep_ in ("prep", "agent") and any(
+            g.dep_ == "pobj" and g.lemma_.lower() in profile.arm_nouns for g in c.children
+        ):
+            return True
+    return False
+
+
+def _abstract_subject(t: Any, profile: DomainProfile) -> bool:
+    """A gerund or an activity noun as the subject ("suturing", "the retraction", "the procedure")."""
+    word = t.lower_
+    if t.tag_ == "VBG" or word in profile.repeat_objects:
+        return True
+    verbs = profile.verb_to_action
+    for suffix, stems in (("ing", ("", "e")), ("ion", ("", "e")), ("tion", ("", "e")), ("ment", ("",))):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            base = word[: -len(suffix)]
+            if any(base + e in verbs for e in stems):
+                return True
+    return False
+
+
+def _use_relcl(t: Any, profile: DomainProfile) -> Any:
+    """The use-verb of an infinitive the parser hung under the use-verb's object as a relative
+    clause ("employs the first arm to pick up the needle"), or None."""
+    if t.dep_ != "relcl" or t.tag_ != "VB" or not any(c.dep_ == "aux" and c.lower_ == "to" for c in t.children):
+        return None
+    obj = t.head
+    if obj.dep_ in ("dobj", "nsubjpass") and obj.head.lemma_.lower() in profile.use_verbs and obj.head.i < t.i:
+        return obj.head
+    return None
+
+
+def _let_go(t: Any) -> bool:
+    """ "lets go of the thread": *let* with a bare *go* and no object of its own."""
+    return t.lemma_.lower() == "let" and any(
+        c.lower_ == "go" and c.dep_ in ("xcomp", "ccomp", "dobj", "prt", "advmod", "conj") and c.i == t.i + 1
+        for c in t.children
+    )
+
+
 def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfile) -> tuple[list[int], dict[int, int]]:
     """Main action verbs, and for verbs introduced by a use-verb the use-verb's index."""
     in_region = {i for r in regions for i in range(r.start, r.end)}
@@ -278,8 +332,14 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             continue
         if t.lemma_.lower() in profile.use_verbs:
             continue
-        if t.lemma_.lower() in profile.causative_verbs and any(
-            c.dep_ in ("ccomp", "xcomp") and c.pos_ == "VERB" and c.tag_ == "VB" and c.i > t.i for c in t.children
+        if t.lower_ == "go" and t.dep_ == "xcomp" and _let_go(t.head):
+            continue  # "lets go of": the action is *let go* (release), on "let"
+        if (
+            t.lemma_.lower() in profile.causative_verbs
+            and not _let_go(t)
+            and any(
+                c.dep_ in ("ccomp", "xcomp") and c.pos_ == "VERB" and c.tag_ == "VB" and c.i > t.i for c in t.children
+            )
         ):
             continue  # "makes the second arm release the ring": the action is "release"
         if t.lemma_.lower() in profile.aspectual_verbs and any(
@@ -296,7 +356,7 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             if t.head.lemma_.lower() in profile.use_verbs
             and t.head.i < t.i
             and (t.dep_ in ("xcomp", "advcl") or (t.dep_ == "ccomp" and any(c.lower_ == "to" for c in t.children)))
-            else None
+            else _use_relcl(t, profile)
         )
         if use is not None:
             introduced[t.i] = use.i
@@ -369,6 +429,19 @@ class SentenceAnalyser:
         self.labeller = labeller
 
     def analyse(self, parsed: ParsedSentence) -> SentenceLocal:
+        """Sentence-local analysis; a sentence longer than :data:`MAX_TOKENS` tokens is analysed
+        on its first ``MAX_TOKENS`` tokens (the parse stays whole) and says so in ``extra``
+        (``truncated_at_token``, ``tokens``): parts of the role scan grow with the square of the
+        sentence, and a 10,000-word sentence is no procedure step anyway."""
+        n = len(parsed.doc)
+        if n <= MAX_TOKENS:
+            return self._analyse(parsed)
+        head = ParsedSentence(parsed.text, parsed.norm_text, parsed.offsets, parsed.doc[:MAX_TOKENS].as_doc())
+        local = self._analyse(head)
+        extra = {**local.extra, "truncated_at_token": MAX_TOKENS, "tokens": n}
+        return SentenceLocal(parsed, local.actions, local.conditions, local.regions, extra)
+
+    def _analyse(self, parsed: ParsedSentence) -> SentenceLocal:
         p = self.profile
         doc, text, off = parsed.doc, parsed.text, list(parsed.offsets)
         if len(doc) == 0:
@@ -513,6 +586,22 @@ class SentenceAnalyser:
                 action = p.phrasal_actions[verb]
             if lemma == "let" and any(c.lower_ == "go" for c in v.children):
                 verb, action = "let go", "release"
+                go = next(c for c in v.children if c.lower_ == "go")
+                if arg1 is None:
+                    # "lets go of the thread": the object hangs under "go ... of"
+                    of = next((c for c in go.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+                    pobj = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+                    if pobj is not None:
+                        arg1 = ref(pobj.i)
+                        spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+                prt = "go"
+            if prt and prt != "go" and arg1 is None and not passive:
+                # "lifts up the tissue": the parser hung the object under the particle
+                pt = next(c for c in v.children if c.dep_ == "prt")
+                pobj = next((c for c in pt.children if c.dep_ == "pobj"), None)
+                if pobj is not None:
+                    arg1 = ref(pobj.i)
+                    spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
             if action is None:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs
@@ -576,13 +665,28 @@ class SentenceAnalyser:
                 # a verb outside the domain's actions, said of a thing ("Grey pegs serve as
                 # obstacles", "The ring falls on the board"): the sentence describes
                 state = True
+            if (
+                arg0 is not None
+                and not agentive
+                and not passive
+                and not loop
+                and not arg0.pronoun
+                and _abstract_subject(doc[arg0.token], p)
+            ):
+                # "Suturing closes a wound with a thread", "The procedure exposes the ROI": a generic
+                # statement about an activity, not a step some arm or person performs
+                state = True
+            if lemma in p.composition_verbs and _names_arms(v, p):
+                state = True  # "The robot has three arms", "is composed of three arms": the set-up
             source = None
             for c in v.children:
                 if c.dep_ == "prep" and c.lower_ == "from":
                     source = ref(noun_head(c).i)
                     break
             verb_lo, verb_hi = v.i, v.i + 1
-            if prt:
+            if prt == "go":
+                verb_hi = next(c.i for c in v.children if c.lower_ == "go") + 1
+            elif prt:
                 verb_hi = max(c.i for c in v.children if c.dep_ == "prt") + 1
             out.append(
                 LocalAction(

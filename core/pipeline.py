@@ -18,6 +18,7 @@ lock and every call into spaCy by another.
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -59,6 +60,39 @@ class _LRU:
         self.data.move_to_end(key)
         while len(self.data) > self.size:
             self.data.popitem(last=False)
+
+
+def _shift_span(sp: Span | None, delta: int) -> Any:
+    return None if sp is None else Span(sp.text, sp.start + delta, sp.end + delta)
+
+
+def _shifted(sentence: Sentence, delta: int) -> Sentence:
+    """The same sentence result moved ``delta`` characters (an edit before it)."""
+    actions = tuple(
+        dataclasses.replace(
+            a,
+            roles={k: _shift_span(v, delta) for k, v in a.roles.items()},
+            verb_span=_shift_span(a.verb_span, delta),
+            agent_span=_shift_span(a.agent_span, delta),
+            object_span=_shift_span(a.object_span, delta),
+        )
+        for a in sentence.actions
+    )
+    return dataclasses.replace(sentence, start=sentence.start + delta, end=sentence.end + delta, actions=actions)
+
+
+def _declares(loc: SentenceLocal, p: DomainProfile) -> bool:
+    """A set-up sentence: it counts arms ("has three arms") or docks an instrument on one."""
+    if not looks_like_setup([loc.parsed], p):
+        return False
+    for t in loc.doc:
+        if t.lemma_.lower() in p.docking_verbs:
+            return True
+        if t.lemma_.lower() in p.arm_nouns and any(
+            c.lower_ in p.cardinals or c.like_num for c in t.children if c.dep_ == "nummod"
+        ):
+            return True
+    return False
 
 
 class Analyzer:
@@ -209,6 +243,11 @@ class Analyzer:
                 if acts(loc) or not looks_like_setup([loc.parsed], p):
                     break
                 run.append((s, loc))
+            if not run:
+                # a procedure sentence typed before the setup ("When the ring is dropped, the first
+                # arm grasps it. The robot has three arms. ..."): the setup is still the paragraph's
+                # declaring sentences (arm counts, docking)
+                run = [(s, loc) for s, loc in first if not acts(loc) and _declares(loc, p)]
         parsed = [loc.parsed for _, loc in run]
         if run and looks_like_setup(parsed, p):
             setup = extract_setup(parsed, [s.start for s, _ in run], run[0][0].paragraph, p)
@@ -248,7 +287,9 @@ class Analyzer:
             in_setup = setup.contains(s.index, s.paragraph)
             score = scores.get(s.text)
             contextual = _contextual(local)
-            key: tuple[Any, ...] = (s.text, s.start, s.index, s.paragraph, id(setup), in_setup, score)
+            # no offset in the key: an edit earlier in the document shifts every later sentence,
+            # whose cached result is then moved by the difference instead of recomputed
+            key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score)
             if contextual:
                 # pronouns and "otherwise" read the context: key on it too (a running hash)
                 key = (*key, history.state, last_condition, last_agent)
@@ -257,6 +298,9 @@ class Analyzer:
                 # A sentence that reads no context (no pronoun, no otherwise) resolves the same
                 # way every time: replay what it adds to the context instead of recomputing it.
                 sentence, mentions, cond_out, agent_out, _setup = hit
+                if sentence.start != s.start:
+                    sentence = _shifted(sentence, s.start - sentence.start)
+                    self._resolved.put(key, (sentence, *hit[1:]))
                 for role, norm, agentive, plural in mentions:
                     history.add(role, norm, agentive, s.index, plural)
                 last_condition = last_condition if cond_out is _UNCHANGED else cond_out
@@ -370,6 +414,7 @@ class Analyzer:
             actions=tuple(actions),
             templates=tuple(a.template for a in actions),
             score=score,
+            extra={k: local.extra[k] for k in ("truncated_at_token", "tokens") if k in local.extra},
         )
         return sentence, last_condition, last_agent
 
@@ -526,6 +571,10 @@ class Analyzer:
             history.add("ARG1", obj if la.arg1 is obj_ref else la.arg1.norm, False, s.index, plural_mention)
         if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
             history.add("ARG2", la.arg2.norm, False, s.index)
+        if arg0 is not None and arg0.agentive and not arg0.pronoun and not la.passive and not la.loop:
+            # the nearest earlier subject is what a later "it" names: when it is an ambiguous alias
+            # ("The gripper seizes the layer. Then, it lifts ..."), so is the pronoun
+            return act, last_condition, agent
         return act, last_condition, agent or last_agent
 
 

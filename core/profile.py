@@ -55,6 +55,8 @@ class DomainProfile:
     abbreviations: frozenset[str]
     typos: dict[str, str]
     verb_to_action: dict[str, str] = field(default_factory=dict)
+    # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
+    composition_verbs: frozenset[str] = frozenset()
 
     # -- look-ups ---------------------------------------------------------------------------
     def canonical_verb(self, lemma: str) -> str | None:
@@ -129,6 +131,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         abbreviations=frozenset(data["abbreviations"]),
         typos=dict(data.get("typos", {})),
         verb_to_action=verb_to_action,
+        composition_verbs=frozenset(data.get("composition_verbs", ())),
     )
 
 

@@ -14,6 +14,7 @@ from core.profile import DomainProfile
 
 _cache: dict[tuple[str, str], str | None] = {}
 _lock = threading.Lock()
+_NEAR_SENSES = 3  # WordNet senses, most frequent first, in which a canonical action name counts
 
 
 def wordnet_action(lemma: str, profile: DomainProfile) -> str | None:
@@ -30,8 +31,10 @@ def wordnet_action(lemma: str, profile: DomainProfile) -> str | None:
     found: str | None = None
     # A canonical action name sharing any synset wins ("attain" ~ reach.v.02); a mere synonym
     # from the profile's lists counts only in the verb's most frequent sense, because rarer senses
-    # drift ("receive" ~ find in receive.v.02 would make it *identify*).
-    for syn in synsets:
+    # drift ("receive" ~ find in receive.v.02 would make it *identify*). Canonical names are only
+    # looked for in the verb's first few senses: deeper senses are too loose, and a verb with no near
+    # sense stays itself ("tighten" is not *pull*).
+    for syn in synsets[:_NEAR_SENSES]:
         hit = next((n.lower() for n in syn.lemma_names() if n.lower() in profile.actions), None)
         if hit is not None:
             found = hit

@@ -161,8 +161,17 @@ class Sentence:
     templates: tuple[ltl.Formula, ...] = ()
     diagnostics: tuple[Diagnostic, ...] = ()
     score: float | None = None  # classifier P(procedural), None when no model was used
+    # facts about the analysis itself, e.g. {"truncated_at_token": 1000, "tokens": 10004} when only
+    # the start of an overlong sentence was analysed (the checker can say so)
+    extra: dict[str, Any] = field(default_factory=dict, compare=False, hash=False)
 
     def to_json(self) -> dict[str, Any]:
+        out = self._json()
+        if self.extra:
+            out["extra"] = dict(self.extra)
+        return out
+
+    def _json(self) -> dict[str, Any]:
         return {
             "index": self.index,
             "start": self.start,

@@ -574,3 +574,106 @@ def test_word_soup_never_breaks_offsets_or_the_analysis(analyzer: Analyzer) -> N
             for a in s.actions:
                 assert text[a.verb_span.start : a.verb_span.end] == a.verb_span.text
                 assert all(text[r.start : r.end] == r.text for r in a.roles.values())
+
+
+# -- round 2: general problems a second held-out set found ----------------------------------------
+
+SETUP2 = "The robot has three arms. The first and the second arm carry graspers, and the third arm holds a camera.\n\n"
+
+
+def _acts(analyzer: Analyzer, body: str) -> list[list[tuple[str, str, str | None, str | None]]]:
+    doc = analyzer.analyze(SETUP2 + body)
+    return [[(a.verb, a.action, a.agent, a.object) for a in s.actions] for s in doc.sentences if s.paragraph > 0]
+
+
+def test_phrasal_verbs_also_under_a_use_verb(analyzer: Analyzer) -> None:
+    got = _acts(
+        analyzer,
+        "The surgeon exploits the second arm to pick up the suture. The first arm sets down the ring. "
+        "The second grasper lets go of the suture. The surgeon employs the first arm to pull out the peg. "
+        "The second arm lifts up the flap.",
+    )
+    assert got == [
+        [("pick up", "grasp", "second_arm", "suture")],
+        [("set down", "place", "first_arm", "ring")],
+        [("let go", "release", "second_arm", "suture")],
+        [("pull out", "extract", "first_arm", "peg")],
+        [("lift up", "lift", "second_arm", "flap")],
+    ]
+
+
+def test_drop_releases_and_an_unknown_verb_stays_itself(analyzer: Analyzer) -> None:
+    got = _acts(analyzer, "The second arm drops the needle. The surgeon uses the first arm to tighten the knot.")
+    assert got == [[("drop", "release", "second_arm", "needle")], [("tighten", "tighten", "first_arm", "knot")]]
+
+
+def test_an_adjective_condition_is_its_own_atom_not_an_antonym(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze(
+        SETUP2 + "In case the suture is loose, the second arm tugs the suture. Otherwise, the second arm cuts it."
+    )
+    templates = [ltl.unicode(t) for s in doc.sentences for t in s.templates]
+    assert templates == [
+        "pull(second_arm, suture) ← loose(suture)",
+        "cut(second_arm, suture) ← ¬loose(suture)",
+    ]
+
+
+def test_a_pronoun_agent_after_an_ambiguous_alias_stays_unresolved(analyzer: Analyzer) -> None:
+    got = _acts(
+        analyzer,
+        "The first arm approaches the flap. The grasper clutches the flap. Then, it raises the flap. "
+        "The second arm grasps the ring. Then, it lifts the ring.",
+    )
+    assert [a[0][2] for a in got] == ["first_arm", None, None, "second_arm", "second_arm"]
+
+
+def test_generic_sentences_about_an_activity_are_descriptive(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze(
+        SETUP2
+        + "Retraction uncovers the region of interest. Knotting secures the suture. "
+        + "The dissection separates the layers.\n\nThe first arm retracts the flap. The procedure is repeated."
+    )
+    kinds = [(s.kind, len(s.actions)) for s in doc.sentences if s.paragraph > 0]
+    assert kinds == [("descriptive", 0), ("descriptive", 0), ("descriptive", 0), ("procedural", 1), ("procedural", 1)]
+
+
+def test_setup_survives_a_procedure_sentence_typed_before_it(analyzer: Analyzer) -> None:
+    text = (
+        "Once the needle is released, the second arm takes it. The system is composed of three arms. "
+        "The first arm and the second arm carry needle drivers, and the third arm holds a camera.\n\n"
+        "The camera locates the needle. The robot has three arms."
+    )
+    doc = analyzer.analyze(text)
+    assert [(a.id, a.instruments) for a in doc.setup.arms] == [
+        ("first_arm", ("needle driver",)),
+        ("second_arm", ("needle driver",)),
+        ("third_arm", ("camera",)),
+    ]
+    assert [s.kind for s in doc.sentences] == ["procedural", "setup", "setup", "procedural", "descriptive"]
+    assert doc.sentences[-1].actions == ()
+
+
+def test_a_huge_sentence_is_analysed_in_seconds_and_says_it_was_capped(analyzer: Analyzer) -> None:
+    import time
+
+    body = "The first arm grasps the ring " + " and the second arm lifts the tissue" * 1500 + ".\n"
+    t0 = time.perf_counter()
+    doc = analyzer.analyze(SETUP2 + body)
+    assert time.perf_counter() - t0 < 30  # was minutes (a quadratic scan per verb)
+    last = doc.sentences[-1]
+    assert last.actions and last.actions[0].agent == "first_arm"
+    assert last.extra.get("truncated_at_token")
+
+
+def test_an_edit_early_in_the_text_moves_the_cached_later_sentences_exactly(analyzer: Analyzer) -> None:
+    text = H4
+    analyzer.analyze(text)
+    cut = text.index("grasps the ring")
+    for edited in (text[:cut] + "xx " + text[cut:], text[:cut] + text[cut + 2 :]):
+        warm = analyzer.analyze(edited)
+        cold = Analyzer().analyze(edited)
+        assert [s.to_json() for s in warm.sentences] == [s.to_json() for s in cold.sentences]
+        for s in warm.sentences:
+            for a in s.actions:
+                for sp in (a.verb_span, *a.roles.values()):
+                    assert edited[sp.start : sp.end] == sp.text
