@@ -237,8 +237,8 @@ class World:
     def weld_force(self, eq: int) -> float:
         """Magnitude of the constraint force an active equality carries (N): the force estimate."""
         d = self.data
-        ne = int(d.ne)  # equality rows come first in the constraint list
-        rows = (d.efc_type[:ne] == mujoco.mjtConstraint.mjCNSTR_EQUALITY) & (d.efc_id[:ne] == eq)
+        ne = int(d.ne)  # the equality rows, first in the constraint list
+        rows = d.efc_id[:ne] == eq  # (comparing an array to a pybind enum is slow: not needed here)
         if not rows.any():
             return 0.0
         f = d.efc_force[:ne][rows]
