@@ -3,7 +3,8 @@
 The planner (``core.planning.plan``) predicts; the physics decides. After every step the executor
 reads the world. Where the text's conditions depend on what is sensed, the run follows the world,
 not the prediction: a tissue run stops as soon as the ROI is sensed visible ("until the ROI is
-visible"), and after a release, or whenever a plan runs out with the goal not sensed, the planner
+visible"; a lift under way first finishes at its own sensed stop, the whole ROI in view or the
+maximum height or force), and after a release, or whenever a plan runs out with the goal not sensed, the planner
 is called again from the sensed state (a scenario with ``state``). Every failure becomes a
 :class:`~sim.result.SimResult` with ``success`` false and a one-line ``reason``; nothing raises.
 """
