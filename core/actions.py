@@ -246,8 +246,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d in ("xcomp", "advcl") and head.lemma_.lower() in profile.use_verbs and cur.tag_ in ("VB", "VBZ", "VBP"):
             cur = head
             continue
-        if _use_relcl(cur, profile) is not None:
-            cur = head.head  # "employs the first arm to pick up the needle": parsed as "arm to pick"
+        use = _use_relcl(cur, profile)
+        if use is not None:
+            cur = use  # "employs the first arm to pick up the needle": parsed as "arm to pick"
             continue
         if d == "xcomp" and cur.lower_ == "go" and head.lemma_.lower() == "let":
             cur = head
@@ -302,11 +303,24 @@ def _abstract_subject(t: Any, profile: DomainProfile) -> bool:
 def _use_relcl(t: Any, profile: DomainProfile) -> Any:
     """The use-verb of an infinitive the parser hung under the use-verb's object as a relative
     clause ("employs the first arm to pick up the needle"), or None."""
+    if t.dep_ == "acl":
+        return _in_order_to(t, profile)
     if t.dep_ != "relcl" or t.tag_ != "VB" or not any(c.dep_ == "aux" and c.lower_ == "to" for c in t.children):
         return None
     obj = t.head
     if obj.dep_ in ("dobj", "nsubjpass") and obj.head.lemma_.lower() in profile.use_verbs and obj.head.i < t.i:
         return obj.head
+    return None
+
+
+def _in_order_to(t: Any, profile: DomainProfile) -> Any:
+    """The use-verb of "uses the second arm in order to put down the ring" (V is an acl of
+    "order"), or None."""
+    if t.dep_ != "acl" or t.tag_ != "VB" or t.head.lower_ != "order":
+        return None
+    prep = t.head.head
+    if prep.lower_ == "in" and prep.dep_ == "prep" and prep.head.lemma_.lower() in profile.use_verbs:
+        return prep.head
     return None
 
 
@@ -460,6 +474,8 @@ class SentenceAnalyser:
             h = noun_head(doc[i])
             if h.pos_ not in ("NOUN", "PROPN", "PRON", "NUM", "ADJ"):
                 return None
+            if h.lower_ == "order" and any(c.dep_ == "acl" and c.tag_ == "VB" for c in h.children):
+                return None  # "moves in order to grasp the ring": a purpose, not a thing
             return noun_ref(doc, h, p, off, text)
 
         by_pred = {r.predicate: r for r in labelled}
@@ -595,6 +611,23 @@ class SentenceAnalyser:
                         arg1 = ref(pobj.i)
                         spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
                 prt = "go"
+            if action is None and not prt and arg1 is None and not passive:
+                # "looks for the ring", "points at the peg": a verb + preposition the profile lists
+                # (only with no object of its own: "pulls the needle out of the tissue" stays *pull*)
+                for c in v.children:
+                    if c.dep_ == "prep" and f"{lemma} {c.lower_}" in p.phrasal_actions:
+                        verb = f"{lemma} {c.lower_}"
+                        action = p.phrasal_actions[verb]
+                        pobj = next((g for g in c.children if g.dep_ == "pobj"), None)
+                        if pobj is not None:
+                            for role, h in pr.heads.items():
+                                if h == pobj.i and role != "ARG0":
+                                    spans.pop(role, None)
+                                    if role == "ARG2":
+                                        arg2 = None
+                            arg1 = ref(pobj.i)
+                            spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+                        break
             if prt and prt != "go" and arg1 is None and not passive:
                 # "lifts up the tissue": the parser hung the object under the particle
                 pt = next(c for c in v.children if c.dep_ == "prt")

@@ -677,3 +677,17 @@ def test_an_edit_early_in_the_text_moves_the_cached_later_sentences_exactly(anal
             for a in s.actions:
                 for sp in (a.verb_span, *a.roles.values()):
                     assert edited[sp.start : sp.end] == sp.text
+
+
+def test_prepositional_phrasal_verbs_and_in_order_to(analyzer: Analyzer) -> None:
+    got = _acts(
+        analyzer,
+        "The surgeon utilizes the camera to search for the needle. "
+        "The surgeon employs the first arm in order to set down the needle. "
+        "The second arm moves in order to reach the ring.",
+    )
+    assert got == [
+        [("search for", "identify", "third_arm", "needle")],
+        [("set down", "place", "first_arm", "needle")],
+        [("move", "move", "second_arm", None)],
+    ]
