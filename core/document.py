@@ -12,6 +12,8 @@ trailing white space.
 from __future__ import annotations
 
 import re
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 from core.profile import default_profile
@@ -71,7 +73,35 @@ def _is_abbreviation(text: str, start: int, dot: int, abbreviations: frozenset[s
     return len(core) == 1 and core.isalpha() and text[i].isupper() and dot + 2 < len(text)
 
 
+_cache: OrderedDict[tuple[str, int], tuple[tuple[int, int], ...]] = OrderedDict()
+_cache_lock = threading.Lock()
+_CACHE_SIZE = 4096
+
+
 def sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[SentenceSpan]:
+    """The sentences of one paragraph; the split is cached by the paragraph's text (an edit
+    elsewhere only moves it)."""
+    region = text[para.start : para.end]
+    # the one look beyond the paragraph: whether a period sits two characters before the end of
+    # the whole text (see _is_abbreviation)
+    key = (region, len(text) - para.start if len(text) < para.end + 2 else -1)
+    with _cache_lock:
+        rel = _cache.get(key)
+        if rel is not None:
+            _cache.move_to_end(key)
+    if rel is None:
+        rel = tuple((sp.start - para.start, sp.end - para.start) for sp in _sentences_in(text, para))
+        with _cache_lock:
+            _cache[key] = rel
+            if len(_cache) > _CACHE_SIZE:
+                _cache.popitem(last=False)
+    return [
+        SentenceSpan(first_index + k, para.start + a, para.start + b, para.index, region[a:b])
+        for k, (a, b) in enumerate(rel)
+    ]
+
+
+def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[SentenceSpan]:
     abbreviations = default_profile().abbreviations
     out: list[SentenceSpan] = []
     pos = para.start

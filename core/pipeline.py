@@ -18,7 +18,6 @@ lock and every call into spaCy by another.
 
 from __future__ import annotations
 
-import dataclasses
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -66,10 +65,19 @@ def _shift_span(sp: Span | None, delta: int) -> Any:
     return None if sp is None else Span(sp.text, sp.start + delta, sp.end + delta)
 
 
+def _with(obj: Any, **changes: Any) -> Any:
+    """A copy of a frozen dataclass with some fields changed, without re-running ``__init__``
+    (``dataclasses.replace`` costs a third of an edit's document pass when ~100 sentences move)."""
+    new = object.__new__(type(obj))
+    new.__dict__.update(obj.__dict__)
+    new.__dict__.update(changes)
+    return new
+
+
 def _shifted(sentence: Sentence, delta: int) -> Sentence:
     """The same sentence result moved ``delta`` characters (an edit before it)."""
     actions = tuple(
-        dataclasses.replace(
+        _with(
             a,
             roles={k: _shift_span(v, delta) for k, v in a.roles.items()},
             verb_span=_shift_span(a.verb_span, delta),
@@ -78,7 +86,8 @@ def _shifted(sentence: Sentence, delta: int) -> Sentence:
         )
         for a in sentence.actions
     )
-    return dataclasses.replace(sentence, start=sentence.start + delta, end=sentence.end + delta, actions=actions)
+    out: Sentence = _with(sentence, start=sentence.start + delta, end=sentence.end + delta, actions=actions)
+    return out
 
 
 def _declares(loc: SentenceLocal, p: DomainProfile) -> bool:
