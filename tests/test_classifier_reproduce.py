@@ -1,18 +1,19 @@
 """Training from ``../shared/data/spks`` reproduces the shipped classifier.
 
 Reduced but honest budget: the full run (``automate train-classifier --data ../shared/data/spks``,
-2 epochs, 5-8 minutes on 2 busy cores) is too slow for the test suite, so this test replays the
-shipped run's first epoch exactly (same seed, data order, learning-rate schedule of the 2-epoch
-run, one thread, deterministic algorithms) and checks that the model after it scores within 0.01
-macro-F1 of what the shipped run recorded after its first epoch (``meta.json`` ``checkpoints``):
-half of the real training, not a toy.
-Since training is a deterministic function of seed and data, reproducing the prefix reproduces the
-run; the full run's figures are in ``meta.json`` and the README.
+a 2-member seed ensemble of 2 epochs each, about 10 minutes on 2 busy cores) is too slow for the
+test suite, so this test replays the first epoch of the first member exactly (same seed, data
+order, learning-rate schedule of the 2-epoch run, one thread, deterministic algorithms) and checks
+that it scores within 0.01 macro-F1 of what the shipped run recorded for it (``meta.json``
+``checkpoints``): a quarter of the real training, not a toy. Members are trained independently
+(member ``k`` only depends on seed ``seed + k`` and the data), so the same code path reproduces the
+others; ``AUTOMATE_REPRODUCE_ALL=1`` replays the first epoch of every member.
 """
 
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -34,7 +35,11 @@ def test_first_epoch_of_training_reproduces_the_shipped_run() -> None:
     assert split.sha256 == meta["data"]["sha256"], "the shipped weights were trained on this very file"
     hyper = Hyper.from_json(meta["hyper"])
     assert hyper == Hyper(), "the shipped weights use the default settings of train-classifier"
-    clf = train(split.train, hyper, stop_after_epochs=1)
-    got = evaluate(clf, split.test)
-    want = meta["checkpoints"]["1"]["test_macro_f1"]
-    assert abs(got.macro_f1 - want) <= 0.01, f"epoch-1 macro-F1 {got.macro_f1:.4f}, shipped run had {want:.4f}"
+    members = list(range(hyper.members)) if os.environ.get("AUTOMATE_REPRODUCE_ALL") == "1" else [0]
+    clf = train(split.train, hyper, stop_after_epochs=1, members=members)
+    for k in members:
+        got = evaluate(clf, split.test, members=[k])
+        want = meta["checkpoints"][f"member{k}_epoch1"]["test_macro_f1"]
+        assert abs(got.macro_f1 - want) <= 0.01, (
+            f"member {k} epoch-1 macro-F1 {got.macro_f1:.4f}, shipped run had {want:.4f}"
+        )

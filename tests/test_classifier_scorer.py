@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import os
 import threading
 from pathlib import Path
 
 import pytest
 
 from core.classifier import TransformerScorer, WeightsError
+from core.classifier.scorer import THREADS_ENV, inference_threads
 from core.kinds import ProceduralScorer
 
 
@@ -20,6 +22,18 @@ def test_construction_loads_nothing_and_bad_weights_fail_clearly(tmp_path: Path)
     scorer.load_in_background().join()
     with pytest.raises(WeightsError):
         scorer.score(["Cut the suture."])
+
+
+def test_inference_uses_one_torch_thread_unless_the_environment_says_otherwise(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.delenv(THREADS_ENV, raising=False)
+    assert inference_threads() == 1
+    monkeypatch.setenv(THREADS_ENV, "2")
+    assert inference_threads() == 2
+    for bad in ("0", "-3", "many", ""):
+        monkeypatch.setenv(THREADS_ENV, bad)
+        assert inference_threads() == 1, bad
 
 
 @pytest.mark.model
@@ -42,6 +56,10 @@ def test_scorer_loads_once_in_background_and_caches_by_text() -> None:
     clf.probabilities = counting  # type: ignore[union-attr,method-assign]
     texts = ["Then, the gripper grasps the ring.", "A board holds four pegs.", "Then, the gripper grasps the ring."]
     first = scorer.score(texts)
+    import torch
+
+    if THREADS_ENV not in os.environ:
+        assert torch.get_num_threads() == 1, "scoring on a shared machine uses one thread by default"
     assert calls == [["Then, the gripper grasps the ring.", "A board holds four pegs."]], "each new text once"
     assert first[0] == first[2]
     again = scorer.score(list(reversed(texts)))

@@ -1,14 +1,18 @@
 """The trained classifier: encoder + adapters + head, and the shipped weight files that hold it.
 
-``weights/head.safetensors`` holds the LoRA adapters and the linear head; ``weights/meta.json``
-says how they were trained (hyper-parameters, seed, the sha256 of the training data) and what they
-scored on the SPKS test split. Nothing else is needed beyond the encoder wheel from PyPI.
+The model is a small seed ensemble: ``members`` LoRA adapter sets + linear heads on one shared
+frozen encoder, each trained alone with seed ``seed + k``; P(procedural) is the mean of the
+members' probabilities. ``weights/head.safetensors`` holds every member's adapters and head
+(``m{k}.`` names); ``weights/meta.json`` says how they were trained (hyper-parameters, seeds, the
+sha256 of the training data) and what they scored on the SPKS test split. Nothing else is needed
+beyond the encoder wheel from PyPI.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -18,7 +22,7 @@ from core.classifier import encoder
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
 WEIGHTS_FILE = "head.safetensors"
 META_FILE = "meta.json"
-FORMAT = 1
+FORMAT = 2  # 2: members (m{k}. tensor names)
 TRAIN_COMMAND = "automate train-classifier --data ../shared/data/spks"
 
 
@@ -41,7 +45,8 @@ class Hyper:
     warmup: float = 0.1
     dropout: float = 0.1
     balanced: bool = True  # weight the loss by inverse class frequency (macro-F1 counts both classes alike)
-    seed: int = 0
+    seed: int = 0  # member k is initialised and trained with seed + k
+    members: int = 2  # the seed ensemble (averaged probabilities)
     threads: int = 1  # one thread: bit-reproducible, and robust on a shared machine
     max_tokens: int = encoder.MAX_TOKENS
 
@@ -61,64 +66,68 @@ class Classifier:
     """A loaded model; :meth:`probabilities` gives P(procedural) for each text."""
 
     tokenizer: Any
-    model: Any  # BertModel with adapters
-    head: Any  # torch.nn.Linear(384, 2)
+    model: Any  # BertModel with (per-member) adapters
+    heads: list[Any]  # one torch.nn.Linear(384, 2) per member
+    adapters: list[dict[str, Any]]  # per member: adapter parameters by name
     hyper: Hyper
     meta: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
     def fresh(cls, hyper: Hyper) -> Classifier:
-        """The untrained model training starts from (adapters zero, head random under the seed)."""
+        """The untrained model training starts from (adapters zero, heads random under the seeds)."""
         import torch
 
-        torch.manual_seed(hyper.seed)
         tokenizer, model = encoder.load_encoder()
         encoder.add_lora(model, hyper.rank, hyper.alpha, list(hyper.targets))
-        head = torch.nn.Linear(encoder.HIDDEN, 2)
-        return cls(tokenizer, model, head, hyper)
+        heads, adapters = [], []
+        for k in range(hyper.members):
+            torch.manual_seed(hyper.seed + k)
+            adapters.append(encoder.add_member(model, list(hyper.targets)))
+            heads.append(torch.nn.Linear(encoder.HIDDEN, 2))
+        return cls(tokenizer, model, heads, adapters, hyper)
+
+    def member_params(self, k: int) -> dict[str, Any]:
+        """Member ``k``'s trained tensors (adapters, then head) by their name inside the member."""
+        return {**self.adapters[k], "head.weight": self.heads[k].weight, "head.bias": self.heads[k].bias}
 
     def trainable(self) -> dict[str, Any]:
         """Every trained tensor by the name it has in the weights file."""
-        out = {n: p for n, p in self.model.named_parameters() if p.requires_grad}
-        names = {}
-        for i, layer in enumerate(self.model.encoder.layer):
-            for t in self.hyper.targets:
-                parent_path, attr = encoder.TARGETS[t]
-                mod = getattr(layer.get_submodule(parent_path), attr)
-                names[f"layer.{i}.{t}.lora_a"] = mod.lora_a
-                names[f"layer.{i}.{t}.lora_b"] = mod.lora_b
-        assert len(names) == len(out), "every adapter is named"
-        names["head.weight"] = self.head.weight
-        names["head.bias"] = self.head.bias
-        return names
+        out = {f"m{k}.{n}": p for k in range(self.hyper.members) for n, p in self.member_params(k).items()}
+        grads = [p for p in self.model.parameters() if p.requires_grad]
+        assert len(grads) + 2 * self.hyper.members == len(out), "every adapter is named"
+        return out
 
-    def logits(self, texts: list[str], train: bool = False) -> Any:
+    def logits(self, texts: list[str], member: int = 0, train: bool = False) -> Any:
         import torch
 
+        encoder.use_member(self.model, member)
         batch = self.tokenizer(
             texts, truncation=True, max_length=self.hyper.max_tokens, padding=True, return_tensors="pt"
         )
         hidden = self.model(input_ids=batch["input_ids"], attention_mask=batch["attention_mask"]).last_hidden_state
         pooled = encoder.mean_pool(hidden, batch["attention_mask"])
         pooled = torch.nn.functional.dropout(pooled, self.hyper.dropout, train)
-        return self.head(pooled)
+        return self.heads[member](pooled)
 
-    def probabilities(self, texts: list[str], batch_size: int = 32) -> list[float]:
+    def probabilities(
+        self, texts: list[str], batch_size: int = 32, members: Sequence[int] | None = None
+    ) -> list[float]:
+        """Mean P(procedural) over ``members`` (default: all) for each text, in the caller's order."""
         import torch
 
+        which = list(range(self.hyper.members)) if members is None else list(members)
         self.model.eval()
-        out: list[float] = []
         # Sort by length so a batch pads little; give the results back in the caller's order.
         order = sorted(range(len(texts)), key=lambda i: len(texts[i]))
         probs = [0.0] * len(texts)
         with torch.inference_mode():
             for b in range(0, len(order), batch_size):
                 idx = order[b : b + batch_size]
-                p = torch.softmax(self.logits([texts[i] for i in idx]), dim=-1)[:, 1]
+                chunk = [texts[i] for i in idx]
+                p = torch.stack([torch.softmax(self.logits(chunk, member=k), dim=-1)[:, 1] for k in which]).mean(0)
                 for i, v in zip(idx, p.tolist()):
                     probs[i] = float(v)
-        out.extend(probs)
-        return out
+        return probs
 
     def save(self, directory: Path, meta: dict[str, Any]) -> Path:
         from safetensors.torch import save_file

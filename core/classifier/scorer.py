@@ -4,17 +4,33 @@ Loading the encoder takes seconds, so nothing happens at construction: :meth:`lo
 thread-safe) may run in a background thread while the editor stays responsive, and :meth:`score`
 loads on first use otherwise. Scores are cached by sentence text, since an edit changes few
 sentences of a document.
+
+Inference runs torch with one intra-op thread unless ``AUTOMATE_TORCH_THREADS`` says otherwise: on a
+shared 2-core machine one sentence took 1.65 s with torch's default thread count and 50 ms with one.
 """
 
 from __future__ import annotations
 
 import contextlib
+import os
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
 from pathlib import Path
 
-from core.classifier.model import WEIGHTS_DIR, Classifier, WeightsError, load
+from core.classifier.model import WEIGHTS_DIR, Classifier, WeightsError, load, read_meta
+
+THREADS_ENV = "AUTOMATE_TORCH_THREADS"
+
+
+def inference_threads() -> int:
+    """torch intra-op threads for scoring: ``$AUTOMATE_TORCH_THREADS`` if a positive integer, else 1."""
+    raw = os.environ.get(THREADS_ENV, "").strip()
+    try:
+        n = int(raw)
+    except ValueError:
+        return 1
+    return n if n >= 1 else 1
 
 
 class TransformerScorer:
@@ -39,6 +55,7 @@ class TransformerScorer:
             if self._error is not None:
                 raise self._error
             try:
+                read_meta(self.weights_dir)  # a missing weights file fails before torch is imported
                 self._clf = load(self.weights_dir)
             except WeightsError as exc:
                 self._error = exc
@@ -71,7 +88,13 @@ class TransformerScorer:
         if missing:
             self.load()
             assert self._clf is not None
+            import torch
+
             with self._run_lock:
+                # torch's intra-op thread count belongs to the calling thread: set it where we score.
+                threads = inference_threads()
+                if torch.get_num_threads() != threads:
+                    torch.set_num_threads(threads)
                 scores = self._clf.probabilities(missing)
             for t, s in zip(missing, scores):
                 self._cache[t] = s

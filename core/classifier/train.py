@@ -1,6 +1,6 @@
 """Deterministic training and the SPKS metrics (accuracy, macro-F1, weighted-F1, confusion matrix).
 
-Training is seeded end to end (initial head, adapter init, dropout, batch order), runs with a fixed
+Training is seeded end to end (initial heads, adapter init, dropout, batch order), runs with a fixed
 number of threads and torch's deterministic algorithms, so that ``automate train-classifier``
 gives back the shipped weights on the same data. The settings were chosen on a validation part of
 train (``fold == 1`` below: trained on folds 2-4, 1,322 sentences; validated on 435), never on
@@ -8,7 +8,14 @@ test. Validation macro-F1 of what was tried (fold 1 unless said): frozen encoder
 regression 0.78 (4-fold mean), 0.81 on layer-4 states, 0.84 with TF-IDF features added (0.80 on
 fold 1); full fine-tuning of the top 1/2/3 layers 0.81/0.83/0.82; LoRA r=8 on four linears 0.82;
 LoRA r=16 on all six linears 0.82 after 3 epochs, 0.83 with the class-balanced loss, 0.84 with it
-after 2 epochs (the shipped settings); averaging LoRA with the TF-IDF model lowered it (0.82-0.83).
+after 2 epochs (one member of the shipped model); averaging LoRA with the TF-IDF model lowered it
+(0.82-0.83). Stacking the LoRA logit with spaCy grammatical features (imperative start, modal,
+passive, tense of the root, person, numbers, length) in a logistic regression, cross-validated
+on the validation fold, did not help (0.83-0.84 against 0.843 for the logit at 0.5): SPKS steps are
+mostly passive descriptions ("The trocar is inserted ..."), only 4% start with an imperative. A
+seed ensemble did: single members (seeds 0, 1, 2) 0.843 / 0.835 / 0.843 (mean 0.840), the mean of
+two members' probabilities 0.841 / 0.855 / 0.851 for the three pairs (mean 0.849), all three 0.853.
+Two members are shipped, since three would not train within 15 minutes on 2 busy cores.
 """
 
 from __future__ import annotations
@@ -95,8 +102,9 @@ def metrics(y_true: Sequence[int], y_pred: Sequence[int]) -> Metrics:
     )
 
 
-def evaluate(clf: Classifier, examples: Sequence[Example]) -> Metrics:
-    probs = clf.probabilities([e.text for e in examples])
+def evaluate(clf: Classifier, examples: Sequence[Example], members: Sequence[int] | None = None) -> Metrics:
+    """Metrics of the ensemble (or of some ``members``) at the 0.5 threshold."""
+    probs = clf.probabilities([e.text for e in examples], members=members)
     return metrics([e.label for e in examples], [int(p >= 0.5) for p in probs])
 
 
@@ -113,23 +121,43 @@ def train(
     hyper: Hyper,
     log: Log = lambda _msg: None,
     stop_after_epochs: int | None = None,
-    on_epoch: Callable[[int, Classifier], None] | None = None,
+    on_epoch: Callable[[int, int, Classifier], None] | None = None,
+    members: Sequence[int] | None = None,
 ) -> Classifier:
-    """Fine-tune adapters + head on ``examples``.
+    """Fine-tune each member's adapters + head on ``examples``, one member after the other.
 
-    ``stop_after_epochs`` stops early while keeping the full run's learning-rate schedule, so the
-    result is exactly the full run's state after that many epochs (the reduced reproduction test).
+    Members are independent: member ``k`` starts from its own seeded initialisation and is trained
+    with seed ``hyper.seed + k``, so training only some ``members`` gives exactly their state in the
+    full run. ``stop_after_epochs`` stops early while keeping the full run's learning-rate schedule,
+    so the result is exactly the full run's state after that many epochs (the reduced reproduction
+    test). ``on_epoch(member, epoch, clf)`` is called after every epoch.
     """
-    import torch
-
     deterministic(hyper.threads)
     clf = Classifier.fresh(hyper)
-    params = clf.trainable()
-    adapters = [p for k, p in params.items() if not k.startswith("head.")]
+    for k in range(hyper.members) if members is None else members:
+        _train_member(clf, k, examples, log, stop_after_epochs, on_epoch)
+    return clf
+
+
+def _train_member(
+    clf: Classifier,
+    k: int,
+    examples: Sequence[Example],
+    log: Log,
+    stop_after_epochs: int | None,
+    on_epoch: Callable[[int, int, Classifier], None] | None,
+) -> None:
+    import torch
+
+    hyper = clf.hyper
+    seed = hyper.seed + k
+    torch.manual_seed(seed)  # dropout
+    params = clf.member_params(k)
+    adapters = [p for n, p in params.items() if not n.startswith("head.")]
     opt = torch.optim.AdamW(
         [
             {"params": adapters, "lr": hyper.lr},
-            {"params": list(clf.head.parameters()), "lr": hyper.head_lr},
+            {"params": list(clf.heads[k].parameters()), "lr": hyper.head_lr},
         ],
         weight_decay=hyper.weight_decay,
     )
@@ -141,7 +169,7 @@ def train(
         return step / warm if step < warm else max(0.0, (total - step) / max(1, total - warm))
 
     sched = torch.optim.lr_scheduler.LambdaLR(opt, schedule)
-    gen = torch.Generator().manual_seed(hyper.seed)
+    gen = torch.Generator().manual_seed(seed)
     texts = [e.text for e in examples]
     labels = torch.tensor([e.label for e in examples])
     class_weight = None
@@ -156,7 +184,7 @@ def train(
         total_loss = 0.0
         for b in range(0, len(perm), hyper.batch_size):
             idx = perm[b : b + hyper.batch_size]
-            logits = clf.logits([texts[i] for i in idx], train=True)
+            logits = clf.logits([texts[i] for i in idx], member=k, train=True)
             loss = torch.nn.functional.cross_entropy(logits, labels[idx], weight=class_weight)
             opt.zero_grad()
             loss.backward()
@@ -164,7 +192,9 @@ def train(
             sched.step()
             total_loss += float(loss.detach()) * len(idx)
         clf.model.eval()
-        log(f"epoch {epoch}/{hyper.epochs}: loss {total_loss / len(texts):.4f} ({time.monotonic() - t0:.0f} s)")
+        log(
+            f"member {k + 1}/{hyper.members} (seed {seed}) epoch {epoch}/{hyper.epochs}: "
+            f"loss {total_loss / len(texts):.4f} ({time.monotonic() - t0:.0f} s)"
+        )
         if on_epoch is not None:
-            on_epoch(epoch, clf)
-    return clf
+            on_epoch(k, epoch, clf)

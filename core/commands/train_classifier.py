@@ -15,8 +15,8 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         "train-classifier",
         help="train the procedural-sentence classifier",
         description=(
-            "Fine-tune LoRA adapters and a linear head on all-MiniLM-L6-v2 with the SPKS train split, "
-            "deterministically (seeded, fixed threads), then print the metrics on the SPKS test split."
+            "Fine-tune a seed ensemble of LoRA adapters + linear heads on all-MiniLM-L6-v2 with the SPKS "
+            "train split, deterministically (seeded, fixed threads), then print the metrics on the SPKS test split."
         ),
     )
     p.add_argument("--data", required=True, help="the SPKS directory (or its SPKS.txt), e.g. ../shared/data/spks")
@@ -27,6 +27,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         help="train on folds 2-4 of train and report on the validation fold 1 instead (for choosing settings)",
     )
     p.add_argument("--epochs", type=int, help="override the number of epochs (the shipped weights use the default)")
+    p.add_argument("--members", type=int, help="override the ensemble size (the shipped weights use the default)")
     add_format(p)
     p.set_defaults(func=run)
 
@@ -41,10 +42,13 @@ def run(args: argparse.Namespace) -> int:
     except DataError as exc:
         error(str(exc))
         return 2
-    hyper = Hyper() if args.epochs is None else Hyper(epochs=args.epochs)
-    if args.epochs is not None and args.epochs < 1:
-        error("--epochs must be at least 1")
-        return 2
+    for name in ("epochs", "members"):
+        value = getattr(args, name)
+        if value is not None and value < 1:
+            error(f"--{name} must be at least 1")
+            return 2
+    overrides = {k: getattr(args, k) for k in ("epochs", "members") if getattr(args, k) is not None}
+    hyper = Hyper(**overrides)
     quiet = args.format == "json"
 
     def log(msg: str) -> None:
@@ -60,20 +64,25 @@ def run(args: argparse.Namespace) -> int:
     t0 = time.monotonic()
     checkpoints: dict[str, dict[str, float]] = {}
 
-    def on_epoch(epoch: int, clf: object) -> None:
-        # The reduced reproduction test replays epoch 1 and compares with this figure.
+    def on_epoch(member: int, epoch: int, clf: object) -> None:
+        # The reduced reproduction test replays a member's first epoch and compares with this figure.
         if epoch == 1 and not args.validate:
-            m = evaluate(clf, split.test)  # type: ignore[arg-type]
-            checkpoints["1"] = {"test_macro_f1": round(m.macro_f1, 4), "test_accuracy": round(m.accuracy, 4)}
+            m = evaluate(clf, split.test, members=[member])  # type: ignore[arg-type]
+            checkpoints[f"member{member}_epoch1"] = {
+                "test_macro_f1": round(m.macro_f1, 4),
+                "test_accuracy": round(m.accuracy, 4),
+            }
 
     clf = train(train_set, hyper, log=log, on_epoch=on_epoch)
     seconds = time.monotonic() - t0
     m = evaluate(clf, eval_set)
+    alone = {f"member{k}": round(evaluate(clf, eval_set, members=[k]).macro_f1, 4) for k in range(hyper.members)}
     meta = {
         "data": {"file": "SPKS.txt", "sha256": split.sha256, "train": len(train_set), "evaluated_on": eval_name},
         "seed": hyper.seed,
         "train_seconds": round(seconds, 1),
         "metrics": {"test" if not args.validate else "validation": m.to_json()},
+        "members_alone_macro_f1": alone,
         "checkpoints": checkpoints,
         "command": "automate train-classifier --data ../shared/data/spks",
     }
@@ -87,5 +96,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"trained in {seconds / 60:.1f} min; weights: {path} ({path.stat().st_size / 1e6:.2f} MB)")
         print(f"{eval_name}:")
         print(m.table())
+        print("members alone, macro-F1: " + ", ".join(f"{k} {v:.4f}" for k, v in alone.items()))
     sys.stdout.flush()
     return 0
