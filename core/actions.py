@@ -327,7 +327,7 @@ def _in_order_to(t: Any, profile: DomainProfile) -> Any:
 def _let_go(t: Any) -> bool:
     """ "lets go of the thread": *let* with a bare *go* and no object of its own."""
     return t.lemma_.lower() == "let" and any(
-        c.lower_ == "go" and c.dep_ in ("xcomp", "ccomp", "dobj", "prt", "advmod", "conj") and c.i == t.i + 1
+        c.lower_ == "go" and c.dep_ in ("xcomp", "ccomp", "dobj", "prt", "advmod", "conj") and c.i > t.i
         for c in t.children
     )
 
@@ -346,7 +346,7 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             continue
         if t.lemma_.lower() in profile.use_verbs:
             continue
-        if t.lower_ == "go" and t.dep_ == "xcomp" and _let_go(t.head):
+        if t.lower_ == "go" and t.dep_ in ("xcomp", "ccomp") and _let_go(t.head):
             continue  # "lets go of": the action is *let go* (release), on "let"
         if (
             t.lemma_.lower() in profile.causative_verbs
@@ -600,6 +600,15 @@ class SentenceAnalyser:
             if prt and f"{lemma} {prt}" in p.phrasal_actions:
                 verb = f"{lemma} {prt}"
                 action = p.phrasal_actions[verb]
+            let_aux = next((c for c in v.children if c.dep_ == "aux" and c.lower_ in ("let", "lets")), None)
+            if lemma == "go" and let_aux is not None:
+                # "the second arm lets go": the parser made "lets" an auxiliary of "go"
+                verb, action = "let go", "release"
+                if arg0 is None:
+                    s0 = next((c for c in let_aux.children if c.dep_ == "nsubj"), None)
+                    if s0 is not None:
+                        arg0 = ref(s0.i)
+                        spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
             if lemma == "let" and any(c.lower_ == "go" for c in v.children):
                 verb, action = "let go", "release"
                 go = next(c for c in v.children if c.lower_ == "go")
@@ -610,6 +619,12 @@ class SentenceAnalyser:
                     if pobj is not None:
                         arg1 = ref(pobj.i)
                         spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+                if arg1 is None:
+                    # "lets the ring go": the parser made the ring the subject of "go"
+                    s1 = next((c for c in go.children if c.dep_ == "nsubj"), None)
+                    if s1 is not None:
+                        arg1 = ref(s1.i)
+                        spans["ARG1"] = (s1.left_edge.i, s1.right_edge.i + 1)
                 prt = "go"
             if action is None and not prt and arg1 is None and not passive:
                 # "looks for the ring", "points at the peg": a verb + preposition the profile lists

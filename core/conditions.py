@@ -195,6 +195,12 @@ class _Builder:
                         or (
                             t.pos_ == "ADV" and (t.lower_ in p.condition_predicates or t.lower_ in p.negated_predicates)
                         )
+                        or (
+                            # "the thread is slack": a bare predicate noun the tagger took for a noun
+                            t.dep_ == "attr"
+                            and t.pos_ == "NOUN"
+                            and not any(c.dep_ in ("det", "poss", "nummod", "compound", "amod") for c in t.children)
+                        )
                     ),
                     None,
                 )

@@ -691,3 +691,25 @@ def test_prepositional_phrasal_verbs_and_in_order_to(analyzer: Analyzer) -> None
         [("set down", "place", "first_arm", "needle")],
         [("move", "move", "second_arm", None)],
     ]
+
+
+def test_let_go_in_its_other_word_orders_and_look_at(analyzer: Analyzer) -> None:
+    got = _acts(
+        analyzer,
+        "The second arm lets the needle go. The first arm grasps the suture. Then, the first arm lets go. "
+        "The camera looks at the needle.",
+    )
+    assert got == [
+        [("let go", "release", "second_arm", "needle")],
+        [("grasp", "grasp", "first_arm", "suture")],
+        [("let go", "release", "first_arm", None)],
+        [("look at", "identify", "third_arm", "needle")],
+    ]
+
+
+def test_a_bare_predicate_noun_is_its_own_condition_atom(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze(SETUP2 + "If the suture is slack, the first arm pulls it. Otherwise, the first arm cuts it.")
+    assert [ltl.unicode(t) for s in doc.sentences for t in s.templates] == [
+        "pull(first_arm, suture) ← slack(suture)",
+        "cut(first_arm, suture) ← ¬slack(suture)",
+    ]
