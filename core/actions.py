@@ -286,18 +286,24 @@ def _names_arms(v: Any, profile: DomainProfile) -> bool:
     return False
 
 
+def _nominal_action(word: str, profile: DomainProfile) -> str | None:
+    """The canonical action an activity noun names ("retraction" → retract, "suturing" → insert)."""
+    verbs = profile.verb_to_action
+    for suffix, stems in (("ing", ("", "e")), ("ion", ("", "e")), ("tion", ("", "e")), ("ment", ("",))):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            base = word[: -len(suffix)]
+            hit = next((verbs[base + e] for e in stems if base + e in verbs), None)
+            if hit is not None:
+                return hit
+    return None
+
+
 def _abstract_subject(t: Any, profile: DomainProfile) -> bool:
     """A gerund or an activity noun as the subject ("suturing", "the retraction", "the procedure")."""
     word = t.lower_
     if t.tag_ == "VBG" or word in profile.repeat_objects:
         return True
-    verbs = profile.verb_to_action
-    for suffix, stems in (("ing", ("", "e")), ("ion", ("", "e")), ("tion", ("", "e")), ("ment", ("",))):
-        if word.endswith(suffix) and len(word) > len(suffix) + 2:
-            base = word[: -len(suffix)]
-            if any(base + e in verbs for e in stems):
-                return True
-    return False
+    return _nominal_action(word, profile) is not None
 
 
 def _use_relcl(t: Any, profile: DomainProfile) -> Any:
@@ -650,6 +656,18 @@ class SentenceAnalyser:
                 if pobj is not None:
                     arg1 = ref(pobj.i)
                     spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+            if action is None and lemma in p.light_verbs and arg1 is not None:
+                # "the retraction of the tissue is performed with the first arm": the noun is the action
+                named = _nominal_action(doc[arg1.token].lower_, p)
+                if named is not None:
+                    verb, action = (f"{lemma} {prt}" if prt else lemma), named
+                    of = next((c for c in doc[arg1.token].children if c.dep_ == "prep" and c.lower_ == "of"), None)
+                    pobj = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+                    arg1 = ref(pobj.i) if pobj is not None else None
+                    if pobj is not None:
+                        spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+                    else:
+                        spans.pop("ARG1", None)
             if action is None:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs

@@ -57,6 +57,8 @@ class DomainProfile:
     verb_to_action: dict[str, str] = field(default_factory=dict)
     # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
     composition_verbs: frozenset[str] = frozenset()
+    # "performs the retraction of the flap": a light verb whose object noun names the action
+    light_verbs: frozenset[str] = frozenset()
 
     # -- look-ups ---------------------------------------------------------------------------
     def canonical_verb(self, lemma: str) -> str | None:
@@ -132,6 +134,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         typos=dict(data.get("typos", {})),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),
+        light_verbs=frozenset(data.get("light_verbs", ())),
     )
 
 

@@ -713,3 +713,12 @@ def test_a_bare_predicate_noun_is_its_own_condition_atom(analyzer: Analyzer) -> 
         "pull(first_arm, suture) ← slack(suture)",
         "cut(first_arm, suture) ← ¬slack(suture)",
     ]
+
+
+def test_a_light_verb_with_an_activity_noun_is_that_action(analyzer: Analyzer) -> None:
+    got = _acts(
+        analyzer,
+        "The second arm performs the retraction of the flap. "
+        "The extraction of the needle is carried out by the first arm.",
+    )
+    assert got == [[("perform", "retract", "second_arm", "flap")], [("carry out", "extract", "first_arm", "needle")]]
