@@ -8,7 +8,17 @@ or temporal clause ("If the ring **is** close"), relative clauses ("the arm that
 ring"), infinitives of purpose ("a ring to **grasp**"), participles and gerunds used as modifiers
 ("**grasping** point", "**using** the gripper") are not actions. *use*/*employ*/*exploit*/*utilize*
 are not actions either: the infinitive they introduce is ("uses the first arm to **reach** it"),
-and their object becomes the manner (the agent).
+and their object becomes the manner (the agent), also when the parser hangs the infinitive under
+that object ("employs the first arm to **pick up** the needle") or under "in order to".
+
+Phrasal verbs come from the profile's ``phrasal_actions`` (particle: "pick up" → grasp, "put
+down" → place; preposition, for verbs with no object of their own: "look for" → identify; *let
+go (of)* → release in its word orders). A light verb whose object is an activity noun is that
+action ("performs the retraction of the flap" → retract, flap). Subjects that are gerunds or
+activity nouns ("Suturing closes a wound", "The procedure exposes ...") with no agentive role make
+the sentence descriptive, and so does a composition verb with arms as its object ("has three
+arms"). Sentences longer than ``MAX_TOKENS`` are analysed on their first ``MAX_TOKENS`` tokens
+(``extra["truncated_at_token"]``).
 
 Choice for grammatical violations: a main verb in the wrong form (-ing as in "is identifying",
 with a modal as in "should grasp", in the past or the future) is *kept* as an Action with its
