@@ -76,6 +76,18 @@ class _Watchdog(threading.Thread):
         self.join()
 
 
+def _ground_base(facts: str, program: str, options: Sequence[str]) -> tuple[clingo.Control, SolveOutcome]:
+    """A control with the scenario facts and the program added and ``base`` grounded (and timed)."""
+    ctl = clingo.Control(["--warn=none", *options])
+    ctl.add("base", [], facts)
+    ctl.add("base", [], program)
+    out = SolveOutcome("unsatisfiable", 0)
+    t0 = time.perf_counter()
+    ctl.ground([("base", [])])
+    out.ground_s += time.perf_counter() - t0
+    return ctl, out
+
+
 def solve_incremental(
     program: str,
     facts: str,
@@ -95,14 +107,7 @@ def solve_incremental(
     > 0 probes every k horizons whether ``live(t)`` can still hold (template program), and stops
     early when it cannot."""
     deadline = time.perf_counter() + timeout
-    ctl = clingo.Control(["--warn=none", *options])
-    ctl.add("base", [], facts)
-    ctl.add("base", [], program)
-    out = SolveOutcome("unsatisfiable", 0)
-    t0 = time.perf_counter()
-    ctl.ground([("base", [])])
-    out.ground_s += time.perf_counter() - t0
-
+    ctl, out = _ground_base(facts, program, options)
     found: list[tuple[clingo.Symbol, ...]] = []
 
     def on_model(model: clingo.Model) -> None:
@@ -196,13 +201,7 @@ def solve_flow(
     either undecided (a program that is not stratified), the step falls back to a solve call with
     ``query(t)``, as in :func:`solve_incremental`. The control is kept for explanations."""
     deadline = time.perf_counter() + timeout
-    ctl = clingo.Control(["--warn=none"])
-    ctl.add("base", [], facts)
-    ctl.add("base", [], program)
-    out = SolveOutcome("unsatisfiable", 0)
-    t0 = time.perf_counter()
-    ctl.ground([("base", [])])
-    out.ground_s += time.perf_counter() - t0
+    ctl, out = _ground_base(facts, program, ())
     found: list[tuple[clingo.Symbol, ...]] = []
 
     def on_model(model: clingo.Model) -> None:
