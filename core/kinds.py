@@ -17,11 +17,12 @@ score is evidence against the rule's verdict, and it must be strong to overturn 
 5. ``THRESHOLD`` (0.5) is what ``automate classify`` uses on its own.
 
 Why the rule weighs this much: the model was trained on surgical textbook prose, and on the
-constrained robot-task texts it is out of domain. On ``texts/`` it gives 0.995 to the scene
-sentence "A curved needle lies on the tissue surface" and 0.35 to the step "If the ring is close
-to the first arm, the first arm reaches it; otherwise, the second arm reaches it", while the rule
-gets both right; a tie-breaker at 0.5 ± 0.15 got such sentences wrong (an earlier model gave 0.09
-to "The camera identifies a ring and its target peg"). In log-odds terms the rule is a prior
+constrained robot-task texts it is out of domain. The shipped two-member model gives 0.995
+to the scene sentence "A curved needle lies on the tissue surface" and 0.91 to "A flap of fat
+tissue covers a region of interest", and only 0.62 to the step "If the ring is close to the first
+arm, the first arm reaches it; otherwise, the second arm reaches it", while the rule gets all three
+right; a tie-breaker at 0.5 ± 0.15 got such sentences wrong (earlier models gave that step 0.28 to
+0.35, and 0.09 to "The camera identifies a ring and its target peg"). In log-odds terms the rule is a prior
 of ±logit(0.95) ≈ ±2.9 added to the model's logit, decided at 0.
 The raw score is kept in ``Sentence.score`` so that a reader (or the editor) can see it.
 """
