@@ -88,6 +88,16 @@ def _ground_base(facts: str, program: str, options: Sequence[str]) -> tuple[clin
     return ctl, out
 
 
+def _finish(out: SolveOutcome, ctl: clingo.Control, status: Status, found: list[tuple[clingo.Symbol, ...]]) -> None:
+    """Record the final status, the last model and Clingo's own statistics in ``out``."""
+    out.status = status
+    if status == "found" and found:
+        out.symbols = found[-1]
+    out.clingo_total_s = _float(ctl.statistics, "summary", "times", "total")
+    out.atoms = int(_float(ctl.statistics, "problem", "lp", "atoms"))
+    out.rules = int(_float(ctl.statistics, "problem", "lp", "rules"))
+
+
 def solve_incremental(
     program: str,
     facts: str,
@@ -162,12 +172,7 @@ def solve_incremental(
                 out.dead_at = t
                 break
     watchdog.stop()
-    out.status = status
-    if status == "found" and found:
-        out.symbols = found[-1]
-    out.clingo_total_s = _float(ctl.statistics, "summary", "times", "total")
-    out.atoms = int(_float(ctl.statistics, "problem", "lp", "atoms"))
-    out.rules = int(_float(ctl.statistics, "problem", "lp", "rules"))
+    _finish(out, ctl, status, found)
     if keep_control:
         out.control = ctl
     return out
@@ -256,12 +261,7 @@ def solve_flow(
         if acted is False:
             break
     watchdog.stop()
-    out.status = status
-    if status == "found" and found:
-        out.symbols = found[-1]
-    out.clingo_total_s = _float(ctl.statistics, "summary", "times", "total")
-    out.atoms = int(_float(ctl.statistics, "problem", "lp", "atoms"))
-    out.rules = int(_float(ctl.statistics, "problem", "lp", "rules"))
+    _finish(out, ctl, status, found)
     out.control = ctl
     return out
 
