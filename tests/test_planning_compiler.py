@@ -8,6 +8,7 @@ import pytest
 from core import ltl
 from core.ltl import And, Atom, Implies, Next, Not, Or, Until, Var
 from core.planning import compile_templates
+from core.planning.compiler import CompiledProgram, focused_program
 
 A = Var("Agent")
 
@@ -25,12 +26,12 @@ CASES = [
     (
         "if: fires when the condition holds",
         Implies(Atom("close_to", ("ring", "first_arm")), Atom("reach", ("first_arm", "ring"))),
-        ["ntpl(1).", "tpl(0,4,reach,first_arm,ring).", "want(0,t) :- cond(close_to(ring,first_arm),t)."],
+        ["gpos(0,close_to(ring,first_arm)).", "ntpl(1).", "tpl(0,4,reach,first_arm,ring)."],
     ),
     (
         "otherwise: the negated condition",
         Implies(Not(Atom("close_to", ("ring", "first_arm"))), Atom("reach", ("second_arm", "ring"))),
-        ["ntpl(1).", "tpl(0,4,reach,second_arm,ring).", "want(0,t) :- not cond(close_to(ring,first_arm),t)."],
+        ["gneg(0,close_to(ring,first_arm)).", "ntpl(1).", "tpl(0,4,reach,second_arm,ring)."],
     ),
     (
         "condition naming the lifted agent",
@@ -49,12 +50,24 @@ CASES = [
             Or((Atom("reached", ("max_height",)), Atom("visible", ("roi",)))),
         ),
         [
-            "c_0_1(t) :- cond(reached(max_height),t).",
-            "c_0_1(t) :- cond(visible(roi),t).",
             "ntpl(1).",
             "tpl(0,4,lift,any,tissue).",
             "until(0).",
-            "want(0,t) :- not c_0_1(t).",
+            "ustop(0,reached(max_height)).",
+            "ustop(0,visible(roi)).",
+        ],
+    ),
+    (
+        "a condition with an until: rules of its own",
+        Implies(
+            Atom("held", ("tissue",)),
+            Until(Atom("lift", (A, "tissue")), Atom("reached", ("max_height",))),
+        ),
+        [
+            "ntpl(1).",
+            "tpl(0,4,lift,any,tissue).",
+            "until(0).",
+            "want(0,t) :- cond(held(tissue),t), not cond(reached(max_height),t).",
         ],
     ),
     (
@@ -85,6 +98,51 @@ def test_template_compiles_to_rules(label: str, template: ltl.Formula, rules: li
     else:
         assert out.problems == ()
     assert sorted(out.rules) == sorted(rules)
+
+
+def test_flow_tables_are_facts_from_the_compiler() -> None:
+    pairs = [
+        (2, Atom("select", ("third_arm", "point"))),
+        (3, Until(Atom("lift", (A, "tissue")), Atom("reached", ("max_height",)))),
+    ]
+    out = compile_templates(pairs, "tissue")
+    assert sorted(out.tables) == sorted(
+        [
+            "cand(0,select,third_arm,point).",
+            "tact(0,select,point).",
+            "tk(0).",
+            "tsent(0,2).",
+            "after(0,1).",
+            # a lifted agent: any of the robot's arms; an until template stays where it is
+            "cand(1,lift,first_arm,tissue).",
+            "cand(1,lift,second_arm,tissue).",
+            "cand(1,lift,third_arm,tissue).",
+            "tact(1,lift,tissue).",
+            "tk(1).",
+            "tsent(1,3).",
+            "after(1,1).",
+        ]
+    )
+    assert out.features == {"plain", "ustop", "noloop"}
+
+
+def test_focused_program_keeps_only_the_flow_rules_the_text_uses() -> None:
+    def code(c: CompiledProgram) -> str:
+        return "\n".join(line.split("%", 1)[0] for line in focused_program("peg", c).splitlines())
+
+    plain = compile_templates([(0, Atom("identify", ("third_arm", "ring")))], "peg")
+    text = code(plain)
+    assert "loop_cond" not in text and "gneg" not in text and "ok(K" not in text
+    assert "ended(t)   :- pos(M,t), ntpl(M)." in text
+    looped = compile_templates(
+        [
+            (0, Implies(Not(Atom("held", ("ring",))), Atom("identify", ("third_arm", "ring")))),
+            (1, Atom("repeat", ("procedure",))),
+        ],
+        "peg",
+    )
+    text = code(looped)
+    assert "not loop_cond(t)" in text and "not cond(C,t)" in text and "plain(K)" not in text
 
 
 def test_conjunctive_condition_is_one_body() -> None:

@@ -23,11 +23,13 @@ from pathlib import Path
 import clingo
 
 from core import ltl
+from core.planning.scenario import CAMERA_ARM, GRIPPER_ARMS
 from core.types import DocumentResult
 
 HERE = Path(__file__).parent
 TASKS = ("peg", "tissue")
 KNOWN_ARMS = ("first_arm", "second_arm", "third_arm")
+AGENTS = (*GRIPPER_ARMS, CAMERA_ARM)  # who may do an action whose agent the text leaves open
 LOOP_ACTIONS = frozenset({"repeat"})
 AGENT_VAR = "A"
 
@@ -72,7 +74,9 @@ class CompiledProgram:
     loop: Loop | None
     rules: tuple[str, ...]  # the generated ASP, one rule or fact per entry, in flow order
     problems: tuple[Problem, ...] = ()
-    asp: str = ""  # rules with #program parts and sentence comments
+    asp: str = ""  # rules and tables with #program parts and sentence comments
+    tables: tuple[str, ...] = ()  # time-independent facts derived from the templates (see flow.lp)
+    features: frozenset[str] = frozenset()  # what of flow.lp the text uses (its `%only` marks)
     meta: dict[str, str] = field(default_factory=dict, compare=False)
 
     @property
@@ -251,35 +255,46 @@ class _Builder:
             self.problem(s, f"the planner does not know what `{ltl.unicode(atom)}` means", ltl.unicode(atom))
 
     # -- rules
-    def rules(self) -> tuple[list[str], list[str], list[str]]:
-        """(facts for base, rules for step(t), their comments by position)"""
+    def rules(self) -> tuple[list[str], list[str], list[str], set[str]]:
+        """(facts for base, rules for decide(t), tables for base, the flow features used)"""
         base: list[str] = []
         step: list[str] = []
+        tables: list[str] = []
+        features: set[str] = set()
         for ft in self.flow:
             ag = ft.agent if ft.agent is not None else "any"
             sent = ft.sentence if ft.sentence is not None else "none"
-            base.append(f"tpl({ft.index},{sent},{ft.action},{ag},{ft.word}).")
+            k = ft.index
+            base.append(f"tpl({k},{sent},{ft.action},{ag},{ft.word}).")
             if ft.until is not None:
-                base.append(f"until({ft.index}).")
+                base.append(f"until({k}).")
             cond = ft.guard
             if ft.until is not None:
                 cond = _conj(cond, ltl.Not(ft.until))
-            k = ft.index
+            lifted = cond is not None and _has_var(cond) and ft.agent is None
+            tables.extend(self._tables(ft, lifted))
             if cond is None:
                 base.append(f"plain({k}).")
+                features.add("plain")
                 continue
-            lifted = _has_var(cond) and ft.agent is None
+            table = None if lifted else self._guard_facts(ft)
+            if table is not None:
+                base.extend(table)
+                features.update(f.split("(", 1)[0] for f in table)
+                continue
             aux = _Aux(k, ft.agent, lifted)
             body = aux.body(cond)
             step.extend(aux.rules)
             if lifted:
                 base.append(f"agent_guard({k}).")
+                features.add("agent_guard")
                 step.append(f"ok({k},{AGENT_VAR},t) :- poss({ft.action},{AGENT_VAR},{ft.word},t), {', '.join(body)}.")
             else:
                 step.append(f"want({k},t) :- {', '.join(body)}.")
         base.append(f"ntpl({len(self.flow)}).")
         if self.loop is not None:
             base.append("loop.")
+            features.add("loop")
             if self.loop.condition is None:
                 step.append("loop_cond(t) :- goal(t).")
             else:
@@ -287,7 +302,49 @@ class _Builder:
                 body = aux.body(self.loop.condition)
                 step.extend(aux.rules)
                 step.append(f"loop_cond(t) :- {', '.join(body)}.")
-        return base, step, []
+        else:
+            features.add("noloop")
+        return base, step, tables, features
+
+    def _tables(self, ft: FlowTemplate, lifted: bool) -> list[str]:
+        """The flow's time-independent facts for template ``ft`` (what flow.lp would otherwise
+        derive in every plan): who may act (``lifted``: the compiler's ok/3 rules say), what it
+        does, where the flow goes next."""
+        k = ft.index
+        agents = AGENTS if ft.agent is None else (ft.agent,)
+        out = [] if lifted else [f"cand({k},{ft.action},{a},{ft.word})." for a in agents]
+        out.append(f"tact({k},{ft.action},{ft.word}).")
+        out.append(f"tk({k}).")
+        if ft.sentence is not None:
+            out.append(f"tsent({k},{ft.sentence}).")
+        out.append(f"after({k},{k if ft.until is not None else k + 1}).")
+        return out
+
+    def _guard_facts(self, ft: FlowTemplate) -> list[str] | None:
+        """The common conditions as facts read by flow.lp's generic rules, or None when the
+        condition needs rules of its own: a single atom (``gpos``) or its negation (``gneg``)
+        as the only condition, or an until condition that is one atom or a disjunction of
+        atoms (``ustop``, one fact an atom)."""
+        k = ft.index
+        if ft.until is None:
+            match ft.guard:
+                case ltl.Atom() as a:
+                    return [f"gpos({k},{_cond_term(a, ft.agent)})."]
+                case ltl.Not(ltl.Atom() as a):
+                    return [f"gneg({k},{_cond_term(a, ft.agent)})."]
+            return None
+        if ft.guard is not None:
+            return None
+        atoms = ft.until.operands if isinstance(ft.until, ltl.Or) else (ft.until,)
+        if not all(isinstance(a, ltl.Atom) for a in atoms):
+            return None
+        return [f"ustop({k},{_cond_term(a, ft.agent)})." for a in atoms if isinstance(a, ltl.Atom)]
+
+
+def _cond_term(a: ltl.Atom, agent: str | None) -> str:
+    """A condition atom as the term that ``cond(Term, t)`` of the domain knowledge matches."""
+    args = ",".join(_term(t, agent) for t in a.args)
+    return f"{constant(a.name)}({args})" if a.args else constant(a.name)
 
 
 class _Aux:
@@ -318,8 +375,7 @@ class _Aux:
         return [f"agent({AGENT_VAR})"] if self.lifted else []
 
     def _atom(self, a: ltl.Atom) -> str:
-        args = ",".join(_term(t, self.agent) for t in a.args)
-        term = f"{constant(a.name)}({args})" if a.args else constant(a.name)
+        term = _cond_term(a, self.agent)
         pred = "cond"
         if self.loop_vocab is not None and _signature(a, self.arms) in self.loop_vocab.defines_all:
             pred = "cond_all"
@@ -367,6 +423,18 @@ class _Aux:
         return body if not safe or safe[0] in body else [*safe, *body]
 
 
+# the base facts of one template, written under its sentence comment in ``CompiledProgram.asp``
+_OWN = (
+    ("tpl", ","),
+    ("until", ")."),
+    ("plain", ")."),
+    ("agent_guard", ")."),
+    ("gpos", ","),
+    ("gneg", ","),
+    ("ustop", ","),
+)
+
+
 def compile_templates(
     source: DocumentResult | Iterable[tuple[int | None, ltl.Formula]],
     task: str,
@@ -388,17 +456,28 @@ def compile_templates(
         b.add(s, f)
     if not b.flow and not b.problems:
         b.problem(None, "the text gives the planner no action to do (no procedural sentence with a template)")
-    base, step, _ = b.rules()
+    base, step, tables, features = b.rules()
     comments = {ft.index: f"% s{ft.sentence}: {ltl.spot(ft.source)}" for ft in b.flow}
     lines = ["#program base."]
     for ft in b.flow:
         lines.append(comments[ft.index])
-        own = (f"tpl({ft.index},", f"until({ft.index}).", f"plain({ft.index}).", f"agent_guard({ft.index}).")
+        own = tuple(f"{name}({ft.index}{end}" for name, end in _OWN)
         lines.extend(r for r in base if r.startswith(own))
-    lines.extend(r for r in base if not r.startswith(("tpl(", "until(", "plain(", "agent_guard(")))
+    lines.extend(r for r in base if not r.startswith(tuple(f"{name}(" for name, _ in _OWN)))
+    lines.append("% tables of the flow, derived from the templates")
+    lines.extend(tables)
     lines.append("#program decide(t).")
     lines.extend(step)
-    return CompiledProgram(task, tuple(b.flow), b.loop, tuple(base + step), tuple(b.problems), "\n".join(lines) + "\n")
+    return CompiledProgram(
+        task,
+        tuple(b.flow),
+        b.loop,
+        tuple(base + step),
+        tuple(b.problems),
+        "\n".join(lines) + "\n",
+        tuple(tables),
+        frozenset(features),
+    )
 
 
 @cache
@@ -413,6 +492,7 @@ _STATEMENT_END = re.compile(r"\.[ \t]*(?:%.*)?$")
 _HEAD_COND = re.compile(r"^(cond|cond_all)\((\w+)(?:\(([^()]*)\))?,t\)")
 _HEAD_POSS = re.compile(r"^poss\((\w+),\w+,(\w+),t\)")
 _BODY_DO = re.compile(r":-\s*do\((\w+),\w+,(\w+),t\)")
+_MARK = re.compile(r"%(only|always)\b[ \t]*(\w*)")
 _VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all)\([^.%]*\)\.\s*)+$")
 
 
@@ -448,7 +528,9 @@ def focused_program(task: str, compiled: CompiledProgram) -> str:
     """Flow + domain knowledge restricted to what the text uses: the meaning of the condition
     atoms and the actions its templates mention (the rest of the domain is never needed). The
     vocabulary facts (knows/defines) are for the compiler only and are left out too: every
-    statement of the program costs a little in each of the many ground calls of a plan."""
+    statement of the program costs a little in each of the many ground calls of a plan.
+    A statement marked ``%only F`` is kept only when the text uses flow feature F
+    (``CompiledProgram.features``); one marked ``%always`` is kept whatever the text says."""
     conds: set[str] = set()
     acts = {(ft.action, ft.word) for ft in compiled.flow}
     for f in [*(ft.guard for ft in compiled.flow), *(ft.until for ft in compiled.flow)]:
@@ -461,6 +543,12 @@ def focused_program(task: str, compiled: CompiledProgram) -> str:
     for st in _statements(program_text(task, "templates")):
         code = "\n".join(line.split("%", 1)[0] for line in st.splitlines()).strip()
         if _VOCABULARY.match(code):
+            continue
+        marks = _MARK.findall(st)
+        if any(f not in compiled.features for mark, f in marks if mark == "only"):
+            continue
+        if any(mark == "always" for mark, _ in marks):
+            kept.append(st)
             continue
         m = _HEAD_COND.match(code)
         if m and _sig(m.group(2), m.group(3)) not in conds:

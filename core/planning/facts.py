@@ -85,8 +85,10 @@ def peg_facts(scn: PegScenario) -> str:
 
 def tissue_facts(scn: TissueScenario) -> str:
     out = _common() + [f"maxh({MAX_HEIGHT})."]
-    for rank, c in enumerate(tm.select_order(scn), start=1):
+    order = tm.select_order(scn)
+    for rank, c in enumerate(order, start=1):
         out.append(f"rank({point_arg(c)},{rank}).")
+    out.append(f"maxrank({len(order)}).")
     for c in scn.cells():
         p = point_arg(c)
         out.append(f"point({p}).")

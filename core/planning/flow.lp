@@ -6,8 +6,10 @@
 %   agent_guard(K)                          the condition names the (lifted) agent
 %   plain(K)                                no condition: the template always asks for its action
 %   ntpl(M)   loop                          M templates; `loop` when the text repeats the procedure
-% and into rules for want(K,t) (the text asks for template K's action in state t: its condition
-% holds), ok(K,A,t) for conditions that name the agent, and loop_cond(t).
+%   gpos(K,C) / gneg(K,C)                   the condition is the single atom C / its negation
+%   ustop(K,C)                              C is one of the atoms that end "... until C1 or C2"
+% and, for any other condition, into rules for want(K,t) (the text asks for template K's action
+% in state t: its condition holds), ok(K,A,t) for conditions that name the agent, and loop_cond(t).
 %
 % A flow position pos(K,t) walks through the templates in text order. After the action of step t
 % it moves to the next template (a next, ○) or stays (until, U). A template whose condition
@@ -23,22 +25,20 @@
 % depends negatively on an atom of its own recursive component (state(t) reads state t-1 only
 % positively; whatever needs state t-1 negatively is in step(t)), and want/ok depend on the
 % state, never on the flow position, so each call is stratified: the grounder computes the plan
-% as facts and the solver only confirms it (solver.solve_flow). Grounding costs per non-ground
-% rule and call, so what does not change with time is in base tables (cand/3, after/2, ...).
+% as facts and the solver only confirms it (solver.solve_flow). Grounding costs about 25 us per
+% non-ground rule and call (a fact costs ~1 us), so what does not change with time is written
+% as facts by the compiler, and a statement marked `%only F` is kept only when the compiled text
+% uses feature F (compiler.focused_program): a text without a loop never grounds the loop rules.
 
 #program base.
-agent(A) :- arm(A).
-agent(A) :- camera(A).
-agent_rank(first_arm,1). agent_rank(second_arm,2). agent_rank(third_arm,3).
-% time-independent tables, so that each step grounds few rules (the cost is per rule and step)
-outranks(B,A) :- agent_rank(A,I), agent_rank(B,J), J < I.
-cand(K,N,A,O) :- tpl(K,_,N,any,O), agent(A), not agent_guard(K).
-cand(K,N,A,O) :- tpl(K,_,N,A,O), A != any, not agent_guard(K).
-tact(K,N,O) :- tpl(K,_,N,_,O).
-after(K,K+1) :- tpl(K,_,_,_,_), not until(K).   % where the flow goes after template K acted
-after(K,K) :- until(K).
-tk(K) :- tpl(K,_,_,_,_).
-tsent(K,S) :- tpl(K,S,_,_,_), S != none.
+agent(A) :- arm(A).      %only agent_guard
+agent(A) :- camera(A).   %only agent_guard
+% who wins a tie between arms that can both do a lifted action (the lower rank)
+outranks(first_arm,second_arm). outranks(first_arm,third_arm). outranks(second_arm,third_arm).
+% The time-independent tables of the flow come from the compiler as facts (compiler.py, tables):
+%   cand(K,N,A,O)  agent A may do template K's action N on O (every agent when the text leaves
+%                  it open); after(K,J) where the flow goes once K acted (K+1, or K for until);
+%   tact(K,N,O), tk(K), tsent(K,S). Facts cost far less to ground than rules deriving them.
 
 #program start.
 % -- where the flow starts (grounded once, before decide(0)): at the first template, or, in a
@@ -68,16 +68,24 @@ lastag(A,t) :- lastag(A,t-1), not acted(t).
 % -- where the flow is after step t
 pos(J,t)   :- fire(K,_,t), after(K,J).
 pos(K+1,t) :- pos(K,t), tk(K), not want(K,t).
-pos(0,t)   :- pos(M,t), ntpl(M), loop, not loop_cond(t).
+pos(0,t)   :- pos(M,t), ntpl(M), loop, not loop_cond(t).   %only loop
 at(K,t)    :- pos(K,t), want(K,t).
-ended(t)   :- pos(M,t), ntpl(M), loop_cond(t).
-ended(t)   :- pos(M,t), ntpl(M), not loop.
+ended(t)   :- pos(M,t), ntpl(M), loop_cond(t).             %only loop
+ended(t)   :- pos(M,t), ntpl(M).                           %only noloop
+
+% -- when the text asks for template K's action: always (plain), when a single condition atom
+%    holds (gpos) or does not (gneg), while none of its until atoms holds (ustop), or by the
+%    compiler's own rules for other conditions (want/2, ok/3)
+want(K,t) :- plain(K).                                     %only plain
+want(K,t) :- gpos(K,C), cond(C,t).                         %only gpos
+want(K,t) :- gneg(K,C), not cond(C,t).                     %only gneg
+stop(K,t) :- ustop(K,C), cond(C,t).                        %only ustop
+want(K,t) :- ustop(K,_), not stop(K,t).                    %only ustop
+want(K,t) :- ok(K,_,t), agent_guard(K).                    %only agent_guard
 
 % -- who can do a template's action in state t (ok/3 for conditions that name the agent comes
 %    from the compiler and never depends on the flow position)
-want(K,t) :- ok(K,_,t), agent_guard(K).
-want(K,t) :- plain(K).
-can(K,A,t) :- at(K,t), ok(K,A,t).
+can(K,A,t) :- at(K,t), ok(K,A,t).                          %only agent_guard
 can(K,A,t) :- at(K,t), cand(K,N,A,O), poss(N,A,O,t).
 % (a template at which the flow stands with no agent that can act, at(K,t) without can(K,_,t),
 %  blocks the flow: planner.explain reads that from the atoms)

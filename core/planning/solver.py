@@ -201,7 +201,8 @@ def solve_flow(
     the last group at t = 0); every call must be
     stratified on its own. After step t's parts are
     grounded, ``done(t)`` and ``acted(t)`` are looked up: ``done(t)`` a fact means the plan is
-    complete (``check(t)`` is grounded, and one solve confirms the plan and yields the model); ``acted(t)`` absent (t > 0) means
+    complete (one solve confirms the plan and yields the model; ``check(t)`` is grounded first only
+    when ``done(t)`` is undecided); ``acted(t)`` absent (t > 0) means
     the flow stopped (nothing can happen any more), so there is no plan. Should the grounder leave
     either undecided (a program that is not stratified), the step falls back to a solve call with
     ``query(t)``, as in :func:`solve_incremental`. The control is kept for explanations."""
@@ -216,12 +217,15 @@ def solve_flow(
     watchdog.start()
     status: Status = "unsatisfiable"
 
-    def solve_at(t: int) -> str:
-        # the goal check of horizon t is grounded only when it is asked (usually once, at the end)
-        t0 = time.perf_counter()
-        ctl.ground([("check", [clingo.Number(t)])])
-        out.ground_s += time.perf_counter() - t0
-        ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+    def solve_at(t: int, settled: bool) -> str:
+        # the goal check of horizon t is grounded only when it is asked, and not at all when the
+        # grounder already settled done(t) as a fact (the constraint could not fail): the one
+        # solve then just confirms the program and yields the plan
+        if not settled:
+            t0 = time.perf_counter()
+            ctl.ground([("check", [clingo.Number(t)])])
+            out.ground_s += time.perf_counter() - t0
+            ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
         result = ctl.solve(on_model=on_model)  # type: ignore[arg-type]
         out.solve_s += _float(ctl.statistics, "summary", "times", "solve")
         out.solve_calls += 1
@@ -229,7 +233,8 @@ def solve_flow(
             return "timeout"
         if result.satisfiable:
             return "sat"
-        ctl.release_external(clingo.Function("query", [clingo.Number(t)]))
+        if not settled:
+            ctl.release_external(clingo.Function("query", [clingo.Number(t)]))
         return "unsat"
 
     for t in range(max_horizon + 1):
@@ -251,7 +256,7 @@ def solve_flow(
             break  # the flow stopped before the goal
         if done is False and acted is True:
             continue
-        r = solve_at(t)
+        r = solve_at(t, done is True)
         if r == "sat":
             status = "found"
             break

@@ -13,7 +13,8 @@
 
 #program base.
 holds(F,0) :- init(F).
-maxrank(M) :- M = #max{ K : rank(_,K) }.
+holds(height(0),0) :- not init(height(_)).   % the flap lies flat unless the scenario says otherwise
+% maxrank/1 (the last rank) comes with the scenario facts
 
 knows(select,point). knows(reach,point). knows(grasp,tissue). knows(grasp,point). knows(lift,tissue).
 knows(move,tissue). knows(release,tissue). knows(identify,point). knows(locate,roi).
@@ -23,78 +24,72 @@ defines_all(visible(roi)).
 
 #program decide(t).
 % -- the camera's choice: the first untried point in rank order
-untried(P,t) :- rank(P,_), not holds(tried(P),t).
-lower(K+1,t) :- untried(P,t), rank(P,K).
+lower(K+1,t) :- rank(P,K), not holds(tried(P),t).
 lower(K+1,t) :- lower(K,t), maxrank(M), K < M.
-best(P,t) :- untried(P,t), rank(P,K), not lower(K,t).
+best(P,t) :- rank(P,K), not holds(tried(P),t), not lower(K,t).
 
-% -- what the words denote in state t
-denotes(point,P,t) :- holds(sel(P),t).
+% -- the state in words: "the point" is the selected one, sel(P); the lift level is height(H)
 grasped(t) :- holds(grasp(_,_),t).
 busy(A,t) :- holds(grasp(A,_),t).
-level(H,t) :- holds(height(H),t).
-level(0,t) :- not holds(height(_),t).
-force_reached(t) :- holds(grasp(_,P),t), level(H,t), force(P,F), H >= F.
-visible(t) :- holds(grasp(_,P),t), level(H,t), vis(P,V,0), H >= V.
-visible(t) :- holds(grasp(_,P),t), level(H,t), holds(moved,t), vis(P,V,1), H >= V.
-visible(t) :- init_visible, t = 0.
-goal(t) :- visible(t).
+force_reached(t) :- holds(grasp(_,P),t), holds(height(H),t), force(P,F), H >= F.
+% the ROI is visible (the goal): a condition atom whatever the text says
+cond(visible(roi),t) :- holds(grasp(_,P),t), holds(height(H),t), vis(P,V,0), H >= V.   %always
+cond(visible(roi),t) :- holds(grasp(_,P),t), holds(height(H),t), holds(moved,t), vis(P,V,1), H >= V.   %always
+goal(t) :- cond(visible(roi),t).
 
 % -- condition atoms
-cond(close_to(point,A),t)  :- denotes(point,P,t), preach(P,A).
-cond(visible(roi),t)       :- visible(t).
-cond(reached(max_height),t) :- grasped(t), level(H,t), maxh(H).
+cond(close_to(point,A),t)  :- holds(sel(P),t), preach(P,A).
+cond(reached(max_height),t) :- grasped(t), holds(height(H),t), maxh(H).
 cond(reached(max_force),t) :- force_reached(t).
 cond(held(tissue),t)       :- grasped(t).
 cond(held(tissue,A),t)     :- busy(A,t).
-cond(reached(point),t)     :- denotes(point,P,t), holds(at(_,P),t).
-cond_all(visible(roi),t)   :- visible(t).
+cond(reached(point),t)     :- holds(sel(P),t), holds(at(_,P),t).
+cond_all(visible(roi),t)   :- cond(visible(roi),t).
 
 % -- what an action named in the text needs, in state t
 poss(select,C,point,t)   :- camera(C), best(_,t).
 poss(identify,C,point,t) :- camera(C), best(_,t).
 poss(locate,C,roi,t)     :- camera(C).
-poss(reach,A,point,t)    :- arm(A), denotes(point,P,t), preach(P,A), not busy(A,t).
-poss(grasp,A,tissue,t)   :- arm(A), denotes(point,P,t), holds(at(A,P),t), not grasped(t).
-poss(grasp,A,point,t)    :- arm(A), denotes(point,P,t), holds(at(A,P),t), not grasped(t).
-poss(lift,A,tissue,t)    :- busy(A,t), level(H,t), maxh(M), H < M, not force_reached(t).
-poss(move,A,tissue,t)    :- busy(A,t), level(H,t), H > 0, not holds(moved,t).
+poss(reach,A,point,t)    :- arm(A), holds(sel(P),t), preach(P,A), not busy(A,t).
+poss(grasp,A,tissue,t)   :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
+poss(grasp,A,point,t)    :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
+poss(lift,A,tissue,t)    :- busy(A,t), holds(height(H),t), maxh(M), H < M, not force_reached(t).
+poss(move,A,tissue,t)    :- busy(A,t), holds(height(H),t), H > 0, not holds(moved,t).
 poss(release,A,tissue,t) :- busy(A,t).
 
 #program start.
+cond(visible(roi),0) :- init_visible.   %always
 % -- actions of the text already done in a sensed state (the flow resumes after them)
 achieved(grasp,tissue) :- holds(grasp(_,_),0).
 achieved(lift,tissue)  :- holds(grasp(_,_),0), holds(height(H),0), H > 0.
 achieved(move,tissue)  :- holds(grasp(_,_),0), holds(moved,0).
 
 #program step(t).
-% -- the concrete action of step t
+% -- the concrete action of step t (simple/4: the actions that need nothing of the state)
 occ(select(C,P),t)  :- do(select,C,point,t), best(P,t-1).
 occ(select(C,P),t)  :- do(identify,C,point,t), best(P,t-1).
-occ(locate(C,roi),t) :- do(locate,C,roi,t).
-occ(reach(A,P),t)   :- do(reach,A,point,t), denotes(point,P,t-1).
+occ(reach(A,P),t)   :- do(reach,A,point,t), holds(sel(P),t-1).
 occ(grasp(A,P),t)   :- do(grasp,A,_,t), holds(at(A,P),t-1).
-occ(lift(A,tissue),t) :- do(lift,A,tissue,t).
-occ(move(A,tissue),t) :- do(move,A,tissue,t).
-occ(release(A,tissue),t) :- do(release,A,tissue,t).
+occ(X,t) :- do(N,A,O,t), simple(N,A,O,X).   %always
 
 % -- what the action of step t ends: a time-independent table (base) read by one generic rule
 %    (grounding cost is per rule and step, so the table is grounded once)
 ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
-% lifting raises the flap one level above state t-1 (read here, so that state(t) never reads the
-% levels of state t-1 and grounds in one call with decide(t))
-raised(H+1,t) :- occ(lift(_,_),t), level(H,t-1).
 
 #program state(t).
-% -- effects and inertia
+% -- effects and inertia (every rule reads state t-1 positively only: see flow.lp)
 holds(F,t) :- occ(X,t), adds(X,F).
-holds(height(H),t) :- raised(H,t).
+holds(height(H+1),t) :- occ(lift(_,_),t), holds(height(H),t-1).
 holds(tried(P),t)   :- occ(release(A,_),t), holds(grasp(A,P),t-1).
 holds(F,t) :- holds(F,t-1), not ab(F,t).
 
 #program base.
 % -- the effects of each ground action: adds(X,F) makes F true; wipes(X,K) ends every fluent of
 %    kind K (kind/2) that held before (the add wins when the action re-asserts it)
+simple(locate,C,roi,locate(C,roi)) :- camera(C).
+simple(lift,A,tissue,lift(A,tissue)) :- arm(A).
+simple(move,A,tissue,move(A,tissue)) :- arm(A).
+simple(release,A,tissue,release(A,tissue)) :- arm(A).
 level_value(0..H) :- maxh(H).
 kind(sel(P),sel) :- point(P).
 kind(at(A,P),at(A)) :- arm(A), point(P).
@@ -111,4 +106,5 @@ adds(move(A,tissue),moved) :- arm(A).
 wipes(lift(A,tissue),height) :- arm(A).
 wipes(release(A,tissue),grasp(A)) :- arm(A).
 wipes(release(A,tissue),height) :- arm(A).
+adds(release(A,tissue),height(0)) :- arm(A).
 wipes(release(A,tissue),moved) :- arm(A).
