@@ -45,6 +45,9 @@ class Hyper:
     warmup: float = 0.1
     dropout: float = 0.1
     balanced: bool = True  # weight the loss by inverse class frequency (macro-F1 counts both classes alike)
+    balance_power: float = 1.0  # class weight (n / 2 n_c) ** power: 1 balanced, 0.5 softer, 0 plain
+    grouped: bool = False  # batches of similar token length (pads less: faster, same maths per batch)
+    group_batches: int = 8  # a seeded chunk of this many batches is sorted by length, then cut
     seed: int = 0  # member k is initialised and trained with seed + k
     members: int = 2  # the seed ensemble (averaged probabilities)
     threads: int = 1  # one thread: bit-reproducible, and robust on a shared machine

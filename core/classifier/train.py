@@ -139,6 +139,28 @@ def train(
     return clf
 
 
+def batches(n: int, lengths: Sequence[int], hyper: Hyper, gen: Any) -> list[list[int]]:
+    """One epoch's batches (indices) from the seeded generator ``gen``.
+
+    Plain: a random permutation cut into batches. Grouped: the permutation is cut into chunks of
+    ``group_batches`` batches, each chunk is sorted by token length and cut into batches, and the
+    batches are shuffled, so a batch holds sentences of similar length and pads little.
+    """
+    import torch
+
+    perm = torch.randperm(n, generator=gen).tolist()
+    size = hyper.batch_size
+    if not hyper.grouped:
+        return [perm[b : b + size] for b in range(0, n, size)]
+    out: list[list[int]] = []
+    chunk = size * hyper.group_batches
+    for c in range(0, n, chunk):
+        part = sorted(perm[c : c + chunk], key=lambda i: lengths[i])
+        out.extend(part[b : b + size] for b in range(0, len(part), size))
+    order = torch.randperm(len(out), generator=gen).tolist()
+    return [out[i] for i in order]
+
+
 def _train_member(
     clf: Classifier,
     k: int,
@@ -175,15 +197,14 @@ def _train_member(
     class_weight = None
     if hyper.balanced:
         counts = torch.bincount(labels, minlength=2).clamp(min=1).to(torch.float32)
-        class_weight = len(labels) / (2 * counts)
+        class_weight = (len(labels) / (2 * counts)) ** hyper.balance_power
+    lengths = [len(ids) for ids in clf.tokenizer(texts, truncation=True, max_length=hyper.max_tokens)["input_ids"]]
     epochs = hyper.epochs if stop_after_epochs is None else min(hyper.epochs, stop_after_epochs)
     for epoch in range(1, epochs + 1):
         t0 = time.monotonic()
         clf.model.train()
-        perm = torch.randperm(len(texts), generator=gen).tolist()
         total_loss = 0.0
-        for b in range(0, len(perm), hyper.batch_size):
-            idx = perm[b : b + hyper.batch_size]
+        for idx in batches(len(texts), lengths, hyper, gen):
             logits = clf.logits([texts[i] for i in idx], member=k, train=True)
             loss = torch.nn.functional.cross_entropy(logits, labels[idx], weight=class_weight)
             opt.zero_grad()
