@@ -59,6 +59,9 @@ def test_bench_planning_runs_and_writes_outputs(tmp_path: Path, capsys: pytest.C
     out = json.loads(capsys.readouterr().out)
     assert code == 0
     assert out["scenarios"] == 3 and out["programs"]["expert"]["validated"] == 3
+    # the end-to-end figure is taken on the suite's largest scenarios
+    e2e = out["text_to_plan"]
+    assert e2e["scenarios"] >= 1 and e2e["size"] >= 1 and 0 < e2e["median_s"] <= e2e["max_s"]
     assert {p.name for p in tmp_path.iterdir()} >= {"runs.csv", "summary.json", "time.png", "ratio.png"}
 
 

@@ -205,6 +205,7 @@ def run(args: argparse.Namespace) -> int:
                 )
                 progress.advance(bar)
     summary = summarise(rows, args.task, len(scns))
+    summary["text_to_plan"] = _text_to_plan(loaded.text, args.task, scns, args.repeat, args.timeout)
     summary["analysis_s"] = round(analysis_s, 3)
     summary["repeat"] = args.repeat
     summary["text"] = text_path
@@ -216,6 +217,35 @@ def run(args: argparse.Namespace) -> int:
         _print_summary(summary, out_dir)
     ok = all(summary["programs"][p]["validated"] == len(scns) for p in PROGRAMS)
     return 0 if ok else 1
+
+
+def _text_to_plan(text: str, task: str, scns: list[Any], repeat: int, timeout: float) -> dict[str, Any]:
+    """What ``automate plan`` costs once the models are loaded, on the largest scenarios of the
+    suite (peg: most rings; tissue: largest N): a fresh analysis of the text (new Analyzer, so no
+    cached sentences; spaCy already loaded), compiling and planning. Median of ``repeat`` runs a
+    scenario; the summary gives the median and the worst of those medians."""
+    from core.pipeline import Analyzer
+    from core.planning import compile_templates, plan
+    from core.planning.scenario import PegScenario
+
+    def size(scn: Any) -> int:
+        return len(scn.rings) if isinstance(scn, PegScenario) else int(scn.n)
+
+    top = max(size(s) for s in scns)
+    per: list[float] = []
+    for scn in (s for s in scns if size(s) == top):
+        runs = []
+        for _ in range(repeat):
+            t = time.perf_counter()
+            plan(compile_templates(Analyzer().analyze(text), task), task, scn, timeout=timeout)
+            runs.append(time.perf_counter() - t)
+        per.append(_median(runs))
+    return {
+        "size": top,
+        "scenarios": len(per),
+        "median_s": round(_median(per), 4),
+        "max_s": round(max(per), 4),
+    }
 
 
 def summarise(rows: list[Row], task: str, n: int) -> dict[str, Any]:
@@ -411,4 +441,11 @@ def _print_summary(s: dict[str, Any], out: Path) -> None:
     con.print(f"{key}: {s[key]}")
     if "ratio_by_rings" in s:
         con.print(f"ratio_by_rings: {s['ratio_by_rings']}")
+    e2e = s.get("text_to_plan")
+    if e2e:
+        what = "rings" if s["task"] == "peg" else "N"
+        con.print(
+            f"text to plan (analysis + compile + plan, warm models), {e2e['scenarios']} scenarios with "
+            f"{what} = {e2e['size']}: median {e2e['median_s']} s, worst {e2e['max_s']} s"
+        )
     con.print(f"wrote {out}/runs.csv, summary.json, time.png, ratio.png")
