@@ -7,6 +7,9 @@ is the instrument named in a manner/instrument phrase ("via the camera", "with t
 action. An alias that fits several arms ("the gripper" when two arms carry grippers, "the arm",
 "the other arm") leaves the agent unresolved (None, rendered as the variable ``Agent``); an arm
 the setup does not declare ("the fourth arm") is unresolved too and flagged ``unknown``.
+Coordinated arms ("the first and second arms", "the first arm and the second arm") are a
+collective agent: each of them does the action (the template is the conjunction of one atom an
+arm), and the action's ``agent`` stays None with the arms in ``extra["agents"]``.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ class AgentResolution:
     ambiguous: bool = False
     unknown: bool = False
     candidates: tuple[str, ...] = ()
+    collective: bool = False  # "the first and second arms": every candidate acts, each one named
 
 
 def _carries(instruments: tuple[str, ...], name: str, profile: DomainProfile) -> bool:
@@ -37,14 +41,20 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
     if ref.conjuncts:
         parts = [resolve_ref(r, setup, profile) for r in (replace(ref, conjuncts=()), *ref.conjuncts) if r.agentive]
         ids = tuple(dict.fromkeys(p.agent for p in parts if p.agent))
-        if len(ids) == 1 and all(p.agent for p in parts):
+        named = all(p.agent for p in parts)
+        if len(ids) == 1 and named:
             return AgentResolution(ids[0], ref)
+        if len(ids) > 1 and named:
+            # "the first arm and the second arm": each of them acts
+            return AgentResolution(None, ref, candidates=ids, collective=True)
         return AgentResolution(None, ref, ambiguous=True, candidates=ids)
     declared = setup.arm_ids
-    if ref.is_arm and len(set(ref.ordinals)) > 1:
-        # "the first and second arms": several agents, none of them alone
+    if ref.is_arm and len(set(ref.ordinals)) > 1 and not ref.other:
+        # "the first and second arms": several agents, each of them acts (when the setup has them)
         ids = tuple(profile.arm_id(o) for o in dict.fromkeys(ref.ordinals))
-        return AgentResolution(None, ref, ambiguous=True, candidates=ids)
+        if declared and not set(ids) <= set(declared):
+            return AgentResolution(None, ref, unknown=True, candidates=ids)
+        return AgentResolution(None, ref, candidates=ids, collective=True)
     if ref.is_arm:
         if ref.ordinals and not ref.other:
             arm_id = profile.arm_id(ref.ordinals[0])

@@ -466,6 +466,8 @@ class Analyzer:
                 extra["ambiguous_agent"] = True
                 if res.candidates:
                     extra["agent_candidates"] = list(res.candidates)
+            if res.collective:
+                extra["agents"] = list(res.candidates)
         if agent is None and la.action == "transfer" and la.source is not None and la.source.agentive:
             # "the ring is passed from the first arm to the second arm": the giver acts
             r_src = resolve_ref(la.source, setup, p)
@@ -547,7 +549,11 @@ class Analyzer:
             if until is None:  # a trailing until-clause comes after its verb
                 until = substitute(la.until.formula, resolver(la.until))
                 resolved_conds[id(la.until)] = until
-        atom = action_atom(la.action, agent, obj, with_agent=not la.loop)
+        atom: ltl.Formula = action_atom(la.action, agent, obj, with_agent=not la.loop)
+        team = extra.get("agents", ()) if agent is None else ()
+        if len(team) > 1 and until is None:
+            # a collective agent: each arm does the action, in the order the text names them
+            atom = ltl.And(tuple(action_atom(la.action, a, obj) for a in team))
         template = build_template(atom, condition, la.next, until, la.loop)
         if la.connectors:
             extra["connectors"] = [m for _r, m in la.connectors]

@@ -347,7 +347,8 @@ EXPECTED = {
                 ("grasp", "second_arm", "needle", (), "grasp(second_arm, needle)"),
             ],
         ),
-        ("procedural", [("open", None, "gripper", (), "open(Agent, gripper)")]),
+        # coordinated arms: each of them acts
+        ("procedural", [("open", None, "gripper", ("and",), "open(first_arm, gripper) ∧ open(second_arm, gripper)")]),
         (
             "procedural",
             [
@@ -441,7 +442,18 @@ EXPECTED = {
     "H2": [
         ("setup", []),
         ("procedural", [("identify", "third_arm", "needle", (), "identify(third_arm, needle)")]),
-        ("procedural", [("open", None, "needle_driver", ("next",), "○ open(Agent, needle_driver)")]),
+        (
+            "procedural",
+            [
+                (
+                    "open",
+                    None,
+                    "needle_driver",
+                    ("next", "and"),
+                    "○ (open(first_arm, needle_driver) ∧ open(second_arm, needle_driver))",
+                )
+            ],
+        ),
         (
             "procedural",
             [
@@ -515,6 +527,30 @@ def test_grammar_violations_stay_actions_with_their_facts(analyzer: Analyzer) ->
     assert by_text["Grasp the ring with the first arm."].actions[0].tense == "imperative"
     passive = by_text["The ring is lifted by the second arm."].actions[0]
     assert passive.passive and passive.roles["ARG0"].text == "by the second arm"
+
+
+def test_coordinated_arms_each_do_the_action(analyzer: Analyzer) -> None:
+    from core.planning import compile_templates
+
+    text = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\nThe first and second arms open their grippers. "
+        "Then, the first arm and the second arm move to the home position. The first and fourth arms grasp the ring."
+    )
+    doc = analyzer.analyze(text)
+    opens, moves, bad = (s.actions[0] for s in doc.sentences[-3:])
+    assert opens.agent is None and opens.extra["agents"] == ["first_arm", "second_arm"]
+    assert "ambiguous_agent" not in opens.extra
+    assert ltl.unicode(moves.template) == "○ (move(first_arm, home) ∧ move(second_arm, home))"
+    # an arm the setup does not have is not silently dropped from the team
+    assert "agents" not in bad.extra and ltl.unicode(bad.template) == "grasp(Agent, ring)"
+    flow = compile_templates(doc, "peg").flow
+    assert [(f.action, f.agent, f.sentence) for f in flow[:4]] == [
+        ("open", "first_arm", 2),
+        ("open", "second_arm", 2),
+        ("move", "first_arm", 3),
+        ("move", "second_arm", 3),
+    ]
 
 
 def test_unknown_and_ambiguous_agents_keep_their_span(analyzer: Analyzer) -> None:
