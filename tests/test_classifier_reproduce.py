@@ -1,11 +1,12 @@
 """Training from ``../shared/data/spks`` reproduces the shipped classifier.
 
 Reduced but honest budget: the full run (``automate train-classifier --data ../shared/data/spks``,
-a 2-member seed ensemble of 2 epochs each, about 10 minutes on 2 busy cores) is too slow for the
-test suite, so this test replays the first epoch of the first member exactly (same seed, data
-order, learning-rate schedule of the 2-epoch run, one thread, deterministic algorithms) and checks
-that it scores within 0.01 macro-F1 of what the shipped run recorded for it (``meta.json``
-``checkpoints``): a quarter of the real training, not a toy. Members are trained independently
+a 4-member seed ensemble of 3 epochs each, ``train_seconds`` in ``meta.json``) is too slow for the
+test suite, so this test replays the first epoch of the first member exactly (same seed, same
+length-grouped batches, learning-rate schedule of the 3-epoch run, one thread, deterministic
+algorithms) and checks that it scores within 0.01 macro-F1 of what the shipped run recorded for it
+(``meta.json`` ``checkpoints``, measured in float32 before the weights were rounded to float16 for
+saving): a twelfth of the real training, on the full data, not a toy. Members are trained independently
 (member ``k`` only depends on seed ``seed + k`` and the data), so the same code path reproduces the
 others; ``AUTOMATE_REPRODUCE_ALL=1`` replays the first epoch of every member.
 """

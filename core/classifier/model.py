@@ -3,9 +3,9 @@
 The model is a small seed ensemble: ``members`` LoRA adapter sets + linear heads on one shared
 frozen encoder, each trained alone with seed ``seed + k``; P(procedural) is the mean of the
 members' probabilities. ``weights/head.safetensors`` holds every member's adapters and head
-(``m{k}.`` names); ``weights/meta.json`` says how they were trained (hyper-parameters, seeds, the
-sha256 of the training data) and what they scored on the SPKS test split. Nothing else is needed
-beyond the encoder wheel from PyPI.
+(``m{k}.`` names; float16 since format 3); ``weights/meta.json`` says how they were trained
+(hyper-parameters, seeds, the sha256 of the training data) and what they scored on the SPKS test
+split. Nothing else is needed beyond the encoder wheel from PyPI.
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ from core.classifier import encoder
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
 WEIGHTS_FILE = "head.safetensors"
 META_FILE = "meta.json"
-FORMAT = 2  # 2: members (m{k}. tensor names)
+FORMAT = 3  # 2: members (m{k}. tensor names), float32; 3: the same in float16
+READABLE_FORMATS = (2, 3)
 TRAIN_COMMAND = "automate train-classifier --data ../shared/data/spks"
 
 
@@ -37,7 +38,7 @@ class Hyper:
     rank: int = 16
     alpha: float = 32.0
     targets: tuple[str, ...] = ("query", "key", "value", "attn_out", "intermediate", "output")
-    epochs: int = 2
+    epochs: int = 3
     batch_size: int = 16
     lr: float = 1e-3
     head_lr: float = 1e-3
@@ -46,10 +47,10 @@ class Hyper:
     dropout: float = 0.1
     balanced: bool = True  # weight the loss by inverse class frequency (macro-F1 counts both classes alike)
     balance_power: float = 1.0  # class weight (n / 2 n_c) ** power: 1 balanced, 0.5 softer, 0 plain
-    grouped: bool = False  # batches of similar token length (pads less: faster, same maths per batch)
+    grouped: bool = True  # batches of similar token length (pads less, so faster; batches still seeded)
     group_batches: int = 8  # a seeded chunk of this many batches is sorted by length, then cut
     seed: int = 0  # member k is initialised and trained with seed + k
-    members: int = 2  # the seed ensemble (averaged probabilities)
+    members: int = 4  # the seed ensemble (averaged probabilities)
     threads: int = 1  # one thread: bit-reproducible, and robust on a shared machine
     max_tokens: int = encoder.MAX_TOKENS
 
@@ -132,11 +133,24 @@ class Classifier:
                     probs[i] = float(v)
         return probs
 
+    def round_to_stored(self) -> None:
+        """Round every trained tensor to float16 and back, in place: the model as :meth:`save` stores it.
+
+        Adapters and heads are stored in float16 (half the size, so more members fit in 10 MB); the
+        caller rounds before evaluating, so the figures in meta.json are those of the shipped file.
+        """
+        import torch
+
+        with torch.no_grad():
+            for p in self.trainable().values():
+                p.copy_(p.to(torch.float16).to(torch.float32))
+
     def save(self, directory: Path, meta: dict[str, Any]) -> Path:
+        import torch
         from safetensors.torch import save_file
 
         directory.mkdir(parents=True, exist_ok=True)
-        tensors = {k: v.detach().contiguous().clone() for k, v in self.trainable().items()}
+        tensors = {k: v.detach().to(torch.float16).contiguous().clone() for k, v in self.trainable().items()}
         path = directory / WEIGHTS_FILE
         save_file(tensors, str(path), metadata={"format": str(FORMAT)})
         path.chmod(0o644)
@@ -158,7 +172,7 @@ def read_meta(directory: Path = WEIGHTS_DIR) -> dict[str, Any]:
         raise WeightsError(f"classifier weights not found in {directory}; train them with `{TRAIN_COMMAND}`")
     try:
         meta = json.loads(path.read_text(encoding="utf-8"))
-        if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+        if not isinstance(meta, dict) or meta.get("format") not in READABLE_FORMATS:
             raise ValueError("unknown format")
     except (ValueError, OSError) as exc:
         raise WeightsError(f"{path} is unreadable ({exc}); re-train with `{TRAIN_COMMAND}`") from None

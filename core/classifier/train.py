@@ -2,20 +2,42 @@
 
 Training is seeded end to end (initial heads, adapter init, dropout, batch order), runs with a fixed
 number of threads and torch's deterministic algorithms, so that ``automate train-classifier``
-gives back the shipped weights on the same data. The settings were chosen on a validation part of
-train (``fold == 1`` below: trained on folds 2-4, 1,322 sentences; validated on 435), never on
-test. Validation macro-F1 of what was tried (fold 1 unless said): frozen encoder + logistic
-regression 0.78 (4-fold mean), 0.81 on layer-4 states, 0.84 with TF-IDF features added (0.80 on
-fold 1); full fine-tuning of the top 1/2/3 layers 0.81/0.83/0.82; LoRA r=8 on four linears 0.82;
-LoRA r=16 on all six linears 0.82 after 3 epochs, 0.83 with the class-balanced loss, 0.84 with it
-after 2 epochs (one member of the shipped model); averaging LoRA with the TF-IDF model lowered it
+gives back the shipped weights on the same data. Every setting was chosen on validation folds of
+train (``fold(text)`` below, 1-4; fold 0 is test), never on test.
+
+First round (fold 1 only: trained on folds 2-4, 1,322 sentences; validated on 435), macro-F1:
+frozen encoder + logistic regression 0.78 (4-fold mean), 0.81 on layer-4 states, 0.84 with TF-IDF
+features added (0.80 on fold 1); full fine-tuning of the top 1/2/3 layers 0.81/0.83/0.82; LoRA r=8
+on four linears 0.82; LoRA r=16 on all six linears 0.82 after 3 epochs, 0.83 with the
+class-balanced loss, 0.84 with it after 2 epochs; averaging LoRA with the TF-IDF model lowered it
 (0.82-0.83). Stacking the LoRA logit with spaCy grammatical features (imperative start, modal,
-passive, tense of the root, person, numbers, length) in a logistic regression, cross-validated
-on the validation fold, did not help (0.83-0.84 against 0.843 for the logit at 0.5): SPKS steps are
-mostly passive descriptions ("The trocar is inserted ..."), only 4% start with an imperative. A
-seed ensemble did: single members (seeds 0, 1, 2) 0.843 / 0.835 / 0.843 (mean 0.840), the mean of
-two members' probabilities 0.841 / 0.855 / 0.851 for the three pairs (mean 0.849), all three 0.853.
-Two members are shipped, since three would not train within 15 minutes on 2 busy cores.
+passive, tense of the root, person, numbers, length) did not help (0.83-0.84 against 0.843): SPKS
+steps are mostly passive descriptions ("The trocar is inserted ..."), only 4% start with an
+imperative. Seed ensembles did: single members 0.843 / 0.835 / 0.843, pairs 0.849 (mean of the
+three pairs), all three 0.853. That gave the earlier shipped model: 2 members x 2 epochs, random
+batches padded to their longest sentence, float32 (7.5 min).
+
+Second round (folds 1 and 2, each trained on the other three folds; figures are fold 1 / fold 2):
+
+- Length-grouped batches (``Hyper.grouped``: chunks of 8 batches sorted by token length) pad much
+  less: an epoch on 1,322 sentences took 35-40 s on one thread (the earlier shipped run, padded
+  random batches, took 105-160 s per epoch on 1,757 sentences), at the same accuracy (2 epochs, members 0-4 alone: 0.844 0.863 0.847 0.851 0.844 / 0.844 0.835 0.846 0.840
+  0.834, mean 0.845). Two torch threads are deterministic run to run but were slower than one on
+  this shared machine, so training stays on one thread.
+- Seed ensembles of these 2-epoch members (mean over all subsets of that size): 2 members
+  0.852 / 0.846, 3: 0.855 / 0.853, 4: 0.853 / 0.853, 5: 0.848 / 0.861.
+- Softer class weights (``balance_power`` 0.5), 3 members: 0.845 / 0.855 at 0.5, against 0.851 /
+  0.867 for the same seeds with the balanced loss; it only moves the best threshold up.
+- 3 epochs (members 0-3 alone 0.848 0.850 0.841 0.821 / 0.852 0.843 0.854 0.848, mean 0.845, as
+  with 2), ensembles 2: 0.845 / 0.856, 3: 0.852 / 0.859, 4: 0.853 / 0.864 (mean 0.858, the best
+  seen; the 2-epoch 4-member ensemble is 0.853 / 0.853).
+- Decision threshold: the best threshold of the ensembles is 0.55-0.75 on fold 1 and 0.35-0.45 on
+  fold 2, so no threshold other than 0.5 is supported; mixing epoch-1 and final probabilities,
+  and mixing 2- and 3-epoch members, gave nothing either.
+
+Shipped: 4 members (seeds 0-3) x 3 epochs, grouped batches, balanced loss, lr 1e-3, rank 16 on all
+six linears, weights stored in float16 (``Classifier.round_to_stored``) so four members fit in
+5.3 MB. Validation differences of 0.01 are within the noise of a 435-sentence fold.
 """
 
 from __future__ import annotations

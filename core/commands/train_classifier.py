@@ -16,7 +16,8 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         help="train the procedural-sentence classifier",
         description=(
             "Fine-tune a seed ensemble of LoRA adapters + linear heads on all-MiniLM-L6-v2 with the SPKS "
-            "train split, deterministically (seeded, fixed threads), then print the metrics on the SPKS test split."
+            "train split (length-grouped batches, weights saved in float16), deterministically (seeded, "
+            "fixed threads), then print the metrics on the SPKS test split."
         ),
     )
     p.add_argument("--data", required=True, help="the SPKS directory (or its SPKS.txt), e.g. ../shared/data/spks")
@@ -24,8 +25,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument(
         "--validate",
         action="store_true",
-        help="train on folds 2-4 of train and report on the validation fold 1 instead (for choosing settings)",
+        help="train on the other folds of train and report on one validation fold instead (for choosing settings)",
     )
+    p.add_argument("--fold", type=int, default=1, help="the validation fold of train with --validate: 1-4 (default 1)")
     p.add_argument("--epochs", type=int, help="override the number of epochs (the shipped weights use the default)")
     p.add_argument("--members", type=int, help="override the ensemble size (the shipped weights use the default)")
     add_format(p)
@@ -47,6 +49,9 @@ def run(args: argparse.Namespace) -> int:
         if value is not None and value < 1:
             error(f"--{name} must be at least 1")
             return 2
+    if args.fold not in (1, 2, 3, 4):
+        error("--fold must be 1, 2, 3 or 4 (fold 0 is the test split)")
+        return 2
     overrides = {k: getattr(args, k) for k in ("epochs", "members") if getattr(args, k) is not None}
     hyper = Hyper(**overrides)
     quiet = args.format == "json"
@@ -58,9 +63,9 @@ def run(args: argparse.Namespace) -> int:
     log(describe(split))
     train_set, eval_set, eval_name = split.train, split.test, "test"
     if args.validate:
-        train_set = tuple(e for e in split.train if fold(e.text) != 1)
-        eval_set = tuple(e for e in split.train if fold(e.text) == 1)
-        eval_name = "validation (train fold 1)"
+        train_set = tuple(e for e in split.train if fold(e.text) != args.fold)
+        eval_set = tuple(e for e in split.train if fold(e.text) == args.fold)
+        eval_name = f"validation (train fold {args.fold})"
     t0 = time.monotonic()
     checkpoints: dict[str, dict[str, float]] = {}
 
@@ -75,6 +80,7 @@ def run(args: argparse.Namespace) -> int:
 
     clf = train(train_set, hyper, log=log, on_epoch=on_epoch)
     seconds = time.monotonic() - t0
+    clf.round_to_stored()  # evaluate exactly what is saved (float16)
     m = evaluate(clf, eval_set)
     alone = {f"member{k}": round(evaluate(clf, eval_set, members=[k]).macro_f1, 4) for k in range(hyper.members)}
     meta = {
