@@ -20,8 +20,8 @@ batches padded to their longest sentence, float32 (7.5 min).
 Second round (folds 1 and 2, each trained on the other three folds; figures are fold 1 / fold 2):
 
 - Length-grouped batches (``Hyper.grouped``: chunks of 8 batches sorted by token length) pad much
-  less: an epoch on 1,322 sentences took 35-40 s on one thread (the earlier shipped run, padded
-  random batches, took 105-160 s per epoch on 1,757 sentences), at the same accuracy (2 epochs, members 0-4 alone: 0.844 0.863 0.847 0.851 0.844 / 0.844 0.835 0.846 0.840
+  less: an epoch on about 1,300-1,400 sentences took 29-40 s on one thread against 47-51 s for
+  random batches (measured side by side, two jobs on the two cores), at the same accuracy (2 epochs, members 0-4 alone: 0.844 0.863 0.847 0.851 0.844 / 0.844 0.835 0.846 0.840
   0.834, mean 0.845). Two torch threads are deterministic run to run but were slower than one on
   this shared machine, so training stays on one thread.
 - Seed ensembles of these 2-epoch members (mean over all subsets of that size): 2 members
@@ -37,7 +37,13 @@ Second round (folds 1 and 2, each trained on the other three folds; figures are 
 
 Shipped: 4 members (seeds 0-3) x 3 epochs, grouped batches, balanced loss, lr 1e-3, rank 16 on all
 six linears, weights stored in float16 (``Classifier.round_to_stored``) so four members fit in
-5.3 MB. Validation differences of 0.01 are within the noise of a 435-sentence fold.
+5.3 MB (four float32 members would be 10.7 MB). Validation differences of 0.01 are within the
+noise of a 435-sentence fold. Checked afterwards on folds 3 and 4 (476 and 413 sentences), with
+nothing changed: the shipped configuration 0.875 / 0.880 (4-fold mean 0.868), the earlier one
+(2 members x 2 epochs, random batches) 0.864 / 0.880. SPKS test, evaluated once for this
+configuration: accuracy 0.871, macro-F1 0.845, weighted-F1 0.873 (the earlier model: 0.867 /
+0.842 / 0.869), confusion rows true: non-procedural 96 right / 23 wrong, procedural 31 wrong / 270
+right. Training took 8.8 min (9.4 min with loading and evaluation) on one thread of the 2 cores.
 """
 
 from __future__ import annotations
