@@ -17,12 +17,13 @@ score is evidence against the rule's verdict, and it must be strong to overturn 
 5. ``THRESHOLD`` (0.5) is what ``automate classify`` uses on its own.
 
 Why the rule weighs this much: the model was trained on surgical textbook prose, and on the
-constrained robot-task texts it is out of domain. The shipped two-member model gives 0.995
-to the scene sentence "A curved needle lies on the tissue surface" and 0.91 to "A flap of fat
-tissue covers a region of interest", and only 0.62 to the step "If the ring is close to the first
-arm, the first arm reaches it; otherwise, the second arm reaches it", while the rule gets all three
-right; a tie-breaker at 0.5 ± 0.15 got such sentences wrong (earlier models gave that step 0.28 to
-0.35, and 0.09 to "The camera identifies a ring and its target peg"). In log-odds terms the rule is a prior
+constrained robot-task texts it is out of domain. The shipped four-member model gives 0.998
+to the scene sentence "A curved needle lies on the tissue surface." and 0.99 to "A flap of fat
+tissue covers a region of interest.", only 0.70 to the step "If the ring is close to the first
+arm, the first arm reaches it; otherwise, the second arm reaches it." and 0.40 to the step "The
+camera identifies a ring and its target peg.", while the rule gets all four right; a tie-breaker
+at 0.5 ± 0.15 got such sentences wrong (earlier models gave the if/otherwise step 0.28 to 0.35,
+and 0.09 to the camera step). In log-odds terms the rule is a prior
 of ±logit(0.95) ≈ ±2.9 added to the model's logit, decided at 0.
 The raw score is kept in ``Sentence.score`` so that a reader (or the editor) can see it.
 """
