@@ -52,6 +52,9 @@ class Hyper:
     seed: int = 0  # member k is initialised and trained with seed + k
     members: int = 4  # the seed ensemble (averaged probabilities)
     threads: int = 1  # one thread: bit-reproducible, and robust on a shared machine
+    tapt_epochs: int = 0  # task-adaptive masked-LM epochs on the training sentences before fine-tuning
+    tapt_mask: float = 0.15  # share of word pieces masked (80% [MASK], 10% random, 10% kept)
+    tapt_lr: float = 1e-3
     max_tokens: int = encoder.MAX_TOKENS
 
     def to_json(self) -> dict[str, Any]:
@@ -62,6 +65,7 @@ class Hyper:
         known = {k: v for k, v in obj.items() if k in cls.__dataclass_fields__}
         if "targets" in known:
             known["targets"] = tuple(known["targets"])
+        known.setdefault("tapt_epochs", 0)  # weights from before TAPT existed were trained without it
         return cls(**known)
 
 

@@ -44,6 +44,19 @@ nothing changed: the shipped configuration 0.875 / 0.880 (4-fold mean 0.868), th
 configuration: accuracy 0.871, macro-F1 0.845, weighted-F1 0.873 (the earlier model: 0.867 /
 0.842 / 0.869), confusion rows true: non-procedural 96 right / 23 wrong, procedural 31 wrong / 270
 right. Training took 8.8 min (9.4 min with loading and evaluation) on one thread of the 2 cores.
+
+Third round, task-adaptive pre-training (``Hyper.tapt_epochs``, off by default): before its
+fine-tuning, each member's adapters are trained with masked-LM (15% of the word pieces, 80/10/10,
+seeded) on the training sentences of the run only, through a temporary head (the wheel ships the
+bare BertModel, no MLM head: a seeded dense + GELU + LayerNorm and a decoder tied to the frozen word
+embeddings, thrown away afterwards). One TAPT epoch (37-40 s a member) before the shipped 3 epochs:
+validation macro-F1 0.844 / 0.861 on folds 1 / 2 (members alone 0.846 0.824 0.841 0.802 / 0.853
+0.836 0.854 0.844), against 0.853 / 0.864 without it (9.2-9.6 min a fold). The MLM loss was
+still 7.5 after the epoch (ln 30,522 = 10.3): the cold head learns little in about 83 steps.
+Two TAPT epochs (MLM loss 7.5 then 6.2-6.4): 0.837 / 0.861 (members alone 0.846 0.851 0.833
+0.810 / 0.849 0.846 0.839 0.843), and 13.8-14.2 min a fold, so about 18 min on all of train (over
+the 15 min budget). Neither beats the shipped configuration (mean 0.858 on folds 1-2, against
+0.852 and 0.849), so TAPT stays off, no final model was trained with it and test was not scored.
 """
 
 from __future__ import annotations
@@ -54,6 +67,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from core.classifier import encoder
 from core.classifier.data import Example
 from core.classifier.model import Classifier, Hyper
 
@@ -201,6 +215,8 @@ def _train_member(
 
     hyper = clf.hyper
     seed = hyper.seed + k
+    if hyper.tapt_epochs > 0:
+        _tapt_member(clf, k, [e.text for e in examples], log)
     torch.manual_seed(seed)  # dropout
     params = clf.member_params(k)
     adapters = [p for n, p in params.items() if not n.startswith("head.")]
@@ -247,3 +263,93 @@ def _train_member(
         )
         if on_epoch is not None:
             on_epoch(k, epoch, clf)
+
+
+TAPT_SEED_OFFSET = 7919  # TAPT draws (head, masks, batches) from seed + this, apart from fine-tuning's
+
+
+def mask_tokens(input_ids: Any, special: Any, share: float, vocab: int, mask_id: int, gen: Any) -> tuple[Any, Any]:
+    """BERT masking: ``share`` of the non-special pieces are targets; of those 80% become [MASK],
+    10% a random piece, 10% stay. Returns (masked ids, labels with -100 off the targets)."""
+    import torch
+
+    ids = input_ids.clone()
+    pick = (torch.rand(ids.shape, generator=gen) < share) & ~special
+    labels = torch.where(pick, input_ids, torch.full_like(input_ids, -100))
+    roll = torch.rand(ids.shape, generator=gen)
+    ids[pick & (roll < 0.8)] = mask_id
+    rand = pick & (roll >= 0.8) & (roll < 0.9)
+    ids[rand] = torch.randint(vocab, ids.shape, generator=gen)[rand]
+    return ids, labels
+
+
+def _tapt_member(clf: Classifier, k: int, texts: Sequence[str], log: Log) -> None:
+    """Task-adaptive pre-training: masked-LM on ``texts`` (the training sentences only) for member
+    ``k``'s adapters, before its classification fine-tuning.
+
+    The wheel ships the bare BertModel (no MLM head), so a temporary head is built: a seeded dense +
+    GELU + LayerNorm transform and a decoder tied to the frozen word embeddings with a trainable
+    bias. Only the adapters are kept; the head is thrown away (it is not needed at inference).
+    """
+    import torch
+
+    hyper = clf.hyper
+    seed = hyper.seed + k + TAPT_SEED_OFFSET
+    torch.manual_seed(seed)  # head init, dropout
+    emb = clf.model.embeddings.word_embeddings.weight  # frozen, tied decoder
+    transform = torch.nn.Sequential(
+        torch.nn.Linear(emb.shape[1], emb.shape[1]), torch.nn.GELU(), torch.nn.LayerNorm(emb.shape[1], eps=1e-12)
+    )
+    bias = torch.nn.Parameter(torch.zeros(emb.shape[0]))
+    adapters = list(clf.adapters[k].values())
+    opt = torch.optim.AdamW(
+        [{"params": adapters}, {"params": [*transform.parameters(), bias]}],
+        lr=hyper.tapt_lr,
+        weight_decay=hyper.weight_decay,
+    )
+    per_epoch = (len(texts) + hyper.batch_size - 1) // hyper.batch_size
+    total = hyper.tapt_epochs * per_epoch
+    warm = max(1, int(hyper.warmup * total))
+
+    def schedule(step: int) -> float:
+        return step / warm if step < warm else max(0.0, (total - step) / max(1, total - warm))
+
+    sched = torch.optim.lr_scheduler.LambdaLR(opt, schedule)
+    gen = torch.Generator().manual_seed(seed)
+    tok = clf.tokenizer
+    lengths = [len(ids) for ids in tok(list(texts), truncation=True, max_length=hyper.max_tokens)["input_ids"]]
+    encoder.use_member(clf.model, k)
+    for epoch in range(1, hyper.tapt_epochs + 1):
+        t0 = time.monotonic()
+        clf.model.train()
+        total_loss, count = 0.0, 0
+        for idx in batches(len(texts), lengths, hyper, gen):
+            batch = tok(
+                [texts[i] for i in idx],
+                truncation=True,
+                max_length=hyper.max_tokens,
+                padding=True,
+                return_tensors="pt",
+                return_special_tokens_mask=True,
+            )
+            special = batch["special_tokens_mask"].bool() | (batch["attention_mask"] == 0)
+            ids, labels = mask_tokens(
+                batch["input_ids"], special, hyper.tapt_mask, emb.shape[0], tok.mask_token_id, gen
+            )
+            target = labels != -100
+            if not bool(target.any()):
+                continue
+            hidden = clf.model(input_ids=ids, attention_mask=batch["attention_mask"]).last_hidden_state
+            logits = transform(hidden[target]) @ emb.T + bias
+            loss = torch.nn.functional.cross_entropy(logits, labels[target])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            sched.step()
+            total_loss += float(loss.detach()) * int(target.sum())
+            count += int(target.sum())
+        clf.model.eval()
+        log(
+            f"member {k + 1}/{hyper.members} TAPT epoch {epoch}/{hyper.tapt_epochs}: "
+            f"MLM loss {total_loss / max(1, count):.4f} ({time.monotonic() - t0:.0f} s)"
+        )

@@ -30,6 +30,11 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--fold", type=int, default=1, help="the validation fold of train with --validate: 1-4 (default 1)")
     p.add_argument("--epochs", type=int, help="override the number of epochs (the shipped weights use the default)")
     p.add_argument("--members", type=int, help="override the ensemble size (the shipped weights use the default)")
+    p.add_argument(
+        "--tapt-epochs",
+        type=int,
+        help="override the masked-LM (task-adaptive pre-training) epochs per member; 0 turns it off",
+    )
     add_format(p)
     p.set_defaults(func=run)
 
@@ -52,7 +57,11 @@ def run(args: argparse.Namespace) -> int:
     if args.fold not in (1, 2, 3, 4):
         error("--fold must be 1, 2, 3 or 4 (fold 0 is the test split)")
         return 2
-    overrides = {k: getattr(args, k) for k in ("epochs", "members") if getattr(args, k) is not None}
+    if args.tapt_epochs is not None and args.tapt_epochs < 0:
+        error("--tapt-epochs must be 0 or more")
+        return 2
+    names = ("epochs", "members", "tapt_epochs")
+    overrides = {k: getattr(args, k) for k in names if getattr(args, k) is not None}
     hyper = Hyper(**overrides)
     quiet = args.format == "json"
 
