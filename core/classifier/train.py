@@ -203,6 +203,15 @@ def batches(n: int, lengths: Sequence[int], hyper: Hyper, gen: Any) -> list[list
     return [out[i] for i in order]
 
 
+def _warmup_linear(opt: Any, hyper: Hyper, epochs: int, n: int) -> Any:
+    """The learning-rate schedule of every training stage: linear warm-up over ``hyper.warmup`` of
+    the steps, then linear decay to 0 (transformers' own schedule)."""
+    from transformers import get_linear_schedule_with_warmup
+
+    total = epochs * ((n + hyper.batch_size - 1) // hyper.batch_size)
+    return get_linear_schedule_with_warmup(opt, max(1, int(hyper.warmup * total)), total)
+
+
 def _train_member(
     clf: Classifier,
     k: int,
@@ -227,14 +236,7 @@ def _train_member(
         ],
         weight_decay=hyper.weight_decay,
     )
-    per_epoch = (len(examples) + hyper.batch_size - 1) // hyper.batch_size
-    total = hyper.epochs * per_epoch
-    warm = max(1, int(hyper.warmup * total))
-
-    def schedule(step: int) -> float:
-        return step / warm if step < warm else max(0.0, (total - step) / max(1, total - warm))
-
-    sched = torch.optim.lr_scheduler.LambdaLR(opt, schedule)
+    sched = _warmup_linear(opt, hyper, hyper.epochs, len(examples))
     gen = torch.Generator().manual_seed(seed)
     texts = [e.text for e in examples]
     labels = torch.tensor([e.label for e in examples])
@@ -307,14 +309,7 @@ def _tapt_member(clf: Classifier, k: int, texts: Sequence[str], log: Log) -> Non
         lr=hyper.tapt_lr,
         weight_decay=hyper.weight_decay,
     )
-    per_epoch = (len(texts) + hyper.batch_size - 1) // hyper.batch_size
-    total = hyper.tapt_epochs * per_epoch
-    warm = max(1, int(hyper.warmup * total))
-
-    def schedule(step: int) -> float:
-        return step / warm if step < warm else max(0.0, (total - step) / max(1, total - warm))
-
-    sched = torch.optim.lr_scheduler.LambdaLR(opt, schedule)
+    sched = _warmup_linear(opt, hyper, hyper.tapt_epochs, len(texts))
     gen = torch.Generator().manual_seed(seed)
     tok = clf.tokenizer
     lengths = [len(ids) for ids in tok(list(texts), truncation=True, max_length=hyper.max_tokens)["input_ids"]]
