@@ -133,7 +133,7 @@ def test_focused_program_keeps_only_the_flow_rules_the_text_uses() -> None:
     plain = compile_templates([(0, Atom("identify", ("third_arm", "ring")))], "peg")
     text = code(plain)
     assert "loop_cond" not in text and "gneg" not in text and "ok(K" not in text
-    assert "ended(t)   :- pos(M,t), ntpl(M)." in text
+    assert "ended(t)   :- pos(M,t), ntpl(M), not loop." in text
     looped = compile_templates(
         [
             (0, Implies(Not(Atom("held", ("ring",))), Atom("identify", ("third_arm", "ring")))),

@@ -71,7 +71,7 @@ pos(K+1,t) :- pos(K,t), tk(K), not want(K,t).
 pos(0,t)   :- pos(M,t), ntpl(M), loop, not loop_cond(t).   %only loop
 at(K,t)    :- pos(K,t), want(K,t).
 ended(t)   :- pos(M,t), ntpl(M), loop_cond(t).             %only loop
-ended(t)   :- pos(M,t), ntpl(M).                           %only noloop
+ended(t)   :- pos(M,t), ntpl(M), not loop.                 %only noloop
 
 % -- when the text asks for template K's action: always (plain), when a single condition atom
 %    holds (gpos) or does not (gneg), while none of its until atoms holds (ustop), or by the
