@@ -466,8 +466,6 @@ class Analyzer:
                 extra["ambiguous_agent"] = True
                 if res.candidates:
                     extra["agent_candidates"] = list(res.candidates)
-            if res.collective:
-                extra["agents"] = list(res.candidates)
         if agent is None and la.action == "transfer" and la.source is not None and la.source.agentive:
             # "the ring is passed from the first arm to the second arm": the giver acts
             r_src = resolve_ref(la.source, setup, p)
@@ -550,8 +548,10 @@ class Analyzer:
                 until = substitute(la.until.formula, resolver(la.until))
                 resolved_conds[id(la.until)] = until
         atom: ltl.Formula = action_atom(la.action, agent, obj, with_agent=not la.loop)
-        team = extra.get("agents", ()) if agent is None else ()
-        if len(team) > 1 and until is None:
+        team = res.candidates if res is not None and res.collective and agent is None else ()
+        if team:
+            extra["agents"] = list(team)
+        if team and until is None:
             # a collective agent: each arm does the action, in the order the text names them
             atom = ltl.And(tuple(action_atom(la.action, a, obj) for a in team))
         template = build_template(atom, condition, la.next, until, la.loop)

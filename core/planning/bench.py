@@ -122,7 +122,6 @@ def _finite(x: Any) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     from core.planning import ScenarioError, compile_templates, load_scenario, plan, validate_plan
-    from core.planning.scenario import PegScenario
 
     if args.repeat < 1:
         error("--repeat must be at least 1")
@@ -176,7 +175,7 @@ def run(args: argparse.Namespace) -> int:
     with progress:
         bar = progress.add_task("bench", total=len(scns) * len(PROGRAMS), label="")
         for scn in scns:
-            size = len(scn.rings) if isinstance(scn, PegScenario) else scn.n
+            size = _size(scn)
             for prog in PROGRAMS:
                 progress.update(bar, label=f"{scn.name} {prog}")
                 runs = []
@@ -219,6 +218,13 @@ def run(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
+def _size(scn: Any) -> int:
+    """The size axis of a scenario: rings (peg) or grid size N (tissue)."""
+    from core.planning.scenario import PegScenario
+
+    return len(scn.rings) if isinstance(scn, PegScenario) else int(scn.n)
+
+
 def _text_to_plan(text: str, task: str, scns: list[Any], repeat: int, timeout: float) -> dict[str, Any]:
     """What ``automate plan`` costs once the models are loaded, on the largest scenarios of the
     suite (peg: most rings; tissue: largest N): a fresh analysis of the text (new Analyzer, so no
@@ -226,14 +232,10 @@ def _text_to_plan(text: str, task: str, scns: list[Any], repeat: int, timeout: f
     scenario; the summary gives the median and the worst of those medians."""
     from core.pipeline import Analyzer
     from core.planning import compile_templates, plan
-    from core.planning.scenario import PegScenario
 
-    def size(scn: Any) -> int:
-        return len(scn.rings) if isinstance(scn, PegScenario) else int(scn.n)
-
-    top = max(size(s) for s in scns)
+    top = max(_size(s) for s in scns)
     per: list[float] = []
-    for scn in (s for s in scns if size(s) == top):
+    for scn in (s for s in scns if _size(s) == top):
         runs = []
         for _ in range(repeat):
             t = time.perf_counter()
