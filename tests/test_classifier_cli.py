@@ -121,3 +121,19 @@ def test_shipped_weights_score_what_meta_json_reports() -> None:
     assert got["confusion"] == want["confusion"]
     for k in ("accuracy", "macro_f1", "weighted_f1"):
         assert got[k] == pytest.approx(want[k], abs=1e-3)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--workers", "0"], "--workers must be at least 1"),
+        (["--members", "0"], "--members must be at least 1"),
+        (["--validate", "--fold", "0"], "--fold must be 1, 2, 3 or 4"),
+    ],
+)
+def test_train_classifier_rejects_bad_settings_in_one_line(args: list[str], message: str, tmp_path: Path) -> None:
+    (tmp_path / "SPKS.txt").write_text("label@sentence\n__label__1@ Cut the tissue.\n", encoding="utf-8")
+    proc = automate("train-classifier", "--data", str(tmp_path), "--out", str(tmp_path / "w"), *args)
+    assert proc.returncode == 2
+    assert len(proc.stderr.strip().splitlines()) == 1 and message in proc.stderr
+    assert not (tmp_path / "w").exists(), "nothing is trained or written"

@@ -79,6 +79,7 @@ class Classifier:
     adapters: list[dict[str, Any]]  # per member: adapter parameters by name
     hyper: Hyper
     meta: dict[str, Any] = field(default_factory=dict)
+    epoch_notes: dict[tuple[int, int], Any] = field(default_factory=dict)  # (member, epoch) -> train's on_epoch
 
     @classmethod
     def fresh(cls, hyper: Hyper) -> Classifier:

@@ -57,11 +57,32 @@ Two TAPT epochs (MLM loss 7.5 then 6.2-6.4): 0.837 / 0.861 (members alone 0.846 
 0.810 / 0.849 0.846 0.839 0.843), and 13.8-14.2 min a fold, so about 18 min on all of train (over
 the 15 min budget). Neither beats the shipped configuration (mean 0.858 on folds 1-2, against
 0.852 and 0.849), so TAPT stays off, no final model was trained with it and test was not scored.
+
+Fourth round (members now train in two worker processes, ``train(workers=2)``, bit-identical to one
+process; 4 members x 3 epochs, validation macro-F1 of the ensemble on folds 1 / 2 / 3 / 4 against
+the shipped configuration's 0.853 / 0.864 / 0.875 / 0.880, mean 0.868; test not scored):
+
+- A larger encoder, all-mpnet-base-v2 (109 M parameters; PyPI holds it as a zip cut into five
+  packages), LoRA r=16 on its six linears, one member, 3 epochs, folds 1 / 2: lr 1e-3 0.808 / 0.854,
+  lr 3e-4 0.858 / 0.857 and with a second seed 0.840 / 0.852; the two-seed ensemble 0.848 / 0.848,
+  mixed with the four MiniLM members 0.857 / 0.868. About 200 s an epoch (5x MiniLM), 120 ms a
+  sentence; not adopted.
+- Label smoothing 0.1: 0.851 / 0.861 / 0.877 / 0.881 (mean 0.868).
+- The head on the mean of the last three layers' token states: 0.843 / 0.875 / 0.869 / 0.881
+  (mean 0.867).
+- R-Drop (weight 1, each batch twice; twice the cost), folds 1 / 2: 0.850 / 0.867, stopped there.
+- Decision threshold on folds 1-4 pooled: flat, best at 0.45-0.55 (0.868-0.869), so 0.5 stays.
+- Near-duplicates: a validation sentence whose nearest training sentence (character n-gram
+  TF-IDF) has cosine >= 0.9 carries that neighbour's label only 40-80% of the time per fold, so
+  part of the remaining error is label noise that no model of the sentence alone can fix.
+
+None of these beats the shipped configuration by more than the noise, so it is unchanged.
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -72,6 +93,7 @@ from core.classifier.data import Example
 from core.classifier.model import Classifier, Hyper
 
 Log = Callable[[str], None]
+OnEpoch = Callable[[int, int, Classifier], Any]
 
 
 def fold(text: str) -> int:
@@ -163,22 +185,132 @@ def train(
     hyper: Hyper,
     log: Log = lambda _msg: None,
     stop_after_epochs: int | None = None,
-    on_epoch: Callable[[int, int, Classifier], None] | None = None,
+    on_epoch: OnEpoch | None = None,
     members: Sequence[int] | None = None,
+    workers: int = 1,
 ) -> Classifier:
-    """Fine-tune each member's adapters + head on ``examples``, one member after the other.
+    """Fine-tune each member's adapters + head on ``examples``.
 
     Members are independent: member ``k`` starts from its own seeded initialisation and is trained
     with seed ``hyper.seed + k``, so training only some ``members`` gives exactly their state in the
-    full run. ``stop_after_epochs`` stops early while keeping the full run's learning-rate schedule,
-    so the result is exactly the full run's state after that many epochs (the reduced reproduction
-    test). ``on_epoch(member, epoch, clf)`` is called after every epoch.
+    full run, and so does training them in ``workers`` processes at once (each with
+    ``hyper.threads`` torch threads; the trained tensors are sent back to this process).
+    ``stop_after_epochs`` stops early while keeping the full run's learning-rate schedule, so the
+    result is exactly the full run's state after that many epochs (the reduced reproduction test).
+    ``on_epoch(member, epoch, clf)`` is called after every epoch, in the process that trains the
+    member (so with workers it must be picklable: a module-level function or class); what it
+    returns, if not None, is kept in ``clf.epoch_notes[(member, epoch)]``.
     """
     deterministic(hyper.threads)
     clf = Classifier.fresh(hyper)
-    for k in range(hyper.members) if members is None else members:
-        _train_member(clf, k, examples, log, stop_after_epochs, on_epoch)
+    which = list(range(hyper.members)) if members is None else list(members)
+    if workers <= 1 or len(which) <= 1:
+        for k in which:
+            clf.epoch_notes.update(_train_member(clf, k, examples, log, stop_after_epochs, on_epoch))
+        return clf
+    _train_in_workers(clf, which, examples, log, stop_after_epochs, on_epoch, workers)
     return clf
+
+
+def _train_in_workers(
+    clf: Classifier,
+    which: list[int],
+    examples: Sequence[Example],
+    log: Log,
+    stop_after_epochs: int | None,
+    on_epoch: OnEpoch | None,
+    workers: int,
+) -> None:
+    """Train ``which`` members in ``workers`` spawned processes and copy their tensors into ``clf``.
+
+    Each worker loads its own encoder and trains its share (member ``k`` goes to worker
+    ``k mod workers``). Log lines come back live through a queue, then the tensors as safetensors
+    bytes. The workers ignore Ctrl-C: this process gets it, stops them and raises it on.
+    """
+    import multiprocessing
+    import queue as queue_module
+
+    import torch
+    from safetensors.torch import load as load_tensors
+
+    groups = [which[i::workers] for i in range(min(workers, len(which)))]
+    ctx = multiprocessing.get_context("spawn")  # no fork of a process that holds torch threads
+    inbox = ctx.Queue()
+    procs = [
+        ctx.Process(
+            target=_worker,
+            args=(i, tuple(examples), clf.hyper, g, stop_after_epochs, on_epoch, inbox),
+            daemon=True,
+        )
+        for i, g in enumerate(groups)
+    ]
+    results: dict[int, tuple[bytes, dict[tuple[int, int], Any]]] = {}
+    started: list[Any] = []
+    try:
+        for proc in procs:
+            proc.start()
+            started.append(proc)
+        while len(results) < len(procs):
+            try:
+                kind, i, payload = inbox.get(timeout=1.0)
+            except queue_module.Empty:
+                for j, proc in enumerate(procs):
+                    if j not in results and proc.exitcode is not None:
+                        raise RuntimeError(f"training worker {j} died (exit code {proc.exitcode})") from None
+                continue
+            if kind == "log":
+                log(payload)
+            elif kind == "error":
+                raise RuntimeError(f"training worker {i} failed: {payload}")
+            else:
+                results[i] = payload
+    finally:
+        for proc in started:
+            if proc.is_alive() and len(results) < len(procs):
+                proc.terminate()
+            proc.join()
+    params = clf.trainable()
+    with torch.no_grad():
+        for i in sorted(results):
+            blob, notes = results[i]
+            for name, tensor in load_tensors(blob).items():
+                params[name].copy_(tensor)
+            clf.epoch_notes.update(notes)
+
+
+def _worker(
+    i: int,
+    examples: tuple[Example, ...],
+    hyper: Hyper,
+    members: list[int],
+    stop_after_epochs: int | None,
+    on_epoch: OnEpoch | None,
+    outbox: Any,
+) -> None:
+    """One training process: train ``members`` and send ("log", i, line) ... then ("done", i, result)."""
+    import multiprocessing
+    import signal
+    import threading
+    from multiprocessing.connection import wait
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops the workers
+    parent = multiprocessing.parent_process()
+    if parent is not None:  # a parent killed outright cannot stop us: stop when it is gone
+        threading.Thread(target=lambda: (wait([parent.sentinel]), os._exit(1)), daemon=True).start()
+    try:
+        from safetensors.torch import save as save_tensors
+
+        deterministic(hyper.threads)
+        clf = Classifier.fresh(hyper)
+        notes: dict[tuple[int, int], Any] = {}
+        for k in members:
+            notes.update(
+                _train_member(clf, k, examples, lambda msg: outbox.put(("log", i, msg)), stop_after_epochs, on_epoch)
+            )
+        tensors = {f"m{k}.{n}": p.detach().contiguous() for k in members for n, p in clf.member_params(k).items()}
+        outbox.put(("done", i, (save_tensors(tensors), notes)))
+    except Exception as exc:  # reported in the parent, which stops the other workers
+        outbox.put(("error", i, f"{type(exc).__name__}: {exc}"))
 
 
 def batches(n: int, lengths: Sequence[int], hyper: Hyper, gen: Any) -> list[list[int]]:
@@ -218,8 +350,9 @@ def _train_member(
     examples: Sequence[Example],
     log: Log,
     stop_after_epochs: int | None,
-    on_epoch: Callable[[int, int, Classifier], None] | None,
-) -> None:
+    on_epoch: OnEpoch | None,
+) -> dict[tuple[int, int], Any]:
+    """Train member ``k``; return what ``on_epoch`` said after each epoch (when not None)."""
     import torch
 
     hyper = clf.hyper
@@ -246,6 +379,7 @@ def _train_member(
         class_weight = (len(labels) / (2 * counts)) ** hyper.balance_power
     lengths = [len(ids) for ids in clf.tokenizer(texts, truncation=True, max_length=hyper.max_tokens)["input_ids"]]
     epochs = hyper.epochs if stop_after_epochs is None else min(hyper.epochs, stop_after_epochs)
+    notes: dict[tuple[int, int], Any] = {}
     for epoch in range(1, epochs + 1):
         t0 = time.monotonic()
         clf.model.train()
@@ -263,8 +397,9 @@ def _train_member(
             f"member {k + 1}/{hyper.members} (seed {seed}) epoch {epoch}/{hyper.epochs}: "
             f"loss {total_loss / len(texts):.4f} ({time.monotonic() - t0:.0f} s)"
         )
-        if on_epoch is not None:
-            on_epoch(k, epoch, clf)
+        if on_epoch is not None and (note := on_epoch(k, epoch, clf)) is not None:
+            notes[(k, epoch)] = note
+    return notes
 
 
 TAPT_SEED_OFFSET = 7919  # TAPT draws (head, masks, batches) from seed + this, apart from fine-tuning's

@@ -3,11 +3,17 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from core.commands._common import add_format, error, print_json
+
+if TYPE_CHECKING:
+    from core.classifier.data import Example
+    from core.classifier.model import Classifier
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -35,8 +41,37 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         type=int,
         help="override the masked-LM (task-adaptive pre-training) epochs per member; 0 turns it off",
     )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=default_workers(),
+        help="members trained at once, each in its own process on one thread; the weights do not "
+        "depend on it (default: 2, or 1 on a one-core machine)",
+    )
     add_format(p)
     p.set_defaults(func=run)
+
+
+def default_workers() -> int:
+    """2, or 1 where this process may run on one core only."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(2, cores))
+
+
+class EpochOneCheckpoint:
+    """``on_epoch`` of the real run: each member's test figures after its first epoch, which the
+    reduced reproduction test replays. A class, so that worker processes can receive it."""
+
+    def __init__(self, examples: tuple[Example, ...]) -> None:
+        self.examples = examples
+
+    def __call__(self, member: int, epoch: int, clf: Classifier) -> dict[str, float] | None:
+        from core.classifier.train import evaluate
+
+        if epoch != 1:
+            return None
+        m = evaluate(clf, self.examples, members=[member])
+        return {"test_macro_f1": round(m.macro_f1, 4), "test_accuracy": round(m.accuracy, 4)}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -57,6 +92,9 @@ def run(args: argparse.Namespace) -> int:
     if args.fold not in (1, 2, 3, 4):
         error("--fold must be 1, 2, 3 or 4 (fold 0 is the test split)")
         return 2
+    if args.workers < 1:
+        error("--workers must be at least 1")
+        return 2
     if args.tapt_epochs is not None and args.tapt_epochs < 0:
         error("--tapt-epochs must be 0 or more")
         return 2
@@ -76,18 +114,14 @@ def run(args: argparse.Namespace) -> int:
         eval_set = tuple(e for e in split.train if fold(e.text) == args.fold)
         eval_name = f"validation (train fold {args.fold})"
     t0 = time.monotonic()
-    checkpoints: dict[str, dict[str, float]] = {}
-
-    def on_epoch(member: int, epoch: int, clf: object) -> None:
-        # The reduced reproduction test replays a member's first epoch and compares with this figure.
-        if epoch == 1 and not args.validate:
-            m = evaluate(clf, split.test, members=[member])  # type: ignore[arg-type]
-            checkpoints[f"member{member}_epoch1"] = {
-                "test_macro_f1": round(m.macro_f1, 4),
-                "test_accuracy": round(m.accuracy, 4),
-            }
-
-    clf = train(train_set, hyper, log=log, on_epoch=on_epoch)
+    clf = train(
+        train_set,
+        hyper,
+        log=log,
+        on_epoch=None if args.validate else EpochOneCheckpoint(split.test),
+        workers=args.workers,
+    )
+    checkpoints = {f"member{k}_epoch{e}": note for (k, e), note in sorted(clf.epoch_notes.items())}
     seconds = time.monotonic() - t0
     clf.round_to_stored()  # evaluate exactly what is saved (float16)
     m = evaluate(clf, eval_set)
@@ -96,6 +130,7 @@ def run(args: argparse.Namespace) -> int:
         "data": {"file": "SPKS.txt", "sha256": split.sha256, "train": len(train_set), "evaluated_on": eval_name},
         "seed": hyper.seed,
         "train_seconds": round(seconds, 1),
+        "train_workers": args.workers,
         "metrics": {"test" if not args.validate else "validation": m.to_json()},
         "members_alone_macro_f1": alone,
         "checkpoints": checkpoints,
