@@ -255,7 +255,8 @@ def _train_in_workers(
                 kind, i, payload = inbox.get(timeout=1.0)
             except queue_module.Empty:
                 for j, proc in enumerate(procs):
-                    if j not in results and proc.exitcode is not None:
+                    # a worker that exits normally has sent its result first (still to be read)
+                    if j not in results and proc.exitcode not in (None, 0):
                         raise RuntimeError(f"training worker {j} died (exit code {proc.exitcode})") from None
                 continue
             if kind == "log":
