@@ -205,8 +205,7 @@ def train(
     clf = Classifier.fresh(hyper)
     which = list(range(hyper.members)) if members is None else list(members)
     if workers <= 1 or len(which) <= 1:
-        for k in which:
-            clf.epoch_notes.update(_train_member(clf, k, examples, log, stop_after_epochs, on_epoch))
+        clf.epoch_notes.update(_train_members(clf, which, examples, log, stop_after_epochs, on_epoch))
         return clf
     _train_in_workers(clf, which, examples, log, stop_after_epochs, on_epoch, workers)
     return clf
@@ -303,15 +302,28 @@ def _worker(
 
         deterministic(hyper.threads)
         clf = Classifier.fresh(hyper)
-        notes: dict[tuple[int, int], Any] = {}
-        for k in members:
-            notes.update(
-                _train_member(clf, k, examples, lambda msg: outbox.put(("log", i, msg)), stop_after_epochs, on_epoch)
-            )
+        notes = _train_members(
+            clf, members, examples, lambda msg: outbox.put(("log", i, msg)), stop_after_epochs, on_epoch
+        )
         tensors = {f"m{k}.{n}": p.detach().contiguous() for k in members for n, p in clf.member_params(k).items()}
         outbox.put(("done", i, (save_tensors(tensors), notes)))
     except Exception as exc:  # reported in the parent, which stops the other workers
         outbox.put(("error", i, f"{type(exc).__name__}: {exc}"))
+
+
+def _train_members(
+    clf: Classifier,
+    members: Sequence[int],
+    examples: Sequence[Example],
+    log: Log,
+    stop_after_epochs: int | None,
+    on_epoch: OnEpoch | None,
+) -> dict[tuple[int, int], Any]:
+    """Train ``members`` one after the other in this process; what ``on_epoch`` said, by (member, epoch)."""
+    notes: dict[tuple[int, int], Any] = {}
+    for k in members:
+        notes.update(_train_member(clf, k, examples, log, stop_after_epochs, on_epoch))
+    return notes
 
 
 def batches(n: int, lengths: Sequence[int], hyper: Hyper, gen: Any) -> list[list[int]]:
