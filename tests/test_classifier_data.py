@@ -71,3 +71,22 @@ def test_metrics_match_hand_computed_figures() -> None:
     f1_non = 2 * (2 / 3) * (2 / 4) / (2 / 3 + 2 / 4)
     assert m.macro_f1 == pytest.approx((f1_proc + f1_non) / 2)
     assert m.weighted_f1 == pytest.approx((6 * f1_proc + 4 * f1_non) / 10)
+
+
+def test_confidence_intervals_bracket_the_figures_and_shrink_with_more_sentences() -> None:
+    # 87% right on 420 sentences, and the same pattern repeated 4 times (1,680 sentences).
+    y_true = [1] * 301 + [0] * 119
+    y_pred = [1] * 270 + [0] * 31 + [0] * 96 + [1] * 23
+    m = metrics(y_true, y_pred, ci=True)
+    assert m.ci95 is not None
+    for name in ("accuracy", "macro_f1", "weighted_f1"):
+        lo, hi = m.ci95[name]
+        assert lo < getattr(m, name) < hi
+        assert 0.02 < hi - lo < 0.15  # a 420-sentence test split pins macro-F1 only to a few points
+    assert metrics(y_true, y_pred, ci=True).ci95 == m.ci95  # seeded: the same intervals every time
+    big = metrics(y_true * 4, y_pred * 4, ci=True).ci95
+    assert big is not None
+    assert big["macro_f1"][1] - big["macro_f1"][0] < 0.7 * (m.ci95["macro_f1"][1] - m.ci95["macro_f1"][0])
+    assert "95% confidence intervals" in m.table() and "ci95" in m.to_json()
+    assert metrics(y_true, y_pred).ci95 is None and "ci95" not in metrics(y_true, y_pred).to_json()
+    assert metrics([1] * 20, [1] * 20, ci=True).ci95 is None  # one class only: nothing to resample

@@ -77,6 +77,12 @@ the shipped configuration's 0.853 / 0.864 / 0.875 / 0.880, mean 0.868; test not 
   part of the remaining error is label noise that no model of the sentence alone can fix.
 
 None of these beats the shipped configuration by more than the noise, so it is unchanged.
+
+Fifth round, small-loss filtering against the label noise (each member, after its first epoch, scores
+its own training sentences and leaves out the 10% with the highest loss, in proportion per class,
+for epochs 2-3; the schedule counts the shorter epochs): 0.845 / 0.821 on folds 1 / 2, against
+0.853 / 0.864, so stopped there. The sentences with the highest loss are not only the mislabelled
+ones; leaving them out loses real information. Not kept.
 """
 
 from __future__ import annotations
@@ -109,9 +115,11 @@ class Metrics:
     weighted_f1: float
     confusion: tuple[tuple[int, int], tuple[int, int]]  # rows true (non-proc, proc), cols predicted
     per_class: dict[str, dict[str, float]]
+    # 95% bootstrap intervals by figure name ("accuracy", "macro_f1", "weighted_f1"), when asked for
+    ci95: dict[str, tuple[float, float]] | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        out: dict[str, Any] = {
             "n": self.n,
             "accuracy": round(self.accuracy, 4),
             "macro_f1": round(self.macro_f1, 4),
@@ -122,6 +130,10 @@ class Metrics:
             },
             "per_class": {k: {m: round(v, 4) for m, v in d.items()} for k, d in self.per_class.items()},
         }
+        if self.ci95 is not None:
+            out["ci95"] = {k: [round(lo, 4), round(hi, 4)] for k, (lo, hi) in self.ci95.items()}
+            out["ci95_method"] = CI_METHOD
+        return out
 
     def table(self) -> str:
         (tn, fp), (fn, tp) = self.confusion
@@ -136,10 +148,71 @@ class Metrics:
             lines.append(
                 f"  {name:16} precision {d['precision']:.3f}  recall {d['recall']:.3f}  F1 {d['f1']:.3f}  support {int(d['support'])}"
             )
+        if self.ci95 is not None:
+            ci = self.ci95
+            lines.append(
+                f"95% confidence intervals ({CI_METHOD}): accuracy {_span(ci['accuracy'])}   "
+                f"macro-F1 {_span(ci['macro_f1'])}   weighted-F1 {_span(ci['weighted_f1'])}"
+            )
         return "\n".join(lines)
 
 
-def metrics(y_true: Sequence[int], y_pred: Sequence[int]) -> Metrics:
+CI_METHOD = "BCa bootstrap over sentences, 9,999 seeded resamples"
+
+
+def _span(lo_hi: tuple[float, float]) -> str:
+    return f"[{lo_hi[0]:.3f}, {lo_hi[1]:.3f}]"
+
+
+def _figures(t: Any, p: Any, axis: int = -1) -> Any:
+    """Accuracy, macro-F1 and weighted-F1 of 0/1 arrays along ``axis`` (vectorised for the bootstrap)."""
+    import numpy as np
+
+    tp = ((t == 1) & (p == 1)).sum(axis)
+    tn = ((t == 0) & (p == 0)).sum(axis)
+    fp = ((t == 0) & (p == 1)).sum(axis)
+    fn = ((t == 1) & (p == 0)).sum(axis)
+    n = t.shape[axis]
+
+    def f1(hit: Any) -> Any:  # F1 = 2 hit / (2 hit + fp + fn) for either class; 0 when undefined
+        den = 2 * hit + fp + fn
+        return np.divide(2 * hit, den, out=np.zeros(hit.shape), where=den > 0)
+
+    f1_proc, f1_non = f1(tp), f1(tn)
+    return np.stack([(tp + tn) / n, (f1_proc + f1_non) / 2, (f1_proc * (tp + fn) + f1_non * (tn + fp)) / n])
+
+
+def confidence_intervals(y_true: Sequence[int], y_pred: Sequence[int]) -> dict[str, tuple[float, float]] | None:
+    """95% BCa bootstrap intervals of the three figures, resampling sentences (seeded, so the same
+    predictions always give the same intervals). None when there is too little to resample."""
+    import warnings
+
+    import numpy as np
+    from scipy.stats import bootstrap
+
+    t, p = np.asarray(y_true), np.asarray(y_pred)
+    if len(t) < 10 or len(set(t.tolist())) < 2:
+        return None
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # a degenerate resample distribution gives nan, handled below
+        res = bootstrap(
+            (t, p),
+            _figures,
+            paired=True,
+            vectorized=True,
+            n_resamples=9999,
+            method="BCa",
+            random_state=np.random.default_rng(0),
+        )
+    lo, hi = res.confidence_interval
+    if np.isnan(lo).any() or np.isnan(hi).any():
+        return None
+    names = ("accuracy", "macro_f1", "weighted_f1")
+    return {k: (float(a), float(b)) for k, a, b in zip(names, lo, hi)}
+
+
+def metrics(y_true: Sequence[int], y_pred: Sequence[int], ci: bool = False) -> Metrics:
+    """The figures of ``y_pred`` against ``y_true``; with ``ci``, also their 95% bootstrap intervals."""
     cm = [[0, 0], [0, 0]]
     for t, p in zip(y_true, y_pred):
         cm[t][p] += 1
@@ -163,13 +236,16 @@ def metrics(y_true: Sequence[int], y_pred: Sequence[int]) -> Metrics:
         weighted_f1=sum(f * s for f, s in zip(f1s, supports)) / n if n else 0.0,
         confusion=((cm[0][0], cm[0][1]), (cm[1][0], cm[1][1])),
         per_class=per,
+        ci95=confidence_intervals(y_true, y_pred) if ci else None,
     )
 
 
-def evaluate(clf: Classifier, examples: Sequence[Example], members: Sequence[int] | None = None) -> Metrics:
+def evaluate(
+    clf: Classifier, examples: Sequence[Example], members: Sequence[int] | None = None, ci: bool = False
+) -> Metrics:
     """Metrics of the ensemble (or of some ``members``) at the 0.5 threshold."""
     probs = clf.probabilities([e.text for e in examples], members=members)
-    return metrics([e.label for e in examples], [int(p >= 0.5) for p in probs])
+    return metrics([e.label for e in examples], [int(p >= 0.5) for p in probs], ci=ci)
 
 
 def deterministic(threads: int) -> None:

@@ -124,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
     checkpoints = {f"member{k}_epoch{e}": note for (k, e), note in sorted(clf.epoch_notes.items())}
     seconds = time.monotonic() - t0
     clf.round_to_stored()  # evaluate exactly what is saved (float16)
-    m = evaluate(clf, eval_set)
+    m = evaluate(clf, eval_set, ci=True)
     alone = {f"member{k}": round(evaluate(clf, eval_set, members=[k]).macro_f1, 4) for k in range(hyper.members)}
     meta = {
         "data": {"file": "SPKS.txt", "sha256": split.sha256, "train": len(train_set), "evaluated_on": eval_name},
