@@ -82,7 +82,10 @@ Fifth round, small-loss filtering against the label noise (each member, after it
 its own training sentences and leaves out the 10% with the highest loss, in proportion per class,
 for epochs 2-3; the schedule counts the shorter epochs): 0.845 / 0.821 on folds 1 / 2, against
 0.853 / 0.864, so stopped there. The sentences with the highest loss are not only the mislabelled
-ones; leaving them out loses real information. Not kept.
+ones; leaving them out loses real information. Word-piece dropout (10% of the word pieces replaced
+by [MASK] in training batches): 0.847 / 0.858, stopped there too. Neither is kept. The test figures'
+95% bootstrap intervals (now printed by ``train-classifier``) are wide: macro-F1 0.804-0.880 for the
+shipped model, which holds the published 0.860.
 """
 
 from __future__ import annotations
