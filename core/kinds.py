@@ -14,7 +14,8 @@ score is evidence against the rule's verdict, and it must be strong to overturn 
    (score < ``VETO`` = 0.05): advice or an outcome phrased with an action verb;
 4. a sentence without a main action is ``descriptive`` unless the model is sure it is procedural
    (score > ``1 - VETO``): a step the parser did not see as one;
-5. ``THRESHOLD`` (0.5) is what ``automate classify`` uses on its own.
+5. ``THRESHOLD`` (0.5) decides for the model alone (``automate classify --lines`` or ``--raw``);
+   ``automate classify`` on a document and ``automate extract --classifier`` use these rules.
 
 Why the rule weighs this much: the model was trained on surgical textbook prose, and on the
 constrained robot-task texts it is out of domain. The shipped four-member model gives 0.998

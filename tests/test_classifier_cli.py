@@ -68,6 +68,62 @@ def test_classify_segments_a_document_into_sentences(tmp_path: Path) -> None:
     assert "procedural" in out[1].split()[1]
 
 
+@pytest.mark.model
+def test_classify_a_document_combines_the_grammar_with_the_model() -> None:
+    text = REPO / "texts" / "tissue_retraction_robot.txt"
+    proc = automate("classify", str(text), "--format", "json")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr == ""
+    rows = json.loads(proc.stdout)["sentences"]
+    by_text = {r["text"]: r for r in rows}
+    for r in rows:
+        assert 0.0 <= r["score"] <= 1.0, "the raw model score of every sentence, setup ones included"
+        assert r["procedural"] == (r["kind"] == "procedural")
+    setup = by_text["The third arm holds a camera."]
+    scene = by_text["A flap of fat tissue covers a region of interest."]
+    assert setup["kind"] == "setup" and not setup["procedural"]
+    assert scene["kind"] == "descriptive" and not scene["procedural"]
+    assert by_text["Then, the gripper grasps the tissue at the point."]["procedural"]
+    # The model alone (--raw) takes both for steps: the grammar is what keeps them out.
+    raw = {
+        r["text"]: r
+        for r in json.loads(automate("classify", "--raw", str(text), "--format", "json").stdout)["sentences"]
+    }
+    assert raw.keys() == by_text.keys()
+    assert all(r["procedural"] == (r["score"] >= 0.5) for r in raw.values())
+    assert raw[setup["text"]]["procedural"] and raw[scene["text"]]["procedural"]
+    assert raw[scene["text"]]["score"] == scene["score"]
+
+
+@pytest.mark.model
+def test_extract_with_the_classifier_keeps_its_scores() -> None:
+    proc = automate("extract", "--classifier", "--format", "json", "texts/peg_transfer_robot.txt")
+    assert proc.returncode == 0, proc.stderr
+    sentences = json.loads(proc.stdout)["documents"][0]["sentences"]
+    for s in sentences:
+        if s["kind"] == "setup":
+            assert s["score"] is None
+        else:
+            assert 0.0 <= s["score"] <= 1.0
+    assert [s["kind"] for s in sentences][:4] == ["setup", "setup", "descriptive", "descriptive"]
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--threshold", "0.3"], "use it with --lines or --raw"),
+        (["--lines", "--threshold", "1.5"], "between 0 and 1"),
+    ],
+)
+def test_classify_rejects_a_threshold_it_cannot_use(args: list[str], message: str, tmp_path: Path) -> None:
+    f = tmp_path / "in.txt"
+    f.write_text("The gripper grasps the ring.\n", encoding="utf-8")
+    proc = automate("classify", *args, str(f))
+    assert proc.returncode == 2
+    assert proc.stdout == ""
+    assert proc.stderr.count("\n") == 1 and message in proc.stderr
+
+
 def test_missing_weights_name_the_training_command(tmp_path: Path) -> None:
     f = tmp_path / "in.txt"
     f.write_text("Cut the suture.\n", encoding="utf-8")

@@ -1,23 +1,29 @@
-"""``automate classify``: P(procedural) for each sentence of the given files, from the trained classifier."""
+"""``automate classify``: which sentences of the given files are procedural, with the model's score.
+
+Two views, because a procedure document is more than a list of sentences:
+
+- a **document** (the default) is analysed by the pipeline with the classifier plugged in, and each
+  sentence gets the combined kind of ``core.kinds`` (``setup``, ``procedural`` or ``descriptive``):
+  the setup paragraph is setup and state-only sentences are descriptive whatever the model says;
+- ``--lines`` (each non-empty line one sentence) and ``--raw`` (a document's sentences, no
+  pipeline) are the **model alone**: procedural iff the score reaches ``--threshold`` (0.5).
+
+Either way ``score`` is the model's raw P(procedural) for every sentence, setup ones included.
+"""
 
 from __future__ import annotations
 
 import argparse
-import re
 import sys
 from typing import Any
 
 from core.commands._common import add_format, error, print_json, read_files
 
-_FALLBACK_END = re.compile(r"(?<=[.!?])\s+")
-
 
 def sentences_of(text: str) -> list[str]:
-    """The pipeline's rule-based segmenter; a plain end-of-sentence split if it is not available."""
-    try:
-        from core.document import segment
-    except ImportError:  # pragma: no cover - only before the pipeline lands
-        return [s.strip() for p in re.split(r"\n\s*\n", text) for s in _FALLBACK_END.split(p) if s.strip()]
+    """The pipeline's rule-based segmenter (the sentences ``extract`` and the editor see)."""
+    from core.document import segment
+
     return [s.text for s in segment(text)[1]]
 
 
@@ -25,12 +31,20 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p = sub.add_parser(
         "classify",
         help="score sentences as procedural or not with the trained classifier",
-        description="Print P(procedural) for every sentence of each FILE (all-MiniLM-L6-v2 + adapters trained on SPKS).",
+        description=(
+            "Print, for every sentence of each FILE, whether it is procedural and P(procedural) from the "
+            "classifier (all-MiniLM-L6-v2 + adapters trained on SPKS). A document's sentences get the "
+            "pipeline's combined kind (setup paragraph and state-only sentences are never procedural); "
+            "--lines and --raw give the model's decision alone."
+        ),
     )
     p.add_argument("files", nargs="+", metavar="FILE")
     p.add_argument("--lines", action="store_true", help="each non-empty line is one sentence (no segmentation)")
+    p.add_argument("--raw", action="store_true", help="the model's decision alone on a document's sentences")
     p.add_argument(
-        "--threshold", type=float, default=0.5, help="score at or above which a sentence is procedural (default 0.5)"
+        "--threshold",
+        type=float,
+        help="with --lines or --raw: score at or above which a sentence is procedural (default 0.5)",
     )
     p.add_argument("--weights", metavar="DIR", help="weights directory (default: the shipped core/classifier/weights)")
     add_format(p)
@@ -39,40 +53,64 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 def run(args: argparse.Namespace) -> int:
     from core.classifier import TransformerScorer, WeightsError
+    from core.kinds import THRESHOLD
 
+    model_alone = args.lines or args.raw
+    if args.threshold is not None and not model_alone:
+        error("--threshold sets the model's own decision: use it with --lines or --raw")
+        return 2
+    threshold = THRESHOLD if args.threshold is None else args.threshold
+    if not 0.0 <= threshold <= 1.0:
+        error("--threshold must be between 0 and 1")
+        return 2
     status = 0
-    items: list[tuple[str, str]] = []  # (file, sentence)
+    docs: list[tuple[str, str]] = []  # (file, text)
     for loaded in read_files(args.files):
         if isinstance(loaded, Exception):
             error(str(loaded))
             status = 1
-            continue
-        if args.lines:
-            sents = [line.strip() for line in loaded.text.split("\n") if line.strip()]
         else:
-            sents = sentences_of(loaded.text)
-        items.extend((loaded.path, s) for s in sents)
-    if not items:
-        if status == 0 and args.format == "json":
-            print_json({"sentences": []})
-        return status
+            docs.append((loaded.path, loaded.text))
     scorer = TransformerScorer(args.weights)
+    rows: list[dict[str, Any]] = []
     try:
-        scores = scorer.score([s for _, s in items])
+        analyzer = None
+        if not model_alone and any(text.strip() for _, text in docs):
+            from core.pipeline import Analyzer
+
+            scorer.load()  # missing or corrupt weights: one clear error before any analysis
+            analyzer = Analyzer(scorer=scorer)
+        for path, text in docs:
+            rows.extend(_rows(path, text, scorer, args.lines, threshold, analyzer))
     except WeightsError as exc:
         error(str(exc))
         return 2
-    rows: list[dict[str, Any]] = [
-        {"text": s, "procedural": sc >= args.threshold, "score": round(sc, 4), "file": f}
-        for (f, s), sc in zip(items, scores)
-    ]
     if args.format == "json":
-        print_json({"sentences": rows})
+        if rows or status == 0:
+            print_json({"sentences": rows})
     else:
         many = len(args.files) > 1
         out = sys.stdout
         for r in rows:
-            tag = "procedural " if r["procedural"] else "descriptive"
             prefix = f"{r['file']}: " if many else ""
-            out.write(f"{prefix}{r['score']:.3f}  {tag}  {r['text']}\n")
+            out.write(f"{prefix}{r['score']:.3f}  {r['kind']:<11}  {r['text']}\n")
     return status
+
+
+def _rows(
+    path: str, text: str, scorer: Any, lines: bool, threshold: float | None, analyzer: Any
+) -> list[dict[str, Any]]:
+    """One row per sentence: with ``analyzer``, the pipeline's combined kind; else the model alone at ``threshold``."""
+    if analyzer is not None:
+        doc = analyzer.analyze(text, path=path)
+        sents = [s.text for s in doc.sentences]
+        kinds = [s.kind for s in doc.sentences]
+        scores = scorer.score(sents) if sents else []  # cached, but for the setup ones the pipeline skips
+    else:
+        sents = [ln.strip() for ln in text.split("\n") if ln.strip()] if lines else sentences_of(text)
+        scores = scorer.score(sents) if sents else []
+        kinds = ["procedural" if sc >= threshold else "descriptive" for sc in scores]
+    return [
+        {"text": s, "procedural": kind == "procedural", "score": round(sc, 4), "kind": kind, "file": path}
+        for s, sc, kind in zip(sents, scores, kinds)
+    ]

@@ -25,22 +25,38 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     parser.add_argument("files", nargs="+", metavar="FILE", help="procedure text files (UTF-8)")
     add_format(parser)
     parser.add_argument("--lifted", action="store_true", help="text output: show the lifted templates (Agent variable)")
+    parser.add_argument(
+        "--classifier",
+        action="store_true",
+        help="also weigh the SPKS-trained classifier in each sentence's kind and show its score (loads in a few seconds)",
+    )
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from core.pipeline import default_analyzer
+    from core.pipeline import Analyzer, default_analyzer
 
     status = 0
     docs: list[DocumentResult] = []
-    analyzer = None
+    analyzer: Analyzer | None = None
     for item in read_files(args.files):
         if isinstance(item, InputError):
             error(str(item))
             status = 1
             continue
         if analyzer is None:
-            analyzer = default_analyzer()
+            if args.classifier:
+                from core.classifier import TransformerScorer, WeightsError
+
+                scorer = TransformerScorer()
+                try:
+                    scorer.load()
+                except WeightsError as exc:
+                    error(str(exc))
+                    return 2
+                analyzer = Analyzer(scorer=scorer)
+            else:
+                analyzer = default_analyzer()
         try:
             doc = analyzer.analyze(item.text, path=item.path)
         except Exception as exc:  # never a traceback for one bad file
@@ -85,6 +101,8 @@ def _print_text(doc: DocumentResult, lifted: bool = False) -> None:
         head = Text()
         head.append(f"[{s.index}] ", style="dim")
         head.append(f"{s.kind:<11}", style=style.get(s.kind, ""))
+        if s.score is not None:
+            head.append(f" {s.score:.2f}", style="dim")
         head.append(" " + s.text)
         con.print(head)
         for a in s.actions:
