@@ -81,7 +81,13 @@ def run(args: argparse.Namespace) -> int:
             scorer.load()  # missing or corrupt weights: one clear error before any analysis
             analyzer = Analyzer(scorer=scorer)
         for path, text in docs:
-            rows.extend(_rows(path, text, scorer, args.lines, threshold, analyzer))
+            try:
+                rows.extend(_rows(path, text, scorer, args.lines, threshold, analyzer))
+            except WeightsError:
+                raise
+            except Exception as exc:  # never a traceback for one bad file; the others are still classified
+                error(f"{path}: classification failed ({type(exc).__name__}: {exc})")
+                status = 1
     except WeightsError as exc:
         error(str(exc))
         return 2
@@ -97,9 +103,7 @@ def run(args: argparse.Namespace) -> int:
     return status
 
 
-def _rows(
-    path: str, text: str, scorer: Any, lines: bool, threshold: float | None, analyzer: Any
-) -> list[dict[str, Any]]:
+def _rows(path: str, text: str, scorer: Any, lines: bool, threshold: float, analyzer: Any) -> list[dict[str, Any]]:
     """One row per sentence: with ``analyzer``, the pipeline's combined kind; else the model alone at ``threshold``."""
     if analyzer is not None:
         doc = analyzer.analyze(text, path=path)
