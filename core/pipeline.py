@@ -353,7 +353,7 @@ class Analyzer:
         score: float | None,
     ) -> tuple[Sentence, ltl.Formula | None, str | None]:
         acting = [a for a in local.actions if not a.state]
-        kind = decide_kind(in_setup, bool(acting), bool(local.actions) and not acting, score)
+        kind = decide_kind(in_setup, bool(acting), (bool(local.actions) and not acting) or _copular(local), score)
         actions: list[Action] = []
         resolved_conds: dict[int, ltl.Formula] = {}
 
@@ -594,6 +594,15 @@ class Analyzer:
 
 
 _UNCHANGED: Any = object()
+
+
+def _copular(local: SentenceLocal) -> bool:
+    """No action, and every main verb is a copula ("The wound edges are close together", "The ring
+    is red"): the sentence states how things are, however sure the classifier is that it is a step."""
+    if local.actions:
+        return False
+    roots = [t for t in local.doc if t.dep_ == "ROOT"]
+    return bool(roots) and all(t.lemma_ == "be" for t in roots)
 
 
 def _contextual(local: SentenceLocal) -> bool:

@@ -55,3 +55,24 @@ def test_combination_rules() -> None:
     # No model: the rule alone.
     assert decide_kind(False, True, False, None) == "procedural"
     assert decide_kind(False, False, False, None) == "descriptive"
+
+
+class _Sure:
+    """A scorer certain that every sentence is a step (the real model gives scene sentences up to 0.99)."""
+
+    def score(self, texts: list[str]) -> list[float]:
+        return [0.99] * len(texts)
+
+
+@pytest.mark.model
+def test_a_copular_scene_sentence_stays_descriptive_however_sure_the_model_is() -> None:
+    from core.pipeline import Analyzer
+
+    text = (
+        "The robot has two arms. The first arm holds a gripper.\n\n"
+        "The wound edges are close together. Two pegs are empty. The ring is red.\n\n"
+        "The first arm grasps the ring.\n"
+    )
+    doc = Analyzer(scorer=_Sure()).analyze(text)
+    assert [s.kind for s in doc.sentences] == ["setup", "setup"] + ["descriptive"] * 3 + ["procedural"]
+    assert all(s.score == 0.99 for s in doc.sentences if s.kind != "setup")
