@@ -185,6 +185,7 @@ def test_shipped_weights_score_what_meta_json_reports() -> None:
         (["--workers", "0"], "--workers must be at least 1"),
         (["--members", "0"], "--members must be at least 1"),
         (["--validate", "--fold", "0"], "--fold must be 1, 2, 3 or 4"),
+        (["--seed", "-1"], "--seed must be between 0 and"),
     ],
 )
 def test_train_classifier_rejects_bad_settings_in_one_line(args: list[str], message: str, tmp_path: Path) -> None:

@@ -37,6 +37,12 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--epochs", type=int, help="override the number of epochs (the shipped weights use the default)")
     p.add_argument("--members", type=int, help="override the ensemble size (the shipped weights use the default)")
     p.add_argument(
+        "--seed",
+        type=int,
+        help="override the base seed: member k is seeded with it + k (the shipped weights use 0); "
+        "another seed shows how much the figures move with the training seed alone",
+    )
+    p.add_argument(
         "--tapt-epochs",
         type=int,
         help="override the masked-LM (task-adaptive pre-training) epochs per member; 0 turns it off",
@@ -98,7 +104,10 @@ def run(args: argparse.Namespace) -> int:
     if args.tapt_epochs is not None and args.tapt_epochs < 0:
         error("--tapt-epochs must be 0 or more")
         return 2
-    names = ("epochs", "members", "tapt_epochs")
+    if args.seed is not None and not 0 <= args.seed < 2**31:
+        error("--seed must be between 0 and 2147483647")
+        return 2
+    names = ("epochs", "members", "tapt_epochs", "seed")
     overrides = {k: getattr(args, k) for k in names if getattr(args, k) is not None}
     hyper = Hyper(**overrides)
     quiet = args.format == "json"
@@ -134,7 +143,9 @@ def run(args: argparse.Namespace) -> int:
         "metrics": {"test" if not args.validate else "validation": m.to_json()},
         "members_alone_macro_f1": alone,
         "checkpoints": checkpoints,
-        "command": "automate train-classifier --data ../shared/data/spks",
+        "command": "automate train-classifier --data ../shared/data/spks"
+        + "".join(f" --{k.replace('_', '-')} {v}" for k, v in overrides.items())
+        + (f" --validate --fold {args.fold}" if args.validate else ""),
     }
     out = Path(args.out) if args.out else WEIGHTS_DIR
     if args.validate and not args.out:
