@@ -5,8 +5,9 @@ Paragraphs are separated by blank lines (lines holding only white space). A sent
 ``.``, ``!`` or ``?`` (plus closing quotes/brackets) followed by white space or the end of the
 paragraph, except after a known abbreviation ("e.g.", "Fig.") or a single initial; a decimal such
 as "1.5 mL" never ends a sentence because no white space follows its point. A semicolon does not
-end a sentence. Every span satisfies ``text[start:end] == span_text`` and has no leading or
-trailing white space.
+end a sentence. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•")
+is not a sentence and not part of the one it introduces. Every span satisfies
+``text[start:end] == span_text`` and has no leading or trailing white space.
 """
 
 from __future__ import annotations
@@ -20,6 +21,11 @@ from core.profile import default_profile
 
 _BLANK_LINE = re.compile(r"\r?\n[ \t\f\v\r]*\n(?:[ \t\f\v\r]*\n)*")
 _END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
+# a list item's marker: a number, a letter or a roman numeral with "." or ")" (or in brackets), or
+# a bullet; then blanks. _ITEM: such a marker opening a line.
+_MARKER_RE = r"(?:\(?(?:\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–])[ \t]+"
+_MARKER = re.compile(_MARKER_RE)
+_ITEM = re.compile(r"^[ \t]*" + _MARKER_RE, re.MULTILINE)
 
 
 @dataclass(frozen=True)
@@ -58,6 +64,17 @@ def paragraphs(text: str) -> list[ParagraphSpan]:
     if e > s:
         out.append(ParagraphSpan(len(out), s, e))
     return out
+
+
+def _at_line_start(text: str, pos: int) -> bool:
+    line = text.rfind("\n", 0, pos) + 1
+    return not text[line:pos].strip()
+
+
+def _after_marker(text: str, start: int, end: int) -> int:
+    """Where the sentence at ``start`` begins once a list marker at the start of a line is skipped."""
+    m = _MARKER.match(text, start, end)
+    return m.end() if m is not None and _at_line_start(text, start) else start
 
 
 def _is_abbreviation(text: str, start: int, dot: int, abbreviations: frozenset[str]) -> bool:
@@ -104,25 +121,27 @@ def sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[S
 def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[SentenceSpan]:
     abbreviations = default_profile().abbreviations
     out: list[SentenceSpan] = []
-    pos = para.start
-    region = text[para.start : para.end]
-    for m in _END.finditer(region):
-        end = para.start + m.end()
-        dot = para.start + m.start()
-        if (
-            text[dot] == "."
-            and m.end() - m.start() == 1
-            and end < para.end
-            and _is_abbreviation(text, pos, dot, abbreviations)
-        ):
-            continue  # "e.g. the red one": an abbreviation, unless it ends the paragraph
-        s, e = _strip(text, pos, end)
+    # a list item starts a new sentence even when the line before has no final period
+    cuts = sorted({para.start, para.end, *(m.start() for m in _ITEM.finditer(text, para.start, para.end))})
+    for item_start, item_end in zip(cuts, cuts[1:]):
+        pos = _after_marker(text, *_strip(text, item_start, item_end))
+        for m in _END.finditer(text, pos, item_end):
+            end = m.end()
+            dot = m.start()
+            if (
+                text[dot] == "."
+                and m.end() - m.start() == 1
+                and end < item_end
+                and _is_abbreviation(text, pos, dot, abbreviations)
+            ):
+                continue  # "e.g. the red one": an abbreviation, unless it ends the paragraph or item
+            s, e = _strip(text, pos, end)
+            if e > s:
+                out.append(SentenceSpan(first_index + len(out), s, e, para.index, text[s:e]))
+            pos = end
+        s, e = _strip(text, pos, item_end)
         if e > s:
             out.append(SentenceSpan(first_index + len(out), s, e, para.index, text[s:e]))
-        pos = end
-    s, e = _strip(text, pos, para.end)
-    if e > s:
-        out.append(SentenceSpan(first_index + len(out), s, e, para.index, text[s:e]))
     return out
 
 

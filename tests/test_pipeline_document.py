@@ -90,3 +90,29 @@ def test_crlf_text_still_splits_paragraphs_with_exact_offsets() -> None:
     assert len(paras) == 2
     assert [s.text for s in sents] == ["The robot has two arms.", "The first arm grasps the ring.", "Then it lifts it."]
     check_offsets(text)
+
+
+def test_list_markers_open_items_and_are_not_sentences() -> None:
+    text = (
+        "The camera finds the marker:\n"
+        "1. The first arm grasps the sample.\n"
+        "2) The first arm lifts it\n"
+        "  (c) the second arm holds the tray\n"
+        "iv. It stops.\n"
+        "- Then, the arm opens.\n"
+        "• Done."
+    )
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "The camera finds the marker:",
+        "The first arm grasps the sample.",
+        "The first arm lifts it",  # an item ends where the next begins, period or not
+        "the second arm holds the tray",
+        "It stops.",
+        "Then, the arm opens.",
+        "Done.",
+    ]
+    check_offsets(text)
+    # a number that is not a list marker stays where it is
+    _, sents = segment("The arm moves 2. Then it opens 1.5 mm.\n3 rings lie on the board.")
+    assert [s.text for s in sents] == ["The arm moves 2.", "Then it opens 1.5 mm.\n3 rings lie on the board."]
