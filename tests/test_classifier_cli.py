@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import shutil
 import subprocess
@@ -194,3 +195,31 @@ def test_train_classifier_rejects_bad_settings_in_one_line(args: list[str], mess
     assert proc.returncode == 2
     assert len(proc.stderr.strip().splitlines()) == 1 and message in proc.stderr
     assert not (tmp_path / "w").exists(), "nothing is trained or written"
+
+
+class _CountingScorer:
+    def __init__(self) -> None:
+        self.calls: list[int] = []
+
+    def score(self, texts: list[str]) -> list[float]:
+        self.calls.append(len(texts))
+        return [len(t) / 100 for t in texts]
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_long_classification_shows_progress_on_a_terminal_only() -> None:
+    from core.commands.classify import PROGRESS_CHUNK, _score_with_progress
+
+    texts = [f"sentence {i}" for i in range(2 * PROGRESS_CHUNK + 5)]
+    want = [len(t) / 100 for t in texts]
+    piped, scorer = io.StringIO(), _CountingScorer()
+    assert _score_with_progress(scorer, texts, stream=piped) == want
+    assert piped.getvalue() == "" and scorer.calls == [len(texts)]
+    tty, scorer = _Terminal(), _CountingScorer()
+    assert _score_with_progress(scorer, texts, stream=tty) == want
+    assert "classifying" in tty.getvalue() and f"{len(texts)}/{len(texts)}" in tty.getvalue()
+    assert scorer.calls == [PROGRESS_CHUNK, PROGRESS_CHUNK, 5]

@@ -106,15 +106,47 @@ def run(args: argparse.Namespace) -> int:
 def _rows(path: str, text: str, scorer: Any, lines: bool, threshold: float, analyzer: Any) -> list[dict[str, Any]]:
     """One row per sentence: with ``analyzer``, the pipeline's combined kind; else the model alone at ``threshold``."""
     if analyzer is not None:
+        _score_with_progress(scorer, sentences_of(text))  # the pipeline's own calls then hit the cache
         doc = analyzer.analyze(text, path=path)
         sents = [s.text for s in doc.sentences]
         kinds = [s.kind for s in doc.sentences]
-        scores = scorer.score(sents) if sents else []  # cached, but for the setup ones the pipeline skips
+        scores = scorer.score(sents) if sents else []
     else:
         sents = [ln.strip() for ln in text.split("\n") if ln.strip()] if lines else sentences_of(text)
-        scores = scorer.score(sents) if sents else []
+        scores = _score_with_progress(scorer, sents)
         kinds = ["procedural" if sc >= threshold else "descriptive" for sc in scores]
     return [
         {"text": s, "procedural": kind == "procedural", "score": round(sc, 4), "kind": kind, "file": path}
         for s, sc, kind in zip(sents, scores, kinds)
     ]
+
+
+PROGRESS_CHUNK = 64  # sentences scored per step of the progress bar
+
+
+def _score_with_progress(scorer: Any, texts: list[str], stream: Any = None) -> list[float]:
+    """``scorer.score(texts)``, with a progress bar on stderr (or ``stream``) when it is a terminal and
+    more than one chunk is to be scored (about 2 s a chunk); piped or captured runs stay quiet."""
+    if len(texts) <= PROGRESS_CHUNK:
+        return scorer.score(texts) if texts else []
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    console = Console(file=stream) if stream is not None else Console(stderr=True)
+    if not console.is_terminal:
+        return scorer.score(texts)  # piped or captured: no bar, not even its closing newline
+    out: list[float] = []
+    with Progress(
+        TextColumn("classifying"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+    ) as bar:
+        task = bar.add_task("classifying", total=len(texts))
+        for i in range(0, len(texts), PROGRESS_CHUNK):
+            chunk = texts[i : i + PROGRESS_CHUNK]
+            out.extend(scorer.score(chunk))
+            bar.advance(task, len(chunk))
+    return out
