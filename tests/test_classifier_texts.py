@@ -1,6 +1,6 @@
 """On the shipped robot-task texts, the classifier-backed kinds say what a reader would.
 
-Every text has a setup paragraph, a scene paragraph and a procedure paragraph: setup sentences
+Every text has a setup paragraph, a scene paragraph and then the procedure: setup sentences
 come out ``setup``, scene sentences ``descriptive`` and every procedure sentence ``procedural``,
 with the model's raw score kept on each non-setup sentence.
 """
@@ -24,16 +24,21 @@ def analyzer():  # type: ignore[no-untyped-def]
     return Analyzer(scorer=TransformerScorer())
 
 
+# Written after the shipped texts, in styles they do not use (passive, imperative, the surgeon as the
+# agent, numbered steps, two procedure paragraphs, other tasks); none was tuned on.
+MORE = sorted((Path(__file__).resolve().parent / "data" / "robot_texts").glob("*.txt"))
+
+
 @pytest.mark.model
-@pytest.mark.parametrize("path", TEXTS, ids=[p.stem for p in TEXTS])
+@pytest.mark.parametrize("path", TEXTS + MORE, ids=[p.stem for p in TEXTS + MORE])
 def test_setup_and_scene_are_not_procedural_and_actions_are(path: Path, analyzer) -> None:  # type: ignore[no-untyped-def]
     doc = analyzer.analyze(path.read_text(encoding="utf-8"), path=str(path))
     paragraphs = sorted({s.paragraph for s in doc.sentences})
-    assert len(paragraphs) == 3, "setup, scene, procedure"
-    setup, scene, procedure = paragraphs
+    assert len(paragraphs) >= 3, "setup, scene, procedure"
+    setup, scene = paragraphs[:2]
     wrong = []
     for s in doc.sentences:
-        want = {setup: "setup", scene: "descriptive", procedure: "procedural"}[s.paragraph]
+        want = {setup: "setup", scene: "descriptive"}.get(s.paragraph, "procedural")
         if s.kind != want:
             wrong.append(f"{s.kind} (score {s.score}), want {want}: {s.text}")
         if s.paragraph != setup:
