@@ -1,4 +1,4 @@
-"""On the shipped robot-task texts, the classifier-backed kinds say what a reader would.
+"""On the shipped robot-task texts and eight more (tests/data/robot_texts), the classifier-backed kinds say what a reader would.
 
 Every text has a setup paragraph, a scene paragraph and then the procedure: setup sentences
 come out ``setup``, scene sentences ``descriptive`` and every procedure sentence ``procedural``,
