@@ -86,9 +86,8 @@ ones; leaving them out loses real information. Word-piece dropout (10% of the wo
 by [MASK] in training batches): 0.847 / 0.858, stopped there too. Four epochs instead of three:
 0.846 / 0.856 (the members overfit: training loss 0.07). Half the learning rate (5e-4 for adapters
 and head) on all four folds: 0.856 / 0.861 / 0.869 / 0.883, mean 0.867 against 0.868. None of these
-is kept. The test figures'
-95% bootstrap intervals (now printed by ``train-classifier``) are wide: macro-F1 0.804-0.880 for the
-shipped model, which holds the published 0.860.
+is kept. The test figures' 95% bootstrap intervals (now printed by ``train-classifier``) are wide:
+macro-F1 0.804-0.880 for the shipped model, which holds the published 0.860.
 """
 
 from __future__ import annotations
