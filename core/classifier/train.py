@@ -169,22 +169,27 @@ def _span(lo_hi: tuple[float, float]) -> str:
     return f"[{lo_hi[0]:.3f}, {lo_hi[1]:.3f}]"
 
 
+def _f1(hit: Any, errors: Any) -> Any:
+    """A class's F1, 2 hit / (2 hit + errors), 0 when undefined; ``errors`` (fp + fn) is the same for
+    both classes. Scalars or arrays alike."""
+    import numpy as np
+
+    hit, den = np.asarray(hit), 2 * np.asarray(hit) + errors
+    return np.divide(2 * hit, den, out=np.zeros(np.shape(den)), where=den > 0)
+
+
 def _figures(t: Any, p: Any, axis: int = -1) -> Any:
-    """Accuracy, macro-F1 and weighted-F1 of 0/1 arrays along ``axis`` (vectorised for the bootstrap)."""
+    """Accuracy, macro-F1 and weighted-F1 of 0/1 arrays along ``axis``: what :func:`metrics` reports,
+    vectorised so that the bootstrap can recompute it on every resample."""
     import numpy as np
 
     tp = ((t == 1) & (p == 1)).sum(axis)
     tn = ((t == 0) & (p == 0)).sum(axis)
-    fp = ((t == 0) & (p == 1)).sum(axis)
-    fn = ((t == 1) & (p == 0)).sum(axis)
+    errors = (t != p).sum(axis)
     n = t.shape[axis]
-
-    def f1(hit: Any) -> Any:  # F1 = 2 hit / (2 hit + fp + fn) for either class; 0 when undefined
-        den = 2 * hit + fp + fn
-        return np.divide(2 * hit, den, out=np.zeros(hit.shape), where=den > 0)
-
-    f1_proc, f1_non = f1(tp), f1(tn)
-    return np.stack([(tp + tn) / n, (f1_proc + f1_non) / 2, (f1_proc * (tp + fn) + f1_non * (tn + fp)) / n])
+    f1_proc, f1_non = _f1(tp, errors), _f1(tn, errors)
+    support_proc = (t == 1).sum(axis)
+    return np.stack([(tp + tn) / n, (f1_proc + f1_non) / 2, (f1_proc * support_proc + f1_non * (n - support_proc)) / n])
 
 
 def confidence_intervals(y_true: Sequence[int], y_pred: Sequence[int]) -> dict[str, tuple[float, float]] | None:
@@ -218,27 +223,31 @@ def confidence_intervals(y_true: Sequence[int], y_pred: Sequence[int]) -> dict[s
 
 def metrics(y_true: Sequence[int], y_pred: Sequence[int], ci: bool = False) -> Metrics:
     """The figures of ``y_pred`` against ``y_true``; with ``ci``, also their 95% bootstrap intervals."""
+    import numpy as np
+
     cm = [[0, 0], [0, 0]]
     for t, p in zip(y_true, y_pred):
         cm[t][p] += 1
     n = len(y_true)
     per: dict[str, dict[str, float]] = {}
-    f1s, supports = [], []
     for c, name in ((0, "non-procedural"), (1, "procedural")):
         tp = cm[c][c]
         pred = cm[0][c] + cm[1][c]
         support = cm[c][0] + cm[c][1]
-        prec = tp / pred if pred else 0.0
-        rec = tp / support if support else 0.0
-        f1 = 2 * prec * rec / (prec + rec) if prec + rec else 0.0
-        per[name] = {"precision": prec, "recall": rec, "f1": f1, "support": float(support)}
-        f1s.append(f1)
-        supports.append(support)
+        per[name] = {
+            "precision": tp / pred if pred else 0.0,
+            "recall": tp / support if support else 0.0,
+            "f1": float(_f1(tp, cm[0][1] + cm[1][0])),
+            "support": float(support),
+        }
+    accuracy, macro_f1, weighted_f1 = (
+        (float(x) for x in _figures(np.asarray(y_true), np.asarray(y_pred))) if n else (0.0, 0.0, 0.0)
+    )
     return Metrics(
         n=n,
-        accuracy=(cm[0][0] + cm[1][1]) / n if n else 0.0,
-        macro_f1=sum(f1s) / 2,
-        weighted_f1=sum(f * s for f, s in zip(f1s, supports)) / n if n else 0.0,
+        accuracy=accuracy,
+        macro_f1=macro_f1,
+        weighted_f1=weighted_f1,
         confusion=((cm[0][0], cm[0][1]), (cm[1][0], cm[1][1])),
         per_class=per,
         ci95=confidence_intervals(y_true, y_pred) if ci else None,
