@@ -66,17 +66,6 @@ def paragraphs(text: str) -> list[ParagraphSpan]:
     return out
 
 
-def _at_line_start(text: str, pos: int) -> bool:
-    line = text.rfind("\n", 0, pos) + 1
-    return not text[line:pos].strip()
-
-
-def _after_marker(text: str, start: int, end: int) -> int:
-    """Where the sentence at ``start`` begins once a list marker at the start of a line is skipped."""
-    m = _MARKER.match(text, start, end)
-    return m.end() if m is not None and _at_line_start(text, start) else start
-
-
 def _is_abbreviation(text: str, start: int, dot: int, abbreviations: frozenset[str]) -> bool:
     """Whether the period at ``dot`` closes an abbreviation rather than a sentence."""
     i = dot
@@ -124,7 +113,9 @@ def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[
     # a list item starts a new sentence even when the line before has no final period
     cuts = sorted({para.start, para.end, *(m.start() for m in _ITEM.finditer(text, para.start, para.end))})
     for item_start, item_end in zip(cuts, cuts[1:]):
-        pos = _after_marker(text, *_strip(text, item_start, item_end))
+        # an item (and a paragraph) starts a line: a marker there is skipped
+        marker = _MARKER.match(text, *_strip(text, item_start, item_end))
+        pos = marker.end() if marker is not None else item_start
         for m in _END.finditer(text, pos, item_end):
             end = m.end()
             dot = m.start()
