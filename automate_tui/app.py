@@ -6,8 +6,9 @@ Workers call :class:`~automate_tui.core_bridge.CoreBridge` in threads and post r
 
 from __future__ import annotations
 
+import functools
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from datetime import datetime
 from pathlib import Path
 from typing import Any, Literal, TypeVar
@@ -69,6 +70,24 @@ EDITOR_KEYS = [
 def _error_text(exc: BaseException) -> str:
     text = str(exc).strip().splitlines()
     return f"{type(exc).__name__}: {text[0] if text else ''}".rstrip(": ")
+
+
+M = TypeVar("M")
+
+
+def _while_running(handler: Callable[[Any, M], None]) -> Callable[[Any, M], None]:
+    """Drop a worker's message that is handled while the app shuts down.
+
+    Textual removes the screens before its message loop stops, so a result that a worker posted
+    just before the quit would otherwise be rendered into widgets that are gone, and crash the exit.
+    """
+
+    @functools.wraps(handler)
+    def handle(app: Any, message: M) -> None:
+        if app.is_running:
+            handler(app, message)
+
+    return handle
 
 
 class AutomateEditApp(App[int]):
@@ -205,11 +224,13 @@ class AutomateEditApp(App[int]):
         if doc is not None and not worker.is_cancelled:
             self.post_message(AnalysisReady(doc, version, time.perf_counter() - t0))
 
+    @_while_running
     def on_analysis_state(self, message: AnalysisState) -> None:
         if message.state == "parsing" and self.status.state == "model loading":
             return
         self.status.state = message.state
 
+    @_while_running
     def on_analysis_ready(self, message: AnalysisReady) -> None:
         if message.version < self.applied_version:
             return
@@ -242,6 +263,7 @@ class AutomateEditApp(App[int]):
             return
         self.post_message(ScorerReady(name))
 
+    @_while_running
     def on_scorer_ready(self, message: ScorerReady) -> None:
         self.status.extra = f"classifier: {message.name}"
         self.post_message(AnalysisRequested(self.editor.text, self.version))
@@ -524,6 +546,7 @@ class AutomateEditApp(App[int]):
         self.post_message(PlanStarted(request))
         self.run_plan(request, self.editor.text)
 
+    @_while_running
     def on_plan_started(self, message: PlanStarted) -> None:
         self.part(TabbedContent).active = "tab-plan"
         self.part(PlanPanel).planning(message.request)
@@ -539,6 +562,7 @@ class AutomateEditApp(App[int]):
             return
         self.post_message(PlanReady(request, result, time.perf_counter() - t0))
 
+    @_while_running
     def on_plan_ready(self, message: PlanReady) -> None:
         self.plan_result = message.result
         self.part(PlanPanel).show_plan(message.request, message.result, message.elapsed_s)
@@ -600,9 +624,11 @@ class AutomateEditApp(App[int]):
             return
         self.post_message(SimFinished(request, result, str(getattr(result, "rrd", None) or rrd)))
 
+    @_while_running
     def on_sim_progress(self, message: SimProgress) -> None:
         self.part(PlanPanel).sim_progress(message.done, message.total, message.label)
 
+    @_while_running
     def on_sim_finished(self, message: SimFinished) -> None:
         self.sim_result = message.result
         self.part(PlanPanel).sim_finished(message.result, message.rrd)
@@ -639,6 +665,7 @@ class AutomateEditApp(App[int]):
             return
         self.post_message(ExportDone(paths, problems))
 
+    @_while_running
     def on_export_done(self, message: ExportDone) -> None:
         self.post_message(AnalysisRequested(self.editor.text, self.version))  # with the planner's problems
         text = "exported " + ", ".join(message.paths)
@@ -647,6 +674,7 @@ class AutomateEditApp(App[int]):
         self.notify(text, severity="warning" if message.problems else "information", timeout=8)
 
     # -- failures -------------------------------------------------------------------------------------
+    @_while_running
     def on_worker_failed(self, message: WorkerFailed) -> None:
         if message.job == "classifier":
             self.status.extra = "no classifier (rule-based sentence kinds)"
@@ -663,6 +691,7 @@ class AutomateEditApp(App[int]):
             self.part(PlanPanel).sim_failed(f"simulation failed: {message.error}")
         self.notify(f"{message.job} failed: {message.error}", severity="error", timeout=10)
 
+    @_while_running
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.state == WorkerState.ERROR and event.worker.error is not None:
             self.notify(f"{event.worker.group} failed: {_error_text(event.worker.error)}", severity="error")

@@ -11,6 +11,7 @@ from textual.pilot import Pilot
 
 from automate_tui.app import AutomateEditApp
 from automate_tui.file_buffer import FileBuffer
+from automate_tui.messages import AnalysisReady, WorkerFailed
 from automate_tui.screens.confirm_screen import ConfirmScreen
 from automate_tui.screens.help_screen import HelpScreen
 from automate_tui.widgets.diagnostics_panel import DiagnosticsPanel
@@ -240,3 +241,16 @@ async def test_save_asks_before_overwriting_a_file_changed_on_disk(tmp_path: Pat
         await pilot.click("#answer-overwrite")
         await until(pilot, lambda: not isinstance(app.screen, ConfirmScreen))
     assert path.read_text(encoding="utf-8").startswith("Mine. The robot")
+
+
+async def test_a_result_that_arrives_while_the_editor_closes_is_dropped(tmp_path: Path) -> None:
+    # Textual removes the widgets before its message loop stops, so an analysis that finishes
+    # just as the user quits is handled with the panels gone. That must not crash the exit.
+    app = make_app(copy_text(tmp_path))
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot)
+        result = app.result
+        assert result is not None
+    app.on_analysis_ready(AnalysisReady(result, app.version + 1, 0.0))
+    app.on_worker_failed(WorkerFailed("plan", "RuntimeError: late"))
+    assert app.applied_version == app.version  # the late result was not applied
