@@ -76,7 +76,7 @@ M = TypeVar("M")
 
 
 def _while_running(handler: Callable[[Any, M], None]) -> Callable[[Any, M], None]:
-    """Drop a worker's message that is handled while the app shuts down.
+    """Drop a message (a worker's result, an edit event) that is handled while the app shuts down.
 
     Textual removes the screens before its message loop stops, so a result that a worker posted
     just before the quit would otherwise be rendered into widgets that are gone, and crash the exit.
@@ -193,6 +193,7 @@ class AutomateEditApp(App[int]):
 
     # -- live analysis: edit → message → worker → message → widgets ----------------------------
     @on(TextArea.Changed, "#editor")
+    @_while_running
     def _text_changed(self, event: TextArea.Changed) -> None:
         self.version += 1
         self._last_edit = time.perf_counter()
@@ -270,6 +271,7 @@ class AutomateEditApp(App[int]):
 
     # -- the cursor drives the status line and the analysis panels ------------------------------
     @on(TextArea.SelectionChanged, "#editor")
+    @_while_running
     def _cursor_moved(self, event: TextArea.SelectionChanged) -> None:
         self._follow_cursor()
 
@@ -465,7 +467,7 @@ class AutomateEditApp(App[int]):
         self.check_disk()
 
     def check_disk(self) -> None:
-        if self._asking_disk or not self.buffer.changed_on_disk():
+        if not self.is_running or self._asking_disk or not self.buffer.changed_on_disk():
             return
         self._asking_disk = True
         gone = not self.buffer.path.exists()
