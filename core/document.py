@@ -22,10 +22,12 @@ from core.profile import default_profile
 _BLANK_LINE = re.compile(r"\r?\n[ \t\f\v\r]*\n(?:[ \t\f\v\r]*\n)*")
 _END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
 # a list item's marker: a number, a letter or a roman numeral with "." or ")" (or in brackets), or
-# a bullet; then blanks. _ITEM: such a marker opening a line.
-_MARKER_RE = r"(?:\(?(?:\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–])[ \t]+"
+# a bullet; then blanks. _ITEM: such a marker opening a line (group "n": the number, letter or numeral).
+_MARKER_RE = r"(?:\(?(?P<n>\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–])[ \t]+"
 _MARKER = re.compile(_MARKER_RE)
 _ITEM = re.compile(r"^[ \t]*" + _MARKER_RE, re.MULTILINE)
+_FIRST_VALUES = {"1", "a", "A", "i", "I"}
+_ENDS_LINE = re.compile(r"[.!?:;][\"')\]»”’]*[ \t\r]*$")
 
 
 @dataclass(frozen=True)
@@ -107,11 +109,30 @@ def sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[S
     ]
 
 
+def _item_starts(text: str, para: ParagraphSpan) -> list[int]:
+    """Where the paragraph's list items start.
+
+    A bullet opening a line always starts one. A number, letter or numeral does when it opens the
+    paragraph, starts a list ("1.", "a)", "i."), follows a line that ends a sentence (or a ":"), or
+    when an item came before it in the paragraph. So the "3." of hard-wrapped prose such as
+    "... reaches peg number\n3. Then ..." is not taken for an item.
+    """
+    starts: list[int] = []
+    for m in _ITEM.finditer(text, para.start, para.end):
+        value = m.group("n")
+        if value is not None and starts == [] and m.start() > para.start and value not in _FIRST_VALUES:
+            before = text[para.start : m.start()].rstrip("\n")
+            if not _ENDS_LINE.search(before):
+                continue
+        starts.append(m.start())
+    return starts
+
+
 def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[SentenceSpan]:
     abbreviations = default_profile().abbreviations
     out: list[SentenceSpan] = []
     # a list item starts a new sentence even when the line before has no final period
-    cuts = sorted({para.start, para.end, *(m.start() for m in _ITEM.finditer(text, para.start, para.end))})
+    cuts = sorted({para.start, para.end, *_item_starts(text, para)})
     for item_start, item_end in zip(cuts, cuts[1:]):
         # an item (and a paragraph) starts a line: a marker there is skipped
         marker = _MARKER.match(text, *_strip(text, item_start, item_end))

@@ -116,3 +116,22 @@ def test_list_markers_open_items_and_are_not_sentences() -> None:
     # a number that is not a list marker stays where it is
     _, sents = segment("The arm moves 2. Then it opens 1.5 mm.\n3 rings lie on the board.")
     assert [s.text for s in sents] == ["The arm moves 2.", "Then it opens 1.5 mm.\n3 rings lie on the board."]
+
+
+def test_a_number_that_opens_a_line_of_wrapped_prose_is_not_an_item() -> None:
+    text = "The first arm reaches peg number\n3. Then, it places the ring on the peg."
+    _, sents = segment(text)
+    assert [s.text for s in sents] == ["The first arm reaches peg number\n3.", "Then, it places the ring on the peg."]
+    # but a list after a heading, and every item once a list has begun, are items
+    text = "Steps\n1. The arm grasps the ring\n2. It lifts the ring\nabove the board\n3. It opens."
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "Steps",
+        "The arm grasps the ring",
+        "It lifts the ring\nabove the board",
+        "It opens.",
+    ]
+    # after a line that ends a sentence, any number opens an item
+    _, sents = segment("The arm grasps the ring.\n4. It lifts it.")
+    assert [s.text for s in sents] == ["The arm grasps the ring.", "It lifts it."]
+    check_offsets(text)
