@@ -554,6 +554,9 @@ class Analyzer:
         if team and until is None:
             # a collective agent: each arm does the action, in the order the text names them
             atom = ltl.And(tuple(action_atom(la.action, a, obj) for a in team))
+        if "ARGM-NEG" in la.roles:
+            # "does not release": the template says so (¬release), rather than the opposite
+            atom = ltl.Not(atom)
         template = build_template(atom, condition, la.next, until, la.loop)
         if la.connectors:
             extra["connectors"] = [m for _r, m in la.connectors]

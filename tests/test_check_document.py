@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from core import ltl
 from core.check import CATALOGUE, check
 from core.types import Diagnostic, DocumentResult
 
@@ -137,6 +138,31 @@ def test_no_action_fires_on_a_step_without_a_verb_only(analyzer) -> None:  # typ
     assert [d.rule for d in in_last_sentence(doc)] == ["no-action"]
     calm = run(analyzer, SETUP + LEAD + "A board holds four pegs. If the ring is not visible, the camera moves.")
     assert [d for d in calm.all_diagnostics if d.severity == "error"] == []
+
+
+@pytest.mark.parametrize(
+    ("sentence", "span"),
+    [
+        ("Then, the first arm does not release the ring.", "does not release"),
+        ("The first arm never releases the ring.", "never releases"),
+        ("Do not open the gripper.", "Do not open"),
+        ("The ring is not squeezed by the gripper.", "is not squeezed"),
+    ],
+)
+def test_a_negated_action_is_an_error_and_its_template_says_not(analyzer, sentence: str, span: str) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + LEAD + sentence
+    doc = run(analyzer, text)
+    hits = [d for d in in_last_sentence(doc) if d.rule == "negated-action"]
+    assert [(d.severity, text[d.start : d.end], d.suggestion) for d in hits] == [("error", span, None)]
+    (action,) = doc.sentences[-1].actions
+    assert "¬" in ltl.unicode(action.template)  # never the opposite: the action as if it were done
+
+
+def test_not_in_a_condition_or_a_scene_is_no_negated_action(analyzer) -> None:  # type: ignore[no-untyped-def]
+    doc = run(analyzer, SETUP + LEAD + "The ring is not round. If the ring is not visible, the camera moves.")
+    assert [d for d in doc.all_diagnostics if d.rule == "negated-action"] == []
+    template = doc.sentences[-1].actions[0].template  # move(camera) ← ¬visible(ring)
+    assert isinstance(template, ltl.Implies) and not isinstance(template.consequent, ltl.Not)
 
 
 def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]

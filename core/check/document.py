@@ -24,7 +24,7 @@ from core.types import Diagnostic, DocumentResult, Sentence, Setup
 
 _CACHE_SIZE = 4096
 # rules about how a step is written; a scene sentence with no agent in it is no step
-_STEP_RULES = frozenset({"tense", "modal", "verb-form", "sequence-connector"})
+_STEP_RULES = frozenset({"tense", "modal", "verb-form", "negated-action", "sequence-connector"})
 
 
 @dataclass(frozen=True)

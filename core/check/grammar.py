@@ -149,7 +149,7 @@ def _xcomp(tok: Token, tags: tuple[str, ...], with_to: bool) -> Token | None:
 
 
 def verb_findings(doc: Doc, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
-    """tense, modal, verb-form (and loop-connector for "keep ... -ing") on the main verbs."""
+    """tense, modal, verb-form, negated-action (and loop-connector for "keep ... -ing") on the main verbs."""
     for head in main_verbs(doc):
         yield from _verb_group_findings(head, vocab, has_loop)
 
@@ -203,6 +203,8 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         what = "past tense"
     if what is not None and fix.lower() != found.lower():  # "the scissors cut": past and present alike
         yield finding("tense", group.start, group.end, fix, found=found, what=what, fix=fix)
+    if group.negated or any(c.dep_ == "neg" for c in head.children):
+        yield finding("negated-action", group.start, group.end, found=found)
     progressive = action.tag_ == "VBG" or any(a.tag_ == "VBG" and a.dep_ == "auxpass" for a in auxes)
     if progressive and (aspect or not going_to):
         yield finding("verb-form", group.start, group.end, fix, found=found, fix=fix)

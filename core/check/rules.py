@@ -55,6 +55,19 @@ _RULES = (
         rewrite="the verb group without the modal, in the present tense",
     ),
     Rule(
+        id="negated-action",
+        severity="error",
+        message='"{found}" negates the action; a step says what the robot does',
+        explanation=(
+            'A step says what the robot does. "not" or "never" on the main action ("does not release", '
+            '"never squeezes", "do not open") makes it a prohibition: its template is the negation '
+            "of the action, which no plan step can carry out. Write the action the robot does "
+            'instead. "not" stays allowed in conditions ("if the ring is not visible").'
+        ),
+        example="Then, the first arm does not release the ring.",
+        fixed_example="Then, the first arm places the ring on the peg.",
+    ),
+    Rule(
         id="verb-form",
         severity="error",
         message='"{found}" makes an -ing form the main action; write "{fix}"',
