@@ -88,6 +88,15 @@ by [MASK] in training batches): 0.847 / 0.858, stopped there too. Four epochs in
 and head) on all four folds: 0.856 / 0.861 / 0.869 / 0.883, mean 0.867 against 0.868. None of these
 is kept. The test figures' 95% bootstrap intervals (now printed by ``train-classifier``) are wide:
 macro-F1 0.804-0.880 for the shipped model, which holds the published 0.860.
+
+Sixth round. Mixing the ensemble's validation probabilities with a TF-IDF logistic model (word
+1-2-grams and character 2-5-grams, class-balanced, trained on the other three folds), p = (1 - w)
+ensemble + w TF-IDF: at C = 1, w = 0.1 gives 0.853 / 0.861 / 0.879 / 0.882 (mean 0.869 against
+0.868), w = 0.2 0.866, w = 0.5 0.860, the TF-IDF model alone 0.823; C = 4 and 16 are no better. Not
+adopted: the 0.001 is noise, and it would add a second model. LP-FT (each member's head first fitted
+for 300 full-batch Adam steps on the frozen encoder's pooled features, then fine-tuned as shipped):
+0.817 on fold 1 against 0.853, stopped there; the head fitted to the frozen features (92% training
+accuracy) starts the adapters from a worse place.
 """
 
 from __future__ import annotations
