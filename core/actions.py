@@ -36,6 +36,7 @@ is repaired by re-parsing with an unambiguous verb in its place and keeping the 
 from __future__ import annotations
 
 import re
+from collections.abc import Container
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -542,10 +543,8 @@ class SentenceAnalyser:
                         spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
                 a_tense, a_modal, _a_form, _a_passive, a_imp = facts(asp)
                 tense, modal, imperative = a_tense, a_modal, a_imp
-            if arg0 is None and not passive and v.dep_ == "conj":
-                h = v.head
-                while h.dep_ == "conj" and h.i not in arg0_of:
-                    h = h.head
+            h = _shared_subject_verb(v, arg0_of) if arg0 is None and not passive else None
+            if h is not None:
                 if h.i in arg0_of:
                     arg0 = arg0_of[h.i]
                     if arg0 is not None and "ARG0" in by_pred.get(h.i, pr).spans:
@@ -813,3 +812,25 @@ def _strip_conj(r: NounRef) -> NounRef:
     from dataclasses import replace
 
     return replace(r, conjuncts=())
+
+
+def _shared_subject_verb(v: Any, done: Container[int]) -> Any:
+    """The verb whose subject ``v`` shares, when ``v`` has none of its own (None otherwise).
+
+    "grasps the ring and lifts it": ``lifts`` is a conj of ``grasps`` (the nearest conj head whose
+    agent is already known, in ``done``, else the first of the chain). In a list of three ("The
+    first arm grasps the ring, lifts it and places it") the parser hangs the first verb under the
+    second as a ccomp before a comma; the list still shares the first verb's subject.
+    """
+    if v.dep_ == "conj":
+        h = v.head
+        while h.dep_ == "conj" and h.i not in done:
+            h = h.head
+        return h
+    if v.dep_ == "ROOT":
+        doc = v.doc
+        for c in v.children:
+            after = c.right_edge.i + 1
+            if c.dep_ == "ccomp" and c.pos_ == "VERB" and after < v.i and doc[after].text == ",":
+                return c
+    return None

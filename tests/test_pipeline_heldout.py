@@ -758,3 +758,24 @@ def test_a_light_verb_with_an_activity_noun_is_that_action(analyzer: Analyzer) -
         "The extraction of the needle is carried out by the first arm.",
     )
     assert got == [[("perform", "retract", "second_arm", "flap")], [("carry out", "extract", "first_arm", "needle")]]
+
+
+def test_a_list_of_three_actions_shares_its_subject(analyzer: Analyzer) -> None:
+    # the parser hangs "grasps" under "lifts" (ccomp before a comma): the list still has one agent
+    setup = "The robot has two arms. The first arm and the second arm are equipped with grippers.\n\n"
+    doc = analyzer.analyze(
+        setup + "The first arm grasps the ring, lifts it and places it on the peg. "
+        "The first arm grasps the ring, and the second arm lifts it and places it on the peg."
+    )
+    three, two_agents = doc.sentences[-2:]
+    assert [(a.action, a.agent) for a in three.actions] == [
+        ("grasp", "first_arm"),
+        ("lift", "first_arm"),
+        ("place", "first_arm"),
+    ]
+    # a verb with its own subject stays the subject of the verbs joined to it
+    assert [(a.action, a.agent) for a in two_agents.actions] == [
+        ("grasp", "first_arm"),
+        ("lift", "second_arm"),
+        ("place", "second_arm"),
+    ]
