@@ -443,6 +443,25 @@ def _prep_phrase(doc: Any, prep: Any) -> str:
     return prep.lower_
 
 
+_NEGATIVE_PRONOUNS = frozenset({"nothing", "none", "nobody", "neither"})
+_NEGATIVE_DETERMINERS = frozenset({"no", "neither"})
+
+
+def negation(v: Any) -> Any | None:
+    """What negates verb ``v``'s action, if anything: "not" or "never" on it, or a negative subject
+    or object ("no arm", "neither gripper", "nothing"), whose phrase is returned."""
+    for c in v.children:
+        if c.dep_ == "neg":
+            return c
+    for c in v.children:
+        if c.dep_ in ("nsubj", "nsubjpass", "dobj") and (
+            c.lower_ in _NEGATIVE_PRONOUNS
+            or any(d.dep_ == "det" and d.lower_ in _NEGATIVE_DETERMINERS for d in c.children)
+        ):
+            return c
+    return None
+
+
 class DependencyRoleLabeller:
     """Roles from the dependency parse plus positional clause regions (see the module docstring)."""
 
@@ -525,8 +544,6 @@ class DependencyRoleLabeller:
                     if "ARGM-MNR" not in spans:
                         spans["ARGM-MNR"] = _subtree_range(c)
                         heads["ARGM-MNR"] = obj.i
-            elif d == "neg":
-                spans["ARGM-NEG"] = (c.i, c.i + 1)
             elif d == "aux" and c.tag_ == "MD":
                 spans["ARGM-MOD"] = (c.i, c.i + 1)
             elif d == "advmod":
@@ -537,6 +554,9 @@ class DependencyRoleLabeller:
                     spans.setdefault("ARGM-TMP", (c.i, c.i + 1))
                 elif c.pos_ == "ADV" and low not in ("not",):
                     spans.setdefault("ARGM-MNR" if low.endswith("ly") else "ARGM-ADV", (c.i, c.i + 1))
+        neg = negation(v)
+        if neg is not None:
+            spans["ARGM-NEG"] = (neg.left_edge.i, neg.right_edge.i + 1)
         if "ARG0" not in spans and not passive and v.tag_ in ("VBZ", "VBP", "VBD"):
             # a finite verb without a subject in the parse ("the camera/compound moves"): the noun
             # right before it is the subject

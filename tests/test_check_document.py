@@ -147,6 +147,8 @@ def test_no_action_fires_on_a_step_without_a_verb_only(analyzer) -> None:  # typ
         ("The first arm never releases the ring.", "never releases"),
         ("Do not open the gripper.", "Do not open"),
         ("The ring is not squeezed by the gripper.", "is not squeezed"),
+        ("No arm releases the ring.", "No arm"),
+        ("The first arm releases nothing.", "nothing"),
     ],
 )
 def test_a_negated_action_is_an_error_and_its_template_says_not(analyzer, sentence: str, span: str) -> None:  # type: ignore[no-untyped-def]

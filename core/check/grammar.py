@@ -16,6 +16,7 @@ from spacy.tokens import Doc, Token
 
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
+from core.roles import negation
 
 MODALS = {"should", "must", "can", "ca", "could", "may", "might", "would", "ought"}
 FUTURE = {"will", "shall", "'ll", "wo", "sha"}
@@ -203,8 +204,12 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         what = "past tense"
     if what is not None and fix.lower() != found.lower():  # "the scissors cut": past and present alike
         yield finding("tense", group.start, group.end, fix, found=found, what=what, fix=fix)
-    if group.negated or any(c.dep_ == "neg" for c in head.children):
+    neg = negation(head) or negation(action)
+    if neg is not None and neg.dep_ == "neg":
         yield finding("negated-action", group.start, group.end, found=found)
+    elif neg is not None:  # "No arm releases the ring", "The arm releases nothing"
+        phrase = neg.doc[neg.left_edge.i : neg.right_edge.i + 1]
+        yield finding("negated-action", phrase.start_char, phrase.end_char, found=phrase.text)
     progressive = action.tag_ == "VBG" or any(a.tag_ == "VBG" and a.dep_ == "auxpass" for a in auxes)
     if progressive and (aspect or not going_to):
         yield finding("verb-form", group.start, group.end, fix, found=found, fix=fix)
