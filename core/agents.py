@@ -9,7 +9,8 @@ action. An alias that fits several arms ("the gripper" when two arms carry gripp
 the setup does not declare ("the fourth arm") is unresolved too and flagged ``unknown``.
 Coordinated arms ("the first and second arms", "the first arm and the second arm") are a
 collective agent: each of them does the action (the template is the conjunction of one atom an
-arm), and the action's ``agent`` stays None with the arms in ``extra["agents"]``.
+arm), and the action's ``agent`` stays None with the arms in ``extra["agents"]``. Arms joined by
+"or" ("the first or the second arm") are one of them: unresolved, like an alias that fits both.
 """
 
 from __future__ import annotations
@@ -44,16 +45,22 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
         named = all(p.agent for p in parts)
         if len(ids) == 1 and named:
             return AgentResolution(ids[0], ref)
+        if len(ids) > 1 and named and ref.alternative:
+            # "the first arm or the second arm": one of them acts, like an alias that fits both
+            return AgentResolution(None, ref, ambiguous=True, candidates=ids)
         if len(ids) > 1 and named:
             # "the first arm and the second arm": each of them acts
             return AgentResolution(None, ref, candidates=ids, collective=True)
         return AgentResolution(None, ref, ambiguous=True, candidates=ids)
     declared = setup.arm_ids
     if ref.is_arm and len(set(ref.ordinals)) > 1 and not ref.other:
-        # "the first and second arms": several agents, each of them acts (when the setup has them)
+        # "the first and second arms": several agents, each of them acts (when the setup has them);
+        # "the first or second arm": one of them
         ids = tuple(profile.arm_id(o) for o in dict.fromkeys(ref.ordinals))
         if declared and not set(ids) <= set(declared):
             return AgentResolution(None, ref, unknown=True, candidates=ids)
+        if ref.alternative:
+            return AgentResolution(None, ref, ambiguous=True, candidates=ids)
         return AgentResolution(None, ref, candidates=ids, collective=True)
     if ref.is_arm:
         if ref.ordinals and not ref.other:

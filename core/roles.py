@@ -86,6 +86,7 @@ class NounRef:
     relative: bool = False  # "the arm that holds the ring"
     plural: bool = False
     conjuncts: tuple[NounRef, ...] = ()
+    alternative: bool = False  # joined by "or" / "nor" ("the first or the second arm"): one of them
 
     @property
     def agentive(self) -> bool:
@@ -385,6 +386,7 @@ def noun_ref(
         relative=any(c.dep_ in ("relcl", "acl") for c in head.rights),
         plural=head.tag_ in ("NNS", "NNPS") or head.lower_ in ("they", "them"),
         conjuncts=conj,
+        alternative=any(c.dep_ == "cc" and c.lower_ in ("or", "nor") for t in (head, *toks) for c in t.children),
     )
 
 

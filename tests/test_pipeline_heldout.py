@@ -779,3 +779,20 @@ def test_a_list_of_three_actions_shares_its_subject(analyzer: Analyzer) -> None:
         ("lift", "second_arm"),
         ("place", "second_arm"),
     ]
+
+
+def test_arms_joined_by_or_are_one_of_them_not_both(analyzer: Analyzer) -> None:
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\n"
+    )
+    sentences = [
+        "Either the first arm or the second arm grasps the ring.",
+        "The first or second arm grasps the ring.",
+        "The ring is grasped by the first arm or the second arm.",
+    ]
+    doc = analyzer.analyze(setup + " ".join(sentences))
+    for s in doc.sentences[-3:]:
+        (a,) = s.actions
+        assert (a.agent, ltl.unicode(a.template)) == (None, "grasp(Agent, ring)"), s.text
+        assert "agents" not in a.extra  # no team: the two arms do not both grasp it
