@@ -39,23 +39,50 @@ def _has_predicate(toks: list[Any]) -> bool:
     return any(t.pos_ in ("VERB", "AUX") for t in toks)
 
 
+_JOINERS = ("and", "or", "nor", ",")
+_FILLERS = frozenset({"not", "n't", "neither", "nor", "still", "also", "yet", "already"})
+
+
+def _elided(cur: list[Any], rest: list[Any]) -> list[Any] | None:
+    """The subject and copula that ``rest`` shares with ``cur``, when ``rest`` leaves them out.
+
+    "the ring is close to the first arm and not on a peg": "not on a peg" has no verb of its own,
+    and means "the ring is not on a peg"; so does "... and not grasped". Returns None when ``rest``
+    is no such predicate ("close to the first arm and the second arm": an object, joined).
+    """
+    cop = next((t for t in cur if t.lemma_.lower() in _COPULA and t.pos_ in ("AUX", "VERB")), None)
+    first = next((t for t in rest if t.lower_ not in _FILLERS and not t.is_punct), None)
+    if cop is None or first is None:
+        return None
+    if first.tag_ == "VBN" or (first.pos_ in ("ADJ", "ADV", "ADP") and not _has_predicate(rest)):
+        return [t for t in cur if t.i <= cop.i]  # "... and not grasped", "... and not on a peg"
+    return None
+
+
 def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
-    """Split at connectives that separate predicates; return chunks and "and"/"or"."""
+    """Split at connectives that separate predicates; return chunks and "and"/"or".
+
+    A chunk that leaves out its subject and copula ("... and not on a peg") gets those of the
+    chunk before; one after "nor" keeps the "nor", which negates it ("neither A nor B": ¬A ∧ ¬B).
+    """
     chunks: list[list[Any]] = []
     cur: list[Any] = []
     op = "and"
     i = 0
     while i < len(toks):
         t = toks[i]
-        if t.lower_ in ("and", "or", ",") and _has_predicate(cur):
+        if t.lower_ in _JOINERS and _has_predicate(cur):
             rest: list[Any] = []
             for w in toks[i + 1 :]:
-                if w.lower_ in ("and", "or", ","):
+                if w.lower_ in _JOINERS:
                     break
                 rest.append(w)
-            if _has_predicate(rest):
+            shared = _elided(cur, rest)
+            if shared is None and _has_predicate(rest):
+                shared = []
+            if shared is not None:
                 chunks.append(cur)
-                cur = []
+                cur = [*shared, t] if t.lower_ == "nor" else list(shared)
                 if t.lower_ == "or":
                     op = "or"
                 i += 1

@@ -796,3 +796,28 @@ def test_arms_joined_by_or_are_one_of_them_not_both(analyzer: Analyzer) -> None:
         (a,) = s.actions
         assert (a.agent, ltl.unicode(a.template)) == (None, "grasp(Agent, ring)"), s.text
         assert "agents" not in a.extra  # no team: the two arms do not both grasp it
+
+
+def test_a_condition_that_leaves_out_its_subject_and_verb_keeps_both_parts(analyzer: Analyzer) -> None:
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\n"
+    )
+    cases = {
+        "If the ring is close to the first arm and not on a peg, the first arm grasps it.": (
+            "grasp(first_arm, ring) ← close_to(ring, first_arm) ∧ ¬on(ring, peg)"
+        ),
+        "If the ring is neither close to the first arm nor on a peg, the second arm grasps it.": (
+            "grasp(second_arm, ring) ← ¬close_to(ring, first_arm) ∧ ¬on(ring, peg)"
+        ),
+        "If the ring is on the peg and not grasped, the first arm grasps it.": (
+            "grasp(first_arm, ring) ← on(ring, peg) ∧ ¬held(ring)"
+        ),
+        # an object joined to another is no second condition
+        "If the ring is on a grey peg or on the board, the first arm grasps it.": (
+            "grasp(first_arm, ring) ← on(ring, peg) ∨ on(ring, board)"
+        ),
+    }
+    for sentence, template in cases.items():
+        doc = analyzer.analyze(setup + sentence)
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
