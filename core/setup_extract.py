@@ -163,6 +163,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 if w.pos_ == "VERB" or w.lemma_ == "have"
             ) or (gapped and prev_docking)
             prev_docking = docking
+            if any(w.dep_ == "neg" or (w.dep_ == "det" and w.lower_ in ("no", "neither")) for w in chunk):
+                docking = False  # "the second arm is not equipped with a gripper", "has no camera"
             arms: list[int] = []
             instruments: list[str] = []
             pronoun = plural_arms = other_arms = False

@@ -821,3 +821,16 @@ def test_a_condition_that_leaves_out_its_subject_and_verb_keeps_both_parts(analy
     for sentence, template in cases.items():
         doc = analyzer.analyze(setup + sentence)
         assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+
+
+def test_a_negated_docking_clause_docks_nothing(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze(
+        "The robot has three arms. The first arm holds a gripper, the second arm is not equipped with a "
+        "gripper, and a camera is mounted on the third arm.\n\nThe gripper grasps the ring."
+    )
+    assert {a.id: a.instruments for a in doc.setup.arms} == {
+        "first_arm": ("gripper",),
+        "second_arm": (),
+        "third_arm": ("camera",),
+    }
+    assert doc.sentences[-1].actions[0].agent == "first_arm"  # the one gripper there is
