@@ -820,13 +820,16 @@ def _shared_subject_verb(v: Any, done: Container[int]) -> Any:
     "grasps the ring and lifts it": ``lifts`` is a conj of ``grasps`` (the nearest conj head whose
     agent is already known, in ``done``, else the first of the chain). In a list of three ("The
     first arm grasps the ring, lifts it and places it") the parser hangs the first verb under the
-    second as a ccomp before a comma; the list still shares the first verb's subject.
+    second as a ccomp before a comma; the list still shares the first verb's subject. So does a
+    verb the parser leaves as a loose dep after a comma ("reaches the ring, then grasps it").
     """
     if v.dep_ == "conj":
         h = v.head
         while h.dep_ == "conj" and h.i not in done:
             h = h.head
         return h
+    if v.dep_ in ("dep", "parataxis") and v.tag_ in ("VBZ", "VBP") and v.head.pos_ == "VERB" and v.head.i < v.i:
+        return v.head  # "The first arm reaches the ring, then grasps it"
     if v.dep_ == "ROOT":
         doc = v.doc
         for c in v.children:

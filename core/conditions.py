@@ -55,7 +55,13 @@ def _elided(cur: list[Any], rest: list[Any]) -> list[Any] | None:
     if cop is None or first is None:
         return None
     if first.tag_ == "VBN" or (first.pos_ in ("ADJ", "ADV", "ADP") and not _has_predicate(rest)):
-        return [t for t in cur if t.i <= cop.i]  # "... and not grasped", "... and not on a peg"
+        shared = [t for t in cur if t.i <= cop.i]  # "... and not grasped", "... and not on a peg"
+        if first.pos_ == "ADP":
+            # "close to the first arm or to the second arm": the adjective is shared too
+            same = next((t for t in cur if t.i > cop.i and t.lower_ == first.lower_), None)
+            if same is not None:
+                shared = [t for t in cur if t.i < same.i and t.dep_ != "neg" and t.lower_ not in _FILLERS]
+        return shared
     return None
 
 

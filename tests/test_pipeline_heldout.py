@@ -768,6 +768,8 @@ def test_a_list_of_three_actions_shares_its_subject(analyzer: Analyzer) -> None:
         "The first arm grasps the ring, and the second arm lifts it and places it on the peg."
     )
     three, two_agents = doc.sentences[-2:]
+    then = analyzer.analyze(setup + "The first arm reaches the ring, then grasps it.").sentences[-1]
+    assert [ltl.unicode(a.template) for a in then.actions] == ["reach(first_arm, ring)", "○ grasp(first_arm, ring)"]
     assert [(a.action, a.agent) for a in three.actions] == [
         ("grasp", "first_arm"),
         ("lift", "first_arm"),
@@ -812,6 +814,9 @@ def test_a_condition_that_leaves_out_its_subject_and_verb_keeps_both_parts(analy
         ),
         "If the ring is on the peg and not grasped, the first arm grasps it.": (
             "grasp(first_arm, ring) ← on(ring, peg) ∧ ¬held(ring)"
+        ),
+        "If the ring is close to the first arm or to the second arm, the camera identifies it.": (
+            "identify(third_arm, ring) ← close_to(ring, first_arm) ∨ close_to(ring, second_arm)"
         ),
         # an object joined to another is no second condition
         "If the ring is on a grey peg or on the board, the first arm grasps it.": (
