@@ -42,7 +42,7 @@ from typing import Any
 
 from core.conditions import LocalCondition, build_condition
 from core.profile import DomainProfile
-from core.roles import ClauseRegion, NounRef, RoleLabeller, clause_regions, noun_head, noun_ref
+from core.roles import ClauseRegion, NounRef, RoleLabeller, clause_regions, negation, noun_head, noun_ref
 from core.synonyms import canonical_action
 
 _WS = re.compile(r"\s+")
@@ -543,6 +543,14 @@ class SentenceAnalyser:
                         spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
                 a_tense, a_modal, _a_form, _a_passive, a_imp = facts(asp)
                 tense, modal, imperative = a_tense, a_modal, a_imp
+            # "does not use the first arm to grasp", "does not keep lifting": the verb that carries
+            # the action carries its negation too
+            carrier = doc[introduced[pr.predicate]] if pr.predicate in introduced else None
+            if carrier is None and aspect is not None:
+                carrier = v.head
+            neg = negation(carrier) if carrier is not None and "ARGM-NEG" not in spans else None
+            if neg is not None:
+                spans["ARGM-NEG"] = (neg.left_edge.i, neg.right_edge.i + 1)
             h = _shared_subject_verb(v, arg0_of) if arg0 is None and not passive else None
             if h is not None:
                 if h.i in arg0_of:

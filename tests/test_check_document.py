@@ -148,6 +148,9 @@ def test_no_action_fires_on_a_step_without_a_verb_only(analyzer) -> None:  # typ
         ("Do not open the gripper.", "Do not open"),
         ("The ring is not squeezed by the gripper.", "is not squeezed"),
         ("No arm releases the ring.", "No arm"),
+        ("The surgeon does not use the first arm to grasp the ring.", "does not use"),
+        ("The surgeon does not make the second arm release the ring.", "does not make"),
+        ("The gripper does not keep lifting the ring.", "does not keep lifting"),
         ("The first arm releases nothing.", "nothing"),
     ],
 )
