@@ -9,7 +9,8 @@ of a *physical* condition in the same sentence ("If *the peg* is far from the fi
 second arm reaches *it*"), recorded as ``ARG1c``; perceptual or threshold conditions (visible,
 hidden, reached) never supply an object. Arms and instruments are never antecedents of an object
 pronoun, and an action's own ARG1 is not the antecedent of a pronoun in its ARG2 ("places the
-ring on *it*").
+ring on *it*"). An otherwise-branch mirrors its if-branch: its object pronoun is first the object
+of the same action there (:meth:`CorefHistory.parallel`).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ class Mention:
     agentive: bool
     sentence: int
     plural: bool = False
+    verb: str = ""  # the action of an if-branch that named it ("reach"), for an otherwise's pronoun
 
 
 @dataclass
@@ -31,9 +33,20 @@ class CorefHistory:
     mentions: list[Mention] = field(default_factory=list)
     state: int = 0  # a running hash of the mentions, so a cache can key on "same context so far"
 
-    def add(self, role: str, norm: str, agentive: bool, sentence: int, plural: bool = False) -> None:
-        self.mentions.append(Mention(role, norm, agentive, sentence, plural))
-        self.state = hash((self.state, role, norm, agentive, sentence, plural))
+    def add(self, role: str, norm: str, agentive: bool, sentence: int, plural: bool = False, verb: str = "") -> None:
+        self.mentions.append(Mention(role, norm, agentive, sentence, plural, verb))
+        self.state = hash((self.state, role, norm, agentive, sentence, plural, verb))
+
+    def parallel(self, verb: str, sentence: int) -> str | None:
+        """The object of the same action in the if-branch an otherwise answers (this sentence or the
+        one before): "the first arm reaches the point and grasps the fat; otherwise, the second arm
+        reaches *it*" mirrors the if-branch, so *it* is the point, not the nearer fat."""
+        for m in reversed(self.mentions):
+            if m.sentence < sentence - 1:
+                break
+            if m.role == "ARG1" and m.verb == verb:
+                return m.norm
+        return None
 
     def resolve(
         self,

@@ -310,8 +310,8 @@ class Analyzer:
                 if sentence.start != s.start:
                     sentence = _shifted(sentence, s.start - sentence.start)
                     self._resolved.put(key, (sentence, *hit[1:]))
-                for role, norm, agentive, plural in mentions:
-                    history.add(role, norm, agentive, s.index, plural)
+                for role, norm, agentive, plural, verb in mentions:
+                    history.add(role, norm, agentive, s.index, plural, verb)
                 last_condition = last_condition if cond_out is _UNCHANGED else cond_out
                 last_agent = last_agent if agent_out is _UNCHANGED else agent_out
                 out.append(sentence)
@@ -320,7 +320,7 @@ class Analyzer:
             sentence, cond_out, agent_out = self._resolve_sentence(
                 s, local, setup, history, last_condition, last_agent, in_setup, score
             )
-            mentions = tuple((m.role, m.norm, m.agentive, m.plural) for m in history.mentions[before:])
+            mentions = tuple((m.role, m.norm, m.agentive, m.plural, m.verb) for m in history.mentions[before:])
             self._resolved.put(
                 key,
                 (
@@ -503,9 +503,12 @@ class Analyzer:
             if obj_ref.pronoun:
                 role = "ARG1" if obj_ref is la.arg1 else "ARG2"
                 exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
-                obj = history.resolve(
-                    role, exclude=exclude, sentence=s.index, plural=obj_ref.plural
-                ) or history.resolve("COND", exclude=exclude)
+                parallel = history.parallel(la.action, s.index) if la.otherwise and role == "ARG1" else None
+                obj = (
+                    parallel
+                    or history.resolve(role, exclude=exclude, sentence=s.index, plural=obj_ref.plural)
+                    or history.resolve("COND", exclude=exclude)
+                )
                 if obj is None:
                     extra["unresolved_pronoun"] = obj_ref.text
                     obj = obj_ref.norm
@@ -586,7 +589,9 @@ class Analyzer:
             history.add("ARG0", agent or (agent_ref.norm if agent_ref else "?"), True, s.index)
         if la.arg1 is not None and obj is not None and not la.loop and not (la.arg1.agentive and la.arg1.is_arm):
             plural_mention = la.arg1.plural or bool(la.arg1.conjuncts)
-            history.add("ARG1", obj if la.arg1 is obj_ref else la.arg1.norm, False, s.index, plural_mention)
+            in_if = la.condition is not None and la.condition.marker in ("if", "in case") and not la.otherwise
+            norm = obj if la.arg1 is obj_ref else la.arg1.norm
+            history.add("ARG1", norm, False, s.index, plural_mention, la.action if in_if else "")
         if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
             history.add("ARG2", la.arg2.norm, False, s.index)
         if arg0 is not None and arg0.agentive and not arg0.pronoun and not la.passive and not la.loop:

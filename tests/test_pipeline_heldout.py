@@ -839,3 +839,23 @@ def test_a_negated_docking_clause_docks_nothing(analyzer: Analyzer) -> None:
         "third_arm": ("camera",),
     }
     assert doc.sentences[-1].actions[0].agent == "first_arm"  # the one gripper there is
+
+
+def test_an_otherwise_pronoun_mirrors_the_if_branch(analyzer: Analyzer) -> None:
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\n"
+    )
+    text = (
+        "In case the point is close to the first arm, the first arm reaches the point and grasps the fat; "
+        "otherwise, the second arm reaches it and grasps the fat. The gripper lifts it."
+    )
+    doc = analyzer.analyze(setup + text)
+    branches, after = doc.sentences[-2:]
+    assert [(a.action, a.agent, a.object) for a in branches.actions] == [
+        ("reach", "first_arm", "point"),
+        ("grasp", "first_arm", "fat"),
+        ("reach", "second_arm", "point"),  # the point it reached in the if-branch, not the nearer fat
+        ("grasp", "second_arm", "fat"),
+    ]
+    assert after.actions[0].object == "fat"  # outside an otherwise, the nearest phrase as before
