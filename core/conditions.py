@@ -65,6 +65,17 @@ def _elided(cur: list[Any], rest: list[Any]) -> list[Any] | None:
     return None
 
 
+def _shared_negation(cur: list[Any], rest: list[Any]) -> Any | None:
+    """The negation of ``cur``'s copula that also covers ``rest``, a further place or object of
+    the same predicate ("not on a peg or on the board"); None when ``rest`` has a negation of its
+    own, or is another predicate ("not visible and grasped": ambiguous, left to each part)."""
+    first = next((t for t in rest if t.lower_ not in _FILLERS and not t.is_punct), None)
+    if first is None or first.pos_ != "ADP" or any(t.dep_ == "neg" or t.lower_ in _FILLERS for t in rest):
+        return None
+    cop = next((t for t in cur if t.lemma_.lower() in _COPULA and t.pos_ in ("AUX", "VERB")), None)
+    return next((t for t in cur if cop is not None and t.i > cop.i and t.dep_ == "neg"), None)
+
+
 def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
     """Split at connectives that separate predicates; return chunks and "and"/"or".
 
@@ -87,9 +98,14 @@ def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
             if shared is None and _has_predicate(rest):
                 shared = []
             if shared is not None:
+                # "not on a peg or on the board", "not close to A or to B": the negation of the
+                # shared predicate covers both places, ¬(A ∨ B) = ¬A ∧ ¬B
+                neg = _shared_negation(cur, rest) if shared else None
                 chunks.append(cur)
                 cur = [*shared, t] if t.lower_ == "nor" else list(shared)
-                if t.lower_ == "or":
+                if neg is not None:
+                    cur.append(neg)
+                if (t.lower_ == "or") != (neg is not None and t.lower_ in ("and", "or")):
                     op = "or"
                 i += 1
                 continue

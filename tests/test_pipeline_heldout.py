@@ -818,6 +818,13 @@ def test_a_condition_that_leaves_out_its_subject_and_verb_keeps_both_parts(analy
         "If the ring is close to the first arm or to the second arm, the camera identifies it.": (
             "identify(third_arm, ring) ← close_to(ring, first_arm) ∨ close_to(ring, second_arm)"
         ),
+        # the negation of a predicate shared by two places covers both: ¬(A ∨ B) = ¬A ∧ ¬B
+        "If the ring is not on a peg or on the board, the camera moves.": (
+            "move(third_arm) ← ¬on(ring, peg) ∧ ¬on(ring, board)"
+        ),
+        "If the ring is not close to the first arm or to the second arm, the camera moves.": (
+            "move(third_arm) ← ¬close_to(ring, first_arm) ∧ ¬close_to(ring, second_arm)"
+        ),
         # an object joined to another is no second condition
         "If the ring is on a grey peg or on the board, the first arm grasps it.": (
             "grasp(first_arm, ring) ← on(ring, peg) ∨ on(ring, board)"
