@@ -160,6 +160,20 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             # "Then the first arm transfers/NNS the ring", "the camera moves/NNS.": no verb but this one
             out[t.i] = forms[low]
             continue
+        if (
+            t.pos_ in ("NOUN", "PROPN")
+            and t.tag_ in ("NNS", "NNPS")
+            and low in forms
+            and t.i > 0
+            and doc[t.i - 1].pos_ == "NOUN"
+            and doc[t.i - 1].tag_ == "NN"
+            and nxt is not None
+            and nxt.lower_ in ("and", "or")
+            and any(c.dep_ == "conj" and c.tag_ in ("VBZ", "VBP") for c in t.children)
+        ):
+            # "the camera moves/NNS and identifies the ring": a verb joined to a verb
+            out[t.i] = forms[low]
+            continue
         if t.pos_ in ("NOUN", "PROPN") and t.tag_ in ("NNS", "NNPS") and low in forms and t.i > 0:
             prev = doc[t.i - 1].lower_
             if (

@@ -7,7 +7,8 @@ before, not the region); they are kept under the role ``COND`` and used only whe
 action's phrase is available (the first sentence of a procedure). The exception is the subject
 of a *physical* condition in the same sentence ("If *the peg* is far from the first arm, the
 second arm reaches *it*"), recorded as ``ARG1c``; perceptual or threshold conditions (visible,
-hidden, reached) never supply an object. Arms and instruments are never antecedents of an object
+hidden, reached) never supply an object, except to an action that perceives, in the same sentence
+("If the ring is visible, the camera identifies *it*"). Arms and instruments are never antecedents of an object
 pronoun, and an action's own ARG1 is not the antecedent of a pronoun in its ARG2 ("places the
 ring on *it*"). An otherwise-branch mirrors its if-branch: its object pronoun is first the object
 of the same action there (:meth:`CorefHistory.parallel`).
@@ -36,6 +37,10 @@ class CorefHistory:
     def add(self, role: str, norm: str, agentive: bool, sentence: int, plural: bool = False, verb: str = "") -> None:
         self.mentions.append(Mention(role, norm, agentive, sentence, plural, verb))
         self.state = hash((self.state, role, norm, agentive, sentence, plural, verb))
+
+    def in_sentence(self, role: str, sentence: int) -> str | None:
+        """The nearest mention in ``role`` within ``sentence`` itself."""
+        return next((m.norm for m in reversed(self.mentions) if m.role == role and m.sentence == sentence), None)
 
     def parallel(self, verb: str, sentence: int) -> str | None:
         """The object of the same action in the if-branch an otherwise answers (this sentence or the

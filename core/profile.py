@@ -50,6 +50,8 @@ class DomainProfile:
     location_predicates: dict[str, str]
     negated_predicates: dict[str, str]  # antonyms: "hidden" -> "visible" gives ¬visible(x)
     perceptual_predicates: frozenset[str]  # their subjects are never the antecedent of a pronoun object
+    # ... except for these actions, which perceive: "If the ring is visible, the camera identifies it"
+    perception_actions: frozenset[str]
     threshold_adjectives: dict[str, str]  # "the force is maximal" -> reached(max_force)
     negations: frozenset[str]
     abbreviations: frozenset[str]
@@ -128,6 +130,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         location_predicates=dict(data["location_predicates"]),
         negated_predicates=dict(data.get("negated_predicates", {})),
         perceptual_predicates=frozenset(data.get("perceptual_predicates", ())),
+        perception_actions=frozenset(data.get("perception_actions", ())),
         threshold_adjectives=dict(data.get("threshold_adjectives", {})),
         negations=frozenset(data["negations"]),
         abbreviations=frozenset(data["abbreviations"]),

@@ -866,3 +866,18 @@ def test_an_otherwise_pronoun_mirrors_the_if_branch(analyzer: Analyzer) -> None:
         ("grasp", "second_arm", "fat"),
     ]
     assert after.actions[0].object == "fat"  # outside an otherwise, the nearest phrase as before
+
+
+def test_a_verb_read_as_a_plural_noun_before_a_joined_verb_is_an_action(analyzer: Analyzer) -> None:
+    # the tagger reads "the camera moves and identifies ..." as a noun phrase "camera moves"
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\n"
+    )
+    doc = analyzer.analyze(
+        setup + "If the ring is visible, the camera identifies it. Otherwise, the camera moves and identifies it."
+    )
+    first, otherwise = doc.sentences[-2:]
+    assert [(a.action, a.agent, a.object) for a in first.actions] == [("identify", "third_arm", "ring")]
+    assert [(a.action, a.agent) for a in otherwise.actions] == [("move", "third_arm"), ("identify", "third_arm")]
+    assert otherwise.actions[1].object == "ring"
