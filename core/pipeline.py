@@ -520,7 +520,11 @@ class Analyzer:
             else:
                 obj = obj_ref.norm
         if arg0 is not None and arg0.pronoun and agent is None and not la.passive:
-            extra["unresolved_pronoun"] = arg0.text
+            if history.resolve("ARG0", agentive=True) is not None:
+                # "The gripper lifts the tissue. Then, it releases it": as ambiguous as its antecedent
+                extra["ambiguous_agent"] = True
+            else:
+                extra["unresolved_pronoun"] = arg0.text
         # conditions
         condition: ltl.Formula | None = None
         if la.condition is not None:

@@ -133,6 +133,13 @@ def test_unresolved_pronoun_is_a_warning(analyzer) -> None:  # type: ignore[no-u
     assert run(analyzer, SETUP + LEAD + "The first arm reaches it.").all_diagnostics == []
 
 
+def test_a_pronoun_subject_after_an_ambiguous_alias_is_no_unresolved_pronoun(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "it" is the gripper: which arm that is stays open (Agent), but the pronoun has its antecedent
+    doc = run(analyzer, SETUP + LEAD + "The gripper lifts the tissue. Then, it releases the tissue.")
+    assert [d.rule for d in doc.all_diagnostics] == []
+    assert doc.sentences[-1].actions[0].extra.get("ambiguous_agent") is True
+
+
 def test_no_action_fires_on_a_step_without_a_verb_only(analyzer) -> None:  # type: ignore[no-untyped-def]
     doc = run(analyzer, SETUP + LEAD + "Then, the ring on the peg.")
     assert [d.rule for d in in_last_sentence(doc)] == ["no-action"]
