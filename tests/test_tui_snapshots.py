@@ -51,6 +51,7 @@ def test_cursor_on_a_diagnostic(snap_compare: Any, tmp_path: Path, monkeypatch: 
     async def to_first_error(pilot: Pilot[Any]) -> None:
         await settle(pilot)
         await pilot.press("f3")
+        await settle(pilot)  # the templates panel highlights the sentence's template
 
     assert snap_compare(app, terminal_size=SIZE, run_before=to_first_error)
 

@@ -7,6 +7,7 @@ from textual.binding import Binding
 from textual.widgets import DataTable
 
 from automate_tui.messages import DiagnosticChosen
+from automate_tui.widgets.fit import fit_column
 from core.types import Diagnostic
 
 SEVERITY_COLOUR = {"error": "#ff6b6b", "warning": "#f0c05a", "info": "#6cb6ff"}
@@ -42,6 +43,7 @@ class DiagnosticsPanel(DataTable[Text | str]):
         self._shown = True
         keep = self.cursor_row
         self.diagnostics = list(diagnostics)
+        fit_column(self, "message", (d.message for d in self.diagnostics))
         self.clear()
         for i, d in enumerate(self.diagnostics):
             colour = SEVERITY_COLOUR.get(d.severity, "")

@@ -11,6 +11,7 @@ from textual.containers import Vertical
 from textual.widgets import DataTable, LoadingIndicator, ProgressBar, Static
 
 from automate_tui.messages import PlanRequest, PlanStepChosen
+from automate_tui.widgets.fit import fit_column
 
 
 class PlanSteps(DataTable[Text | str]):
@@ -24,6 +25,7 @@ class PlanSteps(DataTable[Text | str]):
 
     def show(self, steps: list[Any]) -> None:
         self.steps = list(steps)
+        fit_column(self, "args", (", ".join(map(str, s.args)) for s in self.steps))
         self.clear()
         for i, s in enumerate(self.steps):
             sentence = "-" if s.sentence is None else str(s.sentence + 1)

@@ -6,6 +6,7 @@ from rich.text import Text
 from textual.widgets import DataTable
 
 from automate_tui.messages import TemplateChosen
+from automate_tui.widgets.fit import fit_column
 from core import ltl
 from core.types import DocumentResult
 
@@ -26,6 +27,7 @@ class TemplatesPanel(DataTable[Text | str]):
     def show(self, doc: DocumentResult | None, current: int | None) -> None:
         self._rows = [(i, ltl.unicode(t)) for i, t in doc.templates] if doc is not None else []
         self.current_sentence = current
+        fit_column(self, "template", (text for _i, text in self._rows))
         self.clear()
         first_current = None
         for row, (i, text) in enumerate(self._rows):
