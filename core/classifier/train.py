@@ -96,7 +96,9 @@ ensemble + w TF-IDF: at C = 1, w = 0.1 gives 0.853 / 0.861 / 0.879 / 0.882 (mean
 adopted: the 0.001 is noise, and it would add a second model. LP-FT (each member's head first fitted
 for 300 full-batch Adam steps on the frozen encoder's pooled features, then fine-tuned as shipped):
 0.817 on fold 1 against 0.853, stopped there; the head fitted to the frozen features (92% training
-accuracy) starts the adapters from a worse place.
+accuracy) starts the adapters from a worse place. On folds 1 / 2 against 0.853 / 0.864: dropout 0.3
+on the pooled features 0.847 / 0.856; weight decay 0.1 0.853 / 0.864 (the same decisions, the
+probabilities move by at most 0.03); batches of 32 0.855 / 0.855. None is kept.
 """
 
 from __future__ import annotations
