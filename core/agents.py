@@ -75,6 +75,9 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
             return AgentResolution(None, ref, ambiguous=bool(ids), unknown=not ids, candidates=ids)
         if len(setup.arms) == 1 and not ref.other:
             return AgentResolution(setup.arms[0].id, ref)
+        if ref.every and not ref.other and len(setup.arms) == 2:
+            # "both arms", "the arms" when the robot has two: each of them
+            return AgentResolution(None, ref, candidates=tuple(a.id for a in setup.arms), collective=True)
         return AgentResolution(None, ref, ambiguous=True, candidates=tuple(sorted(declared)))
     if ref.instrument:
         carriers = [a for a in setup.arms if _carries(a.instruments, ref.instrument, profile)]
@@ -89,6 +92,9 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
         ids = tuple(a.id for a in carriers)
         if len(ids) == 1 and not ref.other:
             return AgentResolution(ids[0], ref)
+        if len(ids) > 1 and ref.every and not ref.other:
+            # "the grippers open", "each gripper opens": every arm that carries one
+            return AgentResolution(None, ref, candidates=ids, collective=True)
         if not ids and setup.arms:
             return AgentResolution(None, ref, unknown=True)
         return AgentResolution(None, ref, ambiguous=True, candidates=ids)

@@ -87,6 +87,7 @@ class NounRef:
     plural: bool = False
     conjuncts: tuple[NounRef, ...] = ()
     alternative: bool = False  # joined by "or" / "nor" ("the first or the second arm"): one of them
+    every: bool = False  # plural or quantified ("the grippers", "each gripper", "both arms"): all of them
 
     @property
     def agentive(self) -> bool:
@@ -387,6 +388,8 @@ def noun_ref(
         plural=head.tag_ in ("NNS", "NNPS") or head.lower_ in ("they", "them"),
         conjuncts=conj,
         alternative=any(c.dep_ == "cc" and c.lower_ in ("or", "nor") for t in (head, *toks) for c in t.children),
+        every=(head.tag_ in ("NNS", "NNPS") and not pronoun)
+        or any(c.lower_ in _EVERY_WORDS and c.dep_ in ("det", "predet", "amod") for c in head.children),
     )
 
 
@@ -445,6 +448,7 @@ def _prep_phrase(doc: Any, prep: Any) -> str:
     return prep.lower_
 
 
+_EVERY_WORDS = frozenset({"each", "every", "all", "both"})
 _NEGATIVE_PRONOUNS = frozenset({"nothing", "none", "nobody", "neither"})
 _NEGATIVE_DETERMINERS = frozenset({"no", "neither"})
 

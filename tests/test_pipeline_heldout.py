@@ -881,3 +881,17 @@ def test_a_verb_read_as_a_plural_noun_before_a_joined_verb_is_an_action(analyzer
     assert [(a.action, a.agent, a.object) for a in first.actions] == [("identify", "third_arm", "ring")]
     assert [(a.action, a.agent) for a in otherwise.actions] == [("move", "third_arm"), ("identify", "third_arm")]
     assert otherwise.actions[1].object == "ring"
+
+
+def test_plural_or_quantified_instruments_are_every_arm_that_carries_one(analyzer: Analyzer) -> None:
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\n"
+    )
+    doc = analyzer.analyze(setup + "The grippers open. Each gripper closes. The gripper opens.")
+    every, each, one = doc.sentences[-3:]
+    assert ltl.unicode(every.actions[0].template) == "open(first_arm, gripper) ∧ open(second_arm, gripper)"
+    assert ltl.unicode(each.actions[0].template) == "close(first_arm, gripper) ∧ close(second_arm, gripper)"
+    assert ltl.unicode(one.actions[0].template) == "open(Agent, gripper)"  # one of them, unresolved
+    two = analyzer.analyze("The robot has two arms with grippers.\n\nBoth arms open the grippers.")
+    assert two.sentences[-1].actions[0].extra.get("agents") == ["first_arm", "second_arm"]
