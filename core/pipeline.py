@@ -397,6 +397,17 @@ class Analyzer:
                         if not r.agentive and not r.pronoun:
                             physical = atom.name not in self.profile.perceptual_predicates
                             history.add("ARG1c" if physical else "COND", r.norm, False, s.index)
+                        elif r.agentive:
+                            # "If the first arm holds the ring, it places it": the arm that the
+                            # condition is about is what a later subject "it" names
+                            arm = resolve_ref(r, setup, self.profile).agent
+                            if arm is not None:
+                                last_agent = arm
+                            second = atom.args[1] if len(atom.args) > 1 else None
+                            if isinstance(second, str) and second.startswith("#"):
+                                r2 = cond.refs[int(second[1:])]  # ... and "it" the ring it holds
+                                if not r2.agentive and not r2.pronoun:
+                                    history.add("ARG1c", r2.norm, False, s.index)
                 continue
             la: LocalAction = item
             act, last_condition, last_agent = self._action(

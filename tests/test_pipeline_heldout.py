@@ -895,3 +895,15 @@ def test_plural_or_quantified_instruments_are_every_arm_that_carries_one(analyze
     assert ltl.unicode(one.actions[0].template) == "open(Agent, gripper)"  # one of them, unresolved
     two = analyzer.analyze("The robot has two arms with grippers.\n\nBoth arms open the grippers.")
     assert two.sentences[-1].actions[0].extra.get("agents") == ["first_arm", "second_arm"]
+
+
+def test_a_pronoun_subject_after_a_condition_about_an_arm_is_that_arm(analyzer: Analyzer) -> None:
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\n"
+    )
+    doc = analyzer.analyze(
+        setup + "The second arm opens its gripper. If the first arm holds the ring, it places it on the peg."
+    )
+    (place,) = doc.sentences[-1].actions
+    assert (place.action, place.agent, place.object) == ("place", "first_arm", "ring")  # not the second arm
