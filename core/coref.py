@@ -7,11 +7,11 @@ before, not the region); they are kept under the role ``COND`` and used only whe
 action's phrase is available (the first sentence of a procedure). The exception is the subject
 of a *physical* condition in the same sentence ("If *the peg* is far from the first arm, the
 second arm reaches *it*"), recorded as ``ARG1c``; perceptual or threshold conditions (visible,
-hidden, reached) never supply an object, except to an action that perceives, in the same sentence
-("If the ring is visible, the camera identifies *it*"). Arms and instruments are never antecedents of an object
-pronoun, and an action's own ARG1 is not the antecedent of a pronoun in its ARG2 ("places the
-ring on *it*"). An otherwise-branch mirrors its if-branch: its object pronoun is first the object
-of the same action there (:meth:`CorefHistory.parallel`).
+hidden, reached) never supply an object, except to an action that perceives, in the same
+sentence ("If the ring is visible, the camera identifies *it*"). Arms and instruments are never
+antecedents of an object pronoun, and an action's own ARG1 is not the antecedent of a pronoun in
+its ARG2 ("places the ring on *it*"). An otherwise-branch mirrors its if-branch: its object
+pronoun is first the object of the same action there (:meth:`CorefHistory.parallel`).
 """
 
 from __future__ import annotations

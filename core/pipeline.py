@@ -514,11 +514,12 @@ class Analyzer:
             if obj_ref.pronoun:
                 role = "ARG1" if obj_ref is la.arg1 else "ARG2"
                 exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
-                parallel = history.parallel(la.action, s.index) if la.otherwise and role == "ARG1" else None
-                if parallel is None and role == "ARG1" and la.action in p.perception_actions:
-                    parallel = history.in_sentence("COND", s.index)  # "If the ring is visible, ... identifies it"
+                # an otherwise mirrors its if-branch; "If the ring is visible, ... identifies it"
+                preferred = history.parallel(la.action, s.index) if la.otherwise and role == "ARG1" else None
+                if preferred is None and role == "ARG1" and la.action in p.perception_actions:
+                    preferred = history.in_sentence("COND", s.index)
                 obj = (
-                    parallel
+                    preferred
                     or history.resolve(role, exclude=exclude, sentence=s.index, plural=obj_ref.plural)
                     or history.resolve("COND", exclude=exclude)
                 )
