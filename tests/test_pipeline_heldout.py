@@ -907,3 +907,16 @@ def test_a_pronoun_subject_after_a_condition_about_an_arm_is_that_arm(analyzer: 
     )
     (place,) = doc.sentences[-1].actions
     assert (place.action, place.agent, place.object) == ("place", "first_arm", "ring")  # not the second arm
+
+
+def test_objects_joined_by_or_are_alternatives(analyzer: Analyzer) -> None:
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+        "and the third arm holds a camera.\n\n"
+    )
+    doc = analyzer.analyze(
+        setup + "The first arm grasps the ring or the needle. The camera identifies a ring and its target peg."
+    )
+    either, both = doc.sentences[-2:]
+    assert ltl.unicode(either.actions[0].template) == "grasp(first_arm, ring) ∨ grasp(first_arm, needle)"
+    assert ltl.unicode(both.actions[0].template) == "identify(third_arm, ring)"  # "and": as the shipped texts read it
