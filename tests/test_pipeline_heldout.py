@@ -39,6 +39,12 @@ H12 = "The robot has three arms. The first arm and the second arm are equipped w
 
 H13 = "The robot has three arms. The first arm and the second arm are equipped with grippers, and the third arm holds a camera.\n\nFour rings are placed on a base. The rings are placed on the board. The camera identifies the ring. If the ring is close to the first arm, it is reached by the first arm; otherwise, it is reached by the second arm. The ring is then grasped and lifted by the gripper. In case the target peg is far from the gripper, the ring is handed over to the other gripper. The ring is placed on its peg and released. Then the arm returns home. The whole procedure is repeated for every ring.\n"
 
+# the setup most held-out tests below start from
+THREE_ARMS = (
+    "The robot has three arms. The first arm and the second arm are equipped with grippers, "
+    "and the third arm holds a camera.\n\n"
+)
+
 EXPECTED = {
     "H13": [
         ("setup", []),
@@ -784,16 +790,12 @@ def test_a_list_of_three_actions_shares_its_subject(analyzer: Analyzer) -> None:
 
 
 def test_arms_joined_by_or_are_one_of_them_not_both(analyzer: Analyzer) -> None:
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
-        "and the third arm holds a camera.\n\n"
-    )
     sentences = [
         "Either the first arm or the second arm grasps the ring.",
         "The first or second arm grasps the ring.",
         "The ring is grasped by the first arm or the second arm.",
     ]
-    doc = analyzer.analyze(setup + " ".join(sentences))
+    doc = analyzer.analyze(THREE_ARMS + " ".join(sentences))
     for s in doc.sentences[-3:]:
         (a,) = s.actions
         assert (a.agent, ltl.unicode(a.template)) == (None, "grasp(Agent, ring)"), s.text
@@ -801,10 +803,6 @@ def test_arms_joined_by_or_are_one_of_them_not_both(analyzer: Analyzer) -> None:
 
 
 def test_a_condition_that_leaves_out_its_subject_and_verb_keeps_both_parts(analyzer: Analyzer) -> None:
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
-        "and the third arm holds a camera.\n\n"
-    )
     cases = {
         "If the ring is close to the first arm and not on a peg, the first arm grasps it.": (
             "grasp(first_arm, ring) ← close_to(ring, first_arm) ∧ ¬on(ring, peg)"
@@ -831,7 +829,7 @@ def test_a_condition_that_leaves_out_its_subject_and_verb_keeps_both_parts(analy
         ),
     }
     for sentence, template in cases.items():
-        doc = analyzer.analyze(setup + sentence)
+        doc = analyzer.analyze(THREE_ARMS + sentence)
         assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
 
 
@@ -849,15 +847,11 @@ def test_a_negated_docking_clause_docks_nothing(analyzer: Analyzer) -> None:
 
 
 def test_an_otherwise_pronoun_mirrors_the_if_branch(analyzer: Analyzer) -> None:
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
-        "and the third arm holds a camera.\n\n"
-    )
     text = (
         "In case the point is close to the first arm, the first arm reaches the point and grasps the fat; "
         "otherwise, the second arm reaches it and grasps the fat. The gripper lifts it."
     )
-    doc = analyzer.analyze(setup + text)
+    doc = analyzer.analyze(THREE_ARMS + text)
     branches, after = doc.sentences[-2:]
     assert [(a.action, a.agent, a.object) for a in branches.actions] == [
         ("reach", "first_arm", "point"),
@@ -870,12 +864,8 @@ def test_an_otherwise_pronoun_mirrors_the_if_branch(analyzer: Analyzer) -> None:
 
 def test_a_verb_read_as_a_plural_noun_before_a_joined_verb_is_an_action(analyzer: Analyzer) -> None:
     # the tagger reads "the camera moves and identifies ..." as a noun phrase "camera moves"
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
-        "and the third arm holds a camera.\n\n"
-    )
     doc = analyzer.analyze(
-        setup + "If the ring is visible, the camera identifies it. Otherwise, the camera moves and identifies it."
+        THREE_ARMS + "If the ring is visible, the camera identifies it. Otherwise, the camera moves and identifies it."
     )
     first, otherwise = doc.sentences[-2:]
     assert [(a.action, a.agent, a.object) for a in first.actions] == [("identify", "third_arm", "ring")]
@@ -884,11 +874,7 @@ def test_a_verb_read_as_a_plural_noun_before_a_joined_verb_is_an_action(analyzer
 
 
 def test_plural_or_quantified_instruments_are_every_arm_that_carries_one(analyzer: Analyzer) -> None:
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
-        "and the third arm holds a camera.\n\n"
-    )
-    doc = analyzer.analyze(setup + "The grippers open. Each gripper closes. The gripper opens.")
+    doc = analyzer.analyze(THREE_ARMS + "The grippers open. Each gripper closes. The gripper opens.")
     every, each, one = doc.sentences[-3:]
     assert ltl.unicode(every.actions[0].template) == "open(first_arm, gripper) ∧ open(second_arm, gripper)"
     assert ltl.unicode(each.actions[0].template) == "close(first_arm, gripper) ∧ close(second_arm, gripper)"
@@ -898,24 +884,16 @@ def test_plural_or_quantified_instruments_are_every_arm_that_carries_one(analyze
 
 
 def test_a_pronoun_subject_after_a_condition_about_an_arm_is_that_arm(analyzer: Analyzer) -> None:
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
-        "and the third arm holds a camera.\n\n"
-    )
     doc = analyzer.analyze(
-        setup + "The second arm opens its gripper. If the first arm holds the ring, it places it on the peg."
+        THREE_ARMS + "The second arm opens its gripper. If the first arm holds the ring, it places it on the peg."
     )
     (place,) = doc.sentences[-1].actions
     assert (place.action, place.agent, place.object) == ("place", "first_arm", "ring")  # not the second arm
 
 
 def test_objects_joined_by_or_are_alternatives(analyzer: Analyzer) -> None:
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, "
-        "and the third arm holds a camera.\n\n"
-    )
     doc = analyzer.analyze(
-        setup + "The first arm grasps the ring or the needle. The camera identifies a ring and its target peg."
+        THREE_ARMS + "The first arm grasps the ring or the needle. The camera identifies a ring and its target peg."
     )
     either, both = doc.sentences[-2:]
     assert ltl.unicode(either.actions[0].template) == "grasp(first_arm, ring) ∨ grasp(first_arm, needle)"
