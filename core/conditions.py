@@ -43,37 +43,32 @@ _JOINERS = ("and", "or", "nor", ",")
 _FILLERS = frozenset({"not", "n't", "neither", "nor", "still", "also", "yet", "already"})
 
 
-def _elided(cur: list[Any], rest: list[Any]) -> list[Any] | None:
+def _elided(cur: list[Any], rest: list[Any]) -> tuple[list[Any], Any | None] | None:
     """The subject and copula that ``rest`` shares with ``cur``, when ``rest`` leaves them out.
 
     "the ring is close to the first arm and not on a peg": "not on a peg" has no verb of its own,
-    and means "the ring is not on a peg"; so does "... and not grasped". Returns None when ``rest``
-    is no such predicate ("close to the first arm and the second arm": an object, joined).
+    and means "the ring is not on a peg"; so does "... and not grasped". Returns the shared tokens
+    and, when ``rest`` is a further place of a negated predicate ("not on a peg or on the board"),
+    the negation that covers it too; a ``rest`` with a negation of its own, or another predicate
+    ("not visible and grasped": ambiguous), keeps to its own. None when ``rest`` is no such
+    predicate ("close to the first arm and the second arm": an object, joined).
     """
     cop = next((t for t in cur if t.lemma_.lower() in _COPULA and t.pos_ in ("AUX", "VERB")), None)
     first = next((t for t in rest if t.lower_ not in _FILLERS and not t.is_punct), None)
     if cop is None or first is None:
         return None
-    if first.tag_ == "VBN" or (first.pos_ in ("ADJ", "ADV", "ADP") and not _has_predicate(rest)):
-        shared = [t for t in cur if t.i <= cop.i]  # "... and not grasped", "... and not on a peg"
-        if first.pos_ == "ADP":
-            # "close to the first arm or to the second arm": the adjective is shared too
-            same = next((t for t in cur if t.i > cop.i and t.lower_ == first.lower_), None)
-            if same is not None:
-                shared = [t for t in cur if t.i < same.i and t.dep_ != "neg" and t.lower_ not in _FILLERS]
-        return shared
-    return None
-
-
-def _shared_negation(cur: list[Any], rest: list[Any]) -> Any | None:
-    """The negation of ``cur``'s copula that also covers ``rest``, a further place or object of
-    the same predicate ("not on a peg or on the board"); None when ``rest`` has a negation of its
-    own, or is another predicate ("not visible and grasped": ambiguous, left to each part)."""
-    first = next((t for t in rest if t.lower_ not in _FILLERS and not t.is_punct), None)
-    if first is None or first.pos_ != "ADP" or any(t.dep_ == "neg" or t.lower_ in _FILLERS for t in rest):
+    if not (first.tag_ == "VBN" or (first.pos_ in ("ADJ", "ADV", "ADP") and not _has_predicate(rest))):
         return None
-    cop = next((t for t in cur if t.lemma_.lower() in _COPULA and t.pos_ in ("AUX", "VERB")), None)
-    return next((t for t in cur if cop is not None and t.i > cop.i and t.dep_ == "neg"), None)
+    shared = [t for t in cur if t.i <= cop.i]  # "... and not grasped", "... and not on a peg"
+    neg = None
+    if first.pos_ == "ADP":
+        # "close to the first arm or to the second arm": the adjective is shared too
+        same = next((t for t in cur if t.i > cop.i and t.lower_ == first.lower_), None)
+        if same is not None:
+            shared = [t for t in cur if t.i < same.i and t.dep_ != "neg" and t.lower_ not in _FILLERS]
+        if not any(t.dep_ == "neg" or t.lower_ in _FILLERS for t in rest):
+            neg = next((t for t in cur if t.i > cop.i and t.dep_ == "neg"), None)
+    return shared, neg
 
 
 def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
@@ -94,13 +89,13 @@ def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
                 if w.lower_ in _JOINERS:
                     break
                 rest.append(w)
-            shared = _elided(cur, rest)
-            if shared is None and _has_predicate(rest):
-                shared = []
-            if shared is not None:
+            elided = _elided(cur, rest)
+            if elided is None and _has_predicate(rest):
+                elided = ([], None)
+            if elided is not None:
                 # "not on a peg or on the board", "not close to A or to B": the negation of the
                 # shared predicate covers both places, ¬(A ∨ B) = ¬A ∧ ¬B
-                neg = _shared_negation(cur, rest) if shared else None
+                shared, neg = elided
                 chunks.append(cur)
                 cur = [*shared, t] if t.lower_ == "nor" else list(shared)
                 if neg is not None:
