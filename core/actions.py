@@ -150,36 +150,25 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
     for t in doc:
         low = t.lower_
         nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
-        if (
-            t.pos_ in ("NOUN", "PROPN")
-            and t.tag_ in ("NNS", "NNPS")
-            and low in forms
-            and t.i > 0
-            and _verbless_clause(doc, t)
-        ):
-            # "Then the first arm transfers/NNS the ring", "the camera moves/NNS.": no verb but this one
-            out[t.i] = forms[low]
-            continue
-        if (
-            t.pos_ in ("NOUN", "PROPN")
-            and t.tag_ in ("NNS", "NNPS")
-            and low in forms
-            and t.i > 0
-            and doc[t.i - 1].pos_ == "NOUN"
-            and doc[t.i - 1].tag_ == "NN"
-            and nxt is not None
-            and nxt.lower_ in ("and", "or")
-            and any(c.dep_ == "conj" and c.tag_ in ("VBZ", "VBP") for c in t.children)
-        ):
-            # "the camera moves/NNS and identifies the ring": a verb joined to a verb
-            out[t.i] = forms[low]
-            continue
         if t.pos_ in ("NOUN", "PROPN") and t.tag_ in ("NNS", "NNPS") and low in forms and t.i > 0:
-            prev = doc[t.i - 1].lower_
+            prev = doc[t.i - 1]
             if (
-                prev in ("and", "or", "then", ",")
-                and nxt is not None
-                and nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART")
+                # "Then the first arm transfers/NNS the ring", "the camera moves/NNS.": no verb but this one
+                _verbless_clause(doc, t)
+                # "the camera moves/NNS and identifies the ring": a verb joined to a verb
+                or (
+                    prev.pos_ == "NOUN"
+                    and prev.tag_ == "NN"
+                    and nxt is not None
+                    and nxt.lower_ in ("and", "or")
+                    and any(c.dep_ == "conj" and c.tag_ in ("VBZ", "VBP") for c in t.children)
+                )
+                # "opens the gripper and moves/NNS to ..."
+                or (
+                    prev.lower_ in ("and", "or", "then", ",")
+                    and nxt is not None
+                    and nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART")
+                )
             ):
                 out[t.i] = forms[low]
         elif (
