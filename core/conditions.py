@@ -16,12 +16,12 @@ pronouns can only be resolved at document level (setup, co-reference), see
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from core import ltl
 from core.profile import DomainProfile
-from core.roles import NounRef, noun_ref
+from core.roles import NounRef, elided_arm, noun_ref
 
 _COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear"})
 
@@ -125,13 +125,62 @@ class _Builder:
         self.refs.append(r)
         return f"#{len(self.refs) - 1}"
 
-    @staticmethod
-    def _nouns(toks: list[Any]) -> list[Any]:
-        return [t for t in toks if t.pos_ in ("NOUN", "PROPN", "PRON") and t.dep_ not in ("compound", "poss", "nmod")]
+    def joined(self, f: ltl.Formula) -> ltl.Formula:
+        """One atom per noun of a joined argument: "close to the first arm and the second arm" is
+        ``close_to(ring, first_arm) ∧ close_to(ring, second_arm)``, "the kidney or the ROI is visible"
+        a ∨. Joined subjects keep their joiner under a negation ("the kidney and the ROI are not
+        visible": ¬ ∧ ¬; "neither the kidney nor the ROI": ¬ ∧ ¬), while a negation covers joined
+        objects ("not close to the first arm or the second arm": ¬ ∧ ¬, as "not on a peg or on the
+        board" in :func:`_split`)."""
+        negated = isinstance(f, ltl.Not)
+        a = f.operand if isinstance(f, ltl.Not) else f
+        if not isinstance(a, ltl.Atom):
+            return f
+        used = {r.token for r in self.refs}
+        for k, arg in enumerate(a.args):
+            if not (isinstance(arg, str) and arg.startswith("#")):
+                continue
+            ref = self.refs[int(arg[1:])]
+            more = [c for c in ref.conjuncts if c.token not in used]
+            arms = list(dict.fromkeys(ref.ordinals)) if ref.is_arm and not ref.other else []
+            if more:
+                ref = self.refs[int(arg[1:])] = replace(ref, conjuncts=())
+            elif len(arms) > 1:
+                # "the first and second arms are open": one NounRef with two ordinals
+                ref = self.refs[int(arg[1:])] = replace(ref, ordinals=(arms[0],), norm=self.profile.arm_id(arms[0]))
+                more = [replace(ref, ordinals=(o,), norm=self.profile.arm_id(o)) for o in arms[1:]]
+            else:
+                continue
+            words = {c.lower_ for t in (ref.token, *(c.token for c in more)) for c in self.doc[t].children}
+            parts = []
+            for r in (ref, *more):
+                if r is not ref:
+                    self.refs.append(r)
+                name = arg if r is ref else f"#{len(self.refs) - 1}"
+                part: ltl.Formula = ltl.Atom(a.name, (*a.args[:k], name, *a.args[k + 1 :]))
+                parts.append(self.joined(ltl.Not(part) if negated else part))
+            if negated and k > 0:
+                # the negation covers a joined object: ¬(A ∨ B) = ¬A ∧ ¬B, ¬(A ∧ B) = ¬A ∨ ¬B
+                either = not ref.alternative
+            else:
+                either = ref.alternative and not (negated and "nor" in words)
+            return ltl.Or(tuple(parts)) if either else ltl.And(tuple(parts))
+        return f
+
+    def _noun(self, t: Any) -> bool:
+        """Heads a noun phrase: a noun, or an ordinal standing for an arm ("the first and the second arm")."""
+        return (t.pos_ in ("NOUN", "PROPN", "PRON") or elided_arm(t, self.profile) is not None) and t.dep_ not in (
+            "compound",
+            "poss",
+            "nmod",
+        )
+
+    def _nouns(self, toks: list[Any]) -> list[Any]:
+        return [t for t in toks if self._noun(t)]
 
     def _subject(self, toks: list[Any], pred_i: int) -> Any | None:
         for t in toks:
-            if t.dep_ in ("nsubj", "nsubjpass", "expl") and t.i < pred_i and t.pos_ in ("NOUN", "PROPN", "PRON"):
+            if t.dep_ in ("nsubj", "nsubjpass", "expl") and t.i < pred_i and self._noun(t):
                 return t
         before = [t for t in self._nouns(toks) if t.i < pred_i and t.dep_ not in ("pobj",)]
         if before:
@@ -147,7 +196,7 @@ class _Builder:
                 continue
             if t.pos_ == "ADP" and prep is None:
                 prep = t.lower_
-            if t.pos_ in ("NOUN", "PROPN", "PRON") and t.dep_ not in ("compound", "poss", "nmod"):
+            if self._noun(t):
                 return prep, t
         return prep, None
 
@@ -296,7 +345,7 @@ def build_condition(
     toks = [t for t in doc[marker_end:end]]
     b = _Builder(doc, profile, offsets, sentence)
     chunks, op = _split(toks)
-    parts = [b.atom(c) for c in chunks] or [ltl.Atom("true")]
+    parts = [b.joined(b.atom(c)) for c in chunks] or [ltl.Atom("true")]
     formula: ltl.Formula = (
         parts[0] if len(parts) == 1 else (ltl.Or(tuple(parts)) if op == "or" else ltl.And(tuple(parts)))
     )

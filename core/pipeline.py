@@ -575,19 +575,14 @@ class Analyzer:
         if team and until is None:
             # a collective agent: each arm does the action, in the order the text names them
             atom = ltl.And(tuple(action_atom(la.action, a, obj) for a in team))
-        if (
-            not team
-            and obj is not None
-            and la.arg1 is not None
-            and la.arg1 is obj_ref
-            and la.arg1.alternative
-            and la.arg1.conjuncts
-            and not la.loop
-        ):
-            # "grasps the ring or the needle": one of the two, not the first alone
-            others = [c.norm for c in la.arg1.conjuncts if not c.agentive and not c.pronoun]
+        if not team and obj is not None and la.arg1 is not None and la.arg1 is obj_ref and not la.loop:
+            # "grasps the ring or the needle": one of the two; "grasps the ring and the needle":
+            # both. Either way, not the first alone.
+            others = [c.norm for c in la.arg1.conjuncts if not c.agentive and not c.pronoun and c.norm != obj]
             if others:
-                atom = ltl.Or(tuple(action_atom(la.action, agent, o) for o in (obj, *others)))
+                extra["objects"] = [obj, *others]
+                parts = tuple(action_atom(la.action, agent, o) for o in (obj, *others))
+                atom = ltl.Or(parts) if la.arg1.alternative else ltl.And(parts)
         if "ARGM-NEG" in la.roles:
             # "does not release": the template says so (¬release), rather than the opposite
             atom = ltl.Not(atom)

@@ -317,6 +317,10 @@ def noun_ref(
     if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
         head_lemma = head.lower_[:-1]
     ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)
+    arm_after = elided_arm(head, profile)
+    if arm_after is not None:
+        ordinals, head_lemma = _ordinals_of([head], profile), arm_after.lemma_.lower()
+        head_lemma = head_lemma[:-1] if head_lemma == "arms" else head_lemma
     if not ordinals and not is_arm_head(head, profile):
         for c in head.rights:  # "the gripper of the first arm"
             if c.dep_ == "prep" and c.lower_ == "of":
@@ -368,7 +372,7 @@ def noun_ref(
         conj = tuple(
             noun_ref(doc, c, profile, offsets, sentence, with_conjuncts=False)
             for c in head.conjuncts
-            if c.pos_ in ("NOUN", "PROPN", "PRON")
+            if c.pos_ in ("NOUN", "PROPN", "PRON") or elided_arm(c, profile) is not None
         )
     return NounRef(
         start=start,
@@ -395,6 +399,15 @@ def noun_ref(
 
 def is_arm_head(tok: Any, profile: DomainProfile) -> bool:
     return tok.lemma_.lower() in profile.arm_nouns
+
+
+def elided_arm(tok: Any, profile: DomainProfile) -> Any | None:
+    """The arm noun that an ordinal stands in front of when it heads a phrase of its own: in "the
+    first and the second arm" (and "the first or the second arm") the parser makes "first" the head
+    and "arm" its conjunct; "first" means the first arm. None for any other token."""
+    if tok.pos_ not in ("ADJ", "NUM") or not _ordinals_of([tok], profile):
+        return None
+    return next((c for c in tok.conjuncts if is_arm_head(c, profile)), None)
 
 
 def noun_head(tok: Any) -> Any:

@@ -148,7 +148,18 @@ EXPECTED = {
         ("setup", []),
         ("setup", []),
         ("setup", []),
-        ("procedural", [("identify", "third_arm", "needle", (), "identify(third_arm, needle)")]),
+        (
+            "procedural",
+            [
+                (
+                    "identify",
+                    "third_arm",
+                    "needle",
+                    ("and",),
+                    "identify(third_arm, needle) ∧ identify(third_arm, thread)",
+                )
+            ],
+        ),
         ("procedural", [("reach", "first_arm", "needle", (), "reach(first_arm, needle)")]),
         ("procedural", [("grasp", "first_arm", "needle", ("next",), "○ grasp(first_arm, needle)")]),
         (
@@ -891,10 +902,54 @@ def test_a_pronoun_subject_after_a_condition_about_an_arm_is_that_arm(analyzer: 
     assert (place.action, place.agent, place.object) == ("place", "first_arm", "ring")  # not the second arm
 
 
-def test_objects_joined_by_or_are_alternatives(analyzer: Analyzer) -> None:
+def test_joined_objects_are_each_named(analyzer: Analyzer) -> None:
     doc = analyzer.analyze(
         THREE_ARMS + "The first arm grasps the ring or the needle. The camera identifies a ring and its target peg."
     )
     either, both = doc.sentences[-2:]
     assert ltl.unicode(either.actions[0].template) == "grasp(first_arm, ring) ∨ grasp(first_arm, needle)"
-    assert ltl.unicode(both.actions[0].template) == "identify(third_arm, ring)"  # "and": as the shipped texts read it
+    assert ltl.unicode(both.actions[0].template) == "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+    assert both.actions[0].object == "ring" and both.actions[0].extra["objects"] == ["ring", "peg"]
+
+
+def test_a_condition_about_joined_nouns_names_each_of_them(analyzer: Analyzer) -> None:
+    # each of these kept one noun (or turned two arms into `Agent`) without a word
+    cases = {
+        "If the ring is close to the first arm and the second arm, the camera moves.": (
+            "move(third_arm) ← close_to(ring, first_arm) ∧ close_to(ring, second_arm)"
+        ),
+        "If the ring is close to the first or the second arm, the camera moves.": (
+            "move(third_arm) ← close_to(ring, first_arm) ∨ close_to(ring, second_arm)"
+        ),
+        "If the ring is held by the first and the second arm, the camera moves.": (
+            "move(third_arm) ← held(ring, first_arm) ∧ held(ring, second_arm)"
+        ),
+        "If the first and second arms are open, the camera moves.": "move(third_arm) ← open(first_arm) ∧ open(second_arm)",
+        "If the ring and the needle are on the peg, the camera moves.": "move(third_arm) ← on(ring, peg) ∧ on(needle, peg)",
+        "If the ring is on the peg or the board, the camera moves.": "move(third_arm) ← on(ring, peg) ∨ on(ring, board)",
+        "The first arm lifts the tissue until the kidney and the ROI are visible.": (
+            "lift(first_arm, tissue) U (visible(kidney) ∧ visible(roi))"
+        ),
+        # a negation: each joined subject keeps its joiner; joined objects are under it
+        "If the kidney or the ROI is not visible, the camera moves.": "move(third_arm) ← ¬visible(kidney) ∨ ¬visible(roi)",
+        "If neither the kidney nor the ROI is visible, the camera moves.": (
+            "move(third_arm) ← ¬visible(kidney) ∧ ¬visible(roi)"
+        ),
+        "If the ring is not close to the first arm or the second arm, the camera moves.": (
+            "move(third_arm) ← ¬close_to(ring, first_arm) ∧ ¬close_to(ring, second_arm)"
+        ),
+    }
+    for sentence, template in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+
+
+def test_an_ordinal_before_a_joined_arm_is_an_arm(analyzer: Analyzer) -> None:
+    # the parser heads "the first and the second arm" with "first"; both arms grasp
+    doc = analyzer.analyze(
+        THREE_ARMS + "The first and the second arm grasp the ring. The first or the second arm lifts it."
+    )
+    both, either = doc.sentences[-2:]
+    assert ltl.unicode(both.actions[0].template) == "grasp(first_arm, ring) ∧ grasp(second_arm, ring)"
+    (a,) = either.actions
+    assert (a.agent, a.extra.get("agent_candidates")) == (None, ["first_arm", "second_arm"])

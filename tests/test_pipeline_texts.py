@@ -96,7 +96,10 @@ EXPECTED = {
         ("setup", []),
         ("descriptive", []),
         ("descriptive", []),
-        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        (
+            "procedural",
+            [("identify", "third_arm", "ring", ("and",), "identify(third_arm, ring) ∧ identify(third_arm, peg)")],
+        ),
         (
             "procedural",
             [
@@ -133,7 +136,10 @@ EXPECTED = {
         ("setup", []),
         ("descriptive", []),
         ("descriptive", []),
-        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        (
+            "procedural",
+            [("identify", "third_arm", "ring", ("and",), "identify(third_arm, ring) ∧ identify(third_arm, peg)")],
+        ),
         (
             "procedural",
             [

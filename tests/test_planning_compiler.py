@@ -85,6 +85,11 @@ CASES = [
         And((Next(Atom("open", (A, "gripper"))), Next(Atom("move", (A, "home"))))),
         ["ntpl(2).", "plain(0).", "plain(1).", "tpl(0,4,open,any,gripper).", "tpl(1,4,move,any,home)."],
     ),
+    (
+        "identifying a ring identifies its target peg: one step",
+        And((Atom("identify", ("third_arm", "ring")), Atom("identify", ("third_arm", "peg")))),
+        ["ntpl(1).", "plain(0).", "tpl(0,4,identify,third_arm,ring)."],
+    ),
 ]
 
 
@@ -163,6 +168,18 @@ def test_unknown_action_is_reported() -> None:
     out = compile_templates([(1, Atom("polish", ("first_arm", "ring")))], "peg")
     assert out.problems[0].sentence == 1
     assert "does not know how to `polish(ring)`" in out.problems[0].message
+
+
+def test_a_joined_object_the_domain_does_not_know_is_reported() -> None:
+    # "the first arm grasps the ring and the needle": the needle is not dropped without a word
+    f = And((Atom("grasp", ("first_arm", "ring")), Atom("grasp", ("first_arm", "needle"))))
+    out = compile_templates([(2, f)], "peg")
+    assert [(p.sentence, p.message) for p in out.problems] == [
+        (2, "the planner does not know how to `grasp(needle)` in the peg task")
+    ]
+    # a peg is implied only by the identified ring, not by any action on it
+    f = And((Atom("reach", ("first_arm", "ring")), Atom("reach", ("first_arm", "peg"))))
+    assert len(compile_templates([(2, f)], "peg").flow) == 2
 
 
 def test_every_rule_keeps_its_sentence() -> None:

@@ -89,6 +89,8 @@ class DomainVocabulary:
     knows: frozenset[tuple[str, str]]  # (action, word)
     defines: frozenset[str]  # condition signatures, e.g. "close_to(ring,arm)"
     defines_all: frozenset[str]
+    # (action, word, implied word): doing the action on the word does it on the implied one too
+    entails: frozenset[tuple[str, str, str]] = frozenset()
 
 
 def domain_path(task: str) -> Path:
@@ -106,6 +108,7 @@ def vocabulary(task: str) -> DomainVocabulary:
     knows: set[tuple[str, str]] = set()
     defines: set[str] = set()
     defines_all: set[str] = set()
+    entails: set[tuple[str, str, str]] = set()
     for a in ctl.symbolic_atoms:
         s = a.symbol
         if s.name == "knows" and len(s.arguments) == 2:
@@ -114,7 +117,10 @@ def vocabulary(task: str) -> DomainVocabulary:
             defines.add(str(s.arguments[0]))
         elif s.name == "defines_all":
             defines_all.add(str(s.arguments[0]))
-    return DomainVocabulary(frozenset(knows), frozenset(defines), frozenset(defines_all))
+        elif s.name == "entails" and len(s.arguments) == 3:
+            action, word, implied = (str(x) for x in s.arguments)
+            entails.add((action, word, implied))
+    return DomainVocabulary(frozenset(knows), frozenset(defines), frozenset(defines_all), frozenset(entails))
 
 
 _IDENT = re.compile(r"[^a-z0-9_]+")
@@ -186,7 +192,8 @@ class _Builder:
                 self._walk(s, c, source, _conj(guard, a), nxt)
             case ltl.And(os):
                 for o in os:
-                    self._walk(s, o, source, guard, nxt)
+                    if not self._entailed(o, os):
+                        self._walk(s, o, source, guard, nxt)
             case ltl.Until(ltl.Atom(name), right) if name in LOOP_ACTIONS:
                 self._loop(s, right)
             case ltl.Until(left, right):
@@ -210,6 +217,20 @@ class _Builder:
                 )
             case _:
                 self.problem(s, f"the planner cannot execute `{ltl.unicode(f)}`", ltl.unicode(f))
+
+    def _entailed(self, f: ltl.Formula, conjuncts: tuple[ltl.Formula, ...]) -> bool:
+        """``f`` is done by another action of the same conjunction, by the domain's entails/3: in peg
+        transfer, identifying a ring identifies its target peg ("identifies a ring and its target peg")."""
+        if not isinstance(f, ltl.Atom) or not f.args:
+            return False
+        implied = constant(str(f.args[-1]))
+        return any(
+            isinstance(g, ltl.Atom)
+            and g.name == f.name
+            and g.args[:-1] == f.args[:-1]
+            and (constant(g.name), constant(str(g.args[-1])), implied) in self.vocab.entails
+            for g in conjuncts
+        )
 
     def _loop(self, s: int | None, cond: ltl.Formula | None) -> None:
         if cond is not None:

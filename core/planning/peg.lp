@@ -22,6 +22,9 @@ defines(close_to(ring,arm)). defines(close_to(peg,arm)). defines(on(ring,peg)). 
 defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(reached(ring)).
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
 defines_all(on(ring,peg)). defines_all(placed(ring)).
+% identifying a ring identifies its target peg, the peg of its colour (target/2): "the camera
+% identifies a ring and its target peg" asks for one action
+entails(identify,ring,peg).
 
 #program decide(t).
 % -- what the words denote in state t
