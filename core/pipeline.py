@@ -581,6 +581,7 @@ class Analyzer:
             others = [c.norm for c in la.arg1.conjuncts if not c.agentive and not c.pronoun and c.norm != obj]
             if others:
                 extra["objects"] = [obj, *others]
+                extra["objects_joined"] = "or" if la.arg1.alternative else "and"
                 parts = tuple(action_atom(la.action, agent, o) for o in (obj, *others))
                 atom = ltl.Or(parts) if la.arg1.alternative else ltl.And(parts)
         if "ARGM-NEG" in la.roles:

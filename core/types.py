@@ -102,6 +102,20 @@ class Action:
     def operators(self) -> list[str]:
         return ltl.operators(self.template)
 
+    @property
+    def agent_label(self) -> str:
+        """The agent as a reader sees it: the arm, each arm of a team ("first_arm+second_arm"), or "?"."""
+        team = self.extra.get("agents")
+        return self.agent or ("+".join(team) if team else "?")
+
+    @property
+    def object_label(self) -> str:
+        """The object as a reader sees it: "ring", joined objects ("ring+peg", "ring|needle"), or "-"."""
+        objects = self.extra.get("objects")
+        if objects:
+            return ("|" if self.extra.get("objects_joined") == "or" else "+").join(objects)
+        return self.object or "-"
+
     def to_json(self) -> dict[str, Any]:
         return {
             "verb": self.verb,

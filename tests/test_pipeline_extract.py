@@ -93,3 +93,21 @@ def test_text_output_shows_setup_sentences_and_templates() -> None:
     assert "first_arm" in out and "camera" in out
     assert "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))" in out
     assert "descriptive" in out and "procedural" in out
+
+
+def test_text_output_names_every_arm_of_a_team_and_every_joined_object(tmp_path: Path) -> None:
+    src = tmp_path / "joined.txt"
+    src.write_text(
+        "The robot has three arms. The first and second arms are equipped with grippers. A camera is mounted on the"
+        " third arm.\n\nThe camera identifies a ring and its target peg. The first and the second arm grasp the ring."
+        " The first arm grasps the ring or the needle.\n",
+        encoding="utf-8",
+    )
+    proc = run("extract", str(src))
+    assert proc.returncode == 0, proc.stderr
+    for line in (
+        "identify  agent=third_arm  object=ring+peg",
+        "grasp  agent=first_arm+second_arm  object=ring",
+        "grasp  agent=first_arm  object=ring|needle",
+    ):
+        assert line in proc.stdout

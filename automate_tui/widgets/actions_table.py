@@ -42,7 +42,7 @@ class ActionsTable(VerticalScroll):
                 for a in s.actions:
                     name = a.action if a.action == a.verb else f"{a.action} ({a.verb})"
                     ops = ", ".join(a.operators) or "-"
-                    items.append(((str(s.index + 1), name, a.agent or "?", a.object or "-", ops), a))
+                    items.append(((str(s.index + 1), name, a.agent_label, a.object_label, ops), a))
         self.rows = [row for row, _ in items]
         body = self.query_one("#actions-body", Static)
         if items:
@@ -52,7 +52,7 @@ class ActionsTable(VerticalScroll):
             out.append("  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip() + "\n", style="bold")
             for row, a in items:
                 for i, (cell, w) in enumerate(zip(row, widths)):
-                    style = "italic #f0c05a" if i == 2 and a.agent is None else ("bold" if i == 1 else "")
+                    style = "italic #f0c05a" if i == 2 and a.agent_label == "?" else ("bold" if i == 1 else "")
                     out.append(cell.ljust(w) + ("  " if i < len(row) - 1 else ""), style=style)
                 out.append("\n" + " " * (widths[0] + 2))
                 out.append_text(_roles(a))

@@ -109,7 +109,7 @@ def _print_text(doc: DocumentResult, lifted: bool = False) -> None:
             line = Text("      ")
             verb = a.action if a.verb == a.action else f"{a.verb}→{a.action}"
             line.append(verb, style="bold")
-            line.append(f"  agent={a.agent or '?'}  object={a.object or '-'}", style="dim")
+            line.append(f"  agent={a.agent_label}  object={a.object_label}", style="dim")
             if a.operators:
                 line.append(f"  [{', '.join(a.operators)}]", style="dim")
             con.print(line)
