@@ -11,7 +11,11 @@ hidden, reached) never supply an object, except to an action that perceives, in 
 sentence ("If the ring is visible, the camera identifies *it*"). Arms and instruments are never
 antecedents of an object pronoun, and an action's own ARG1 is not the antecedent of a pronoun in
 its ARG2 ("places the ring on *it*"). An otherwise-branch mirrors its if-branch: its object
-pronoun is first the object of the same action there (:meth:`CorefHistory.parallel`).
+pronoun is first the object of the same action there (:meth:`CorefHistory.parallel`). A place an
+arm moves to ("moves to the ring") is kept under ``DEST``: an action that takes hold of something
+(the profile's ``taking_actions``) takes it in the same sentence ("... and grasps *it*": the ring),
+while any other action keeps to the objects ("moves to the peg and releases *it*": what it held);
+a ``DEST`` is used otherwise only when no object is available at all.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from dataclasses import dataclass, field
 
 @dataclass
 class Mention:
-    role: str  # "ARG0", "ARG1", "ARG2"
+    role: str  # "ARG0", "ARG1", "ARG2", "ARG1c", "COND", "DEST"
     norm: str
     agentive: bool
     sentence: int

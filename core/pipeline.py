@@ -518,10 +518,13 @@ class Analyzer:
                 preferred = history.parallel(la.action, s.index) if la.otherwise and role == "ARG1" else None
                 if preferred is None and role == "ARG1" and la.action in p.perception_actions:
                     preferred = history.in_sentence("COND", s.index)
+                if preferred is None and role == "ARG1" and la.action in p.taking_actions:
+                    preferred = history.in_sentence("DEST", s.index)
                 obj = (
                     preferred
                     or history.resolve(role, exclude=exclude, sentence=s.index, plural=obj_ref.plural)
                     or history.resolve("COND", exclude=exclude)
+                    or history.resolve("DEST", exclude=exclude)
                 )
                 if obj is None:
                     extra["unresolved_pronoun"] = obj_ref.text
@@ -621,6 +624,9 @@ class Analyzer:
             history.add("ARG1", norm, False, s.index, plural_mention, la.action if in_if else "")
         if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
             history.add("ARG2", la.arg2.norm, False, s.index)
+            if la.arg1 is None and obj_ref is la.arg2 and obj is not None and not la.loop:
+                # "moves to the ring": the place moved to, a later "grasps it" takes (coref.py)
+                history.add("DEST", obj, False, s.index)
         if arg0 is not None and arg0.agentive and not arg0.pronoun and not la.passive and not la.loop:
             # the nearest earlier subject is what a later "it" names: when it is an ambiguous alias
             # ("The gripper seizes the layer. Then, it lifts ..."), so is the pronoun

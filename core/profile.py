@@ -52,6 +52,8 @@ class DomainProfile:
     perceptual_predicates: frozenset[str]  # their subjects are never the antecedent of a pronoun object
     # ... except for these actions, which perceive: "If the ring is visible, the camera identifies it"
     perception_actions: frozenset[str]
+    # actions that take hold of what is at a place the arm just moved to: "moves to the ring and grasps it"
+    taking_actions: frozenset[str]
     threshold_adjectives: dict[str, str]  # "the force is maximal" -> reached(max_force)
     negations: frozenset[str]
     abbreviations: frozenset[str]
@@ -131,6 +133,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         negated_predicates=dict(data.get("negated_predicates", {})),
         perceptual_predicates=frozenset(data.get("perceptual_predicates", ())),
         perception_actions=frozenset(data.get("perception_actions", ())),
+        taking_actions=frozenset(data.get("taking_actions", ())),
         threshold_adjectives=dict(data.get("threshold_adjectives", {})),
         negations=frozenset(data["negations"]),
         abbreviations=frozenset(data["abbreviations"]),

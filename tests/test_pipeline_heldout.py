@@ -953,3 +953,23 @@ def test_an_ordinal_before_a_joined_arm_is_an_arm(analyzer: Analyzer) -> None:
     assert ltl.unicode(both.actions[0].template) == "grasp(first_arm, ring) ∧ grasp(second_arm, ring)"
     (a,) = either.actions
     assert (a.agent, a.extra.get("agent_candidates")) == (None, ["first_arm", "second_arm"])
+
+
+def test_a_pronoun_after_a_move_to_a_place_is_that_place(analyzer: Analyzer) -> None:
+    # *it* was left unresolved, and after an earlier object it was that object (the needle)
+    doc = analyzer.analyze(
+        THREE_ARMS + "The first arm moves to the ring and grasps it. The second arm grasps the needle. Then it moves"
+        " to the peg and releases it. Then it moves to the tissue and grasps it."
+    )
+    first, _, release, grasp = doc.sentences[-4:]
+    assert [ltl.unicode(a.template) for a in first.actions] == ["move(first_arm, ring)", "grasp(first_arm, ring)"]
+    assert "unresolved_pronoun" not in first.actions[1].extra
+    # an arm releases what it holds, not the place it moved to; it grasps what is at that place
+    assert [ltl.unicode(a.template) for a in release.actions] == [
+        "○ move(second_arm, peg)",
+        "○ release(second_arm, needle)",
+    ]
+    assert [ltl.unicode(a.template) for a in grasp.actions] == [
+        "○ move(second_arm, tissue)",
+        "○ grasp(second_arm, tissue)",
+    ]
