@@ -546,6 +546,11 @@ class SentenceAnalyser:
                         spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
                 a_tense, a_modal, _a_form, _a_passive, a_imp = facts(asp)
                 tense, modal, imperative = a_tense, a_modal, a_imp
+                kept = next((c for c in asp.children if c.dep_ == "dobj" and c.i < v.i), None)
+                if arg1 is None and kept is not None:
+                    # "keeps the tissue lifted": the object kept in the state is the action's object
+                    arg1 = ref(kept.i)
+                    spans["ARG1"] = (kept.left_edge.i, kept.right_edge.i + 1)
             # "does not use the first arm to grasp", "does not keep lifting": the verb that carries
             # the action carries its negation too
             carrier = doc[introduced[pr.predicate]] if pr.predicate in introduced else None
@@ -688,6 +693,12 @@ class SentenceAnalyser:
                         spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
                     else:
                         spans.pop("ARG1", None)
+            state = next((c for c in v.children if c.dep_ in ("oprd", "acomp") and c.pos_ in ("ADJ", "VERB")), None)
+            if action is None and lemma in p.aspectual_verbs and state is not None:
+                # "keeps the gripper open": the action is the state it keeps (open), not "keep" (hold)
+                named = p.canonical_verb(state.lemma_.lower())
+                if named is not None:
+                    verb, action = f"{lemma} {state.lower_}", named
             if action is None:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs

@@ -973,3 +973,16 @@ def test_a_pronoun_after_a_move_to_a_place_is_that_place(analyzer: Analyzer) -> 
         "○ move(second_arm, tissue)",
         "○ grasp(second_arm, tissue)",
     ]
+
+
+def test_keeping_an_object_in_a_state_is_that_action_on_it(analyzer: Analyzer) -> None:
+    # "keeps the tissue lifted" lost its object; "keeps the gripper open" was grasp(…, gripper)
+    cases = {
+        "The first arm keeps the tissue lifted until the ROI is visible.": "lift(first_arm, tissue) U visible(roi)",
+        "The first arm keeps the gripper open.": "open(first_arm, gripper)",
+        "The first arm keeps the gripper closed.": "close(first_arm, gripper)",
+        "The first arm keeps lifting the tissue.": "lift(first_arm, tissue)",
+    }
+    for sentence, template in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
