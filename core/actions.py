@@ -599,13 +599,31 @@ class SentenceAnalyser:
                             spans["ARG1"] = by_pred[c.i].spans["ARG1"]
                         break
             if arg1 is None and v.dep_ == "conj" and v.tag_ == "VBN" and v.head.pos_ == "VERB":
-                # "The ring is grasped and lifted": the passive conjunct shares the subject
+                # "The ring is grasped and lifted", "… grasped, lifted and placed": the passive
+                # conjuncts share the subject of the first
                 h = v.head
+                while h.dep_ == "conj" and h.tag_ == "VBN" and h.head.pos_ == "VERB":
+                    h = h.head
                 subj = next((c for c in h.children if c.dep_ in ("nsubjpass", "nsubj")), None)
                 if subj is not None and (h.tag_ == "VBN" or any(c.dep_ == "auxpass" for c in h.children)):
                     arg1 = ref(subj.i)
                     spans["ARG1"] = (subj.left_edge.i, subj.right_edge.i + 1)
                     passive = True
+            if arg0 is None and passive:
+                # "The ring is grasped and lifted by the first arm", "… grasped, lifted and placed
+                # on the peg by the first arm": the by-phrase of the last conjunct is shared
+                c = v
+                while c is not None and arg0 is None:
+                    c = next((w for w in c.children if w.dep_ == "conj" and w.tag_ == "VBN" and w.i in by_pred), None)
+                    if c is None or any(
+                        doc[k].pos_ not in ("CCONJ", "PUNCT", "ADV") and not doc[k].is_ancestor(c)
+                        for k in range(v.i + 1, c.i)
+                    ):
+                        break
+                    h0 = by_pred[c.i].heads.get("ARG0")
+                    if h0 is not None:
+                        arg0 = ref(h0)
+                        spans["ARG0"] = by_pred[c.i].spans["ARG0"]
             if arg1 is None and arg2 is None:
                 # "returns home": an adverb the profile knows as a place
                 for c in v.children:

@@ -986,3 +986,27 @@ def test_keeping_an_object_in_a_state_is_that_action_on_it(analyzer: Analyzer) -
     for sentence, template in cases.items():
         doc = analyzer.analyze(THREE_ARMS + sentence)
         assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+
+
+def test_passive_conjuncts_share_the_subject_and_the_by_phrase(analyzer: Analyzer) -> None:
+    # grasp had no agent, and in the list of three, place took the peg for its object
+    cases = {
+        "The ring is grasped and lifted by the first arm.": ["grasp(first_arm, ring)", "lift(first_arm, ring)"],
+        "The ring is grasped, lifted and placed on the peg by the first arm.": [
+            "grasp(first_arm, ring)",
+            "lift(first_arm, ring)",
+            "place(first_arm, ring)",
+        ],
+        "The ring is grasped by the second arm and lifted by the first arm.": [
+            "grasp(second_arm, ring)",
+            "lift(first_arm, ring)",
+        ],
+        # an instrument of its own: the gripper (either arm), not the later by-phrase
+        "The ring is grasped with the gripper and lifted by the first arm.": [
+            "grasp(Agent, ring)",
+            "lift(first_arm, ring)",
+        ],
+    }
+    for sentence, templates in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == templates, sentence
