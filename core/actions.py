@@ -260,6 +260,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d in ("xcomp", "advcl") and head.lemma_.lower() in profile.use_verbs and cur.tag_ in ("VB", "VBZ", "VBP"):
             cur = head
             continue
+        if _gapped_use(cur, profile) is not None:
+            cur = head  # "... to identify the ring and the first arm to grasp it"
+            continue
         use = _use_relcl(cur, profile)
         if use is not None:
             cur = use  # "employs the first arm to pick up the needle": parsed as "arm to pick"
@@ -333,6 +336,23 @@ def _use_relcl(t: Any, profile: DomainProfile) -> Any:
     return None
 
 
+def _gapped_use(t: Any, profile: DomainProfile) -> tuple[Any, Any] | None:
+    """(use-verb, instrument) of the second infinitive in "uses the camera to identify the ring and
+    the first arm to grasp it": the parser hangs "to grasp" under "identify" and makes "the first
+    arm" a conjunct of "the ring". None for any other verb."""
+    if t.dep_ != "advcl" or t.tag_ != "VB" or not any(c.dep_ == "aux" and c.lower_ == "to" for c in t.children):
+        return None
+    first = t.head
+    if first.dep_ != "xcomp" or first.head.lemma_.lower() not in profile.use_verbs:
+        return None
+    for o in first.children:
+        if o.dep_ == "dobj":
+            for c in o.conjuncts:
+                if c.i < t.i and (c.lemma_.lower() in profile.arm_nouns or profile.instrument(c.lemma_.lower())):
+                    return first.head, c
+    return None
+
+
 def _in_order_to(t: Any, profile: DomainProfile) -> Any:
     """The use-verb of "uses the second arm in order to put down the ring" (V is an acl of
     "order"), or None."""
@@ -392,6 +412,9 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             and (t.dep_ in ("xcomp", "advcl") or (t.dep_ == "ccomp" and any(c.lower_ == "to" for c in t.children)))
             else _use_relcl(t, profile)
         )
+        gapped = _gapped_use(t, profile) if use is None else None
+        if gapped is not None:
+            use = gapped[0]
         if use is not None:
             introduced[t.i] = use.i
         preds.append(t.i)
@@ -516,6 +539,9 @@ class SentenceAnalyser:
                 use_verb = use.lemma_.lower()
                 # "uses the second arm to ...", or in the passive "the second arm is used to ..."
                 u_obj = next((c for c in use.children if c.dep_ in ("dobj", "nsubjpass")), None)
+                gapped = _gapped_use(v, p)
+                if gapped is not None:
+                    u_obj = gapped[1]  # "... and the first arm to grasp it"
                 if use.lemma_.lower() in p.causative_verbs:
                     u_obj = None  # the caused verb's own subject is the one who acts
                 own_subj = next((c for c in v.children if c.dep_ == "nsubj"), None)

@@ -1010,3 +1010,14 @@ def test_passive_conjuncts_share_the_subject_and_the_by_phrase(analyzer: Analyze
     for sentence, templates in cases.items():
         doc = analyzer.analyze(THREE_ARMS + sentence)
         assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == templates, sentence
+
+
+def test_a_second_use_with_its_verb_left_out_is_an_action(analyzer: Analyzer) -> None:
+    # "… and the first arm to grasp it": the grasp was dropped without a word
+    doc = analyzer.analyze(
+        THREE_ARMS + "The surgeon uses the camera to identify the ring and the first arm to grasp it. The surgeon uses"
+        " the first arm to grasp the ring and the second arm to lift the tissue."
+    )
+    gapped, two = doc.sentences[-2:]
+    assert [ltl.unicode(a.template) for a in gapped.actions] == ["identify(third_arm, ring)", "grasp(first_arm, ring)"]
+    assert [ltl.unicode(a.template) for a in two.actions] == ["grasp(first_arm, ring)", "lift(second_arm, tissue)"]
