@@ -3,9 +3,9 @@
 It runs on every keystroke of the editor, so it is plain string scanning, not the parser.
 Paragraphs are separated by blank lines (lines holding only white space). A sentence ends at
 ``.``, ``!`` or ``?`` (plus closing quotes/brackets) followed by white space or the end of the
-paragraph, except after a known abbreviation ("e.g.", "Fig.") or a single initial; a decimal such
-as "1.5 mL" never ends a sentence because no white space follows its point. A semicolon does not
-end a sentence. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•")
+paragraph, except after a known abbreviation ("e.g.", "Fig."; "cm." and "etc." only before a
+lower-case word) or a single initial; a decimal such as "1.5 mL" never ends a sentence because no
+white space follows its point. A semicolon does not end a sentence. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•")
 is not a sentence and not part of the one it introduces. Every span satisfies
 ``text[start:end] == span_text`` and has no leading or trailing white space.
 """
@@ -68,12 +68,18 @@ def paragraphs(text: str) -> list[ParagraphSpan]:
     return out
 
 
-def _is_abbreviation(text: str, start: int, dot: int, abbreviations: frozenset[str]) -> bool:
-    """Whether the period at ``dot`` closes an abbreviation rather than a sentence."""
+def _is_abbreviation(
+    text: str, start: int, dot: int, abbreviations: frozenset[str], final: frozenset[str] = frozenset()
+) -> bool:
+    """Whether the period at ``dot`` closes an abbreviation rather than a sentence. One of the
+    ``final`` ones ("cm.", "etc.") closes the sentence too when a capital follows ("by 2 cm. The")."""
     i = dot
     while i > start and not text[i - 1].isspace() and text[i - 1] not in "(\"'[":
         i -= 1
     word = text[i : dot + 1].lower()
+    if word in final:
+        after = text[dot + 1 :].lstrip()
+        return not (after[:1].isupper())
     if word in abbreviations:
         return True
     # A single capital initial ("J. Smith"), but not a lone word like "A." at the end.
@@ -129,7 +135,8 @@ def _item_starts(text: str, para: ParagraphSpan) -> list[int]:
 
 
 def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[SentenceSpan]:
-    abbreviations = default_profile().abbreviations
+    profile = default_profile()
+    abbreviations, final = profile.abbreviations, profile.final_abbreviations
     out: list[SentenceSpan] = []
     # a list item starts a new sentence even when the line before has no final period
     cuts = sorted({para.start, para.end, *_item_starts(text, para)})
@@ -144,7 +151,7 @@ def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[
                 text[dot] == "."
                 and m.end() - m.start() == 1
                 and end < item_end
-                and _is_abbreviation(text, pos, dot, abbreviations)
+                and _is_abbreviation(text, pos, dot, abbreviations, final)
             ):
                 continue  # "e.g. the red one": an abbreviation, unless it ends the paragraph or item
             s, e = _strip(text, pos, end)

@@ -57,6 +57,9 @@ class DomainProfile:
     threshold_adjectives: dict[str, str]  # "the force is maximal" -> reached(max_force)
     negations: frozenset[str]
     abbreviations: frozenset[str]
+    # abbreviations that also end a sentence ("... by 2 cm. The arm ..."): before a capital, they do
+    final_abbreviations: frozenset[str]
+    units: frozenset[str]  # "cm", "degree": a number with one is a quantity, which no template holds
     typos: dict[str, str]
     verb_to_action: dict[str, str] = field(default_factory=dict)
     # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
@@ -137,6 +140,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         threshold_adjectives=dict(data.get("threshold_adjectives", {})),
         negations=frozenset(data["negations"]),
         abbreviations=frozenset(data["abbreviations"]),
+        final_abbreviations=frozenset(data.get("final_abbreviations", ())),
+        units=frozenset(data.get("units", ())),
         typos=dict(data.get("typos", {})),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),

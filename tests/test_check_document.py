@@ -177,6 +177,19 @@ def test_not_in_a_condition_or_a_scene_is_no_negated_action(analyzer) -> None:  
     assert isinstance(template, ltl.Implies) and not isinstance(template.consequent, ltl.Not)
 
 
+def test_a_quantity_in_a_step_is_a_warning_on_the_phrase(analyzer) -> None:  # type: ignore[no-untyped-def]
+    steps = (
+        "The first arm lifts the tissue by 2 cm. The second arm holds the ring for 5 seconds. The first arm lifts"
+        " the tissue until the exposure is 70%. The first arm reaches peg 3. The camera identifies 4 rings."
+    )
+    text = SETUP + "The pegs are 3 cm apart.\n\n" + LEAD + steps
+    doc = run(analyzer, text)
+    hits = [(d.severity, text[d.start : d.end]) for d in doc.all_diagnostics if d.rule == "quantity"]
+    # the scene measures things, and peg 3 and 4 rings are no quantities
+    assert hits == [("warning", "by 2 cm"), ("warning", "for 5 seconds"), ("warning", "70%")]
+    assert ltl.unicode(doc.sentences[-5].actions[0].template) == "lift(first_arm, tissue)"  # what it warns of
+
+
 def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]
     text = "The gripper grasps the ring. Then, the gripper lifts it."
     doc = run(analyzer, text)

@@ -38,6 +38,18 @@ def test_abbreviations_decimals_and_semicolons_do_not_end_sentences() -> None:
     ]
 
 
+def test_a_unit_or_etc_before_a_capital_ends_the_sentence() -> None:
+    # "by 2 cm. The second arm ..." was one sentence, so the second step was lost in the first
+    text = "The first arm lifts it by 2 cm. The second arm holds it approx. 2 cm. higher, the peg etc. Then it stops."
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "The first arm lifts it by 2 cm.",
+        "The second arm holds it approx. 2 cm. higher, the peg etc.",
+        "Then it stops.",
+    ]
+    check_offsets(text)
+
+
 def test_blank_lines_with_spaces_separate_paragraphs_single_newlines_do_not() -> None:
     text = "  The robot has\ntwo arms.\n   \n\t\nThe first arm grasps the ring!\nIs it held? Yes."
     paras = paragraphs(text)

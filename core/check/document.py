@@ -178,6 +178,9 @@ class Checker:
         if s.kind == "descriptive" and not f.names_agent:
             # a scene, not a step ("Four rings have been placed on the pegs before the task")
             local = tuple(x for x in local if x.rule not in _STEP_RULES)
+        if s.kind != "procedural":
+            # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops them
+            local = tuple(x for x in local if x.rule != "quantity")
         found = tuple(_dedupe([*local, *self._context_findings(doc, s, f, prev)]))
         with self._lock:
             self._findings[key] = found

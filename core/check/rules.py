@@ -204,6 +204,19 @@ _RULES = (
         fixed_example="If the ring is on a peg, the gripper extracts the ring.",
     ),
     Rule(
+        id="quantity",
+        severity="warning",
+        message='"{found}" is not in the template: a step has no quantities; {advice}',
+        explanation=(
+            "A template says what is done, not how far, how long or how hard: the language has no "
+            'numbers with units ("by 2 cm", "for 5 seconds", "at 30 degrees"), and the analysis '
+            "drops them. Give the limit as a condition the planner can read from the world, or leave "
+            "the amount to the scenario."
+        ),
+        example="The gripper lifts the tissue by 2 cm.",
+        fixed_example="The gripper lifts the tissue until the maximum height is reached.",
+    ),
+    Rule(
         id="spelling",
         severity="info",
         message='"{found}" looks like a typo; write "{fix}"',

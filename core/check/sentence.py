@@ -103,6 +103,30 @@ def _mentions(doc: Doc, vocab: CheckVocab) -> tuple[Mention, ...]:
     return tuple(out)
 
 
+_QUANTITY_PREPS = frozenset({"by", "for", "at", "within", "over", "to"})
+
+
+def _quantity_findings(doc: Doc, vocab: CheckVocab) -> list[Finding]:
+    """A number with a unit ("by 2 cm", "for 5 seconds", "30 degrees"): the template drops it."""
+    out: list[Finding] = []
+    for t in doc:
+        if not t.like_num:
+            continue
+        unit = t.head if t.dep_ in ("nummod", "quantmod") and t.head.i > t.i else None
+        if unit is None and t.i + 1 < len(doc):
+            unit = doc[t.i + 1]
+        if unit is None or not ({unit.lower_, unit.lemma_.lower()} & vocab.units):
+            continue
+        first = t
+        if unit.dep_ == "pobj" and unit.head.lower_ in _QUANTITY_PREPS and unit.head.i < t.i:
+            first = unit.head  # "by 2 cm"
+        start, end = first.idx, unit.idx + len(unit.text)
+        found = doc.text[start:end]
+        advice = 'give the limit as a condition the planner can read ("until ... is reached")'
+        out.append(finding("quantity", start, end, None, found=found, advice=advice))
+    return out
+
+
 def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -> SentenceFacts:
     """Run the sentence-local rules on a parsed sentence."""
     words = sum(1 for t in doc if not t.is_punct and not t.is_space)
@@ -116,6 +140,7 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
     findings: list[Finding] = []
     findings.extend(verb_findings(doc, vocab, has_loop))
     findings.extend(connector_findings(doc, vocab))
+    findings.extend(_quantity_findings(doc, vocab))
     for t in doc:
         fix = vocab.typos.get(t.lower_)
         if fix is not None:
