@@ -185,6 +185,10 @@ class _Builder:
         before = [t for t in self._nouns(toks) if t.i < pred_i and t.dep_ not in ("pobj",)]
         if before:
             return before[-1]
+        for t in toks:
+            # "if the needle slips": the parser made the subject a compound of the verb
+            if t.head.i == pred_i and t.i < pred_i and t.dep_ in ("compound", "amod") and t.pos_ in ("NOUN", "PROPN"):
+                return t
         before = [t for t in self._nouns(toks) if t.i < pred_i]
         return before[-1] if before else None
 

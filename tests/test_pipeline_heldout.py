@@ -1021,3 +1021,15 @@ def test_a_second_use_with_its_verb_left_out_is_an_action(analyzer: Analyzer) ->
     gapped, two = doc.sentences[-2:]
     assert [ltl.unicode(a.template) for a in gapped.actions] == ["identify(third_arm, ring)", "grasp(first_arm, ring)"]
     assert [ltl.unicode(a.template) for a in two.actions] == ["grasp(first_arm, ring)", "lift(second_arm, tissue)"]
+
+
+def test_an_event_condition_keeps_its_subject(analyzer: Analyzer) -> None:
+    # the parser made the subject a compound of the verb: `tear` and `slip` had no argument, and *it*
+    # after them named nothing
+    cases = {
+        "If the tissue tears, the first arm releases it.": "release(first_arm, tissue) ← tear(tissue)",
+        "If the needle slips, the first arm grasps it.": "grasp(first_arm, needle) ← slip(needle)",
+    }
+    for sentence, template in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
