@@ -190,6 +190,19 @@ def test_a_quantity_in_a_step_is_a_warning_on_the_phrase(analyzer) -> None:  # t
     assert ltl.unicode(doc.sentences[-5].actions[0].template) == "lift(first_arm, tissue)"  # what it warns of
 
 
+def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer) -> None:  # type: ignore[no-untyped-def]
+    steps = (
+        "Steps 2 to 5 are repeated until the kidney is visible. The last two steps are repeated until all rings"
+        " are placed. Repeat the previous steps until every ring is on its peg. The procedure is repeated until"
+        " all rings are on their pegs."
+    )
+    text = SETUP + LEAD + steps
+    doc = run(analyzer, text)
+    hits = [(d.severity, text[d.start : d.end]) for d in doc.all_diagnostics if d.rule == "partial-repeat"]
+    assert hits == [("warning", "Steps 2 to 5"), ("warning", "last two steps")]
+    assert ltl.unicode(doc.sentences[-4].actions[0].template) == "repeat(procedure) U visible(kidney)"
+
+
 def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]
     text = "The gripper grasps the ring. Then, the gripper lifts it."
     doc = run(analyzer, text)

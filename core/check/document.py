@@ -23,6 +23,12 @@ from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
 from core.types import Diagnostic, DocumentResult, Sentence, Setup
 
 _CACHE_SIZE = 4096
+# "steps 2 to 5", "step 3", "the last two steps", "steps (b)-(d)": some steps, by number or position
+_STEP_RANGE = re.compile(
+    r"\bsteps?\s+\(?(?:\d+|[a-z]|[ivx]+)\b\)?(?:\s*(?:-|–|to|and|through|,)\s*\(?(?:\d+|[a-z]|[ivx]+)\b\)?)*"
+    r"|\b(?:last|first|previous|next|final)\s+(?:\d+|two|three|four|five|six|seven|eight|nine|ten)\s+steps\b",
+    re.IGNORECASE,
+)
 # rules about how a step is written; a scene sentence with no agent in it is no step
 _STEP_RULES = frozenset({"tense", "modal", "verb-form", "negated-action", "sequence-connector"})
 
@@ -200,6 +206,11 @@ class Checker:
             out.append(finding("otherwise-without-condition", start, end, None, found=found))
         out.extend(_agent_findings(doc.setup, s, f, self.vocab))
         out.extend(_pronoun_findings(doc, s))
+        if any(a.object == "procedure" for a in s.actions):  # a loop (repeat(procedure))
+            out.extend(
+                finding("partial-repeat", m.start(), m.end(), None, found=m.group(0))
+                for m in _STEP_RANGE.finditer(s.text)
+            )
         errors = any(CATALOGUE[x.rule].severity == "error" for x in (*f.findings, *out))
         # a heading ("Peg transfer with the first arm") is no step: a step ends like a sentence
         ends_like_a_sentence = s.text.rstrip()[-1:] in (".", "!", "?", ";", ":")

@@ -204,6 +204,19 @@ _RULES = (
         fixed_example="If the ring is on a peg, the gripper extracts the ring.",
     ),
     Rule(
+        id="partial-repeat",
+        severity="warning",
+        message='"{found}": a repeat starts the whole procedure again, not only some of its steps',
+        explanation=(
+            "A repeat restarts the procedure from its first step: templates have no step numbers, so "
+            '"steps 2 to 5", "the last two steps" and the like are read as the whole procedure. To '
+            "repeat some steps only, make them the whole procedure and describe what comes before "
+            "them in the scene."
+        ),
+        example="Steps 2 to 5 are repeated until the kidney is visible.",
+        fixed_example="The procedure is repeated until the kidney is visible.",
+    ),
+    Rule(
         id="quantity",
         severity="warning",
         message='"{found}" is not in the template: a step has no quantities; {advice}',
