@@ -303,9 +303,15 @@ def _names_arms(v: Any, profile: DomainProfile) -> bool:
     return False
 
 
-def _nominal_action(word: str, profile: DomainProfile) -> str | None:
-    """The canonical action an activity noun names ("retraction" → retract, "suturing" → insert)."""
+def _nominal_action(word: str, profile: DomainProfile, bare: bool = False) -> str | None:
+    """The canonical action an activity noun names ("retraction" → retract, "suturing" → insert;
+    with ``bare``, also a verb used as a noun: "repeats the grasp" → grasp); None for what the
+    profile repeats as a whole ("the procedure", "the step")."""
     verbs = profile.verb_to_action
+    if word in profile.repeat_objects:
+        return None
+    if bare and word in verbs:
+        return verbs[word]
     for suffix, stems in (("ing", ("", "e")), ("ion", ("", "e")), ("tion", ("", "e")), ("ment", ("",))):
         if word.endswith(suffix) and len(word) > len(suffix) + 2:
             base = word[: -len(suffix)]
@@ -727,7 +733,7 @@ class SentenceAnalyser:
                     spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
             if action is None and lemma in p.light_verbs and arg1 is not None:
                 # "the retraction of the tissue is performed with the first arm": the noun is the action
-                named = _nominal_action(doc[arg1.token].lower_, p)
+                named = _nominal_action(doc[arg1.token].lower_, p, bare=True)
                 if named is not None:
                     verb, action = (f"{lemma} {prt}" if prt else lemma), named
                     of = next((c for c in doc[arg1.token].children if c.dep_ == "prep" and c.lower_ == "of"), None)

@@ -1033,3 +1033,19 @@ def test_an_event_condition_keeps_its_subject(analyzer: Analyzer) -> None:
     for sentence, template in cases.items():
         doc = analyzer.analyze(THREE_ARMS + sentence)
         assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+
+
+def test_repeating_an_action_noun_is_that_action_not_the_procedure(analyzer: Analyzer) -> None:
+    # "repeats the grasp" restarted the whole procedure: repeat(procedure) U goal
+    cases = {
+        "If the tissue is not grasped, the surgeon repeats the grasp with the first arm.": (
+            "grasp(first_arm) ← ¬held(tissue)"
+        ),
+        "The surgeon repeats the retraction of the tissue with the second arm.": "retract(second_arm, tissue)",
+        "The surgeon performs the grasp of the ring with the first arm.": "grasp(first_arm, ring)",
+        "The procedure is repeated until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+        "The first arm repeats the action.": "repeat(procedure) U goal",
+    }
+    for sentence, template in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
