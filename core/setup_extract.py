@@ -37,6 +37,34 @@ def _instrument_at(tok: Any, profile: DomainProfile) -> str | None:
     return None
 
 
+_LAST = frozenset({"last", "final"})
+_OTHER = frozenset({"other", "remaining"})
+
+
+def _ordinal_one(w: Any, profile: DomainProfile) -> bool:
+    """ "the third one", "the last one": an ordinal standing for an arm."""
+    nxt = w.nbor(1) if w.i + 1 < len(w.doc) else None
+    return (w.lower_ in profile.ordinals or w.lower_ in _LAST) and nxt is not None and nxt.lower_ == "one"
+
+
+def _counted_instruments(chunk: list[Any], profile: DomainProfile) -> list[tuple[int, str]]:
+    """ "two with grippers and one with a camera": (how many arms, the instrument), in text order."""
+    out: list[tuple[int, str]] = []
+    for w in chunk:
+        n = profile.cardinals.get(w.lower_)
+        if w.pos_ != "NUM" or not n or (w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns):
+            continue
+        if w.i > 0 and w.doc[w.i - 1].lower_ in _OTHER:
+            continue
+        for prep in w.children:
+            if prep.dep_ == "prep" and prep.lower_ == "with":
+                obj = next((g for g in prep.children if g.dep_ == "pobj"), None)
+                instr = _instrument_at(obj, profile) if obj is not None else None
+                if instr:
+                    out.append((n, instr))
+    return out
+
+
 def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> bool:
     if lemma in profile.docking_verbs:
         return True
@@ -83,7 +111,7 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
         return bool(p) and p[-1].lower_ in profile.ordinals
 
     def names(p: list[Any]) -> tuple[bool, bool]:
-        arm = any(w.lemma_.lower() in profile.arm_nouns for w in p)
+        arm = any(w.lemma_.lower() in profile.arm_nouns or _ordinal_one(w, profile) for w in p)
         instr = any(_instrument_at(w, profile) for w in p if w.pos_ in ("NOUN", "PROPN"))
         return arm, instr
 
@@ -174,6 +202,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 if o is None and w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns and w.i > w.head.i:
                     o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"
                 nxt = chunk[k + 1] if k + 1 < len(chunk) else None
+                last = nxt is not None and (nxt.lower_ == "one" or nxt.lemma_.lower() in profile.arm_nouns)
+                if o is None and low in _LAST and count and last:
+                    o = count  # "the last arm", "the last one": of the arms counted
+                if w.pos_ == "NUM" and low in profile.cardinals and k > 0 and chunk[k - 1].lower_ in _OTHER:
+                    plural_arms = other_arms = True  # "the other two carry grippers"
                 if o is not None and not (
                     nxt is not None and _instrument_at(nxt, profile) and nxt.lemma_.lower() not in profile.arm_nouns
                 ):
@@ -201,6 +234,15 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             if ci and ci not in instruments:
                                 instruments.append(ci)
                                 docking = True  # "the camera arm"
+            counted = _counted_instruments(chunk, profile) if not arms and not plural_arms else []
+            if counted and sum(n for n, _ in counted) <= max(count, len(ordinals)):
+                # "three arms: two with grippers and one with a camera": the arms in order, by count
+                free = [o for o in sorted(set(ordinals) | set(range(1, count + 1))) if o not in links]
+                for n, instr in counted:
+                    for o in free[:n]:
+                        add_link(o, instr)
+                    free = free[n:]
+                continue
             if not arms and plural_arms:
                 arms = sorted(set(ordinals) | set(range(1, count + 1)))
                 if other_arms:  # "the other two arms": those without an instrument so far
@@ -229,6 +271,17 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 kind = next(
                     (profile.instrument(c.lemma_.lower()) for c in t.lefts if c.dep_ in ("compound", "amod")), None
                 )
+                if kind is None:  # "two arms with grippers and one arm with a camera"
+                    kind = next(
+                        (
+                            _instrument_at(g, profile)
+                            for c in t.rights
+                            if c.dep_ == "prep" and c.lower_ == "with"
+                            for g in c.children
+                            if g.dep_ == "pobj"
+                        ),
+                        None,
+                    )
                 if kind is None:
                     continue
                 n = next(

@@ -62,6 +62,31 @@ CASES = [
         "while arm three carries an endoscope.",
         {"first_arm": ("grasper",), "second_arm": ("grasper",), "third_arm": ("endoscope",)},
     ),
+    # these docked nothing, the camera on the second arm, or lost the third arm
+    (
+        "The robot has three arms: two with grippers and one with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms: one with a camera and two with grippers.",
+        {"first_arm": C, "second_arm": G, "third_arm": G},
+    ),
+    (
+        "The robot has three arms. The first two arms are equipped with grippers and the last one with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The first two arms carry grippers, and the last arm carries a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The third one holds a camera, and the other two carry grippers.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has two arms with grippers and one arm with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
 ]
 
 
@@ -79,7 +104,8 @@ def test_setup_links(analyzer: Analyzer, setup: str, want: dict[str, tuple[str, 
 
 
 def test_instrument_kinds_resolve_aliases(analyzer: Analyzer) -> None:
-    doc = analyzer.analyze(CASES[-1][0] + "\n\nThe camera locates the peg. The first grasper releases the ring.")
+    endoscope = next(setup for setup, _ in CASES if "endoscope" in setup)
+    doc = analyzer.analyze(endoscope + "\n\nThe camera locates the peg. The first grasper releases the ring.")
     assert [a.agent for s in doc.sentences[2:] for a in s.actions] == ["third_arm", "first_arm"]
 
 
