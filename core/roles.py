@@ -330,13 +330,15 @@ def noun_ref(
                     if ordinals:
                         phrase_toks = sorted({*phrase_toks, *arm.subtree, c}, key=lambda w: w.i)
     if not ordinals and head.lemma_.lower() in profile.arm_nouns:
-        for c in head.rights:  # "arm 2", "arm two"
-            if c.dep_ == "nummod":
-                n = profile.cardinals.get(c.lower_) or (int(c.text) if c.text.isdigit() else 0)
-                if n:
-                    ordinals = [n]
-                    toks = sorted({*toks, c}, key=lambda w: w.i)
-                    phrase_toks = sorted({*phrase_toks, c}, key=lambda w: w.i)
+        numbers = [c for c in head.rights if c.dep_ == "nummod"]
+        if numbers:  # "arms 1 and 2": the 2 hangs on the 1 or on "arms"
+            numbers += [c for c in (*head.rights, *numbers[0].rights) if c.dep_ == "conj" and c.pos_ == "NUM"]
+        for c in numbers:  # "arm 2", "arm two"
+            n = profile.cardinals.get(c.lower_) or (int(c.text) if c.text.isdigit() else 0)
+            if n:
+                ordinals.append(n)
+                toks = sorted({*toks, c}, key=lambda w: w.i)
+                phrase_toks = sorted({*phrase_toks, c}, key=lambda w: w.i)
     is_arm = head_lemma in profile.arm_nouns
     mods = " ".join(w.lemma_.lower() for w in toks if w.dep_ == "compound" or w.i == head.i)
     instrument = profile.instrument(mods) or profile.instrument(head_lemma)

@@ -134,7 +134,8 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
         else:
             out[-1][0].extend(p)
     if carry:
-        out.append((carry, False))
+        # "..., and grippers to the first and second arms": a gapped clause split at its "and"
+        out.append((carry, not has_verb(carry) and all(names(carry))))
     return out
 
 
@@ -186,11 +187,16 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         prev_docking = False
         for chunk, gapped in _clauses(doc, profile):
             verbs = [w for w in chunk if w.pos_ in ("VERB", "AUX")]
-            docking = any(
-                _is_docking(w.lemma_.lower(), profile, wn_cache)
-                for w in verbs
-                if w.pos_ == "VERB" or w.lemma_ == "have"
-            ) or (gapped and prev_docking)
+            docking = (
+                any(
+                    _is_docking(w.lemma_.lower(), profile, wn_cache)
+                    for w in verbs
+                    if w.pos_ == "VERB" or w.lemma_ == "have"
+                )
+                or (gapped and prev_docking)
+                # "the camera is on the third arm"
+                or any(w.lemma_ == "be" and any(c.lower_ == "on" for c in w.children) for w in verbs)
+            )
             prev_docking = docking
             if any(w.dep_ == "neg" or (w.dep_ == "det" and w.lower_ in ("no", "neither")) for w in chunk):
                 docking = False  # "the second arm is not equipped with a gripper", "has no camera"
@@ -200,14 +206,23 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             for k, w in enumerate(chunk):
                 low = profile.typos.get(w.lower_, w.lower_)
                 o = profile.ordinals.get(low)
-                if o is None and w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns and w.i > w.head.i:
+                arm_after = w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns and w.i > w.head.i
+                if w.dep_ == "conj" and w.pos_ == "NUM":  # "arms 1 and 2": the 2 hangs on the 1 or on "arms"
+                    h = w.head
+                    arm_after = (h.dep_ == "nummod" and h.head.lemma_.lower() in profile.arm_nouns) or (
+                        h.lemma_.lower() in profile.arm_nouns
+                        and any(c.dep_ == "nummod" and c.i > h.i for c in h.children)
+                    )
+                if o is None and arm_after:
                     o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"
                 nxt = chunk[k + 1] if k + 1 < len(chunk) else None
                 last = nxt is not None and (nxt.lower_ == "one" or nxt.lemma_.lower() in profile.arm_nouns)
                 if o is None and low in _LAST and count and last:
                     o = count  # "the last arm", "the last one": of the arms counted
-                if w.pos_ == "NUM" and low in profile.cardinals and k > 0 and chunk[k - 1].lower_ in _OTHER:
-                    plural_arms = other_arms = True  # "the other two carry grippers"
+                if (w.pos_ == "NUM" and low in profile.cardinals and k > 0 and chunk[k - 1].lower_ in _OTHER) or (
+                    low == "others" and w.pos_ in ("NOUN", "PRON")
+                ):
+                    plural_arms = other_arms = True  # "the other two carry grippers", "on the others"
                 if o is not None and not (
                     nxt is not None and _instrument_at(nxt, profile) and nxt.lemma_.lower() not in profile.arm_nouns
                 ):

@@ -1049,3 +1049,13 @@ def test_repeating_an_action_noun_is_that_action_not_the_procedure(analyzer: Ana
     for sentence, template in cases.items():
         doc = analyzer.analyze(THREE_ARMS + sentence)
         assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+
+
+def test_numbered_arms_joined_are_each_an_arm(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze(
+        "The robot has three arms. Arms 1 and 2 are equipped with grippers. Arm 3 is equipped with a camera.\n\n"
+        "Arms 1 and 2 open their grippers. Arm 2 grasps the ring."
+    )
+    both, one = doc.sentences[-2:]
+    assert ltl.unicode(both.actions[0].template) == "open(first_arm, gripper) ∧ open(second_arm, gripper)"
+    assert ltl.unicode(one.actions[0].template) == "grasp(second_arm, ring)"

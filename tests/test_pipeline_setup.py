@@ -87,6 +87,18 @@ CASES = [
         "The robot has two arms with grippers and one arm with a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    (
+        "The robot has three arms. Arms 1 and 2 are equipped with grippers. Arm 3 is equipped with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "A camera is attached to the third arm, and grippers to the first and second arms.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms; the camera is on the third arm and the grippers are on the others.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
 ]
 
 
