@@ -203,6 +203,17 @@ def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer)
     assert ltl.unicode(doc.sentences[-4].actions[0].template) == "repeat(procedure) U visible(kidney)"
 
 
+def test_an_arm_the_setup_docks_nothing_on_is_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # the parser takes "hold" for a noun here, so the second arm got no gripper, without a word
+    text = (
+        "The robot has three arms. Arms 1 and 2 hold grippers, arm 3 holds a camera.\n\nThe second arm grasps the ring."
+    )
+    doc = run(analyzer, text)
+    assert [(d.rule, d.severity) for d in doc.diagnostics] == [("undocked-arm", "warning")]
+    assert "second arm" in doc.diagnostics[0].message
+    assert run(analyzer, SETUP + LEAD).diagnostics == ()  # every arm docked: nothing to say
+
+
 def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]
     text = "The gripper grasps the ring. Then, the gripper lifts it."
     doc = run(analyzer, text)

@@ -340,8 +340,10 @@ def _condition_finding(s: Sentence, prob: ConditionProblem) -> Finding:
 
 
 def _setup_diagnostics(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic]:
-    if not doc.sentences or doc.setup.arms:
+    if not doc.sentences:
         return []
+    if doc.setup.arms:
+        return _undocked_arms(doc, lines)
     first = doc.sentences[0]
     if doc.setup.paragraph is None:
         what = (
@@ -355,6 +357,22 @@ def _setup_diagnostics(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic
         )
     f = finding("setup", 0, len(first.text.rstrip()), None, what=what)
     return [_diagnostic(f, first.start, lines)]
+
+
+def _undocked_arms(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic]:
+    """An arm of the setup with no instrument: usually a docking clause the setup did not read
+    ("Arms 1 and 2 hold grippers, arm 3 holds a camera" when the parser takes "hold" for a noun)."""
+    bare = [a for a in doc.setup.arms if not a.instruments]
+    if not bare or not any(a.instruments for a in doc.setup.arms):
+        return []  # no arm carries anything: the setup error above is not raised, nor is this one
+    setup = [s for s in doc.sentences if s.paragraph == doc.setup.paragraph] or list(doc.sentences[:1])
+    out = []
+    for arm in bare:
+        start, end = (arm.span.start, arm.span.end) if arm.span else (setup[0].start, setup[-1].end)
+        name = arm.aliases[0] if arm.aliases else arm.id.replace("_", " ")
+        f = finding("undocked-arm", 0, end - start, None, arm=name)
+        out.append(_diagnostic(f, start, lines))
+    return out
 
 
 # -- the module-level entry point ---------------------------------------------------------

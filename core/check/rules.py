@@ -180,6 +180,20 @@ _RULES = (
         ),
     ),
     Rule(
+        id="undocked-arm",
+        severity="warning",
+        message='the setup docks no instrument on the {arm}; say what it carries, e.g. "the {arm} holds a gripper"',
+        explanation=(
+            "Every arm of the setup carries an instrument, and agents are resolved through them (the "
+            "gripper, the camera). An arm with none is usually a docking clause the setup could not "
+            "read: write it as a plain clause, one arm and its instrument."
+        ),
+        example="The robot has three arms. The first arm holds a gripper. The third arm holds a camera.",
+        fixed_example=(
+            "The robot has three arms. The first and the second arm hold grippers. The third arm holds a camera."
+        ),
+    ),
+    Rule(
         id="unknown-condition",
         severity="warning",
         message="{found}",
