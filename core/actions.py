@@ -619,8 +619,9 @@ class SentenceAnalyser:
                     last = arg0.conjuncts[-1]
                     out[-1] = _replace(out[-1], arg1=_strip_conj(arg0))
                     arg0 = last
-            if arg1 is None and not passive:
-                # "grasps and lifts the ring": the object is shared by the coordinated verbs
+            if arg1 is None and not passive and p.canonical_verb(v.lemma_.lower()) not in p.motion_actions:
+                # "grasps and lifts the ring": the object is shared by the coordinated verbs (not by a
+                # move: in "the camera moves and identifies the ring", the camera moves itself)
                 for c in v.children:
                     if c.dep_ == "conj" and c.pos_ == "VERB" and c.i in by_pred:
                         h1 = by_pred[c.i].heads.get("ARG1")

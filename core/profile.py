@@ -54,6 +54,8 @@ class DomainProfile:
     perception_actions: frozenset[str]
     # actions that take hold of what is at a place the arm just moved to: "moves to the ring and grasps it"
     taking_actions: frozenset[str]
+    # actions whose object is never one shared from a joined verb: "the camera moves and identifies the ring"
+    motion_actions: frozenset[str]
     threshold_adjectives: dict[str, str]  # "the force is maximal" -> reached(max_force)
     negations: frozenset[str]
     abbreviations: frozenset[str]
@@ -137,6 +139,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         perceptual_predicates=frozenset(data.get("perceptual_predicates", ())),
         perception_actions=frozenset(data.get("perception_actions", ())),
         taking_actions=frozenset(data.get("taking_actions", ())),
+        motion_actions=frozenset(data.get("motion_actions", ())),
         threshold_adjectives=dict(data.get("threshold_adjectives", {})),
         negations=frozenset(data["negations"]),
         abbreviations=frozenset(data["abbreviations"]),

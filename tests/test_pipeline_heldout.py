@@ -882,6 +882,12 @@ def test_a_verb_read_as_a_plural_noun_before_a_joined_verb_is_an_action(analyzer
     assert [(a.action, a.agent, a.object) for a in first.actions] == [("identify", "third_arm", "ring")]
     assert [(a.action, a.agent) for a in otherwise.actions] == [("move", "third_arm"), ("identify", "third_arm")]
     assert otherwise.actions[1].object == "ring"
+    # the camera moves itself: a move takes no object shared from the joined verb (was move(…, ring))
+    assert otherwise.actions[0].object is None
+    doc = analyzer.analyze(THREE_ARMS + "The first arm moves and grasps the ring. The first arm opens and closes it.")
+    moves, opens = doc.sentences[-2:]
+    assert [ltl.unicode(a.template) for a in moves.actions] == ["move(first_arm)", "grasp(first_arm, ring)"]
+    assert [a.object for a in opens.actions] == ["ring", "ring"]  # any other verb shares it
 
 
 def test_plural_or_quantified_instruments_are_every_arm_that_carries_one(analyzer: Analyzer) -> None:
