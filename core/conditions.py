@@ -142,6 +142,13 @@ class _Builder:
                 continue
             ref = self.refs[int(arg[1:])]
             more = [c for c in ref.conjuncts if c.token not in used]
+            tok = self.doc[ref.token]
+            if not more and k == 0 and tok.dep_ in ("nsubj", "nsubjpass"):
+                # "until the maximum force or the maximum height is reached": the parser made both subjects
+                sib = [t for t in tok.head.children if t.dep_ == tok.dep_ and t.i > tok.i and t.i not in used]
+                more = [noun_ref(self.doc, t, self.profile, self.offsets, self.sentence) for t in sib]
+                if more:
+                    ref = replace(ref, conjuncts=tuple(more))
             arms = list(dict.fromkeys(ref.ordinals)) if ref.is_arm and not ref.other else []
             if more:
                 ref = self.refs[int(arg[1:])] = replace(ref, conjuncts=())
@@ -152,11 +159,12 @@ class _Builder:
             else:
                 continue
             words = {c.lower_ for t in (ref.token, *(c.token for c in more)) for c in self.doc[t].children}
+            names = [arg]
+            for r in more:  # all registered first, so that none is joined again below
+                self.refs.append(r)
+                names.append(f"#{len(self.refs) - 1}")
             parts = []
-            for r in (ref, *more):
-                if r is not ref:
-                    self.refs.append(r)
-                name = arg if r is ref else f"#{len(self.refs) - 1}"
+            for name in names:
                 part: ltl.Formula = ltl.Atom(a.name, (*a.args[:k], name, *a.args[k + 1 :]))
                 parts.append(self.joined(ltl.Not(part) if negated else part))
             if negated and k > 0:

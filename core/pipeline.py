@@ -434,7 +434,7 @@ class Analyzer:
             actions=tuple(actions),
             templates=tuple(a.template for a in actions),
             score=score,
-            extra={k: local.extra[k] for k in ("truncated_at_token", "tokens") if k in local.extra},
+            extra={k: local.extra[k] for k in ("truncated_at_token", "tokens", "error") if k in local.extra},
         )
         return sentence, last_condition, last_agent
 

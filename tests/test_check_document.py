@@ -214,6 +214,26 @@ def test_an_arm_the_setup_docks_nothing_on_is_a_warning(analyzer) -> None:  # ty
     assert run(analyzer, SETUP + LEAD).diagnostics == ()  # every arm docked: nothing to say
 
 
+def test_a_sentence_whose_analysis_fails_is_an_error_not_a_scene(monkeypatch: pytest.MonkeyPatch) -> None:
+    from core.pipeline import Analyzer
+
+    analyzer = Analyzer()
+    real = analyzer._analyser.analyse
+
+    def analyse(parsed):  # type: ignore[no-untyped-def]
+        if "needle" in parsed.text:
+            raise RecursionError("maximum recursion depth exceeded")
+        return real(parsed)
+
+    monkeypatch.setattr(analyzer._analyser, "analyse", analyse)
+    doc = run(analyzer, SETUP + LEAD + "The first arm grasps the needle. Then, the first arm lifts the ring.")
+    broken, fine = doc.sentences[-2:]
+    assert broken.actions == () and fine.actions
+    (d,) = [d for d in doc.all_diagnostics if d.rule == "analysis-error"]
+    assert d.severity == "error" and "RecursionError" in d.message
+    assert (d.start, d.end) == (broken.start, broken.end)
+
+
 def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]
     text = "The gripper grasps the ring. Then, the gripper lifts it."
     doc = run(analyzer, text)

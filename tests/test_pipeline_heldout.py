@@ -936,6 +936,10 @@ def test_a_condition_about_joined_nouns_names_each_of_them(analyzer: Analyzer) -
         "The first arm lifts the tissue until the kidney and the ROI are visible.": (
             "lift(first_arm, tissue) U (visible(kidney) ∧ visible(roi))"
         ),
+        # the parser made both subjects of "is reached", with no conjunct between them
+        "The first arm lifts the tissue until the maximum force or the maximum height is reached.": (
+            "lift(first_arm, tissue) U (reached(max_force) ∨ reached(max_height))"
+        ),
         # a negation: each joined subject keeps its joiner; joined objects are under it
         "If the kidney or the ROI is not visible, the camera moves.": "move(third_arm) ← ¬visible(kidney) ∨ ¬visible(roi)",
         "If neither the kidney nor the ROI is visible, the camera moves.": (

@@ -204,6 +204,9 @@ class Checker:
                 continue
             found = s.text[start:end]
             out.append(finding("otherwise-without-condition", start, end, None, found=found))
+        if s.extra.get("error"):
+            # the analysis of this sentence failed: say so, rather than show it as a scene
+            out.append(finding("analysis-error", 0, len(s.text.rstrip()), None, error=s.extra["error"]))
         out.extend(_agent_findings(doc.setup, s, f, self.vocab))
         out.extend(_pronoun_findings(doc, s))
         if any(a.object == "procedure" for a in s.actions):  # a loop (repeat(procedure))

@@ -244,6 +244,18 @@ _RULES = (
         fixed_example="The gripper lifts the tissue until the maximum height is reached.",
     ),
     Rule(
+        id="analysis-error",
+        severity="error",
+        message="this sentence could not be analysed ({error}); its actions are missing: please report it",
+        explanation=(
+            "The analysis of one sentence failed inside automate. The rest of the document is "
+            "analysed as usual, but this sentence has no actions or templates until the fault is "
+            "fixed; rewording it usually works around it. This is a bug in automate, not in the text."
+        ),
+        example="(any sentence that trips an internal error)",
+        fixed_example="(the same sentence, reworded)",
+    ),
+    Rule(
         id="spelling",
         severity="info",
         message='"{found}" looks like a typo; write "{fix}"',
