@@ -734,7 +734,10 @@ class SentenceAnalyser:
                     spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
             if action is None and lemma in p.light_verbs and arg1 is not None:
                 # "the retraction of the tissue is performed with the first arm": the noun is the action
-                named = _nominal_action(doc[arg1.token].lower_, p, bare=True)
+                # a verb used as a noun ("performs the grasp") too, but not after a verb that also
+                # docks or carries things ("carries the thread" is no threading)
+                bare = lemma not in p.docking_verbs or prt is not None
+                named = _nominal_action(doc[arg1.token].lower_, p, bare=bare)
                 if named is not None:
                     verb, action = (f"{lemma} {prt}" if prt else lemma), named
                     of = next((c for c in doc[arg1.token].children if c.dep_ == "prep" and c.lower_ == "of"), None)

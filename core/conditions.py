@@ -147,8 +147,6 @@ class _Builder:
                 # "until the maximum force or the maximum height is reached": the parser made both subjects
                 sib = [t for t in tok.head.children if t.dep_ == tok.dep_ and t.i > tok.i and t.i not in used]
                 more = [noun_ref(self.doc, t, self.profile, self.offsets, self.sentence) for t in sib]
-                if more:
-                    ref = replace(ref, conjuncts=tuple(more))
             arms = list(dict.fromkeys(ref.ordinals)) if ref.is_arm and not ref.other else []
             if more:
                 ref = self.refs[int(arg[1:])] = replace(ref, conjuncts=())

@@ -387,7 +387,7 @@ class Analyzer:
         for _pos, kind_of, item in sorted(events, key=lambda e: (e[0], e[1])):
             if kind_of == 0:
                 cond: LocalCondition = item
-                f = substitute(cond.formula, term_resolver(cond))
+                f = substitute(_each_arm(cond, setup, self.profile), term_resolver(cond))
                 resolved_conds[id(cond)] = f
                 for atom in ltl.atoms(cond.formula):
                     # the subject of a state ("the ring is close to ...") is its ARG1
@@ -549,7 +549,7 @@ class Analyzer:
                     history.add("ARG1", obj, False, s.index)
                 if agent is not None:
                     history.add("ARG0", agent, True, s.index)
-                condition = substitute(la.condition.formula, resolver(la.condition))
+                condition = substitute(_each_arm(la.condition, setup, p), resolver(la.condition))
                 resolved_conds[id(la.condition)] = condition
         if la.otherwise:
             prev = None
@@ -569,7 +569,7 @@ class Analyzer:
         if la.until is not None:
             until = resolved_conds.get(id(la.until))
             if until is None:  # a trailing until-clause comes after its verb
-                until = substitute(la.until.formula, resolver(la.until))
+                until = substitute(_each_arm(la.until, setup, p), resolver(la.until))
                 resolved_conds[id(la.until)] = until
         atom: ltl.Formula = action_atom(la.action, agent, obj, with_agent=not la.loop)
         team = res.candidates if res is not None and res.collective and agent is None else ()
@@ -635,6 +635,37 @@ class Analyzer:
 
 
 _UNCHANGED: Any = object()
+
+
+def _each_arm(cond: LocalCondition, setup: Setup, profile: DomainProfile) -> ltl.Formula:
+    """The condition with one atom for each arm of a collective phrase ("if both arms are free":
+    ``¬held(first_arm) ∧ ¬held(second_arm)``, was ``¬held(Agent)``, some arm); a negation goes to
+    each, and covers a collective object (¬(A ∧ B) = ¬A ∨ ¬B), as in :mod:`core.conditions`."""
+
+    def expand(f: ltl.Formula) -> ltl.Formula:
+        match f:
+            case ltl.Not(ltl.Atom() as a) | (ltl.Atom() as a):
+                negated = isinstance(f, ltl.Not)
+                for k, arg in enumerate(a.args):
+                    if not (isinstance(arg, str) and arg.startswith("#")):
+                        continue
+                    ref = cond.refs[int(arg[1:])]
+                    res = resolve_ref(ref, setup, profile) if ref.agentive else None
+                    if res is None or not res.collective or len(res.candidates) < 2:
+                        continue
+                    parts = []
+                    for arm in res.candidates:
+                        part: ltl.Formula = ltl.Atom(a.name, (*a.args[:k], arm, *a.args[k + 1 :]))
+                        parts.append(ltl.Not(part) if negated else part)
+                    return ltl.Or(tuple(parts)) if negated and k > 0 else ltl.And(tuple(parts))
+                return f
+            case ltl.And(os):
+                return ltl.And(tuple(expand(o) for o in os))
+            case ltl.Or(os):
+                return ltl.Or(tuple(expand(o) for o in os))
+        return f
+
+    return expand(cond.formula)
 
 
 def _copular(local: SentenceLocal) -> bool:

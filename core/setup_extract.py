@@ -2,12 +2,13 @@
 
 Arms come from ordinals ("the first and second arms", "the third arm", "the last one") and from
 counts ("three arms" declares first..third; "two with grippers and one with a camera" and "two
-arms with grippers and one arm with a camera" number them in the order named). Docking is a clause whose verb is a docking verb of the profile
-(equip, mount, hold, carry, have ... mounted on, or a WordNet synonym of one) and which names both
-arms and instruments; every arm of the clause gets every instrument of it ("the first and second
-arms are equipped with grippers" → both get "gripper"), or they pair up one to one when the
-counts match and the instruments differ. Aliases follow: the ordinal name, the instrument, the
-ordinal instrument ("first gripper") and the instrument arm ("camera arm").
+arms with grippers and one arm with a camera" number them in the order named). Docking is a
+clause whose verb is a docking verb of the profile (equip, mount, hold, carry, have ... mounted
+on, "is on", or a WordNet synonym of one) and which names both arms and instruments; every arm
+of the clause gets every instrument of it ("the first and second arms are equipped with grippers"
+→ both get "gripper"), or they pair up one to one when the counts match and the instruments
+differ. Aliases follow: the ordinal name, the instrument, the ordinal instrument ("first
+gripper") and the instrument arm ("camera arm").
 """
 
 from __future__ import annotations

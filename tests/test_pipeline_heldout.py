@@ -1069,3 +1069,18 @@ def test_numbered_arms_joined_are_each_an_arm(analyzer: Analyzer) -> None:
     both, one = doc.sentences[-2:]
     assert ltl.unicode(both.actions[0].template) == "open(first_arm, gripper) ∧ open(second_arm, gripper)"
     assert ltl.unicode(one.actions[0].template) == "grasp(second_arm, ring)"
+
+
+def test_a_condition_about_every_arm_names_each_arm(analyzer: Analyzer) -> None:
+    # "the grippers", "both arms" of a two-arm robot were `Agent`: some arm, not each
+    doc = analyzer.analyze(
+        "The robot has two arms. Both arms are equipped with grippers.\n\nIf the ring is close to both arms, the"
+        " second arm reaches it. The first arm lifts the ring until the grippers are closed."
+    )
+    close, until = doc.sentences[-2:]
+    assert [ltl.unicode(t) for t in close.templates] == [
+        "reach(second_arm, ring) ← close_to(ring, first_arm) ∧ close_to(ring, second_arm)"
+    ]
+    assert [ltl.unicode(t) for t in until.templates] == [
+        "lift(first_arm, ring) U (closed(first_arm) ∧ closed(second_arm))"
+    ]

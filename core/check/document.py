@@ -25,7 +25,7 @@ from core.types import Diagnostic, DocumentResult, Sentence, Setup
 _CACHE_SIZE = 4096
 # "steps 2 to 5", "step 3", "the last two steps", "steps (b)-(d)": some steps, by number or position
 _STEP_RANGE = re.compile(
-    r"\bsteps?\s+\(?(?:\d+|[a-z]|[ivx]+)\b\)?(?:\s*(?:-|–|to|and|through|,)\s*\(?(?:\d+|[a-z]|[ivx]+)\b\)?)*"
+    r"\bsteps?\s+(?:\d+\b|\([a-z]\)|\([ivx]+\))(?:\s*(?:-|–|to|and|through|,)\s*(?:\d+\b|\([a-z]\)|\([ivx]+\)))*"
     r"|\b(?:last|first|previous|next|final)\s+(?:\d+|two|three|four|five|six|seven|eight|nine|ten)\s+steps\b",
     re.IGNORECASE,
 )
