@@ -31,7 +31,7 @@ from core.coref import CorefHistory
 from core.document import segment
 from core.kinds import ProceduralScorer, decide_kind
 from core.profile import DomainProfile, default_profile
-from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller
+from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, noun_ref
 from core.setup_extract import extract_setup, looks_like_setup
 from core.templates import action_atom, build_template
 from core.types import Action, DocumentResult, Paragraph, Sentence, Setup, Span
@@ -483,6 +483,17 @@ class Analyzer:
             if r_src.agent is not None:
                 agent, agent_ref = r_src.agent, la.source
                 extra.pop("ambiguous_agent", None)
+        if arg0 is not None and arg0.relative and not arg0.pronoun:
+            # "the arm that holds the ring moves it": what the relative clause names comes before *it*
+            for rel in local.doc[arg0.token].rights:
+                held = (
+                    next((c for c in rel.children if c.dep_ == "dobj"), None) if rel.dep_ in ("relcl", "acl") else None
+                )
+                if held is not None and held.pos_ in ("NOUN", "PROPN"):
+                    r = noun_ref(local.doc, held, p, list(local.parsed.offsets), s.text)
+                    seen = any(m.sentence == s.index and m.norm == r.norm for m in history.mentions)
+                    if not r.agentive and not seen:  # once: joined verbs share the subject
+                        history.add("ARG1", r.norm, False, s.index)
         obj: str | None = None
         obj_ref = la.arg1
         # "moves the second arm to the ring": the moved arm acts, the destination is the object

@@ -1084,3 +1084,17 @@ def test_a_condition_about_every_arm_names_each_arm(analyzer: Analyzer) -> None:
     assert [ltl.unicode(t) for t in until.templates] == [
         "lift(first_arm, ring) U (closed(first_arm) ∧ closed(second_arm))"
     ]
+
+
+def test_what_a_relative_clause_names_is_an_antecedent(analyzer: Analyzer) -> None:
+    # *it* named nothing: the ring of "the arm that holds the ring" was no candidate
+    cases = {
+        "The arm that holds the ring moves it to the peg.": ["move(Agent, ring)"],
+        "The arm holding the ring releases it.": ["release(Agent, ring)"],
+        "The arm that holds the needle grasps the ring and lifts it.": ["grasp(Agent, ring)", "lift(Agent, ring)"],
+    }
+    for sentence, templates in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        (s,) = doc.sentences[-1:]
+        assert [ltl.unicode(a.template) for a in s.actions] == templates, sentence
+        assert not any("unresolved_pronoun" in a.extra for a in s.actions), sentence
