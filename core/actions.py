@@ -42,7 +42,16 @@ from typing import Any
 
 from core.conditions import LocalCondition, build_condition
 from core.profile import DomainProfile
-from core.roles import ClauseRegion, NounRef, RoleLabeller, clause_regions, negation, noun_head, noun_ref
+from core.roles import (
+    ClauseRegion,
+    NounRef,
+    RoleLabeller,
+    clause_regions,
+    compound_subject,
+    negation,
+    noun_head,
+    noun_ref,
+)
 from core.synonyms import canonical_action
 
 _WS = re.compile(r"\s+")
@@ -191,8 +200,10 @@ def _verbless_clause(doc: Any, t: Any) -> bool:
     if nxt is not None and nxt.pos_ not in ("DET", "ADP", "PRON", "ADV", "PART", "PUNCT", "NUM", "ADJ"):
         return False
     start = max([k + 1 for k in range(t.i) if doc[k].text in (",", ";", ":")], default=0)
+    # up to the next semicolon: "the camera moves; if it is visible, ..." is a clause of its own
+    end = next((k for k in range(t.i + 1, len(doc)) if doc[k].text == ";"), len(doc))
     return not any(
-        w.pos_ in ("VERB", "AUX") and w.tag_ in ("VBZ", "VBP", "VBD", "MD") for w in doc[start:] if w.i != t.i
+        w.pos_ in ("VERB", "AUX") and w.tag_ in ("VBZ", "VBP", "VBD", "MD") for w in doc[start:end] if w.i != t.i
     )
 
 
@@ -253,7 +264,7 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             cur = head
             continue
         if d in ("ccomp", "parataxis") and (
-            any(c.dep_ in ("nsubj", "nsubjpass") for c in cur.children) or cur.tag_ == "VB"
+            any(c.dep_ in ("nsubj", "nsubjpass") or compound_subject(c, cur) for c in cur.children) or cur.tag_ == "VB"
         ):
             cur = head
             continue

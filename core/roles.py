@@ -403,6 +403,22 @@ def is_arm_head(tok: Any, profile: DomainProfile) -> bool:
     return tok.lemma_.lower() in profile.arm_nouns
 
 
+def compound_subject(c: Any, v: Any) -> bool:
+    """``c`` is the subject of the finite verb ``v`` that the parser attached as a compound noun
+    ("the camera moves to the ring; if ...": *camera* hangs on *moves* as a compound)."""
+    return (
+        c.dep_ == "compound"
+        and c.head.i == v.i
+        and c.i < v.i
+        and c.pos_ in ("NOUN", "PROPN")
+        and v.tag_
+        in (
+            "VBZ",
+            "VBP",
+        )
+    )
+
+
 def elided_arm(tok: Any, profile: DomainProfile) -> Any | None:
     """The arm noun that an ordinal stands in front of when it heads a phrase of its own: in "the
     first and the second arm" (and "the first or the second arm") the parser makes "first" the head
@@ -515,10 +531,19 @@ class DependencyRoleLabeller:
             spans[role] = rng or _subtree_range(tok, stop)
             heads[role] = noun_head(tok).i
 
+        no_subject = not any(c.dep_ in ("nsubj", "nsubjpass", "csubj") for c in v.children)
         for c in v.children:
             d = c.dep_
             if d in ("nsubj", "csubj") and not passive:
                 put("ARG0", c)
+            elif d == "compound" and no_subject and compound_subject(c, v):
+                # "the camera moves; ...": parsed as a compound, its determiner hung on the verb
+                first = c.i
+                while (
+                    first > 0 and doc[first - 1].pos_ in ("DET", "ADJ", "NUM") and doc[first - 1].head.i in (v.i, c.i)
+                ):
+                    first -= 1
+                put("ARG1" if passive else "ARG0", c, (first, c.i + 1))
             elif d == "nsubjpass" or (d == "nsubj" and passive):
                 put("ARG1", c)
             elif d == "agent":

@@ -1098,3 +1098,21 @@ def test_what_a_relative_clause_names_is_an_antecedent(analyzer: Analyzer) -> No
         (s,) = doc.sentences[-1:]
         assert [ltl.unicode(a.template) for a in s.actions] == templates, sentence
         assert not any("unresolved_pronoun" in a.extra for a in s.actions), sentence
+
+
+def test_two_conditional_clauses_joined_by_a_semicolon_keep_both_actions(analyzer: Analyzer) -> None:
+    # the camera's move was lost: the parser hung "camera" on "moves" as a compound (or read "moves"
+    # as a plural noun, with a verb after the semicolon)
+    cases = {
+        "If the ring is not visible, the camera moves to the ring; if it is visible, the first arm grasps it.": [
+            "move(third_arm, ring) ← ¬visible(ring)",
+            "grasp(first_arm, ring) ← visible(ring)",
+        ],
+        "If the ring is not visible, the camera moves; if it is visible, the first arm grasps it.": [
+            "move(third_arm) ← ¬visible(ring)",
+            "grasp(first_arm, ring) ← visible(ring)",
+        ],
+    }
+    for sentence, templates in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == templates, sentence
