@@ -426,7 +426,10 @@ class AutomateEditApp(App[int]):
 
     def busy_jobs(self) -> list[str]:
         """Jobs that write files or compute something the user asked for, still running."""
-        return sorted({w.group for w in self.workers if w.group in ("plan", "simulate", "export") and w.is_running})
+        # not finished rather than running: a job just started is pending until its thread runs
+        return sorted(
+            {w.group for w in self.workers if w.group in ("plan", "simulate", "export") and not w.is_finished}
+        )
 
     async def action_quit(self) -> None:
         busy = self.busy_jobs()

@@ -197,9 +197,10 @@ async def test_quit_while_planning_asks(tmp_path: Path) -> None:
         await pilot.press("f5")
         await pilot.pause()
         await choose_scenario(app, pilot, scenario)
+        await wait_for(pilot, lambda: not isinstance(app.screen, PlanDialog))  # the dialog has closed
         await pilot.press("ctrl+q")
-        await pilot.pause()
-        assert isinstance(app.screen, ConfirmScreen) and "plan still running" in app.screen.question
+        await wait_for(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+        assert "plan still running" in app.screen.question  # type: ignore[attr-defined]
         await pilot.press("escape")
         await wait_for(pilot, lambda: app.plan_result is not None)
         assert app.return_value is None
