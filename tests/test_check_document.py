@@ -234,6 +234,14 @@ def test_a_sentence_whose_analysis_fails_is_an_error_not_a_scene(monkeypatch: py
     assert (d.start, d.end) == (broken.start, broken.end)
 
 
+def test_a_participle_joined_to_a_present_passive_is_no_past_tense(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "lifted" shares "is": it was an error (past tense, write "lifts")
+    doc = run(analyzer, SETUP + LEAD + "The ring is grasped, lifted and placed on the peg by the first arm.")
+    assert in_last_sentence(doc) == []
+    doc = run(analyzer, SETUP + LEAD + "The first arm grasped the ring and lifted it.")
+    assert [d.rule for d in in_last_sentence(doc)] == ["tense", "tense"]
+
+
 def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]
     text = "The gripper grasps the ring. Then, the gripper lifts it."
     doc = run(analyzer, text)

@@ -149,6 +149,19 @@ def _xcomp(tok: Token, tags: tuple[str, ...], with_to: bool) -> Token | None:
     return None
 
 
+def _passive_conjunct(verb: Token) -> bool:
+    """A participle joined to a passive verb ("is grasped, lifted and placed"): it shares the
+    auxiliary, so it is the present passive, not a past tense."""
+    tok = verb
+    for _ in range(50):
+        if tok.dep_ != "conj" or tok.tag_ != "VBN" or tok.head.i == tok.i:
+            return False
+        tok = tok.head
+        if any(c.dep_ == "auxpass" and c.tag_ in ("VBZ", "VBP") for c in tok.children):
+            return True
+    return False
+
+
 def verb_findings(doc: Doc, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
     """tense, modal, verb-form, negated-action (and loop-connector for "keep ... -ing") on the main verbs."""
     for head in main_verbs(doc):
@@ -178,6 +191,7 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
     if bare_participle and (lemma in vocab.use_verbs or head.dep_ == "ccomp"):
         return  # "extracts it using the gripper" misparsed as a clause: a participle, not an action
     passive_head = any(a.dep_ == "auxpass" for a in head.children) or head.tag_ == "VBN"
+    shared_passive = _passive_conjunct(head)  # "the ring is grasped and lifted": "lifted" shares "is"
     if action is head and (alemma in ("be", "have") or alemma in vocab.state_verbs) and not passive_head:
         return
     if alemma in vocab.state_verbs:
@@ -199,7 +213,12 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
     elif semi_modal is None and (
         head.tag_ == "VBD"
         or any(a.tag_ == "VBD" for a in auxes)
-        or (head.tag_ == "VBN" and not auxes and (subject_of(head) is not None or head.dep_ == "ROOT"))
+        or (
+            head.tag_ == "VBN"
+            and not auxes
+            and not shared_passive
+            and (subject_of(head) is not None or head.dep_ == "ROOT")
+        )
     ):
         what = "past tense"
     if what is not None and fix.lower() != found.lower():  # "the scissors cut": past and present alike
