@@ -6,6 +6,8 @@ typos ("teh", a double space, "Then" without a comma), unknown and ambiguous arm
 grammar violations the checker flags (-ing, modal, past), which stay actions with their facts.
 """
 
+from collections.abc import Mapping
+
 import pytest
 
 from core import ltl
@@ -44,6 +46,15 @@ THREE_ARMS = (
     "The robot has three arms. The first arm and the second arm are equipped with grippers, "
     "and the third arm holds a camera.\n\n"
 )
+
+
+def assert_templates(analyzer: Analyzer, cases: Mapping[str, str | list[str]]) -> None:
+    """Each sentence, after the three-arm setup, gives exactly these templates (one, or a list)."""
+    for sentence, want in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + sentence)
+        got = [ltl.unicode(a.template) for a in doc.sentences[-1].actions]
+        assert got == ([want] if isinstance(want, str) else want), sentence
+
 
 EXPECTED = {
     "H13": [
@@ -839,9 +850,7 @@ def test_a_condition_that_leaves_out_its_subject_and_verb_keeps_both_parts(analy
             "grasp(first_arm, ring) ← on(ring, peg) ∨ on(ring, board)"
         ),
     }
-    for sentence, template in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+    assert_templates(analyzer, cases)
 
 
 def test_a_negated_docking_clause_docks_nothing(analyzer: Analyzer) -> None:
@@ -949,9 +958,7 @@ def test_a_condition_about_joined_nouns_names_each_of_them(analyzer: Analyzer) -
             "move(third_arm) ← ¬close_to(ring, first_arm) ∧ ¬close_to(ring, second_arm)"
         ),
     }
-    for sentence, template in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+    assert_templates(analyzer, cases)
 
 
 def test_an_ordinal_before_a_joined_arm_is_an_arm(analyzer: Analyzer) -> None:
@@ -993,9 +1000,7 @@ def test_keeping_an_object_in_a_state_is_that_action_on_it(analyzer: Analyzer) -
         "The first arm keeps the gripper closed.": "close(first_arm, gripper)",
         "The first arm keeps lifting the tissue.": "lift(first_arm, tissue)",
     }
-    for sentence, template in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+    assert_templates(analyzer, cases)
 
 
 def test_passive_conjuncts_share_the_subject_and_the_by_phrase(analyzer: Analyzer) -> None:
@@ -1017,9 +1022,7 @@ def test_passive_conjuncts_share_the_subject_and_the_by_phrase(analyzer: Analyze
             "lift(first_arm, ring)",
         ],
     }
-    for sentence, templates in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == templates, sentence
+    assert_templates(analyzer, cases)
 
 
 def test_a_second_use_with_its_verb_left_out_is_an_action(analyzer: Analyzer) -> None:
@@ -1040,9 +1043,7 @@ def test_an_event_condition_keeps_its_subject(analyzer: Analyzer) -> None:
         "If the tissue tears, the first arm releases it.": "release(first_arm, tissue) ← tear(tissue)",
         "If the needle slips, the first arm grasps it.": "grasp(first_arm, needle) ← slip(needle)",
     }
-    for sentence, template in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+    assert_templates(analyzer, cases)
 
 
 def test_repeating_an_action_noun_is_that_action_not_the_procedure(analyzer: Analyzer) -> None:
@@ -1056,9 +1057,7 @@ def test_repeating_an_action_noun_is_that_action_not_the_procedure(analyzer: Ana
         "The procedure is repeated until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
         "The first arm repeats the action.": "repeat(procedure) U goal",
     }
-    for sentence, template in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [template], sentence
+    assert_templates(analyzer, cases)
 
 
 def test_numbered_arms_joined_are_each_an_arm(analyzer: Analyzer) -> None:
@@ -1093,10 +1092,9 @@ def test_what_a_relative_clause_names_is_an_antecedent(analyzer: Analyzer) -> No
         "The arm holding the ring releases it.": ["release(Agent, ring)"],
         "The arm that holds the needle grasps the ring and lifts it.": ["grasp(Agent, ring)", "lift(Agent, ring)"],
     }
-    for sentence, templates in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        (s,) = doc.sentences[-1:]
-        assert [ltl.unicode(a.template) for a in s.actions] == templates, sentence
+    assert_templates(analyzer, cases)
+    for sentence in cases:
+        s = analyzer.analyze(THREE_ARMS + sentence).sentences[-1]
         assert not any("unresolved_pronoun" in a.extra for a in s.actions), sentence
 
 
@@ -1113,6 +1111,4 @@ def test_two_conditional_clauses_joined_by_a_semicolon_keep_both_actions(analyze
             "grasp(first_arm, ring) ← visible(ring)",
         ],
     }
-    for sentence, templates in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
-        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == templates, sentence
+    assert_templates(analyzer, cases)
