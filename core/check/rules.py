@@ -233,7 +233,10 @@ _RULES = (
     Rule(
         id="quantity",
         severity="warning",
-        message='"{found}" is not in the template: a step has no quantities; {advice}',
+        message=(
+            '"{found}" is not in the template: a step has no quantities; give the limit as a condition '
+            'the planner can read ("until ... is reached")'
+        ),
         explanation=(
             "A template says what is done, not how far, how long or how hard: the language has no "
             'numbers with units ("by 2 cm", "for 5 seconds", "at 30 degrees"), and the analysis '

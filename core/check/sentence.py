@@ -121,9 +121,7 @@ def _quantity_findings(doc: Doc, vocab: CheckVocab) -> list[Finding]:
         if unit.dep_ == "pobj" and unit.head.lower_ in _QUANTITY_PREPS and unit.head.i < t.i:
             first = unit.head  # "by 2 cm"
         start, end = first.idx, unit.idx + len(unit.text)
-        found = doc.text[start:end]
-        advice = 'give the limit as a condition the planner can read ("until ... is reached")'
-        out.append(finding("quantity", start, end, None, found=found, advice=advice))
+        out.append(finding("quantity", start, end, None, found=doc.text[start:end]))
     return out
 
 
