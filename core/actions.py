@@ -779,20 +779,22 @@ class SentenceAnalyser:
             for role, (marker, s, e) in sorted(pr.connectors.items(), key=lambda kv: kv[1][1]):
                 connectors.append((role, marker))
                 region = conds.get((s, e))
-                if marker == "otherwise" or marker in p.connector_words("otherwise", "forbidden"):
-                    otherwise = True  # "if not", "else" too (the checker flags them)
-                elif marker in ("until", "till"):
+                # a forbidden connector (which the checker flags) is read as what it rewrites to:
+                # "after" as "once", "while" as "until" with its clause negated (in the region)
+                reading = p.connector_reading(marker)[0]
+                if reading == "otherwise" or marker in p.connector_words("otherwise", "forbidden"):
+                    otherwise = True  # "if not", "else" too
+                elif reading == "until":
                     until = region
                 elif marker == "then" and any(
                     r.category == "condition" and r.end <= s and all(doc[k].is_punct for k in range(r.end, s))
                     for r in regions
                 ):
                     pass  # "If the ring is close, then the arm grasps it": the if's "then", not a step
-                elif marker in ("then", "once") or (
-                    region is not None and region.marker in ("once", "as soon as", "after")
-                ):
-                    nxt = nxt or marker in ("then", "once", "as soon as", "after")
-                    if region is not None and marker not in ("once",):
+                elif reading in ("then", "once"):
+                    nxt = True
+                    if region is not None and marker != "once":
+                        # "Once X" drops X (METHOD); "after X" keeps it, as the checker flags it
                         condition = condition or region
                 elif region is not None and category_cond(marker, p):
                     condition = condition or region

@@ -359,6 +359,9 @@ def build_condition(
     formula: ltl.Formula = (
         parts[0] if len(parts) == 1 else (ltl.Or(tuple(parts)) if op == "or" else ltl.And(tuple(parts)))
     )
+    if profile.connector_reading(marker)[1]:
+        # "unless the ring is visible" is "if the ring is not visible", as the checker suggests
+        formula = formula.operand if isinstance(formula, ltl.Not) else ltl.Not(formula)
     s = offsets[doc[start].idx]
     last = doc[end - 1]
     e = offsets[last.idx + len(last.text) - 1] + 1

@@ -359,6 +359,10 @@ class Analyzer:
 
         def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
             subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
+            # "while the second arm grasps it": the second place of an action is its object, not an arm
+            subjects |= {
+                a.args[1] for a in ltl.atoms(cond.formula) if len(a.args) > 1 and a.name in self.profile.actions
+            }
 
             def resolve(arg: str) -> ltl.Term:
                 if not arg.startswith("#"):
@@ -553,15 +557,22 @@ class Analyzer:
                 extra["unresolved_pronoun"] = arg0.text
         # conditions
         condition: ltl.Formula | None = None
+
+        def trailing(c: LocalCondition) -> ltl.Formula:
+            # a clause after its verb ("reaches the ring if it is close", "holds the ring while the
+            # second arm grasps it"): its pronouns may name the verb's own agent and object
+            if obj is not None and la.arg1 is not None and not la.arg1.pronoun:
+                history.add("ARG1", obj, False, s.index)
+            if agent is not None:
+                history.add("ARG0", agent, True, s.index)
+            f = substitute(_each_arm(c, setup, p), resolver(c))
+            resolved_conds[id(c)] = f
+            return f
+
         if la.condition is not None:
             condition = resolved_conds.get(id(la.condition))
-            if condition is None:  # a trailing if-clause comes after its verb: "reaches the ring if it is close"
-                if obj is not None and la.arg1 is not None and not la.arg1.pronoun:
-                    history.add("ARG1", obj, False, s.index)
-                if agent is not None:
-                    history.add("ARG0", agent, True, s.index)
-                condition = substitute(_each_arm(la.condition, setup, p), resolver(la.condition))
-                resolved_conds[id(la.condition)] = condition
+            if condition is None:
+                condition = trailing(la.condition)
         if la.otherwise:
             prev = None
             for c in local.conditions:
@@ -579,9 +590,8 @@ class Analyzer:
         until = None
         if la.until is not None:
             until = resolved_conds.get(id(la.until))
-            if until is None:  # a trailing until-clause comes after its verb
-                until = substitute(_each_arm(la.until, setup, p), resolver(la.until))
-                resolved_conds[id(la.until)] = until
+            if until is None:
+                until = trailing(la.until)
         atom: ltl.Formula = action_atom(la.action, agent, obj, with_agent=not la.loop)
         team = res.candidates if res is not None and res.collective and agent is None else ()
         if team:

@@ -63,6 +63,11 @@ class DomainProfile:
     final_abbreviations: frozenset[str]
     units: frozenset[str]  # "cm", "degree": a number with one is a quantity, which no template holds
     typos: dict[str, str]
+    # What each forbidden connector means, and so becomes in the checker's suggestion and in the
+    # template: an allowed connector ("after" -> "once"), "x not" (x, with the clause negated:
+    # "unless" -> "if not", "while" -> "until not"), or None (no safe rewrite: "before" reverses the
+    # order of the steps).
+    connector_rewrites: dict[str, str | None] = field(default_factory=dict)
     verb_to_action: dict[str, str] = field(default_factory=dict)
     # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
     composition_verbs: frozenset[str] = frozenset()
@@ -91,6 +96,17 @@ class DomainProfile:
 
     def connector_words(self, category: str, which: str = "allowed") -> tuple[str, ...]:
         return self.connectors.get(category, {}).get(which, ())
+
+    def connector_reading(self, marker: str) -> tuple[str, bool]:
+        """The allowed connector a marker is read as, and whether its clause is negated:
+        ("unless" -> ("if", True), "after" -> ("once", False)); a marker with no rewrite is itself."""
+        rewrite = self.connector_rewrites.get(marker)
+        if not rewrite:
+            return marker, False
+        words = rewrite.split()
+        if len(words) > 1 and words[-1] == "not":
+            return " ".join(words[:-1]), True
+        return rewrite, False
 
     @property
     def all_action_verbs(self) -> frozenset[str]:
@@ -146,6 +162,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         final_abbreviations=frozenset(data.get("final_abbreviations", ())),
         units=frozenset(data.get("units", ())),
         typos=dict(data.get("typos", {})),
+        connector_rewrites=dict(data.get("connector_rewrites", {})),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),
         light_verbs=frozenset(data.get("light_verbs", ())),

@@ -204,12 +204,19 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
         is_mark = (
             t.dep_ == "mark" or (t.i == 0 or doc[t.i - 1].text in (",", ";", ":")) or t.lower_ in ("until", "once")
         )
-        if not is_mark or t.pos_ not in ("SCONJ", "ADP", "ADV"):
+        if t.pos_ not in ("SCONJ", "ADP", "ADV"):
             continue
         found = _marker_of(doc, t, profile)
         if found is None:
             continue
         marker, length = found
+        if not is_mark and not (length > 1 and doc[t.i + length - 1].dep_ == "mark"):
+            # "... lifts it as long as the ROI is hidden": only the phrase's last word is a mark;
+            # "... reaches it in case it is close": "case" is the object of "in", and a clause follows
+            nxt = doc[t.i + length] if t.i + length < n else None
+            subj = nxt.head if nxt is not None and nxt.dep_ == "det" else nxt
+            if not (marker == "in case" and subj is not None and subj.dep_ in ("nsubj", "nsubjpass")):
+                continue
         if marker in ("repeat", "keep", "continue", "loop", "iterate", "otherwise", "then", "next"):
             continue
         if marker in profile.temporal_advmods or (marker == "after" and t.pos_ == "ADV"):

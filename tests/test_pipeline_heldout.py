@@ -119,8 +119,8 @@ EXPECTED = {
         ),
         ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U placed(ring)")]),
         ("procedural", [("move", "first_arm", "ring", (), "move(first_arm, ring)")]),
-        ("procedural", [("place", "second_arm", "ring", (), "place(second_arm, ring)")]),
-        ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
+        ("procedural", [("place", "second_arm", "ring", ("next",), "○ place(second_arm, ring)")]),
+        ("procedural", [("identify", "third_arm", "ring", ("next",), "○ identify(third_arm, ring)")]),
         (
             "procedural",
             [
@@ -309,14 +309,17 @@ EXPECTED = {
                 ("lift", "first_arm", "ring", ("until",), "lift(first_arm, ring) U reached(max_height)"),
             ],
         ),
-        ("procedural", [("grasp", "second_arm", "ring", (), "grasp(second_arm, ring)")]),
+        ("procedural", [("grasp", "second_arm", "ring", ("next",), "○ grasp(second_arm, ring)")]),
         ("procedural", [("place", "second_arm", "ring", ("next",), "○ place(second_arm, ring)")]),
         (
             "procedural",
             [("move", "first_arm", "home", ("next", "implies"), "○ (move(first_arm, home) ← placed(ring))")],
         ),
         ("procedural", [("open", "second_arm", "gripper", ("implies",), "open(second_arm, gripper) ← on(ring, peg)")]),
-        ("procedural", [("grasp", "first_arm", "ring", (), "grasp(first_arm, ring)")]),
+        (
+            "procedural",
+            [("grasp", "first_arm", "ring", ("until", "not"), "grasp(first_arm, ring) U ¬grasp(second_arm, ring)")],
+        ),
         ("procedural", [("identify", "third_arm", "ring", (), "identify(third_arm, ring)")]),
         ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U on(ring, peg)")]),
         ("procedural", [("pull", None, "thread", (), "pull(Agent, thread)")]),
@@ -1110,5 +1113,38 @@ def test_two_conditional_clauses_joined_by_a_semicolon_keep_both_actions(analyze
             "move(third_arm) ← ¬visible(ring)",
             "grasp(first_arm, ring) ← visible(ring)",
         ],
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_a_forbidden_connector_is_read_as_the_checker_rewrites_it(analyzer: Analyzer) -> None:
+    # The checker flags each of these and suggests its rewrite; the template used to say something
+    # else: "unless X" gave `← X` (the opposite), "while" and "as long as" lost their clause, and
+    # "afterwards" gave no next
+    cases = {
+        "Unless the ring is visible, the camera moves; otherwise, the first arm grasps it.": [
+            "move(third_arm) ← ¬visible(ring)",
+            "grasp(first_arm, ring) ← visible(ring)",
+        ],
+        "The gripper lifts the tissue while the region of interest is not visible.": "lift(Agent, tissue) U visible(roi)",
+        "As long as the force is low, the gripper lifts the tissue.": "lift(Agent, tissue) U ¬low(force)",
+        "The gripper lifts the tissue as long as the region of interest is hidden.": "lift(Agent, tissue) U visible(roi)",
+        "Afterwards, the first arm opens its gripper.": "○ open(first_arm, gripper)",
+        # the pronoun of an action in the clause is its object (it was the first arm)
+        "The first arm holds the ring while the second arm grasps it.": "grasp(first_arm, ring) U ¬grasp(second_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_an_in_case_clause_after_its_verb_is_a_condition(analyzer: Analyzer) -> None:
+    # the parser makes "in" a preposition and "case" its object there: the condition was dropped
+    cases = {
+        "The first arm grasps the ring in case it is visible.": "grasp(first_arm, ring) ← visible(ring)",
+        "The second arm reaches the ring in case the ring is far from the first arm; otherwise, the first arm "
+        "reaches it.": [
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+        ],
+        "The first arm puts the needle in case of emergency.": "place(first_arm, needle)",
     }
     assert_templates(analyzer, cases)

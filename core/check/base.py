@@ -7,10 +7,8 @@ sentence sits in the document. The vocabulary comes from the domain profile (:fu
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 from core.check.rules import CATALOGUE
@@ -107,7 +105,7 @@ def vocab_of(profile: Any) -> CheckVocab:
 
     otherwise = category("otherwise").allowed or ("otherwise",)
     preps = [*(getattr(profile, "destination_preps", ()) or ()), *(getattr(profile, "location_preps", ()) or ())]
-    rewrites = getattr(profile, "connector_rewrites", None) or _fallback_rewrites(getattr(profile, "name", ""))
+    rewrites = getattr(profile, "connector_rewrites", None) or {}
     return CheckVocab(
         condition=category("condition"),
         sequence=category("sequence"),
@@ -129,15 +127,6 @@ def vocab_of(profile: Any) -> CheckVocab:
         action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
         units=_words(getattr(profile, "units", ()) or ()),
     )
-
-
-def _fallback_rewrites(profile_name: str) -> dict[str, str | None]:
-    """The rewrite table shipped beside the checker for a profile that has none of its own."""
-    path = Path(__file__).parent / "rewrites" / f"{profile_name}.json"
-    if not profile_name or not path.is_file():
-        return {}
-    data = json.loads(path.read_text(encoding="utf-8"))
-    return {k: v for k, v in data.items() if not k.startswith("_")}
 
 
 def _third_person(verbs: Iterable[str]) -> frozenset[str]:
