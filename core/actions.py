@@ -178,6 +178,13 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and nxt is not None
                     and nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART")
                 )
+                # "The camera identifies/NNS where the ring is": a wh-clause as its object
+                or (
+                    prev.dep_ == "compound"
+                    and prev.tag_ == "NN"
+                    and nxt is not None
+                    and nxt.tag_ in ("WRB", "WDT", "WP")
+                )
             ):
                 out[t.i] = forms[low]
         elif (
@@ -188,6 +195,24 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             and nxt.pos_ in ("DET", "PRON")
         ):
             out[t.i] = low  # an imperative read as a noun: "Place the ring ..."
+    return out
+
+
+def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
+    """Adjectives the parser made the predicate of a subject they only modify: "The arm nearest
+    to the ring grasps it" (nearest/ROOT, grasps/advcl). Re-parsed with "next" in their place."""
+    out: set[int] = set()
+    for t in doc:
+        if t.pos_ != "ADJ" or t.dep_ not in ("ROOT", "conj") or t.i == 0 or t.i + 1 >= len(doc):
+            continue
+        subj = doc[t.i - 1]
+        named = subj.lemma_.lower() in profile.arm_nouns or profile.instrument(subj.lemma_.lower()) is not None
+        if not (named and subj.dep_ == "nsubj" and subj.head.i == t.i and doc[t.i + 1].lower_ == "to"):
+            continue
+        # its verb hangs under it, or beside it ("..., and the arm closest to it reaches it")
+        near = [*t.children, *(c for c in t.head.children if c.i > t.i and t.dep_ == "conj")]
+        if any(c.tag_ in ("VBZ", "VBP") and c.dep_ in ("advcl", "ccomp", "conj") for c in near):
+            out.add(t.i)
     return out
 
 
@@ -213,7 +238,8 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
     if doc is None:
         doc = nlp(norm)
     fixes = _repairs(doc, profile)
-    if fixes:
+    modifiers = _modifier_repairs(doc, profile)
+    if fixes or modifiers:
         from spacy.tokens import Doc
 
         words = [t.text for t in doc]
@@ -221,10 +247,15 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
         subst = list(words)
         for i in fixes:
             subst[i] = "Grasp" if i == 0 else "grasps"
+        for i in modifiers:
+            subst[i] = "next"
         doc2 = nlp(Doc(nlp.vocab, words=subst, spaces=spaces))
-        lemmas = [fixes.get(t.i, t.lemma_) for t in doc2]
+        # the repaired verbs are verbs; a repaired modifier keeps its own word class
+        lemmas = [fixes.get(t.i, t.lemma_) if t.i not in modifiers else doc[t.i].lemma_ for t in doc2]
         tags = [t.tag_ if t.i not in fixes else ("VB" if t.i == 0 else "VBZ") for t in doc2]
         pos = [t.pos_ if t.i not in fixes else "VERB" for t in doc2]
+        for i in modifiers:
+            tags[i], pos[i] = doc[i].tag_, doc[i].pos_
         doc = Doc(
             nlp.vocab,
             words=words,

@@ -31,7 +31,7 @@ from core.coref import CorefHistory
 from core.document import segment
 from core.kinds import ProceduralScorer, decide_kind
 from core.profile import DomainProfile, default_profile
-from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, noun_ref
+from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, modifier_phrase, noun_ref
 from core.setup_extract import extract_setup, looks_like_setup
 from core.templates import action_atom, build_template
 from core.types import Action, DocumentResult, Paragraph, Sentence, Setup, Span
@@ -375,6 +375,15 @@ class Analyzer:
                     # "... if it is close to *it*": a pronoun in the relation's second place is the arm
                     return history.resolve("ARG0", agentive=True) or ltl.Var("Agent")
                 if ref.pronoun:
+                    # "if the ring is not on a peg and it is close to ...": the subject before it in
+                    # the same condition is nearer than any earlier sentence's
+                    near = [
+                        r
+                        for j, r in enumerate(cond.refs)
+                        if f"#{j}" in subjects and not (r.pronoun or r.agentive) and r.start < ref.start
+                    ]
+                    if near:
+                        return max(near, key=lambda r: r.start).norm
                     return history.resolve("ARG1", sentence=s_index) or history.resolve("COND") or ref.norm
                 return ref.norm
 
@@ -493,6 +502,9 @@ class Analyzer:
                 held = (
                     next((c for c in rel.children if c.dep_ == "dobj"), None) if rel.dep_ in ("relcl", "acl") else None
                 )
+                if held is None and modifier_phrase(rel):  # "the arm closest to the ring reaches it"
+                    prep = next((c for c in rel.children if c.dep_ == "prep"), None)
+                    held = next((c for c in prep.children if c.dep_ == "pobj"), None) if prep is not None else None
                 if held is not None and held.pos_ in ("NOUN", "PROPN"):
                     r = noun_ref(local.doc, held, p, list(local.parsed.offsets), s.text)
                     seen = any(m.sentence == s.index and m.norm == r.norm for m in history.mentions)

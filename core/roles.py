@@ -201,8 +201,13 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     for t in doc:
         if t.i <= covered_upto:
             continue
+        # "... releases it when the force is too high": a wh-adverb opens its clause like a mark
+        wh_mark = t.dep_ == "advmod" and t.tag_ == "WRB" and t.head.dep_ == "advcl" and t.head.i > t.i
         is_mark = (
-            t.dep_ == "mark" or (t.i == 0 or doc[t.i - 1].text in (",", ";", ":")) or t.lower_ in ("until", "once")
+            t.dep_ == "mark"
+            or wh_mark
+            or (t.i == 0 or doc[t.i - 1].text in (",", ";", ":"))
+            or t.lower_ in ("until", "once")
         )
         if t.pos_ not in ("SCONJ", "ADP", "ADV"):
             continue
@@ -228,7 +233,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
         seg_end = max(i for i in range(n) if segs[i] == seg) + 1
         # The clause's own verb is the head of the marker (or of the marker's last word).
         last = doc[t.i + length - 1]
-        clause_head = t.head if t.dep_ == "mark" else last.head if last.dep_ == "mark" else None
+        clause_head = t.head if t.dep_ == "mark" or wh_mark else last.head if last.dep_ == "mark" else None
         if clause_head is None:
             # "in case": "case" is a pobj; the clause verb hangs below it or next to it.
             for w in doc[t.i + length : seg_end]:
@@ -260,6 +265,11 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
 
 
 # -- noun phrases ----------------------------------------------------------------------------
+
+
+def modifier_phrase(t: Any) -> bool:
+    """An adjective after a noun, with its own prepositional object: "the arm closest to the ring"."""
+    return bool(t.dep_ in ("amod", "advmod") and t.pos_ in ("ADJ", "ADV") and any(c.dep_ == "prep" for c in t.children))
 
 
 def _np_tokens(head: Any) -> list[Any]:
@@ -397,7 +407,7 @@ def noun_ref(
         is_robot=head_lemma in profile.robot_nouns,
         pronoun=pronoun,
         other=any(w.lower_ in _OTHER_WORDS for w in toks),
-        relative=any(c.dep_ in ("relcl", "acl") for c in head.rights),
+        relative=any(c.dep_ in ("relcl", "acl") or modifier_phrase(c) for c in head.rights),
         plural=head.tag_ in ("NNS", "NNPS") or head.lower_ in ("they", "them"),
         conjuncts=conj,
         alternative=any(c.dep_ == "cc" and c.lower_ in ("or", "nor") for t in (head, *toks) for c in t.children),
@@ -607,6 +617,22 @@ class DependencyRoleLabeller:
                     spans.setdefault("ARGM-TMP", (c.i, c.i + 1))
                 elif c.pos_ == "ADV" and low not in ("not",):
                     spans.setdefault("ARGM-MNR" if low.endswith("ly") else "ARGM-ADV", (c.i, c.i + 1))
+        if "ARG1" not in spans:
+            # "identifies where the ring is", "which ring is closest": the wh-clause's subject
+            for c in v.children:
+                subj = (
+                    next((g for g in c.children if g.dep_ == "nsubj" and g.pos_ in ("NOUN", "PROPN")), None)
+                    if c.dep_ == "ccomp" and c.lemma_ == "be"  # not "decides which arm grasps the ring"
+                    else None
+                )
+                wh = subj is not None and (
+                    any(g.tag_ in ("WRB", "WP", "WDT") and g.i < subj.i for g in c.children)
+                    or any(g.tag_ == "WDT" for g in subj.children)
+                )
+                if wh and subj is not None:
+                    spans["ARG1"] = (c.left_edge.i, c.right_edge.i + 1)
+                    heads["ARG1"] = subj.i
+                    break
         neg = negation(v)
         if neg is not None:
             spans["ARGM-NEG"] = (neg.left_edge.i, neg.right_edge.i + 1)

@@ -1148,3 +1148,53 @@ def test_an_in_case_clause_after_its_verb_is_a_condition(analyzer: Analyzer) -> 
         "The first arm puts the needle in case of emergency.": "place(first_arm, needle)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_pronoun_names_the_subject_before_it_in_its_own_condition(analyzer: Analyzer) -> None:
+    # *it* stayed a placeholder (close_to(it, first_arm)) with no earlier sentence to look in
+    cases = {
+        "If the ring is not on a peg and it is close to the first arm, the first arm grasps it.": (
+            "grasp(first_arm, ring) ← ¬on(ring, peg) ∧ close_to(ring, first_arm)"
+        ),
+        "If the first arm grasps the ring and it is visible, the camera identifies it.": (
+            "identify(third_arm, ring) ← grasp(first_arm, ring) ∧ visible(ring)"
+        ),
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_an_arm_picked_by_where_it_is(analyzer: Analyzer) -> None:
+    # "nearest" was read as the predicate (no action at all), "closest" in a conjunct lost the
+    # reach, and *it* named nothing
+    cases = {
+        "The arm nearest to the ring grasps it.": "grasp(Agent, ring)",
+        "The gripper nearest to the tissue lifts it.": "lift(Agent, tissue)",
+        "The camera locates the ring, and the arm closest to it reaches it.": [
+            "identify(third_arm, ring)",
+            "reach(Agent, ring)",
+        ],
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_a_wh_clause_is_what_the_camera_identifies(analyzer: Analyzer) -> None:
+    # "identifies" was tagged a plural noun before "where": a descriptive sentence, no action
+    cases = {
+        "The camera identifies where the ring is.": "identify(third_arm, ring)",
+        "The camera locates which peg is free.": "identify(third_arm, peg)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_a_when_clause_after_its_verb_is_a_condition(analyzer: Analyzer) -> None:
+    # "when" is the parser's adverb there, not a mark: the condition was dropped
+    cases = {
+        "The first arm releases the tissue when the force exceeds the limit.": (
+            "release(first_arm, tissue) ← exceed(force, limit)"
+        ),
+        "The first arm releases the ring when it is on the peg; otherwise, it keeps it.": [
+            "release(first_arm, ring) ← on(ring, peg)",
+            "grasp(first_arm, ring) ← ¬on(ring, peg)",
+        ],
+    }
+    assert_templates(analyzer, cases)
