@@ -326,6 +326,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         ):
             cur = head
             continue
+        if _joined_by_adverbs(cur) and not any(c.dep_ in ("mark", "nsubj", "nsubjpass") for c in cur.children):
+            cur = head
+            continue
         if d == "dep" and cur.tag_ in ("VBZ", "VBP"):
             cur = head
             continue
@@ -934,6 +937,17 @@ def _strip_conj(r: NounRef) -> NounRef:
     return replace(r, conjuncts=())
 
 
+def _joined_by_adverbs(v: Any) -> bool:
+    """A finite verb that the parser hung as an adverbial clause under the verb it is joined to,
+    through adverbs: "grasps the tissue firmly and slowly lifts/advcl it"."""
+    return bool(
+        v.dep_ == "advcl"
+        and v.tag_ in ("VBZ", "VBP")
+        and v.head.i < v.i
+        and any(w.dep_ == "cc" and v.head.i < w.i < v.i for w in v.subtree)
+    )
+
+
 def _shared_subject_verb(v: Any, done: Container[int]) -> Any:
     """The verb whose subject ``v`` shares, when ``v`` has none of its own (None otherwise).
 
@@ -950,6 +964,8 @@ def _shared_subject_verb(v: Any, done: Container[int]) -> Any:
         return h
     if v.dep_ in ("dep", "parataxis") and v.tag_ in ("VBZ", "VBP") and v.head.pos_ == "VERB" and v.head.i < v.i:
         return v.head  # "The first arm reaches the ring, then grasps it"
+    if _joined_by_adverbs(v):
+        return v.head
     if v.dep_ == "ROOT":
         doc = v.doc
         for c in v.children:

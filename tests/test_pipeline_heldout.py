@@ -1198,3 +1198,25 @@ def test_a_when_clause_after_its_verb_is_a_condition(analyzer: Analyzer) -> None
         ],
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_verb_joined_through_adverbs_keeps_its_subject(analyzer: Analyzer) -> None:
+    # the parser hung "lifts" under "grasps" as an adverbial clause: the lift was lost
+    assert_templates(
+        analyzer,
+        {
+            "The first arm grasps the tissue firmly and slowly lifts it.": [
+                "grasp(first_arm, tissue)",
+                "lift(first_arm, tissue)",
+            ],
+        },
+    )
+
+
+def test_an_object_with_a_comparative_after_it_is_the_object(analyzer: Analyzer) -> None:
+    # "lifts the tissue higher": the parser made the tissue the subject of "higher"; lift had none
+    cases = {
+        "The first arm lifts the tissue higher.": "lift(first_arm, tissue)",
+        "The first arm moves the ring closer.": "move(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
