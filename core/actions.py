@@ -676,7 +676,20 @@ class SentenceAnalyser:
                             arg1 = ref(h1)
                             spans["ARG1"] = by_pred[c.i].spans["ARG1"]
                         break
-            if arg1 is None and v.dep_ == "conj" and v.tag_ == "VBN" and v.head.pos_ == "VERB":
+            off_place = (
+                arg1 is not None
+                and v.dep_ == "conj"
+                and v.tag_ in ("VBN", "VBD")
+                and any(c.dep_ == "prt" and c.lower_ in ("off", "out") for c in v.children)
+                and not any(c.dep_ in ("nsubj", "nsubjpass") for c in v.children)
+                and any(c.dep_ == "auxpass" for c in v.head.children)
+            )
+            if off_place:
+                # "The ring is grasped by the first arm and lifted off the peg": the parser read "off"
+                # as a particle and the peg as the object; the peg is the place, the ring the object
+                arg1 = None
+                spans.pop("ARG1", None)
+            if arg1 is None and v.dep_ == "conj" and (v.tag_ == "VBN" or off_place) and v.head.pos_ == "VERB":
                 # "The ring is grasped and lifted", "… grasped, lifted and placed": the passive
                 # conjuncts share the subject of the first
                 h = v.head
@@ -726,6 +739,13 @@ class SentenceAnalyser:
             action = None
             if prt and f"{lemma} {prt}" in p.phrasal_actions:
                 verb = f"{lemma} {prt}"
+                action = p.phrasal_actions[verb]
+            elif (
+                any(c.dep_ == "prep" and c.lower_ == "off" for c in v.children) and f"{lemma} off" in p.phrasal_actions
+            ):
+                # "pulls it off the peg", "is lifted off the peg": off a place is the phrasal verb, which
+                # keeps its own object ("pulls the needle out of the tissue" stays *pull*)
+                verb = f"{lemma} off"
                 action = p.phrasal_actions[verb]
             let_aux = next((c for c in v.children if c.dep_ == "aux" and c.lower_ in ("let", "lets")), None)
             if lemma == "go" and let_aux is not None:

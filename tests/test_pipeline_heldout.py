@@ -1220,3 +1220,18 @@ def test_an_object_with_a_comparative_after_it_is_the_object(analyzer: Analyzer)
         "The first arm moves the ring closer.": "move(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_off_a_place_is_the_phrasal_verb(analyzer: Analyzer) -> None:
+    # "pulls it off the peg" was *pull*, which the peg planner has no action for; in the passive,
+    # the parser read "off" as a particle and the peg as the object: extract(first_arm, peg)
+    cases = {
+        "If the ring is on a peg, the gripper pulls it off the peg.": "extract(Agent, ring) ← on(ring, peg)",
+        "The first arm takes the ring off the peg.": "extract(first_arm, ring)",
+        "The ring is grasped by the first arm and lifted off the peg.": [
+            "grasp(first_arm, ring)",
+            "extract(first_arm, ring)",
+        ],
+        "The first arm pulls the needle out of the tissue.": "pull(first_arm, needle)",
+    }
+    assert_templates(analyzer, cases)
