@@ -747,25 +747,24 @@ class SentenceAnalyser:
                 # keeps its own object ("pulls the needle out of the tissue" stays *pull*)
                 verb = f"{lemma} off"
                 action = p.phrasal_actions[verb]
-            let_aux = next((c for c in v.children if c.dep_ == "aux" and c.lower_ in ("let", "lets")), None)
+            # "the gripper lets go": the parser makes "lets" an auxiliary of "go", or its subject
+            let_aux = next(
+                (c for c in v.children if c.dep_ in ("aux", "nsubj") and c.lower_ in ("let", "lets") and c.i < v.i),
+                None,
+            )
             if lemma == "go" and let_aux is not None:
                 # "the second arm lets go": the parser made "lets" an auxiliary of "go"
                 verb, action = "let go", "release"
-                if arg0 is None:
+                if arg0 is None or arg0.token == let_aux.i:
                     s0 = next((c for c in let_aux.children if c.dep_ == "nsubj"), None)
                     if s0 is not None:
                         arg0 = ref(s0.i)
                         spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
+                arg1 = arg1 or _let_go_of(v, ref, spans)
             if lemma == "let" and any(c.lower_ == "go" for c in v.children):
                 verb, action = "let go", "release"
                 go = next(c for c in v.children if c.lower_ == "go")
-                if arg1 is None:
-                    # "lets go of the thread": the object hangs under "go ... of"
-                    of = next((c for c in go.children if c.dep_ == "prep" and c.lower_ == "of"), None)
-                    pobj = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
-                    if pobj is not None:
-                        arg1 = ref(pobj.i)
-                        spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+                arg1 = arg1 or _let_go_of(go, ref, spans)
                 if arg1 is None:
                     # "lets the ring go": the parser made the ring the subject of "go"
                     s1 = next((c for c in go.children if c.dep_ == "nsubj"), None)
@@ -955,6 +954,16 @@ def _strip_conj(r: NounRef) -> NounRef:
     from dataclasses import replace
 
     return replace(r, conjuncts=())
+
+
+def _let_go_of(go: Any, ref: Any, spans: dict[str, tuple[int, int]]) -> Any:
+    """The object of "lets go of the thread", which hangs under "go ... of" (or None)."""
+    of = next((c for c in go.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    pobj = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+    if pobj is None:
+        return None
+    spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+    return ref(pobj.i)
 
 
 def _joined_by_adverbs(v: Any) -> bool:

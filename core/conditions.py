@@ -217,7 +217,13 @@ class _Builder:
             t for t in toks if not t.is_punct and t.lower_ not in ("still", "yet", "already", "also", "longer", "fully")
         ]
         # "becomes/remains visible": a copular verb, not an event
-        cops = [t for t in toks if t.pos_ in ("AUX", "VERB") and t.lemma_.lower() in _COPULA]
+        cops = [
+            t
+            for t in toks
+            if t.lemma_.lower() in _COPULA
+            # "stays/NNS covered": the tagger's noun, with the state as its complement
+            and (t.pos_ in ("AUX", "VERB") or any(c.dep_ == "acomp" for c in t.children))
+        ]
         verbs = [t for t in toks if t.pos_ == "VERB" and t not in cops]
         if verbs and cops and cops[0].pos_ == "VERB" and not any(v.tag_ == "VBN" for v in verbs):
             verbs = []
@@ -225,7 +231,10 @@ class _Builder:
         if verbs:
             v = verbs[0]
             subj = self._subject(toks, v.i)
-            aux_be = any(t.i < v.i and t.lemma_.lower() in ("be", "get") for t in toks if t.pos_ == "AUX")
+            # "is hidden", and "remains/stays hidden" (the parser's verb, not an auxiliary)
+            aux_be = any(t.i < v.i and t.lemma_.lower() in ("be", "get") for t in toks if t.pos_ == "AUX") or any(
+                c.i < v.i for c in cops
+            )
             if v.tag_ == "VBN" and (aux_be or not any(t.dep_ == "nsubj" for t in toks)):
                 word = v.lower_
                 name = p.condition_predicates.get(word, p.condition_predicates.get(v.lemma_.lower(), word))

@@ -1235,3 +1235,38 @@ def test_off_a_place_is_the_phrasal_verb(analyzer: Analyzer) -> None:
         "The first arm pulls the needle out of the tissue.": "pull(first_arm, needle)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_state_that_remains_is_the_state(analyzer: Analyzer) -> None:
+    # "remains hidden" was the event hide(roi); "stays covered" (the tagger's noun) cover(roi);
+    # "near the first arm" was near(point, first_arm); "the height limit" reached(limit)
+    cases = {
+        "If the region of interest remains hidden, the gripper releases the tissue.": (
+            "release(Agent, tissue) ← ¬visible(roi)"
+        ),
+        "If the region of interest stays covered, the gripper releases the tissue.": (
+            "release(Agent, tissue) ← ¬visible(roi)"
+        ),
+        "If the ring remains on the peg, the first arm grasps it.": "grasp(first_arm, ring) ← on(ring, peg)",
+        "In case the point is near the first arm, the first arm approaches it.": (
+            "reach(first_arm, point) ← close_to(point, first_arm)"
+        ),
+        "The gripper raises the tissue until the height limit is reached or the force limit is reached.": (
+            "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force))"
+        ),
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_lets_go_of_with_the_parser_s_subject(analyzer: Analyzer) -> None:
+    # the parser made "lets" the subject of "go": the release was move(Agent), with no object
+    cases = {
+        "If the region of interest remains hidden, the gripper lets go of the tissue, and the camera selects "
+        "a new point.": [
+            "release(Agent, tissue) ← ¬visible(roi)",
+            "select(third_arm, point) ← ¬visible(roi)",
+        ],
+        "The second arm lets go of the ring.": "release(second_arm, ring)",
+        "The first arm lets the ring go.": "release(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)

@@ -173,3 +173,23 @@ def test_replan_with_a_held_ring_resumes_after_the_grasp() -> None:
     res = plan(compile_templates(PEG, "peg"), "peg", later)
     assert [s.action for s in res.plan][:2] == ["transfer", "reach"]
     assert validate_plan(later, res.plan).ok
+
+
+def test_pulling_the_tissue_is_the_tissue_task_move() -> None:
+    # "the gripper pulls the tissue toward the centre of the flap": the planner knew no pull(tissue)
+    # and refused the whole text; the domain says that pulling the held tissue is its move
+    pulled = [
+        (k, Implies(f.antecedent, Atom("pull", f.consequent.args)))
+        if isinstance(f, Implies) and isinstance(f.consequent, Atom) and f.consequent.name == "move"
+        else (k, f)
+        for k, f in TISSUE
+    ]
+    assert pulled != TISSUE
+    for f in sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[:5]:
+        scn = load_scenario(f)
+        res = plan(compile_templates(pulled, "tissue"), "tissue", scn, timeout=60)
+        assert res.status == "found", res.explanation
+        assert res.plan == plan(compile_templates(TISSUE, "tissue"), "tissue", scn, timeout=60).plan
+    # the peg task has no such move: a pull there is still named as a problem
+    out = compile_templates([(1, Atom("pull", ("first_arm", "ring")))], "peg")
+    assert "does not know how to `pull(ring)`" in out.problems[0].message

@@ -91,6 +91,8 @@ class DomainVocabulary:
     defines_all: frozenset[str]
     # (action, word, implied word): doing the action on the word does it on the implied one too
     entails: frozenset[tuple[str, str, str]] = frozenset()
+    # (action, word, domain action): the text's action on the word is that action of the domain
+    means: frozenset[tuple[str, str, str]] = frozenset()
 
 
 def domain_path(task: str) -> Path:
@@ -109,6 +111,7 @@ def vocabulary(task: str) -> DomainVocabulary:
     defines: set[str] = set()
     defines_all: set[str] = set()
     entails: set[tuple[str, str, str]] = set()
+    means: set[tuple[str, str, str]] = set()
     for a in ctl.symbolic_atoms:
         s = a.symbol
         if s.name == "knows" and len(s.arguments) == 2:
@@ -120,7 +123,12 @@ def vocabulary(task: str) -> DomainVocabulary:
         elif s.name == "entails" and len(s.arguments) == 3:
             action, word, implied = (str(x) for x in s.arguments)
             entails.add((action, word, implied))
-    return DomainVocabulary(frozenset(knows), frozenset(defines), frozenset(defines_all), frozenset(entails))
+        elif s.name == "means" and len(s.arguments) == 3:
+            action, word, domain_action = (str(x) for x in s.arguments)
+            means.add((action, word, domain_action))
+    return DomainVocabulary(
+        frozenset(knows), frozenset(defines), frozenset(defines_all), frozenset(entails), frozenset(means)
+    )
 
 
 _IDENT = re.compile(r"[^a-z0-9_]+")
@@ -259,6 +267,16 @@ class _Builder:
                 s, f"the scenario has no `{agent}`: the robot's arms are {', '.join(KNOWN_ARMS)}", ltl.unicode(a)
             )
             return
+        if (name, word) not in self.vocab.knows:
+            # "pulls the tissue toward the centre": the domain says which of its actions that is
+            name = next(
+                (
+                    m
+                    for (n, w, m) in sorted(self.vocab.means)
+                    if (n, w) == (name, word) and (m, word) in self.vocab.knows
+                ),
+                name,
+            )
         if (name, word) not in self.vocab.knows:
             shown = f"{name}({word})" if args else name
             self.problem(s, f"the planner does not know how to `{shown}` in the {self.task} task", shown)
@@ -514,7 +532,7 @@ _HEAD_COND = re.compile(r"^(cond|cond_all)\((\w+)(?:\(([^()]*)\))?,t\)")
 _HEAD_POSS = re.compile(r"^poss\((\w+),\w+,(\w+),t\)")
 _BODY_DO = re.compile(r":-\s*do\((\w+),\w+,(\w+),t\)")
 _MARK = re.compile(r"%(only|always)\b[ \t]*(\w*)")
-_VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all)\([^.%]*\)\.\s*)+$")
+_VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all|means)\([^.%]*\)\.\s*)+$")
 
 
 def _statements(text: str) -> list[str]:

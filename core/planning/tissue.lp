@@ -21,6 +21,8 @@ knows(move,tissue). knows(release,tissue). knows(identify,point). knows(locate,r
 defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)).
 defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
 defines_all(visible(roi)).
+% "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
+means(pull,tissue,move).
 
 #program decide(t).
 % -- the camera's choice: the first untried point in rank order
