@@ -10,12 +10,11 @@ a long until-clause into unrelated fragments.
 
 Arguments are placeholders ``#k`` pointing at :class:`~core.roles.NounRef` k: arm aliases and
 pronouns can only be resolved at document level (setup, co-reference), see
-:func:`substitute`.
+:func:`core.ltl.substitute`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -375,27 +374,3 @@ def build_condition(
     last = doc[end - 1]
     e = offsets[last.idx + len(last.text) - 1] + 1
     return LocalCondition(formula, tuple(b.refs), marker, s, e)
-
-
-def substitute(f: ltl.Formula, resolve: Callable[[str], ltl.Term]) -> ltl.Formula:
-    """Replace ``#k`` placeholders (and any other argument) through ``resolve``."""
-    match f:
-        case ltl.Atom(name, args):
-            return ltl.Atom(name, tuple(resolve(a) if isinstance(a, str) else a for a in args))
-        case ltl.Not(o):
-            return ltl.Not(substitute(o, resolve))
-        case ltl.Next(o):
-            return ltl.Next(substitute(o, resolve))
-        case ltl.Always(o):
-            return ltl.Always(substitute(o, resolve))
-        case ltl.Eventually(o):
-            return ltl.Eventually(substitute(o, resolve))
-        case ltl.And(os):
-            return ltl.And(tuple(substitute(o, resolve) for o in os))
-        case ltl.Or(os):
-            return ltl.Or(tuple(substitute(o, resolve) for o in os))
-        case ltl.Until(a, b):
-            return ltl.Until(substitute(a, resolve), substitute(b, resolve))
-        case ltl.Implies(a, b):
-            return ltl.Implies(substitute(a, resolve), substitute(b, resolve))
-    raise TypeError(f"not a formula: {f!r}")

@@ -7,6 +7,7 @@ ASCII for formal-methods tools, and a lifted form in which agent constants becom
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 __all__ = [
@@ -25,6 +26,7 @@ __all__ = [
     "unicode",
     "spot",
     "lift",
+    "substitute",
     "atoms",
     "operators",
 ]
@@ -185,33 +187,34 @@ def spot(f: Formula) -> str:
     return _render(f, _SPOT)
 
 
+def substitute(f: Formula, resolve: Callable[[str], Term]) -> Formula:
+    """Replace every constant argument of every atom through ``resolve`` (variables stay)."""
+    match f:
+        case Atom(name, args):
+            return Atom(name, tuple(resolve(a) if isinstance(a, str) else a for a in args))
+        case Not(o):
+            return Not(substitute(o, resolve))
+        case Next(o):
+            return Next(substitute(o, resolve))
+        case Always(o):
+            return Always(substitute(o, resolve))
+        case Eventually(o):
+            return Eventually(substitute(o, resolve))
+        case And(os):
+            return And(tuple(substitute(o, resolve) for o in os))
+        case Or(os):
+            return Or(tuple(substitute(o, resolve) for o in os))
+        case Until(a, b):
+            return Until(substitute(a, resolve), substitute(b, resolve))
+        case Implies(a, b):
+            return replace(f, antecedent=substitute(a, resolve), consequent=substitute(b, resolve))
+    raise TypeError(f"not a formula: {f!r}")
+
+
 def lift(f: Formula, agents: frozenset[str] | set[str], var: str = "Agent") -> Formula:
     """Replace every agent constant (arm id) in action atoms and conditions by ``Var(var)``."""
     v = Var(var)
-
-    def go(g: Formula) -> Formula:
-        match g:
-            case Atom(name, args):
-                return Atom(name, tuple(v if (isinstance(a, str) and a in agents) else a for a in args))
-            case Not(o):
-                return Not(go(o))
-            case Next(o):
-                return Next(go(o))
-            case Always(o):
-                return Always(go(o))
-            case Eventually(o):
-                return Eventually(go(o))
-            case And(os):
-                return And(tuple(go(o) for o in os))
-            case Or(os):
-                return Or(tuple(go(o) for o in os))
-            case Until(a, b):
-                return Until(go(a), go(b))
-            case Implies(a, b):
-                return replace(g, antecedent=go(a), consequent=go(b))
-        raise TypeError(f"not a formula: {g!r}")
-
-    return go(f)
+    return substitute(f, lambda a: v if a in agents else a)
 
 
 def atoms(f: Formula) -> list[Atom]:

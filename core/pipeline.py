@@ -26,7 +26,7 @@ from typing import Any
 from core import ltl, nlp
 from core.actions import LocalAction, ParsedSentence, SentenceAnalyser, SentenceLocal, parse_text
 from core.agents import resolve_agent, resolve_ref
-from core.conditions import LocalCondition, substitute
+from core.conditions import LocalCondition
 from core.coref import CorefHistory
 from core.document import segment
 from core.kinds import ProceduralScorer, decide_kind
@@ -400,7 +400,7 @@ class Analyzer:
         for _pos, kind_of, item in sorted(events, key=lambda e: (e[0], e[1])):
             if kind_of == 0:
                 cond: LocalCondition = item
-                f = substitute(_each_arm(cond, setup, self.profile), term_resolver(cond))
+                f = ltl.substitute(_each_arm(cond, setup, self.profile), term_resolver(cond))
                 resolved_conds[id(cond)] = f
                 for atom in ltl.atoms(cond.formula):
                     # the subject of a state ("the ring is close to ...") is its ARG1
@@ -577,7 +577,7 @@ class Analyzer:
                 history.add("ARG1", obj, False, s.index)
             if agent is not None:
                 history.add("ARG0", agent, True, s.index)
-            f = substitute(_each_arm(c, setup, p), resolver(c))
+            f = ltl.substitute(_each_arm(c, setup, p), resolver(c))
             resolved_conds[id(c)] = f
             return f
 

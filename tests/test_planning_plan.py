@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from core.ltl import Atom, Implies, Next, Not, Or, Until, Var
+from core.ltl import Atom, Implies, Next, Not, Or, Until, Var, substitute
 from core.planning import compile_templates, load_scenario, plan, validate_plan, with_state
 from core.planning import tissue_model as tm
 
@@ -193,3 +193,13 @@ def test_pulling_the_tissue_is_the_tissue_task_move() -> None:
     # the peg task has no such move: a pull there is still named as a problem
     out = compile_templates([(1, Atom("pull", ("first_arm", "ring")))], "peg")
     assert "does not know how to `pull(ring)`" in out.problems[0].message
+
+
+def test_the_flap_is_the_tissue_of_tissue_retraction() -> None:
+    # "grasps the flap at the point and lifts it": grasp(flap), lift(flap), ... were four problems
+    flap = [(k, substitute(f, lambda a: "flap" if a == "tissue" else a)) for k, f in TISSUE]
+    assert flap != TISSUE
+    compiled = compile_templates(flap, "tissue")
+    assert compiled.problems == ()
+    scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
+    assert plan(compiled, "tissue", scn).plan == plan(compile_templates(TISSUE, "tissue"), "tissue", scn).plan

@@ -93,6 +93,8 @@ class DomainVocabulary:
     entails: frozenset[tuple[str, str, str]] = frozenset()
     # (action, word, domain action): the text's action on the word is that action of the domain
     means: frozenset[tuple[str, str, str]] = frozenset()
+    # (word, the domain's word for the same thing): "the flap" is the tissue of tissue retraction
+    synonyms: frozenset[tuple[str, str]] = frozenset()
 
 
 def domain_path(task: str) -> Path:
@@ -112,6 +114,7 @@ def vocabulary(task: str) -> DomainVocabulary:
     defines_all: set[str] = set()
     entails: set[tuple[str, str, str]] = set()
     means: set[tuple[str, str, str]] = set()
+    synonyms: set[tuple[str, str]] = set()
     for a in ctl.symbolic_atoms:
         s = a.symbol
         if s.name == "knows" and len(s.arguments) == 2:
@@ -126,8 +129,15 @@ def vocabulary(task: str) -> DomainVocabulary:
         elif s.name == "means" and len(s.arguments) == 3:
             action, word, domain_action = (str(x) for x in s.arguments)
             means.add((action, word, domain_action))
+        elif s.name == "synonym" and len(s.arguments) == 2:
+            synonyms.add((str(s.arguments[0]), str(s.arguments[1])))
     return DomainVocabulary(
-        frozenset(knows), frozenset(defines), frozenset(defines_all), frozenset(entails), frozenset(means)
+        frozenset(knows),
+        frozenset(defines),
+        frozenset(defines_all),
+        frozenset(entails),
+        frozenset(means),
+        frozenset(synonyms),
     )
 
 
@@ -188,7 +198,8 @@ class _Builder:
 
     # -- normalisation: one formula -> flow templates
     def add(self, sentence: int | None, f: ltl.Formula) -> None:
-        self._walk(sentence, f, f, None, False)
+        words = dict(self.vocab.synonyms)
+        self._walk(sentence, ltl.substitute(f, lambda a: words.get(a, a)) if words else f, f, None, False)
 
     def _walk(self, s: int | None, f: ltl.Formula, source: ltl.Formula, guard: ltl.Formula | None, nxt: bool) -> None:
         match f:
@@ -532,7 +543,7 @@ _HEAD_COND = re.compile(r"^(cond|cond_all)\((\w+)(?:\(([^()]*)\))?,t\)")
 _HEAD_POSS = re.compile(r"^poss\((\w+),\w+,(\w+),t\)")
 _BODY_DO = re.compile(r":-\s*do\((\w+),\w+,(\w+),t\)")
 _MARK = re.compile(r"%(only|always)\b[ \t]*(\w*)")
-_VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all|means)\([^.%]*\)\.\s*)+$")
+_VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all|means|synonym)\([^.%:]*\)\.\s*)+$")
 
 
 def _statements(text: str) -> list[str]:

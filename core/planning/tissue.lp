@@ -23,6 +23,8 @@ defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). d
 defines_all(visible(roi)).
 % "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
 means(pull,tissue,move).
+% the flap is the tissue retracted: "grasps the flap at the point and lifts it"
+synonym(flap,tissue).
 
 #program decide(t).
 % -- the camera's choice: the first untried point in rank order
