@@ -1270,3 +1270,14 @@ def test_lets_go_of_with_the_parser_s_subject(analyzer: Analyzer) -> None:
         "The first arm lets the ring go.": "release(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_camera_motions_are_moves(analyzer: Analyzer) -> None:
+    # "zooms" and "pans" were tagged plural nouns and known to no action: a no-action error on a
+    # sentence with a verb
+    cases = {
+        "The camera zooms in on the ring.": "move(third_arm, ring)",
+        "The endoscope zooms out.": "move(third_arm)",
+        "The camera tilts toward the peg.": "move(third_arm, peg)",
+    }
+    assert_templates(analyzer, cases)
