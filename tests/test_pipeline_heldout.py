@@ -1281,3 +1281,12 @@ def test_camera_motions_are_moves(analyzer: Analyzer) -> None:
         "The camera tilts toward the peg.": "move(third_arm, peg)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_what_an_instrument_has_is_a_description(analyzer: Analyzer) -> None:
+    # "The gripper has two jaws" was a step: have(Agent, jaw)
+    for sentence in ("The gripper has two jaws.", "The first arm has the ring."):
+        s = analyzer.analyze(THREE_ARMS + sentence).sentences[-1]
+        assert (s.kind, s.actions) == ("descriptive", ()), sentence
+    s = analyzer.analyze(THREE_ARMS + "The surgeon has to grasp the ring.").sentences[-1]
+    assert [ltl.unicode(a.template) for a in s.actions] == ["grasp(Agent, ring)"]
