@@ -203,6 +203,19 @@ def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer)
     assert ltl.unicode(doc.sentences[-4].actions[0].template) == "repeat(procedure) U visible(kidney)"
 
 
+def test_a_count_of_repeats_is_a_warning_the_procedure_repeats_until_its_goal(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "three times" was dropped without a word: the template is repeat(procedure) U goal, or one lift
+    steps = (
+        "The procedure is repeated three times. The whole sequence is repeated twice. The procedure is repeated"
+        " until all rings are on their pegs. The first arm lifts the ring three times."
+    )
+    text = SETUP + LEAD + steps
+    doc = run(analyzer, text)
+    hits = [(d.severity, text[d.start : d.end]) for d in doc.all_diagnostics if d.rule == "repeat-count"]
+    assert hits == [("warning", "three times"), ("warning", "twice"), ("warning", "three times")]
+    assert ltl.unicode(doc.sentences[-4].actions[0].template) == "repeat(procedure) U goal"
+
+
 def test_an_arm_the_setup_docks_nothing_on_is_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
     # the parser takes "hold" for a noun here, so the second arm got no gripper, without a word
     text = (

@@ -1290,3 +1290,14 @@ def test_what_an_instrument_has_is_a_description(analyzer: Analyzer) -> None:
         assert (s.kind, s.actions) == ("descriptive", ()), sentence
     s = analyzer.analyze(THREE_ARMS + "The surgeon has to grasp the ring.").sentences[-1]
     assert [ltl.unicode(a.template) for a in s.actions] == ["grasp(Agent, ring)"]
+
+
+def test_a_ring_left_on_the_board_is_on_it(analyzer: Analyzer) -> None:
+    # "until no ring is left on the board" was ¬left(ring): the board was lost
+    cases = {
+        "The process is repeated with the next ring until no ring is left on the board.": (
+            "repeat(procedure) U ¬on(ring, board)"
+        ),
+        "If the ring is left on the board, the first arm grasps it.": "grasp(first_arm, ring) ← on(ring, board)",
+    }
+    assert_templates(analyzer, cases)

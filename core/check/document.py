@@ -29,6 +29,11 @@ _STEP_RANGE = re.compile(
     r"|\b(?:last|first|previous|next|final)\s+(?:\d+|two|three|four|five|six|seven|eight|nine|ten)\s+steps\b",
     re.IGNORECASE,
 )
+# "three times", "twice": a count of repeats, which no template holds
+_REPEAT_COUNT = re.compile(
+    r"\b(?:twice|thrice|(?:\d+|two|three|four|five|six|seven|eight|nine|ten|several|many)\s+(?:more\s+)?times)\b",
+    re.IGNORECASE,
+)
 # rules about how a step is written; a scene sentence with no agent in it is no step
 _STEP_RULES = frozenset({"tense", "modal", "verb-form", "negated-action", "sequence-connector"})
 
@@ -213,6 +218,12 @@ class Checker:
             out.extend(
                 finding("partial-repeat", m.start(), m.end(), None, found=m.group(0))
                 for m in _STEP_RANGE.finditer(s.text)
+            )
+
+        if s.kind == "procedural":  # "is repeated three times", "lifts it twice": no template counts
+            out.extend(
+                finding("repeat-count", m.start(), m.end(), None, found=m.group(0))
+                for m in _REPEAT_COUNT.finditer(s.text)
             )
         errors = any(CATALOGUE[x.rule].severity == "error" for x in (*f.findings, *out))
         # a heading ("Peg transfer with the first arm") is no step: a step ends like a sentence

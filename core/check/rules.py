@@ -218,6 +218,18 @@ _RULES = (
         fixed_example="If the ring is on a peg, the gripper extracts the ring.",
     ),
     Rule(
+        id="repeat-count",
+        severity="warning",
+        message='"{found}": templates have no counter; a repeat goes on until a condition',
+        explanation=(
+            "A loop's template is `repeat(procedure) U condition` and a step's is one action: neither "
+            'counts, so "twice" or "three times" is dropped (the procedure repeats until its goal, the '
+            "step is done once). Say what has to hold for the repeats to stop."
+        ),
+        example="The procedure is repeated three times.",
+        fixed_example="The procedure is repeated until all rings are on their pegs.",
+    ),
+    Rule(
         id="partial-repeat",
         severity="warning",
         message='"{found}": a repeat starts the whole procedure again, not only some of its steps',
