@@ -1301,3 +1301,12 @@ def test_a_ring_left_on_the_board_is_on_it(analyzer: Analyzer) -> None:
         "If the ring is left on the board, the first arm grasps it.": "grasp(first_arm, ring) ← on(ring, board)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_the_jaws_are_the_gripper(analyzer: Analyzer) -> None:
+    # "opens its jaws" was open(first_arm, jaw), which no planner knows
+    cases = {
+        "The first arm opens its jaws.": "open(first_arm, gripper)",
+        "The second arm closes the gripper jaws.": "close(second_arm, gripper)",
+    }
+    assert_templates(analyzer, cases)
