@@ -37,6 +37,14 @@ def _carries(instruments: tuple[str, ...], name: str, profile: DomainProfile) ->
     return any(profile.instrument_class(i) == kind for i in instruments)
 
 
+def _misnamed(ref: NounRef, setup: Setup, arm_id: str, profile: DomainProfile) -> bool:
+    """ "PSM3" when the setup's third arm is the ECM: a name the setup gives another arm's number."""
+    if profile.numbered_arm(ref.text) is None:
+        return False
+    arm = next((a for a in setup.arms if a.id == arm_id), None)
+    return arm is not None and bool(arm.names) and ref.text not in arm.names
+
+
 def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentResolution:
     """The arm a single arm/instrument phrase names, if it names exactly one."""
     if ref.conjuncts:
@@ -66,6 +74,8 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
         if ref.ordinals and not ref.other:
             arm_id = profile.arm_id(ref.ordinals[0])
             if declared and arm_id not in declared:
+                return AgentResolution(None, ref, unknown=True)
+            if _misnamed(ref, setup, arm_id, profile):
                 return AgentResolution(None, ref, unknown=True)
             return AgentResolution(arm_id, ref)
         if ref.instrument:

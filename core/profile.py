@@ -10,10 +10,13 @@ per category).
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 from typing import Any
+
+_NUMBERED = re.compile(r"^([A-Za-z]+)(\d{1,2})$")  # "PSM1", "arm2"
 
 PROFILES_DIR = Path(__file__).parent / "profiles"
 
@@ -68,6 +71,8 @@ class DomainProfile:
     # "unless" -> "if not", "while" -> "until not"), or None (no safe rewrite: "before" reverses the
     # order of the steps).
     connector_rewrites: dict[str, str | None] = field(default_factory=dict)
+    # arm nouns that name the instrument they carry: the dVRK's "ECM" is the endoscope's arm
+    instrument_arms: dict[str, str] = field(default_factory=dict)
     verb_to_action: dict[str, str] = field(default_factory=dict)
     # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
     composition_verbs: frozenset[str] = frozenset()
@@ -96,6 +101,13 @@ class DomainProfile:
 
     def connector_words(self, category: str, which: str = "allowed") -> tuple[str, ...]:
         return self.connectors.get(category, {}).get(which, ())
+
+    def numbered_arm(self, word: str) -> int | None:
+        """The number of an arm named in one word, as the dVRK names them ("PSM1", "arm2"), or None."""
+        m = _NUMBERED.match(word)
+        if m is None or m.group(1).lower() not in self.arm_nouns:
+            return None
+        return int(m.group(2))
 
     def connector_reading(self, marker: str) -> tuple[str, bool]:
         """The allowed connector a marker is read as, and whether its clause is negated:
@@ -163,6 +175,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         units=frozenset(data.get("units", ())),
         typos=dict(data.get("typos", {})),
         connector_rewrites=dict(data.get("connector_rewrites", {})),
+        instrument_arms=dict(data.get("instrument_arms", {})),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),
         light_verbs=frozenset(data.get("light_verbs", ())),

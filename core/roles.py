@@ -334,6 +334,9 @@ def noun_ref(
     if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
         head_lemma = head.lower_[:-1]
     ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)
+    numbered = profile.numbered_arm(head.text)
+    if numbered is not None:  # "PSM1": the dVRK's name of the first arm
+        ordinals, head_lemma = [numbered], head.text.rstrip("0123456789").lower()
     arm_after = elided_arm(head, profile)
     if arm_after is not None:
         ordinals, head_lemma = _ordinals_of([head], profile), arm_after.lemma_.lower()
@@ -361,7 +364,7 @@ def noun_ref(
     instrument = profile.instrument(mods) or profile.instrument(head_lemma)
     if is_arm:
         compound_instr = [profile.instrument(w.lemma_.lower()) for w in toks if w.dep_ in ("compound", "amod", "nmod")]
-        instrument = next((i for i in compound_instr if i), None)
+        instrument = next((i for i in compound_instr if i), profile.instrument_arms.get(head_lemma))
         for c in head.rights:
             # "the arm with the camera", "the arm holding/that holds the camera"
             if instrument is not None:

@@ -109,11 +109,13 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
     def has_verb(p: list[Any]) -> bool:
         return any(w.pos_ in ("VERB", "AUX") for w in p)
 
-    def dangling(p: list[Any]) -> bool:
-        return bool(p) and p[-1].lower_ in profile.ordinals
+    def dangling(p: list[Any]) -> bool:  # "the first |", "PSM1 |" (and PSM2 hold ...)
+        return bool(p) and (p[-1].lower_ in profile.ordinals or profile.numbered_arm(p[-1].text) is not None)
 
     def names(p: list[Any]) -> tuple[bool, bool]:
-        arm = any(w.lemma_.lower() in profile.arm_nouns or _ordinal_one(w, profile) for w in p)
+        arm = any(
+            w.lemma_.lower() in profile.arm_nouns or _ordinal_one(w, profile) or profile.numbered_arm(w.text) for w in p
+        )
         instr = any(_instrument_at(w, profile) for w in p if w.pos_ in ("NOUN", "PROPN"))
         return arm, instr
 
@@ -146,6 +148,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
     count = 0
     links: dict[int, list[str]] = {}
     last_arms: list[int] = []
+    kind_arms: list[tuple[str, str]] = []  # the arms named by their instrument ("the ECM"): (name, carried)
+    names: dict[int, list[str]] = {}  # "PSM1": what the text calls an arm, besides "the first arm"
     wn_cache: dict[str, bool] = {}
 
     def add_link(o: int, instr: str) -> None:
@@ -170,6 +174,14 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             ordinals.setdefault(n, None)  # "arm 1", "arm one"
                         else:
                             count = max(count, n)
+            numbered = profile.numbered_arm(t.text)
+            if numbered is not None:  # "PSM1"
+                if t.text not in names.setdefault(numbered, []):
+                    names[numbered].append(t.text)
+                if ordinals.get(numbered) is None:
+                    s = off[t.idx]
+                    ordinals[numbered] = Span(t.text, base + s, base + s + len(t.text))
+                continue
             o = profile.ordinals.get(low)
             if (
                 o is not None
@@ -204,6 +216,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             arms: list[int] = []
             instruments: list[str] = []
             pronoun = plural_arms = other_arms = False
+            named_by_kind = ""
             for k, w in enumerate(chunk):
                 low = profile.typos.get(w.lower_, w.lower_)
                 o = profile.ordinals.get(low)
@@ -216,6 +229,9 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     )
                 if o is None and arm_after:
                     o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"
+                o = o if o is not None else profile.numbered_arm(w.text)  # "PSM2"
+                if o is None and w.lemma_.lower() in profile.instrument_arms and w.tag_ not in ("NNS", "NNPS"):
+                    named_by_kind = w.text  # "the ECM holds the endoscope": an arm its instrument names
                 nxt = chunk[k + 1] if k + 1 < len(chunk) else None
                 last = nxt is not None and (nxt.lower_ == "one" or nxt.lemma_.lower() in profile.arm_nouns)
                 if o is None and low in _LAST and count and last:
@@ -264,6 +280,9 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 arms = sorted(set(ordinals) | set(range(1, count + 1)))
                 if other_arms:  # "the other two arms": those without an instrument so far
                     arms = [o for o in arms if o not in links]
+            if not arms and named_by_kind and instruments and docking:
+                kind_arms.extend((named_by_kind, i) for i in instruments)  # numbered once the others are
+                continue
             if not arms and pronoun:
                 arms = list(last_arms)
             if arms:
@@ -277,6 +296,16 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 for o in arms:
                     for instr in instruments:
                         add_link(o, instr)
+    for name, instr in kind_arms:
+        # "PSM1 and PSM2 hold grippers, and the ECM holds the endoscope": the ECM is the arm left
+        # without an instrument (of those counted), else the next one
+        known = sorted(set(ordinals) | set(range(1, count + 1)))
+        o = next((k for k, v in names.items() if name in v), None)
+        o = o or next((k for k in known if k not in links), max(known, default=0) + 1)
+        ordinals.setdefault(o, None)
+        if name not in names.setdefault(o, []):
+            names[o].append(name)
+        add_link(o, instr)
     if not ordinals:
         # "two gripper arms and a camera arm": no ordinals, so number the arms in the order named
         sequential: dict[int, list[str]] = {}
@@ -323,11 +352,13 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
     for o in sorted(ordinals):
         carried = tuple(links.get(o, ()))
         word = _ORD_WORDS.get(o, f"arm {o}")
-        aliases = [f"{word} arm", f"arm {o}"]
+        aliases = [f"{word} arm", f"arm {o}", *names.get(o, ())]
         for i in carried:
             aliases += [i, f"{word} {i}", f"{i} arm"]
             kind = profile.instrument_class(i)
             if kind != i:
                 aliases += [kind, f"{kind} arm"]
-        arms_out.append(Arm(profile.arm_id(o), o, carried, tuple(dict.fromkeys(aliases)), ordinals[o]))
+        arms_out.append(
+            Arm(profile.arm_id(o), o, carried, tuple(dict.fromkeys(aliases)), ordinals[o], tuple(names.get(o, ())))
+        )
     return Setup(tuple(arms_out), paragraph)

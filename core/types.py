@@ -38,6 +38,13 @@ class Arm:
     instruments: tuple[str, ...]  # ("gripper",)
     aliases: tuple[str, ...]  # ("first arm", "gripper", "first gripper", ...)
     span: Span | None = None  # where the arm is declared, if anywhere
+    names: tuple[str, ...] = ()  # what the setup calls it besides its ordinal: ("PSM1",), ("ECM",)
+
+    @property
+    def label(self) -> str:
+        """ "first arm", or "first arm (PSM1)" when the setup names it."""
+        word = self.id.replace("_", " ")
+        return f"{word} ({', '.join(self.names)})" if self.names else word
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -45,6 +52,7 @@ class Arm:
             "ordinal": self.ordinal,
             "instruments": list(self.instruments),
             "aliases": list(self.aliases),
+            "names": list(self.names),
         }
 
 

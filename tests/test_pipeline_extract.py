@@ -65,6 +65,7 @@ def test_json_has_the_contract_keys_and_other_files_still_processed(tmp_path: Pa
         "ordinal": 1,
         "instruments": ["gripper"],
         "aliases": doc["setup"]["arms"][0]["aliases"],
+        "names": [],  # what the setup calls it besides "the first arm" ("PSM1"): nothing here
     }
     s5 = doc["sentences"][5]
     assert set(s5) >= {"index", "start", "end", "paragraph", "text", "kind", "actions", "templates", "diagnostics"}

@@ -2,6 +2,7 @@
 
 import pytest
 
+from core import ltl
 from core.pipeline import Analyzer
 
 pytestmark = pytest.mark.model
@@ -99,6 +100,19 @@ CASES = [
         "The robot has three arms; the camera is on the third arm and the grippers are on the others.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # the dVRK's own names: PSM1 and PSM2 are the first and second arms, the ECM the endoscope's arm
+    (
+        "PSM1 and PSM2 are equipped with grippers, and the ECM holds the endoscope.",
+        {"first_arm": G, "second_arm": G, "third_arm": ("endoscope",)},
+    ),
+    (
+        "The ECM holds the endoscope, and PSM1 and PSM2 hold grippers.",
+        {"first_arm": G, "second_arm": G, "third_arm": ("endoscope",)},
+    ),
+    (
+        "PSM1 holds a needle driver and PSM2 holds a gripper. The camera is on the ECM.",
+        {"first_arm": N, "second_arm": G, "third_arm": C},
+    ),
 ]
 
 
@@ -130,3 +144,26 @@ def test_title_line_and_procedure_in_the_setup_paragraph(analyzer: Analyzer) -> 
     assert [s.kind for s in doc.sentences] == ["descriptive", "setup", "setup", "setup", "procedural"]
     assert doc.setup.sentences == (1, 2, 3)
     assert doc.sentences[-1].actions[0].agent == "third_arm"
+
+
+def test_the_dvrk_names_its_arms(analyzer: Analyzer) -> None:
+    # "PSM1 and PSM2 ... the ECM" declared no arm at all (a setup error), and "PSM1 reaches it"
+    # had no agent
+    text = (
+        "The dVRK has three arms. PSM1 and PSM2 are equipped with grippers, and the ECM holds the endoscope.\n\n"
+        "The ECM identifies the ring. If the ring is close to PSM1, PSM1 reaches it; otherwise, PSM2 reaches it."
+    )
+    doc = analyzer.analyze(text)
+    assert [a.aliases[2] for a in doc.setup.arms] == ["PSM1", "PSM2", "ECM"]
+    got = [(a.action, a.agent) for s in doc.sentences[2:] for a in s.actions]
+    assert got == [("identify", "third_arm"), ("reach", "first_arm"), ("reach", "second_arm")]
+    assert ltl.unicode(doc.sentences[-1].actions[0].template) == "reach(first_arm, ring) ← close_to(ring, first_arm)"
+
+
+def test_a_dvrk_name_the_setup_does_not_give_is_unknown(analyzer: Analyzer) -> None:
+    # "PSM3 grasps the ring" was grasp(third_arm, ring): the third arm is the ECM here
+    text = "PSM1 and PSM2 are equipped with grippers, and the ECM holds the endoscope.\n\nPSM3 grasps the ring."
+    doc = analyzer.analyze(text)
+    action = doc.sentences[-1].actions[0]
+    assert (action.agent, action.extra.get("unknown_agent")) == (None, True)
+    assert [a.label for a in doc.setup.arms] == ["first arm (PSM1)", "second arm (PSM2)", "third arm (ECM)"]

@@ -294,7 +294,7 @@ def _agent_findings(setup: Setup, s: Sentence, f: SentenceFacts, vocab: CheckVoc
     for a in s.actions:
         if a.extra.get("unknown_agent") and a.agent_span is not None:
             spans.add((a.agent_span.start - s.start, a.agent_span.end - s.start))
-    declared = ", ".join(a.id.replace("_", " ") for a in setup.arms)
+    declared = ", ".join(a.label for a in setup.arms)
     merged: list[tuple[int, int]] = []
     for start, end in sorted(spans, key=lambda se: (se[0], -se[1])):
         if merged and start < merged[-1][1]:  # the same phrase, with and without its determiner
