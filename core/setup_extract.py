@@ -44,8 +44,10 @@ _OTHER = frozenset({"other", "remaining"})
 
 
 def _ordinal_one(w: Any, profile: DomainProfile) -> bool:
-    """ "the third one", "the last one": an ordinal standing for an arm."""
+    """ "the third one", "the last one", "(and an endoscope) to the third": an ordinal standing for an arm."""
     nxt = w.nbor(1) if w.i + 1 < len(w.doc) else None
+    if w.lower_ in profile.ordinals and w.dep_ == "pobj" and w.pos_ in ("NOUN", "PRON"):
+        return True
     return (w.lower_ in profile.ordinals or w.lower_ in _LAST) and nxt is not None and nxt.lower_ == "one"
 
 
@@ -200,8 +202,17 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         prev_docking = False
         for chunk, gapped in _clauses(doc, profile):
             verbs = [w for w in chunk if w.pos_ in ("VERB", "AUX")]
+            # "The first two hold/NN grippers", "Arms 1 and 2 hold/NN grippers": with no verb at all,
+            # a docking verb the tagger read as a noun, before the instrument
+            noun_verb = not verbs and any(
+                w.pos_ == "NOUN"
+                and w.lower_.removesuffix("s") in profile.docking_verbs
+                and (_instrument_at(chunk[k + 1], profile) or chunk[k + 1].pos_ == "DET")
+                for k, w in enumerate(chunk[:-1])
+            )
             docking = (
-                any(
+                noun_verb
+                or any(
                     _is_docking(w.lemma_.lower(), profile, wn_cache)
                     for w in verbs
                     if w.pos_ == "VERB" or w.lemma_ == "have"
@@ -245,6 +256,9 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 ):
                     if o not in arms:
                         arms.append(o)
+                    if o == 1 and nxt is not None and nxt.pos_ == "NUM" and nxt.lower_ in profile.cardinals:
+                        # "the first two (arms) carry grippers"
+                        arms.extend(k for k in range(2, profile.cardinals[nxt.lower_] + 1) if k not in arms)
                 elif w.lemma_.lower() in profile.arm_nouns and (
                     w.tag_ in ("NNS", "NNPS") or any(c.lower_ in ("each", "every", "all", "both") for c in w.lefts)
                 ):

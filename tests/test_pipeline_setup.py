@@ -100,6 +100,20 @@ CASES = [
         "The robot has three arms; the camera is on the third arm and the grippers are on the others.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # the second arm had no gripper ("the first two" without a noun; "hold" tagged a noun), or the
+    # third no endoscope ("to the third", an ordinal standing for its arm)
+    (
+        "The robot has three arms; the first two carry grippers and the third one carries a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The first two hold grippers. The third holds a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "A gripper is attached to each of the first two arms, and an endoscope to the third.",
+        {"first_arm": G, "second_arm": G, "third_arm": ("endoscope",)},
+    ),
     # the dVRK's own names: PSM1 and PSM2 are the first and second arms, the ECM the endoscope's arm
     (
         "PSM1 and PSM2 are equipped with grippers, and the ECM holds the endoscope.",
