@@ -968,12 +968,13 @@ def _let_go_of(go: Any, ref: Any, spans: dict[str, tuple[int, int]]) -> Any:
 
 def _joined_by_adverbs(v: Any) -> bool:
     """A finite verb that the parser hung as an adverbial clause under the verb it is joined to,
-    through adverbs: "grasps the tissue firmly and slowly lifts/advcl it"."""
+    through adverbs ("grasps the tissue firmly and slowly lifts/advcl it") or in a list ("moves to
+    the ring, grasps/advcl it, lifts it, and ...")."""
     return bool(
         v.dep_ == "advcl"
         and v.tag_ in ("VBZ", "VBP")
         and v.head.i < v.i
-        and any(w.dep_ == "cc" and v.head.i < w.i < v.i for w in v.subtree)
+        and (any(w.dep_ == "cc" and v.head.i < w.i < v.i for w in v.subtree) or v.doc[v.i - 1].text == ",")
     )
 
 

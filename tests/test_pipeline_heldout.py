@@ -1310,3 +1310,18 @@ def test_the_jaws_are_the_gripper(analyzer: Analyzer) -> None:
         "The second arm closes the gripper jaws.": "close(second_arm, gripper)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_list_of_verbs_keeps_every_verb(analyzer: Analyzer) -> None:
+    # the parser hung "grasps" under "moves" as an adverbial clause after a comma: the grasp was lost
+    assert_templates(
+        analyzer,
+        {
+            "The first arm moves to the ring, grasps it, lifts it, and moves it to the peg.": [
+                "move(first_arm, ring)",
+                "grasp(first_arm, ring)",
+                "lift(first_arm, ring)",
+                "move(first_arm, ring)",
+            ],
+        },
+    )
