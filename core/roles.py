@@ -587,6 +587,8 @@ class DependencyRoleLabeller:
                 if prep.lower_ == "by" and passive and "ARG0" not in spans:
                     role = "ARG0"
                 obj = noun_head(prep)
+                if obj.lemma_.lower() in self.profile.temporal_advmods or obj.lower_ == "meantime":
+                    role = "ARGM-TMP"  # "waits in the meantime": a time, not a place
                 if role == "ARGM-MNR":
                     manner.append(obj.i)
                     manner.extend(w.i for w in obj.conjuncts)

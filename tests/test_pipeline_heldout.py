@@ -1325,3 +1325,12 @@ def test_a_list_of_verbs_keeps_every_verb(analyzer: Analyzer) -> None:
             ],
         },
     )
+
+
+def test_a_time_is_no_object(analyzer: Analyzer) -> None:
+    # "in the meantime" was the place waited at: wait(second_arm, meantime)
+    cases = {
+        "In the meantime, the second arm waits.": "wait(second_arm)",
+        "The second arm waits in the meantime.": "wait(second_arm)",
+    }
+    assert_templates(analyzer, cases)
