@@ -1334,3 +1334,14 @@ def test_a_time_is_no_object(analyzer: Analyzer) -> None:
         "The second arm waits in the meantime.": "wait(second_arm)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_force_over_its_limit_supplies_no_object(analyzer: Analyzer) -> None:
+    # "releases it" released the force: a threshold's subject was taken for a physical object
+    doc = analyzer.analyze(
+        THREE_ARMS
+        + "The first arm grasps the tissue. If the force on the tissue exceeds the limit, the gripper releases it."
+    )
+    assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [
+        "release(Agent, tissue) ← exceed(force, limit)"
+    ]
