@@ -219,7 +219,6 @@ class Checker:
                 finding("partial-repeat", m.start(), m.end(), None, found=m.group(0))
                 for m in _STEP_RANGE.finditer(s.text)
             )
-
         if s.kind == "procedural":  # "is repeated three times", "lifts it twice": no template counts
             out.extend(
                 finding("repeat-count", m.start(), m.end(), None, found=m.group(0))
