@@ -736,10 +736,25 @@ class SentenceAnalyser:
             lemma = v.lemma_.lower()
             verb = lemma
             prt = next((c.lower_ for c in v.children if c.dep_ == "prt"), None)
+            framed = next(
+                (
+                    key
+                    for c in v.children
+                    if c.dep_ == "prep"
+                    for g in c.children
+                    if g.dep_ == "pobj"
+                    for key in (f"{lemma} {c.lower_} {g.lemma_.lower()}",)
+                    if key in p.phrasal_actions
+                ),
+                None,
+            )
             action = None
             if prt and f"{lemma} {prt}" in p.phrasal_actions:
                 verb = f"{lemma} {prt}"
                 action = p.phrasal_actions[verb]
+            elif framed is not None:
+                # "keeps the ring in view": the verb, the preposition and its noun name the action
+                verb, action = framed, p.phrasal_actions[framed]
             elif (
                 any(c.dep_ == "prep" and c.lower_ == "off" for c in v.children) and f"{lemma} off" in p.phrasal_actions
             ):

@@ -45,6 +45,16 @@ def _misnamed(ref: NounRef, setup: Setup, arm_id: str, profile: DomainProfile) -
     return arm is not None and bool(arm.names) and ref.text not in arm.names
 
 
+def _the_pair(setup: Setup, profile: DomainProfile) -> tuple[str, ...]:
+    """The only two arms that carry the same kind of instrument, or () when no pair is the only one."""
+    by_kind: dict[str, list[str]] = {}
+    for a in setup.arms:
+        for kind in dict.fromkeys(profile.instrument_class(i) for i in a.instruments):
+            by_kind.setdefault(kind, []).append(a.id)
+    pairs = [ids for ids in by_kind.values() if len(ids) == 2]
+    return tuple(pairs[0]) if len(pairs) == 1 else ()
+
+
 def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentResolution:
     """The arm a single arm/instrument phrase names, if it names exactly one."""
     if ref.conjuncts:
@@ -88,6 +98,10 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
         if ref.every and not ref.other and len(setup.arms) == 2:
             # "both arms", "the arms" when the robot has two: each of them
             return AgentResolution(None, ref, candidates=tuple(a.id for a in setup.arms), collective=True)
+        pair = _the_pair(setup, profile) if ref.both and not ref.other else ()
+        if pair:
+            # "both arms" of two gripper arms and a camera arm: the two that carry the same kind
+            return AgentResolution(None, ref, candidates=pair, collective=True)
         return AgentResolution(None, ref, ambiguous=True, candidates=tuple(sorted(declared)))
     if ref.instrument:
         carriers = [a for a in setup.arms if _carries(a.instruments, ref.instrument, profile)]

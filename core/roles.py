@@ -88,6 +88,7 @@ class NounRef:
     conjuncts: tuple[NounRef, ...] = ()
     alternative: bool = False  # joined by "or" / "nor" ("the first or the second arm"): one of them
     every: bool = False  # plural or quantified ("the grippers", "each gripper", "both arms"): all of them
+    both: bool = False  # "both arms": two of them
 
     @property
     def agentive(self) -> bool:
@@ -416,6 +417,7 @@ def noun_ref(
         alternative=any(c.dep_ == "cc" and c.lower_ in ("or", "nor") for t in (head, *toks) for c in t.children),
         every=(head.tag_ in ("NNS", "NNPS") and not pronoun)
         or any(c.lower_ in _EVERY_WORDS and c.dep_ in ("det", "predet", "amod") for c in head.children),
+        both=any(c.lower_ == "both" and c.dep_ in ("det", "predet", "amod") for c in head.children),
     )
 
 

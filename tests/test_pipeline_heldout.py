@@ -1345,3 +1345,21 @@ def test_a_force_over_its_limit_supplies_no_object(analyzer: Analyzer) -> None:
     assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [
         "release(Agent, tissue) ← exceed(force, limit)"
     ]
+
+
+def test_both_arms_of_two_gripper_arms_and_a_camera_arm(analyzer: Analyzer) -> None:
+    # "both arms" on a three-arm robot was one arm of three (the camera's among them)
+    cases = {
+        "Then both arms move to their home positions.": "○ (move(first_arm, home) ∧ move(second_arm, home))",
+        "Both arms release the ring.": "release(first_arm, ring) ∧ release(second_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_keeping_something_in_view_is_identifying_it(analyzer: Analyzer) -> None:
+    # "keep" is "hold": the camera grasped the ring
+    cases = {
+        "The camera keeps the ring in view.": "identify(third_arm, ring)",
+        "The first arm keeps the ring in the gripper.": "grasp(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
