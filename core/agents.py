@@ -95,8 +95,8 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
             return AgentResolution(None, ref, ambiguous=bool(ids), unknown=not ids, candidates=ids)
         if len(setup.arms) == 1 and not ref.other:
             return AgentResolution(setup.arms[0].id, ref)
-        if ref.every and not ref.other and len(setup.arms) == 2:
-            # "both arms", "the arms" when the robot has two: each of them
+        if ref.every and not ref.other and (len(setup.arms) == 2 or (ref.each and setup.arms)):
+            # "both arms", "the arms" when the robot has two, and "each arm", "all arms": each of them
             return AgentResolution(None, ref, candidates=tuple(a.id for a in setup.arms), collective=True)
         pair = _the_pair(setup, profile) if ref.both and not ref.other else ()
         if pair:

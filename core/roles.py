@@ -89,6 +89,7 @@ class NounRef:
     alternative: bool = False  # joined by "or" / "nor" ("the first or the second arm"): one of them
     every: bool = False  # plural or quantified ("the grippers", "each gripper", "both arms"): all of them
     both: bool = False  # "both arms": two of them
+    each: bool = False  # "each arm", "all arms", "every arm": every one of them
 
     @property
     def agentive(self) -> bool:
@@ -418,6 +419,7 @@ def noun_ref(
         every=(head.tag_ in ("NNS", "NNPS") and not pronoun)
         or any(c.lower_ in _EVERY_WORDS and c.dep_ in ("det", "predet", "amod") for c in head.children),
         both=any(c.lower_ == "both" and c.dep_ in ("det", "predet", "amod") for c in head.children),
+        each=any(c.lower_ in ("each", "all", "every") and c.dep_ in ("det", "predet", "amod") for c in head.children),
     )
 
 

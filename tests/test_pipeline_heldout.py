@@ -1352,6 +1352,14 @@ def test_both_arms_of_two_gripper_arms_and_a_camera_arm(analyzer: Analyzer) -> N
     cases = {
         "Then both arms move to their home positions.": "○ (move(first_arm, home) ∧ move(second_arm, home))",
         "Both arms release the ring.": "release(first_arm, ring) ∧ release(second_arm, ring)",
+        # and "all arms", "each arm" were one of them too
+        "All arms move to the home position.": (
+            "move(first_arm, home) ∧ move(second_arm, home) ∧ move(third_arm, home)"
+        ),
+        "Each arm moves to its home position.": (
+            "move(first_arm, home) ∧ move(second_arm, home) ∧ move(third_arm, home)"
+        ),
+        "The arms open their grippers.": "open(Agent, gripper)",  # which arms: left to the planner
     }
     assert_templates(analyzer, cases)
 
