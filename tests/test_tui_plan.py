@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import threading
 from pathlib import Path
 
 import pytest
@@ -181,26 +182,33 @@ async def test_plan_from_the_standard_suite(tmp_path: Path) -> None:
 
 
 class SlowPlanner(CoreBridge):
-    """The real planner, slowed down so that a quit arrives while it runs."""
+    """The real planner, held until the test lets it go, so that a quit arrives while it runs (a
+    fixed delay was not enough on a loaded machine: the plan could end before the key arrived)."""
+
+    def __init__(self, **kw) -> None:  # type: ignore[no-untyped-def]
+        super().__init__(**kw)
+        self.go = threading.Event()
 
     def plan(self, doc, task, scenario, timeout=30.0):  # type: ignore[no-untyped-def]
-        import time
-
-        time.sleep(1.5)
+        self.go.wait(timeout=120)
         return super().plan(doc, task, scenario, timeout)
 
 
 async def test_quit_while_planning_asks(tmp_path: Path) -> None:
     scenario = write_scenario(tmp_path, ONE_RING)
-    app = make_app(tmp_path, bridge=SlowPlanner(load_classifier=False))
+    bridge = SlowPlanner(load_classifier=False)
+    app = make_app(tmp_path, bridge=bridge)
     async with app.run_test(size=SIZE) as pilot:
-        await pilot.press("f5")
-        await pilot.pause()
-        await choose_scenario(app, pilot, scenario)
-        await wait_for(pilot, lambda: not isinstance(app.screen, PlanDialog))  # the dialog has closed
-        await pilot.press("ctrl+q")
-        await wait_for(pilot, lambda: isinstance(app.screen, ConfirmScreen))
-        assert "plan still running" in app.screen.question  # type: ignore[attr-defined]
-        await pilot.press("escape")
+        try:
+            await pilot.press("f5")
+            await pilot.pause()
+            await choose_scenario(app, pilot, scenario)
+            await wait_for(pilot, lambda: not isinstance(app.screen, PlanDialog))  # the dialog has closed
+            await pilot.press("ctrl+q")
+            await wait_for(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+            assert "plan still running" in app.screen.question  # type: ignore[attr-defined]
+            await pilot.press("escape")
+        finally:
+            bridge.go.set()  # the plan goes on only now
         await wait_for(pilot, lambda: app.plan_result is not None)
         assert app.return_value is None
