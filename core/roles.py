@@ -398,6 +398,8 @@ def noun_ref(
             for c in head.conjuncts
             if c.pos_ in ("NOUN", "PROPN", "PRON") or elided_arm(c, profile) is not None
         )
+    # "each arm", "all arms", "both arms"
+    quantifiers = {c.lower_ for c in head.children if c.lower_ in _EVERY_WORDS and c.dep_ in ("det", "predet", "amod")}
     return NounRef(
         start=start,
         end=end,
@@ -416,10 +418,9 @@ def noun_ref(
         plural=head.tag_ in ("NNS", "NNPS") or head.lower_ in ("they", "them"),
         conjuncts=conj,
         alternative=any(c.dep_ == "cc" and c.lower_ in ("or", "nor") for t in (head, *toks) for c in t.children),
-        every=(head.tag_ in ("NNS", "NNPS") and not pronoun)
-        or any(c.lower_ in _EVERY_WORDS and c.dep_ in ("det", "predet", "amod") for c in head.children),
-        both=any(c.lower_ == "both" and c.dep_ in ("det", "predet", "amod") for c in head.children),
-        each=any(c.lower_ in ("each", "all", "every") and c.dep_ in ("det", "predet", "amod") for c in head.children),
+        every=(head.tag_ in ("NNS", "NNPS") and not pronoun) or bool(quantifiers),
+        both="both" in quantifiers,
+        each=bool(quantifiers - {"both"}),
     )
 
 

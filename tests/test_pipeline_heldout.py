@@ -1338,13 +1338,12 @@ def test_a_time_is_no_object(analyzer: Analyzer) -> None:
 
 def test_a_force_over_its_limit_supplies_no_object(analyzer: Analyzer) -> None:
     # "releases it" released the force: a threshold's subject was taken for a physical object
-    doc = analyzer.analyze(
-        THREE_ARMS
-        + "The first arm grasps the tissue. If the force on the tissue exceeds the limit, the gripper releases it."
-    )
-    assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [
-        "release(Agent, tissue) ← exceed(force, limit)"
-    ]
+    cases = {
+        "The first arm grasps the tissue. If the force on the tissue exceeds the limit, the gripper releases it.": (
+            "release(Agent, tissue) ← exceed(force, limit)"
+        ),
+    }
+    assert_templates(analyzer, cases)
 
 
 def test_both_arms_of_two_gripper_arms_and_a_camera_arm(analyzer: Analyzer) -> None:
