@@ -62,6 +62,7 @@ W = TypeVar("W", bound=Widget)
 EDITOR_KEYS = [
     ("ctrl+z / ctrl+y", "undo / redo"),
     ("ctrl+x/c/v", "cut / copy / paste"),
+    ("ctrl+home / ctrl+end", "start / end of the text (with shift: select)"),
     ("tab", "next panel (shift+tab: previous)"),
     ("enter (panel)", "go to the diagnostic, template or plan step"),
 ]

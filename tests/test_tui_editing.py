@@ -254,3 +254,19 @@ async def test_a_result_that_arrives_while_the_editor_closes_is_dropped(tmp_path
     app.on_analysis_ready(AnalysisReady(result, app.version + 1, 0.0))
     app.on_worker_failed(WorkerFailed("plan", "RuntimeError: late"))
     assert app.applied_version == app.version  # the late result was not applied
+
+
+async def test_ctrl_end_and_ctrl_home_go_to_the_ends_of_the_text(tmp_path: Path) -> None:
+    path = copy_text(tmp_path)
+    app = make_app(path)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot)
+        app.editor.focus()
+        app.editor.move_cursor((2, 3))
+        await pilot.press("ctrl+end")
+        assert app.editor.cursor_location == app.editor.document.end
+        await pilot.press("ctrl+shift+home")
+        assert app.editor.selected_text == app.editor.text
+        await pilot.press("ctrl+home")
+        assert app.editor.cursor_location == (0, 0)
+        assert app.editor.selected_text == ""

@@ -6,6 +6,7 @@ from collections import defaultdict
 
 from rich.segment import Segment
 from rich.style import Style
+from textual.binding import Binding
 from textual.strip import Strip
 from textual.widgets import TextArea
 from textual.widgets.text_area import TextAreaTheme
@@ -50,6 +51,14 @@ class ProcedureEditor(TextArea):
     are carried along the edit (spans before or after it keep their words; spans the edit
     touched disappear) until the next analysis replaces them.
     """
+
+    # TextArea has no keys for the start and end of the document, which every editor has.
+    BINDINGS = [
+        Binding("ctrl+home", "cursor_document_start", "Document start", show=False),
+        Binding("ctrl+end", "cursor_document_end", "Document end", show=False),
+        Binding("ctrl+shift+home", "cursor_document_start(True)", "Select to start", show=False),
+        Binding("ctrl+shift+end", "cursor_document_end(True)", "Select to end", show=False),
+    ]
 
     def __init__(self, text: str = "", **kwargs: object) -> None:
         super().__init__(text, soft_wrap=True, show_line_numbers=True, tab_behavior="focus", **kwargs)  # type: ignore[arg-type]
@@ -101,6 +110,12 @@ class ProcedureEditor(TextArea):
 
     def offset_to_location(self, offset: int) -> tuple[int, int]:
         return LineIndex(self.text).location(offset)
+
+    def action_cursor_document_start(self, select: bool = False) -> None:
+        self.move_cursor((0, 0), select=select)
+
+    def action_cursor_document_end(self, select: bool = False) -> None:
+        self.move_cursor(self.document.end, select=select)
 
     # -- drawing ----------------------------------------------------------------------
     def _build_highlight_map(self) -> None:
