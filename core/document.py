@@ -5,7 +5,11 @@ Paragraphs are separated by blank lines (lines holding only white space). A sent
 ``.``, ``!`` or ``?`` (plus closing quotes/brackets) followed by white space or the end of the
 paragraph, except after a known abbreviation ("e.g.", "Fig."; "cm." and "etc." only before a
 lower-case word) or a single initial; a decimal such as "1.5 mL" never ends a sentence because no
-white space follows its point. A semicolon does not end a sentence. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•")
+white space follows its point. A semicolon does not end a sentence. A line
+break ends one when the line has no final punctuation (or ends in ":") and the next line opens with
+a capitalised word, unless the line ends in a word that cannot end a sentence ("the", "with"): so a
+step per line without periods, and a heading ("Procedure:"), are sentences of their own, while
+hard-wrapped prose ("... secured with a\nBabcock clamp") is not cut. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•")
 is not a sentence and not part of the one it introduces. Every span satisfies
 ``text[start:end] == span_text`` and has no leading or trailing white space.
 """
@@ -28,6 +32,66 @@ _MARKER = re.compile(_MARKER_RE)
 _ITEM = re.compile(r"^[ \t]*" + _MARKER_RE, re.MULTILINE)
 _FIRST_VALUES = {"1", "a", "A", "i", "I"}
 _ENDS_LINE = re.compile(r"[.!?:;][\"')\]»”’]*[ \t\r]*$")
+# a line that ends without a sentence's end (group "w": its last word; a ":" ends a heading), then a
+# line that opens with a capitalised word (not "PSM1", not "3 rings")
+_OPEN_LINE = re.compile(r"(?:(?P<w>[A-Za-z]+)|:)[\"')\]»”’]*[ \t\r]*\n[ \t]*(?=[A-Z][a-z])")
+# words that leave a sentence unfinished: a line that ends in one goes on in the next line
+_UNFINISHED = frozenset(
+    [
+        "a",
+        "an",
+        "the",
+        "and",
+        "or",
+        "but",
+        "nor",
+        "of",
+        "to",
+        "with",
+        "by",
+        "from",
+        "for",
+        "into",
+        "onto",
+        "at",
+        "than",
+        "that",
+        "which",
+        "who",
+        "whose",
+        "its",
+        "their",
+        "his",
+        "her",
+        "this",
+        "these",
+        "those",
+        "each",
+        "every",
+        "both",
+        "either",
+        "neither",
+        "if",
+        "when",
+        "until",
+        "once",
+        "while",
+        "because",
+        "as",
+        "is",
+        "are",
+        "was",
+        "were",
+        "be",
+        "been",
+        "being",
+        "has",
+        "have",
+        "had",
+        "not",
+        "no",
+    ]
+)
 
 
 @dataclass(frozen=True)
@@ -134,12 +198,22 @@ def _item_starts(text: str, para: ParagraphSpan) -> list[int]:
     return starts
 
 
+def _line_starts(text: str, para: ParagraphSpan) -> list[int]:
+    """Where a line opens a sentence although the line before has no final period (see the module)."""
+    out = []
+    for m in _OPEN_LINE.finditer(text, para.start, para.end):
+        word = m.group("w")
+        if word is None or word.lower() not in _UNFINISHED:
+            out.append(m.end())
+    return out
+
+
 def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[SentenceSpan]:
     profile = default_profile()
     abbreviations, final = profile.abbreviations, profile.final_abbreviations
     out: list[SentenceSpan] = []
-    # a list item starts a new sentence even when the line before has no final period
-    cuts = sorted({para.start, para.end, *_item_starts(text, para)})
+    # a list item, and a line after one with no final period, start a new sentence
+    cuts = sorted({para.start, para.end, *_item_starts(text, para), *_line_starts(text, para)})
     for item_start, item_end in zip(cuts, cuts[1:]):
         # an item (and a paragraph) starts a line: a marker there is skipped
         marker = _MARKER.match(text, *_strip(text, item_start, item_end))

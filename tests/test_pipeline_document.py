@@ -147,3 +147,25 @@ def test_a_number_that_opens_a_line_of_wrapped_prose_is_not_an_item() -> None:
     _, sents = segment("The arm grasps the ring.\n4. It lifts it.")
     assert [s.text for s in sents] == ["The arm grasps the ring.", "It lifts it."]
     check_offsets(text)
+
+
+def test_a_step_per_line_without_periods_and_a_heading_are_sentences_of_their_own() -> None:
+    text = "Procedure:\nThe camera identifies a ring\nThen the gripper grasps the ring\r\nThe gripper lifts it\n"
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "Procedure:",
+        "The camera identifies a ring",
+        "Then the gripper grasps the ring",
+        "The gripper lifts it",
+    ]
+    check_offsets(text)
+    # hard-wrapped prose goes on: the line ends in a word that leaves the sentence open, or the
+    # next line does not open with a capitalised word (a name such as "PSM2", a number)
+    for text in (
+        "The catheter is secured with a\nBabcock clamp.",
+        "The ring is handed to the\nSecond arm.",
+        "The ring is handed over\nPSM2 takes it.",
+        "The arm moves the ring\nabove the board.",
+        "The arm opens 1.5 mm\n3 rings lie on the board.",
+    ):
+        assert [s.text for s in segment(text)[1]] == [text]

@@ -112,3 +112,18 @@ def test_text_output_names_every_arm_of_a_team_and_every_joined_object(tmp_path:
         "grasp  agent=first_arm  object=ring|needle",
     ):
         assert line in proc.stdout
+
+
+def test_a_step_per_line_without_periods_keeps_every_step(tmp_path: Path) -> None:
+    src = tmp_path / "lines.txt"
+    src.write_text(
+        "Setup\nThe robot has three arms. The first and second arms are equipped with grippers. A camera is mounted"
+        " on the third arm.\n\nProcedure:\nThe camera identifies a ring\nThen the first arm grasps the ring\n"
+        "The first arm lifts the ring\n",
+        encoding="utf-8",
+    )
+    proc = run("extract", str(src), "--format", "json")
+    assert proc.returncode == 0, proc.stderr
+    sentences = json.loads(proc.stdout)["documents"][0]["sentences"]
+    actions = [(a["action"], a["agent"]) for s in sentences for a in s["actions"]]
+    assert actions == [("identify", "third_arm"), ("grasp", "first_arm"), ("lift", "first_arm")]
