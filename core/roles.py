@@ -109,6 +109,17 @@ class PredicateRoles:
 
 
 class RoleLabeller(Protocol):
+    def _sequence_phrase(self, doc: Any, t: Any) -> tuple[str, int] | None:
+        """ "After that, ...", "Following this, ...": a preposition and a demonstrative that the
+        profile rewrites to "then" (a step after the last one), as (marker, length in tokens)."""
+        if t.dep_ != "prep" or t.i + 1 >= len(doc):
+            return None
+        obj = doc[t.i + 1]
+        phrase = f"{t.lower_} {obj.lower_}"
+        if phrase not in self.profile.connector_rewrites or self.profile.connector_reading(phrase)[0] != "then":
+            return None
+        return (phrase, 2) if obj.dep_ == "pobj" and obj.head.i == t.i and obj.tag_ == "DT" else None
+
     def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]: ...
 
 
@@ -710,6 +721,17 @@ class DependencyRoleLabeller:
             heads.setdefault("ARGM-MNR", noun_head(w).i)
         return PredicateRoles(v.i, spans, heads, tuple(manner))
 
+    def _sequence_phrase(self, doc: Any, t: Any) -> tuple[str, int] | None:
+        """ "After that, ...", "Following this, ...": a preposition and a demonstrative that the
+        profile rewrites to "then" (a step after the last one), as (marker, length in tokens)."""
+        if t.dep_ != "prep" or t.i + 1 >= len(doc):
+            return None
+        obj = doc[t.i + 1]
+        phrase = f"{t.lower_} {obj.lower_}"
+        if phrase not in self.profile.connector_rewrites or self.profile.connector_reading(phrase)[0] != "then":
+            return None
+        return (phrase, 2) if obj.dep_ == "pobj" and obj.head.i == t.i and obj.tag_ == "DT" else None
+
     def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]:
         segs = segments(doc)
         out: list[PredicateRoles] = []
@@ -743,12 +765,21 @@ class DependencyRoleLabeller:
                 governs[p][key] = (r.marker, r.start, r.end)
         in_region = {i for r in regions for i in range(r.start, r.end)}
         for t in doc:
-            low = t.lower_
-            if t.i in in_region or t.pos_ not in ("ADV", "ADJ", "SCONJ", "CCONJ", "PROPN", "NOUN"):
+            low, width = t.lower_, 1
+            if t.i in in_region:
                 continue
-            if low == "otherwise" or (
-                low in self.profile.temporal_advmods
-                and t.dep_ in ("advmod", "npadvmod", "ROOT", "dep", "amod", "intj", "prep")
+            phrase = self._sequence_phrase(doc, t)
+            if phrase is not None:
+                low, width = phrase
+            elif t.pos_ not in ("ADV", "ADJ", "SCONJ", "CCONJ", "PROPN", "NOUN"):
+                continue
+            if (
+                low == "otherwise"
+                or phrase is not None
+                or (
+                    low in self.profile.temporal_advmods
+                    and t.dep_ in ("advmod", "npadvmod", "ROOT", "dep", "amod", "intj", "prep")
+                )
             ):
                 if low != "otherwise" and t.dep_ == "amod" and t.head.pos_ == "NOUN":
                     continue  # "the first arm"
@@ -772,7 +803,7 @@ class DependencyRoleLabeller:
                     key = role if role not in governs[p] else role + "-2"
                     if key in governs[p]:
                         continue
-                    governs[p][key] = (low, t.i, t.i + 1)
+                    governs[p][key] = (low, t.i, t.i + width)
         for p in predicates:
             b = base[p]
             spans = {k: v for k, v in b.spans.items() if k not in ("ARGM-TMP", "ARGM-DIS")}

@@ -72,6 +72,11 @@ INVALID = [
     ("Finally, the first arm opens the gripper.", "sequence-connector"),
     ("Later, the second arm reaches the target peg.", "sequence-connector"),
     ("After that, the gripper lifts the ring.", "sequence-connector"),
+    ("After this, the gripper lifts the ring.", "sequence-connector"),
+    ("Second, the gripper lifts the ring.", "sequence-connector"),
+    ("Secondly, the gripper lifts the ring.", "sequence-connector"),
+    ("Lastly, the first arm opens the gripper.", "sequence-connector"),
+    ("Eventually, the first arm opens the gripper.", "sequence-connector"),
     ("The gripper lifts the tissue while the region of interest is not visible.", "loop-connector"),
     ("While the knot is loose, the surgeon pulls the thread.", "loop-connector"),
     ("The gripper keeps lifting the tissue.", "loop-connector"),
@@ -160,6 +165,9 @@ VALID = [
     "Four rings have been placed on the grey pegs.",
     "The flap was attached to the anatomy before the procedure.",
     "Then, the arms put the rings on the pegs.",
+    "The second arm grasps the ring, and the third one looks at it.",
+    "The ring is handed to the second.",
+    "Then, the first arm lifts the ring a second time.",
 ]
 VALID += [
     "The flap is attached to the anatomy at points that are far from the region of interest.",

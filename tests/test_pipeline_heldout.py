@@ -1130,6 +1130,14 @@ def test_a_forbidden_connector_is_read_as_the_checker_rewrites_it(analyzer: Anal
         "As long as the force is low, the gripper lifts the tissue.": "lift(Agent, tissue) U ¬low(force)",
         "The gripper lifts the tissue as long as the region of interest is hidden.": "lift(Agent, tissue) U visible(roi)",
         "Afterwards, the first arm opens its gripper.": "○ open(first_arm, gripper)",
+        # "After that" and "Eventually" were no next; "Eventually" also took the sentence for its clause
+        # (no action: a scene sentence); "Second," and "Lastly," were no next and no checker error
+        "After that, the second arm reaches the ring.": "○ reach(second_arm, ring)",
+        "Following this, the first arm lifts the ring.": "○ lift(first_arm, ring)",
+        "Eventually, the first arm opens its gripper.": "○ open(first_arm, gripper)",
+        "Second, the first arm opens its gripper.": "○ open(first_arm, gripper)",
+        "Lastly, the first arm opens its gripper.": "○ open(first_arm, gripper)",
+        "After that peg is reached, the first arm opens its gripper.": "○ (open(first_arm, gripper) ← reached(peg))",
         # the pronoun of an action in the clause is its object (it was the first arm)
         "The first arm holds the ring while the second arm grasps it.": "grasp(first_arm, ring) U ¬grasp(second_arm, ring)",
     }
