@@ -109,17 +109,6 @@ class PredicateRoles:
 
 
 class RoleLabeller(Protocol):
-    def _sequence_phrase(self, doc: Any, t: Any) -> tuple[str, int] | None:
-        """ "After that, ...", "Following this, ...": a preposition and a demonstrative that the
-        profile rewrites to "then" (a step after the last one), as (marker, length in tokens)."""
-        if t.dep_ != "prep" or t.i + 1 >= len(doc):
-            return None
-        obj = doc[t.i + 1]
-        phrase = f"{t.lower_} {obj.lower_}"
-        if phrase not in self.profile.connector_rewrites or self.profile.connector_reading(phrase)[0] != "then":
-            return None
-        return (phrase, 2) if obj.dep_ == "pobj" and obj.head.i == t.i and obj.tag_ == "DT" else None
-
     def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]: ...
 
 
@@ -164,6 +153,18 @@ def _marker_of(doc: Any, t: Any, profile: DomainProfile) -> tuple[str, int] | No
         if words[: len(parts)] == parts:
             return m, len(parts)
     return None
+
+
+def _sequence_phrase(doc: Any, t: Any, profile: DomainProfile) -> tuple[str, int] | None:
+    """ "After that, ...", "Following this, ...": a preposition and a demonstrative that the
+    profile rewrites to "then" (a step after the last one), as (marker, length in tokens)."""
+    if t.dep_ != "prep" or t.i + 1 >= len(doc):
+        return None
+    obj = doc[t.i + 1]
+    phrase = f"{t.lower_} {obj.lower_}"
+    if phrase not in profile.connector_rewrites or profile.connector_reading(phrase)[0] != "then":
+        return None
+    return (phrase, 2) if obj.dep_ == "pobj" and obj.head.i == t.i and obj.tag_ == "DT" else None
 
 
 def category_of(marker: str, profile: DomainProfile) -> str:
@@ -768,7 +769,7 @@ class DependencyRoleLabeller:
             low, width = t.lower_, 1
             if t.i in in_region:
                 continue
-            phrase = self._sequence_phrase(doc, t)
+            phrase = _sequence_phrase(doc, t, self.profile)
             if phrase is not None:
                 low, width = phrase
             elif t.pos_ not in ("ADV", "ADJ", "SCONJ", "CCONJ", "PROPN", "NOUN"):
