@@ -299,7 +299,7 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         ):
             cur = head
             continue
-        if d in ("xcomp", "advcl") and head.lemma_.lower() in profile.use_verbs and cur.tag_ in ("VB", "VBZ", "VBP"):
+        if d in ("xcomp", "advcl") and _uses(head, cur, profile) and cur.tag_ in ("VB", "VBZ", "VBP"):
             cur = head
             continue
         if _gapped_use(cur, profile) is not None:
@@ -374,15 +374,26 @@ def _abstract_subject(t: Any, profile: DomainProfile) -> bool:
     return _nominal_action(word, profile) is not None
 
 
+def _to_infinitive(t: Any) -> bool:
+    return bool(t.tag_ == "VB" and any(c.dep_ == "aux" and c.lower_ == "to" for c in t.children))
+
+
+def _uses(verb: Any, t: Any, profile: DomainProfile) -> bool:
+    """Whether ``verb`` introduces ``t`` as what its object does: a use-verb ("uses the first arm to
+    grasp"), or a causative with a to-infinitive ("commands / instructs the first arm to grasp")."""
+    lemma = verb.lemma_.lower()
+    return lemma in profile.use_verbs or (lemma in profile.causative_verbs and _to_infinitive(t))
+
+
 def _use_relcl(t: Any, profile: DomainProfile) -> Any:
     """The use-verb of an infinitive the parser hung under the use-verb's object as a relative
     clause ("employs the first arm to pick up the needle"), or None."""
     if t.dep_ == "acl":
         return _in_order_to(t, profile)
-    if t.dep_ != "relcl" or t.tag_ != "VB" or not any(c.dep_ == "aux" and c.lower_ == "to" for c in t.children):
+    if t.dep_ != "relcl" or not _to_infinitive(t):
         return None
     obj = t.head
-    if obj.dep_ in ("dobj", "nsubjpass") and obj.head.lemma_.lower() in profile.use_verbs and obj.head.i < t.i:
+    if obj.dep_ in ("dobj", "nsubjpass") and _uses(obj.head, t, profile) and obj.head.i < t.i:
         return obj.head
     return None
 
@@ -447,6 +458,13 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             )
         ):
             continue  # "makes the second arm release the ring": the action is "release"
+        if t.lemma_.lower() in profile.causative_verbs and any(
+            (c.dep_ in ("xcomp", "advcl") and _to_infinitive(c))
+            or (c.dep_ == "dobj" and any(r.dep_ == "relcl" and _to_infinitive(r) for r in c.children))
+            for c in t.children
+            if c.i > t.i
+        ):
+            continue  # "commands the first arm to grasp the ring": the action is "grasp", by the arm
         if t.lemma_.lower() in profile.aspectual_verbs and any(
             c.dep_ == "xcomp" and c.pos_ == "VERB" and c.i > t.i for c in t.children
         ):
@@ -458,7 +476,7 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             continue
         use = (
             t.head
-            if t.head.lemma_.lower() in profile.use_verbs
+            if _uses(t.head, t, profile)
             and t.head.i < t.i
             and (t.dep_ in ("xcomp", "advcl") or (t.dep_ == "ccomp" and any(c.lower_ == "to" for c in t.children)))
             else _use_relcl(t, profile)
@@ -593,7 +611,7 @@ class SentenceAnalyser:
                 gapped = _gapped_use(v, p)
                 if gapped is not None:
                     u_obj = gapped[1]  # "... and the first arm to grasp it"
-                if use.lemma_.lower() in p.causative_verbs:
+                if use.lemma_.lower() in p.causative_verbs and not _to_infinitive(v):
                     u_obj = None  # the caused verb's own subject is the one who acts
                 own_subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
                 if u_obj is None and own_subj is not None:

@@ -1378,3 +1378,16 @@ def test_keeping_something_in_view_is_identifying_it(analyzer: Analyzer) -> None
         "The first arm keeps the ring in the gripper.": "grasp(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_directive_verb_with_a_to_infinitive_has_its_object_act(analyzer: Analyzer) -> None:
+    # "commands the first arm to grasp" was command(Agent, first_arm): the grasp was lost
+    cases = {
+        "The operator commands the first arm to grasp the ring.": "grasp(first_arm, ring)",
+        "The surgeon instructs the second arm to lift the tissue.": "lift(second_arm, tissue)",
+        "The surgeon orders the camera to identify the ring.": "identify(third_arm, ring)",
+        "The surgeon gets the second arm to lift the tissue.": "lift(second_arm, tissue)",
+        # a causative without "to" was right before, and stays so
+        "The surgeon makes the first arm grasp the ring.": "grasp(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
