@@ -512,18 +512,38 @@ class Analyzer:
                         history.add("ARG1", r.norm, False, s.index)
         obj: str | None = None
         obj_ref = la.arg1
-        # "moves the second arm to the ring": the moved arm acts, the destination is the object
+        # "moves the second arm (the camera) to the ring": the moved arm acts, the destination is
+        # the object
         if (
             la.action == "move"
             and obj_ref is not None
-            and obj_ref.is_arm
+            and (obj_ref.is_arm or obj_ref.instrument)
             and la.arg2 is not None
             and (arg0 is None or not arg0.agentive)
         ):
             r2 = resolve_ref(obj_ref, setup, p)
             if agent is None:
                 agent, agent_ref = r2.agent, obj_ref
+                if r2.ambiguous:  # "Move the gripper to the ring": one of the gripper arms
+                    extra["ambiguous_agent"] = True
+                    if r2.candidates:
+                        extra["agent_candidates"] = list(r2.candidates)
             obj_ref = la.arg2
+        elif (
+            agent is None
+            and la.action in ("open", "close")
+            and obj_ref is not None
+            and obj_ref.instrument
+            and not obj_ref.is_arm
+            and (arg0 is None or not arg0.agentive)
+        ):
+            # "Open the gripper of the first arm", "the surgeon closes the first gripper": the arm
+            # that carries it acts (the gripper stays the object)
+            r1 = resolve_ref(obj_ref, setup, p)
+            if r1.agent is not None:
+                agent, agent_ref = r1.agent, obj_ref
+                extra.pop("ambiguous_agent", None)
+                extra.pop("agent_candidates", None)
         elif (
             obj_ref is None
             and la.action in ("open", "close")

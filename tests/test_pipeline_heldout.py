@@ -1391,3 +1391,19 @@ def test_a_directive_verb_with_a_to_infinitive_has_its_object_act(analyzer: Anal
         "The surgeon makes the first arm grasp the ring.": "grasp(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_the_arm_that_carries_a_moved_or_opened_instrument_acts(analyzer: Analyzer) -> None:
+    # "Move the camera to the ring" was move(Agent, camera); "Open the gripper of the first arm" and
+    # "Close the first gripper" had no agent
+    cases = {
+        "Move the camera to the ring.": "move(third_arm, ring)",
+        "The surgeon moves the camera toward the peg.": "move(third_arm, peg)",
+        "Open the gripper of the first arm.": "open(first_arm, gripper)",
+        "Close the first gripper.": "close(first_arm, gripper)",
+        "The surgeon opens the gripper of the second arm.": "open(second_arm, gripper)",
+        # a gripper that two arms carry leaves the agent open, with the destination as the object
+        "Move the gripper to the ring.": "move(Agent, ring)",
+        "Open the gripper.": "open(Agent, gripper)",
+    }
+    assert_templates(analyzer, cases)
