@@ -209,6 +209,22 @@ class _Builder:
                 return prep, t
         return prep, None
 
+    def _reach(self, prep: Any) -> tuple[str, Any, bool] | None:
+        """(predicate, arm, outside) of "within reach of X", "in the workspace of X", "out of reach
+        of X" opened by ``prep``, or None."""
+        p = self.profile
+        obj = next((c for c in prep.children if c.dep_ == "pobj"), None)
+        if obj is None and prep.lower_ == "out":  # "out of reach of": "of" carries the noun
+            of = next((c for c in prep.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+            obj = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+        if obj is None or obj.lemma_.lower() not in p.reach_nouns:
+            return None
+        of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+        arm = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+        if arm is None:
+            return None
+        return p.reach_nouns[obj.lemma_.lower()], arm, prep.lower_ in p.outside_preps
+
     def atom(self, toks: list[Any]) -> ltl.Formula:
         p = self.profile
         negated = any(t.lower_ in p.negations or t.dep_ == "neg" for t in toks)
@@ -272,7 +288,13 @@ class _Builder:
             args = [self.ref(subj)] if subj is not None else []
             after = [t for t in toks if t.i > c.i and t.dep_ != "neg" and t.lower_ not in p.negations]
             first = after[0] if after else None
-            if first is not None and first.pos_ == "ADP" and first.lower_ in p.location_predicates:
+            reach = self._reach(first) if first is not None and first.pos_ == "ADP" else None
+            if reach is not None:
+                # "is within reach of the first arm" -> close_to(ring, first_arm); "out of reach" -> ¬
+                name, arm, outside = reach
+                f = ltl.Atom(name, (*args, self.ref(arm)))
+                negated = negated != outside
+            elif first is not None and first.pos_ == "ADP" and first.lower_ in p.location_predicates:
                 # "X is on a grey peg or on the board": one atom per place, joined as written
                 places: list[ltl.Formula] = []
                 joiner = "or"

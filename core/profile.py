@@ -73,6 +73,10 @@ class DomainProfile:
     connector_rewrites: dict[str, str | None] = field(default_factory=dict)
     # arm nouns that name the instrument they carry: the dVRK's "ECM" is the endoscope's arm
     instrument_arms: dict[str, str] = field(default_factory=dict)
+    # "within reach of the first arm", "in the workspace of": nouns of an arm's reach, and the
+    # predicate their place gives (close_to); "out of", "outside", "beyond" negate it
+    reach_nouns: dict[str, str] = field(default_factory=dict)
+    outside_preps: frozenset[str] = frozenset()
     verb_to_action: dict[str, str] = field(default_factory=dict)
     # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
     composition_verbs: frozenset[str] = frozenset()
@@ -176,6 +180,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         typos=dict(data.get("typos", {})),
         connector_rewrites=dict(data.get("connector_rewrites", {})),
         instrument_arms=dict(data.get("instrument_arms", {})),
+        reach_nouns=dict(data.get("reach_nouns", {})),
+        outside_preps=frozenset(data.get("outside_preps", ())),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),
         light_verbs=frozenset(data.get("light_verbs", ())),

@@ -1407,3 +1407,17 @@ def test_the_arm_that_carries_a_moved_or_opened_instrument_acts(analyzer: Analyz
         "Open the gripper.": "open(Agent, gripper)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_an_arms_reach_is_closeness_to_the_arm(analyzer: Analyzer) -> None:
+    # "out of reach of the first arm" was out(ring, reach), "within reach of" in(ring, reach)
+    cases = {
+        "If the ring is out of reach of the first arm, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        "If the ring is within reach of the second arm, the second arm reaches it.": "reach(second_arm, ring) ← close_to(ring, second_arm)",
+        "If the ring is in the workspace of the first arm, the first arm reaches it.": "reach(first_arm, ring) ← close_to(ring, first_arm)",
+        "If the ring is not within reach of the first arm, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        "If the ring is beyond the reach of the first arm, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        # a place that is no arm's reach stays a place
+        "If the ring is in the box, the first arm reaches it.": "reach(first_arm, ring) ← in(ring, box)",
+    }
+    assert_templates(analyzer, cases)
