@@ -552,6 +552,12 @@ class DependencyRoleLabeller:
             return "ARGM-LOC"
         return "ARGM-ADV"
 
+    def _measure(self, t: Any) -> bool:
+        """A unit with its number ("2 cm", "2 s." at the end of a sentence)."""
+        units = self.profile.units
+        unit = t.lower_.rstrip(".") in units or t.lemma_.lower().rstrip(".") in units
+        return unit and any(c.dep_ in ("nummod", "quantmod") and c.like_num for c in t.children)
+
     def core_roles(self, doc: Any, v: Any) -> PredicateRoles:
         spans: dict[str, tuple[int, int]] = {}
         heads: dict[str, int] = {}
@@ -587,6 +593,12 @@ class DependencyRoleLabeller:
                 obj = noun_head(c)
                 put("ARG0", obj, _subtree_range(c, stop))
                 heads["ARG0"] = obj.i
+            elif d in ("dobj", "attr") and self._measure(c):
+                # "lifts the ring 2 cm": the parser made the measure the object, the ring its noun
+                # modifier; "waits 2 s": no object at all (the checker warns about the quantity)
+                thing = next((g for g in c.children if g.dep_ in ("nmod", "compound") and g.i < c.i), None)
+                if thing is not None and thing.pos_ in ("NOUN", "PROPN", "PRON"):
+                    put("ARG1", thing, (thing.left_edge.i, thing.i + 1))
             elif d in ("dobj", "attr") or (d == "dative" and "ARG1" in spans):
                 put("ARG1", c)
             elif d == "dative":

@@ -309,3 +309,14 @@ def test_a_ten_thousand_word_sentence_is_checked_not_hung_on() -> None:
     (warning,) = [f for f in facts.findings if f.rule == "long-sentence"]
     assert f"first {MAX_CHECKED_TOKENS} tokens" in warning.message and warning.end == len(long)
     assert elapsed < 10  # generous for a loaded CI machine; it is well under a second alone
+
+
+def test_a_measure_the_parser_made_the_object_is_warned_of_and_not_the_object(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "lifts the ring 2 cm" was lift(first_arm, cm); "waits 2 s." was wait(first_arm, s.) with no
+    # warning (the tokenizer keeps the final period on the unit)
+    text = SETUP + LEAD + "The first arm lifts the ring 2 cm. The first arm waits 2 s."
+    doc = run(analyzer, text)
+    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "quantity"]
+    assert hits == ["2 cm", "2 s"]
+    got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
+    assert got == ["lift(first_arm, ring)", "wait(first_arm)"]

@@ -115,12 +115,13 @@ def _quantity_findings(doc: Doc, vocab: CheckVocab) -> list[Finding]:
         unit = t.head if t.dep_ in ("nummod", "quantmod") and t.head.i > t.i else None
         if unit is None and t.i + 1 < len(doc):
             unit = doc[t.i + 1]
-        if unit is None or not ({unit.lower_, unit.lemma_.lower()} & vocab.units):
+        # "2 s." ends a sentence: the tokenizer keeps the period on the unit
+        if unit is None or not ({unit.lower_.rstrip("."), unit.lemma_.lower().rstrip(".")} & vocab.units):
             continue
         first = t
         if unit.dep_ == "pobj" and unit.head.lower_ in _QUANTITY_PREPS and unit.head.i < t.i:
             first = unit.head  # "by 2 cm"
-        start, end = first.idx, unit.idx + len(unit.text)
+        start, end = first.idx, unit.idx + len(unit.text.rstrip(".") or unit.text)
         out.append(finding("quantity", start, end, None, found=doc.text[start:end]))
     return out
 
