@@ -99,6 +99,13 @@ for 300 full-batch Adam steps on the frozen encoder's pooled features, then fine
 accuracy) starts the adapters from a worse place. On folds 1 / 2 against 0.853 / 0.864: dropout 0.3
 on the pooled features 0.847 / 0.856; weight decay 0.1 0.853 / 0.864 (the same decisions, the
 probabilities move by at most 0.03); batches of 32 0.855 / 0.855. None is kept.
+
+Seventh round, a supervised contrastive term (Gunel et al. 2021) added to the loss on the pooled
+embedding of each batch, loss = (1 - w) cross-entropy + w SupCon (temperature 0.3; no extra cost
+an epoch), the shipped configuration otherwise, folds 1 / 2 against 0.853 / 0.864: w = 0.5 0.840 /
+0.865 (members alone 0.844 0.841 0.833 0.786 / 0.843 0.862 0.861 0.865), w = 0.2 0.828 / 0.864.
+Pulling the two classes apart in the embedding does not help a head that already separates them;
+not kept, and test was not scored.
 """
 
 from __future__ import annotations
