@@ -172,11 +172,11 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and nxt.lower_ in ("and", "or")
                     and any(c.dep_ == "conj" and c.tag_ in ("VBZ", "VBP") for c in t.children)
                 )
-                # "opens the gripper and moves/NNS to ..."
+                # "opens the gripper and moves/NNS to ...", "releases the needle and retracts/NNS."
                 or (
                     prev.lower_ in ("and", "or", "then", ",")
                     and nxt is not None
-                    and nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART")
+                    and (nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART") or nxt.text in (".", ";", "!"))
                 )
                 # "The camera identifies/NNS where the ring is": a wh-clause as its object
                 or (
@@ -256,11 +256,19 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
         pos = [t.pos_ if t.i not in fixes else "VERB" for t in doc2]
         for i in modifiers:
             tags[i], pos[i] = doc[i].tag_, doc[i].pos_
+        heads = [t.head.i for t in doc2]
+        for i in fixes:
+            t = doc2[i]
+            if t.dep_ == "conj" and t.head.pos_ in ("NOUN", "PROPN") and t.head.dep_ == "dobj":
+                heads[i] = t.head.head.i  # "releases the needle and retracts": a verb joined to the verb
+                cc = doc2[i - 1]
+                if cc.dep_ == "cc" and cc.head.i == t.head.i:
+                    heads[cc.i] = heads[i]  # and its "and" with it, as the parser hangs one
         doc = Doc(
             nlp.vocab,
             words=words,
             spaces=spaces,
-            heads=[t.head.i for t in doc2],
+            heads=heads,
             deps=[t.dep_ for t in doc2],
             pos=pos,
             tags=tags,

@@ -248,6 +248,15 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
         # The clause's own verb is the head of the marker (or of the marker's last word).
         last = doc[t.i + length - 1]
         clause_head = t.head if t.dep_ == "mark" or wh_mark else last.head if last.dep_ == "mark" else None
+        if clause_head is not None and t.dep_ == "mark":
+            # "If the needle slips, PSM2 grasps it": the parser hung "If" on the main verb after the
+            # comma; the clause's verb is the one before the comma
+            comma = next((k for k in range(t.i + 1, seg_end) if doc[k].text == ","), None)
+            if comma is not None and clause_head.i > comma:
+                inner = next(
+                    (c for c in clause_head.children if c.dep_ in ("advcl", "ccomp") and t.i < c.i < comma), None
+                )
+                clause_head = inner or clause_head
         if clause_head is None:
             # "in case": "case" is a pobj; the clause verb hangs below it or next to it.
             for w in doc[t.i + length : seg_end]:

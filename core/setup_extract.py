@@ -44,10 +44,18 @@ _OTHER = frozenset({"other", "remaining"})
 
 
 def _ordinal_one(w: Any, profile: DomainProfile) -> bool:
-    """ "the third one", "the last one", "(and an endoscope) to the third": an ordinal standing for an arm."""
+    """ "the third one", "the last one", "(and an endoscope) to the third", "three arms: the first
+    with ...": an ordinal standing for an arm."""
     nxt = w.nbor(1) if w.i + 1 < len(w.doc) else None
     if w.lower_ in profile.ordinals and w.dep_ == "pobj" and w.pos_ in ("NOUN", "PRON"):
         return True
+    if (
+        w.lower_ in profile.ordinals
+        and w.dep_ in ("appos", "conj")
+        and any(c.dep_ == "det" for c in w.children)
+        and not (w.head.pos_ == "NOUN" and w.dep_ == "amod")
+    ):
+        return True  # "three arms: the first with a gripper, ...": "the first" is an arm
     return (w.lower_ in profile.ordinals or w.lower_ in _LAST) and nxt is not None and nxt.lower_ == "one"
 
 
@@ -125,13 +133,20 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
     carry: list[Any] = []
     for k, p in enumerate(pieces):
         if has_verb(p):
+            if carry and all(names(carry)) and any(names(p)):
+                # "PSM1 and PSM2, each with a needle driver, and an ECM that holds an endoscope":
+                # the carried pieces are a clause of their own, not this one's subject
+                out.append((carry, True))
+                carry = []
             out.append((carry + p, False))
             carry = []
             continue
         arm, instr = names(p)
         prev_ok = bool(out) and not strong[k] and not carry
-        if arm and instr and not carry:
-            out.append((p, True))
+        if arm and instr:
+            # "PSM1 | and PSM2 with needle drivers": what was carried (the dangling "PSM1") joins it
+            out.append((carry + p, True))
+            carry = []
         elif prev_ok and dangling(out[-1][0]):
             out[-1][0].extend(p)
         elif dangling(p) or not prev_ok or (not out and k + 1 < len(pieces)):

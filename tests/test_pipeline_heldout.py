@@ -1421,3 +1421,19 @@ def test_an_arms_reach_is_closeness_to_the_arm(analyzer: Analyzer) -> None:
         "If the ring is in the box, the first arm reaches it.": "reach(first_arm, ring) ← in(ring, box)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_verb_read_as_a_noun_after_the_object_is_an_action(analyzer: Analyzer) -> None:
+    # "releases the needle and retracts" was release(first_arm, retract); "regrasps" was no action;
+    # "If the needle slips, PSM2 grasps it": the parser hung "If" on "grasps", and the condition
+    # took the whole sentence (no action)
+    cases = {
+        "Then the first arm releases the needle and retracts.": [
+            "○ release(first_arm, needle)",
+            "○ retract(first_arm)",
+        ],
+        "The first arm holds the needle and moves.": ["grasp(first_arm, needle)", "move(first_arm)"],
+        "If the needle slips, the second arm regrasps it.": "grasp(second_arm, needle) ← slip(needle)",
+        "If the needle slips, PSM2 grasps it.": "grasp(second_arm, needle) ← slip(needle)",
+    }
+    assert_templates(analyzer, cases)

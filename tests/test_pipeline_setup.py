@@ -127,6 +127,27 @@ CASES = [
         "PSM1 holds a needle driver and PSM2 holds a gripper. The camera is on the ECM.",
         {"first_arm": N, "second_arm": G, "third_arm": C},
     ),
+    # a list after a colon: "the first with a gripper" named no arm (no instrument docked at all),
+    # and "PSM1 and PSM2 with needle drivers, and the ECM with an endoscope" gave PSM2 the endoscope
+    (
+        "The robot has three arms: the first with a gripper, the second with a gripper, and the third with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms: the first and the second with grippers, and the third with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The dVRK has three arms: PSM1 and PSM2 with needle drivers, and the ECM with an endoscope.",
+        {"first_arm": N, "second_arm": N, "third_arm": ("endoscope",)},
+    ),
+    # the PSMs' own clause was read as the subject of the ECM's: both PSMs had the endoscope, and
+    # no third arm
+    (
+        "The robot has two patient-side manipulators, PSM1 and PSM2, each with a needle driver, and an endoscope"
+        " camera manipulator (ECM) that holds an endoscope.",
+        {"first_arm": N, "second_arm": N, "third_arm": ("endoscope", "camera")},
+    ),
 ]
 
 
