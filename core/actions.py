@@ -216,6 +216,20 @@ def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
     return out
 
 
+def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:
+    """ "The arm nearest the point reaches it": a superlative used as a preposition, which the parser
+    makes a mess of (the point becomes the subject). Re-parsed with "near" in its place."""
+    out: set[int] = set()
+    for t in doc:
+        if t.lower_ not in ("nearest", "closest") or t.i == 0 or t.i + 1 >= len(doc):
+            continue
+        before, after = doc[t.i - 1], doc[t.i + 1]
+        named = before.lemma_.lower() in profile.arm_nouns or profile.instrument(before.lemma_.lower()) is not None
+        if named and after.pos_ == "DET":
+            out.add(t.i)
+    return out
+
+
 def _verbless_clause(doc: Any, t: Any) -> bool:
     """``t`` follows a noun and nothing from the last comma/semicolon to the end is a finite verb."""
     prev = doc[t.i - 1]
@@ -239,7 +253,8 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
         doc = nlp(norm)
     fixes = _repairs(doc, profile)
     modifiers = _modifier_repairs(doc, profile)
-    if fixes or modifiers:
+    nearest = _superlative_preps(doc, profile)
+    if fixes or modifiers or nearest:
         from spacy.tokens import Doc
 
         words = [t.text for t in doc]
@@ -249,6 +264,8 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
             subst[i] = "Grasp" if i == 0 else "grasps"
         for i in modifiers:
             subst[i] = "next"
+        for i in nearest:
+            subst[i] = "near"  # its re-parse's word class too: a preposition
         doc2 = nlp(Doc(nlp.vocab, words=subst, spaces=spaces))
         # the repaired verbs are verbs; a repaired modifier keeps its own word class
         lemmas = [fixes.get(t.i, t.lemma_) if t.i not in modifiers else doc[t.i].lemma_ for t in doc2]

@@ -31,7 +31,7 @@ from core.coref import CorefHistory
 from core.document import segment
 from core.kinds import ProceduralScorer, decide_kind
 from core.profile import DomainProfile, default_profile
-from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, modifier_phrase, noun_ref
+from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, modifier_object, modifier_phrase, noun_ref
 from core.setup_extract import extract_setup, looks_like_setup
 from core.templates import action_atom, build_template
 from core.types import Action, DocumentResult, Paragraph, Sentence, Setup, Span
@@ -503,8 +503,7 @@ class Analyzer:
                     next((c for c in rel.children if c.dep_ == "dobj"), None) if rel.dep_ in ("relcl", "acl") else None
                 )
                 if held is None and modifier_phrase(rel):  # "the arm closest to the ring reaches it"
-                    prep = next((c for c in rel.children if c.dep_ == "prep"), None)
-                    held = next((c for c in prep.children if c.dep_ == "pobj"), None) if prep is not None else None
+                    held = modifier_object(rel)
                 if held is not None and held.pos_ in ("NOUN", "PROPN"):
                     r = noun_ref(local.doc, held, p, list(local.parsed.offsets), s.text)
                     seen = any(m.sentence == s.index and m.norm == r.norm for m in history.mentions)

@@ -290,9 +290,21 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
 # -- noun phrases ----------------------------------------------------------------------------
 
 
+_NEAR = frozenset({"near", "nearest", "closest", "beside"})
+
+
 def modifier_phrase(t: Any) -> bool:
-    """An adjective after a noun, with its own prepositional object: "the arm closest to the ring"."""
+    """An adjective after a noun, with its own prepositional object ("the arm closest to the ring"),
+    or a preposition of nearness ("the arm near the ring", "the arm nearest the ring")."""
+    if t.dep_ == "prep" and t.lower_ in _NEAR:
+        return any(c.dep_ == "pobj" for c in t.children)
     return bool(t.dep_ in ("amod", "advmod") and t.pos_ in ("ADJ", "ADV") and any(c.dep_ == "prep" for c in t.children))
+
+
+def modifier_object(t: Any) -> Any:
+    """The thing a :func:`modifier_phrase` is near: "the ring" of "closest to the ring"."""
+    prep = t if t.dep_ == "prep" else next((c for c in t.children if c.dep_ == "prep"), None)
+    return next((c for c in prep.children if c.dep_ == "pobj"), None) if prep is not None else None
 
 
 def _np_tokens(head: Any) -> list[Any]:

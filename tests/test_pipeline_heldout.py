@@ -1437,3 +1437,15 @@ def test_a_verb_read_as_a_noun_after_the_object_is_an_action(analyzer: Analyzer)
         "If the needle slips, PSM2 grasps it.": "grasp(second_arm, needle) ← slip(needle)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_the_arm_nearest_a_thing_names_what_it_then_acts_on(analyzer: Analyzer) -> None:
+    # "The arm nearest the point reaches it" was reach(Agent, it): the parser made "the point" the
+    # subject; "near the ring" gave no antecedent either; "the force limit is hit" was hit(max_force)
+    cases = {
+        "The arm nearest the point reaches it.": "reach(Agent, point)",
+        "The arm near the ring grasps it.": "grasp(Agent, ring)",
+        "The gripper lifts the tissue until the force limit is hit.": "lift(Agent, tissue) U reached(max_force)",
+        "The first arm reaches the nearest ring.": "reach(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
