@@ -225,7 +225,7 @@ class Analyzer:
         first: list[tuple[Any, SentenceLocal]] = []
         for para in paras:
             group = by_para.get(para.index, [])
-            if any(t.pos_ in ("VERB", "AUX") for _, loc in group for t in loc.doc):
+            if any(t.pos_ in ("VERB", "AUX") for _, loc in group for t in loc.doc) or self._docks(group):
                 first = group
                 break
         if not first:
@@ -266,6 +266,15 @@ class Analyzer:
         with self._lock:
             self._setups.put(key, setup)
         return setup
+
+    def _docks(self, group: list[tuple[Any, SentenceLocal]]) -> bool:
+        """A paragraph with no verb that still docks an instrument on an arm: "Arm 1: gripper.",
+        "Two gripper arms and one camera arm." (a title line docks nothing)."""
+        parsed = [loc.parsed for _, loc in group]
+        if not group or not looks_like_setup(parsed, self.profile):
+            return False
+        found = extract_setup(parsed, [s.start for s, _ in group], group[0][0].paragraph, self.profile)
+        return any(a.instruments for a in found.arms)
 
     def _scores_for(self, texts: list[str]) -> dict[str, float]:
         scorer = self.scorer

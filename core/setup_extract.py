@@ -92,22 +92,26 @@ def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> b
 _BOUNDARY = frozenset({",", ";", ":", "and", "while", "whereas", "but", "."})
 
 
-def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
-    """Split a setup sentence at commas/conjunctions into clauses; ``(tokens, gapped)``.
+def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bool]]:
+    """Split a setup sentence at commas/conjunctions into clauses; ``(tokens, gapped, labelled)``.
 
     A piece without a verb joins a neighbour: forward when it is a dangling ordinal ("the first |
     and the second arm hold grippers") or a sentence-initial subject ("The first arm | and the
     second arm are equipped ..."), backward when the previous piece ends in a dangling ordinal or
     otherwise ("Grippers are mounted on the first | and the second arm"). A verbless piece naming
     both an arm and an instrument is a gapped clause of its own ("..., the second arm a camera").
+    An arm, a colon and an instrument with no verb ("Arm 1: gripper") is a *labelled* clause,
+    which docks by itself.
     """
     pieces: list[list[Any]] = [[]]
     strong: list[bool] = [True]  # whether the boundary before the piece is ";" / ":" (or the start)
+    colon: list[bool] = [False]  # whether it is ":"
     for t in doc:
         if t.lower_ in _BOUNDARY and t.pos_ in ("PUNCT", "CCONJ", "SCONJ"):
             if pieces[-1]:
                 pieces.append([])
                 strong.append(t.text in (";", ":"))
+                colon.append(t.text == ":")
             else:
                 strong[-1] = strong[-1] or t.text in (";", ":")
             continue
@@ -115,6 +119,7 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
     if not pieces[-1]:
         pieces.pop()
         strong.pop()
+        colon.pop()
 
     def has_verb(p: list[Any]) -> bool:
         return any(w.pos_ in ("VERB", "AUX") for w in p)
@@ -129,23 +134,34 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
         instr = any(_instrument_at(w, profile) for w in p if w.pos_ in ("NOUN", "PROPN"))
         return arm, instr
 
-    out: list[tuple[list[Any], bool]] = []
+    # "Arm 1: gripper", "PSM2: needle driver": an arm labelled with what it carries
+    labelled: set[int] = set()
+    for k in range(len(pieces) - 1, 0, -1):
+        left, right = pieces[k - 1], pieces[k]
+        if colon[k] and not has_verb(left + right) and names(left) == (True, False) and names(right) == (False, True):
+            pieces[k - 1 : k + 1] = [left + right]
+            del strong[k], colon[k]
+            labelled = {j - 1 if j > k else j for j in labelled} | {k - 1}
+    out: list[tuple[list[Any], bool, bool]] = []
     carry: list[Any] = []
     for k, p in enumerate(pieces):
+        if k in labelled:
+            out.append((p, True, True))
+            continue
         if has_verb(p):
             if carry and all(names(carry)) and any(names(p)):
                 # "PSM1 and PSM2, each with a needle driver, and an ECM that holds an endoscope":
                 # the carried pieces are a clause of their own, not this one's subject
-                out.append((carry, True))
+                out.append((carry, True, False))
                 carry = []
-            out.append((carry + p, False))
+            out.append((carry + p, False, False))
             carry = []
             continue
         arm, instr = names(p)
         prev_ok = bool(out) and not strong[k] and not carry
         if arm and instr:
             # "PSM1 | and PSM2 with needle drivers": what was carried (the dangling "PSM1") joins it
-            out.append((carry + p, True))
+            out.append((carry + p, True, False))
             carry = []
         elif prev_ok and dangling(out[-1][0]):
             out[-1][0].extend(p)
@@ -155,7 +171,7 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool]]:
             out[-1][0].extend(p)
     if carry:
         # "..., and grippers to the first and second arms": a gapped clause split at its "and"
-        out.append((carry, not has_verb(carry) and all(names(carry))))
+        out.append((carry, not has_verb(carry) and all(names(carry)), False))
     return out
 
 
@@ -215,7 +231,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 ordinals[o] = Span(ps.text[s:e], base + s, base + e)
         # docking clauses, found by position (the parser often mis-attaches long setup sentences)
         prev_docking = False
-        for chunk, gapped in _clauses(doc, profile):
+        for chunk, gapped, labelled in _clauses(doc, profile):
             verbs = [w for w in chunk if w.pos_ in ("VERB", "AUX")]
             # "The first two hold/NN grippers", "Arms 1 and 2 hold/NN grippers": with no verb at all,
             # a docking verb the tagger read as a noun, before the instrument
@@ -233,6 +249,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     if w.pos_ == "VERB" or w.lemma_ == "have"
                 )
                 or (gapped and prev_docking)
+                or labelled  # "Arm 1: gripper"
                 # "the camera is on the third arm"
                 or any(w.lemma_ == "be" and any(c.lower_ == "on" for c in w.children) for w in verbs)
             )
@@ -267,7 +284,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 ):
                     plural_arms = other_arms = True  # "the other two carry grippers", "on the others"
                 if o is not None and not (
-                    nxt is not None and _instrument_at(nxt, profile) and nxt.lemma_.lower() not in profile.arm_nouns
+                    # "the first gripper" names an instrument; "Arm 1: gripper" an arm and its instrument
+                    nxt is not None
+                    and _instrument_at(nxt, profile)
+                    and nxt.lemma_.lower() not in profile.arm_nouns
+                    and not (labelled and w.head.i != nxt.i)
                 ):
                     if o not in arms:
                         arms.append(o)

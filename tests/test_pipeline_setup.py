@@ -148,6 +148,14 @@ CASES = [
         " camera manipulator (ECM) that holds an endoscope.",
         {"first_arm": N, "second_arm": N, "third_arm": ("endoscope", "camera")},
     ),
+    # a setup with no verb at all was taken for a title, and no arm was declared
+    ("Arm 1: gripper. Arm 2: gripper. Arm 3: camera.", {"first_arm": G, "second_arm": G, "third_arm": C}),
+    ("Arm 1: gripper\nArm 2: gripper\nArm 3: camera", {"first_arm": G, "second_arm": G, "third_arm": C}),
+    (
+        "PSM1: needle driver; PSM2: gripper; ECM: endoscope.",
+        {"first_arm": N, "second_arm": G, "third_arm": ("endoscope",)},
+    ),
+    ("Two gripper arms and one camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
 ]
 
 
@@ -168,6 +176,16 @@ def test_instrument_kinds_resolve_aliases(analyzer: Analyzer) -> None:
     endoscope = next(setup for setup, _ in CASES if "endoscope" in setup)
     doc = analyzer.analyze(endoscope + "\n\nThe camera locates the peg. The first grasper releases the ring.")
     assert [a.agent for s in doc.sentences[2:] for a in s.actions] == ["third_arm", "first_arm"]
+
+
+def test_a_title_that_names_arms_is_no_setup(analyzer: Analyzer) -> None:
+    # a verbless paragraph is the setup only when it docks an instrument on an arm
+    doc = analyzer.analyze(
+        "Peg transfer with three arms\n\nThe first and second arms hold grippers. The third arm holds a camera.\n\n"
+        "The first arm grasps the ring."
+    )
+    assert doc.setup.paragraph == 1
+    assert {a.id: a.instruments for a in doc.setup.arms} == {"first_arm": G, "second_arm": G, "third_arm": C}
 
 
 def test_title_line_and_procedure_in_the_setup_paragraph(analyzer: Analyzer) -> None:
