@@ -260,6 +260,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             instruments: list[str] = []
             pronoun = plural_arms = other_arms = False
             named_by_kind = ""
+            arm_numbers: set[int] = set()  # tokens taken as arm numbers ("arm 2")
             for k, w in enumerate(chunk):
                 low = profile.typos.get(w.lower_, w.lower_)
                 o = profile.ordinals.get(low)
@@ -270,7 +271,10 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                         h.lemma_.lower() in profile.arm_nouns
                         and any(c.dep_ == "nummod" and c.i > h.i for c in h.children)
                     )
+                if w.pos_ == "NUM" and k > 0 and chunk[k - 1].i in arm_numbers and w.i - chunk[k - 1].i == 2:
+                    arm_after = True  # "Arms 1 and 2 hold, ...": the parser hung the 2 on "hold"/NN
                 if o is None and arm_after:
+                    arm_numbers.add(w.i)
                     o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"
                 o = o if o is not None else profile.numbered_arm(w.text)  # "PSM2"
                 if o is None and w.lemma_.lower() in profile.instrument_arms and w.tag_ not in ("NNS", "NNPS"):

@@ -217,9 +217,10 @@ def test_a_count_of_repeats_is_a_warning_the_procedure_repeats_until_its_goal(an
 
 
 def test_an_arm_the_setup_docks_nothing_on_is_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
-    # the parser takes "hold" for a noun here, so the second arm got no gripper, without a word
+    # three arms counted, two docked: the second arm carries nothing, which used to pass without a word
     text = (
-        "The robot has three arms. Arms 1 and 2 hold grippers, arm 3 holds a camera.\n\nThe second arm grasps the ring."
+        "The robot has three arms. The first arm holds a gripper, and the third arm holds a camera.\n\n"
+        "The second arm grasps the ring."
     )
     doc = run(analyzer, text)
     assert [(d.rule, d.severity) for d in doc.diagnostics] == [("undocked-arm", "warning")]

@@ -156,6 +156,8 @@ CASES = [
         {"first_arm": N, "second_arm": G, "third_arm": ("endoscope",)},
     ),
     ("Two gripper arms and one camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
+    # the parser hung the "2" on "hold" (read as a noun): the second arm was missing
+    ("Arms 1 and 2 hold grippers, arm 3 holds a camera.", {"first_arm": G, "second_arm": G, "third_arm": C}),
 ]
 
 
