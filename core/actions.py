@@ -879,6 +879,11 @@ class SentenceAnalyser:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs
                 action = canonical_action(lemma, p, use_wordnet=not quiet)
+            if action in p.placeable_actions and arg1 is not None and not prt:
+                # "lowers / drops / slides the ring onto the peg": it ends on the peg, which is placing it
+                onto = next((c for c in v.children if c.dep_ == "prep" and c.lower_ in p.place_preps), None)
+                if onto is not None and any(g.dep_ == "pobj" for g in onto.children):
+                    verb, action = f"{lemma} {onto.lower_}", "place"
             # connectors
             condition = None
             until = None

@@ -77,6 +77,10 @@ class DomainProfile:
     # predicate their place gives (close_to); "out of", "outside", "beyond" negate it
     reach_nouns: dict[str, str] = field(default_factory=dict)
     outside_preps: frozenset[str] = frozenset()
+    # "lowers the ring onto the peg": these actions with an object and one of these prepositions
+    # place the object there
+    placeable_actions: frozenset[str] = frozenset()
+    place_preps: frozenset[str] = frozenset()
     verb_to_action: dict[str, str] = field(default_factory=dict)
     # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
     composition_verbs: frozenset[str] = frozenset()
@@ -182,6 +186,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         instrument_arms=dict(data.get("instrument_arms", {})),
         reach_nouns=dict(data.get("reach_nouns", {})),
         outside_preps=frozenset(data.get("outside_preps", ())),
+        placeable_actions=frozenset(data.get("placeable_actions", ())),
+        place_preps=frozenset(data.get("place_preps", ())),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),
         light_verbs=frozenset(data.get("light_verbs", ())),

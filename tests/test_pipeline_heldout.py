@@ -1449,3 +1449,17 @@ def test_the_arm_nearest_a_thing_names_what_it_then_acts_on(analyzer: Analyzer) 
         "The first arm reaches the nearest ring.": "reach(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_lowering_a_thing_onto_a_place_places_it(analyzer: Analyzer) -> None:
+    # "lowers the ring onto the target peg" was move(first_arm, ring), which the peg planner reads as
+    # a motion to the ring; "drops ... onto" was release
+    cases = {
+        "The first arm lowers the ring onto the target peg.": "place(first_arm, ring)",
+        "The first arm drops the ring onto the peg.": "place(first_arm, ring)",
+        "The first arm slides the ring onto the peg.": "place(first_arm, ring)",
+        # with no object, or to a place, it is still a motion
+        "The first arm moves onto the board.": "move(first_arm, board)",
+        "The first arm moves the ring to the peg.": "move(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
