@@ -499,12 +499,21 @@ class Analyzer:
                 extra["ambiguous_agent"] = True
                 if res.candidates:
                     extra["agent_candidates"] = list(res.candidates)
-        if agent is None and la.action == "transfer" and la.source is not None and la.source.agentive:
+        action = la.action
+        if agent is None and action == "transfer" and la.source is not None and la.source.agentive:
             # "the ring is passed from the first arm to the second arm": the giver acts
             r_src = resolve_ref(la.source, setup, p)
             if r_src.agent is not None:
                 agent, agent_ref = r_src.agent, la.source
                 extra.pop("ambiguous_agent", None)
+        elif action == "grasp" and la.source is not None and la.source.agentive and la.source.is_arm:
+            # "the first arm takes the ring from the second arm": the handover, which the giver does
+            r_src = resolve_ref(la.source, setup, p)
+            if r_src.agent is not None and r_src.agent != agent:
+                action, agent, agent_ref = "transfer", r_src.agent, la.source
+                extra["received_by"] = res.agent if res is not None else None
+                for key in ("ambiguous_agent", "agent_candidates"):
+                    extra.pop(key, None)
         if arg0 is not None and arg0.relative and not arg0.pronoun:
             # "the arm that holds the ring moves it": what the relative clause names comes before *it*
             for rel in local.doc[arg0.token].rights:
@@ -523,7 +532,7 @@ class Analyzer:
         # "moves the second arm (the camera) to the ring": the moved arm acts, the destination is
         # the object
         if (
-            la.action == "move"
+            action == "move"
             and obj_ref is not None
             and (obj_ref.is_arm or obj_ref.instrument)
             and la.arg2 is not None
@@ -539,7 +548,7 @@ class Analyzer:
             obj_ref = la.arg2
         elif (
             agent is None
-            and la.action in ("open", "close")
+            and action in ("open", "close")
             and obj_ref is not None
             and obj_ref.instrument
             and not obj_ref.is_arm
@@ -553,11 +562,7 @@ class Analyzer:
                 extra.pop("ambiguous_agent", None)
                 extra.pop("agent_candidates", None)
         elif (
-            obj_ref is None
-            and la.action in ("open", "close")
-            and arg0 is not None
-            and arg0.instrument
-            and not arg0.is_arm
+            obj_ref is None and action in ("open", "close") and arg0 is not None and arg0.instrument and not arg0.is_arm
         ):
             obj_ref = arg0  # "the second gripper opens" = the arm opens its gripper
         elif obj_ref is None:
@@ -570,10 +575,10 @@ class Analyzer:
                 role = "ARG1" if obj_ref is la.arg1 else "ARG2"
                 exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
                 # an otherwise mirrors its if-branch; "If the ring is visible, ... identifies it"
-                preferred = history.parallel(la.action, s.index) if la.otherwise and role == "ARG1" else None
-                if preferred is None and role == "ARG1" and la.action in p.perception_actions:
+                preferred = history.parallel(action, s.index) if la.otherwise and role == "ARG1" else None
+                if preferred is None and role == "ARG1" and action in p.perception_actions:
                     preferred = history.in_sentence("COND", s.index)
-                if preferred is None and role == "ARG1" and la.action in p.taking_actions:
+                if preferred is None and role == "ARG1" and action in p.taking_actions:
                     preferred = history.in_sentence("DEST", s.index)
                 obj = (
                     preferred
@@ -632,13 +637,13 @@ class Analyzer:
             until = resolved_conds.get(id(la.until))
             if until is None:
                 until = trailing(la.until)
-        atom: ltl.Formula = action_atom(la.action, agent, obj, with_agent=not la.loop)
+        atom: ltl.Formula = action_atom(action, agent, obj, with_agent=not la.loop)
         team = res.candidates if res is not None and res.collective and agent is None else ()
         if team:
             extra["agents"] = list(team)
         if team and until is None:
             # a collective agent: each arm does the action, in the order the text names them
-            atom = ltl.And(tuple(action_atom(la.action, a, obj) for a in team))
+            atom = ltl.And(tuple(action_atom(action, a, obj) for a in team))
         if not team and obj is not None and la.arg1 is not None and la.arg1 is obj_ref and not la.loop:
             # "grasps the ring or the needle": one of the two; "grasps the ring and the needle":
             # both. Either way, not the first alone.
@@ -646,7 +651,7 @@ class Analyzer:
             if others:
                 extra["objects"] = [obj, *others]
                 extra["objects_joined"] = "or" if la.arg1.alternative else "and"
-                parts = tuple(action_atom(la.action, agent, o) for o in (obj, *others))
+                parts = tuple(action_atom(action, agent, o) for o in (obj, *others))
                 atom = ltl.Or(parts) if la.arg1.alternative else ltl.And(parts)
         if "ARGM-NEG" in la.roles:
             # "does not release": the template says so (¬release), rather than the opposite
@@ -660,7 +665,7 @@ class Analyzer:
             extra["coordination"] = la.coordination
         act = Action(
             verb=la.verb,
-            action=la.action,
+            action=action,
             agent=agent,
             object=obj,
             roles={k: span(v) for k, v in la.roles.items()},
@@ -682,7 +687,7 @@ class Analyzer:
             plural_mention = la.arg1.plural or bool(la.arg1.conjuncts)
             in_if = la.condition is not None and la.condition.marker in ("if", "in case") and not la.otherwise
             norm = obj if la.arg1 is obj_ref else la.arg1.norm
-            history.add("ARG1", norm, False, s.index, plural_mention, la.action if in_if else "")
+            history.add("ARG1", norm, False, s.index, plural_mention, action if in_if else "")
         if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
             history.add("ARG2", la.arg2.norm, False, s.index)
             if la.arg1 is None and obj_ref is la.arg2 and obj is not None and not la.loop:

@@ -365,7 +365,8 @@ EXPECTED = {
         ("procedural", [("open", "first_arm", "gripper", (), "open(first_arm, gripper)")]),
         ("procedural", [("close", "second_arm", "gripper", (), "close(second_arm, gripper)")]),
         ("procedural", [("transfer", "first_arm", "ring", ("next",), "○ transfer(first_arm, ring)")]),
-        ("procedural", [("receive", "second_arm", "ring", (), "receive(second_arm, ring)")]),
+        # receiving is grasping (a verb no planner knew); from an arm, it is that arm's transfer
+        ("procedural", [("grasp", "second_arm", "ring", (), "grasp(second_arm, ring)")]),
         ("procedural", [("transfer", "first_arm", "needle", (), "transfer(first_arm, needle)")]),
         ("procedural", [("move", None, "ring", ("next",), "○ move(Agent, ring)")]),
         ("procedural", [("identify", "third_arm", "tissue", (), "identify(third_arm, tissue)")]),
@@ -1461,5 +1462,17 @@ def test_lowering_a_thing_onto_a_place_places_it(analyzer: Analyzer) -> None:
         # with no object, or to a place, it is still a motion
         "The first arm moves onto the board.": "move(first_arm, board)",
         "The first arm moves the ring to the peg.": "move(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_taking_a_thing_from_an_arm_is_the_handover_by_that_arm(analyzer: Analyzer) -> None:
+    # "takes the ring from the second arm" was grasp(first_arm, ring): the peg planner cannot grasp
+    # a ring another arm holds; the handover is the giver's transfer
+    cases = {
+        "The first arm takes the ring from the second arm.": "transfer(second_arm, ring)",
+        "The first arm receives the ring from the second arm.": "transfer(second_arm, ring)",
+        "The first arm receives the ring.": "grasp(first_arm, ring)",
+        "The first arm grasps the ring from the peg.": "grasp(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
