@@ -506,10 +506,11 @@ class Analyzer:
             if r_src.agent is not None:
                 agent, agent_ref = r_src.agent, la.source
                 extra.pop("ambiguous_agent", None)
-        elif action == "grasp" and la.source is not None and la.source.agentive and la.source.is_arm:
-            # "the first arm takes the ring from the second arm": the handover, which the giver does
+        elif action == "grasp" and la.source is not None and la.source.agentive:
+            # "the first arm takes the ring from the second arm (the gripper)": the handover, which
+            # the giver does (a gripper that two arms carry leaves the giver open)
             r_src = resolve_ref(la.source, setup, p)
-            if r_src.agent is not None and r_src.agent != agent:
+            if r_src.agent is None or r_src.agent != agent:
                 action, agent, agent_ref = "transfer", r_src.agent, la.source
                 extra["received_by"] = res.agent if res is not None else None
                 for key in ("ambiguous_agent", "agent_candidates"):

@@ -1472,6 +1472,8 @@ def test_taking_a_thing_from_an_arm_is_the_handover_by_that_arm(analyzer: Analyz
     cases = {
         "The first arm takes the ring from the second arm.": "transfer(second_arm, ring)",
         "The first arm receives the ring from the second arm.": "transfer(second_arm, ring)",
+        # from a gripper that both gripper arms carry: one of them gives it
+        "The other arm takes the ring from the gripper.": "transfer(Agent, ring)",
         "The first arm receives the ring.": "grasp(first_arm, ring)",
         "The first arm grasps the ring from the peg.": "grasp(first_arm, ring)",
     }

@@ -297,3 +297,37 @@ def test_lifted_templates_use_the_agent_variable(analyzer: Analyzer) -> None:
     reach = doc.sentences[5].actions[0].template
     assert ltl.unicode(ltl.lift(reach, doc.setup.arm_ids)) == "reach(Agent, ring) ← close_to(ring, Agent)"
     assert ltl.spot(reach) == '"close_to(ring,first_arm)" -> "reach(first_arm,ring)"'
+
+
+PEG_IN_OTHER_WORDS = """Arm 1: gripper. Arm 2: gripper. Arm 3: camera.
+
+A board holds four coloured pegs and four grey pegs. Four rings of the same colours lie on the board or on the pegs.
+
+The camera identifies a ring and its target peg
+If the ring is within reach of arm 1, arm 1 approaches it; otherwise, arm 2 approaches it
+Then the gripper grasps the ring
+If the ring is on a peg, the gripper lifts it off the peg
+If the target peg is out of reach of the gripper, the other arm takes the ring from the gripper
+Then the arm that holds the ring reaches the target peg
+Once the peg is reached, the gripper lowers the ring onto it
+Then the arm opens the gripper and returns to the home position
+The procedure is repeated until all rings are on their pegs
+"""
+
+
+def test_the_peg_text_in_other_words_plans_as_the_shipped_one(analyzer: Analyzer) -> None:
+    # a table for the setup, a step per line without periods, "within / out of reach of", "takes the
+    # ring from the gripper", "lowers the ring onto it": each of these read wrong or not at all, and
+    # the text planned on none of the scenarios
+    from core.planning import load_scenario, plan
+
+    ours = analyzer.analyze(PEG_IN_OTHER_WORDS)
+    shipped = analyzer.analyze((TEXTS / "peg_transfer_robot.txt").read_text(encoding="utf-8"))
+    assert [ltl.unicode(t) for s in ours.sentences for t in s.templates] == [
+        ltl.unicode(t) for s in shipped.sentences for t in s.templates
+    ]
+    for f in sorted((TEXTS.parent / "scenarios" / "peg").glob("*.json"))[:3]:
+        scn = load_scenario(f)
+        got, want = plan(ours, "peg", scn), plan(shipped, "peg", scn)
+        assert got.status == want.status == "found"
+        assert [str(x) for x in got.plan] == [str(x) for x in want.plan]
