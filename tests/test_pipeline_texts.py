@@ -331,3 +331,29 @@ def test_the_peg_text_in_other_words_plans_as_the_shipped_one(analyzer: Analyzer
         got, want = plan(ours, "peg", scn), plan(shipped, "peg", scn)
         assert got.status == want.status == "found"
         assert [str(x) for x in got.plan] == [str(x) for x in want.plan]
+
+
+TISSUE_IN_OTHER_WORDS = """Setup: the robot has three arms: the first and the second with grippers, and the third with a camera.
+
+A flap of fat tissue covers a region of interest. The flap is attached to the surrounding anatomy at some points.
+
+Procedure:
+1. The camera picks a grasping point far from the attachment points.
+2. If the point is within reach of the first arm, the first arm approaches it; otherwise, the second arm approaches it.
+3. After that, the gripper grabs the tissue at the point.
+4. The gripper raises the tissue until the height limit is hit, the force limit is hit or the region of interest is exposed.
+5. If the region of interest remains hidden, the gripper moves the tissue toward the centre of the flap.
+6. If the region of interest is still hidden, the gripper lets go of the tissue and the camera chooses another point.
+7. The procedure is repeated until the region of interest is visible.
+"""
+
+
+def test_the_tissue_text_in_other_words_gives_the_shipped_templates(analyzer: Analyzer) -> None:
+    # "three arms: the first and the second with grippers, ..." docked nothing, "After that" was no
+    # next, "the height limit is hit" was hit(max_height)
+    ours = analyzer.analyze(TISSUE_IN_OTHER_WORDS)
+    shipped = analyzer.analyze((TEXTS / "tissue_retraction_robot.txt").read_text(encoding="utf-8"))
+    assert {a.id: a.instruments for a in ours.setup.arms} == {a.id: a.instruments for a in shipped.setup.arms}
+    assert [ltl.unicode(t) for s in ours.sentences for t in s.templates] == [
+        ltl.unicode(t) for s in shipped.sentences for t in s.templates
+    ]
