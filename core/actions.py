@@ -854,6 +854,17 @@ class SentenceAnalyser:
                 if pobj is not None:
                     arg1 = ref(pobj.i)
                     spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
+            if lemma in p.support_verbs and arg1 is not None and not prt:
+                # "keeps track of the ring", "takes hold of the tissue": a bare action noun with "of"
+                # is the action, on the of-object (it was keep/take = hold: grasp(third_arm, track))
+                noun = doc[arg1.token]
+                of = next((c for c in noun.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+                pobj = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+                named = _nominal_action(noun.lower_, p, bare=True)
+                if pobj is not None and named is not None and not any(c.dep_ == "det" for c in noun.children):
+                    verb, action = f"{lemma} {noun.lower_} of", named
+                    arg1 = ref(pobj.i)
+                    spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
             if action is None and lemma in p.light_verbs and arg1 is not None:
                 # "the retraction of the tissue is performed with the first arm": the noun is the action
                 # a verb used as a noun ("performs the grasp") too, but not after a verb that also

@@ -81,6 +81,8 @@ class DomainProfile:
     # place the object there
     placeable_actions: frozenset[str] = frozenset()
     place_preps: frozenset[str] = frozenset()
+    # "keeps track of", "takes hold of": verbs whose bare action noun with "of" names the action
+    support_verbs: frozenset[str] = frozenset()
     verb_to_action: dict[str, str] = field(default_factory=dict)
     # "the robot has three arms", "is composed of three arms": the make-up of the robot, never an action
     composition_verbs: frozenset[str] = frozenset()
@@ -188,6 +190,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         outside_preps=frozenset(data.get("outside_preps", ())),
         placeable_actions=frozenset(data.get("placeable_actions", ())),
         place_preps=frozenset(data.get("place_preps", ())),
+        support_verbs=frozenset(data.get("support_verbs", ())),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),
         light_verbs=frozenset(data.get("light_verbs", ())),

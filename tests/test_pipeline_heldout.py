@@ -1478,3 +1478,13 @@ def test_taking_a_thing_from_an_arm_is_the_handover_by_that_arm(analyzer: Analyz
         "The first arm grasps the ring from the peg.": "grasp(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_keeping_track_of_a_thing_is_the_action_the_noun_names(analyzer: Analyzer) -> None:
+    # "keeps track of the ring" was grasp(third_arm, track) ("keep" is "hold")
+    cases = {
+        "The camera keeps track of the ring.": "identify(third_arm, ring)",
+        "The first arm takes hold of the tissue.": "grasp(first_arm, tissue)",
+        "The first arm takes the ring.": "grasp(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
