@@ -36,62 +36,12 @@ _ENDS_LINE = re.compile(r"[.!?:;][\"')\]»”’]*[ \t\r]*$")
 # line that opens with a capitalised word (not "PSM1", not "3 rings")
 _OPEN_LINE = re.compile(r"(?:(?P<w>[A-Za-z]+)|:)[\"')\]»”’]*[ \t\r]*\n[ \t]*(?=[A-Z][a-z])")
 # words that leave a sentence unfinished: a line that ends in one goes on in the next line
-_UNFINISHED = frozenset(
-    [
-        "a",
-        "an",
-        "the",
-        "and",
-        "or",
-        "but",
-        "nor",
-        "of",
-        "to",
-        "with",
-        "by",
-        "from",
-        "for",
-        "into",
-        "onto",
-        "at",
-        "than",
-        "that",
-        "which",
-        "who",
-        "whose",
-        "its",
-        "their",
-        "his",
-        "her",
-        "this",
-        "these",
-        "those",
-        "each",
-        "every",
-        "both",
-        "either",
-        "neither",
-        "if",
-        "when",
-        "until",
-        "once",
-        "while",
-        "because",
-        "as",
-        "is",
-        "are",
-        "was",
-        "were",
-        "be",
-        "been",
-        "being",
-        "has",
-        "have",
-        "had",
-        "not",
-        "no",
-    ]
+_UNFINISHED_WORDS = (
+    "a an the and or but nor of to with by from for into onto at than that which who whose its their his "
+    "her this these those each every both either neither if when until once while because as is are was "
+    "were be been being has have had not no"
 )
+_UNFINISHED = frozenset(_UNFINISHED_WORDS.split())
 
 
 @dataclass(frozen=True)
