@@ -1488,3 +1488,15 @@ def test_keeping_track_of_a_thing_is_the_action_the_noun_names(analyzer: Analyze
         "The first arm takes the ring.": "grasp(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_an_arm_that_stays_or_remains_waits(analyzer: Analyzer) -> None:
+    # "The first arm stays at the home position" was a scene sentence with no action; a thing that
+    # stays somewhere is still the scene
+    cases = {
+        "The first arm stays at the home position.": "wait(first_arm)",
+        "The second arm remains idle.": "wait(second_arm)",
+        "The first arm stays still until the camera identifies the ring.": "wait(first_arm) U identify(third_arm, ring)",
+        "The ring remains on the peg.": [],
+    }
+    assert_templates(analyzer, cases)
