@@ -755,17 +755,6 @@ class DependencyRoleLabeller:
             heads.setdefault("ARGM-MNR", noun_head(w).i)
         return PredicateRoles(v.i, spans, heads, tuple(manner))
 
-    def _sequence_phrase(self, doc: Any, t: Any) -> tuple[str, int] | None:
-        """ "After that, ...", "Following this, ...": a preposition and a demonstrative that the
-        profile rewrites to "then" (a step after the last one), as (marker, length in tokens)."""
-        if t.dep_ != "prep" or t.i + 1 >= len(doc):
-            return None
-        obj = doc[t.i + 1]
-        phrase = f"{t.lower_} {obj.lower_}"
-        if phrase not in self.profile.connector_rewrites or self.profile.connector_reading(phrase)[0] != "then":
-            return None
-        return (phrase, 2) if obj.dep_ == "pobj" and obj.head.i == t.i and obj.tag_ == "DT" else None
-
     def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]:
         segs = segments(doc)
         out: list[PredicateRoles] = []
