@@ -223,6 +223,8 @@ async def test_help_lists_every_rule_of_the_catalogue(tmp_path: Path) -> None:
         for rule_id, rule in CATALOGUE.items():
             assert rule_id in rules and rule.example in rules
         assert "ctrl+f" in keys and "f5" in keys
+        # the longest key keeps a gap before its description (it ran into it)
+        assert "ctrl+home / ctrl+end  start / end of the text" in keys
 
 
 async def test_save_asks_before_overwriting_a_file_changed_on_disk(tmp_path: Path) -> None:

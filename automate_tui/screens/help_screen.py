@@ -37,8 +37,9 @@ def rules_text(catalogue: dict[str, Any]) -> Text:
 
 def bindings_text(bindings: list[tuple[str, str]]) -> Text:
     t = Text()
+    width = max((len(key) for key, _ in bindings), default=0) + 2  # the longest key still has a gap
     for key, description in bindings:
-        t.append(f"  {key:<18}", style="bold #6cb6ff")
+        t.append(f"  {key:<{width}}", style="bold #6cb6ff")
         t.append(f"{description}\n")
     return t
 
