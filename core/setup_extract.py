@@ -49,6 +49,8 @@ def _ordinal_one(w: Any, profile: DomainProfile) -> bool:
     nxt = w.nbor(1) if w.i + 1 < len(w.doc) else None
     if w.lower_ in profile.ordinals and w.dep_ == "pobj" and w.pos_ in ("NOUN", "PRON"):
         return True
+    if w.lower_ in profile.ordinals and nxt is not None and nxt.pos_ == "NUM" and nxt.lower_ in profile.cardinals:
+        return True  # "the first two (with grippers)"
     if (
         w.lower_ in profile.ordinals
         and w.dep_ in ("appos", "conj")
@@ -160,7 +162,11 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
         arm, instr = names(p)
         prev_ok = bool(out) and not strong[k] and not carry
         if arm and instr:
-            # "PSM1 | and PSM2 with needle drivers": what was carried (the dangling "PSM1") joins it
+            # "PSM1 | and PSM2 with needle drivers": what was carried (the dangling "PSM1") joins it;
+            # carried words that name an instrument of their own are not this clause's
+            if carry and names(carry)[1]:
+                out.append((carry, all(names(carry)), False))
+                carry = []
             out.append((carry + p, True, False))
             carry = []
         elif prev_ok and dangling(out[-1][0]):

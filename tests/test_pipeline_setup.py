@@ -137,6 +137,12 @@ CASES = [
         "The robot has three arms: the first and the second with grippers, and the third with a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # "the first two" before a "with": with the camera clause it was one clause, and every arm got
+    # both the gripper and the camera
+    (
+        "The robot has three arms: the first two with grippers and the third with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     (
         "The dVRK has three arms: PSM1 and PSM2 with needle drivers, and the ECM with an endoscope.",
         {"first_arm": N, "second_arm": N, "third_arm": ("endoscope",)},
