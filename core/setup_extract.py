@@ -129,9 +129,17 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
     def dangling(p: list[Any]) -> bool:  # "the first |", "PSM1 |" (and PSM2 hold ...)
         return bool(p) and (p[-1].lower_ in profile.ordinals or profile.numbered_arm(p[-1].text) is not None)
 
+    def bare_ordinal(w: Any) -> bool:  # "the first | and second hold/NN grippers": not "the first gripper"
+        nxt = w.nbor(1) if w.i + 1 < len(w.doc) else None
+        return w.lower_ in profile.ordinals and (nxt is None or not _instrument_at(nxt, profile))
+
     def names(p: list[Any]) -> tuple[bool, bool]:
         arm = any(
-            w.lemma_.lower() in profile.arm_nouns or _ordinal_one(w, profile) or profile.numbered_arm(w.text) for w in p
+            w.lemma_.lower() in profile.arm_nouns
+            or _ordinal_one(w, profile)
+            or profile.numbered_arm(w.text)
+            or bare_ordinal(w)
+            for w in p
         )
         instr = any(_instrument_at(w, profile) for w in p if w.pos_ in ("NOUN", "PROPN"))
         return arm, instr

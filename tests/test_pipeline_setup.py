@@ -143,6 +143,16 @@ CASES = [
         "The robot has three arms: the first two with grippers and the third with a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # a bare ordinal ("the first | and second hold/NN grippers") named no arm: every arm got both
+    # instruments; "a gripper on the first, ..." gave every arm both too
+    (
+        "The robot has three arms: the first and second hold grippers, the third holds a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms: a gripper on the first, a gripper on the second and a camera on the third.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     (
         "The dVRK has three arms: PSM1 and PSM2 with needle drivers, and the ECM with an endoscope.",
         {"first_arm": N, "second_arm": N, "third_arm": ("endoscope",)},
