@@ -321,3 +321,20 @@ def test_a_measure_the_parser_made_the_object_is_warned_of_and_not_the_object(an
     assert hits == ["2 cm", "2 s"]
     got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
     assert got == ["lift(first_arm, ring)", "wait(first_arm)"]
+
+
+def test_an_arm_with_instruments_of_two_kinds_is_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "the other one a camera" is not read as its own clause: every arm got the gripper and the
+    # camera, and nothing said so
+    text = "The robot has three arms. Two carry grippers, the other one a camera.\n\nThe first arm grasps the ring."
+    doc = run(analyzer, text)
+    hits = [(d.rule, d.severity) for d in doc.diagnostics]
+    assert hits == [("crowded-arm", "warning")] * 3
+    assert "gripper and camera on the first arm" in doc.diagnostics[0].message
+    # the ECM's "endoscope camera" is one kind of instrument, and the shipped setups are clean
+    dvrk = (
+        "The robot has two patient-side manipulators, PSM1 and PSM2, each with a needle driver, and an endoscope"
+        " camera manipulator (ECM) that holds an endoscope.\n\nPSM1 grasps the needle."
+    )
+    assert run(analyzer, dvrk).diagnostics == ()
+    assert run(analyzer, SETUP + LEAD).diagnostics == ()

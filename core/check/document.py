@@ -12,7 +12,7 @@ import re
 import threading
 import weakref
 from collections import OrderedDict
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -155,7 +155,8 @@ class Checker:
             sentences.append(replace(s, diagnostics=diags) if diags != s.diagnostics else s)
         if lines is None:
             lines = LineIndex(doc.text)
-        doc_diags = tuple(_setup_diagnostics(doc, lines))
+        kind = self.analyzer.profile.instrument_class
+        doc_diags = tuple(_setup_diagnostics(doc, lines)) + tuple(_crowded_arms(doc, lines, kind))
         return replace(doc, sentences=tuple(sentences), diagnostics=doc_diags)
 
     def _setup_token(self, setup: Setup) -> int:
@@ -384,6 +385,21 @@ def _undocked_arms(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic]:
         start, end = (arm.span.start, arm.span.end) if arm.span else (setup[0].start, setup[-1].end)
         name = arm.aliases[0] if arm.aliases else arm.id.replace("_", " ")
         f = finding("undocked-arm", 0, end - start, None, arm=name)
+        out.append(_diagnostic(f, start, lines))
+    return out
+
+
+def _crowded_arms(doc: DocumentResult, lines: LineIndex, kind: Callable[[str], str]) -> list[Diagnostic]:
+    """An arm with instruments of different kinds (a gripper and a camera): usually two docking
+    clauses the setup read as one, which gives every arm every instrument, without a word."""
+    setup = [s for s in doc.sentences if s.paragraph == doc.setup.paragraph] or list(doc.sentences[:1])
+    out = []
+    for arm in doc.setup.arms:
+        if len({kind(i) for i in arm.instruments}) < 2 or not setup:
+            continue
+        start, end = (arm.span.start, arm.span.end) if arm.span else (setup[0].start, setup[-1].end)
+        name = arm.aliases[0] if arm.aliases else arm.id.replace("_", " ")
+        f = finding("crowded-arm", 0, end - start, None, arm=name, instruments=" and ".join(arm.instruments))
         out.append(_diagnostic(f, start, lines))
     return out
 

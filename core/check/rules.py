@@ -194,6 +194,23 @@ _RULES = (
         ),
     ),
     Rule(
+        id="crowded-arm",
+        severity="warning",
+        message=(
+            "the setup docks {instruments} on the {arm}; an arm carries one kind of instrument: write one "
+            'clause for each arm, e.g. "the {arm} holds a gripper"'
+        ),
+        explanation=(
+            "An arm holds one instrument, and agents are resolved through it. Instruments of different "
+            "kinds on one arm usually mean that two docking clauses were read as one, so that every arm "
+            "got every instrument: write the arms and their instruments one clause each."
+        ),
+        example="The robot has three arms. Two carry grippers, the other one a camera.",
+        fixed_example=(
+            "The robot has three arms. The first and second arms carry grippers. The third arm carries a camera."
+        ),
+    ),
+    Rule(
         id="unknown-condition",
         severity="warning",
         message="{found}",
