@@ -198,6 +198,12 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
     return out
 
 
+def _arm_or_instrument(t: Any, profile: DomainProfile) -> bool:
+    """Whether the noun ``t`` names an arm or an instrument ("the arm", "the gripper")."""
+    lemma = t.lemma_.lower()
+    return lemma in profile.arm_nouns or profile.instrument(lemma) is not None
+
+
 def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
     """Adjectives the parser made the predicate of a subject they only modify: "The arm nearest
     to the ring grasps it" (nearest/ROOT, grasps/advcl). Re-parsed with "next" in their place."""
@@ -206,8 +212,12 @@ def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
         if t.pos_ != "ADJ" or t.dep_ not in ("ROOT", "conj") or t.i == 0 or t.i + 1 >= len(doc):
             continue
         subj = doc[t.i - 1]
-        named = subj.lemma_.lower() in profile.arm_nouns or profile.instrument(subj.lemma_.lower()) is not None
-        if not (named and subj.dep_ == "nsubj" and subj.head.i == t.i and doc[t.i + 1].lower_ == "to"):
+        if not (
+            _arm_or_instrument(subj, profile)
+            and subj.dep_ == "nsubj"
+            and subj.head.i == t.i
+            and doc[t.i + 1].lower_ == "to"
+        ):
             continue
         # its verb hangs under it, or beside it ("..., and the arm closest to it reaches it")
         near = [*t.children, *(c for c in t.head.children if c.i > t.i and t.dep_ == "conj")]
@@ -223,9 +233,7 @@ def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:
     for t in doc:
         if t.lower_ not in ("nearest", "closest") or t.i == 0 or t.i + 1 >= len(doc):
             continue
-        before, after = doc[t.i - 1], doc[t.i + 1]
-        named = before.lemma_.lower() in profile.arm_nouns or profile.instrument(before.lemma_.lower()) is not None
-        if named and after.pos_ == "DET":
+        if _arm_or_instrument(doc[t.i - 1], profile) and doc[t.i + 1].pos_ == "DET":
             out.add(t.i)
     return out
 
@@ -427,7 +435,7 @@ def _gapped_use(t: Any, profile: DomainProfile) -> tuple[Any, Any] | None:
     """(use-verb, instrument) of the second infinitive in "uses the camera to identify the ring and
     the first arm to grasp it": the parser hangs "to grasp" under "identify" and makes "the first
     arm" a conjunct of "the ring". None for any other verb."""
-    if t.dep_ != "advcl" or t.tag_ != "VB" or not any(c.dep_ == "aux" and c.lower_ == "to" for c in t.children):
+    if t.dep_ != "advcl" or not _to_infinitive(t):
         return None
     first = t.head
     if first.dep_ != "xcomp" or first.head.lemma_.lower() not in profile.use_verbs:
@@ -435,7 +443,7 @@ def _gapped_use(t: Any, profile: DomainProfile) -> tuple[Any, Any] | None:
     for o in first.children:
         if o.dep_ == "dobj":
             for c in o.conjuncts:
-                if c.i < t.i and (c.lemma_.lower() in profile.arm_nouns or profile.instrument(c.lemma_.lower())):
+                if c.i < t.i and _arm_or_instrument(c, profile):
                     return first.head, c
     return None
 
