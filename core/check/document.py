@@ -20,7 +20,7 @@ from core import ltl
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.rules import CATALOGUE
 from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
-from core.types import Diagnostic, DocumentResult, Sentence, Setup
+from core.types import Arm, Diagnostic, DocumentResult, Sentence, Setup
 
 _CACHE_SIZE = 4096
 # "steps 2 to 5", "step 3", "the last two steps", "steps (b)-(d)": some steps, by number or position
@@ -155,8 +155,7 @@ class Checker:
             sentences.append(replace(s, diagnostics=diags) if diags != s.diagnostics else s)
         if lines is None:
             lines = LineIndex(doc.text)
-        kind = self.analyzer.profile.instrument_class
-        doc_diags = tuple(_setup_diagnostics(doc, lines)) + tuple(_crowded_arms(doc, lines, kind))
+        doc_diags = tuple(_setup_diagnostics(doc, lines, self.analyzer.profile.instrument_class))
         return replace(doc, sentences=tuple(sentences), diagnostics=doc_diags)
 
     def _setup_token(self, setup: Setup) -> int:
@@ -353,11 +352,13 @@ def _condition_finding(s: Sentence, prob: ConditionProblem) -> Finding:
     return finding(rule, start, end, None, found=prob.message)
 
 
-def _setup_diagnostics(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic]:
+def _setup_diagnostics(doc: DocumentResult, lines: LineIndex, kind: Callable[[str], str]) -> list[Diagnostic]:
+    """The setup's own problems: none declared, an arm with no instrument, an arm with two kinds
+    (``kind``: the instrument's class, "endoscope" -> "camera")."""
     if not doc.sentences:
         return []
     if doc.setup.arms:
-        return _undocked_arms(doc, lines)
+        return _undocked_arms(doc, lines) + _crowded_arms(doc, lines, kind)
     first = doc.sentences[0]
     if doc.setup.paragraph is None:
         what = (
@@ -379,29 +380,25 @@ def _undocked_arms(doc: DocumentResult, lines: LineIndex) -> list[Diagnostic]:
     bare = [a for a in doc.setup.arms if not a.instruments]
     if not bare or not any(a.instruments for a in doc.setup.arms):
         return []  # no arm carries anything: the setup error above is not raised, nor is this one
+    return [_arm_diagnostic(doc, arm, "undocked-arm", lines) for arm in bare]
+
+
+def _arm_diagnostic(doc: DocumentResult, arm: Arm, rule: str, lines: LineIndex, **fields: str) -> Diagnostic:
+    """``rule`` on the setup's mention of ``arm`` (or on the whole setup when it has none)."""
     setup = [s for s in doc.sentences if s.paragraph == doc.setup.paragraph] or list(doc.sentences[:1])
-    out = []
-    for arm in bare:
-        start, end = (arm.span.start, arm.span.end) if arm.span else (setup[0].start, setup[-1].end)
-        name = arm.aliases[0] if arm.aliases else arm.id.replace("_", " ")
-        f = finding("undocked-arm", 0, end - start, None, arm=name)
-        out.append(_diagnostic(f, start, lines))
-    return out
+    start, end = (arm.span.start, arm.span.end) if arm.span else (setup[0].start, setup[-1].end)
+    name = arm.aliases[0] if arm.aliases else arm.id.replace("_", " ")
+    return _diagnostic(finding(rule, 0, end - start, None, arm=name, **fields), start, lines)
 
 
 def _crowded_arms(doc: DocumentResult, lines: LineIndex, kind: Callable[[str], str]) -> list[Diagnostic]:
     """An arm with instruments of different kinds (a gripper and a camera): usually two docking
     clauses the setup read as one, which gives every arm every instrument, without a word."""
-    setup = [s for s in doc.sentences if s.paragraph == doc.setup.paragraph] or list(doc.sentences[:1])
-    out = []
-    for arm in doc.setup.arms:
-        if len({kind(i) for i in arm.instruments}) < 2 or not setup:
-            continue
-        start, end = (arm.span.start, arm.span.end) if arm.span else (setup[0].start, setup[-1].end)
-        name = arm.aliases[0] if arm.aliases else arm.id.replace("_", " ")
-        f = finding("crowded-arm", 0, end - start, None, arm=name, instruments=" and ".join(arm.instruments))
-        out.append(_diagnostic(f, start, lines))
-    return out
+    return [
+        _arm_diagnostic(doc, arm, "crowded-arm", lines, instruments=" and ".join(arm.instruments))
+        for arm in doc.setup.arms
+        if len({kind(i) for i in arm.instruments}) > 1
+    ]
 
 
 # -- the module-level entry point ---------------------------------------------------------
