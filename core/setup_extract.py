@@ -44,21 +44,13 @@ _OTHER = frozenset({"other", "remaining"})
 
 
 def _ordinal_one(w: Any, profile: DomainProfile) -> bool:
-    """ "the third one", "the last one", "(and an endoscope) to the third", "three arms: the first
-    with ...": an ordinal standing for an arm."""
+    """An ordinal standing for an arm: "the third one", "the last one", "(and an endoscope) to the
+    third", "three arms: the first with ...", "the first | and second hold grippers"; not one that
+    names an instrument ("the first gripper")."""
     nxt = w.nbor(1) if w.i + 1 < len(w.doc) else None
-    if w.lower_ in profile.ordinals and w.dep_ == "pobj" and w.pos_ in ("NOUN", "PRON"):
-        return True
-    if w.lower_ in profile.ordinals and nxt is not None and nxt.pos_ == "NUM" and nxt.lower_ in profile.cardinals:
-        return True  # "the first two (with grippers)"
-    if (
-        w.lower_ in profile.ordinals
-        and w.dep_ in ("appos", "conj")
-        and any(c.dep_ == "det" for c in w.children)
-        and not (w.head.pos_ == "NOUN" and w.dep_ == "amod")
-    ):
-        return True  # "three arms: the first with a gripper, ...": "the first" is an arm
-    return (w.lower_ in profile.ordinals or w.lower_ in _LAST) and nxt is not None and nxt.lower_ == "one"
+    if w.lower_ in profile.ordinals:
+        return nxt is None or not _instrument_at(nxt, profile)
+    return w.lower_ in _LAST and nxt is not None and nxt.lower_ == "one"
 
 
 def _counted_instruments(chunk: list[Any], profile: DomainProfile) -> list[tuple[int, str]]:
@@ -129,33 +121,37 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
     def dangling(p: list[Any]) -> bool:  # "the first |", "PSM1 |" (and PSM2 hold ...)
         return bool(p) and (p[-1].lower_ in profile.ordinals or profile.numbered_arm(p[-1].text) is not None)
 
-    def bare_ordinal(w: Any) -> bool:  # "the first | and second hold/NN grippers": not "the first gripper"
-        nxt = w.nbor(1) if w.i + 1 < len(w.doc) else None
-        return w.lower_ in profile.ordinals and (nxt is None or not _instrument_at(nxt, profile))
-
     def names(p: list[Any]) -> tuple[bool, bool]:
         arm = any(
-            w.lemma_.lower() in profile.arm_nouns
-            or _ordinal_one(w, profile)
-            or profile.numbered_arm(w.text)
-            or bare_ordinal(w)
-            for w in p
+            w.lemma_.lower() in profile.arm_nouns or _ordinal_one(w, profile) or profile.numbered_arm(w.text) for w in p
         )
         instr = any(_instrument_at(w, profile) for w in p if w.pos_ in ("NOUN", "PROPN"))
         return arm, instr
 
-    # "Arm 1: gripper", "PSM2: needle driver": an arm labelled with what it carries
-    labelled: set[int] = set()
-    for k in range(len(pieces) - 1, 0, -1):
-        left, right = pieces[k - 1], pieces[k]
-        if colon[k] and not has_verb(left + right) and names(left) == (True, False) and names(right) == (False, True):
-            pieces[k - 1 : k + 1] = [left + right]
-            del strong[k], colon[k]
-            labelled = {j - 1 if j > k else j for j in labelled} | {k - 1}
+    # "Arm 1: gripper", "PSM2: needle driver": an arm and, after a colon, what it carries are one piece
+    merged: list[list[Any]] = []
+    merged_strong: list[bool] = []
+    labelled: list[bool] = []
+    for k, p in enumerate(pieces):
+        prev = merged[-1] if merged else None
+        if (
+            prev is not None
+            and colon[k]
+            and not labelled[-1]
+            and not has_verb(prev + p)
+            and names(prev) == (True, False)
+            and names(p) == (False, True)
+        ):
+            merged[-1], labelled[-1] = prev + p, True
+            continue
+        merged.append(p)
+        merged_strong.append(strong[k])
+        labelled.append(False)
+    pieces, strong = merged, merged_strong
     out: list[tuple[list[Any], bool, bool]] = []
     carry: list[Any] = []
     for k, p in enumerate(pieces):
-        if k in labelled:
+        if labelled[k]:
             out.append((p, True, True))
             continue
         if has_verb(p):
