@@ -506,11 +506,13 @@ class Analyzer:
             if r_src.agent is not None:
                 agent, agent_ref = r_src.agent, la.source
                 extra.pop("ambiguous_agent", None)
-        elif action == "grasp" and la.source is not None and la.source.agentive:
+        elif action == "grasp" and la.source is not None and la.source.agentive and not extra.get("unknown_agent"):
             # "the first arm takes the ring from the second arm (the gripper)": the handover, which
-            # the giver does (a gripper that two arms carry leaves the giver open)
+            # the giver does (a gripper that two arms carry leaves the giver open); a receiver the
+            # setup does not declare ("Arm 4 takes ...") stays the unknown agent of a grasp
             r_src = resolve_ref(la.source, setup, p)
-            if r_src.agent is None or r_src.agent != agent:
+            # "from arm 4", an arm the setup does not declare, names no giver
+            if not r_src.unknown and (r_src.agent is None or r_src.agent != agent):
                 action, agent, agent_ref = "transfer", r_src.agent, la.source
                 extra["received_by"] = res.agent if res is not None else None
                 for key in ("ambiguous_agent", "agent_candidates"):

@@ -338,3 +338,14 @@ def test_an_arm_with_instruments_of_two_kinds_is_a_warning(analyzer) -> None:  #
     )
     assert run(analyzer, dvrk).diagnostics == ()
     assert run(analyzer, SETUP + LEAD).diagnostics == ()
+
+
+def test_a_handover_with_an_undeclared_arm_keeps_the_warning_on_that_arm(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "Arm 4 takes the ring from the second arm" became the second arm's transfer, and the
+    # unknown-agent warning named "the second arm" (which the setup declares)
+    text = SETUP + LEAD + "Arm 4 takes the ring from the second arm. The first arm takes the ring from arm 4."
+    doc = run(analyzer, text)
+    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "unknown-agent"]
+    assert hits == ["Arm 4"]
+    got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
+    assert got == ["grasp(Agent, ring)", "grasp(first_arm, ring)"]
