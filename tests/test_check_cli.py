@@ -132,6 +132,8 @@ def test_exit_status_0_on_clean_files_and_2_wins_over_1(tmp_path: Path, capsys: 
     status, out, err = run(capsys, str(bad), str(tmp_path / "missing.txt"), "--format", "json")
     assert status == 2 and "no such file" in err
     assert len(json.loads(out)["documents"]) == 1  # the readable file is still reported
+    status, out, _ = run(capsys, str(good), str(tmp_path / "missing.txt"))
+    assert status == 2 and out.strip().endswith("no problems in 1 file; 1 file not checked")
 
 
 def _hook_script() -> str:

@@ -54,13 +54,14 @@ def run(args: argparse.Namespace) -> int:
     status = 0
     results: list[DocumentResult] = []
     loaded = []
+    unchecked = 0
     for item in read_files(args.files):
         if isinstance(item, InputError):
             error(str(item))
-            status = 2
+            status, unchecked = 2, unchecked + 1
         elif not item.text.strip():
             error(f"{item.path}: is empty; there is nothing to check")
-            status = 2
+            status, unchecked = 2, unchecked + 1
         else:
             loaded.append(item)
     if loaded:
@@ -78,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     if args.format == "json":
         print_json({"documents": [_doc_json(d) for d in results]})
     else:
-        _print_text(results)
+        _print_text(results, unchecked)
     if status == 0 and any(d.severity == "error" for r in results for d in r.all_diagnostics):
         status = 1
     return status
@@ -104,7 +105,7 @@ def _excerpt(doc: DocumentResult, d: Diagnostic) -> tuple[str, int, int]:
     return shown, caret_lo, max(caret_hi, caret_lo + 1)
 
 
-def _print_text(results: list[DocumentResult]) -> None:
+def _print_text(results: list[DocumentResult], unchecked: int = 0) -> None:
     from rich.text import Text
 
     out = console()
@@ -125,7 +126,10 @@ def _print_text(results: list[DocumentResult]) -> None:
             out.print(carets, soft_wrap=True)
     files = len(results)
     summary = ", ".join(f"{n} {k}{'s' if n != 1 else ''}" for k, n in counts.items() if n)
-    out.print(Text(f"{summary or 'no problems'} in {files} file{'s' if files != 1 else ''}", style="dim"))
+    line = f"{summary or 'no problems'} in {files} file{'s' if files != 1 else ''}"
+    if unchecked:  # "no problems in 0 files" alone reads as if the unreadable file passed
+        line += f"; {unchecked} file{'s' if unchecked != 1 else ''} not checked"
+    out.print(Text(line, style="dim"))
 
 
 def _print_rules(fmt: str) -> int:
