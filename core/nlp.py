@@ -32,8 +32,10 @@ def load() -> Any:
             nlp = spacy.load(MODEL_NAME, exclude=["ner"])
             from core.profile import default_profile
 
-            # A typo keeps its text (offsets stay exact) but gets the norm the tagger learnt from.
-            for wrong, right in default_profile().typos.items():
+            # A typo keeps its text (offsets stay exact) but gets the norm the tagger learnt from;
+            # so does an abbreviation it does not know ("approx." is read as "about").
+            profile = default_profile()
+            for wrong, right in (profile.typos | profile.read_as).items():
                 for form in (wrong, wrong.capitalize()):
                     tokenizer: Any = nlp.tokenizer
                     tokenizer.add_special_case(form, [{ORTH: form, NORM: right}])

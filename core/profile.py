@@ -66,6 +66,9 @@ class DomainProfile:
     final_abbreviations: frozenset[str]
     units: frozenset[str]  # "cm", "degree": a number with one is a quantity, which no template holds
     typos: dict[str, str]
+    # abbreviations the tagger does not know, read as a word it does (the text and offsets are
+    # kept): "lifts the ring approx. 2 cm" made "approx" the object
+    read_as: dict[str, str] = field(default_factory=dict)
     # What each forbidden connector means, and so becomes in the checker's suggestion and in the
     # template: an allowed connector ("after" -> "once"), "x not" (x, with the clause negated:
     # "unless" -> "if not", "while" -> "until not"), or None (no safe rewrite: "before" reverses the
@@ -184,6 +187,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         final_abbreviations=frozenset(data.get("final_abbreviations", ())),
         units=frozenset(data.get("units", ())),
         typos=dict(data.get("typos", {})),
+        read_as=dict(data.get("read_as", {})),
         connector_rewrites=dict(data.get("connector_rewrites", {})),
         instrument_arms=dict(data.get("instrument_arms", {})),
         reach_nouns=dict(data.get("reach_nouns", {})),

@@ -323,6 +323,17 @@ def test_a_measure_the_parser_made_the_object_is_warned_of_and_not_the_object(an
     assert got == ["lift(first_arm, ring)", "wait(first_arm)"]
 
 
+def test_an_approximate_measure_is_warned_of_and_not_the_object(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # the tagger did not know "approx." and "ca.": "lifts the ring approx. 2 cm above the peg" was
+    # lift(first_arm, approx) with no quantity warning
+    text = SETUP + LEAD + "The first arm lifts the ring approx. 2 cm above the peg. The first arm waits ca. 2 s."
+    doc = run(analyzer, text)
+    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "quantity"]
+    assert [h.split()[-2:] for h in hits] == [["2", "cm"], ["2", "s"]]
+    got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
+    assert got == ["lift(first_arm, ring)", "wait(first_arm)"]
+
+
 def test_an_arm_with_instruments_of_two_kinds_is_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
     # "the other one a camera" is not read as its own clause: every arm got the gripper and the
     # camera, and nothing said so
