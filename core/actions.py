@@ -69,6 +69,8 @@ class ParsedSentence:
     norm_text: str  # white space collapsed: what the parser saw
     offsets: tuple[int, ...]  # norm char index -> sentence char index (len(norm_text) + 1 entries)
     doc: Any  # spacy.tokens.Doc of norm_text
+    # a remark's label ("Note: "), sentence char offsets: the parser did not see it (see parser_input)
+    remark: tuple[int, int] | None = None
 
 
 @dataclass(frozen=True)
@@ -135,6 +137,30 @@ def normalise_whitespace(text: str) -> tuple[str, tuple[int, ...]]:
         offsets.append(k)
     offsets.append(len(text))
     return "".join(out), tuple(offsets)
+
+
+_REMARKS: dict[str, re.Pattern[str]] = {}
+
+
+def parser_input(text: str, profile: DomainProfile) -> tuple[str, tuple[int, ...], tuple[int, int] | None]:
+    """What the parser reads of a sentence, where each of its characters is in the sentence, and
+    the span of a remark's label. White space is collapsed to one space, and the label of a remark
+    ("Note:", "Caution:", "Safety warning:", "Note that"; the profile's ``remark_labels``) is left
+    out: parsed with it, "Note: the first arm waits." made "Note" the verb and "waits" a noun. A
+    remark is for the reader, not a step (``core.kinds``); its words are still checked."""
+    norm, offsets = normalise_whitespace(text)
+    pattern = _REMARKS.get(profile.name)
+    if pattern is None:
+        labels = "|".join(re.escape(w) for w in sorted(profile.remark_labels, key=len, reverse=True))
+        pattern = _REMARKS.setdefault(
+            profile.name,
+            re.compile(rf"(?:please )?(?:(?:[a-z]+ )?(?:{labels})s? ?:|note that\b) ?", re.IGNORECASE),
+        )
+    m = pattern.match(norm) if profile.remark_labels else None
+    if m is None:
+        return norm, offsets, None
+    label = (offsets[0], offsets[len(m.group(0).rstrip())])
+    return norm[m.end() :], offsets[m.end() :], label
 
 
 def _third_person_forms(profile: DomainProfile) -> dict[str, str]:
@@ -255,8 +281,8 @@ def _verbless_clause(doc: Any, t: Any) -> bool:
 
 
 def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> ParsedSentence:
-    """Parse one sentence (``doc``: its parse of the normalised text, when already batched)."""
-    norm, offsets = normalise_whitespace(text)
+    """Parse one sentence (``doc``: its parse of :func:`parser_input`, when already batched)."""
+    norm, offsets, remark = parser_input(text, profile)
     if doc is None:
         doc = nlp(norm)
     fixes = _repairs(doc, profile)
@@ -300,7 +326,7 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
             lemmas=lemmas,
             morphs=[str(t.morph) for t in doc2],
         )
-    return ParsedSentence(text, norm, offsets, doc)
+    return ParsedSentence(text, norm, offsets, doc, remark)
 
 
 def parsed_from_doc(doc: Any) -> ParsedSentence:
@@ -595,7 +621,9 @@ class SentenceAnalyser:
         n = len(parsed.doc)
         if n <= MAX_TOKENS:
             return self._analyse(parsed)
-        head = ParsedSentence(parsed.text, parsed.norm_text, parsed.offsets, parsed.doc[:MAX_TOKENS].as_doc())
+        head = ParsedSentence(
+            parsed.text, parsed.norm_text, parsed.offsets, parsed.doc[:MAX_TOKENS].as_doc(), parsed.remark
+        )
         local = self._analyse(head)
         extra = {**local.extra, "truncated_at_token": MAX_TOKENS, "tokens": n}
         return SentenceLocal(parsed, local.actions, local.conditions, local.regions, extra)
@@ -603,8 +631,9 @@ class SentenceAnalyser:
     def _analyse(self, parsed: ParsedSentence) -> SentenceLocal:
         p = self.profile
         doc, text, off = parsed.doc, parsed.text, list(parsed.offsets)
+        extra = {} if parsed.remark is None else {"remark": parsed.remark}
         if len(doc) == 0:
-            return SentenceLocal(parsed, (), (), ())
+            return SentenceLocal(parsed, (), (), (), extra)
         regions = clause_regions(doc, p)
         preds, introduced = main_predicates(doc, regions, p)
         labelled = self.labeller.label(doc, preds, regions)
@@ -1019,7 +1048,7 @@ class SentenceAnalyser:
                     else next((c.lower_ for c in v.head.children if c.dep_ == "cc"), None),
                 )
             )
-        return SentenceLocal(parsed, tuple(out), tuple(conds[k] for k in sorted(conds)), tuple(regions))
+        return SentenceLocal(parsed, tuple(out), tuple(conds[k] for k in sorted(conds)), tuple(regions), extra)
 
 
 def category_cond(marker: str, profile: DomainProfile) -> bool:

@@ -10,7 +10,9 @@ score is evidence against the rule's verdict, and it must be strong to overturn 
 1. a sentence of the setup paragraph is ``setup``;
 2. a sentence whose only verbs describe a state (``state_only``: "A flap of tissue covers a region
    of interest", "4 rings are placed on a base"), or whose main verb is a copula ("The wound edges
-   are close together", to which the model gives 0.99), is ``descriptive``, whatever the score;
+   are close together", to which the model gives 0.99), is ``descriptive``, whatever the score; so
+   is a remark (``remark``: "Note: the lift is slow", "Caution: ..."), which its author labelled as
+   one for the reader (the checker says so when it holds an action);
 3. a sentence with a main action is ``procedural`` unless the model is sure it is not
    (score < ``VETO`` = 0.05): advice or an outcome phrased with an action verb;
 4. a sentence without a main action is ``descriptive`` unless the model is sure it is procedural
@@ -45,11 +47,14 @@ class ProceduralScorer(Protocol):
     def score(self, texts: Sequence[str]) -> list[float]: ...  # P(procedural) per text
 
 
-def decide_kind(in_setup: bool, has_action: bool, state_only: bool, score: float | None = None) -> SentenceKind:
-    """``has_action``: a main action that is not a state verb; ``state_only``: only state verbs, or a copula."""
+def decide_kind(
+    in_setup: bool, has_action: bool, state_only: bool, score: float | None = None, remark: bool = False
+) -> SentenceKind:
+    """``has_action``: a main action that is not a state verb; ``state_only``: only state verbs, or a
+    copula; ``remark``: the sentence opens with a remark's label ("Note:")."""
     if in_setup:
         return "setup"
-    if state_only:
+    if state_only or remark:
         return "descriptive"
     if has_action:
         return "descriptive" if score is not None and score < VETO else "procedural"

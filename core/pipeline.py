@@ -166,7 +166,7 @@ class Analyzer:
         return self.parsed(sentence_text).doc
 
     def _parse_many(self, texts: Sequence[str]) -> None:
-        from core.actions import normalise_whitespace
+        from core.actions import parser_input
 
         with self._lock:
             todo = [t for t in dict.fromkeys(texts) if t not in self._parsed.data]
@@ -174,7 +174,7 @@ class Analyzer:
             return
         model = nlp.load()
         with self._nlp_lock:
-            norms = [normalise_whitespace(t)[0] for t in todo]
+            norms = [parser_input(t, self.profile)[0] for t in todo]
             docs = list(model.pipe(norms, batch_size=64))
             out = [parse_text(model, t, self.profile, doc=d) for t, d in zip(todo, docs)]
         with self._lock:
@@ -362,7 +362,9 @@ class Analyzer:
         score: float | None,
     ) -> tuple[Sentence, ltl.Formula | None, str | None]:
         acting = [a for a in local.actions if not a.state]
-        kind = decide_kind(in_setup, bool(acting), (bool(local.actions) and not acting) or _copular(local), score)
+        remark = local.extra.get("remark")
+        state_only = (bool(local.actions) and not acting) or _copular(local)
+        kind = decide_kind(in_setup, bool(acting), state_only, score, remark is not None)
         actions: list[Action] = []
         resolved_conds: dict[int, ltl.Formula] = {}
 
@@ -446,6 +448,12 @@ class Analyzer:
         for c in local.conditions:
             if c.marker in conditional:
                 last_condition = resolved_conds.get(id(c), last_condition)
+        extra: dict[str, Any] = {
+            k: local.extra[k] for k in ("truncated_at_token", "tokens", "error") if k in local.extra
+        }
+        if remark is not None:
+            # the label's span, and the remark's actions, which are not extracted (the checker names them)
+            extra |= {"remark": remark, "remark_actions": [s.text[a.verb_span[0] : a.verb_span[1]] for a in acting]}
         sentence = Sentence(
             index=s.index,
             start=s.start,
@@ -456,7 +464,7 @@ class Analyzer:
             actions=tuple(actions),
             templates=tuple(a.template for a in actions),
             score=score,
-            extra={k: local.extra[k] for k in ("truncated_at_token", "tokens", "error") if k in local.extra},
+            extra=extra,
         )
         return sentence, last_condition, last_agent
 

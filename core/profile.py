@@ -69,6 +69,8 @@ class DomainProfile:
     # abbreviations the tagger does not know, read as a word it does (the text and offsets are
     # kept): "lifts the ring approx. 2 cm" made "approx" the object
     read_as: dict[str, str] = field(default_factory=dict)
+    # a sentence that opens with one of these and a colon ("Note:", "Caution:") is a remark, not a step
+    remark_labels: frozenset[str] = frozenset()
     # What each forbidden connector means, and so becomes in the checker's suggestion and in the
     # template: an allowed connector ("after" -> "once"), "x not" (x, with the clause negated:
     # "unless" -> "if not", "while" -> "until not"), or None (no safe rewrite: "before" reverses the
@@ -188,6 +190,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         units=frozenset(data.get("units", ())),
         typos=dict(data.get("typos", {})),
         read_as=dict(data.get("read_as", {})),
+        remark_labels=frozenset(data.get("remark_labels", ())),
         connector_rewrites=dict(data.get("connector_rewrites", {})),
         instrument_arms=dict(data.get("instrument_arms", {})),
         reach_nouns=dict(data.get("reach_nouns", {})),

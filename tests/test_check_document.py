@@ -360,3 +360,34 @@ def test_a_handover_with_an_undeclared_arm_keeps_the_warning_on_that_arm(analyze
     assert hits == ["Arm 4"]
     got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
     assert got == ["grasp(Agent, ring)", "grasp(first_arm, ring)"]
+
+
+def test_a_remark_is_no_step_and_says_what_it_holds(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "Note: the lift is slow." was a step, identify(Agent) ("note" is a synonym of "notice");
+    # "Tip: the second arm waits." was a scene with a no-action error, and "Warning: the camera must
+    # keep ..." a step with a modal error
+    text = (
+        SETUP
+        + LEAD
+        + (
+            "Note: the lift is slow. Warning: the camera must keep the tissue in view. Tip: the second arm waits. "
+            "Caution:  teh tissue tears easily."
+        )
+    )
+    doc = run(analyzer, text)
+    remarks = doc.sentences[-4:]
+    assert [s.kind for s in remarks] == ["descriptive"] * 4
+    assert all(s.actions == () for s in remarks)
+    found = [(d.rule, text[d.start : d.end]) for s in remarks for d in s.diagnostics]
+    assert found == [("remark", "Warning:"), ("remark", "Tip:"), ("spelling", "teh")]
+    tip = remarks[2].diagnostics[0]
+    assert tip.severity == "info" and '"waits" is not extracted' in tip.message
+
+
+def test_a_step_that_drops_its_label_is_a_step_again(analyzer) -> None:  # type: ignore[no-untyped-def]
+    doc = run(analyzer, SETUP + LEAD + "The second arm waits. Step 2: the first arm grasps the ring.")
+    assert [[ltl.unicode(t) for t in s.templates] for s in doc.sentences[-2:]] == [
+        ["wait(second_arm)"],
+        ["grasp(first_arm, ring)"],
+    ]
+    assert not doc.all_diagnostics

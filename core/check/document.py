@@ -186,9 +186,18 @@ class Checker:
                 self._findings.move_to_end(key)
                 return hit
         local = f.findings
-        if s.kind == "descriptive" and not f.names_agent:
-            # a scene, not a step ("Four rings have been placed on the pegs before the task")
+        remark = s.extra.get("remark")
+        if s.kind == "descriptive" and (not f.names_agent or remark is not None):
+            # a scene, not a step ("Four rings have been placed on the pegs before the task"), or
+            # a remark ("Note: the gripper must stay closed")
             local = tuple(x for x in local if x.rule not in _STEP_RULES)
+        held = s.extra.get("remark_actions")
+        if remark is not None and held:
+            what = " and ".join(f'"{v}"' for v in held)
+            local = (
+                *local,
+                finding("remark", remark[0], remark[1], None, label=s.text[remark[0] : remark[1]], what=what),
+            )
         if s.kind != "procedural":
             # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops them
             local = tuple(x for x in local if x.rule != "quantity")
@@ -227,7 +236,8 @@ class Checker:
         errors = any(CATALOGUE[x.rule].severity == "error" for x in (*f.findings, *out))
         # a heading ("Peg transfer with the first arm") is no step: a step ends like a sentence
         ends_like_a_sentence = s.text.rstrip()[-1:] in (".", "!", "?", ";", ":")
-        if not s.actions and not f.has_main_verb and f.looks_procedural and not errors and ends_like_a_sentence:
+        step = not s.actions and not f.has_main_verb and f.looks_procedural and "remark" not in s.extra
+        if step and not errors and ends_like_a_sentence:
             what = "no main action in this step"
             out.append(
                 finding("no-action", 0, len(s.text.rstrip()), None, what=what, hint='"the first arm reaches the ring"')

@@ -300,6 +300,18 @@ _RULES = (
         rewrite="the word spelt right",
     ),
     Rule(
+        id="remark",
+        severity="info",
+        message='"{label}" makes this a remark for the reader, not a step: {what} is not extracted',
+        explanation=(
+            'A sentence that opens with "Note:", "Caution:", "Tip:" or the like is a remark: it says '
+            "something to the reader, and no action or template is taken from it. When the remark "
+            "holds an action the robot is meant to do, drop the label to make it a step."
+        ),
+        example="Tip: the second arm waits at the home position.",
+        fixed_example="The second arm waits at the home position.",
+    ),
+    Rule(
         id="long-sentence",
         severity="info",
         message="this sentence has {words} words; {what}",
