@@ -221,6 +221,14 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             and nxt.pos_ in ("DET", "PRON")
         ):
             out[t.i] = low  # an imperative read as a noun: "Place the ring ..."
+        elif (
+            t.pos_ in ("ADV", "ADJ")
+            and low in profile.verb_to_action
+            and t.i > 0
+            and _arm_or_instrument(doc[t.i - 1], profile)
+            and _verbless_clause(doc, t, after_plural=True)
+        ):
+            out[t.i] = low  # "The jaws close/RB on the needle": the plural's verb read as an adverb
     return out
 
 
@@ -264,10 +272,11 @@ def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:
     return out
 
 
-def _verbless_clause(doc: Any, t: Any) -> bool:
-    """``t`` follows a noun and nothing from the last comma/semicolon to the end is a finite verb."""
+def _verbless_clause(doc: Any, t: Any, after_plural: bool = False) -> bool:
+    """``t`` follows a singular noun (a plural one with ``after_plural``) and nothing from the last
+    comma/semicolon to the end is a finite verb."""
     prev = doc[t.i - 1]
-    if prev.pos_ not in ("NOUN", "PROPN") or prev.tag_ in ("NNS", "NNPS"):
+    if prev.pos_ not in ("NOUN", "PROPN") or (prev.tag_ in ("NNS", "NNPS")) != after_plural:
         return False
     nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
     if nxt is not None and nxt.pos_ not in ("DET", "ADP", "PRON", "ADV", "PART", "PUNCT", "NUM", "ADJ"):
@@ -294,13 +303,18 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
         words = [t.text for t in doc]
         spaces = [bool(t.whitespace_) for t in doc]
         subst = list(words)
-        for i in fixes:
-            subst[i] = "Grasp" if i == 0 else "grasps"
         for i in modifiers:
             subst[i] = "next"
         for i in nearest:
             subst[i] = "near"  # its re-parse's word class too: a preposition
-        doc2 = nlp(Doc(nlp.vocab, words=subst, spaces=spaces))
+        for verb in ("grasps", "opens"):
+            # a verb the parser knows in its place; "The second gripper grasps." is still read as
+            # a noun phrase (so is "moves", "lifts"), "opens" is not
+            for i in fixes:
+                subst[i] = verb.capitalize()[:-1] if i == 0 else verb
+            doc2 = nlp(Doc(nlp.vocab, words=subst, spaces=spaces))
+            if all(doc2[i].tag_.startswith("VB") for i in fixes):
+                break
         # the repaired verbs are verbs; a repaired modifier keeps its own word class
         lemmas = [fixes.get(t.i, t.lemma_) if t.i not in modifiers else doc[t.i].lemma_ for t in doc2]
         tags = [t.tag_ if t.i not in fixes else ("VB" if t.i == 0 else "VBZ") for t in doc2]
@@ -932,6 +946,29 @@ class SentenceAnalyser:
                 onto = next((c for c in v.children if c.dep_ == "prep" and c.lower_ in p.place_preps), None)
                 if onto is not None and any(g.dep_ == "pobj" for g in onto.children):
                     verb, action = f"{lemma} {onto.lower_}", "place"
+            closed = arg1 if arg1 is not None else arg0  # "closes the gripper on", "the gripper closes on"
+            if action == "close" and closed is not None and closed.instrument is not None and not passive:
+                # "closes its gripper on the tissue", "the jaws close around the needle": closing an
+                # instrument on a thing grasps it (it was close(Agent, gripper), which no planner knows)
+                on = next(
+                    (
+                        c
+                        for c in (*v.children, *doc[closed.token].children)
+                        if c.dep_ == "prep" and c.lower_ in p.grip_preps
+                    ),
+                    None,
+                )
+                held = next((g for g in on.children if g.dep_ == "pobj"), None) if on is not None else None
+                held_ref = ref(held.i) if held is not None else None
+                if held is not None and held_ref is not None and held_ref.instrument is None and not held_ref.is_arm:
+                    verb, action = f"{lemma} {on.lower_}", "grasp"  # type: ignore[union-attr]
+                    if arg2 is not None and arg2.token == held_ref.token:
+                        arg2 = None
+                        spans.pop("ARG2", None)
+                    if closed is arg1 and arg0 is None:
+                        manner.insert(0, closed)  # "Close the first gripper on the ring": its arm acts
+                    arg1 = held_ref
+                    spans["ARG1"] = (held.left_edge.i, held.right_edge.i + 1)
             # connectors
             condition = None
             until = None

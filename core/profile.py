@@ -71,6 +71,10 @@ class DomainProfile:
     read_as: dict[str, str] = field(default_factory=dict)
     # a sentence that opens with one of these and a colon ("Note:", "Caution:") is a remark, not a step
     remark_labels: frozenset[str] = frozenset()
+    # closing an instrument on (around) a thing grasps it: "closes the gripper on the tissue"
+    grip_preps: frozenset[str] = frozenset()
+    # plurals that name one thing: "the jaws close" is one gripper, not every gripper
+    pair_nouns: frozenset[str] = frozenset()
     # What each forbidden connector means, and so becomes in the checker's suggestion and in the
     # template: an allowed connector ("after" -> "once"), "x not" (x, with the clause negated:
     # "unless" -> "if not", "while" -> "until not"), or None (no safe rewrite: "before" reverses the
@@ -191,6 +195,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         typos=dict(data.get("typos", {})),
         read_as=dict(data.get("read_as", {})),
         remark_labels=frozenset(data.get("remark_labels", ())),
+        grip_preps=frozenset(data.get("grip_preps", ())),
+        pair_nouns=frozenset(data.get("pair_nouns", ())),
         connector_rewrites=dict(data.get("connector_rewrites", {})),
         instrument_arms=dict(data.get("instrument_arms", {})),
         reach_nouns=dict(data.get("reach_nouns", {})),

@@ -433,6 +433,7 @@ def noun_ref(
         )
     # "each arm", "all arms", "both arms"
     quantifiers = {c.lower_ for c in head.children if c.lower_ in _EVERY_WORDS and c.dep_ in ("det", "predet", "amod")}
+    many = head.tag_ in ("NNS", "NNPS") and head.lower_ not in profile.pair_nouns  # not "the jaws"
     return NounRef(
         start=start,
         end=end,
@@ -448,10 +449,10 @@ def noun_ref(
         pronoun=pronoun,
         other=any(w.lower_ in _OTHER_WORDS for w in toks),
         relative=any(c.dep_ in ("relcl", "acl") or modifier_phrase(c) for c in head.rights),
-        plural=head.tag_ in ("NNS", "NNPS") or head.lower_ in ("they", "them"),
+        plural=many or head.lower_ in ("they", "them"),
         conjuncts=conj,
         alternative=any(c.dep_ == "cc" and c.lower_ in ("or", "nor") for t in (head, *toks) for c in t.children),
-        every=(head.tag_ in ("NNS", "NNPS") and not pronoun) or bool(quantifiers),
+        every=(many and not pronoun) or bool(quantifiers),
         both="both" in quantifiers,
         each=bool(quantifiers - {"both"}),
     )

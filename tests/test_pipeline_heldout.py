@@ -363,7 +363,8 @@ EXPECTED = {
         ),
         ("procedural", [("move", "third_arm", None, ("implies", "not"), "move(third_arm) ← ¬visible(needle)")]),
         ("procedural", [("open", "first_arm", "gripper", (), "open(first_arm, gripper)")]),
-        ("procedural", [("close", "second_arm", "gripper", (), "close(second_arm, gripper)")]),
+        # closing the gripper on the ring grasps it (it was close(second_arm, gripper), which no planner knows)
+        ("procedural", [("grasp", "second_arm", "ring", (), "grasp(second_arm, ring)")]),
         ("procedural", [("transfer", "first_arm", "ring", ("next",), "○ transfer(first_arm, ring)")]),
         # receiving is grasping (a verb no planner knew); from an arm, it is that arm's transfer
         ("procedural", [("grasp", "second_arm", "ring", (), "grasp(second_arm, ring)")]),
@@ -1498,5 +1499,24 @@ def test_an_arm_that_stays_or_remains_waits(analyzer: Analyzer) -> None:
         "The second arm remains idle.": "wait(second_arm)",
         "The first arm stays still until the camera identifies the ring.": "wait(first_arm) U identify(third_arm, ring)",
         "The ring remains on the peg.": [],
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_closing_an_instrument_on_a_thing_grasps_it(analyzer: Analyzer) -> None:
+    # "closes its gripper on the tissue" was close(first_arm, gripper), which no planner knows;
+    # "The second gripper closes." was ○ close(Agent, gripper): the verb, read as a noun, was
+    # re-parsed as "grasps", which the parser also read as a noun, and "second" became a connector
+    cases = {
+        "The first arm closes its gripper on the tissue.": "grasp(first_arm, tissue)",
+        "The first arm closes the gripper around the ring.": "grasp(first_arm, ring)",
+        "Close the first gripper on the ring.": "grasp(first_arm, ring)",
+        "The first gripper closes on the ring.": "grasp(first_arm, ring)",
+        "The first arm closes the gripper.": "close(first_arm, gripper)",
+        "The second gripper closes.": "close(second_arm, gripper)",
+        "The second arm closes its gripper on the first arm.": "close(second_arm, gripper)",
+        # "the jaws" are one gripper's, not every gripper ("the grippers close" is every one)
+        "The jaws close on the needle.": "grasp(Agent, needle)",
+        "The grippers close on the tissue.": "grasp(first_arm, tissue) ∧ grasp(second_arm, tissue)",
     }
     assert_templates(analyzer, cases)
