@@ -39,13 +39,14 @@ PRIMITIVES: dict[str, dict[str, str]] = {
         "move": "move",
         "go": "move",
         "return": "move",
+        "wait": "wait",
         "repeat": "repeat",
     },
     "tissue": {
         "select": "select",
         "identify": "select",
         "choose": "select",
-        "locate": "select",
+        "locate": "locate",
         "reach": "reach",
         "approach": "reach",
         "grasp": "grasp",
@@ -59,6 +60,7 @@ PRIMITIVES: dict[str, dict[str, str]] = {
         "release": "release",
         "open": "release",
         "drop": "release",
+        "wait": "wait",
         "repeat": "repeat",
     },
 }

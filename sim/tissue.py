@@ -357,6 +357,10 @@ class TissueWorld(World):
 
     do_identify = do_select
 
+    def do_locate(self, agent: str | None, args: tuple[str, ...]) -> str:
+        self.wait(0.1)  # the camera looks for the region of interest
+        return "region of interest " + ("in view" if self.visible() else "located under the flap")
+
     def do_reach(self, agent: str | None, args: tuple[str, ...]) -> str:
         point = self._point_arg(args)
         arm = self._arm(agent)

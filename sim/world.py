@@ -20,6 +20,7 @@ import numpy as np
 # Fingers: slide joint range [0, FINGER_OPEN] per finger; "opening" is the gap between them.
 FINGER_OPEN = 0.006
 MAX_PENETRATION = 0.004  # metres; deeper than this and the contact solver has lost the plot
+WAIT_S = 0.5  # seconds of simulated time a plan's wait step lasts (the text gives no duration)
 
 
 def _quiet_warning(message: str) -> None:
@@ -157,6 +158,11 @@ class World:
 
     def wait(self, seconds: float) -> None:
         self.step(max(1, int(round(seconds / self.dt))))
+
+    def do_wait(self, agent: str | None, args: tuple[str, ...]) -> str:
+        """The plan's wait: the arm holds still (its hand and fingers keep their targets) for a moment."""
+        self.wait(WAIT_S)
+        return f"{agent or 'the robot'} waits {WAIT_S:.1f} s"
 
     # -- arms -------------------------------------------------------------------------------------
     def arm(self, arm_id: str | None) -> Arm:

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from core.ltl import Atom, Implies, Next, Not, Or, Until, Var, substitute
-from core.planning import compile_templates, load_scenario, plan, validate_plan, with_state
+from core.planning import PlanStep, compile_templates, load_scenario, plan, validate_plan, with_state
 from core.planning import tissue_model as tm
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -203,3 +203,41 @@ def test_the_flap_is_the_tissue_of_tissue_retraction() -> None:
     assert compiled.problems == ()
     scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
     assert plan(compiled, "tissue", scn).plan == plan(compile_templates(TISSUE, "tissue"), "tissue", scn).plan
+
+
+def test_locating_the_region_of_interest_is_the_tissue_task_locate() -> None:
+    # "The camera locates the region of interest." is identify(third_arm, roi) in the text (locate is a
+    # synonym of identify), and the planner refused the whole text: it knew only locate(roi)
+    located = [(4, Atom("identify", ("third_arm", "roi"))), *TISSUE]
+    compiled = compile_templates(located, "tissue")
+    assert compiled.problems == ()
+    scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
+    res = plan(compiled, "tissue", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent) for s in res.plan[:2]] == [("locate", "third_arm"), ("select", "third_arm")]
+    assert validate_plan(scn, res.plan).ok
+
+
+def test_an_arm_that_waits_is_a_plan_step_that_changes_nothing() -> None:
+    # "The third arm waits." (or "stays at the home position") is wait(third_arm): the planners knew
+    # no wait, and refused the whole text
+    waits = [*PEG[:4], (6, Atom("wait", ("third_arm",))), *PEG[4:]]
+    compiled = compile_templates(waits, "peg")
+    assert compiled.problems == ()
+    scn = peg("peg-001")
+    res = plan(compiled, "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    without = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60).plan
+    assert [(s.action, s.agent, s.args) for s in res.plan if s.action != "wait"] == [
+        (s.action, s.agent, s.args) for s in without
+    ]
+    assert [s.agent for s in res.plan if s.action == "wait"] == ["third_arm"] * len(scn.current_rings)
+    assert validate_plan(scn, res.plan).ok
+    tissue = [(6, Atom("wait", (A,))), *TISSUE]
+    scn_t = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
+    res_t = plan(compile_templates(tissue, "tissue"), "tissue", scn_t, timeout=60)
+    assert res_t.status == "found", res_t.explanation
+    assert validate_plan(scn_t, res_t.plan).ok
+    # the validator still knows who may wait
+    bad = (*res.plan[:1], PlanStep(2, "wait", "fourth_arm", ()))
+    assert "fourth_arm is not an arm of the robot" in validate_plan(scn, bad).reason

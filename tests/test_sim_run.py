@@ -178,3 +178,25 @@ def test_the_tissue_loop_really_happens_from_what_the_camera_sees() -> None:
     assert len(set(selected)) >= 2  # another point was chosen after the first one failed
     first_release = actions.index("release")
     assert r.trace[first_release].sensed["exposure"] < 0.9
+
+
+@pytest.mark.model
+def test_a_wait_and_a_locate_of_the_text_are_run_in_the_physics() -> None:
+    # "The third arm waits." and "The camera locates the region of interest." had no plan: the
+    # planners knew no wait, and no locate of the text (locate is identify); nor had the simulator
+    from core.pipeline import analyze
+    from core.textio import read_text
+
+    peg_text = read_text("texts/peg_transfer_robot.txt").text.replace(
+        "Then, the gripper grasps the ring.", "Then, the gripper grasps the ring. The third arm waits."
+    )
+    r = simulate(analyze(peg_text), "peg", ONE_RING, program="templates")
+    assert r.success, r.reason
+    assert [(s.action, s.agent) for s in r.trace if s.action == "wait"] == [("wait", "third_arm")]
+    tissue_text = read_text("texts/tissue_retraction_robot.txt").text.replace(
+        "The camera selects", "The camera locates the region of interest. The camera selects"
+    )
+    scn = sorted(Path("scenarios/tissue-n5").glob("*.json"))[0]
+    r = simulate(analyze(tissue_text), "tissue", scn, program="templates")
+    assert r.success, r.reason
+    assert [s.action for s in r.trace][:2] == ["locate", "select"]

@@ -18,6 +18,7 @@ holds(F,0) :- init(F).
 % against these; an atom outside them is reported with its sentence)
 knows(identify,ring). knows(reach,ring). knows(reach,peg). knows(grasp,ring). knows(extract,ring).
 knows(transfer,ring). knows(place,ring). knows(open,gripper). knows(move,home). knows(release,ring).
+knows(wait,none).
 defines(close_to(ring,arm)). defines(close_to(peg,arm)). defines(on(ring,peg)). defines(on(ring,board)).
 defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(reached(ring)).
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
@@ -71,6 +72,9 @@ poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),
 poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 poss(move,A,home,t)     :- arm(A), not busy(A,t), not holds(at(A,home),t).
+% "the third arm waits", "the first arm stays at the home position": any arm, at any time; it changes nothing
+poss(wait,A,none,t)     :- arm(A).
+poss(wait,C,none,t)     :- camera(C).
 
 #program start.
 % -- actions of the text already done in a sensed state (the flow resumes after them)
@@ -90,6 +94,7 @@ occ(place(A,R,P),t)    :- do(place,A,ring,t), denotes(ring,R,t-1), holds(at(A,P)
 occ(open(A,gripper),t) :- do(open,A,gripper,t).
 occ(open(A,gripper),t) :- do(release,A,ring,t).
 occ(move(A,home),t)    :- do(move,A,home,t).
+occ(wait(A),t)         :- do(wait,A,none,t).
 
 % -- what the action of step t ends and makes true: time-independent tables of the ground
 %    actions (base), read by two generic rules (one rule per step instead of one per effect:

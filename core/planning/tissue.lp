@@ -17,12 +17,14 @@ holds(height(0),0) :- not init(height(_)).   % the flap lies flat unless the sce
 % maxrank/1 (the last rank) comes with the scenario facts
 
 knows(select,point). knows(reach,point). knows(grasp,tissue). knows(grasp,point). knows(lift,tissue).
-knows(move,tissue). knows(release,tissue). knows(identify,point). knows(locate,roi).
+knows(move,tissue). knows(release,tissue). knows(identify,point). knows(locate,roi). knows(wait,none).
 defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)).
 defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
 defines_all(visible(roi)).
 % "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
 means(pull,tissue,move).
+% "the camera locates (finds, identifies) the region of interest": the text's identify, the domain's locate
+means(identify,roi,locate).
 % the flap is the tissue retracted: "grasps the flap at the point and lifts it"
 synonym(flap,tissue).
 
@@ -60,6 +62,9 @@ poss(grasp,A,point,t)    :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasp
 poss(lift,A,tissue,t)    :- busy(A,t), holds(height(H),t), maxh(M), H < M, not force_reached(t).
 poss(move,A,tissue,t)    :- busy(A,t), holds(height(H),t), H > 0, not holds(moved,t).
 poss(release,A,tissue,t) :- busy(A,t).
+% "the second arm waits": any arm, at any time; it changes nothing (a held flap stays where it is)
+poss(wait,A,none,t)      :- arm(A).
+poss(wait,C,none,t)      :- camera(C).
 
 #program start.
 cond(visible(roi),0) :- init_visible.   %always
@@ -91,6 +96,8 @@ holds(F,t) :- holds(F,t-1), not ab(F,t).
 % -- the effects of each ground action: adds(X,F) makes F true; wipes(X,K) ends every fluent of
 %    kind K (kind/2) that held before (the add wins when the action re-asserts it)
 simple(locate,C,roi,locate(C,roi)) :- camera(C).
+simple(wait,A,none,wait(A)) :- arm(A).
+simple(wait,C,none,wait(C)) :- camera(C).
 simple(lift,A,tissue,lift(A,tissue)) :- arm(A).
 simple(move,A,tissue,move(A,tissue)) :- arm(A).
 simple(release,A,tissue,release(A,tissue)) :- arm(A).

@@ -38,6 +38,12 @@ class _Fail(Exception):
     pass
 
 
+def _waiting_arm(a: str | None) -> None:
+    """A wait changes nothing, but it is an arm's: the camera's or a gripper arm's."""
+    if a != CAMERA_ARM and a not in GRIPPER_ARMS:
+        raise _Fail(f"{a} is not an arm of the robot")
+
+
 # ----------------------------------------------------------------------------------------- peg
 
 
@@ -176,6 +182,8 @@ class _PegWorld:
                 if held and self.on.get(held):
                     raise _Fail(f"{arm} holds {held}, which is on peg {self.on[held]}: moving would pull it off")
                 self.at[arm] = args[0] if args else "home"
+            case "wait":
+                _waiting_arm(a)
             case other:
                 raise _Fail(f"unknown action {other!r} in the peg task")
 
@@ -233,6 +241,11 @@ class _TissueWorld:
     def apply(self, s: PlanStep) -> None:
         a = s.agent
         match s.action:
+            case "locate":
+                if a != CAMERA_ARM:
+                    raise _Fail(f"only the camera ({CAMERA_ARM}) locates the region of interest, not {a}")
+            case "wait":
+                _waiting_arm(a)
             case "select":
                 if a != CAMERA_ARM:
                     raise _Fail(f"only the camera ({CAMERA_ARM}) selects grasp points, not {a}")
