@@ -57,6 +57,12 @@ def _the_pair(setup: Setup, profile: DomainProfile) -> tuple[str, ...]:
 
 def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentResolution:
     """The arm a single arm/instrument phrase names, if it names exactly one."""
+    if ref.sides:
+        # "the left arm" is the arm the setup called so: its number, as if the text had written it
+        numbers = [next((a.ordinal for a in setup.arms if f"{s} arm" in a.names), None) for s in ref.sides]
+        if None in numbers:
+            return AgentResolution(None, ref, unknown=True)
+        ref = replace(ref, ordinals=tuple(n for n in numbers if n is not None), sides=())
     if ref.conjuncts:
         parts = [resolve_ref(r, setup, profile) for r in (replace(ref, conjuncts=()), *ref.conjuncts) if r.agentive]
         ids = tuple(dict.fromkeys(p.agent for p in parts if p.agent))

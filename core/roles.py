@@ -77,6 +77,8 @@ class NounRef:
     norm: str  # normalised name: "ring", "roi", "first_arm", "gripper", "it"
     token: int  # head token index in the parse
     ordinals: tuple[int, ...] = ()
+    # "the left arm", "the right gripper": which arm is the setup's (core.agents), in the order it names them
+    sides: tuple[str, ...] = ()
     instrument: str | None = None  # canonical instrument named by the phrase ("gripper")
     is_arm: bool = False
     is_person: bool = False
@@ -369,6 +371,7 @@ def noun_ref(
     if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
         head_lemma = head.lower_[:-1]
     ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)
+    sides = [w.lower_ for w in toks if w.i < head.i and w.lower_ in profile.side_words]
     numbered = profile.numbered_arm(head.text)
     if numbered is not None:  # "PSM1": the dVRK's name of the first arm
         ordinals, head_lemma = [numbered], head.text.rstrip("0123456789").lower()
@@ -442,6 +445,7 @@ def noun_ref(
         norm=norm,
         token=head.i,
         ordinals=tuple(ordinals),
+        sides=tuple(dict.fromkeys(sides)) if not ordinals else (),
         instrument=instrument,
         is_arm=is_arm,
         is_person=head_lemma in profile.person_nouns,

@@ -53,6 +53,14 @@ def _ordinal_one(w: Any, profile: DomainProfile) -> bool:
     return w.lower_ in _LAST and nxt is not None and nxt.lower_ == "one"
 
 
+def _side_of_arm(w: Any, profile: DomainProfile) -> bool:
+    """``w`` says where an arm stands: "the *left* arm", "the left and *right* arms"."""
+    if w.lower_ not in profile.side_words:
+        return False
+    head = w.head.head if w.dep_ == "conj" else w.head
+    return bool(head.lemma_.lower() in profile.arm_nouns and head.i > w.i)
+
+
 def _counted_instruments(chunk: list[Any], profile: DomainProfile) -> list[tuple[int, str]]:
     """ "two with grippers and one with a camera": (how many arms, the instrument), in text order."""
     out: list[tuple[int, str]] = []
@@ -193,6 +201,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
     last_arms: list[int] = []
     kind_arms: list[tuple[str, str]] = []  # the arms named by their instrument ("the ECM"): (name, carried)
     names: dict[int, list[str]] = {}  # "PSM1": what the text calls an arm, besides "the first arm"
+    sides: dict[str, int] = {}  # "the left arm": numbered in the order the setup names them
     wn_cache: dict[str, bool] = {}
 
     def add_link(o: int, instr: str) -> None:
@@ -217,6 +226,14 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             ordinals.setdefault(n, None)  # "arm 1", "arm one"
                         else:
                             count = max(count, n)
+            if _side_of_arm(t, profile) and low not in sides:
+                number = next(k for k in range(1, len(ordinals) + 2) if k not in ordinals)
+                sides[low] = number
+                names.setdefault(number, []).append(f"{low} arm")
+                arm = t.head.head if t.dep_ == "conj" else t.head
+                s, e = off[t.idx], off[arm.idx + len(arm.text) - 1] + 1
+                ordinals[number] = Span(ps.text[s:e], base + s, base + e)
+                continue
             numbered = profile.numbered_arm(t.text)
             if numbered is not None:  # "PSM1"
                 if t.text not in names.setdefault(numbered, []):
@@ -287,6 +304,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     arm_numbers.add(w.i)
                     o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"
                 o = o if o is not None else profile.numbered_arm(w.text)  # "PSM2"
+                if o is None and low in sides and _side_of_arm(w, profile):
+                    o = sides[low]  # "the left arm"
                 if o is None and w.lemma_.lower() in profile.instrument_arms and w.tag_ not in ("NNS", "NNPS"):
                     named_by_kind = w.text  # "the ECM holds the endoscope": an arm its instrument names
                 nxt = chunk[k + 1] if k + 1 < len(chunk) else None

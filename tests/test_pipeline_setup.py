@@ -174,6 +174,19 @@ CASES = [
     ("Two gripper arms and one camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
     # the parser hung the "2" on "hold" (read as a noun): the second arm was missing
     ("Arms 1 and 2 hold grippers, arm 3 holds a camera.", {"first_arm": G, "second_arm": G, "third_arm": C}),
+    # arms named by where they stand are numbered in the order named (they docked nothing, or wrongly)
+    (
+        "The robot has three arms: a left arm and a right arm with grippers, and a middle arm with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The left and right arms carry grippers; the middle arm carries a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The left arm holds a gripper, the right arm holds a gripper and the centre arm holds the camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
 ]
 
 
@@ -238,3 +251,29 @@ def test_a_dvrk_name_the_setup_does_not_give_is_unknown(analyzer: Analyzer) -> N
     action = doc.sentences[-1].actions[0]
     assert (action.agent, action.extra.get("unknown_agent")) == (None, True)
     assert [a.label for a in doc.setup.arms] == ["first arm (PSM1)", "second arm (PSM2)", "third arm (ECM)"]
+
+
+def test_arms_named_by_where_they_stand(analyzer: Analyzer) -> None:
+    # "the left arm reaches it" had no agent, and "the left gripper" was either gripper arm
+    text = (
+        "The robot has three arms: a left arm and a right arm with grippers, and a middle arm with a camera.\n\n"
+        "If the ring is close to the left arm, the left arm reaches it; otherwise, the right arm reaches it. "
+        "The left gripper opens. The upper arm waits."
+    )
+    doc = analyzer.analyze(text)
+    assert [a.label for a in doc.setup.arms] == [
+        "first arm (left arm)",
+        "second arm (right arm)",
+        "third arm (middle arm)",
+    ]
+    got = [(a.action, a.agent, a.extra.get("unknown_agent")) for s in doc.sentences[1:] for a in s.actions]
+    assert got == [
+        ("reach", "first_arm", None),
+        ("reach", "second_arm", None),
+        ("open", "first_arm", None),
+        ("wait", None, None),
+    ]
+    # a side the setup does not name is no arm of it
+    doc = analyzer.analyze(CASES[1][0] + "\n\nThe left arm grasps the ring.")
+    action = doc.sentences[-1].actions[0]
+    assert (action.agent, action.extra.get("unknown_agent")) == (None, True)
