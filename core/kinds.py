@@ -16,7 +16,8 @@ score is evidence against the rule's verdict, and it must be strong to overturn 
 3. a sentence with a main action is ``procedural`` unless the model is sure it is not
    (score < ``VETO`` = 0.05): advice or an outcome phrased with an action verb;
 4. a sentence without a main action is ``descriptive`` unless the model is sure it is procedural
-   (score > ``1 - VETO``): a step the parser did not see as one;
+   (score > ``1 - VETO``): a step the parser did not see as one; a heading (``heading``: no final
+   period, "Tissue retraction", to which the model gives 0.99) never is one;
 5. ``THRESHOLD`` (0.5) decides for the model alone (``automate classify --lines`` or ``--raw``);
    ``automate classify`` on a document and ``automate extract --classifier`` use these rules.
 
@@ -48,14 +49,20 @@ class ProceduralScorer(Protocol):
 
 
 def decide_kind(
-    in_setup: bool, has_action: bool, state_only: bool, score: float | None = None, remark: bool = False
+    in_setup: bool,
+    has_action: bool,
+    state_only: bool,
+    score: float | None = None,
+    remark: bool = False,
+    heading: bool = False,
 ) -> SentenceKind:
     """``has_action``: a main action that is not a state verb; ``state_only``: only state verbs, or a
-    copula; ``remark``: the sentence opens with a remark's label ("Note:")."""
+    copula; ``remark``: the sentence opens with a remark's label ("Note:"); ``heading``: it does not
+    end like a sentence."""
     if in_setup:
         return "setup"
     if state_only or remark:
         return "descriptive"
     if has_action:
         return "descriptive" if score is not None and score < VETO else "procedural"
-    return "procedural" if score is not None and score > 1.0 - VETO else "descriptive"
+    return "procedural" if score is not None and score > 1.0 - VETO and not heading else "descriptive"

@@ -364,7 +364,8 @@ class Analyzer:
         acting = [a for a in local.actions if not a.state]
         remark = local.extra.get("remark")
         state_only = (bool(local.actions) and not acting) or _copular(local)
-        kind = decide_kind(in_setup, bool(acting), state_only, score, remark is not None)
+        heading = s.text.rstrip()[-1:] not in (".", "!", "?", ";")
+        kind = decide_kind(in_setup, bool(acting), state_only, score, remark is not None, heading)
         actions: list[Action] = []
         resolved_conds: dict[int, ltl.Formula] = {}
 

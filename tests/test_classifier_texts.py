@@ -81,3 +81,26 @@ def test_a_copular_scene_sentence_stays_descriptive_however_sure_the_model_is() 
     doc = Analyzer(scorer=_Sure()).analyze(text)
     assert [s.kind for s in doc.sentences] == ["setup", "setup"] + ["descriptive"] * 3 + ["procedural"]
     assert all(s.score == 0.99 for s in doc.sentences if s.kind != "setup")
+
+
+@pytest.mark.model
+def test_a_heading_and_a_remark_stay_descriptive_however_sure_the_model_is() -> None:
+    # the shipped model gives the title "Tissue retraction" 0.99, which made it a step in the editor
+    # and in `automate classify`
+    from core.pipeline import Analyzer
+
+    text = (
+        "Tissue retraction\n\nThe robot has two arms. The first arm holds a gripper.\n\n"
+        "Procedure:\nNote: the first arm waits.\nThe first arm grasps the ring\n"
+    )
+    doc = Analyzer(scorer=_Sure()).analyze(text)
+    assert [s.kind for s in doc.sentences] == [
+        "descriptive",
+        "setup",
+        "setup",
+        "descriptive",
+        "descriptive",
+        "procedural",
+    ]
+    assert decide_kind(False, False, False, 0.99, heading=True) == "descriptive"
+    assert decide_kind(False, True, False, 0.99, heading=True) == "procedural"  # a step per line, no period
