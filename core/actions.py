@@ -690,6 +690,12 @@ class SentenceAnalyser:
                 if use.lemma_.lower() in p.causative_verbs and not _to_infinitive(v):
                     u_obj = None  # the caused verb's own subject is the one who acts
                 own_subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
+                caused = ref(own_subj.i) if own_subj is not None and u_obj is None else None
+                if caused is not None and arg1 is None and not (caused.agentive or caused.is_person):
+                    # "lets the ring drop onto the peg": a thing made to act is what the action is
+                    # done to (it was release(first_arm, peg)); the causer acts
+                    arg1, arg0, own_subj = caused, None, None
+                    spans["ARG1"] = spans.pop("ARG0", (caused.token, caused.token + 1))
                 if u_obj is None and own_subj is not None:
                     # "employs the camera to locate": the parser made the instrument the subject
                     u_obj, arg0 = own_subj, None

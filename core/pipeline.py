@@ -542,12 +542,12 @@ class Analyzer:
         obj: str | None = None
         obj_ref = la.arg1
         # "moves the second arm (the camera) to the ring": the moved arm acts, the destination is
-        # the object
+        # the object; "Move the first arm 2 cm up": the arm moves, to no place named
         if (
             action == "move"
             and obj_ref is not None
             and (obj_ref.is_arm or obj_ref.instrument)
-            and la.arg2 is not None
+            and (la.arg2 is not None or agent is None)
             and (arg0 is None or not arg0.agentive)
         ):
             r2 = resolve_ref(obj_ref, setup, p)

@@ -1520,3 +1520,19 @@ def test_closing_an_instrument_on_a_thing_grasps_it(analyzer: Analyzer) -> None:
         "The grippers close on the tissue.": "grasp(first_arm, tissue) ∧ grasp(second_arm, tissue)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_moved_arm_and_a_thing_let_drop(analyzer: Analyzer) -> None:
+    # "Move the first arm 2 cm up" was move(Agent, first_arm): the arm was the object of its own move;
+    # "lets the ring drop onto the peg" was release(first_arm, peg)
+    cases = {
+        "Move the first arm 2 cm up.": "move(first_arm)",
+        "The surgeon moves the first arm.": "move(first_arm)",
+        "Move the camera to the ring.": "move(third_arm, ring)",
+        "The first arm moves the second arm.": "move(first_arm, second_arm)",
+        "The first arm lets the ring drop onto the peg.": "place(first_arm, ring)",
+        "The surgeon makes the second arm release the ring.": "release(second_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
+    doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. Then, the first arm lets it drop.")
+    assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == ["○ release(first_arm, ring)"]
