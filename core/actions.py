@@ -99,6 +99,9 @@ class LocalAction:
     use_verb: str | None = None  # "use" when introduced by a use-verb
     source: NounRef | None = None  # "from the first arm": the giver of a transfer
     coordination: str | None = None  # "and"/"or" joining this action to the previous one
+    # "the second arm does the same", "and so does the second arm": the previous action, done again
+    # by this agent (on ``arg1`` when it names a new object: "does the same with the needle")
+    proverb: bool = False
 
 
 @dataclass(frozen=True)
@@ -1054,6 +1057,14 @@ class SentenceAnalyser:
                 if c.dep_ == "prep" and c.lower_ == "from":
                     source = ref(noun_head(c).i)
                     break
+            proverb = lemma == "do" and (
+                (arg1 is not None and doc[arg1.token].lower_ in p.proverb_words)
+                or any(c.dep_ == "advmod" and c.lower_ in p.proverb_words for c in v.children)
+            )
+            if proverb:
+                spans.pop("ARG1", None)
+                arg1 = next((m for m in manner if not m.agentive and not m.is_person), None)
+                manner = [m for m in manner if m is not arg1]
             verb_lo, verb_hi = v.i, v.i + 1
             if prt == "go":
                 verb_hi = next(c.i for c in v.children if c.lower_ == "go") + 1
@@ -1089,6 +1100,7 @@ class SentenceAnalyser:
                     coordination=next((c.lower_ for c in v.children if c.dep_ == "cc"), None)
                     if v.dep_ != "conj"
                     else next((c.lower_ for c in v.head.children if c.dep_ == "cc"), None),
+                    proverb=proverb,
                 )
             )
         return SentenceLocal(parsed, tuple(out), tuple(conds[k] for k in sorted(conds)), tuple(regions), extra)

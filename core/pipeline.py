@@ -499,6 +499,14 @@ class Analyzer:
             agent, agent_ref = None, None
         elif arg0 is not None and arg0.pronoun and not la.passive:
             agent, agent_ref = last_agent, arg0  # "it grasps the ring": the previous agent
+        elif (
+            arg0 is not None
+            and arg0.anaphoric
+            and arg0.agentive
+            and not la.passive
+            and _could_be(arg0, last_agent, setup, p)
+        ):
+            agent, agent_ref = last_agent, arg0  # "the same arm lifts it", "this gripper opens"
         else:
             res = resolve_agent(arg0, la.arg1, la.manner, setup, p)
             agent, agent_ref = res.agent, res.ref
@@ -606,6 +614,13 @@ class Analyzer:
                 obj = r1.agent or obj_ref.norm
             else:
                 obj = obj_ref.norm
+        if la.proverb:
+            # "the second arm does the same": the action before it, by this agent, on its object
+            # (or on the one it names: "does the same with the needle")
+            done = next((m.norm for m in reversed(history.mentions) if m.role == "ACT"), None)
+            if done is not None:
+                action, done_obj = done.split("\t")
+                obj = obj if obj_ref is not None else (done_obj or None)
         if arg0 is not None and arg0.pronoun and agent is None and not la.passive:
             if history.resolve("ARG0", agentive=True) is not None:
                 # "The gripper lifts the tissue. Then, it releases it": as ambiguous as its antecedent
@@ -693,6 +708,8 @@ class Analyzer:
             extra=extra,
         )
         # co-reference memory
+        if not la.loop:
+            history.add("ACT", f"{action}\t{obj or ''}", False, s.index)  # what "does the same" repeats
         if agent_ref is not None or agent is not None:
             history.add("ARG0", agent or (agent_ref.norm if agent_ref else "?"), True, s.index)
         if la.arg1 is not None and obj is not None and not la.loop and not (la.arg1.agentive and la.arg1.is_arm):
@@ -713,6 +730,15 @@ class Analyzer:
 
 
 _UNCHANGED: Any = object()
+
+
+def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainProfile) -> bool:
+    """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm)."""
+    arm = next((a for a in setup.arms if a.id == arm_id), None)
+    if arm is None:
+        return False
+    kind = profile.instrument_class(ref.instrument) if ref.instrument else None
+    return kind is None or any(profile.instrument_class(i) == kind for i in arm.instruments)
 
 
 def _each_arm(cond: LocalCondition, setup: Setup, profile: DomainProfile) -> ltl.Formula:
@@ -756,11 +782,16 @@ def _copular(local: SentenceLocal) -> bool:
 
 
 def _contextual(local: SentenceLocal) -> bool:
-    """Whether the sentence's document-level result depends on earlier sentences (pronouns, otherwise)."""
+    """Whether the sentence's document-level result depends on earlier sentences (pronouns,
+    otherwise, "does the same", "the same arm")."""
     cached = local.extra.get("contextual")
     if cached is None:
         cached = any(
-            a.otherwise or any(r is not None and r.pronoun for r in (a.arg0, a.arg1, a.arg2)) for a in local.actions
+            a.otherwise
+            or a.proverb
+            or (a.arg0 is not None and a.arg0.anaphoric)
+            or any(r is not None and r.pronoun for r in (a.arg0, a.arg1, a.arg2))
+            for a in local.actions
         ) or any(r.pronoun for c in local.conditions for r in c.refs)
         local.extra["contextual"] = cached
     return bool(cached)

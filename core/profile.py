@@ -77,6 +77,8 @@ class DomainProfile:
     pair_nouns: frozenset[str] = frozenset()
     # arms named by where they stand ("the left arm"): numbered in the order the setup names them
     side_words: frozenset[str] = frozenset()
+    # "does the same", "so does", "does likewise": the previous action again (with "do")
+    proverb_words: frozenset[str] = frozenset()
     # What each forbidden connector means, and so becomes in the checker's suggestion and in the
     # template: an allowed connector ("after" -> "once"), "x not" (x, with the clause negated:
     # "unless" -> "if not", "while" -> "until not"), or None (no safe rewrite: "before" reverses the
@@ -200,6 +202,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         grip_preps=frozenset(data.get("grip_preps", ())),
         pair_nouns=frozenset(data.get("pair_nouns", ())),
         side_words=frozenset(data.get("side_words", ())),
+        proverb_words=frozenset(data.get("proverb_words", ())),
         connector_rewrites=dict(data.get("connector_rewrites", {})),
         instrument_arms=dict(data.get("instrument_arms", {})),
         reach_nouns=dict(data.get("reach_nouns", {})),

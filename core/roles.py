@@ -64,6 +64,7 @@ _DETERMINERS = frozenset(
     }
 )
 _OTHER_WORDS = frozenset({"other", "another", "remaining", "opposite", "free", "idle"})
+_ANAPHORIC = frozenset({"same", "this", "that"})  # "the same arm", "this gripper": the one just named
 
 
 @dataclass(frozen=True)
@@ -86,6 +87,7 @@ class NounRef:
     pronoun: bool = False
     other: bool = False  # "the other arm", "another gripper"
     relative: bool = False  # "the arm that holds the ring"
+    anaphoric: bool = False  # "the same arm", "this gripper": the one just named
     plural: bool = False
     conjuncts: tuple[NounRef, ...] = ()
     alternative: bool = False  # joined by "or" / "nor" ("the first or the second arm"): one of them
@@ -453,6 +455,7 @@ def noun_ref(
         pronoun=pronoun,
         other=any(w.lower_ in _OTHER_WORDS for w in toks),
         relative=any(c.dep_ in ("relcl", "acl") or modifier_phrase(c) for c in head.rights),
+        anaphoric=not ordinals and not sides and any(c.lower_ in _ANAPHORIC for c in head.lefts),
         plural=many or head.lower_ in ("they", "them"),
         conjuncts=conj,
         alternative=any(c.dep_ == "cc" and c.lower_ in ("or", "nor") for t in (head, *toks) for c in t.children),

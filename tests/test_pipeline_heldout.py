@@ -1536,3 +1536,37 @@ def test_a_moved_arm_and_a_thing_let_drop(analyzer: Analyzer) -> None:
     assert_templates(analyzer, cases)
     doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. Then, the first arm lets it drop.")
     assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == ["○ release(first_arm, ring)"]
+
+
+def test_doing_the_same_and_the_same_arm_refer_back(analyzer: Analyzer) -> None:
+    # "the second arm does the same" was do(second_arm, same), and "The same arm lifts it" had any arm
+    # as its agent
+    cases = {
+        "The first arm grasps the ring; the second arm does the same.": [
+            "grasp(first_arm, ring)",
+            "grasp(second_arm, ring)",
+        ],
+        "The first arm grasps the ring, and so does the second arm.": [
+            "grasp(first_arm, ring)",
+            "grasp(second_arm, ring)",
+        ],
+        "The first arm grasps the ring. Then, the second arm does the same with the needle.": [
+            "○ grasp(second_arm, needle)"
+        ],
+        "If the ring is close to the first arm, the first arm reaches it. Otherwise, the second arm does the same.": [
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)"
+        ],
+        "The first arm grasps the ring. The same arm lifts it.": ["lift(first_arm, ring)"],
+        "The second gripper grasps the ring. Then, this gripper lifts it.": ["○ lift(second_arm, ring)"],
+        # the camera arm carries no gripper: "the same gripper" is one of the gripper arms
+        "The camera identifies the ring. The same gripper lifts it.": ["lift(Agent, ring)"],
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_a_sentence_that_refers_back_follows_an_edit_of_the_one_before(analyzer: Analyzer) -> None:
+    # "does the same" and "the same arm" read the sentence before: a cached result must not outlive it
+    first = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. The same arm does the same.")
+    second = analyzer.analyze(THREE_ARMS + "The second arm lifts the ring. The same arm does the same.")
+    assert [ltl.unicode(t) for t in first.sentences[-1].templates] == ["grasp(first_arm, ring)"]
+    assert [ltl.unicode(t) for t in second.sentences[-1].templates] == ["lift(second_arm, ring)"]
