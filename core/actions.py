@@ -275,6 +275,9 @@ def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:
     return out
 
 
+_SUBORDINATORS = frozenset({"until", "if", "once", "when", "while", "unless", "because", "before", "after", "as"})
+
+
 def _verbless_clause(doc: Any, t: Any, after_plural: bool = False) -> bool:
     """``t`` follows a singular noun (a plural one with ``after_plural``) and nothing from the last
     comma/semicolon to the end is a finite verb."""
@@ -282,11 +285,12 @@ def _verbless_clause(doc: Any, t: Any, after_plural: bool = False) -> bool:
     if prev.pos_ not in ("NOUN", "PROPN") or (prev.tag_ in ("NNS", "NNPS")) != after_plural:
         return False
     nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
-    if nxt is not None and nxt.pos_ not in ("DET", "ADP", "PRON", "ADV", "PART", "PUNCT", "NUM", "ADJ"):
+    if nxt is not None and nxt.pos_ not in ("DET", "ADP", "PRON", "ADV", "PART", "PUNCT", "NUM", "ADJ", "SCONJ"):
         return False
     start = max([k + 1 for k in range(t.i) if doc[k].text in (",", ";", ":")], default=0)
-    # up to the next semicolon: "the camera moves; if it is visible, ..." is a clause of its own
-    end = next((k for k in range(t.i + 1, len(doc)) if doc[k].text == ";"), len(doc))
+    # up to the next semicolon or subordinate clause: "the camera moves; if it is visible, ...",
+    # "the camera moves until the ring is visible": the "is" is the other clause's
+    end = next((k for k in range(t.i + 1, len(doc)) if doc[k].text == ";" or doc[k].lower_ in _SUBORDINATORS), len(doc))
     return not any(
         w.pos_ in ("VERB", "AUX") and w.tag_ in ("VBZ", "VBP", "VBD", "MD") for w in doc[start:end] if w.i != t.i
     )

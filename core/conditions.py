@@ -211,12 +211,18 @@ class _Builder:
 
     def _reach(self, prep: Any) -> tuple[str, Any, bool] | None:
         """(predicate, arm, outside) of "within reach of X", "in the workspace of X", "out of reach
-        of X" opened by ``prep``, or None."""
+        of X" opened by ``prep``; (predicate, None, outside) of "in view", "out of sight"; or None."""
         p = self.profile
         obj = next((c for c in prep.children if c.dep_ == "pobj"), None)
         if obj is None and prep.lower_ == "out":  # "out of reach of": "of" carries the noun
             of = next((c for c in prep.children if c.dep_ == "prep" and c.lower_ == "of"), None)
             obj = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+        if obj is not None and obj.lemma_.lower() == "field":  # "in the field of view"
+            of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+            seen = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+            obj = seen if seen is not None and seen.lemma_.lower() in p.view_nouns else obj
+        if obj is not None and obj.lemma_.lower() in p.view_nouns:
+            return p.view_nouns[obj.lemma_.lower()], None, prep.lower_ in p.outside_preps
         if obj is None or obj.lemma_.lower() not in p.reach_nouns:
             return None
         of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
@@ -292,7 +298,7 @@ class _Builder:
             if reach is not None:
                 # "is within reach of the first arm" -> close_to(ring, first_arm); "out of reach" -> ¬
                 name, arm, outside = reach
-                f = ltl.Atom(name, (*args, self.ref(arm)))
+                f = ltl.Atom(name, (*args, self.ref(arm)) if arm is not None else tuple(args))
                 negated = negated != outside
             elif first is not None and first.pos_ == "ADP" and first.lower_ in p.location_predicates:
                 # "X is on a grey peg or on the board": one atom per place, joined as written

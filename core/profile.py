@@ -90,6 +90,8 @@ class DomainProfile:
     # predicate their place gives (close_to); "out of", "outside", "beyond" negate it
     reach_nouns: dict[str, str] = field(default_factory=dict)
     outside_preps: frozenset[str] = frozenset()
+    # "the ring is in view", "out of sight (of the camera)": a state of the thing alone, visible(ring)
+    view_nouns: dict[str, str] = field(default_factory=dict)
     # "lowers the ring onto the peg": these actions with an object and one of these prepositions
     # place the object there
     placeable_actions: frozenset[str] = frozenset()
@@ -207,6 +209,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         instrument_arms=dict(data.get("instrument_arms", {})),
         reach_nouns=dict(data.get("reach_nouns", {})),
         outside_preps=frozenset(data.get("outside_preps", ())),
+        view_nouns=dict(data.get("view_nouns", {})),
         placeable_actions=frozenset(data.get("placeable_actions", ())),
         place_preps=frozenset(data.get("place_preps", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),

@@ -1570,3 +1570,18 @@ def test_a_sentence_that_refers_back_follows_an_edit_of_the_one_before(analyzer:
     second = analyzer.analyze(THREE_ARMS + "The second arm lifts the ring. The same arm does the same.")
     assert [ltl.unicode(t) for t in first.sentences[-1].templates] == ["grasp(first_arm, ring)"]
     assert [ltl.unicode(t) for t in second.sentences[-1].templates] == ["lift(second_arm, ring)"]
+
+
+def test_in_view_and_out_of_sight_are_visibility(analyzer: Analyzer) -> None:
+    # "If the ring is out of view" was out(ring, view), which no planner knows
+    cases = {
+        "If the ring is out of view, the camera moves.": "move(third_arm) ← ¬visible(ring)",
+        "If the ring is in view, the camera identifies it.": "identify(third_arm, ring) ← visible(ring)",
+        "If the peg is out of sight of the camera, the camera moves.": "move(third_arm) ← ¬visible(peg)",
+        "If the ring is in the field of view, the first arm grasps it.": "grasp(first_arm, ring) ← visible(ring)",
+        "The camera moves until the ring is in view.": "move(third_arm) U visible(ring)",
+        # "moves" read as a noun was repaired only when no other verb followed: the "is" of the
+        # until-clause made the step a scene sentence
+        "The camera moves until the ring is visible.": "move(third_arm) U visible(ring)",
+    }
+    assert_templates(analyzer, cases)

@@ -241,3 +241,22 @@ def test_an_arm_that_waits_is_a_plan_step_that_changes_nothing() -> None:
     # the validator still knows who may wait
     bad = (*res.plan[:1], PlanStep(2, "wait", "fourth_arm", ()))
     assert "fourth_arm is not an arm of the robot" in validate_plan(scn, bad).reason
+
+
+def test_a_condition_on_an_open_gripper_names_its_arm() -> None:
+    # "If the gripper is open, the arm moves to the home position" is move(Agent, home) ← open(Agent):
+    # the planners knew only open(gripper), and refused the whole text
+    opened = [
+        (k, Implies(Atom("open", (A,)), f.operand)) if isinstance(f, Next) and f.operand.name == "move" else (k, f)
+        for k, f in PEG
+    ]
+    assert opened != PEG
+    compiled = compile_templates(opened, "peg")
+    assert compiled.problems == ()
+    scn = peg("peg-004")
+    res = plan(compiled, "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert validate_plan(scn, res.plan).ok
+    assert (
+        compile_templates([(1, Implies(Atom("open", (A,)), Atom("release", (A, "tissue"))))], "tissue").problems == ()
+    )

@@ -22,6 +22,7 @@ knows(wait,none).
 defines(close_to(ring,arm)). defines(close_to(peg,arm)). defines(on(ring,peg)). defines(on(ring,board)).
 defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(reached(ring)).
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
+defines(open(arm)).  % "if the gripper is open": the condition names the gripper's arm
 defines_all(on(ring,peg)). defines_all(placed(ring)).
 % identifying a ring identifies its target peg, the peg of its colour (target/2): "the camera
 % identifies a ring and its target peg" asks for one action
@@ -57,6 +58,7 @@ cond(reached(home),t)    :- arm(A), holds(at(A,home),t).
 cond(visible(ring),t)    :- denotes(ring,_,t).
 cond(visible(peg),t)     :- denotes(peg,_,t).
 cond(open(gripper),t)    :- arm(A), not holds(closed(A),t).
+cond(open(A),t)          :- arm(A), not holds(closed(A),t).
 cond_all(on(ring,peg),t) :- goal(t).
 cond_all(placed(ring),t) :- goal(t).
 

@@ -20,6 +20,7 @@ knows(select,point). knows(reach,point). knows(grasp,tissue). knows(grasp,point)
 knows(move,tissue). knows(release,tissue). knows(identify,point). knows(locate,roi). knows(wait,none).
 defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)).
 defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
+defines(open(arm)).  % "if the gripper is open": it holds nothing
 defines_all(visible(roi)).
 % "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
 means(pull,tissue,move).
@@ -50,6 +51,7 @@ cond(reached(max_force),t) :- force_reached(t).
 cond(held(tissue),t)       :- grasped(t).
 cond(held(tissue,A),t)     :- busy(A,t).
 cond(reached(point),t)     :- holds(sel(P),t), holds(at(_,P),t).
+cond(open(A),t)            :- arm(A), not busy(A,t).
 cond_all(visible(roi),t)   :- cond(visible(roi),t).
 
 % -- what an action named in the text needs, in state t
