@@ -235,6 +235,19 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
     return out
 
 
+def _to_a_step(v: Any) -> bool:
+    """``v`` goes "to step 2" (its to-phrase names a numbered step)."""
+    for c in v.children:
+        step = (
+            next((g for g in c.children if g.dep_ == "pobj"), None) if c.dep_ == "prep" and c.lower_ == "to" else None
+        )
+        if step is None and c.lower_ == "step" and any(g.lower_ == "to" for g in c.children):
+            step = c  # the parser read "to step 3" as an infinitive
+        if step is not None and step.lower_ == "step" and any(g.like_num for g in step.children):
+            return True
+    return False
+
+
 def _arm_or_instrument(t: Any, profile: DomainProfile) -> bool:
     """Whether the noun ``t`` names an arm or an instrument ("the arm", "the gripper")."""
     lemma = t.lemma_.lower()
@@ -1012,6 +1025,11 @@ class SentenceAnalyser:
                         condition = condition or region
                 elif region is not None and category_cond(marker, p):
                     condition = condition or region
+            if action == "move" and _to_a_step(v):
+                # "go back to step 2", "returns to step 3": a jump, which templates read as a repeat
+                # of the procedure (the checker warns that it is the whole procedure); it was move(Agent)
+                action, arg1, arg2 = "repeat", None, None
+                spans.pop("ARG2", None)
             loop = action == "repeat"
             if loop and (arg1 is None or arg1.head in p.repeat_objects or passive):
                 subj = arg1 if passive else (arg1 or arg0)

@@ -391,3 +391,13 @@ def test_a_step_that_drops_its_label_is_a_step_again(analyzer) -> None:  # type:
         ["grasp(first_arm, ring)"],
     ]
     assert not doc.all_diagnostics
+
+
+def test_a_jump_to_a_step_is_a_repeat_with_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "go back to step 2" was move(Agent), with no word said
+    text = SETUP + LEAD + "If the ring is not on its peg, go back to step 2. The first arm returns to step 3."
+    doc = run(analyzer, text)
+    got = [ltl.unicode(t) for s in doc.sentences[-2:] for t in s.templates]
+    assert got == ["repeat(procedure) U goal ← ¬on(ring, peg)", "repeat(procedure) U goal"]
+    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "partial-repeat"]
+    assert hits == ["step 2", "step 3"]

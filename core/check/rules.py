@@ -252,9 +252,9 @@ _RULES = (
         message='"{found}": a repeat starts the whole procedure again, not only some of its steps',
         explanation=(
             "A repeat restarts the procedure from its first step: templates have no step numbers, so "
-            '"steps 2 to 5", "the last two steps" and the like are read as the whole procedure. To '
-            "repeat some steps only, make them the whole procedure and describe what comes before "
-            "them in the scene."
+            '"steps 2 to 5", "the last two steps" and the like are read as the whole procedure, and so is '
+            'a jump ("go back to step 2"). To repeat some steps only, make them the whole procedure and '
+            "describe what comes before them in the scene."
         ),
         example="Steps 2 to 5 are repeated until the kidney is visible.",
         fixed_example="The procedure is repeated until the kidney is visible.",
