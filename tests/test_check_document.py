@@ -401,3 +401,13 @@ def test_a_jump_to_a_step_is_a_repeat_with_a_warning(analyzer) -> None:  # type:
     assert got == ["repeat(procedure) U goal ← ¬on(ring, peg)", "repeat(procedure) U goal"]
     hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "partial-repeat"]
     assert hits == ["step 2", "step 3"]
+
+
+def test_stopping_an_action_is_an_iteration_to_rewrite(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "stops lifting once the force is maximal" was ○ lift(first_arm), the opposite of what it says,
+    # with no word said
+    text = SETUP + LEAD + "The first arm stops lifting once the force is maximal."
+    doc = run(analyzer, text)
+    (d,) = [d for d in doc.all_diagnostics if d.rule == "loop-connector"]
+    assert (text[d.start : d.end], d.suggestion) == ("stops lifting", "lifts")
+    assert "until" in d.message

@@ -110,8 +110,9 @@ _RULES = (
         message='"{found}" gives an iteration; {advice}',
         explanation=(
             'An iteration is given only by "until" (an action goes on until a condition holds) and by '
-            '"repeat" ("the procedure repeats until ..."). "While", "as long as", "keep ... -ing" and '
-            '"again and again" are not understood.'
+            '"repeat" ("the procedure repeats until ..."). "While", "as long as", "keep ... -ing", '
+            '"stop ... -ing" and "again and again" are not understood: "stops lifting once X" is '
+            '"lifts until X".'
         ),
         example="The gripper lifts the tissue while the region of interest is not visible.",
         fixed_example="The gripper lifts the tissue until the region of interest is visible.",
