@@ -40,6 +40,7 @@ def _instrument_at(tok: Any, profile: DomainProfile) -> str | None:
 
 
 _LAST = frozenset({"last", "final"})
+_PART_OF = frozenset({"first", "last", "other", "remaining", "next"})  # "the first two arms": some of them
 _OTHER = frozenset({"other", "remaining"})
 
 
@@ -61,10 +62,21 @@ def _side_of_arm(w: Any, profile: DomainProfile) -> bool:
     return bool(head.lemma_.lower() in profile.arm_nouns and head.i > w.i)
 
 
-def _counted_instruments(chunk: list[Any], profile: DomainProfile) -> list[tuple[int, str]]:
-    """ "two with grippers and one with a camera": (how many arms, the instrument), in text order."""
+def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) -> list[tuple[int, str]]:
+    """ "two with grippers and one with a camera": (how many arms, the instrument), in text order.
+    Instruments counted alone ("two graspers and an endoscope") are one an arm only when they are
+    as many as the ``arms`` counted: "one carries a camera" names no arm."""
     out: list[tuple[int, str]] = []
+    alone: list[tuple[int, str]] = []
     for w in chunk:
+        instr = _instrument_at(w, profile) if w.pos_ in ("NOUN", "PROPN") else None
+        if instr and w.lemma_.lower() not in profile.arm_nouns and w.dep_ != "pobj":
+            counted = [
+                c for c in w.lefts if c.dep_ in ("nummod", "det") and c.lower_ in (*profile.cardinals, "a", "an")
+            ]
+            if counted:
+                alone.append((profile.cardinals.get(counted[0].lower_, 1), instr))
+            continue
         n = profile.cardinals.get(w.lower_)
         if w.pos_ != "NUM" or not n or (w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns):
             continue
@@ -76,6 +88,8 @@ def _counted_instruments(chunk: list[Any], profile: DomainProfile) -> list[tuple
                 instr = _instrument_at(obj, profile) if obj is not None else None
                 if instr:
                     out.append((n, instr))
+    if not out and alone and sum(n for n, _ in alone) == arms:
+        return alone
     return out
 
 
@@ -224,8 +238,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                         n = profile.cardinals.get(c.lower_) or (int(c.text) if c.text.isdigit() else 0)
                         if c.i > t.i and n:
                             ordinals.setdefault(n, None)  # "arm 1", "arm one"
-                        else:
-                            count = max(count, n)
+                        elif not any(g.lower_ in _PART_OF for g in t.lefts):
+                            count = max(count, n)  # "three arms", not "the first two arms"
             if _side_of_arm(t, profile) and low not in sides:
                 number = next(k for k in range(1, len(ordinals) + 2) if k not in ordinals)
                 sides[low] = number
@@ -310,8 +324,10 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     named_by_kind = w.text  # "the ECM holds the endoscope": an arm its instrument names
                 nxt = chunk[k + 1] if k + 1 < len(chunk) else None
                 last = nxt is not None and (nxt.lower_ == "one" or nxt.lemma_.lower() in profile.arm_nouns)
-                if o is None and low in _LAST and count and last:
-                    o = count  # "the last arm", "the last one": of the arms counted
+                if o is None and low in _LAST and last and (count or links):
+                    # "the last arm", "the last one": of the arms counted, or the one after those
+                    # named so far ("the first two arms hold graspers and the last one ...")
+                    o = count or max([*links, *ordinals]) + 1
                 if (w.pos_ == "NUM" and low in profile.cardinals and k > 0 and chunk[k - 1].lower_ in _OTHER) or (
                     low == "others" and w.pos_ in ("NOUN", "PRON")
                 ):
@@ -350,7 +366,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             if ci and ci not in instruments:
                                 instruments.append(ci)
                                 docking = True  # "the camera arm"
-            counted = _counted_instruments(chunk, profile) if not arms and not plural_arms else []
+            counted = _counted_instruments(chunk, profile, count) if not arms and not plural_arms else []
             if counted and sum(n for n, _ in counted) <= max(count, len(ordinals)):
                 # "three arms: two with grippers and one with a camera": the arms in order, by count
                 free = [o for o in sorted(set(ordinals) | set(range(1, count + 1))) if o not in links]

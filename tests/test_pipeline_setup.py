@@ -183,6 +183,17 @@ CASES = [
         "The left and right arms carry grippers; the middle arm carries a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # instruments counted alone, as many as the arms: one each (nothing was docked)
+    ("Three arms are used: two grippers and a camera.", {"first_arm": G, "second_arm": G, "third_arm": C}),
+    (
+        "The robot has three arms. It carries two grippers and a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    # "the first two arms" counted two arms, so "the last one" was the second, with both instruments
+    (
+        "The first two arms hold grippers and the last one holds the camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     (
         "The left arm holds a gripper, the right arm holds a gripper and the centre arm holds the camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
