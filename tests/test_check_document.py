@@ -411,3 +411,25 @@ def test_stopping_an_action_is_an_iteration_to_rewrite(analyzer) -> None:  # typ
     (d,) = [d for d in doc.all_diagnostics if d.rule == "loop-connector"]
     assert (text[d.start : d.end], d.suggestion) == ("stops lifting", "lifts")
     assert "until" in d.message
+
+
+def test_doing_two_things_at_the_same_time_is_flagged_and_keeps_the_step(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "At the same time," / "Simultaneously," / "In parallel," said nothing: the templates are steps
+    # one after the other, so the plan did them in turn, with no word said
+    text = (
+        SETUP
+        + LEAD
+        + (
+            "At the same time, the second arm opens its gripper. Simultaneously, the camera follows the ring. "
+            "The first arm and the second arm grasp the ring in parallel."
+        )
+    )
+    doc = run(analyzer, text)
+    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "sequence-connector"]
+    assert hits == ["At the same time", "Simultaneously", "in parallel"]
+    got = [ltl.unicode(t) for s in doc.sentences[-3:] for t in s.templates]
+    assert got == [
+        "open(second_arm, gripper)",
+        "identify(third_arm, ring)",
+        "grasp(first_arm, ring) ∧ grasp(second_arm, ring)",
+    ]

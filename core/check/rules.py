@@ -98,7 +98,8 @@ _RULES = (
         explanation=(
             'The order of steps is given only by "then" (the next step) and "once" (after a state is '
             'reached). "After", "before", "afterwards", "subsequently", "next" and the like are not '
-            "understood."
+            'understood, and neither are steps at the same time ("simultaneously", "in parallel"): '
+            "the templates are steps one after the other."
         ),
         example="Afterwards, the arm moves to the home position.",
         fixed_example="Then, the arm moves to the home position.",
