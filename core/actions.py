@@ -986,8 +986,14 @@ class SentenceAnalyser:
                 )
                 held = next((g for g in on.children if g.dep_ == "pobj"), None) if on is not None else None
                 held_ref = ref(held.i) if held is not None else None
-                if held is not None and held_ref is not None and held_ref.instrument is None and not held_ref.is_arm:
-                    verb, action = f"{lemma} {on.lower_}", "grasp"  # type: ignore[union-attr]
+                if (
+                    on is not None
+                    and held is not None
+                    and held_ref is not None
+                    and held_ref.instrument is None
+                    and not held_ref.is_arm
+                ):
+                    verb, action = f"{lemma} {on.lower_}", "grasp"
                     if arg2 is not None and arg2.token == held_ref.token:
                         arg2 = None
                         spans.pop("ARG2", None)
