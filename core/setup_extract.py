@@ -63,7 +63,8 @@ def _side_of_arm(w: Any, profile: DomainProfile) -> bool:
 
 
 def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) -> list[tuple[int, str]]:
-    """ "two with grippers and one with a camera": (how many arms, the instrument), in text order.
+    """ "two with grippers and one with a camera", "two carry grippers, one carries a camera", "two
+    carry grippers, the other one a camera": (how many arms, the instrument), in text order.
     Instruments counted alone ("two graspers and an endoscope") are one an arm only when they are
     as many as the ``arms`` counted: "one carries a camera" names no arm."""
     out: list[tuple[int, str]] = []
@@ -78,10 +79,33 @@ def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) ->
                 alone.append((profile.cardinals.get(counted[0].lower_, 1), instr))
             continue
         n = profile.cardinals.get(w.lower_)
-        if w.pos_ != "NUM" or not n or (w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns):
+        subject = w.dep_ == "nsubj" and w.head.lemma_.lower() in profile.docking_verbs
+        if (w.pos_ != "NUM" and not (subject and w.pos_ == "PRON")) or not n:
+            continue
+        if w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns:
+            continue
+        # "the other one a camera": the verb left out, the instrument hung on the number
+        gapped = next(
+            (
+                i
+                for c in w.children
+                if c.dep_ in ("npadvmod", "appos", "dep")
+                for i in [_instrument_at(c, profile)]
+                if i
+            ),
+            None,
+        )
+        if gapped is not None:
+            out.append((n, gapped))
             continue
         if w.i > 0 and w.doc[w.i - 1].lower_ in _OTHER:
             continue
+        if subject:  # "two carry grippers", "one carries a camera"
+            obj = next((g for g in w.head.children if g.dep_ == "dobj"), None)
+            instr = _instrument_at(obj, profile) if obj is not None else None
+            if instr:
+                out.append((n, instr))
+                continue
         for prep in w.children:
             if prep.dep_ == "prep" and prep.lower_ == "with":
                 obj = next((g for g in prep.children if g.dep_ == "pobj"), None)
@@ -299,7 +323,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 docking = False  # "the second arm is not equipped with a gripper", "has no camera"
             arms: list[int] = []
             instruments: list[str] = []
-            pronoun = plural_arms = other_arms = False
+            pronoun = plural_arms = other_arms = other_one = False
             named_by_kind = ""
             arm_numbers: set[int] = set()  # tokens taken as arm numbers ("arm 2")
             for k, w in enumerate(chunk):
@@ -332,6 +356,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     low == "others" and w.pos_ in ("NOUN", "PRON")
                 ):
                     plural_arms = other_arms = True  # "the other two carry grippers", "on the others"
+                if low == "one" and w.pos_ in ("NOUN", "PRON") and k > 0 and chunk[k - 1].lower_ in _OTHER:
+                    plural_arms = other_arms = other_one = True  # "the other one holds a camera"
                 if o is not None and not (
                     # "the first gripper" names an instrument; "Arm 1: gripper" an arm and its instrument
                     nxt is not None
@@ -366,7 +392,10 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             if ci and ci not in instruments:
                                 instruments.append(ci)
                                 docking = True  # "the camera arm"
-            counted = _counted_instruments(chunk, profile, count) if not arms and not plural_arms else []
+            # (not for "the first and second arms"; for "the other one a camera", yes)
+            counted = (
+                _counted_instruments(chunk, profile, count) if not arms and (not plural_arms or other_arms) else []
+            )
             if counted and sum(n for n, _ in counted) <= max(count, len(ordinals)):
                 # "three arms: two with grippers and one with a camera": the arms in order, by count
                 free = [o for o in sorted(set(ordinals) | set(range(1, count + 1))) if o not in links]
@@ -379,6 +408,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 arms = sorted(set(ordinals) | set(range(1, count + 1)))
                 if other_arms:  # "the other two arms": those without an instrument so far
                     arms = [o for o in arms if o not in links]
+                if not arms and other_one and links:
+                    arms = [max([*links, *ordinals]) + 1]  # "the first two arms ..., the other one ..."
             if not arms and named_by_kind and instruments and docking:
                 kind_arms.extend((named_by_kind, i) for i in instruments)  # numbered once the others are
                 continue

@@ -335,13 +335,20 @@ def test_an_approximate_measure_is_warned_of_and_not_the_object(analyzer) -> Non
 
 
 def test_an_arm_with_instruments_of_two_kinds_is_a_warning(analyzer) -> None:  # type: ignore[no-untyped-def]
-    # "the other one a camera" is not read as its own clause: every arm got the gripper and the
-    # camera, and nothing said so
-    text = "The robot has three arms. Two carry grippers, the other one a camera.\n\nThe first arm grasps the ring."
+    # a setup read wrong looked like this: every arm got the gripper and the camera, and nothing
+    # said so ("Two carry grippers, the other one a camera", which now docks as written)
+    text = (
+        "The robot has two arms. The first arm holds a gripper and a camera. The second arm holds a gripper."
+        "\n\nThe first arm grasps the ring."
+    )
     doc = run(analyzer, text)
     hits = [(d.rule, d.severity) for d in doc.diagnostics]
-    assert hits == [("crowded-arm", "warning")] * 3
+    assert hits == [("crowded-arm", "warning")]
     assert "gripper and camera on the first arm" in doc.diagnostics[0].message
+    text = "The robot has three arms. Two carry grippers, the other one a camera.\n\nThe first arm grasps the ring."
+    doc = run(analyzer, text)
+    assert doc.diagnostics == ()
+    assert [a.instruments for a in doc.setup.arms] == [("gripper",), ("gripper",), ("camera",)]
     # the ECM's "endoscope camera" is one kind of instrument, and the shipped setups are clean
     dvrk = (
         "The robot has two patient-side manipulators, PSM1 and PSM2, each with a needle driver, and an endoscope"

@@ -189,6 +189,19 @@ CASES = [
         "The robot has three arms. It carries two grippers and a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # arms counted as the subject of their docking verb (nothing was docked, or all of it on every arm)
+    (
+        "The robot has three arms: two carry grippers, one carries a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms, two of which hold grippers; the third holds a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The first two arms hold grippers and the other one holds a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # "the first two arms" counted two arms, so "the last one" was the second, with both instruments
     (
         "The first two arms hold grippers and the last one holds the camera.",
