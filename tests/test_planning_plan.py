@@ -190,6 +190,15 @@ def test_pulling_the_tissue_is_the_tissue_task_move() -> None:
         res = plan(compile_templates(pulled, "tissue"), "tissue", scn, timeout=60)
         assert res.status == "found", res.explanation
         assert res.plan == plan(compile_templates(TISSUE, "tissue"), "tissue", scn, timeout=60).plan
+    # "retracts the flap until ...": retracting the tissue is its lift (the planner knew no retract)
+    retracted = [
+        (k, Until(Atom("retract", f.left.args), f.right)) if isinstance(f, Until) and f.left.name == "lift" else (k, f)
+        for k, f in TISSUE
+    ]
+    assert retracted != TISSUE
+    scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
+    got = plan(compile_templates(retracted, "tissue"), "tissue", scn, timeout=60)
+    assert got.plan == plan(compile_templates(TISSUE, "tissue"), "tissue", scn, timeout=60).plan
     # the peg task has no such move: a pull there is still named as a problem
     out = compile_templates([(1, Atom("pull", ("first_arm", "ring")))], "peg")
     assert "does not know how to `pull(ring)`" in out.problems[0].message
