@@ -32,7 +32,8 @@ class AgentResolution:
     collective: bool = False  # "the first and second arms": every candidate acts, each one named
 
 
-def _carries(instruments: tuple[str, ...], name: str, profile: DomainProfile) -> bool:
+def carries(instruments: tuple[str, ...], name: str, profile: DomainProfile) -> bool:
+    """Whether an arm with ``instruments`` carries one of the kind ``name`` names (an endoscope is a camera)."""
     kind = profile.instrument_class(name)
     return any(profile.instrument_class(i) == kind for i in instruments)
 
@@ -95,7 +96,7 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
                 return AgentResolution(None, ref, unknown=True)
             return AgentResolution(arm_id, ref)
         if ref.instrument:
-            ids = tuple(a.id for a in setup.arms if _carries(a.instruments, ref.instrument, profile))
+            ids = tuple(a.id for a in setup.arms if carries(a.instruments, ref.instrument, profile))
             if len(ids) == 1:
                 return AgentResolution(ids[0], ref)
             return AgentResolution(None, ref, ambiguous=bool(ids), unknown=not ids, candidates=ids)
@@ -110,7 +111,7 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
             return AgentResolution(None, ref, candidates=pair, collective=True)
         return AgentResolution(None, ref, ambiguous=True, candidates=tuple(sorted(declared)))
     if ref.instrument:
-        carriers = [a for a in setup.arms if _carries(a.instruments, ref.instrument, profile)]
+        carriers = [a for a in setup.arms if carries(a.instruments, ref.instrument, profile)]
         if ref.ordinals and not ref.other:
             o = ref.ordinals[0]
             same = [a for a in carriers if a.ordinal == o]

@@ -25,7 +25,9 @@ from dataclasses import dataclass, field
 
 @dataclass
 class Mention:
-    role: str  # "ARG0", "ARG1", "ARG2", "ARG1c", "COND", "DEST"
+    # "ARG0", "ARG1", "ARG2", "ARG1c", "COND", "DEST"; "ACT": an action done (``verb``) on ``norm``
+    # (or "" for none), for a later "does the same"
+    role: str
     norm: str
     agentive: bool
     sentence: int

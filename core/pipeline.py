@@ -25,7 +25,7 @@ from typing import Any
 
 from core import ltl, nlp
 from core.actions import LocalAction, ParsedSentence, SentenceAnalyser, SentenceLocal, parse_text
-from core.agents import resolve_agent, resolve_ref
+from core.agents import carries, resolve_agent, resolve_ref
 from core.conditions import LocalCondition
 from core.coref import CorefHistory
 from core.document import segment
@@ -617,10 +617,10 @@ class Analyzer:
         if la.proverb:
             # "the second arm does the same": the action before it, by this agent, on its object
             # (or on the one it names: "does the same with the needle")
-            done = next((m.norm for m in reversed(history.mentions) if m.role == "ACT"), None)
+            done = next((m for m in reversed(history.mentions) if m.role == "ACT"), None)
             if done is not None:
-                action, done_obj = done.split("\t")
-                obj = obj if obj_ref is not None else (done_obj or None)
+                action = done.verb
+                obj = obj if obj_ref is not None else (done.norm or None)
         if arg0 is not None and arg0.pronoun and agent is None and not la.passive:
             if history.resolve("ARG0", agentive=True) is not None:
                 # "The gripper lifts the tissue. Then, it releases it": as ambiguous as its antecedent
@@ -709,7 +709,7 @@ class Analyzer:
         )
         # co-reference memory
         if not la.loop:
-            history.add("ACT", f"{action}\t{obj or ''}", False, s.index)  # what "does the same" repeats
+            history.add("ACT", obj or "", False, s.index, verb=action)  # what "does the same" repeats
         if agent_ref is not None or agent is not None:
             history.add("ARG0", agent or (agent_ref.norm if agent_ref else "?"), True, s.index)
         if la.arg1 is not None and obj is not None and not la.loop and not (la.arg1.agentive and la.arg1.is_arm):
@@ -735,10 +735,7 @@ _UNCHANGED: Any = object()
 def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainProfile) -> bool:
     """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm)."""
     arm = next((a for a in setup.arms if a.id == arm_id), None)
-    if arm is None:
-        return False
-    kind = profile.instrument_class(ref.instrument) if ref.instrument else None
-    return kind is None or any(profile.instrument_class(i) == kind for i in arm.instruments)
+    return arm is not None and (ref.instrument is None or carries(arm.instruments, ref.instrument, profile))
 
 
 def _each_arm(cond: LocalCondition, setup: Setup, profile: DomainProfile) -> ltl.Formula:
