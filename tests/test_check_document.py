@@ -31,6 +31,11 @@ def run(analyzer, text: str) -> DocumentResult:  # type: ignore[no-untyped-def]
     return check(analyzer.analyze(text), analyzer)
 
 
+def flagged(doc: DocumentResult, rule: str) -> list[str]:
+    """The text each ``rule`` diagnostic of ``doc`` points at, in order."""
+    return [doc.text[d.start : d.end] for d in doc.all_diagnostics if d.rule == rule]
+
+
 def in_last_sentence(doc: DocumentResult) -> list[Diagnostic]:
     last = doc.sentences[-1]
     return [d for d in doc.all_diagnostics if last.start <= d.start <= last.end]
@@ -317,7 +322,7 @@ def test_a_measure_the_parser_made_the_object_is_warned_of_and_not_the_object(an
     # warning (the tokenizer keeps the final period on the unit)
     text = SETUP + LEAD + "The first arm lifts the ring 2 cm. The first arm waits 2 s."
     doc = run(analyzer, text)
-    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "quantity"]
+    hits = flagged(doc, "quantity")
     assert hits == ["2 cm", "2 s"]
     got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
     assert got == ["lift(first_arm, ring)", "wait(first_arm)"]
@@ -328,7 +333,7 @@ def test_an_approximate_measure_is_warned_of_and_not_the_object(analyzer) -> Non
     # lift(first_arm, approx) with no quantity warning
     text = SETUP + LEAD + "The first arm lifts the ring approx. 2 cm above the peg. The first arm waits ca. 2 s."
     doc = run(analyzer, text)
-    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "quantity"]
+    hits = flagged(doc, "quantity")
     assert [h.split()[-2:] for h in hits] == [["2", "cm"], ["2", "s"]]
     got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
     assert got == ["lift(first_arm, ring)", "wait(first_arm)"]
@@ -363,7 +368,7 @@ def test_a_handover_with_an_undeclared_arm_keeps_the_warning_on_that_arm(analyze
     # unknown-agent warning named "the second arm" (which the setup declares)
     text = SETUP + LEAD + "Arm 4 takes the ring from the second arm. The first arm takes the ring from arm 4."
     doc = run(analyzer, text)
-    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "unknown-agent"]
+    hits = flagged(doc, "unknown-agent")
     assert hits == ["Arm 4"]
     got = [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions]
     assert got == ["grasp(Agent, ring)", "grasp(first_arm, ring)"]
@@ -406,7 +411,7 @@ def test_a_jump_to_a_step_is_a_repeat_with_a_warning(analyzer) -> None:  # type:
     doc = run(analyzer, text)
     got = [ltl.unicode(t) for s in doc.sentences[-2:] for t in s.templates]
     assert got == ["repeat(procedure) U goal ← ¬on(ring, peg)", "repeat(procedure) U goal"]
-    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "partial-repeat"]
+    hits = flagged(doc, "partial-repeat")
     assert hits == ["step 2", "step 3"]
 
 
@@ -432,7 +437,7 @@ def test_doing_two_things_at_the_same_time_is_flagged_and_keeps_the_step(analyze
         )
     )
     doc = run(analyzer, text)
-    hits = [text[d.start : d.end] for d in doc.all_diagnostics if d.rule == "sequence-connector"]
+    hits = flagged(doc, "sequence-connector")
     assert hits == ["At the same time", "Simultaneously", "in parallel"]
     got = [ltl.unicode(t) for s in doc.sentences[-3:] for t in s.templates]
     assert got == [
