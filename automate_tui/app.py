@@ -542,7 +542,8 @@ class AutomateEditApp(App[int]):
     # -- plan ----------------------------------------------------------------------------------------
     def action_plan(self) -> None:
         last = self.last_plan
-        self.push_screen(PlanDialog(last.task if last else "peg", last.scenario if last else ""), self._plan_chosen)
+        task = last.task if last else self._guess_task()  # a tissue text opened on the peg suite
+        self.push_screen(PlanDialog(task, last.scenario if last else ""), self._plan_chosen)
 
     def _plan_chosen(self, request: PlanRequest | None) -> None:
         if request is None:
@@ -583,7 +584,7 @@ class AutomateEditApp(App[int]):
     def action_simulate(self) -> None:
         if self.last_plan is None:
             self.push_screen(
-                PlanDialog(title="Simulate: choose a task and a scenario", action="Next"),
+                PlanDialog(self._guess_task(), title="Simulate: choose a task and a scenario", action="Next"),
                 self._ask_rrd,
             )
             return

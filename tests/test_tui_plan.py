@@ -181,6 +181,22 @@ async def test_plan_from_the_standard_suite(tmp_path: Path) -> None:
         assert Path(suite[0].path).stem in str(app.query_one("#plan-status").render())
 
 
+async def test_the_plan_dialog_starts_on_the_task_of_the_text(tmp_path: Path) -> None:
+    # on a tissue text, F5 opened on the peg task and its suite: a tissue scenario file then failed
+    # with "this is a tissue scenario, not a peg one"
+    path = tmp_path / "tissue.txt"
+    shutil.copy(TEXTS / "tissue_retraction_robot.txt", path)
+    app = AutomateEditApp(FileBuffer.open(path), load_classifier=False, cursor_blink=False)
+    async with app.run_test(size=SIZE) as pilot:
+        for key in ("f5", "f8"):
+            await pilot.press(key)
+            await pilot.pause()
+            dialog = app.screen
+            assert isinstance(dialog, PlanDialog) and dialog.chosen_task == "tissue", key
+            await pilot.click("#cancel")
+            await pilot.pause()
+
+
 class SlowPlanner(CoreBridge):
     """The real planner, held until the test lets it go, so that a quit arrives while it runs (a
     fixed delay was not enough on a loaded machine: the plan could end before the key arrived)."""
