@@ -159,11 +159,59 @@ def parser_input(text: str, profile: DomainProfile) -> tuple[str, tuple[int, ...
             profile.name,
             re.compile(rf"(?:please )?(?:(?:[a-z]+ )?(?:{labels})s? ?:|note that\b) ?", re.IGNORECASE),
         )
+    norm, offsets = _arm_numbers(norm, offsets, profile)
     m = pattern.match(norm) if profile.remark_labels else None
     if m is None:
         return norm, offsets, None
     label = (offsets[0], offsets[len(m.group(0).rstrip())])
     return norm[m.end() :], offsets[m.end() :], label
+
+
+_ARM_NUMBERS: dict[str, re.Pattern[str]] = {}
+
+
+def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
+    """ "Arm 1", "arm #2", "arm number 3", "arms 1 and 2" read as "the first arm", "the first and
+    second arms". The parser knows "arm" as a verb too: "Arm 1 and arm 2 hold graspers" made the
+    second "arm" a verb and "hold" a noun ("2 hold", like "two holds"), and "Arm #1 grasps" made
+    "#" a quantifier of the verb, so the arms were lost. The ordinal phrase parses as the robot
+    text's usual "the first arm". Every character written in is placed at the start of the words
+    it stands for, and the noun's last letter at the number's last digit, so the noun phrase's span
+    is still the text as written ("arm #2")."""
+    pattern = _ARM_NUMBERS.get(profile.name)
+    if pattern is None:
+        number = r"(?:#|(?:number|no\.|nr\.|num\.) ?)?(\d+)"
+        # not "moves the arm 10 mm up": a number with a unit is a quantity
+        units = "|".join(re.escape(u) for u in sorted(profile.units, key=len, reverse=True))
+        pattern = _ARM_NUMBERS.setdefault(
+            profile.name,
+            re.compile(
+                rf"\b(?P<the>the )?(?P<noun>arms?) ?{number}(?: ?(?P<cc>,|and|or) ?{number})?\b"
+                rf"(?! ?(?:\.\d|(?:{units})(?!\w)))",
+                re.IGNORECASE,
+            ),
+        )
+    words = {n: w for w, n in profile.ordinals.items() if w.isalpha()}
+    out: list[str] = []
+    kept: list[int] = []
+    pos = 0
+    for m in pattern.finditer(norm):
+        numbers = [int(g) for g in m.groups()[2:] if g and g.isdigit()]
+        if any(n not in words for n in numbers) or (m.group("cc") and not m.group("noun").lower().endswith("s")):
+            continue  # "arm 25", and "arm 1 and 2": left as written
+        out.append(norm[pos : m.start()])
+        kept.extend(range(pos, m.start()))
+        the = m.group("the") or m.group("noun")
+        phrase = ("The" if the[0].isupper() else "the") + " " + f" {m.group('cc')} ".join(words[n] for n in numbers)
+        phrase = phrase.replace(" , ", ", ") + (" arms" if len(numbers) > 1 else " arm")
+        out.append(phrase)
+        kept.extend([m.start()] * (len(phrase) - 1) + [m.end() - 1])
+        pos = m.end()
+    if not out:
+        return norm, offsets
+    out.append(norm[pos:])
+    kept.extend(range(pos, len(offsets)))
+    return "".join(out), tuple(offsets[k] for k in kept)
 
 
 def _third_person_forms(profile: DomainProfile) -> dict[str, str]:

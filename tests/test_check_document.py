@@ -125,6 +125,9 @@ def test_unknown_agents_are_warnings_on_the_phrase(analyzer) -> None:  # type: i
     doc = run(analyzer, text)
     found = [(d.rule, d.severity, text[d.start : d.end]) for d in doc.all_diagnostics]
     assert ("unknown-agent", "warning", "The fourth arm") in found
+    # an arm named by number keeps its span as written, though it is parsed as "the fourth arm"
+    numbered = run(analyzer, SETUP + LEAD + "Then arm #4 grasps the ring.")
+    assert flagged(numbered, "unknown-agent") == ["arm #4"]
     assert any(r == "unknown-agent" and "scalpel" in span for r, _, span in found)
     known = run(analyzer, SETUP + LEAD + "The camera arm locates the peg. The gripper grasps the ring.")
     assert [d for d in known.all_diagnostics if d.rule == "unknown-agent"] == []

@@ -1585,3 +1585,23 @@ def test_in_view_and_out_of_sight_are_visibility(analyzer: Analyzer) -> None:
         "The camera moves until the ring is visible.": "move(third_arm) U visible(ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_arms_named_by_number(analyzer: Analyzer) -> None:
+    # "Arm #1 grasps the ring" and "Arm number 2 lifts it" had no agent (grasp(Agent, ring)), and
+    # "Arm 1 and arm 2 release the ring" no action: the parser read "arm" as a verb
+    cases = {
+        "Arm #1 grasps the ring.": "grasp(first_arm, ring)",
+        "Arm number 2 lifts the ring.": "lift(second_arm, ring)",
+        "Arm no. 2 lifts the ring.": "lift(second_arm, ring)",
+        "The ring is grasped by arm #1.": "grasp(first_arm, ring)",
+        "Arm 1 and arm 2 release the ring.": "release(first_arm, ring) ∧ release(second_arm, ring)",
+        "Then arm 1 and arm 2 move the ring.": "○ (move(first_arm, ring) ∧ move(second_arm, ring))",
+        "Arms 1 and 2 open.": "open(first_arm) ∧ open(second_arm)",
+        # a number with a unit is a distance, not the arm's
+        "Move the first arm 10 mm up.": "move(first_arm)",
+    }
+    assert_templates(analyzer, cases)
+    doc = analyzer.analyze(THREE_ARMS + "Arm #4 waits.")
+    (action,) = doc.sentences[-1].actions
+    assert action.extra.get("unknown_agent") and action.agent is None

@@ -174,6 +174,16 @@ CASES = [
     ("Two gripper arms and one camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
     # the parser hung the "2" on "hold" (read as a noun): the second arm was missing
     ("Arms 1 and 2 hold grippers, arm 3 holds a camera.", {"first_arm": G, "second_arm": G, "third_arm": C}),
+    # "Arm 1 and arm 2 hold graspers": the parser read the second "arm" as a verb and "hold" as a
+    # noun, and "#" as a quantifier of the verb; only the third arm got its instrument
+    (
+        "The robot has three arms. Arm 1 and arm 2 hold graspers, arm 3 holds the endoscope.",
+        {"first_arm": ("grasper",), "second_arm": ("grasper",), "third_arm": ("endoscope",)},
+    ),
+    (
+        "Three arms: arm number 1 and arm #2 hold graspers, arm no. 3 holds the endoscope.",
+        {"first_arm": ("grasper",), "second_arm": ("grasper",), "third_arm": ("endoscope",)},
+    ),
     # arms named by where they stand are numbered in the order named (they docked nothing, or wrongly)
     (
         "The robot has three arms: a left arm and a right arm with grippers, and a middle arm with a camera.",
