@@ -408,7 +408,61 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
             lemmas=lemmas,
             morphs=[str(t.morph) for t in doc2],
         )
+    moved = _subordinate_root(doc)
+    if moved is not None:
+        from spacy.tokens import Doc
+
+        old, new = moved
+        comma = next(t.i for t in doc if t.text == ",")
+        heads = [t.head.i for t in doc]
+        deps = [t.dep_ for t in doc]
+        for t in doc[comma:]:
+            if t.head.i < comma:
+                heads[t.i] = new.i  # what follows the comma is the main clause's
+        heads[new.i], deps[new.i] = new.i, "ROOT"
+        heads[old.i], deps[old.i] = new.i, "advcl"
+        doc = Doc(
+            doc.vocab,
+            words=[t.text for t in doc],
+            spaces=[bool(t.whitespace_) for t in doc],
+            heads=heads,
+            deps=deps,
+            pos=[t.pos_ for t in doc],
+            tags=[t.tag_ for t in doc],
+            lemmas=[t.lemma_ for t in doc],
+            morphs=[str(t.morph) for t in doc],
+        )
     return ParsedSentence(text, norm, offsets, doc, remark)
+
+
+_OPENERS = _SUBORDINATORS | {"whenever", "in", "provided", "given", "assuming"}
+
+
+def _subordinate_root(doc: Any) -> tuple[Any, Any] | None:
+    """A sentence that opens with a subordinate clause whose verb the parser made the root, with the
+    main clause's verb hung under it: "After PSM2 has grasped the ring, PSM1 releases/relcl it",
+    "In case the ring falls, release/conj the ring". The sentence then had no main action (or the
+    condition's, "Once PSM2 has grasped the ring, ..." was grasp). Returns (that root, the main
+    verb after the comma) to swap, or None."""
+    roots = [t for t in doc if t.dep_ == "ROOT"]
+    if len(roots) != 1 or doc[0].lower_ not in _OPENERS:
+        return None
+    root = roots[0]
+    if doc[0].head.i != root.i and doc[0].head.head.i != root.i:
+        return None
+    # the root is the opening clause's: before the first comma
+    comma = next((t.i for t in doc if t.text == ","), None)
+    if comma is None or root.i > comma:
+        return None
+    verb = next((t for t in doc[comma + 1 :] if t.pos_ in ("VERB", "AUX")), None)
+    if (
+        verb is None
+        or verb.dep_ not in ("relcl", "conj", "ccomp", "dep", "parataxis")
+        or verb.tag_ not in ("VB", "VBZ", "VBP")
+        or verb.head.i >= comma
+    ):
+        return None
+    return root, verb
 
 
 def parsed_from_doc(doc: Any) -> ParsedSentence:

@@ -208,6 +208,9 @@ def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer)
     doc = run(analyzer, text)
     hits = [(d.severity, text[d.start : d.end]) for d in doc.all_diagnostics if d.rule == "partial-repeat"]
     assert hits == [("warning", "Steps 2 to 5"), ("warning", "last two steps")]
+    # a step's own label is not the steps it repeats: "Step 6" was flagged too
+    labelled = run(analyzer, SETUP + LEAD + "Step 6: Repeat steps 1 to 5 until all rings are on their pegs.")
+    assert flagged(labelled, "partial-repeat") == ["steps 1 to 5"]
     assert ltl.unicode(doc.sentences[-4].actions[0].template) == "repeat(procedure) U visible(kidney)"
 
 

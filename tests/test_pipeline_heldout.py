@@ -1605,3 +1605,29 @@ def test_arms_named_by_number(analyzer: Analyzer) -> None:
     doc = analyzer.analyze(THREE_ARMS + "Arm #4 waits.")
     (action,) = doc.sentences[-1].actions
     assert action.extra.get("unknown_agent") and action.agent is None
+
+
+def test_an_opening_clause_the_parser_made_the_root(analyzer: Analyzer) -> None:
+    # the parser made the opening clause's verb the root and hung the main verb under it ("PSM1
+    # releases/relcl it", "release/conj the ring"): the sentence was a scene with no action, or the
+    # condition's grasp was the step
+    dvrk = "PSM1 and PSM2 carry grippers. The ECM holds the camera.\n\n"
+    cases = {
+        "After PSM2 has grasped the ring, PSM1 releases it.": [
+            "○ (release(first_arm, ring) ← grasp(second_arm, ring))"
+        ],
+        "Once PSM2 has grasped the ring, PSM1 releases it.": ["○ release(first_arm, ring)"],
+        "If PSM2 has grasped the ring, PSM1 releases it.": ["release(first_arm, ring) ← grasp(second_arm, ring)"],
+        "In case the ring falls, PSM1 releases it.": ["release(first_arm, ring) ← fall(ring)"],
+        "After the ring has been lifted, release the ring.": ["○ (release(Agent, ring) ← lifted(ring))"],
+        # a main clause after the comma that the parser already read as one stays as it was
+        "If the ring is visible, PSM1 grasps it and lifts it.": [
+            "grasp(first_arm, ring) ← visible(ring)",
+            "lift(first_arm, ring) ← visible(ring)",
+        ],
+    }
+    for sentence, want in cases.items():
+        doc = analyzer.analyze(dvrk + sentence)
+        last = doc.sentences[-1]
+        assert last.kind == "procedural", sentence
+        assert [ltl.unicode(a.template) for a in last.actions] == want, sentence

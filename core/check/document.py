@@ -227,6 +227,8 @@ class Checker:
             out.extend(
                 finding("partial-repeat", m.start(), m.end(), None, found=m.group(0))
                 for m in _STEP_RANGE.finditer(s.text)
+                # not the step's own label: "Step 6: Repeat steps 1 to 5 ..."
+                if not (s.text[: m.start()].strip() == "" and s.text[m.end() :].lstrip().startswith((":", ")", "-")))
             )
         if s.kind == "procedural":  # "is repeated three times", "lifts it twice": no template counts
             out.extend(
