@@ -408,42 +408,56 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
             lemmas=lemmas,
             morphs=[str(t.morph) for t in doc2],
         )
-    moved = _subordinate_root(doc)
-    if moved is not None:
-        from spacy.tokens import Doc
-
-        old, new = moved
-        comma = next(t.i for t in doc if t.text == ",")
-        heads = [t.head.i for t in doc]
-        deps = [t.dep_ for t in doc]
-        for t in doc[comma:]:
-            if t.head.i < comma:
-                heads[t.i] = new.i  # what follows the comma is the main clause's
-        heads[new.i], deps[new.i] = new.i, "ROOT"
-        heads[old.i], deps[old.i] = new.i, "advcl"
-        doc = Doc(
-            doc.vocab,
-            words=[t.text for t in doc],
-            spaces=[bool(t.whitespace_) for t in doc],
-            heads=heads,
-            deps=deps,
-            pos=[t.pos_ for t in doc],
-            tags=[t.tag_ for t in doc],
-            lemmas=[t.lemma_ for t in doc],
-            morphs=[str(t.morph) for t in doc],
-        )
+    doc = _regrafted(doc, profile)
     return ParsedSentence(text, norm, offsets, doc, remark)
 
 
 _OPENERS = _SUBORDINATORS | {"whenever", "in", "provided", "given", "assuming"}
 
 
-def _subordinate_root(doc: Any) -> tuple[Any, Any] | None:
+# a parse's tree as lists by token: heads, deps, pos, tags, lemmas
+_Tree = tuple[list[int], list[str], list[str], list[str], list[str]]
+
+
+def _tree(doc: Any) -> _Tree:
+    return (
+        [t.head.i for t in doc],
+        [t.dep_ for t in doc],
+        [t.pos_ for t in doc],
+        [t.tag_ for t in doc],
+        [t.lemma_ for t in doc],
+    )
+
+
+def _regrafted(doc: Any, profile: DomainProfile) -> Any:
+    """The parse with the garden paths below hung as the sentence reads. spaCy has no API to move
+    a token under another head in place, so each one builds a new ``Doc`` from the old one's lists."""
+    from spacy.tokens import Doc
+
+    for surgery in (_subordinate_root, _relative_subject):
+        tree = surgery(doc, profile)
+        if tree is not None:
+            heads, deps, pos, tags, lemmas = tree
+            doc = Doc(
+                doc.vocab,
+                words=[t.text for t in doc],
+                spaces=[bool(t.whitespace_) for t in doc],
+                heads=heads,
+                deps=deps,
+                pos=pos,
+                tags=tags,
+                lemmas=lemmas,
+                morphs=[str(t.morph) for t in doc],
+            )
+    return doc
+
+
+def _subordinate_root(doc: Any, profile: DomainProfile) -> _Tree | None:
     """A sentence that opens with a subordinate clause whose verb the parser made the root, with the
     main clause's verb hung under it: "After PSM2 has grasped the ring, PSM1 releases/relcl it",
     "In case the ring falls, release/conj the ring". The sentence then had no main action (or the
-    condition's, "Once PSM2 has grasped the ring, ..." was grasp). Returns (that root, the main
-    verb after the comma) to swap, or None."""
+    condition's, "Once PSM2 has grasped the ring, ..." was grasp). The verb after the comma becomes
+    the root, and the opening clause its adverbial clause."""
     roots = [t for t in doc if t.dep_ == "ROOT"]
     if len(roots) != 1 or doc[0].lower_ not in _OPENERS:
         return None
@@ -462,7 +476,49 @@ def _subordinate_root(doc: Any) -> tuple[Any, Any] | None:
         or verb.head.i >= comma
     ):
         return None
-    return root, verb
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    for t in doc[comma:]:
+        if t.head.i < comma:
+            heads[t.i] = verb.i  # what follows the comma is the main clause's
+    heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+    heads[root.i], deps[root.i] = verb.i, "advcl"
+    return heads, deps, pos, tags, lemmas
+
+
+_NOUN_PHRASE_DEPS = frozenset({"det", "amod", "compound", "nummod", "poss", "relcl", "nmod", "quantmod"})
+
+
+def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """A subject with a relative clause whose object the parser made the subject of the main verb:
+    "The arm that holds the ring moves/ccomp to the peg" (and "... the ring/compound waits/dobj",
+    the verb read as a plural noun or as the relative verb's object). The subject noun was the root, so the sentence had no action.
+    The main verb becomes the root, the noun its subject and the ring the relative verb's object."""
+    roots = [t for t in doc if t.dep_ == "ROOT"]
+    if len(roots) != 1 or roots[0].pos_ not in ("NOUN", "PROPN"):
+        return None
+    root = roots[0]
+    rel = next((c for c in root.rights if c.dep_ == "relcl"), None)
+    if rel is None or not any(c.dep_ == "nsubj" and c.tag_ in ("WDT", "WP") for c in rel.children):
+        return None
+    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    for verb in rel.rights:
+        as_noun = verb.tag_ in ("NNS", "NNPS") and verb.lower_ in forms and verb.dep_ == "dobj"
+        if not (as_noun or (verb.dep_ in ("ccomp", "dobj") and verb.tag_ in ("VBZ", "VBP"))):
+            continue
+        obj = next((c for c in verb.lefts if c.dep_ in ("nsubj", "compound") and c.i > rel.i), None)
+        if obj is None:
+            return None
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[obj.i], deps[obj.i] = rel.i, "dobj"
+        heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+        heads[root.i], deps[root.i] = verb.i, "nsubj"
+        if as_noun:
+            pos[verb.i], tags[verb.i], lemmas[verb.i] = "VERB", "VBZ", forms[verb.lower_]
+        for c in root.children:
+            if c.dep_ not in _NOUN_PHRASE_DEPS:
+                heads[c.i] = verb.i  # "Then, the arm ...": the sentence's, not the noun's
+        return heads, deps, pos, tags, lemmas
+    return None
 
 
 def parsed_from_doc(doc: Any) -> ParsedSentence:

@@ -1631,3 +1631,21 @@ def test_an_opening_clause_the_parser_made_the_root(analyzer: Analyzer) -> None:
         last = doc.sentences[-1]
         assert last.kind == "procedural", sentence
         assert [ltl.unicode(a.template) for a in last.actions] == want, sentence
+
+
+def test_a_relative_clause_s_object_is_not_the_subject_of_the_step(analyzer: Analyzer) -> None:
+    # "The arm that holds the ring moves to the peg": the parser made "the ring" the subject of
+    # "moves" and the arm the root, so the step was a scene with no action (so was "... waits",
+    # with "waits" read as a plural noun)
+    cases = {
+        "The arm that holds the ring moves to the peg.": "move(Agent, peg)",
+        "Then, the arm that holds the ring moves to the target peg.": "○ move(Agent, peg)",
+        "The arm which holds the needle moves away.": "move(Agent)",
+        "The arm that does not hold the ring moves to the home position.": "move(Agent, home)",
+        "The arm that holds the ring transfers it.": "transfer(Agent, ring)",
+        "The arm that holds the ring waits.": "wait(Agent)",
+        "The camera that sees the ring moves.": "move(third_arm)",
+        # parsed right already: unchanged
+        "The gripper that holds the tissue lifts it.": "lift(Agent, tissue)",
+    }
+    assert_templates(analyzer, cases)

@@ -269,3 +269,32 @@ def test_a_condition_on_an_open_gripper_names_its_arm() -> None:
     assert (
         compile_templates([(1, Implies(Atom("open", (A,)), Atom("release", (A, "tissue"))))], "tissue").problems == ()
     )
+
+
+def test_moving_to_the_peg_is_reaching_it_and_all_rings_transferred_is_the_goal() -> None:
+    # "the arm that holds the ring moves to the target peg" (move(Agent, peg)) and "until all rings
+    # have been transferred" (transferred(ring)) were refused: the peg task knew only move(home)
+    # and on/placed as the goal
+    worded = [(k, Next(Atom("move", (A, "peg")))) if f == Next(Atom("reach", (A, "peg"))) else (k, f) for k, f in PEG]
+    worded[-1] = (12, Until(Atom("repeat", ("procedure",)), Atom("transferred", ("ring",))))
+    compiled = compile_templates(worded, "peg")
+    assert compiled.problems == ()
+    scn = peg("peg-004")
+    res = plan(compiled, "peg", scn, timeout=60)
+    shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+    # a ring moved is not a reach ("carries the ring to the peg"): refused, with what a ring can do
+    (problem,) = compile_templates([(3, Atom("move", ("first_arm", "ring")))], "peg").problems
+    assert "`move(ring)`" in problem.message
+    assert "what it does with a ring: extract, grasp, identify, place, reach, release, transfer" in problem.message
+
+
+def test_a_flow_that_stops_before_solving_reports_no_solving_time() -> None:
+    # a flow that stops before its goal is never solved, and Clingo's summary time read then was
+    # about 1.8e9 s in the JSON stats
+    no_transfer = [p for p in PEG if p[0] != 8]
+    res = plan(compile_templates(no_transfer, "peg"), "peg", peg("peg-003"), timeout=30)
+    assert res.status == "unsatisfiable"
+    assert res.stats["solve_calls"] == 0
+    assert res.stats["clingo_total_s"] <= res.stats["total_s"]

@@ -290,7 +290,9 @@ class _Builder:
             )
         if (name, word) not in self.vocab.knows:
             shown = f"{name}({word})" if args else name
-            self.problem(s, f"the planner does not know how to `{shown}` in the {self.task} task", shown)
+            known = sorted(n for n, w in self.vocab.knows if w == word)
+            hint = f" (what it does with a {word}: {', '.join(known)})" if known and args else ""
+            self.problem(s, f"the planner does not know how to `{shown}` in the {self.task} task{hint}", shown)
             return
         for cond in (guard, until):
             if cond is not None:

@@ -23,7 +23,10 @@ defines(close_to(ring,arm)). defines(close_to(peg,arm)). defines(on(ring,peg)). 
 defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(reached(ring)).
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
 defines(open(arm)).  % "if the gripper is open": the condition names the gripper's arm
-defines_all(on(ring,peg)). defines_all(placed(ring)).
+defines_all(on(ring,peg)). defines_all(placed(ring)). defines_all(transferred(ring)).
+% "moves to the target peg", "goes to the peg": an arm moving to a peg reaches it. Not for a ring:
+% move(ring) is also "carries the ring to the peg", which is no reach
+means(move,peg,reach).
 % identifying a ring identifies its target peg, the peg of its colour (target/2): "the camera
 % identifies a ring and its target peg" asks for one action
 entails(identify,ring,peg).
@@ -61,6 +64,7 @@ cond(open(gripper),t)    :- arm(A), not holds(closed(A),t).
 cond(open(A),t)          :- arm(A), not holds(closed(A),t).
 cond_all(on(ring,peg),t) :- goal(t).
 cond_all(placed(ring),t) :- goal(t).
+cond_all(transferred(ring),t) :- goal(t).  % "until all rings have been transferred"
 
 % -- what an action named in the text needs, in state t (the agent is lifted: any arm that can)
 poss(identify,C,ring,t) :- camera(C), next_ring(_,t).

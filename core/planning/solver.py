@@ -93,7 +93,8 @@ def _finish(out: SolveOutcome, ctl: clingo.Control, status: Status, found: list[
     out.status = status
     if status == "found" and found:
         out.symbols = found[-1]
-    out.clingo_total_s = _float(ctl.statistics, "summary", "times", "total")
+    # with no solve call Clingo's summary times are not set: the "total" read about 1.8e9 s
+    out.clingo_total_s = _float(ctl.statistics, "summary", "times", "total") if out.solve_calls else 0.0
     out.atoms = int(_float(ctl.statistics, "problem", "lp", "atoms"))
     out.rules = int(_float(ctl.statistics, "problem", "lp", "rules"))
 

@@ -24,6 +24,8 @@ defines(open(arm)).  % "if the gripper is open": it holds nothing
 defines_all(visible(roi)).
 % "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
 means(pull,tissue,move).
+% "moves to the grasping point": an arm moving to the point reaches it
+means(move,point,reach).
 % "retracts (peels) the flap until the ROI is exposed": retracting the tissue is lifting it
 means(retract,tissue,lift).
 % "the camera locates (finds, identifies) the region of interest": the text's identify, the domain's locate
