@@ -240,7 +240,7 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             prev = doc[t.i - 1]
             if (
                 # "Then the first arm transfers/NNS the ring", "the camera moves/NNS.": no verb but this one
-                _verbless_clause(doc, t)
+                _verbless_clause(doc, t, profile)
                 # "the camera moves/NNS and identifies the ring": a verb joined to a verb
                 or (
                     prev.pos_ == "NOUN"
@@ -277,7 +277,7 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             and low in profile.verb_to_action
             and t.i > 0
             and _arm_or_instrument(doc[t.i - 1], profile)
-            and _verbless_clause(doc, t, after_plural=True)
+            and _verbless_clause(doc, t, profile, after_plural=True)
         ):
             out[t.i] = low  # "The jaws close/RB on the needle": the plural's verb read as an adverb
     return out
@@ -339,11 +339,17 @@ def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:
 _SUBORDINATORS = frozenset({"until", "if", "once", "when", "while", "unless", "because", "before", "after", "as"})
 
 
-def _verbless_clause(doc: Any, t: Any, after_plural: bool = False) -> bool:
-    """``t`` follows a singular noun (a plural one with ``after_plural``) and nothing from the last
-    comma/semicolon to the end is a finite verb."""
-    prev = doc[t.i - 1]
-    if prev.pos_ not in ("NOUN", "PROPN") or (prev.tag_ in ("NNS", "NNPS")) != after_plural:
+def _verbless_clause(doc: Any, t: Any, profile: DomainProfile, after_plural: bool = False) -> bool:
+    """``t`` follows a singular noun (a plural one with ``after_plural``), or an adverb after one
+    ("the gripper carefully waits"), and nothing from the last comma/semicolon to the end is a
+    finite verb. An arm or instrument word counts as the noun even when the tagger made it an
+    adjective ("The second gripper/JJ moves/NNS to the peg")."""
+    k = t.i - 1
+    if k > 0 and doc[k].tag_ == "RB" and doc[k].lower_.endswith("ly"):
+        k -= 1
+    prev = doc[k]
+    noun = prev.pos_ in ("NOUN", "PROPN") or (prev.tag_ == "JJ" and _arm_or_instrument(prev, profile))
+    if not noun or (prev.tag_ in ("NNS", "NNPS")) != after_plural:
         return False
     nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
     if nxt is not None and nxt.pos_ not in ("DET", "ADP", "PRON", "ADV", "PART", "PUNCT", "NUM", "ADJ", "SCONJ"):
@@ -434,7 +440,9 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
     a token under another head in place, so each one builds a new ``Doc`` from the old one's lists."""
     from spacy.tokens import Doc
 
-    for surgery in (_subordinate_root, _relative_subject):
+    # the relative clause first: under an opening clause ("If the ring is visible, the arm that
+    # holds the ring moves ..."), its main verb is then the one the second repair roots on
+    for surgery in (_relative_subject, _subordinate_root):
         tree = surgery(doc, profile)
         if tree is not None:
             heads, deps, pos, tags, lemmas = tree
@@ -468,7 +476,7 @@ def _subordinate_root(doc: Any, profile: DomainProfile) -> _Tree | None:
     comma = next((t.i for t in doc if t.text == ","), None)
     if comma is None or root.i > comma:
         return None
-    verb = next((t for t in doc[comma + 1 :] if t.pos_ in ("VERB", "AUX")), None)
+    verb = next((t for t in doc[comma + 1 :] if t.pos_ in ("VERB", "AUX") and t.head.i < comma), None)
     if (
         verb is None
         or verb.dep_ not in ("relcl", "conj", "ccomp", "dep", "parataxis")
@@ -494,9 +502,16 @@ def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     the verb read as a plural noun or as the relative verb's object). The subject noun was the root, so the sentence had no action.
     The main verb becomes the root, the noun its subject and the ring the relative verb's object."""
     roots = [t for t in doc if t.dep_ == "ROOT"]
-    if len(roots) != 1 or roots[0].pos_ not in ("NOUN", "PROPN"):
+    if len(roots) != 1:
         return None
     root = roots[0]
+    if root.pos_ not in ("NOUN", "PROPN"):
+        # "If the ring is visible, the arm/appos that holds ...": the subject hung on the opening
+        # clause's; its verb then hangs there too, for _subordinate_root to make it the root
+        comma = next((t.i for t in doc if t.text == ","), len(doc))
+        root = next((t for t in doc[comma:] if t.dep_ == "appos" and t.head.i < comma), None)
+        if root is None or root.pos_ not in ("NOUN", "PROPN"):
+            return None
     rel = next((c for c in root.rights if c.dep_ == "relcl"), None)
     if rel is None or not any(c.dep_ == "nsubj" and c.tag_ in ("WDT", "WP") for c in rel.children):
         return None
@@ -510,7 +525,10 @@ def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
             return None
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[obj.i], deps[obj.i] = rel.i, "dobj"
-        heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+        if root.dep_ == "ROOT":
+            heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+        else:
+            heads[verb.i], deps[verb.i] = root.head.i, "ccomp"
         heads[root.i], deps[root.i] = verb.i, "nsubj"
         if as_noun:
             pos[verb.i], tags[verb.i], lemmas[verb.i] = "VERB", "VBZ", forms[verb.lower_]

@@ -549,6 +549,9 @@ class Analyzer:
                         history.add("ARG1", r.norm, False, s.index)
         obj: str | None = None
         obj_ref = la.arg1
+        if obj_ref is not None and obj_ref.head in _REFLEXIVES:
+            # "positions itself above the ring", "aligns itself with the peg": the arm moves there
+            action, obj_ref = "move", la.arg2
         # "moves the second arm (the camera) to the ring": the moved arm acts, the destination is
         # the object; "Move the first arm 2 cm up": the arm moves, to no place named
         if (
@@ -793,6 +796,8 @@ def _contextual(local: SentenceLocal) -> bool:
         local.extra["contextual"] = cached
     return bool(cached)
 
+
+_REFLEXIVES = frozenset({"itself", "themselves"})
 
 _default: Analyzer | None = None
 _default_lock = threading.Lock()

@@ -1649,3 +1649,28 @@ def test_a_relative_clause_s_object_is_not_the_subject_of_the_step(analyzer: Ana
         "The gripper that holds the tissue lifts it.": "lift(Agent, tissue)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_verbs_read_as_nouns_after_an_adverb_or_an_instrument_read_as_an_adjective(analyzer: Analyzer) -> None:
+    # 14 of 1,470 generated steps had no action: "The second gripper/JJ moves/NNS to the peg",
+    # "PSM1 carefully waits/NNS", "Each gripper waits", and a relative subject under an if-clause
+    cases = {
+        "The second gripper moves to the peg.": "move(second_arm, peg)",
+        "Finally the second gripper waits.": "○ wait(second_arm)",
+        "The second gripper carefully waits.": "wait(second_arm)",
+        "Each gripper waits.": "wait(first_arm) ∧ wait(second_arm)",
+        "If the ring is visible, the arm that holds the ring moves to the peg.": "move(Agent, peg) ← visible(ring)",
+        "If the ring is visible, the arm that holds the ring waits.": "wait(Agent) ← visible(ring)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_an_arm_that_positions_itself_moves_there(analyzer: Analyzer) -> None:
+    # "positions itself above the ring" was place(first_arm, itself), with an unresolved pronoun
+    cases = {
+        "The first arm positions itself above the ring.": "move(first_arm, ring)",
+        "The first arm positions itself above the target peg.": "move(first_arm, peg)",
+        "The camera orients itself towards the ring.": "move(third_arm, ring)",
+        "The first arm positions the ring above the peg.": "place(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
