@@ -442,7 +442,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
 
     # the relative clause first: under an opening clause ("If the ring is visible, the arm that
     # holds the ring moves ..."), its main verb is then the one the second repair roots on
-    for surgery in (_relative_subject, _subordinate_root):
+    for surgery in (_adjective_subject, _relative_subject, _subordinate_root):
         tree = surgery(doc, profile)
         if tree is not None:
             heads, deps, pos, tags, lemmas = tree
@@ -491,6 +491,31 @@ def _subordinate_root(doc: Any, profile: DomainProfile) -> _Tree | None:
     heads[verb.i], deps[verb.i] = verb.i, "ROOT"
     heads[root.i], deps[root.i] = verb.i, "advcl"
     return heads, deps, pos, tags, lemmas
+
+
+def _adjective_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """An arm or instrument noun the tagger made an adjective of the verb: "Next, each gripper/JJ
+    waits", "Each gripper/JJ carefully waits" (the "each" the subject). It becomes the subject, with
+    the determiner and ordinals before it as its own."""
+    for t in doc:
+        verb = t.head
+        if not (
+            t.tag_ == "JJ"
+            and t.dep_ in ("amod", "compound")
+            and verb.i > t.i
+            and verb.tag_ in ("VBZ", "VBP", "VBD")
+            and _arm_or_instrument(t, profile)
+            and not any(c.dep_ in ("nsubj", "nsubjpass") and c.pos_ in ("NOUN", "PROPN") for c in verb.children)
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        deps[t.i], pos[t.i], tags[t.i], lemmas[t.i] = "nsubj", "NOUN", "NN", t.lower_
+        k = t.i - 1
+        while k >= 0 and doc[k].head.i == verb.i and doc[k].tag_ in ("DT", "JJ", "CD", "PRP$"):
+            heads[k], deps[k] = t.i, "det" if doc[k].tag_ == "DT" else ("poss" if doc[k].tag_ == "PRP$" else "amod")
+            k -= 1
+        return heads, deps, pos, tags, lemmas
+    return None
 
 
 _NOUN_PHRASE_DEPS = frozenset({"det", "amod", "compound", "nummod", "poss", "relcl", "nmod", "quantmod"})

@@ -549,9 +549,12 @@ class Analyzer:
                         history.add("ARG1", r.norm, False, s.index)
         obj: str | None = None
         obj_ref = la.arg1
-        if obj_ref is not None and obj_ref.head in _REFLEXIVES:
+        reflexive = any(c.lower_ in _REFLEXIVES for c in local.doc[la.token].children)
+        if reflexive or (obj_ref is not None and obj_ref.head in _REFLEXIVES):
             # "positions itself above the ring", "aligns itself with the peg": the arm moves there
-            action, obj_ref = "move", la.arg2
+            # (the parser may hang "itself" on the verb as an apposition, and take the ring for ARG1)
+            action = "move"
+            obj_ref = la.arg2 if obj_ref is None or obj_ref.head in _REFLEXIVES else obj_ref
         # "moves the second arm (the camera) to the ring": the moved arm acts, the destination is
         # the object; "Move the first arm 2 cm up": the arm moves, to no place named
         if (
@@ -671,8 +674,10 @@ class Analyzer:
         team = res.candidates if res is not None and res.collective and agent is None else ()
         if team:
             extra["agents"] = list(team)
-        if team and until is None:
-            # a collective agent: each arm does the action, in the order the text names them
+        if team:
+            # a collective agent: each arm does the action, in the order the text names them (under
+            # an until too: "both grippers lift the tissue until ..." was one gripper's lift, while
+            # the planner says it cannot keep up two actions at once)
             atom = ltl.And(tuple(action_atom(action, a, obj) for a in team))
         if not team and obj is not None and la.arg1 is not None and la.arg1 is obj_ref and not la.loop:
             # "grasps the ring or the needle": one of the two; "grasps the ring and the needle":

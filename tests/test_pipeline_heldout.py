@@ -1659,6 +1659,9 @@ def test_verbs_read_as_nouns_after_an_adverb_or_an_instrument_read_as_an_adjecti
         "Finally the second gripper waits.": "○ wait(second_arm)",
         "The second gripper carefully waits.": "wait(second_arm)",
         "Each gripper waits.": "wait(first_arm) ∧ wait(second_arm)",
+        # "gripper" read as an adjective of the verb: the agent was lost
+        "Next, each gripper waits.": "○ (wait(first_arm) ∧ wait(second_arm))",
+        "Once the ring is grasped, each gripper moves to the peg.": "○ (move(first_arm, peg) ∧ move(second_arm, peg))",
         "If the ring is visible, the arm that holds the ring moves to the peg.": "move(Agent, peg) ← visible(ring)",
         "If the ring is visible, the arm that holds the ring waits.": "wait(Agent) ← visible(ring)",
     }
@@ -1671,6 +1674,25 @@ def test_an_arm_that_positions_itself_moves_there(analyzer: Analyzer) -> None:
         "The first arm positions itself above the ring.": "move(first_arm, ring)",
         "The first arm positions itself above the target peg.": "move(first_arm, peg)",
         "The camera orients itself towards the ring.": "move(third_arm, ring)",
+        # "itself" hung on the verb as an apposition, and the ring taken for the object
+        "The second gripper positions itself above the ring and waits.": ["move(second_arm, ring)", "wait(second_arm)"],
         "The first arm positions the ring above the peg.": "place(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_arms_that_act_together_until_a_condition_are_each_named(analyzer: Analyzer) -> None:
+    # "Each gripper grasps the ring until ..." was grasp(Agent, ring) U ...: one of them, without a
+    # word; the planner now says it cannot keep up two actions at once
+    cases = {
+        "Each gripper grasps the ring until the ring is on the peg.": (
+            "(grasp(first_arm, ring) ∧ grasp(second_arm, ring)) U on(ring, peg)"
+        ),
+        "Both grippers wait until the ring is on the peg.": "(wait(first_arm) ∧ wait(second_arm)) U on(ring, peg)",
+    }
+    assert_templates(analyzer, cases)
+    from core.planning import compile_templates
+
+    doc = analyzer.analyze(THREE_ARMS + "Both grippers lift the tissue until the region of interest is visible.")
+    (problem,) = compile_templates(doc, "tissue").problems
+    assert "only a single action can go on until a condition" in problem.message
