@@ -22,7 +22,8 @@ from core import ltl
 from core.profile import DomainProfile
 from core.roles import NounRef, elided_arm, noun_ref
 
-_COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear"})
+# "the ring lies/sits/rests on a peg", "lies close to the first arm": verbs of posture read as "is"
+_COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear", "lie", "sit", "rest", "stand"})
 
 
 @dataclass(frozen=True)
@@ -227,6 +228,8 @@ class _Builder:
             return None
         of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
         arm = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+        if arm is None:  # "in the first arm's workspace"
+            arm = next((c for c in obj.children if c.dep_ == "poss" and c.pos_ in ("NOUN", "PROPN")), None)
         if arm is None:
             return None
         return p.reach_nouns[obj.lemma_.lower()], arm, prep.lower_ in p.outside_preps
@@ -283,6 +286,10 @@ class _Builder:
                     _prep, obj = self._object_after(toks, v.i)
                 if obj is not None:
                     args.append(self.ref(obj))
+                if lemma in p.sight_verbs and obj is not None:
+                    # "if the camera sees the region of interest": a state of what is seen, not the
+                    # camera's identify (which "if the camera identifies it" stays)
+                    name, args = "visible", args[-1:]
                 if name == "reach" and obj is not None:
                     # "until it reaches the maximum height" = "until the maximum height is reached"
                     args = [args[-1]]
@@ -361,6 +368,8 @@ class _Builder:
                 else:
                     prep, obj = self._object_after(toks, c.i)
                     name = p.location_predicates.get(prep or "", prep or "be")
+                    if obj is None and name == "be" and c.lemma_.lower() in p.condition_predicates:
+                        name = p.condition_predicates[c.lemma_.lower()]  # "if the region of interest appears"
                     if obj is not None:
                         args.append(self.ref(obj))
                     f = ltl.Atom(name, tuple(args))
@@ -372,8 +381,26 @@ class _Builder:
                 f = ltl.Atom(toks[-1].lemma_.lower())
             else:
                 f = ltl.Atom("true")
+        f = self._arm_second(f)
         if negated:
             return f.operand if isinstance(f, ltl.Not) else ltl.Not(f)
+        return f
+
+    def _arm_second(self, f: ltl.Formula) -> ltl.Formula:
+        """An arm is the second place of closeness, and a thing in a gripper is held by it: "if the
+        first arm is close to the ring" is close_to(ring, first_arm), as the planners define it;
+        "if the ring is in the gripper" is held(ring, gripper), not in(ring, gripper)."""
+        if not isinstance(f, ltl.Atom) or len(f.args) != 2 or f.name not in ("close_to", "in"):
+            return f
+        refs = [self.refs[int(a[1:])] if isinstance(a, str) and a.startswith("#") else None for a in f.args]
+        if None in refs:
+            return f
+        first, second = refs
+        assert first is not None and second is not None
+        if f.name == "close_to" and first.agentive and not second.agentive:
+            return ltl.Atom(f.name, (f.args[1], f.args[0]))
+        if f.name == "in" and second.agentive and not first.agentive:
+            return ltl.Atom("held", f.args)
         return f
 
 

@@ -415,9 +415,12 @@ class Analyzer:
                 f = ltl.substitute(_each_arm(cond, setup, self.profile), term_resolver(cond))
                 resolved_conds[id(cond)] = f
                 for atom in ltl.atoms(cond.formula):
-                    # the subject of a state ("the ring is close to ...") is its ARG1
-                    first_arg = atom.args[0] if atom.args else None
-                    if isinstance(first_arg, str) and first_arg.startswith("#"):
+                    # the subject of a state ("the ring is close to ...") is its ARG1: the place
+                    # written first ("if the first arm is close to the ring" is close_to(ring,
+                    # first_arm), about the arm)
+                    placed = [a for a in atom.args if isinstance(a, str) and a.startswith("#")]
+                    first_arg = min(placed, key=lambda a: cond.refs[int(a[1:])].start, default=None)
+                    if first_arg is not None:
                         r = cond.refs[int(first_arg[1:])]
                         if not r.agentive and not r.pronoun:
                             physical = atom.name not in self.profile.perceptual_predicates
@@ -428,8 +431,8 @@ class Analyzer:
                             arm = resolve_ref(r, setup, self.profile).agent
                             if arm is not None:
                                 last_agent = arm
-                            second = atom.args[1] if len(atom.args) > 1 else None
-                            if isinstance(second, str) and second.startswith("#"):
+                            second = next((a for a in placed if a != first_arg), None)
+                            if second is not None:
                                 r2 = cond.refs[int(second[1:])]  # ... and "it" the ring it holds
                                 if not r2.agentive and not r2.pronoun:
                                     history.add("ARG1c", r2.norm, False, s.index)

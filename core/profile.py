@@ -92,6 +92,8 @@ class DomainProfile:
     outside_preps: frozenset[str] = frozenset()
     # "the ring is in view", "out of sight (of the camera)": a state of the thing alone, visible(ring)
     view_nouns: dict[str, str] = field(default_factory=dict)
+    # "if the camera sees the ring": in a condition, a verb of sight is the seen thing's visible()
+    sight_verbs: frozenset[str] = frozenset()
     # "lowers the ring onto the peg": these actions with an object and one of these prepositions
     # place the object there
     placeable_actions: frozenset[str] = frozenset()
@@ -210,6 +212,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         reach_nouns=dict(data.get("reach_nouns", {})),
         outside_preps=frozenset(data.get("outside_preps", ())),
         view_nouns=dict(data.get("view_nouns", {})),
+        sight_verbs=frozenset(data.get("sight_verbs", ())),
         placeable_actions=frozenset(data.get("placeable_actions", ())),
         place_preps=frozenset(data.get("place_preps", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),

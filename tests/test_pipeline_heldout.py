@@ -1696,3 +1696,33 @@ def test_arms_that_act_together_until_a_condition_are_each_named(analyzer: Analy
     doc = analyzer.analyze(THREE_ARMS + "Both grippers lift the tissue until the region of interest is visible.")
     (problem,) = compile_templates(doc, "tissue").problems
     assert "only a single action can go on until a condition" in problem.message
+
+
+def test_conditions_in_other_words(analyzer: Analyzer) -> None:
+    # each was an atom no planner knows (lie(ring, first_arm), sit(ring, peg), next(ring, first_arm),
+    # in(ring, workspace), revealed(roi), be(roi), identify(third_arm, roi), in(ring, Agent)) or had
+    # its places swapped (close_to(first_arm, ring))
+    cases = {
+        "If the ring lies close to the first arm": "close_to(ring, first_arm)",
+        "If the ring sits on a peg": "on(ring, peg)",
+        "If the ring rests on the board": "on(ring, board)",
+        "If the ring is next to the first arm": "close_to(ring, first_arm)",
+        "If the ring is in the first arm's workspace": "close_to(ring, first_arm)",
+        "If the first arm is close to the ring": "close_to(ring, first_arm)",
+        "If the region of interest is revealed": "visible(roi)",
+        "If the ROI appears": "visible(roi)",
+        "If the camera sees the region of interest": "visible(roi)",
+        "If the camera does not see the region of interest": "¬visible(roi)",
+        "If the ring is in the second gripper": "held(ring, second_arm)",
+        # an action of the camera in a condition stays that action
+        "If the camera identifies the ring": "identify(third_arm, ring)",
+    }
+    for condition, want in cases.items():
+        doc = analyzer.analyze(THREE_ARMS + condition + ", the second arm waits.")
+        (action,) = doc.sentences[-1].actions
+        assert action.condition is not None and ltl.unicode(action.condition) == want, condition
+    # the arm written first is still what a later "it" names
+    doc = analyzer.analyze(THREE_ARMS + "If the first arm is close to the ring, it grasps it.")
+    assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == [
+        "grasp(first_arm, ring) ← close_to(ring, first_arm)"
+    ]
