@@ -283,6 +283,25 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
     return out
 
 
+_DONE_AGAIN = frozenset({"same", "this", "that", "these", "those", "it", "step", "procedure", "task"})
+
+
+def _for_each_thing(v: Any) -> bool:
+    """``v`` is done "for all rings", "for each ring", "for the remaining rings", "for the rest"."""
+    for c in v.children:
+        if c.dep_ == "prep" and c.lower_ == "for":
+            obj = next((g for g in c.children if g.dep_ == "pobj"), None)
+            words = {w.lower_ for w in obj.children if w.i < obj.i} if obj is not None else set()
+            if obj is not None and (
+                obj.lower_ == "rest"
+                or words & {"all", "each", "every"}
+                # "the remaining rings", not "the other ring" (does the same to one more thing)
+                or (words & {"remaining", "other", "next"} and obj.tag_ in ("NNS", "NNPS"))
+            ):
+                return True
+    return False
+
+
 def _to_a_step(v: Any) -> bool:
     """``v`` goes "to step 2" (its to-phrase names a numbered step)."""
     for c in v.children:
@@ -1237,6 +1256,11 @@ class SentenceAnalyser:
                 # of the procedure (the checker warns that it is the whole procedure); it was move(Agent)
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG2", None)
+            if lemma in ("do", "perform") and _for_each_thing(v) and (arg1 is None or arg1.head in _DONE_AGAIN):
+                # "Do the same for the remaining rings", "Do this for all rings": a repeat of the
+                # procedure (it was do(Agent, this)); the procedure's goal says when it ends
+                action, arg1, arg2 = "repeat", None, None
+                spans.pop("ARG1", None)
             loop = action == "repeat"
             if loop and (arg1 is None or arg1.head in p.repeat_objects or passive):
                 subj = arg1 if passive else (arg1 or arg0)

@@ -1726,3 +1726,21 @@ def test_conditions_in_other_words(analyzer: Analyzer) -> None:
     assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == [
         "grasp(first_arm, ring) ← close_to(ring, first_arm)"
     ]
+
+
+def test_doing_it_again_for_every_ring_repeats_the_procedure(analyzer: Analyzer) -> None:
+    # "Do this for all rings" was do(Agent, this), "Do the same for the remaining rings" do(Agent),
+    # and "The same steps are performed for each ring" no step at all
+    cases = {
+        "Do this for all rings.": "repeat(procedure) U goal",
+        "Do the same for the remaining rings.": "repeat(procedure) U goal",
+        "The same steps are performed for each ring.": "repeat(procedure) U goal",
+        "Do this for each ring until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+        # "until the force reaches its maximum" was reached(maximum)
+        "The first arm lifts the tissue until the force reaches its maximum.": "lift(first_arm, tissue) U reached(max_force)",
+        "The first arm lifts the tissue until the force reaches the limit.": "lift(first_arm, tissue) U reached(max_force)",
+    }
+    assert_templates(analyzer, cases)
+    # one more thing, not every one: the action before it again
+    doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. Then, it does the same for the other ring.")
+    assert [ltl.unicode(t) for t in doc.sentences[-1].templates] != ["repeat(procedure) U goal"]
