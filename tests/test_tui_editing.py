@@ -184,6 +184,24 @@ async def test_quit_with_unsaved_changes_asks(tmp_path: Path) -> None:
     assert path.read_text(encoding="utf-8") == "Edited. " + before
 
 
+async def test_the_arrow_keys_move_between_the_quit_dialog_s_buttons(tmp_path: Path) -> None:
+    # Right did nothing: "Right, Enter" saved the text on "Save and quit"
+    path = copy_text(tmp_path)
+    before = path.read_text(encoding="utf-8")
+    app = make_app(path)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press(*"Edited. ")
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+        assert isinstance(app.screen, ConfirmScreen)
+        await pilot.press("right", "right", "left")
+        assert app.screen.focused is not None and app.screen.focused.id == "answer-discard"
+        await pilot.press("enter")
+        await pilot.pause()
+    assert app.return_value == 0
+    assert path.read_text(encoding="utf-8") == before
+
+
 async def test_new_file_is_created_on_first_save(tmp_path: Path) -> None:
     path = tmp_path / "new.txt"
     app = make_app(path)

@@ -10,7 +10,13 @@ from textual.widgets import Button, Static
 
 
 class ConfirmScreen(ModalScreen[str]):
-    BINDINGS = [Binding("escape", "cancel", "Cancel")]
+    # the arrow keys move along the row of buttons, as in any dialog (Tab and Shift+Tab too); with
+    # Enter only, "Right, Enter" on "Save and quit" saved a text its author meant to drop
+    BINDINGS = [
+        Binding("escape", "cancel", "Cancel"),
+        Binding("left", "previous_button", show=False),
+        Binding("right", "next_button", show=False),
+    ]
 
     def __init__(self, question: str, choices: list[tuple[str, str]], cancel: str = "cancel") -> None:
         """``choices``: (answer id, button label); the first is the default (focused)."""
@@ -33,6 +39,12 @@ class ConfirmScreen(ModalScreen[str]):
         event.stop()
         assert event.button.id is not None
         self.dismiss(event.button.id.removeprefix("answer-"))
+
+    def action_next_button(self) -> None:
+        self.focus_next(Button)
+
+    def action_previous_button(self) -> None:
+        self.focus_previous(Button)
 
     def action_cancel(self) -> None:
         self.dismiss(self.cancel_answer)
