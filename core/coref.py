@@ -70,7 +70,7 @@ class CorefHistory:
         """Nearest earlier non-pronoun mention in ``role`` (ARG2 falls back to ARG1 mentions).
 
         ``ARG1c`` mentions (the subject of a physical condition such as "the peg is far from the
-        first arm") count as ARG1 only within their own ``sentence``.
+        first arm") count as ARG1 (or ARG2) only within their own ``sentence``.
         """
         exclude = exclude or set()
         roles = (role,) if role != "ARG2" else ("ARG2", "ARG1")
@@ -78,7 +78,11 @@ class CorefHistory:
         for agree in (True, False) if plural is not None else (False,):
             for wanted in roles:
                 for m in reversed(self.mentions):
-                    ok = m.role == wanted or (wanted == "ARG1" and m.role == "ARG1c" and m.sentence == sentence)
+                    # the subject of a physical condition of this sentence is a candidate object
+                    # or place: "If PSM1 is closer to the point, PSM1 moves to *it*" (ARG2)
+                    ok = m.role == wanted or (
+                        wanted in ("ARG1", "ARG2") and m.role == "ARG1c" and m.sentence == sentence
+                    )
                     if agree and m.plural != plural:
                         continue
                     if ok and m.agentive == agentive and m.norm not in exclude:

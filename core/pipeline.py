@@ -371,6 +371,11 @@ class Analyzer:
 
         def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
             subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
+            # "if it remains hidden": what can be hidden is what an earlier condition saw, not the
+            # object just acted on ("... pulls the flap; if it remains hidden" is the ROI)
+            seen_subjects = {
+                a.args[0] for a in ltl.atoms(cond.formula) if a.args and a.name in self.profile.perceptual_predicates
+            }
             # "while the second arm grasps it": the second place of an action is its object, not an arm
             subjects |= {
                 a.args[1] for a in ltl.atoms(cond.formula) if len(a.args) > 1 and a.name in self.profile.actions
@@ -396,6 +401,8 @@ class Analyzer:
                     ]
                     if near:
                         return max(near, key=lambda r: r.start).norm
+                    if arg in seen_subjects and (seen := history.resolve("COND")) is not None:
+                        return seen
                     return history.resolve("ARG1", sentence=s_index) or history.resolve("COND") or ref.norm
                 return ref.norm
 

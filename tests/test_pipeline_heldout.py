@@ -1744,3 +1744,23 @@ def test_doing_it_again_for_every_ring_repeats_the_procedure(analyzer: Analyzer)
     # one more thing, not every one: the action before it again
     doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. Then, it does the same for the other ring.")
     assert [ltl.unicode(t) for t in doc.sentences[-1].templates] != ["repeat(procedure) U goal"]
+
+
+def test_pronouns_of_a_place_and_of_a_hidden_thing(analyzer: Analyzer) -> None:
+    # "PSM1 moves to *it*" was the attachment points of the sentence before (an earlier place
+    # before this sentence's condition), and "if *it* remains hidden" the flap just pulled
+    text = (
+        "The robot has three arms: PSM1 and PSM2 hold graspers, and the ECM holds the endoscope.\n\n"
+        "The endoscope selects a grasping point on the flap, away from the attachment points. "
+        "If PSM1 is closer to the point, PSM1 moves to it; otherwise PSM2 moves to it. "
+        "If the ROI is still hidden, the grasper pulls the flap toward the centre; if it remains hidden, "
+        "the grasper lets go of the flap."
+    )
+    doc = analyzer.analyze(text)
+    got = [ltl.unicode(t) for s in doc.sentences[-2:] for t in s.templates]
+    assert got == [
+        "move(first_arm, point) ← close_to(point, first_arm)",
+        "move(second_arm, point) ← ¬close_to(point, first_arm)",
+        "pull(Agent, flap) ← ¬visible(roi)",
+        "release(Agent, flap) ← ¬visible(roi)",
+    ]
