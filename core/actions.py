@@ -241,12 +241,13 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             if (
                 # "Then the first arm transfers/NNS the ring", "the camera moves/NNS.": no verb but this one
                 _verbless_clause(doc, t, profile)
-                # "the camera moves/NNS and identifies the ring": a verb joined to a verb
+                # "the camera moves/NNS and identifies the ring": a verb joined to a verb, also
+                # past a place ("the arm holding the ring moves/NNS to the peg and releases it")
                 or (
                     prev.pos_ == "NOUN"
                     and prev.tag_ == "NN"
                     and nxt is not None
-                    and nxt.lower_ in ("and", "or")
+                    and (nxt.lower_ in ("and", "or") or (t.dep_ == "ROOT" and nxt.pos_ in ("ADP", "ADV")))
                     and any(c.dep_ == "conj" and c.tag_ in ("VBZ", "VBP") for c in t.children)
                 )
                 # "opens the gripper and moves/NNS to ...", "releases the needle and retracts/NNS."

@@ -1647,6 +1647,11 @@ def test_a_relative_clause_s_object_is_not_the_subject_of_the_step(analyzer: Ana
         "The camera that sees the ring moves.": "move(third_arm)",
         # parsed right already: unchanged
         "The gripper that holds the tissue lifts it.": "lift(Agent, tissue)",
+        # "moves/NNS" joined to "releases": the move was dropped
+        "Then, the arm holding the ring moves to the target peg and releases the ring onto it.": [
+            "○ move(Agent, peg)",
+            "○ place(Agent, ring)",
+        ],
     }
     assert_templates(analyzer, cases)
 

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from core.ltl import Atom, Implies, Next, Not, Or, Until, Var, substitute
+from core.ltl import And, Atom, Implies, Next, Not, Or, Until, Var, substitute
 from core.planning import PlanStep, compile_templates, load_scenario, plan, validate_plan, with_state
 from core.planning import tissue_model as tm
 
@@ -298,3 +298,17 @@ def test_a_flow_that_stops_before_solving_reports_no_solving_time() -> None:
     assert res.status == "unsatisfiable"
     assert res.stats["solve_calls"] == 0
     assert res.stats["clingo_total_s"] <= res.stats["total_s"]
+
+
+def test_both_arms_go_home_when_one_never_left() -> None:
+    # "Then, both arms move to the home position": the arm already at home could not be sent there,
+    # so the flow blocked on every scenario
+    both = Next(And((Atom("move", ("first_arm", "home")), Atom("move", ("second_arm", "home")))))
+    text = [(k, both) if f == Next(Atom("move", (A, "home"))) else (k, f) for k, f in PEG]
+    assert text != PEG
+    scn = peg("peg-000")
+    res = plan(compile_templates(text, "peg"), "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    homes = [s.agent for s in res.plan if s.action == "move"]
+    assert set(homes) == {"first_arm", "second_arm"}
+    assert validate_plan(scn, res.plan).ok

@@ -77,7 +77,9 @@ poss(reach,A,peg,t)     :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),
 poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), peg(P), not onpeg(R,t).
 poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
-poss(move,A,home,t)     :- arm(A), not busy(A,t), not holds(at(A,home),t).
+% an arm already at home may be sent home, as the validator and the simulator allow: "both arms go
+% back to their home positions" when one never left it (it blocked the whole flow)
+poss(move,A,home,t)     :- arm(A), not busy(A,t).
 % "the third arm waits", "the first arm stays at the home position": any arm, at any time; it changes nothing
 poss(wait,A,none,t)     :- arm(A).
 poss(wait,C,none,t)     :- camera(C).
