@@ -456,12 +456,13 @@ def _tree(doc: Any) -> _Tree:
 
 
 def _regrafted(doc: Any, profile: DomainProfile) -> Any:
-    """The parse with the garden paths below hung as the sentence reads. spaCy has no API to move
-    a token under another head in place, so each one builds a new ``Doc`` from the old one's lists."""
+    """The parse with the garden paths below hung as the sentence reads. A repair moves several
+    heads at once, so each one builds a new ``Doc`` from the old one's lists, as the re-parse in
+    :func:`parse_text` does."""
     from spacy.tokens import Doc
 
-    # the relative clause first: under an opening clause ("If the ring is visible, the arm that
-    # holds the ring moves ..."), its main verb is then the one the second repair roots on
+    # the relative clause before the opening clause: under one ("If the ring is visible, the arm
+    # that holds the ring moves ..."), its main verb is then the one _subordinate_root roots on
     for surgery in (_adjective_subject, _relative_subject, _subordinate_root):
         tree = surgery(doc, profile)
         if tree is not None:
@@ -501,7 +502,6 @@ def _subordinate_root(doc: Any, profile: DomainProfile) -> _Tree | None:
         verb is None
         or verb.dep_ not in ("relcl", "conj", "ccomp", "dep", "parataxis")
         or verb.tag_ not in ("VB", "VBZ", "VBP")
-        or verb.head.i >= comma
     ):
         return None
     heads, deps, pos, tags, lemmas = _tree(doc)
@@ -544,8 +544,9 @@ _NOUN_PHRASE_DEPS = frozenset({"det", "amod", "compound", "nummod", "poss", "rel
 def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     """A subject with a relative clause whose object the parser made the subject of the main verb:
     "The arm that holds the ring moves/ccomp to the peg" (and "... the ring/compound waits/dobj",
-    the verb read as a plural noun or as the relative verb's object). The subject noun was the root, so the sentence had no action.
-    The main verb becomes the root, the noun its subject and the ring the relative verb's object."""
+    the verb read as a plural noun or as the relative verb's object). The subject noun was the
+    root, so the sentence had no action. The main verb becomes the root, the noun its subject and
+    the ring the relative verb's object."""
     roots = [t for t in doc if t.dep_ == "ROOT"]
     if len(roots) != 1:
         return None

@@ -394,7 +394,7 @@ class _Builder:
     def _arm_second(self, f: ltl.Formula) -> ltl.Formula:
         """An arm is the second place of closeness, and a thing in a gripper is held by it: "if the
         first arm is close to the ring" is close_to(ring, first_arm), as the planners define it;
-        "if the ring is in the gripper" is held(ring, gripper), not in(ring, gripper)."""
+        "if the ring is in the second gripper" is held by that gripper's arm, not in(ring, gripper)."""
         if not isinstance(f, ltl.Atom) or len(f.args) != 2 or f.name not in ("close_to", "in"):
             return f
         refs = [self.refs[int(a[1:])] if isinstance(a, str) and a.startswith("#") else None for a in f.args]

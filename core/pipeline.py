@@ -559,7 +559,8 @@ class Analyzer:
                         history.add("ARG1", r.norm, False, s.index)
         obj: str | None = None
         obj_ref = la.arg1
-        reflexive = any(c.lower_ in _REFLEXIVES for c in local.doc[la.token].children)
+        # right after the verb: not an emphatic "the first arm lifts the ring itself"
+        reflexive = any(c.lower_ in _REFLEXIVES and c.i == la.token + 1 for c in local.doc[la.token].children)
         if reflexive or (obj_ref is not None and obj_ref.head in _REFLEXIVES):
             # "positions itself above the ring", "aligns itself with the peg": the arm moves there
             # (the parser may hang "itself" on the verb as an apposition, and take the ring for ARG1)
