@@ -423,17 +423,7 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> 
                 cc = doc2[i - 1]
                 if cc.dep_ == "cc" and cc.head.i == t.head.i:
                     heads[cc.i] = heads[i]  # and its "and" with it, as the parser hangs one
-        doc = Doc(
-            nlp.vocab,
-            words=words,
-            spaces=spaces,
-            heads=heads,
-            deps=[t.dep_ for t in doc2],
-            pos=pos,
-            tags=tags,
-            lemmas=lemmas,
-            morphs=[str(t.morph) for t in doc2],
-        )
+        doc = _with_tree(doc, (heads, [t.dep_ for t in doc2], pos, tags, lemmas), doc2)
     doc = _regrafted(doc, profile)
     return ParsedSentence(text, norm, offsets, doc, remark)
 
@@ -455,29 +445,34 @@ def _tree(doc: Any) -> _Tree:
     )
 
 
-def _regrafted(doc: Any, profile: DomainProfile) -> Any:
-    """The parse with the garden paths below hung as the sentence reads. A repair moves several
-    heads at once, so each one builds a new ``Doc`` from the old one's lists, as the re-parse in
-    :func:`parse_text` does."""
+def _with_tree(doc: Any, tree: _Tree, morphs_of: Any = None) -> Any:
+    """``doc``'s words with another tree (and the morphology of ``morphs_of``, ``doc`` by default).
+    A repair moves several heads at once, so it builds a new ``Doc`` from lists rather than setting
+    ``Token.head`` one token at a time."""
     from spacy.tokens import Doc
 
+    heads, deps, pos, tags, lemmas = tree
+    return Doc(
+        doc.vocab,
+        words=[t.text for t in doc],
+        spaces=[bool(t.whitespace_) for t in doc],
+        heads=heads,
+        deps=deps,
+        pos=pos,
+        tags=tags,
+        lemmas=lemmas,
+        morphs=[str(t.morph) for t in (doc if morphs_of is None else morphs_of)],
+    )
+
+
+def _regrafted(doc: Any, profile: DomainProfile) -> Any:
+    """The parse with the garden paths below hung as the sentence reads."""
     # the relative clause before the opening clause: under one ("If the ring is visible, the arm
     # that holds the ring moves ..."), its main verb is then the one _subordinate_root roots on
     for surgery in (_adjective_subject, _relative_subject, _subordinate_root):
         tree = surgery(doc, profile)
         if tree is not None:
-            heads, deps, pos, tags, lemmas = tree
-            doc = Doc(
-                doc.vocab,
-                words=[t.text for t in doc],
-                spaces=[bool(t.whitespace_) for t in doc],
-                heads=heads,
-                deps=deps,
-                pos=pos,
-                tags=tags,
-                lemmas=lemmas,
-                morphs=[str(t.morph) for t in doc],
-            )
+            doc = _with_tree(doc, tree)
     return doc
 
 

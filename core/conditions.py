@@ -295,7 +295,7 @@ class _Builder:
                     args = [args[-1]]
                     name = "reached"
                     limit = p.threshold_adjectives.get(obj.lower_, "max" if obj.lemma_.lower() == "limit" else None)
-                    measured = noun_ref(self.doc, subj, p, self.offsets, self.sentence) if subj is not None else None
+                    measured = self.refs[int(self.ref(subj)[1:])] if subj is not None else None
                     if limit is not None and measured is not None and not (measured.pronoun or measured.agentive):
                         # "until the force reaches its maximum (the limit)": the force's maximum
                         args = [f"{limit}_{measured.norm}"]

@@ -163,15 +163,20 @@ async def test_save_keeps_crlf_and_bom(tmp_path: Path) -> None:
     assert text.count("\r\n") == text.count("\n") == original.count("\n")
 
 
+async def edit_and_quit(app: AutomateEditApp, pilot: Pilot[int]) -> None:
+    """Type a change, then ^q: the dialog that asks about it is open."""
+    await pilot.press(*"Edited. ")
+    await pilot.press("ctrl+q")
+    await pilot.pause()
+    assert isinstance(app.screen, ConfirmScreen)
+
+
 async def test_quit_with_unsaved_changes_asks(tmp_path: Path) -> None:
     path = copy_text(tmp_path)
     before = path.read_text(encoding="utf-8")
     app = make_app(path)
     async with app.run_test(size=SIZE) as pilot:
-        await pilot.press(*"Edited. ")
-        await pilot.press("ctrl+q")
-        await pilot.pause()
-        assert isinstance(app.screen, ConfirmScreen)
+        await edit_and_quit(app, pilot)
         await pilot.press("escape")  # cancel: back to the text, nothing lost
         await pilot.pause()
         assert not isinstance(app.screen, ConfirmScreen)
@@ -190,10 +195,7 @@ async def test_the_arrow_keys_move_between_the_quit_dialog_s_buttons(tmp_path: P
     before = path.read_text(encoding="utf-8")
     app = make_app(path)
     async with app.run_test(size=SIZE) as pilot:
-        await pilot.press(*"Edited. ")
-        await pilot.press("ctrl+q")
-        await pilot.pause()
-        assert isinstance(app.screen, ConfirmScreen)
+        await edit_and_quit(app, pilot)
         await pilot.press("right", "right", "left")
         assert app.screen.focused is not None and app.screen.focused.id == "answer-discard"
         await pilot.press("enter")
