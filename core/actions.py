@@ -1184,10 +1184,17 @@ class SentenceAnalyser:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs
                 action = canonical_action(lemma, p, use_wordnet=not quiet)
+            lets_go = False  # "releases the ring onto the peg": placed, then let go (two actions)
             if action in p.placeable_actions and arg1 is not None and not prt:
                 # "lowers / drops / slides the ring onto the peg": it ends on the peg, which is placing it
-                onto = next((c for c in v.children if c.dep_ == "prep" and c.lower_ in p.place_preps), None)
-                if onto is not None and any(g.dep_ == "pobj" for g in onto.children):
+                preps = p.place_preps | {"on"} if action == "release" else p.place_preps
+                onto = next((c for c in v.children if c.dep_ == "prep" and c.lower_ in preps), None)
+                if onto is not None and any(
+                    g.dep_ == "pobj" and (onto.lower_ != "on" or g.lower_ not in p.side_words) for g in onto.children
+                ):
+                    # releasing or dropping it there also lets go of it: the domain's place keeps
+                    # it held (an arm lowers the ring onto the peg), so the text's release follows
+                    lets_go = action == "release"
                     verb, action = f"{lemma} {onto.lower_}", "place"
             closed = arg1 if arg1 is not None else arg0  # "closes the gripper on", "the gripper closes on"
             if action == "close" and closed is not None and closed.instrument is not None and not passive:
@@ -1353,6 +1360,18 @@ class SentenceAnalyser:
                     proverb=proverb,
                 )
             )
+            if lets_go:
+                placed = out[-1]
+                out.append(
+                    _replace(
+                        placed,
+                        verb=lemma,
+                        action="release",
+                        arg2=None,
+                        roles={k: r for k, r in placed.roles.items() if k != "ARG2"},
+                        coordination="and",
+                    )
+                )
         return SentenceLocal(parsed, tuple(out), tuple(conds[k] for k in sorted(conds)), tuple(regions), extra)
 
 

@@ -1458,7 +1458,8 @@ def test_lowering_a_thing_onto_a_place_places_it(analyzer: Analyzer) -> None:
     # a motion to the ring; "drops ... onto" was release
     cases = {
         "The first arm lowers the ring onto the target peg.": "place(first_arm, ring)",
-        "The first arm drops the ring onto the peg.": "place(first_arm, ring)",
+        # dropping it there also lets go of it (test_releasing_a_ring_onto_a_peg_places_it_and_lets_go)
+        "The first arm drops the ring onto the peg.": ["place(first_arm, ring)", "release(first_arm, ring)"],
         "The first arm slides the ring onto the peg.": "place(first_arm, ring)",
         # with no object, or to a place, it is still a motion
         "The first arm moves onto the board.": "move(first_arm, board)",
@@ -1530,7 +1531,7 @@ def test_a_moved_arm_and_a_thing_let_drop(analyzer: Analyzer) -> None:
         "The surgeon moves the first arm.": "move(first_arm)",
         "Move the camera to the ring.": "move(third_arm, ring)",
         "The first arm moves the second arm.": "move(first_arm, second_arm)",
-        "The first arm lets the ring drop onto the peg.": "place(first_arm, ring)",
+        "The first arm lets the ring drop onto the peg.": ["place(first_arm, ring)", "release(first_arm, ring)"],
         "The surgeon makes the second arm release the ring.": "release(second_arm, ring)",
     }
     assert_templates(analyzer, cases)
@@ -1651,6 +1652,7 @@ def test_a_relative_clause_s_object_is_not_the_subject_of_the_step(analyzer: Ana
         "Then, the arm holding the ring moves to the target peg and releases the ring onto it.": [
             "○ move(Agent, peg)",
             "○ place(Agent, ring)",
+            "○ release(Agent, ring)",
         ],
     }
     assert_templates(analyzer, cases)
@@ -1769,3 +1771,26 @@ def test_pronouns_of_a_place_and_of_a_hidden_thing(analyzer: Analyzer) -> None:
         "pull(Agent, flap) ← ¬visible(roi)",
         "release(Agent, flap) ← ¬visible(roi)",
     ]
+
+
+def test_releasing_a_ring_onto_a_peg_places_it_and_lets_go(analyzer: Analyzer) -> None:
+    # "releases the ring onto the peg" was place only, which keeps the ring held (the next move
+    # home was refused); "releases the ring on the peg" was release only, an open gripper over the
+    # peg that drops the ring on the board
+    cases = {
+        "Then, the first arm releases the ring onto the peg.": [
+            "○ place(first_arm, ring)",
+            "○ release(first_arm, ring)",
+        ],
+        "The first arm releases the ring on the peg.": ["place(first_arm, ring)", "release(first_arm, ring)"],
+        "The first arm drops the ring onto the peg and moves to the home position.": [
+            "place(first_arm, ring)",
+            "release(first_arm, ring)",
+            "move(first_arm, home)",
+        ],
+        # still one action: a let-go with nowhere to put it, a side, a lowering (which keeps it held)
+        "The first arm releases the ring.": "release(first_arm, ring)",
+        "The first arm releases the tissue on the left.": "release(first_arm, tissue)",
+        "The first arm lowers the ring onto the peg.": "place(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)

@@ -312,3 +312,18 @@ def test_both_arms_go_home_when_one_never_left() -> None:
     homes = [s.agent for s in res.plan if s.action == "move"]
     assert set(homes) == {"first_arm", "second_arm"}
     assert validate_plan(scn, res.plan).ok
+
+
+def test_a_release_onto_the_peg_after_placing_it_plans() -> None:
+    # "places the ring on it. Then, the gripper releases the ring onto the peg" reads place, place,
+    # release: the second place was refused ("still on peg"), so no scenario had a plan
+    opens = (11, Next(Atom("open", (A, "gripper"))))
+    at = PEG.index(opens)
+    text = [*PEG[:at], (11, Next(Atom("place", (A, "ring")))), (11, Next(Atom("release", (A, "ring")))), *PEG[at + 1 :]]
+    scn = peg("peg-004")
+    res = plan(compile_templates(text, "peg"), "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert validate_plan(scn, res.plan).ok
+    shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
+    rings = {s.args[0] for s in shipped.plan if s.action == "place"}
+    assert [s.action for s in res.plan].count("place") == 2 * len(rings)

@@ -63,6 +63,19 @@ def test_grasp_with_closed_gripper_fails() -> None:
     assert v.failed_step == 4 and "closed" in v.reason
 
 
+def test_placing_a_ring_where_it_already_is_changes_nothing() -> None:
+    # "places the ring on the peg. Then releases the ring onto the peg": the release places it again
+    again = GOOD[:7] + [
+        PlanStep(8, "place", "first_arm", ("ring_red", "red")),
+        PlanStep(9, "open", "first_arm", ("gripper",)),
+    ]
+    assert validate_plan(load_scenario(PEG), again).ok
+    # on another peg it is still refused
+    other = GOOD[:4] + [PlanStep(5, "place", "second_arm", ("ring_red", "grey_1"))]
+    v = validate_plan(load_scenario(PEG), other)
+    assert not v.ok
+
+
 def test_held_ring_is_not_placed() -> None:
     v = validate_plan(load_scenario(PEG), GOOD[:-1])
     assert v.steps_ok and not v.ok and "ring_red" in v.reason

@@ -75,6 +75,9 @@ poss(transfer,A,ring,t) :- denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t)
                            arm(B), B != A, not holds(closed(B),t).
 poss(reach,A,peg,t)     :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t), preach(P,A).
 poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), peg(P), not onpeg(R,t).
+% placing a ring where it already is changes nothing, as in the validator and the simulator: "places
+% the ring on the peg, then releases the ring onto the peg" (the release is read as place + let go)
+poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), holds(on(R,P),t).
 poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 % an arm already at home may be sent home, as the validator and the simulator allow: "both arms go

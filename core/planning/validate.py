@@ -163,7 +163,7 @@ class _PegWorld:
                     raise _Fail(f"{arm} does not hold {r.id}")
                 if self.at.get(arm) != peg or self.scn.peg(peg) is None:
                     raise _Fail(f"{arm} is not at peg {peg}")
-                if self.on.get(r.id):
+                if self.on.get(r.id) not in (None, peg):  # on this very peg: placing it again changes nothing
                     raise _Fail(f"{r.id} is still on peg {self.on[r.id]}")
                 self.on[r.id] = peg
             case "open":
