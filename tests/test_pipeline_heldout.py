@@ -1783,6 +1783,11 @@ def test_releasing_a_ring_onto_a_peg_places_it_and_lets_go(analyzer: Analyzer) -
             "○ release(first_arm, ring)",
         ],
         "The first arm releases the ring on the peg.": ["place(first_arm, ring)", "release(first_arm, ring)"],
+        # "on it" hung from the ring
+        "Once the peg is reached, the gripper releases the ring on it.": [
+            "○ place(Agent, ring)",
+            "○ release(Agent, ring)",
+        ],
         "The first arm drops the ring onto the peg and moves to the home position.": [
             "place(first_arm, ring)",
             "release(first_arm, ring)",
