@@ -277,6 +277,16 @@ class _Builder:
                 ):
                     args.append(self.ref(obj))
                 f = ltl.Atom(name, tuple(args))
+                able = self._ability(toks, v)
+                if (
+                    name == "reached"
+                    and able is not None
+                    and len(args) == 2
+                    and prep == "by"
+                    and self._armlike(args[1])
+                ):
+                    # "if the ring can(not) be reached by the first arm": closeness, not a reach done
+                    f, negated = ltl.Atom("close_to", tuple(args)), negated != able
             else:
                 lemma = v.lemma_.lower()
                 name = p.canonical_verb(lemma) or lemma
@@ -290,7 +300,19 @@ class _Builder:
                     # "if the camera sees the region of interest": a state of what is seen, not the
                     # camera's identify (which "if the camera identifies it" stays)
                     name, args = "visible", args[-1:]
-                if name == "reach" and obj is not None:
+                able = self._ability(toks, v)
+                if (
+                    name == "reach"
+                    and obj is not None
+                    and able is not None
+                    and len(args) == 2
+                    and self._armlike(args[0])
+                ):
+                    # "if the first arm can(not) reach the ring", "is (un)able to reach it": whether
+                    # the ring is within the arm's reach, close_to(ring, first_arm) as the planners
+                    # define it; not whether some arm has reached it (reached(ring))
+                    f, negated = ltl.Atom("close_to", (args[1], args[0])), negated != able
+                elif name == "reach" and obj is not None:
                     # "until it reaches the maximum height" = "until the maximum height is reached"
                     args = [args[-1]]
                     name = "reached"
@@ -299,7 +321,8 @@ class _Builder:
                     if limit is not None and measured is not None and not (measured.pronoun or measured.agentive):
                         # "until the force reaches its maximum (the limit)": the force's maximum
                         args = [f"{limit}_{measured.norm}"]
-                f = ltl.Atom(name, tuple(args))
+                if f is None:
+                    f = ltl.Atom(name, tuple(args))
         elif cops:
             c = cops[0]
             subj = self._subject(toks, c.i)
@@ -390,6 +413,26 @@ class _Builder:
         if negated:
             return f.operand if isinstance(f, ltl.Not) else ltl.Not(f)
         return f
+
+    def _ability(self, toks: list[Any], v: Any) -> bool | None:
+        """Whether ``v`` is said of an ability, and its polarity: "can / could reach", "is able to
+        reach" (False: not negated by the ability word), "is unable to reach" (True: "unable" is the
+        negation); None for a plain "reaches"."""
+        for t in toks:
+            if t.i >= v.i:
+                break
+            if t.tag_ == "MD" and t.lower_ in ("can", "could", "ca"):
+                return False
+            if t.lemma_.lower() in ("able", "unable", "incapable"):
+                return t.lemma_.lower() != "able"
+        return None
+
+    def _armlike(self, arg: Any) -> bool:
+        """An argument that names an arm or an instrument, or a pronoun (resolved later)."""
+        if not (isinstance(arg, str) and arg.startswith("#")):
+            return False
+        r = self.refs[int(arg[1:])]
+        return r.agentive or r.pronoun
 
     def _arm_second(self, f: ltl.Formula) -> ltl.Formula:
         """An arm is the second place of closeness, and a thing in a gripper is held by it: "if the

@@ -1799,3 +1799,21 @@ def test_releasing_a_ring_onto_a_peg_places_it_and_lets_go(analyzer: Analyzer) -
         "The first arm lowers the ring onto the peg.": "place(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_whether_an_arm_can_reach_a_thing_is_closeness(analyzer: Analyzer) -> None:
+    # "if the first arm cannot reach the ring" was ¬reached(ring) (no arm is at the ring yet: true
+    # before every reach, so the second arm always went); "is unable to reach" lost its negation;
+    # "can be reached by the first arm" was reached(ring, first_arm), which no planner knows
+    cases = {
+        "If the first arm cannot reach the ring, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        "If the first arm can reach the ring, it grasps it.": "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+        "If the first arm is unable to reach the ring, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        "If the first arm is able to reach the ring, the first arm reaches it.": "reach(first_arm, ring) ← close_to(ring, first_arm)",
+        "If the ring cannot be reached by the first arm, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        "If the first arm can't reach the target peg, it transfers the ring.": "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
+        # a reach done, and a limit reached, are unchanged
+        "If the first arm reaches the ring, it grasps it.": "grasp(Agent, ring) ← reached(ring)",
+        "The first arm lifts the tissue until the force can reach its maximum.": "lift(first_arm, tissue) U reached(max_force)",
+    }
+    assert_templates(analyzer, cases)
