@@ -296,6 +296,26 @@ class _Builder:
                     _prep, obj = self._object_after(toks, v.i)
                 if obj is not None:
                     args.append(self.ref(obj))
+                holder = self.refs[int(args[0][1:])] if len(args) == 2 and self._armlike(args[0]) else None
+                possession = name == "grasp" or (
+                    lemma == "have" and obj is not None and not any(t.pos_ == "ADP" and t.i > obj.i for t in toks)
+                )
+                if possession and holder is not None and not self.refs[int(args[1][1:])].agentive:
+                    # "if the first arm holds (has, grasps, is holding) the ring": the state it is
+                    # in, held(ring, first_arm), as "if the ring is held by the first arm" says; an
+                    # arm that is any one ("a gripper", "no arm") is held(ring): someone holds it
+                    some = subj is not None and any(
+                        c.dep_ == "det" and c.lower_ in ("a", "an", "any", "no", "some") for c in subj.children
+                    )
+                    name, args = "held", ([args[1]] if some else [args[1], args[0]])
+                seen = (
+                    next((self._reach(t) for t in toks if t.pos_ == "ADP" and t.i > obj.i), None)
+                    if lemma in ("have", "keep") and obj is not None
+                    else None
+                )
+                if seen is not None and seen[1] is None:
+                    # "if the camera has (keeps) the ring in view", "out of sight": visible(ring)
+                    name, args, negated = seen[0], args[-1:], negated != seen[2]
                 if lemma in p.sight_verbs and obj is not None:
                     # "if the camera sees the region of interest": a state of what is seen, not the
                     # camera's identify (which "if the camera identifies it" stays)

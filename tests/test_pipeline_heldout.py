@@ -1817,3 +1817,21 @@ def test_whether_an_arm_can_reach_a_thing_is_closeness(analyzer: Analyzer) -> No
         "The first arm lifts the tissue until the force can reach its maximum.": "lift(first_arm, tissue) U reached(max_force)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_an_arm_holding_a_thing_in_a_condition_is_the_held_state(analyzer: Analyzer) -> None:
+    # "if the first arm holds the ring" was grasp(first_arm, ring), an action no planner reads as a
+    # condition; the passive ("is held by the first arm") was already held(ring, first_arm)
+    cases = {
+        "If the first arm holds the ring, it moves to the peg.": "move(first_arm, peg) ← held(ring, first_arm)",
+        "If the first arm is holding the ring, it moves to the peg.": "move(first_arm, peg) ← held(ring, first_arm)",
+        "If the first arm has the ring, it moves to the peg.": "move(first_arm, peg) ← held(ring, first_arm)",
+        "If the first arm has grasped the ring, it moves to the peg.": "move(first_arm, peg) ← held(ring, first_arm)",
+        "If the first arm does not hold the ring, it waits.": "wait(first_arm) ← ¬held(ring, first_arm)",
+        # any arm: someone holds it
+        "If a gripper holds the ring, it moves to the peg.": "move(Agent, peg) ← held(ring)",
+        "If no arm holds the ring, the first arm reaches it.": "reach(first_arm, ring) ← ¬held(ring)",
+        # a camera that has a thing in view sees it
+        "If the camera has the ring in view, the first arm reaches it.": "reach(first_arm, ring) ← visible(ring)",
+    }
+    assert_templates(analyzer, cases)
