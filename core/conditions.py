@@ -116,6 +116,8 @@ class _Builder:
     def __init__(self, doc: Any, profile: DomainProfile, offsets: list[int], sentence: str) -> None:
         self.doc, self.profile, self.offsets, self.sentence = doc, profile, offsets, sentence
         self.refs: list[NounRef] = []
+        # a clause read as "until not" ("while the second arm grasps it"): its event is going on
+        self.ongoing = False
 
     def ref(self, tok: Any) -> str:
         r = noun_ref(self.doc, tok, self.profile, self.offsets, self.sentence)
@@ -297,13 +299,15 @@ class _Builder:
                 if obj is not None:
                     args.append(self.ref(obj))
                 holder = self.refs[int(args[0][1:])] if len(args) == 2 and self._armlike(args[0]) else None
-                possession = name == "grasp" or (
+                possession = (name == "grasp" and (lemma in ("hold", "have") or not self.ongoing)) or (
                     lemma == "have" and obj is not None and not any(t.pos_ == "ADP" and t.i > obj.i for t in toks)
                 )
                 if possession and holder is not None and not self.refs[int(args[1][1:])].agentive:
                     # "if the first arm holds (has, grasps, is holding) the ring": the state it is
                     # in, held(ring, first_arm), as "if the ring is held by the first arm" says; an
-                    # arm that is any one ("a gripper", "no arm") is held(ring): someone holds it
+                    # arm that is any one ("a gripper", "no arm") is held(ring): someone holds it.
+                    # Not a grasp going on ("while the second arm grasps it"): the state it ends in
+                    # holds only once the while is over
                     some = subj is not None and any(
                         c.dep_ == "det" and c.lower_ in ("a", "an", "any", "no", "some") for c in subj.children
                     )
@@ -485,6 +489,7 @@ def build_condition(
     """The condition formula of the clause in tokens ``[start, end)`` (marker tokens excluded)."""
     toks = [t for t in doc[marker_end:end]]
     b = _Builder(doc, profile, offsets, sentence)
+    b.ongoing = profile.connector_reading(marker) == ("until", True)
     chunks, op = _split(toks)
     parts = [b.joined(b.atom(c)) for c in chunks] or [ltl.Atom("true")]
     formula: ltl.Formula = (

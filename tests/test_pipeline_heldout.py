@@ -1167,7 +1167,7 @@ def test_a_pronoun_names_the_subject_before_it_in_its_own_condition(analyzer: An
             "grasp(first_arm, ring) ← ¬on(ring, peg) ∧ close_to(ring, first_arm)"
         ),
         "If the first arm grasps the ring and it is visible, the camera identifies it.": (
-            "identify(third_arm, ring) ← grasp(first_arm, ring) ∧ visible(ring)"
+            "identify(third_arm, ring) ← held(ring, first_arm) ∧ visible(ring)"
         ),
     }
     assert_templates(analyzer, cases)
@@ -1614,11 +1614,9 @@ def test_an_opening_clause_the_parser_made_the_root(analyzer: Analyzer) -> None:
     # condition's grasp was the step
     dvrk = "PSM1 and PSM2 carry grippers. The ECM holds the camera.\n\n"
     cases = {
-        "After PSM2 has grasped the ring, PSM1 releases it.": [
-            "○ (release(first_arm, ring) ← grasp(second_arm, ring))"
-        ],
+        "After PSM2 has grasped the ring, PSM1 releases it.": ["○ (release(first_arm, ring) ← held(ring, second_arm))"],
         "Once PSM2 has grasped the ring, PSM1 releases it.": ["○ release(first_arm, ring)"],
-        "If PSM2 has grasped the ring, PSM1 releases it.": ["release(first_arm, ring) ← grasp(second_arm, ring)"],
+        "If PSM2 has grasped the ring, PSM1 releases it.": ["release(first_arm, ring) ← held(ring, second_arm)"],
         "In case the ring falls, PSM1 releases it.": ["release(first_arm, ring) ← fall(ring)"],
         "After the ring has been lifted, release the ring.": ["○ (release(Agent, ring) ← lifted(ring))"],
         # a main clause after the comma that the parser already read as one stays as it was
