@@ -469,7 +469,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
     """The parse with the garden paths below hung as the sentence reads."""
     # the relative clause before the opening clause: under one ("If the ring is visible, the arm
     # that holds the ring moves ..."), its main verb is then the one _subordinate_root roots on
-    for surgery in (_adjective_subject, _relative_subject, _subordinate_root):
+    for surgery in (_adjective_subject, _relative_subject, _subordinate_root, _let_thing_fall):
         tree = surgery(doc, profile)
         if tree is not None:
             doc = _with_tree(doc, tree)
@@ -529,6 +529,34 @@ def _adjective_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
         while k >= 0 and doc[k].head.i == verb.i and doc[k].tag_ in ("DT", "JJ", "CD", "PRP$"):
             heads[k], deps[k] = t.i, "det" if doc[k].tag_ == "DT" else ("poss" if doc[k].tag_ == "PRP$" else "amod")
             k -= 1
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+# what a thing does when an arm lets it: "lets the ring fall/NN" (the tagger's noun compound)
+_LET_FALL = frozenset({"fall", "slip", "drop", "slide", "sink", "descend"})
+
+
+def _let_thing_fall(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "The first arm lets the ring fall/NN": the tagger made "the ring fall" one noun phrase, the
+    object of *let* (so the step was release(first_arm, fall)). The thing becomes the subject of
+    the verb, and the verb the clause that *let* governs, as in "lets it fall"."""
+    for t in doc:
+        if not (
+            t.lower_ in _LET_FALL
+            and t.tag_ == "NN"
+            and t.dep_ == "dobj"
+            and t.head.lemma_.lower() == "let"
+            and any(c.dep_ == "compound" and c.i == t.i - 1 for c in t.children)
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        thing = doc[t.i - 1]
+        deps[t.i], pos[t.i], tags[t.i], lemmas[t.i] = "ccomp", "VERB", "VB", t.lower_
+        heads[thing.i], deps[thing.i] = t.i, "nsubj"
+        for c in t.children:
+            if c.i < thing.i:  # "the" (and any adjective) belong to the thing
+                heads[c.i] = thing.i
         return heads, deps, pos, tags, lemmas
     return None
 
@@ -916,6 +944,7 @@ class SentenceAnalyser:
             spans = dict(pr.spans)
             manner = [r for r in (ref(i) for i in pr.manner_heads) if r is not None]
             use_verb = None
+            let_fall = False  # "lets the ring fall (slip) onto the peg": letting it go
             if pr.predicate in introduced:
                 use = doc[introduced[pr.predicate]]
                 use_verb = use.lemma_.lower()
@@ -933,6 +962,7 @@ class SentenceAnalyser:
                     # done to (it was release(first_arm, peg)); the causer acts
                     arg1, arg0, own_subj = caused, None, None
                     spans["ARG1"] = spans.pop("ARG0", (caused.token, caused.token + 1))
+                    let_fall = use_verb == "let"
                 if u_obj is None and own_subj is not None:
                     # "employs the camera to locate": the parser made the instrument the subject
                     u_obj, arg0 = own_subj, None
@@ -1184,6 +1214,10 @@ class SentenceAnalyser:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs
                 action = canonical_action(lemma, p, use_wordnet=not quiet)
+            if let_fall and action not in p.actions:
+                # "lets the ring fall / slip": the thing does what the domain has no action for;
+                # the arm that lets it lets go of it ("lets the ring drop" is already drop, a release)
+                verb, action = f"let {lemma}", "release"
             lets_go = False  # "releases the ring onto the peg": placed, then let go (two actions)
             if action in p.placeable_actions and arg1 is not None and not prt:
                 # "lowers / drops / slides the ring onto the peg": it ends on the peg, which is placing it

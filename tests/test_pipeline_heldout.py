@@ -1833,3 +1833,15 @@ def test_an_arm_holding_a_thing_in_a_condition_is_the_held_state(analyzer: Analy
         "If the camera has the ring in view, the first arm reaches it.": "reach(first_arm, ring) ← visible(ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_an_arm_that_lets_a_thing_fall_releases_it(analyzer: Analyzer) -> None:
+    # "lets the ring fall" was release(first_arm, fall) (the tagger's noun "ring fall"), and "lets
+    # the ring fall onto the peg" was fall(first_arm, ring), an action no planner knows
+    cases = {
+        "The first arm lets the ring fall.": "release(first_arm, ring)",
+        "The first arm lets the red ring slip.": "release(first_arm, ring)",
+        "The first arm lets the ring fall onto the peg.": ["place(first_arm, ring)", "release(first_arm, ring)"],
+        "Let the ring fall onto the peg.": ["place(Agent, ring)", "release(Agent, ring)"],
+    }
+    assert_templates(analyzer, cases)
