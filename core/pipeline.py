@@ -33,7 +33,7 @@ from core.kinds import ProceduralScorer, decide_kind
 from core.profile import DomainProfile, default_profile
 from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, modifier_object, modifier_phrase, noun_ref
 from core.setup_extract import extract_setup, looks_like_setup
-from core.templates import action_atom, build_template
+from core.templates import GOAL, action_atom, build_template
 from core.types import Action, DocumentResult, Paragraph, Sentence, Setup, Span
 
 CACHE_SIZE = 8192
@@ -681,6 +681,8 @@ class Analyzer:
             until = resolved_conds.get(id(la.until))
             if until is None:
                 until = trailing(la.until)
+            if la.loop and _finished(until, p):
+                until = GOAL
         atom: ltl.Formula = action_atom(action, agent, obj, with_agent=not la.loop)
         team = res.candidates if res is not None and res.collective and agent is None else ()
         if team:
@@ -755,6 +757,20 @@ def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainPro
     """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm)."""
     arm = next((a for a in setup.arms if a.id == arm_id), None)
     return arm is not None and (ref.instrument is None or carries(arm.instruments, ref.instrument, profile))
+
+
+def _finished(f: ltl.Formula, p: DomainProfile) -> bool:
+    """A repeat's end that says the work is over, not how: "until the task is complete", "until all
+    rings are done", "until no rings remain" (are left). Read as the goal; "until all rings are on
+    their pegs" keeps its own atom."""
+    if isinstance(f, ltl.Atom):
+        return f.name in p.completion_predicates
+    return (
+        isinstance(f, ltl.Not)
+        and isinstance(f.operand, ltl.Atom)
+        and f.operand.name in p.remaining_predicates
+        and len(f.operand.args) == 1
+    )
 
 
 def _each_arm(cond: LocalCondition, setup: Setup, profile: DomainProfile) -> ltl.Formula:

@@ -105,6 +105,10 @@ class DomainProfile:
     composition_verbs: frozenset[str] = frozenset()
     # "performs the retraction of the flap": a light verb whose object noun names the action
     light_verbs: frozenset[str] = frozenset()
+    # a repeat "until the task is complete" (done, finished) or "until no rings remain" (are left):
+    # the goal, however the domain defines it
+    completion_predicates: frozenset[str] = frozenset()
+    remaining_predicates: frozenset[str] = frozenset()
 
     # -- look-ups ---------------------------------------------------------------------------
     def canonical_verb(self, lemma: str) -> str | None:
@@ -219,6 +223,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),
         light_verbs=frozenset(data.get("light_verbs", ())),
+        completion_predicates=frozenset(data.get("completion_predicates", ())),
+        remaining_predicates=frozenset(data.get("remaining_predicates", ())),
     )
 
 

@@ -1845,3 +1845,17 @@ def test_an_arm_that_lets_a_thing_fall_releases_it(analyzer: Analyzer) -> None:
         "Let the ring fall onto the peg.": ["place(Agent, ring)", "release(Agent, ring)"],
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_repeat_until_the_work_is_over_is_until_the_goal(analyzer: Analyzer) -> None:
+    # these were ¬be(ring), ¬left(ring), complete(task), done(ring): atoms no planner knows
+    cases = {
+        "The procedure is repeated until no rings remain.": "repeat(procedure) U goal",
+        "The procedure is repeated until no ring is left.": "repeat(procedure) U goal",
+        "Repeat until the task is complete.": "repeat(procedure) U goal",
+        "Repeat until all rings are done.": "repeat(procedure) U goal",
+        # how it ends, when the text says it, stays; and an action's until is its own
+        "Repeat until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+        "The first arm lifts the tissue until it is done.": "lift(first_arm, tissue) U done(tissue)",
+    }
+    assert_templates(analyzer, cases)

@@ -327,3 +327,15 @@ def test_a_release_onto_the_peg_after_placing_it_plans() -> None:
     shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
     rings = {s.args[0] for s in shipped.plan if s.action == "place"}
     assert [s.action for s in res.plan].count("place") == 2 * len(rings)
+
+
+def test_a_repeat_with_no_until_plans_to_the_goal() -> None:
+    # "The procedure is repeated." (and "Do this for all rings", "until no rings remain") is
+    # repeat(procedure) U goal, which the planner refused: "does not know what `goal` means"
+    text = [(k, Until(Atom("repeat", ("procedure",)), Atom("goal"))) if k == 12 else (k, f) for k, f in PEG]
+    compiled = compile_templates(text, "peg")
+    assert compiled.problems == ()
+    scn = peg("peg-001")
+    res = plan(compiled, "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert validate_plan(scn, res.plan).ok

@@ -24,6 +24,7 @@ import clingo
 
 from core import ltl
 from core.planning.scenario import CAMERA_ARM, GRIPPER_ARMS
+from core.templates import GOAL
 from core.types import DocumentResult
 
 HERE = Path(__file__).parent
@@ -214,7 +215,9 @@ class _Builder:
                     if not self._entailed(o, os):
                         self._walk(s, o, source, guard, nxt)
             case ltl.Until(ltl.Atom(name), right) if name in LOOP_ACTIONS:
-                self._loop(s, right)
+                # "the procedure is repeated" (no until), "do this for all rings": until the goal,
+                # which each domain defines (goal/1), not a condition atom of the text
+                self._loop(s, None if right == GOAL else right)
             case ltl.Until(left, right):
                 if isinstance(left, ltl.Atom):
                     self._action(s, left, source, guard, right, nxt)
