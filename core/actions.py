@@ -1354,6 +1354,13 @@ class SentenceAnalyser:
             proverb = lemma == "do" and (
                 (arg1 is not None and doc[arg1.token].lower_ in p.proverb_words)
                 or any(c.dep_ == "advmod" and c.lower_ in p.proverb_words for c in v.children)
+                # "otherwise, the second arm does", "the second arm does too": the verb left out
+                or (
+                    arg1 is None
+                    and not prt
+                    and not passive
+                    and not any(c.dep_ in ("xcomp", "ccomp", "dobj", "prep", "acomp") and c.i > v.i for c in v.children)
+                )
             )
             if proverb:
                 spans.pop("ARG1", None)

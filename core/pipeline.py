@@ -368,6 +368,9 @@ class Analyzer:
         kind = decide_kind(in_setup, bool(acting), state_only, score, remark is not None, heading)
         actions: list[Action] = []
         resolved_conds: dict[int, ltl.Formula] = {}
+        before = last_agent  # the agent of the sentence before: an if-branch a lone "Otherwise, ..." answers
+        branch_agents: set[str | None] = set()  # agents of this sentence's if- and otherwise-branches
+        answered = False
 
         def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
             subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
@@ -449,6 +452,15 @@ class Analyzer:
                 la, s, setup, history, resolved_conds, last_condition, last_agent, local, term_resolver
             )
             actions.append(act)
+            if la.otherwise or la.condition is not None:
+                branch_agents.add(act.agent)
+                answered = answered or la.otherwise
+        if answered and not _has_if_branch(local) and before is not None:
+            branch_agents.add(before)  # "... the first arm reaches it. Otherwise, the second arm reaches it."
+        if answered and len(branch_agents) > 1:
+            # "If ..., the first arm reaches it; otherwise, the second arm reaches it. Then, *it*
+            # grasps the ring": either arm; a later pronoun (or "the gripper") is the lifted agent
+            last_agent = None
         if kind != "procedural":
             actions = []
         # the last if-condition of the sentence is what a later "otherwise" negates
@@ -602,6 +614,17 @@ class Analyzer:
             obj_ref is None and action in ("open", "close") and arg0 is not None and arg0.instrument and not arg0.is_arm
         ):
             obj_ref = arg0  # "the second gripper opens" = the arm opens its gripper
+        elif (
+            obj_ref is None
+            and la.arg2 is None
+            and action in ("open", "close")
+            and agent is not None
+            and (arm := setup.arm(agent)) is not None
+            and "gripper" in arm.instruments
+        ):
+            # "Then, the first arm opens": an arm with a gripper opens its gripper (it was open(first_arm),
+            # which no planner knows)
+            obj = "gripper"
         elif obj_ref is None:
             obj_ref = la.arg2
         if la.loop:
@@ -662,6 +685,14 @@ class Analyzer:
             condition = resolved_conds.get(id(la.condition))
             if condition is None:
                 condition = trailing(la.condition)
+        nxt = la.next
+        if isinstance(condition, ltl.Atom) and not condition.args:
+            if condition.name in p.completion_predicates:
+                # "When done, the first arm opens": once the step before is done, a next (○)
+                condition, nxt = None, True
+            elif condition.name in p.same_condition_words and last_condition is not None:
+                # "If so, the first arm waits": the condition of the sentence before
+                condition = last_condition
         if la.otherwise:
             prev = None
             for c in local.conditions:
@@ -704,7 +735,7 @@ class Analyzer:
         if "ARGM-NEG" in la.roles:
             # "does not release": the template says so (¬release), rather than the opposite
             atom = ltl.Not(atom)
-        template = build_template(atom, condition, la.next, until, la.loop)
+        template = build_template(atom, condition, nxt, until, la.loop)
         if la.connectors:
             extra["connectors"] = [m for _r, m in la.connectors]
         if la.use_verb:
@@ -757,6 +788,11 @@ def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainPro
     """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm)."""
     arm = next((a for a in setup.arms if a.id == arm_id), None)
     return arm is not None and (ref.instrument is None or carries(arm.instruments, ref.instrument, profile))
+
+
+def _has_if_branch(local: SentenceLocal) -> bool:
+    """The sentence has an if-branch of its own (not only an otherwise answering an earlier one)."""
+    return any(la.condition is not None and not la.otherwise for la in local.actions)
 
 
 def _finished(f: ltl.Formula, p: DomainProfile) -> bool:

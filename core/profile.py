@@ -109,6 +109,8 @@ class DomainProfile:
     # the goal, however the domain defines it
     completion_predicates: frozenset[str] = frozenset()
     remaining_predicates: frozenset[str] = frozenset()
+    # "If so, ...": the condition of the sentence before, again
+    same_condition_words: frozenset[str] = frozenset()
 
     # -- look-ups ---------------------------------------------------------------------------
     def canonical_verb(self, lemma: str) -> str | None:
@@ -225,6 +227,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         light_verbs=frozenset(data.get("light_verbs", ())),
         completion_predicates=frozenset(data.get("completion_predicates", ())),
         remaining_predicates=frozenset(data.get("remaining_predicates", ())),
+        same_condition_words=frozenset(data.get("same_condition_words", ())),
     )
 
 

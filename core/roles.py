@@ -261,14 +261,20 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                     (c for c in clause_head.children if c.dep_ in ("advcl", "ccomp") and t.i < c.i < comma), None
                 )
                 clause_head = inner or clause_head
+        opens_segment = all(doc[k].is_punct or doc[k].pos_ in ("ADV", "CCONJ") for k in range(t.i) if segs[k] == seg)
+        verbless = None  # "Once there, the gripper places ...": a clause with no verb, up to its comma
         if clause_head is None:
             # "in case": "case" is a pobj; the clause verb hangs below it or next to it.
             for w in doc[t.i + length : seg_end]:
+                if w.text == "," and opens_segment and w.i > t.i + length:
+                    verbless = w.i  # the verb after the comma is the main clause's
+                    break
                 if w.pos_ in ("VERB", "AUX"):
                     clause_head = w
                     break
-        opens_segment = all(doc[k].is_punct or doc[k].pos_ in ("ADV", "CCONJ") for k in range(t.i) if segs[k] == seg)
-        if (marker in ("until", "till") and not opens_segment) or clause_head is None:
+        if verbless is not None:
+            end = verbless
+        elif (marker in ("until", "till") and not opens_segment) or clause_head is None:
             end = seg_end
         else:
             sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i]
@@ -837,8 +843,16 @@ class DependencyRoleLabeller:
                     governs[p][key] = (low, t.i, t.i + width)
         for p in predicates:
             b = base[p]
-            spans = {k: v for k, v in b.spans.items() if k not in ("ARGM-TMP", "ARGM-DIS")}
+            # a phrase inside another clause's region is that clause's ("In case of a collision, the
+            # first arm stops": the parser hung "in case" on "stops", and "case" was its ARG2)
+            elsewhere = {i for r in regions if not r.start <= p < r.end for i in range(r.start, r.end)}
+            heads = {k: h for k, h in b.heads.items() if k == "ARG0" or h not in elsewhere}
+            spans = {
+                k: v
+                for k, v in b.spans.items()
+                if k not in ("ARGM-TMP", "ARGM-DIS") and (k in heads or k not in b.heads)
+            }
             for key, (_m, s, e) in governs[p].items():
                 spans[key] = (s, e)
-            out.append(PredicateRoles(p, spans, b.heads, b.manner_heads, governs[p]))
+            out.append(PredicateRoles(p, spans, heads, b.manner_heads, governs[p]))
         return out

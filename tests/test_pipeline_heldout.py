@@ -1859,3 +1859,33 @@ def test_a_repeat_until_the_work_is_over_is_until_the_goal(analyzer: Analyzer) -
         "The first arm lifts the tissue until it is done.": "lift(first_arm, tissue) U done(tissue)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_short_openings_and_a_pronoun_after_two_branches(analyzer: Analyzer) -> None:
+    # "Once there, ..." and "In case of a collision, ..." had no step (the opening clause ran to
+    # the end of the sentence); "When done" was the condition done, "If so" the condition so;
+    # "Then, it grasps the ring" after an if/otherwise pair was the otherwise-branch's arm
+    reach = "If the ring is visible, the first arm reaches the peg. "
+    cases = {
+        reach + "Once there, the gripper places the ring on the peg.": "○ place(Agent, ring)",
+        reach + "Once at the peg, the first arm places the ring on it.": "○ place(first_arm, ring)",
+        "In case of a collision, the first arm stops.": "wait(first_arm) ← collision",
+        reach + "When done, the first arm opens.": "○ open(first_arm, gripper)",
+        reach + "If so, the second arm waits.": "wait(second_arm) ← visible(ring)",
+        reach + "If not, the second arm waits.": "wait(second_arm) ← ¬visible(ring)",
+        "If the ring is close to the first arm, the first arm reaches it; otherwise, the second arm "
+        "reaches it. Then, it grasps the ring.": "○ grasp(Agent, ring)",
+        "If the ring is close to the first arm, the first arm reaches it. Otherwise, the second arm "
+        "reaches it. Then, it grasps the ring.": "○ grasp(Agent, ring)",
+        # one arm before: it is that arm
+        "The first arm reaches the ring. Then, it grasps the ring.": "○ grasp(first_arm, ring)",
+        # an arm with a gripper that opens opens its gripper
+        "The second arm closes.": "close(second_arm, gripper)",
+        # the verb left out: "does" is the action before it (it was do(second_arm))
+        "If the ring is close to the first arm, the first arm reaches it; otherwise, the second arm does.": [
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "The first arm grasps the ring. The second arm does too.": "grasp(second_arm, ring)",
+    }
+    assert_templates(analyzer, cases)

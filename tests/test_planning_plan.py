@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from core.ltl import And, Atom, Implies, Next, Not, Or, Until, Var, substitute
+from core.ltl import And, Atom, Formula, Implies, Next, Not, Or, Until, Var, substitute
 from core.planning import PlanStep, compile_templates, load_scenario, plan, validate_plan, with_state
 from core.planning import tissue_model as tm
 
@@ -284,10 +284,12 @@ def test_moving_to_the_peg_is_reaching_it_and_all_rings_transferred_is_the_goal(
     shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
     assert res.status == "found", res.explanation
     assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
-    # a ring moved is not a reach ("carries the ring to the peg"): refused, with what a ring can do
-    (problem,) = compile_templates([(3, Atom("move", ("first_arm", "ring")))], "peg").problems
-    assert "`move(ring)`" in problem.message
-    assert "what it does with a ring: extract, grasp, identify, place, reach, release, transfer" in problem.message
+    # an action the peg task has no meaning for is refused, with what it does with that thing
+    (problem,) = compile_templates([(3, Atom("lift", ("first_arm", "ring")))], "peg").problems
+    assert "`lift(ring)`" in problem.message
+    assert (
+        "what it does with a ring: extract, grasp, identify, move, place, reach, release, transfer" in problem.message
+    )
 
 
 def test_a_flow_that_stops_before_solving_reports_no_solving_time() -> None:
@@ -339,3 +341,53 @@ def test_a_repeat_with_no_until_plans_to_the_goal() -> None:
     res = plan(compiled, "peg", scn, timeout=60)
     assert res.status == "found", res.explanation
     assert validate_plan(scn, res.plan).ok
+
+
+def test_selecting_a_ring_and_moving_to_it_or_carrying_it_are_peg_actions() -> None:
+    # "The camera selects a ring and identifies its target peg": select(ring) and identify(peg)
+    # were refused; "the first arm moves to the ring" and "the arm that holds the ring carries it to
+    # the target peg" (both move(ring)) were refused too
+    select = [(4, Atom("select", ("third_arm", "ring"))), (4, Atom("identify", ("third_arm", "peg")))]
+    moved = {
+        Atom("reach", ("first_arm", "ring")): Atom("move", ("first_arm", "ring")),
+        Atom("reach", ("second_arm", "ring")): Atom("move", ("second_arm", "ring")),
+        Atom("reach", (A, "peg")): Atom("move", (A, "ring")),
+    }
+    text = [*select, *((k, _swap(f, moved)) for k, f in PEG[1:])]
+    compiled = compile_templates(text, "peg")
+    assert compiled.problems == ()
+    scn = peg("peg-004")
+    res = plan(compiled, "peg", scn, timeout=60)
+    shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+
+
+def _swap(f: Formula, table: dict[Atom, Atom]) -> Formula:
+    """``f`` with each action atom in ``table`` replaced."""
+    match f:
+        case Atom():
+            return table.get(f, f)
+        case Next(o):
+            return Next(_swap(o, table))
+        case Implies(a, c):
+            return Implies(a, _swap(c, table))
+        case _:
+            return f
+
+
+def test_opening_the_gripper_in_tissue_retraction_lets_go_of_the_flap() -> None:
+    # "If the region of interest remains hidden, the gripper opens and the camera selects another
+    # point": open(gripper) was refused in the tissue task
+    hidden = Not(Atom("visible", ("roi",)))
+    released = (10, Implies(hidden, Atom("release", (A, "tissue"))))
+    opened = [(10, Implies(hidden, Atom("open", (A, "gripper")))) if p == released else p for p in TISSUE]
+    assert opened != TISSUE
+    compiled = compile_templates(opened, "tissue")
+    assert compiled.problems == ()
+    # the shipped scenarios expose the region before any let-go, so the plans are the same
+    scn = load_scenario(ROOT / "scenarios" / "tissue-n5" / "tissue-n5-003.json")
+    res = plan(compiled, "tissue", scn, timeout=60)
+    shipped = plan(compile_templates(TISSUE, "tissue"), "tissue", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]

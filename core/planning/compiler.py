@@ -291,6 +291,17 @@ class _Builder:
                 ),
                 name,
             )
+        if (name, word) not in self.vocab.knows and any(
+            ft.sentence == s
+            and ft.agent == agent
+            and ft.guard == guard
+            and ft.action == name
+            and (ft.action, ft.word, word) in self.vocab.entails
+            for ft in self.flow
+        ):
+            # "the camera selects a ring and identifies its target peg": the ring's identify (its
+            # select) already identified the peg, as in "identifies a ring and its target peg"
+            return
         if (name, word) not in self.vocab.knows:
             shown = f"{name}({word})" if args else name
             known = sorted(n for n, w in self.vocab.knows if w == word)

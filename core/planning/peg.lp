@@ -24,12 +24,16 @@ defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(rea
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
 defines(open(arm)).  % "if the gripper is open": the condition names the gripper's arm
 defines_all(on(ring,peg)). defines_all(placed(ring)). defines_all(transferred(ring)).
-% "moves to the target peg", "goes to the peg": an arm moving to a peg reaches it. Not for a ring:
-% move(ring) is also "carries the ring to the peg", which is no reach
+% "moves to the target peg", "goes to the peg": an arm moving to a peg reaches it. A ring is read
+% on the state (poss/occ of move below): "moves to the ring" reaches it, and "carries (brings,
+% moves) the ring to the peg", by the arm that holds it, reaches the ring's target peg
 means(move,peg,reach).
+knows(move,ring).
 % identifying a ring identifies its target peg, the peg of its colour (target/2): "the camera
 % identifies a ring and its target peg" asks for one action
 entails(identify,ring,peg).
+% "the camera selects a ring": choosing the ring to work on is identifying it
+means(select,ring,identify).
 
 #program decide(t).
 % -- what the words denote in state t
@@ -80,6 +84,9 @@ poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),
 poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), holds(on(R,P),t).
 poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
+% (the bodies of reach's: compiler.focused_program keeps only the poss rules of the text's actions)
+poss(move,A,ring,t)     :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).
+poss(move,A,ring,t)     :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t), preach(P,A).
 % an arm already at home may be sent home, as the validator and the simulator allow: "both arms go
 % back to their home positions" when one never left it (it blocked the whole flow)
 poss(move,A,home,t)     :- arm(A), not busy(A,t).
@@ -105,6 +112,8 @@ occ(place(A,R,P),t)    :- do(place,A,ring,t), denotes(ring,R,t-1), holds(at(A,P)
 occ(open(A,gripper),t) :- do(open,A,gripper,t).
 occ(open(A,gripper),t) :- do(release,A,ring,t).
 occ(move(A,home),t)    :- do(move,A,home,t).
+occ(reach(A,R),t)      :- do(move,A,ring,t), denotes(ring,R,t-1), not holds(hold(A,R),t-1).
+occ(reach(A,P),t)      :- do(move,A,ring,t), denotes(ring,R,t-1), holds(hold(A,R),t-1), denotes(peg,P,t-1).
 occ(wait(A),t)         :- do(wait,A,none,t).
 
 % -- what the action of step t ends and makes true: time-independent tables of the ground

@@ -17,7 +17,7 @@ holds(height(0),0) :- not init(height(_)).   % the flap lies flat unless the sce
 % maxrank/1 (the last rank) comes with the scenario facts
 
 knows(select,point). knows(reach,point). knows(grasp,tissue). knows(grasp,point). knows(lift,tissue).
-knows(move,tissue). knows(release,tissue). knows(identify,point). knows(locate,roi). knows(wait,none).
+knows(move,tissue). knows(release,tissue). knows(open,gripper). knows(identify,point). knows(locate,roi). knows(wait,none).
 defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)).
 defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
 defines(open(arm)).  % "if the gripper is open": it holds nothing
@@ -68,6 +68,8 @@ poss(grasp,A,point,t)    :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasp
 poss(lift,A,tissue,t)    :- busy(A,t), holds(height(H),t), maxh(M), H < M, not force_reached(t).
 poss(move,A,tissue,t)    :- busy(A,t), holds(height(H),t), H > 0, not holds(moved,t).
 poss(release,A,tissue,t) :- busy(A,t).
+% "the gripper opens", "the arm opens its gripper": an arm that holds the flap lets go of it
+poss(open,A,gripper,t)   :- busy(A,t).
 % "the second arm waits": any arm, at any time; it changes nothing (a held flap stays where it is)
 poss(wait,A,none,t)      :- arm(A).
 poss(wait,C,none,t)      :- camera(C).
@@ -107,6 +109,7 @@ simple(wait,C,none,wait(C)) :- camera(C).
 simple(lift,A,tissue,lift(A,tissue)) :- arm(A).
 simple(move,A,tissue,move(A,tissue)) :- arm(A).
 simple(release,A,tissue,release(A,tissue)) :- arm(A).
+simple(open,A,gripper,release(A,tissue)) :- arm(A).
 level_value(0..H) :- maxh(H).
 kind(sel(P),sel) :- point(P).
 kind(at(A,P),at(A)) :- arm(A), point(P).
