@@ -256,6 +256,16 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and nxt is not None
                     and (nxt.pos_ in ("DET", "ADP", "PRON", "ADV", "PART") or nxt.text in (".", ";", "!"))
                 )
+                # "the arm that holds the ring moves/NNS above the peg": the relative clause took
+                # the main verb for a noun ("ring moves") under its own verb
+                or (
+                    prev.dep_ in ("compound", "nsubj")
+                    and prev.head.i == t.i
+                    and t.head.dep_ == "relcl"
+                    and t.head.i < t.i
+                    and nxt is not None
+                    and (nxt.pos_ in ("ADP", "ADV") or nxt.text in (".", ";", "!"))
+                )
                 # "The camera identifies/NNS where the ring is": a wh-clause as its object
                 or (
                     prev.dep_ == "compound"
@@ -304,14 +314,22 @@ def _for_each_thing(v: Any) -> bool:
 
 
 def _to_a_step(v: Any) -> bool:
-    """``v`` goes "to step 2" (its to-phrase names a numbered step)."""
-    for c in v.children:
+    """``v`` goes "to step 2" (its to-phrase names a numbered step, or the first one)."""
+    # "goes back to ...": the parser may hang the to-phrase on "back"
+    backs = [c for c in v.children if c.dep_ in ("advmod", "prt") and c.lower_ == "back"]
+    for c in [*v.children, *(g for b in backs for g in b.children)]:
         step = (
             next((g for g in c.children if g.dep_ == "pobj"), None) if c.dep_ == "prep" and c.lower_ == "to" else None
         )
         if step is None and c.lower_ == "step" and any(g.lower_ == "to" for g in c.children):
             step = c  # the parser read "to step 3" as an infinitive
         if step is not None and step.lower_ == "step" and any(g.like_num for g in step.children):
+            return True
+        # "goes back to the first step", "to the beginning", "to the start"
+        if step is not None and (
+            (step.lower_ == "step" and any(g.lower_ in ("first", "1st", "initial") for g in step.children))
+            or step.lower_ in ("beginning", "start")
+        ):
             return True
     return False
 

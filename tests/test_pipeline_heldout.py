@@ -1889,3 +1889,22 @@ def test_short_openings_and_a_pronoun_after_two_branches(analyzer: Analyzer) -> 
         "The first arm grasps the ring. The second arm does too.": "grasp(second_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_reaching_for_a_thing_and_a_main_verb_read_as_a_noun_after_a_relative_clause(analyzer: Analyzer) -> None:
+    # "reaches for it" was reach with no object; "the arm that holds the ring moves/NNS above the
+    # target peg" was a scene (the relative clause took "ring moves" for a noun); "Go back to the
+    # first step" was move(Agent, step)
+    cases = {
+        "If the ring is close to the first arm, the first arm reaches for it; otherwise, the second arm reaches for it.": [
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "Then, the arm that holds the ring moves above the target peg.": "○ move(Agent, peg)",
+        "Then, the arm that holds the ring moves over the target peg.": "○ move(Agent, peg)",
+        "Go back to the first step until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+        "Return to the beginning.": "repeat(procedure) U goal",
+        # a place that is not a step stays a move
+        "The arm goes back to the home position.": "move(Agent, home)",
+    }
+    assert_templates(analyzer, cases)

@@ -391,3 +391,16 @@ def test_opening_the_gripper_in_tissue_retraction_lets_go_of_the_flap() -> None:
     shipped = plan(compile_templates(TISSUE, "tissue"), "tissue", scn, timeout=60)
     assert res.status == "found", res.explanation
     assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+
+
+def test_opening_again_after_a_drop_onto_the_peg_plans() -> None:
+    # "Once the peg is reached, the gripper drops the ring onto it. Then, the arm opens the gripper
+    # and moves to the home position": the drop (place, then release) opened it, and the second
+    # open was refused ("already open") on every scenario
+    dropped = [(10, Next(Atom("place", (A, "ring")))), (10, Next(Atom("release", (A, "ring"))))]
+    at = PEG.index((10, Next(Atom("place", (A, "ring")))))
+    text = [*PEG[:at], *dropped, *PEG[at + 1 :]]
+    scn = peg("peg-001")
+    res = plan(compile_templates(text, "peg"), "peg", scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert validate_plan(scn, res.plan).ok

@@ -76,6 +76,15 @@ def test_placing_a_ring_where_it_already_is_changes_nothing() -> None:
     assert not v.ok
 
 
+def test_an_open_gripper_opened_again_changes_nothing_unless_another_is_closed() -> None:
+    # "drops the ring onto the peg. Then, the arm opens the gripper": the drop already opened it
+    again = [*GOOD, PlanStep(9, "open", "first_arm", ("gripper",))]
+    assert validate_plan(load_scenario(PEG), again).ok
+    # while the second arm holds the ring, opening the first arm's open gripper is a mistake
+    v = validate_plan(load_scenario(PEG), [*GOOD[:3], PlanStep(4, "open", "first_arm", ("gripper",))])
+    assert not v.ok and "already open" in v.reason
+
+
 def test_held_ring_is_not_placed() -> None:
     v = validate_plan(load_scenario(PEG), GOOD[:-1])
     assert v.steps_ok and not v.ok and "ring_red" in v.reason

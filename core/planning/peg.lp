@@ -83,6 +83,10 @@ poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),
 % the ring on the peg, then releases the ring onto the peg" (the release is read as place + let go)
 poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), holds(on(R,P),t).
 poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
+% opening again when every gripper is open changes nothing, as in the validator and the simulator:
+% "drops the ring onto the peg. Then, the arm opens the gripper" (the drop already let go)
+poss(open,A,gripper,t)  :- arm(A), not closed_any(t).
+closed_any(t) :- holds(closed(_),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 % (the bodies of reach's: compiler.focused_program keeps only the poss rules of the text's actions)
 poss(move,A,ring,t)     :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).

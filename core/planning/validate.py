@@ -168,7 +168,9 @@ class _PegWorld:
                 self.on[r.id] = peg
             case "open":
                 arm = self.gripper_arm(a)
-                if arm not in self.closed:
+                if arm not in self.closed and self.closed:
+                    # an open gripper opened again changes nothing; while another arm's gripper is
+                    # closed, the text most likely meant that one
                     raise _Fail(f"the gripper of {arm} is already open")
                 self.closed.discard(arm)
                 held = self.holding(arm)
