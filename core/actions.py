@@ -487,7 +487,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
     """The parse with the garden paths below hung as the sentence reads."""
     # the relative clause before the opening clause: under one ("If the ring is visible, the arm
     # that holds the ring moves ..."), its main verb is then the one _subordinate_root roots on
-    for surgery in (_adjective_subject, _relative_subject, _subordinate_root, _let_thing_fall):
+    for surgery in (_adjective_subject, _relative_subject, _subordinate_root, _let_thing_fall, _comma_clause):
         tree = surgery(doc, profile)
         if tree is not None:
             doc = _with_tree(doc, tree)
@@ -547,6 +547,35 @@ def _adjective_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
         while k >= 0 and doc[k].head.i == verb.i and doc[k].tag_ in ("DT", "JJ", "CD", "PRP$"):
             heads[k], deps[k] = t.i, "det" if doc[k].tag_ == "DT" else ("poss" if doc[k].tag_ == "PRP$" else "amod")
             k -= 1
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _comma_clause(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """A clause after a comma that the parser made a relative clause of the noun before it: "If
+    PSM1 can reach the ring, PSM1 moves/relcl to it; otherwise, PSM2 does". English has no
+    relative clause after a comma with a subject of its own and no relative word, so it is a
+    clause of the sentence's main verb, and the if-clause (which had swallowed it, so the step was
+    a condition) ends at the comma."""
+    roots = [t for t in doc if t.dep_ == "ROOT"]
+    if len(roots) != 1:
+        return None
+    root = roots[0]
+    for v in doc:
+        if not (
+            v.dep_ == "relcl"
+            and v.tag_ in ("VBZ", "VBP", "VBD")
+            and v.left_edge.i > 0
+            and doc[v.left_edge.i - 1].text == ","
+            and v.head.i < v.i
+            and any(c.dep_ in ("nsubj", "nsubjpass") for c in v.children)
+            and not any(c.tag_ in ("WDT", "WP", "WP$", "WRB") for c in v.subtree)
+            and root.i > v.i
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[v.i], deps[v.i] = root.i, "ccomp"
+        heads[v.left_edge.i - 1] = root.i  # the comma goes with it
         return heads, deps, pos, tags, lemmas
     return None
 

@@ -118,6 +118,9 @@ class _Builder:
         self.refs: list[NounRef] = []
         # a clause read as "until not" ("while the second arm grasps it"): its event is going on
         self.ongoing = False
+        # the arm or instrument subject of the sub-clause before, which a sub-clause with no subject
+        # of its own shares ("if PSM1 holds the ring and cannot reach the target peg")
+        self.last_agent_arg: str | None = None
 
     def ref(self, tok: Any) -> str:
         r = noun_ref(self.doc, tok, self.profile, self.offsets, self.sentence)
@@ -298,6 +301,8 @@ class _Builder:
                     _prep, obj = self._object_after(toks, v.i)
                 if obj is not None:
                     args.append(self.ref(obj))
+                if subj is not None and self._armlike(args[0]):
+                    self.last_agent_arg = args[0]
                 holder = self.refs[int(args[0][1:])] if len(args) == 2 and self._armlike(args[0]) else None
                 possession = (name == "grasp" and (lemma in ("hold", "have") or not self.ongoing)) or (
                     lemma == "have" and obj is not None and not any(t.pos_ == "ADP" and t.i > obj.i for t in toks)
@@ -325,6 +330,8 @@ class _Builder:
                     # camera's identify (which "if the camera identifies it" stays)
                     name, args = "visible", args[-1:]
                 able = self._ability(toks, v)
+                if subj is None and self.last_agent_arg is not None and able is not None and len(args) == 1:
+                    args = [self.last_agent_arg, *args]  # "... and cannot reach the target peg"
                 if (
                     name == "reach"
                     and obj is not None

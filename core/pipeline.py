@@ -620,7 +620,7 @@ class Analyzer:
             and action in ("open", "close")
             and agent is not None
             and (arm := setup.arm(agent)) is not None
-            and "gripper" in arm.instruments
+            and any(p.instrument_class(i) == "gripper" for i in arm.instruments)
         ):
             # "Then, the first arm opens": an arm with a gripper opens its gripper (it was open(first_arm),
             # which no planner knows)
@@ -652,6 +652,12 @@ class Analyzer:
             elif obj_ref.agentive and obj_ref.is_arm:
                 r1 = resolve_ref(obj_ref, setup, p)
                 obj = r1.agent or obj_ref.norm
+            elif (
+                action in ("open", "close")
+                and obj_ref.instrument is not None
+                and p.instrument_class(obj_ref.instrument) == "gripper"
+            ):
+                obj = "gripper"  # "the grasper opens", "opens the pincers": its gripper
             else:
                 obj = obj_ref.norm
         if la.proverb:

@@ -1908,3 +1908,27 @@ def test_reaching_for_a_thing_and_a_main_verb_read_as_a_noun_after_a_relative_cl
         "The arm goes back to the home position.": "move(Agent, home)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_dvrk_names_an_if_clause_that_swallowed_its_step_and_a_shared_subject(analyzer: Analyzer) -> None:
+    # "If PSM1 can reach the ring, PSM1 moves/relcl to it; otherwise, PSM2 does": the parser made
+    # the step a relative clause of "the ring", so it was part of the condition and "does" the
+    # action of the sentence before; "... and cannot reach the target peg" (no subject of its own)
+    # was ¬reached(peg); "the grasper opens" was open(Agent, grasper), which no planner knows
+    setup = "The robot has three arms: PSM1 and PSM2 hold graspers, and the ECM holds the endoscope.\n\n"
+    cases = {
+        "If PSM1 can reach the ring, PSM1 moves to it; otherwise, PSM2 does.": [
+            "move(first_arm, ring) ← close_to(ring, first_arm)",
+            "move(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "If PSM1 holds the ring and cannot reach the target peg, PSM1 hands the ring over to PSM2.": [
+            "transfer(first_arm, ring) ← held(ring, first_arm) ∧ ¬close_to(peg, first_arm)"
+        ],
+        "Then, the grasper opens.": ["○ open(Agent, gripper)"],
+        "Then, PSM2 opens.": ["○ open(second_arm, gripper)"],
+        # a real relative clause, after a comma, stays one
+        "The ring, which PSM1 holds, is red.": [],
+    }
+    for sentence, want in cases.items():
+        doc = analyzer.analyze(setup + sentence)
+        assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == want, sentence
