@@ -1271,8 +1271,8 @@ class SentenceAnalyser:
                 preps = p.place_preps | {"on"} if action == "release" else p.place_preps
                 # a release's "on it" may hang from the thing ("releases the ring on it"): were it
                 # the ring that is on it, placing it there again changes nothing
-                heads = (v, doc[arg1.token]) if action == "release" else (v,)
-                onto = next((c for h in heads for c in h.children if c.dep_ == "prep" and c.lower_ in preps), None)
+                hangs_on = (v, doc[arg1.token]) if action == "release" else (v,)
+                onto = next((c for h in hangs_on for c in h.children if c.dep_ == "prep" and c.lower_ in preps), None)
                 if onto is not None and any(
                     g.dep_ == "pobj" and (onto.lower_ != "on" or g.lower_ not in p.side_words) for g in onto.children
                 ):
