@@ -52,6 +52,17 @@ def peg(name: str):
     return load_scenario(ROOT / "scenarios" / "peg" / f"{name}.json")
 
 
+def assert_plans_as_shipped(text: list, task: str, scn) -> None:
+    """``text`` (templates by sentence) compiles with no problem and plans on ``scn`` exactly the
+    steps that the shipped text's templates do."""
+    compiled = compile_templates(text, task)
+    assert compiled.problems == ()
+    res = plan(compiled, task, scn, timeout=60)
+    shipped = plan(compile_templates(PEG if task == "peg" else TISSUE, task), task, scn, timeout=60)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+
+
 @pytest.mark.parametrize("name", ["peg-000", "peg-001", "peg-004", "peg-010"])
 @pytest.mark.parametrize("program", ["templates", "expert"])
 def test_peg_plans_validate(name: str, program: str) -> None:
@@ -277,13 +288,7 @@ def test_moving_to_the_peg_is_reaching_it_and_all_rings_transferred_is_the_goal(
     # and on/placed as the goal
     worded = [(k, Next(Atom("move", (A, "peg")))) if f == Next(Atom("reach", (A, "peg"))) else (k, f) for k, f in PEG]
     worded[-1] = (12, Until(Atom("repeat", ("procedure",)), Atom("transferred", ("ring",))))
-    compiled = compile_templates(worded, "peg")
-    assert compiled.problems == ()
-    scn = peg("peg-004")
-    res = plan(compiled, "peg", scn, timeout=60)
-    shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
-    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+    assert_plans_as_shipped(worded, "peg", peg("peg-004"))
     # an action the peg task has no meaning for is refused, with what it does with that thing
     (problem,) = compile_templates([(3, Atom("lift", ("first_arm", "ring")))], "peg").problems
     assert "`lift(ring)`" in problem.message
@@ -354,13 +359,7 @@ def test_selecting_a_ring_and_moving_to_it_or_carrying_it_are_peg_actions() -> N
         Atom("reach", (A, "peg")): Atom("move", (A, "ring")),
     }
     text = [*select, *((k, _swap(f, moved)) for k, f in PEG[1:])]
-    compiled = compile_templates(text, "peg")
-    assert compiled.problems == ()
-    scn = peg("peg-004")
-    res = plan(compiled, "peg", scn, timeout=60)
-    shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
-    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+    assert_plans_as_shipped(text, "peg", peg("peg-004"))
 
 
 def _swap(f: Formula, table: dict[Atom, Atom]) -> Formula:
@@ -383,14 +382,8 @@ def test_opening_the_gripper_in_tissue_retraction_lets_go_of_the_flap() -> None:
     released = (10, Implies(hidden, Atom("release", (A, "tissue"))))
     opened = [(10, Implies(hidden, Atom("open", (A, "gripper")))) if p == released else p for p in TISSUE]
     assert opened != TISSUE
-    compiled = compile_templates(opened, "tissue")
-    assert compiled.problems == ()
     # the shipped scenarios expose the region before any let-go, so the plans are the same
-    scn = load_scenario(ROOT / "scenarios" / "tissue-n5" / "tissue-n5-003.json")
-    res = plan(compiled, "tissue", scn, timeout=60)
-    shipped = plan(compile_templates(TISSUE, "tissue"), "tissue", scn, timeout=60)
-    assert res.status == "found", res.explanation
-    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+    assert_plans_as_shipped(opened, "tissue", load_scenario(ROOT / "scenarios" / "tissue-n5" / "tissue-n5-003.json"))
 
 
 def test_opening_again_after_a_drop_onto_the_peg_plans() -> None:

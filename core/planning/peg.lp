@@ -72,12 +72,17 @@ cond_all(transferred(ring),t) :- goal(t).  % "until all rings have been transfer
 
 % -- what an action named in the text needs, in state t (the agent is lifted: any arm that can)
 poss(identify,C,ring,t) :- camera(C), next_ring(_,t).
-poss(reach,A,ring,t)    :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).
+% an arm can get to the ring in focus (free, and the ring within its reach), or, holding it, to
+% its target peg: reach's and move's (poss rules are kept only for the text's own actions, so the
+% two share these rather than one another's)
+to_ring(A,t) :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).
+to_peg(A,t)  :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t), preach(P,A).
+poss(reach,A,ring,t)    :- to_ring(A,t).
 poss(grasp,A,ring,t)    :- arm(A), denotes(ring,R,t), holds(at(A,R),t), not holds(closed(A),t), not held(R,t).
 poss(extract,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t), onpeg(R,t).
 poss(transfer,A,ring,t) :- denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t),
                            arm(B), B != A, not holds(closed(B),t).
-poss(reach,A,peg,t)     :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t), preach(P,A).
+poss(reach,A,peg,t)     :- to_peg(A,t).
 poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), peg(P), not onpeg(R,t).
 % placing a ring where it already is changes nothing, as in the validator and the simulator: "places
 % the ring on the peg, then releases the ring onto the peg" (the release is read as place + let go)
@@ -88,9 +93,8 @@ poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 poss(open,A,gripper,t)  :- arm(A), not closed_any(t).
 closed_any(t) :- holds(closed(_),t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
-% (the bodies of reach's: compiler.focused_program keeps only the poss rules of the text's actions)
-poss(move,A,ring,t)     :- arm(A), denotes(ring,R,t), rreach(R,A), not busy(A,t), not held(R,t).
-poss(move,A,ring,t)     :- denotes(peg,P,t), denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t), preach(P,A).
+poss(move,A,ring,t)     :- to_ring(A,t).
+poss(move,A,ring,t)     :- to_peg(A,t).
 % an arm already at home may be sent home, as the validator and the simulator allow: "both arms go
 % back to their home positions" when one never left it (it blocked the whole flow)
 poss(move,A,home,t)     :- arm(A), not busy(A,t).
