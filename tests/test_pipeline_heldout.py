@@ -48,10 +48,11 @@ THREE_ARMS = (
 )
 
 
-def assert_templates(analyzer: Analyzer, cases: Mapping[str, str | list[str]]) -> None:
-    """Each sentence, after the three-arm setup, gives exactly these templates (one, or a list)."""
+def assert_templates(analyzer: Analyzer, cases: Mapping[str, str | list[str]], setup: str = THREE_ARMS) -> None:
+    """Each sentence, after the setup (the three-arm one by default), gives exactly these templates
+    (one, or a list)."""
     for sentence, want in cases.items():
-        doc = analyzer.analyze(THREE_ARMS + sentence)
+        doc = analyzer.analyze(setup + sentence)
         got = [ltl.unicode(a.template) for a in doc.sentences[-1].actions]
         assert got == ([want] if isinstance(want, str) else want), sentence
 
@@ -1929,6 +1930,4 @@ def test_dvrk_names_an_if_clause_that_swallowed_its_step_and_a_shared_subject(an
         # a real relative clause, after a comma, stays one
         "The ring, which PSM1 holds, is red.": [],
     }
-    for sentence, want in cases.items():
-        doc = analyzer.analyze(setup + sentence)
-        assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == want, sentence
+    assert_templates(analyzer, cases, setup)
