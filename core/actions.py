@@ -1273,9 +1273,23 @@ class SentenceAnalyser:
                 # the ring that is on it, placing it there again changes nothing
                 hangs_on = (v, doc[arg1.token]) if action == "release" else (v,)
                 onto = next((c for h in hangs_on for c in h.children if c.dep_ == "prep" and c.lower_ in preps), None)
-                if onto is not None and any(
+                # "drops it there": the place the arm has just reached (the parser may hang "there" on the thing)
+                there = next(
+                    (
+                        c
+                        for h in (v, doc[arg1.token])
+                        for c in h.children
+                        if c.dep_ == "advmod" and c.lower_ in p.place_adverbs
+                    ),
+                    None,
+                )
+                if onto is None and there is not None:
+                    onto = there
+                elif onto is not None and not any(
                     g.dep_ == "pobj" and (onto.lower_ != "on" or g.lower_ not in p.side_words) for g in onto.children
                 ):
+                    onto = None
+                if onto is not None:
                     # releasing or dropping it there also lets go of it: the domain's place keeps
                     # it held (an arm lowers the ring onto the peg), so the text's release follows
                     lets_go = action == "release"

@@ -95,9 +95,10 @@ class DomainProfile:
     # "if the camera sees the ring": in a condition, a verb of sight is the seen thing's visible()
     sight_verbs: frozenset[str] = frozenset()
     # "lowers the ring onto the peg": these actions with an object and one of these prepositions
-    # place the object there
+    # (or adverbs: "drops it there", the place just reached) place the object there
     placeable_actions: frozenset[str] = frozenset()
     place_preps: frozenset[str] = frozenset()
+    place_adverbs: frozenset[str] = frozenset()
     # "keeps track of", "takes hold of": verbs whose bare action noun with "of" names the action
     support_verbs: frozenset[str] = frozenset()
     verb_to_action: dict[str, str] = field(default_factory=dict)
@@ -221,6 +222,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         sight_verbs=frozenset(data.get("sight_verbs", ())),
         placeable_actions=frozenset(data.get("placeable_actions", ())),
         place_preps=frozenset(data.get("place_preps", ())),
+        place_adverbs=frozenset(data.get("place_adverbs", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),

@@ -1792,6 +1792,17 @@ def test_releasing_a_ring_onto_a_peg_places_it_and_lets_go(analyzer: Analyzer) -
             "release(first_arm, ring)",
             "move(first_arm, home)",
         ],
+        # "there": the place just reached (the parser hangs it on the verb or on the thing)
+        "Then it carries the ring to the target peg and drops it there.": [
+            "○ move(Agent, ring)",
+            "○ place(Agent, ring)",
+            "○ release(Agent, ring)",
+        ],
+        "The first arm reaches the peg and releases the ring there.": [
+            "reach(first_arm, peg)",
+            "place(first_arm, ring)",
+            "release(first_arm, ring)",
+        ],
         # still one action: a let-go with nowhere to put it, a side, a lowering (which keeps it held)
         "The first arm releases the ring.": "release(first_arm, ring)",
         "The first arm releases the tissue on the left.": "release(first_arm, tissue)",

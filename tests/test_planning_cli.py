@@ -107,3 +107,26 @@ def test_template_plan_text_output(capsys: pytest.CaptureFixture[str]) -> None:
     )
     assert code == 0, err
     assert "plan found" in out and "sentence" in out
+
+
+@pytest.mark.model
+def test_no_plan_says_why_in_the_domain_s_words(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    # a text with no hand-over, on a scenario whose ring must be handed over: "carries the ring to
+    # the peg" is the holder's reach of the target peg, so that is what cannot be done (the reason
+    # had been "first_arm could, but the text does not ask for it", from moving to the ring itself)
+    text = tmp_path / "no_transfer.txt"
+    text.write_text(
+        "The robot has three arms: the first and second arms hold grippers and the third arm holds a camera.\n\n"
+        "The camera identifies the ring. If the ring is close to the first arm, the first arm reaches it; "
+        "otherwise, the second arm reaches it. The arm grasps the ring and extracts it from the peg. "
+        "Then it carries the ring to the target peg and drops it there. The procedure is repeated.\n",
+        encoding="utf-8",
+    )
+    code, out, err = run(
+        capsys, "plan", str(text), "--task", "peg", "--scenario", str(ROOT / "scenarios" / "peg" / "peg-001.json")
+    )
+    assert code == 1, err
+    flat = " ".join(out.split())
+    assert "no plan (templates program, ground" in flat  # no "0 steps" for a plan that does not exist
+    assert "sentence 5" in flat and "first_arm cannot reach peg green (only second_arm can)" in flat
+    assert "could, but" not in flat

@@ -76,8 +76,9 @@ def _print_text(res: Any, name: str, doc: Any) -> None:
     con = console()
     st = res.stats
     head = {"found": "[green]plan found[/]", "unsatisfiable": "[red]no plan[/]", "timeout": "[yellow]time limit[/]"}
+    steps = f"{len(res.plan)} steps, " if res.status == "found" else ""  # no plan has no steps to count
     con.print(
-        f"[bold]{escape(name)}[/]: {head[res.status]} ({res.program} program, {len(res.plan)} steps, "
+        f"[bold]{escape(name)}[/]: {head[res.status]} ({res.program} program, {steps}"
         f"ground {st.get('ground_s', 0):.3f} s, solve {st.get('solve_s', 0):.3f} s, horizon {st.get('horizon', 0)})"
     )
     for s in res.plan:

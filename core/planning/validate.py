@@ -359,8 +359,8 @@ def why_not(scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str |
     agents = [agent] if agent else list(GRIPPER_ARMS)
     reasons = []
     for a in agents:
-        args = _resolve(w, action, a, word)
-        if args is None:
+        step = _concrete(w, action, a, word)
+        if step is None:
             reasons.append(f"there is no {word} to {action}")
             continue
         needs = agent is None and isinstance(w, _PegWorld) and _needs_ring(action, word) and w.current
@@ -371,7 +371,7 @@ def why_not(scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str |
             w2 = _world(scn)
             for s in prefix:
                 w2.apply(s)
-            w2.apply(PlanStep(0, action, a, args))
+            w2.apply(PlanStep(0, step[0], a, step[1]))
         except _Fail as exc:
             reasons.append(str(exc))
         else:
@@ -382,7 +382,33 @@ def why_not(scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str |
 
 def _needs_ring(action: str, word: str) -> bool:
     """Actions of the peg domain that only the arm holding the ring in focus can do."""
-    return (action, word) in {("reach", "peg"), ("extract", "ring"), ("transfer", "ring"), ("place", "ring")}
+    return (action, word) in {
+        ("reach", "peg"),
+        ("extract", "ring"),
+        ("transfer", "ring"),
+        ("place", "ring"),
+        ("release", "ring"),
+    }
+
+
+def _concrete(w: _PegWorld | _TissueWorld, action: str, agent: str, word: str) -> tuple[str, tuple[str, ...]] | None:
+    """The plan step that the domain makes of the text's action by ``agent``, as the ``occ`` rules of
+    peg.lp and tissue.lp do: in the peg task, moving to the ring is reaching it, or, for the arm that
+    holds it, reaching its target peg, and releasing the ring opens the gripper; in tissue
+    retraction, opening the gripper releases the flap and identifying a point selects it."""
+    if isinstance(w, _PegWorld) and (action, word) == ("move", "ring"):
+        if w.current is None:
+            return None
+        held = w.held_by.get(w.current) == agent
+        return ("reach", (w.ring(w.current).color,) if held else (w.current,))
+    if isinstance(w, _PegWorld) and action == "release":
+        return ("open", ("gripper",))
+    if isinstance(w, _TissueWorld) and (action, word) == ("open", "gripper"):
+        return ("release", ("tissue",))
+    if isinstance(w, _TissueWorld) and action == "identify":
+        action = "select"
+    args = _resolve(w, action, agent, word)
+    return None if args is None else (action, args)
 
 
 def _resolve(w: _PegWorld | _TissueWorld, action: str, agent: str, word: str) -> tuple[str, ...] | None:
