@@ -357,8 +357,14 @@ class _Builder:
         elif cops:
             c = cops[0]
             subj = self._subject(toks, c.i)
+            pivot = c.i  # what follows it says what holds of the subject
+            if subj is not None and subj.dep_ == "expl":
+                # "if there is a ring on the peg" = "if a ring is on the peg": on(ring, peg), not be(there, ring)
+                real = next((t for t in toks if t.i > c.i and t.dep_ in ("attr", "nsubj") and self._noun(t)), None)
+                if real is not None:
+                    subj, pivot = real, real.i
             args = [self.ref(subj)] if subj is not None else []
-            after = [t for t in toks if t.i > c.i and t.dep_ != "neg" and t.lower_ not in p.negations]
+            after = [t for t in toks if t.i > pivot and t.dep_ != "neg" and t.lower_ not in p.negations]
             first = after[0] if after else None
             reach = self._reach(first) if first is not None and first.pos_ == "ADP" else None
             if reach is not None:
@@ -425,7 +431,7 @@ class _Builder:
                         args.append(self.ref(obj))
                     f = ltl.Atom(name, tuple(args))
                 else:
-                    prep, obj = self._object_after(toks, c.i)
+                    prep, obj = self._object_after(toks, pivot)
                     name = p.location_predicates.get(prep or "", prep or "be")
                     if obj is None and name == "be" and c.lemma_.lower() in p.condition_predicates:
                         name = p.condition_predicates[c.lemma_.lower()]  # "if the region of interest appears"

@@ -1942,3 +1942,16 @@ def test_dvrk_names_an_if_clause_that_swallowed_its_step_and_a_shared_subject(an
         "The ring, which PSM1 holds, is red.": [],
     }
     assert_templates(analyzer, cases, setup)
+
+
+def test_there_is_a_thing_somewhere_is_the_thing_there(analyzer: Analyzer) -> None:
+    # "if there is a ring on the peg" was be(there, ring), and its "it" was "there":
+    # extract(first_arm, there)
+    cases = {
+        "If there is a ring on the peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+        "If there is no ring on the target peg, the first arm places it.": "place(first_arm, ring) ← ¬on(ring, peg)",
+        "If there is still a ring on a grey peg, the camera identifies it.": "identify(third_arm, ring) ← on(ring, peg)",
+        "If there is a ring close to the first arm, the first arm reaches it.": "reach(first_arm, ring) ← close_to(ring, first_arm)",
+        "If there is a collision, the first arm stops.": "wait(first_arm) ← be(collision)",
+    }
+    assert_templates(analyzer, cases)
