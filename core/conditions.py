@@ -217,7 +217,8 @@ class _Builder:
 
     def _reach(self, prep: Any) -> tuple[str, Any, bool] | None:
         """(predicate, arm, outside) of "within reach of X", "in the workspace of X", "out of reach
-        of X" opened by ``prep``; (predicate, None, outside) of "in view", "out of sight"; or None."""
+        of X" opened by ``prep``; (predicate, None, outside) of "in view", "out of sight" and "out of
+        reach" (no arm named); or None."""
         p = self.profile
         obj = next((c for c in prep.children if c.dep_ == "pobj"), None)
         if obj is None and prep.lower_ == "out":  # "out of reach of": "of" carries the noun
@@ -235,8 +236,7 @@ class _Builder:
         arm = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
         if arm is None:  # "in the first arm's workspace"
             arm = next((c for c in obj.children if c.dep_ == "poss" and c.pos_ in ("NOUN", "PROPN")), None)
-        if arm is None:
-            return None
+        # no arm ("if the target peg is out of reach"): the arm of the action, filled in by the pipeline
         return p.reach_nouns[obj.lemma_.lower()], arm, prep.lower_ in p.outside_preps
 
     def atom(self, toks: list[Any]) -> ltl.Formula:
@@ -322,7 +322,7 @@ class _Builder:
                     if lemma in ("have", "keep") and obj is not None
                     else None
                 )
-                if seen is not None and seen[1] is None:
+                if seen is not None and seen[1] is None and seen[0] in p.view_nouns.values():
                     # "if the camera has (keeps) the ring in view", "out of sight": visible(ring)
                     name, args, negated = seen[0], args[-1:], negated != seen[2]
                 if lemma in p.sight_verbs and obj is not None:

@@ -187,28 +187,33 @@ def spot(f: Formula) -> str:
     return _render(f, _SPOT)
 
 
+def map_atoms(f: Formula, fn: Callable[[Atom], Formula]) -> Formula:
+    """The formula with every atom replaced by ``fn(atom)``, operators kept."""
+    match f:
+        case Atom():
+            return fn(f)
+        case Not(o):
+            return Not(map_atoms(o, fn))
+        case Next(o):
+            return Next(map_atoms(o, fn))
+        case Always(o):
+            return Always(map_atoms(o, fn))
+        case Eventually(o):
+            return Eventually(map_atoms(o, fn))
+        case And(os):
+            return And(tuple(map_atoms(o, fn) for o in os))
+        case Or(os):
+            return Or(tuple(map_atoms(o, fn) for o in os))
+        case Until(a, b):
+            return Until(map_atoms(a, fn), map_atoms(b, fn))
+        case Implies(a, b):
+            return replace(f, antecedent=map_atoms(a, fn), consequent=map_atoms(b, fn))
+    raise TypeError(f"not a formula: {f!r}")
+
+
 def substitute(f: Formula, resolve: Callable[[str], Term]) -> Formula:
     """Replace every constant argument of every atom through ``resolve`` (variables stay)."""
-    match f:
-        case Atom(name, args):
-            return Atom(name, tuple(resolve(a) if isinstance(a, str) else a for a in args))
-        case Not(o):
-            return Not(substitute(o, resolve))
-        case Next(o):
-            return Next(substitute(o, resolve))
-        case Always(o):
-            return Always(substitute(o, resolve))
-        case Eventually(o):
-            return Eventually(substitute(o, resolve))
-        case And(os):
-            return And(tuple(substitute(o, resolve) for o in os))
-        case Or(os):
-            return Or(tuple(substitute(o, resolve) for o in os))
-        case Until(a, b):
-            return Until(substitute(a, resolve), substitute(b, resolve))
-        case Implies(a, b):
-            return replace(f, antecedent=substitute(a, resolve), consequent=substitute(b, resolve))
-    raise TypeError(f"not a formula: {f!r}")
+    return map_atoms(f, lambda a: Atom(a.name, tuple(resolve(t) if isinstance(t, str) else t for t in a.args)))
 
 
 def lift(f: Formula, agents: frozenset[str] | set[str], var: str = "Agent") -> Formula:

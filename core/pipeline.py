@@ -691,6 +691,12 @@ class Analyzer:
             condition = resolved_conds.get(id(la.condition))
             if condition is None:
                 condition = trailing(la.condition)
+            if not (res is not None and res.collective and agent is None):
+                # "if the target peg is out of reach, the arm hands the ring over": out of its reach,
+                # ¬close_to(peg, Agent); kept for the otherwise and the other actions of the if
+                condition = resolved_conds[id(la.condition)] = _relative_to(
+                    condition, agent if agent is not None else ltl.Var("Agent"), setup, p
+                )
         nxt = la.next
         if isinstance(condition, ltl.Atom) and not condition.args:
             if condition.name in p.completion_predicates:
@@ -794,6 +800,20 @@ def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainPro
     """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm)."""
     arm = next((a for a in setup.arms if a.id == arm_id), None)
     return arm is not None and (ref.instrument is None or carries(arm.instruments, ref.instrument, profile))
+
+
+def _relative_to(f: ltl.Formula, arm: ltl.Term, setup: Setup, profile: DomainProfile) -> ltl.Formula:
+    """``f`` with ``arm`` as the arm of every relation to an arm that names none (``close_to(peg)``
+    of "the target peg is out of reach", "far away", "unreachable": ``close_to(peg, arm)``)."""
+    arms = {a.id for a in setup.arms}
+
+    def fill(a: ltl.Atom) -> ltl.Formula:
+        thing = a.args[0] if len(a.args) == 1 else None
+        if a.name in profile.arm_relative_predicates and isinstance(thing, str) and thing not in arms:
+            return ltl.Atom(a.name, (thing, arm))
+        return a
+
+    return ltl.map_atoms(f, fill)
 
 
 def _has_if_branch(local: SentenceLocal) -> bool:

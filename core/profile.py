@@ -99,6 +99,9 @@ class DomainProfile:
     placeable_actions: frozenset[str] = frozenset()
     place_preps: frozenset[str] = frozenset()
     place_adverbs: frozenset[str] = frozenset()
+    # "if the target peg is out of reach / far away / unreachable": relations to an arm that a
+    # condition may leave unsaid; the arm is the one its action names (close_to(peg, Agent))
+    arm_relative_predicates: frozenset[str] = frozenset()
     # "keeps track of", "takes hold of": verbs whose bare action noun with "of" names the action
     support_verbs: frozenset[str] = frozenset()
     verb_to_action: dict[str, str] = field(default_factory=dict)
@@ -223,6 +226,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         placeable_actions=frozenset(data.get("placeable_actions", ())),
         place_preps=frozenset(data.get("place_preps", ())),
         place_adverbs=frozenset(data.get("place_adverbs", ())),
+        arm_relative_predicates=frozenset(data.get("arm_relative_predicates", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),

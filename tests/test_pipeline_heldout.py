@@ -276,7 +276,7 @@ EXPECTED = {
         ("procedural", [("place", "second_arm", "ring", (), "place(second_arm, ring)")]),
         (
             "procedural",
-            [("grasp", "first_arm", "ring", ("implies",), "grasp(first_arm, ring) ← reachable(ring, first_arm)")],
+            [("grasp", "first_arm", "ring", ("implies",), "grasp(first_arm, ring) ← close_to(ring, first_arm)")],
         ),
         ("procedural", [("release", "second_arm", "ring", (), "release(second_arm, ring)")]),
         ("procedural", [("release", None, "ring", ("next",), "○ release(Agent, ring)")]),
@@ -1953,5 +1953,24 @@ def test_there_is_a_thing_somewhere_is_the_thing_there(analyzer: Analyzer) -> No
         "If there is still a ring on a grey peg, the camera identifies it.": "identify(third_arm, ring) ← on(ring, peg)",
         "If there is a ring close to the first arm, the first arm reaches it.": "reach(first_arm, ring) ← close_to(ring, first_arm)",
         "If there is a collision, the first arm stops.": "wait(first_arm) ← be(collision)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_a_condition_that_leaves_out_the_arm_is_about_the_acting_arm(analyzer: Analyzer) -> None:
+    # "if the target peg is out of reach" was out(peg, reach), "unreachable" ¬reachable(peg), and
+    # "far away" ¬close_to(peg): atoms no planner knows, so the hand-over never planned
+    cases = {
+        "If the target peg is out of reach, the arm hands the ring over to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the target peg is unreachable, the gripper transfers the ring.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the target peg is not reachable, the gripper transfers the ring.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the target peg is far away, the gripper transfers the ring.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the target peg is out of reach, the first arm transfers the ring.": "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
+        "If the target peg is not reachable by the first arm, the first arm transfers the ring.": "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
+        # the otherwise keeps the if-branch's arm
+        "If the ring is close, the first arm reaches it; otherwise, the second arm reaches it.": [
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
     }
     assert_templates(analyzer, cases)
