@@ -1145,6 +1145,23 @@ class SentenceAnalyser:
                             )
                         spans["ARG2"] = (c.i, c.i + 1)
                         break
+                    if (
+                        c.dep_ == "advmod"
+                        and c.lower_ in p.place_adverbs
+                        and p.canonical_verb(v.lemma_) in p.motion_actions
+                    ):
+                        # "otherwise PSM2 moves there": a place said before, resolved as "to it" is
+                        arg2 = NounRef(
+                            start=off[c.idx],
+                            end=off[c.idx + len(c.text) - 1] + 1,
+                            text=text[off[c.idx] : off[c.idx + len(c.text) - 1] + 1],
+                            head=c.lower_,
+                            norm=c.lower_,
+                            token=c.i,
+                            pronoun=True,
+                        )
+                        spans["ARG2"] = (c.i, c.i + 1)
+                        break
             arg0_of[pr.predicate] = arg0
             manner_of[pr.predicate] = manner
             lemma = v.lemma_.lower()

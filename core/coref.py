@@ -59,6 +59,18 @@ class CorefHistory:
                 return m.norm
         return None
 
+    def place(self, arriving: frozenset[str]) -> str | None:
+        """What a "there" names: the nearest place moved to (an ARG2, or the object of an action in
+        ``arriving``): in "The first arm reaches the ring. Then, the second arm goes there", the ring."""
+        return next(
+            (
+                m.norm
+                for m in reversed(self.mentions)
+                if m.role == "ARG2" or (m.role == "ACT" and m.verb in arriving and m.norm)
+            ),
+            None,
+        )
+
     def resolve(
         self,
         role: str,

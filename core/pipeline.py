@@ -640,6 +640,8 @@ class Analyzer:
                     preferred = history.in_sentence("COND", s.index)
                 if preferred is None and role == "ARG1" and action in p.taking_actions:
                     preferred = history.in_sentence("DEST", s.index)
+                if obj_ref.head in p.place_adverbs:
+                    preferred = history.place(p.arriving_actions)  # "otherwise, PSM2 moves there"
                 obj = (
                     preferred
                     or history.resolve(role, exclude=exclude, sentence=s.index, plural=obj_ref.plural)
@@ -679,7 +681,8 @@ class Analyzer:
         def trailing(c: LocalCondition) -> ltl.Formula:
             # a clause after its verb ("reaches the ring if it is close", "holds the ring while the
             # second arm grasps it"): its pronouns may name the verb's own agent and object
-            if obj is not None and la.arg1 is not None and not la.arg1.pronoun:
+            if obj is not None and obj_ref is not None and not obj_ref.pronoun:
+                # its destination too: "PSM1 moves to the point if it is closer to PSM1"
                 history.add("ARG1", obj, False, s.index)
             if agent is not None:
                 history.add("ARG0", agent, True, s.index)

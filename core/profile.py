@@ -102,6 +102,9 @@ class DomainProfile:
     # "if the target peg is out of reach / far away / unreachable": relations to an arm that a
     # condition may leave unsaid; the arm is the one its action names (close_to(peg, Agent))
     arm_relative_predicates: frozenset[str] = frozenset()
+    # actions whose object is where the arm ends up, which a later "there" names ("reaches the
+    # ring. Then, the second arm goes there")
+    arriving_actions: frozenset[str] = frozenset()
     # "keeps track of", "takes hold of": verbs whose bare action noun with "of" names the action
     support_verbs: frozenset[str] = frozenset()
     verb_to_action: dict[str, str] = field(default_factory=dict)
@@ -227,6 +230,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         place_preps=frozenset(data.get("place_preps", ())),
         place_adverbs=frozenset(data.get("place_adverbs", ())),
         arm_relative_predicates=frozenset(data.get("arm_relative_predicates", ())),
+        arriving_actions=frozenset(data.get("arriving_actions", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),

@@ -1974,3 +1974,22 @@ def test_a_condition_that_leaves_out_the_arm_is_about_the_acting_arm(analyzer: A
         ],
     }
     assert_templates(analyzer, cases)
+
+
+def test_there_is_the_place_moved_to_before(analyzer: Analyzer) -> None:
+    # "otherwise PSM2 moves there" was move(second_arm), which no planner knows; and the "it" of a
+    # condition after its verb ("moves to the point if it is closer") was left unresolved
+    cases = {
+        "PSM1 moves to the point if it is closer to PSM1; otherwise PSM2 moves there.": [
+            "move(first_arm, point) ← close_to(point, first_arm)",
+            "move(second_arm, point) ← ¬close_to(point, first_arm)",
+        ],
+        "The first arm goes to the home position. Then, the second arm grasps the ring and goes there.": [
+            "○ grasp(second_arm, ring)",
+            "○ move(second_arm, home)",
+        ],
+        # the thing reached is a place too, and a wait there is still a wait
+        "The first arm reaches the ring. Then the second arm goes there.": "○ move(second_arm, ring)",
+        "The first arm moves to the peg and waits there.": ["move(first_arm, peg)", "wait(first_arm)"],
+    }
+    assert_templates(analyzer, cases)
