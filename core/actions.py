@@ -36,7 +36,7 @@ is repaired by re-parsing with an unambiguous verb in its place and keeping the 
 from __future__ import annotations
 
 import re
-from collections.abc import Container
+from collections.abc import Callable, Container
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -1494,7 +1494,62 @@ class SentenceAnalyser:
                         coordination="and",
                     )
                 )
+        out.extend(_gapped_otherwise(parsed, out, ref, p))
         return SentenceLocal(parsed, tuple(out), tuple(conds[k] for k in sorted(conds)), tuple(regions), extra)
+
+
+def _gapped_otherwise(
+    parsed: ParsedSentence, out: list[LocalAction], ref: Callable[[int | None], NounRef | None], p: DomainProfile
+) -> list[LocalAction]:
+    """An otherwise that leaves out its verb: "the first arm grasps it; otherwise, the second arm",
+    "Approach the ring with arm 1 if it is close, else with arm 2". It is the action before it, by
+    the arm it names, as "otherwise, the second arm does" is (it had no action at all, and the
+    branch was lost without a word)."""
+    doc = parsed.doc
+    words = {*p.connector_words("otherwise"), *p.connector_words("otherwise", "forbidden")}
+    added: list[LocalAction] = []
+    for t in doc:
+        if t.lower_ not in words:
+            continue
+        tail = []
+        for w in doc[t.i + 1 :]:
+            if w.lower_ == ";":
+                break
+            tail.append(w)
+        if any(w.pos_ in ("VERB", "AUX") for w in tail) or any(t.i < a.token <= tail[-1].i for a in out if tail):
+            continue
+        head = next((w for w in tail if w.pos_ in ("NOUN", "PROPN")), None)
+        arm = ref(head.i) if head is not None else None
+        before = [a for a in out if a.token < t.i and not a.otherwise]
+        if head is None or arm is None or not (arm.is_arm or arm.instrument) or not before:
+            continue
+        # the whole branch before: "reaches it and grasps it; otherwise, the second arm" does both
+        group = [before[-1]]
+        while group[0].coordination == "and" and len(group) < len(before):
+            group.insert(0, before[-len(group) - 1])
+        # the phrase itself: the parser may have made the arm the root of the whole sentence
+        phrase = [w.i for w in head.subtree if tail[0].i <= w.i <= tail[-1].i and not w.is_punct]
+        span = _char_span(parsed, min(phrase), max(phrase) + 1)
+        for k, prev in enumerate(group):
+            by_manner = prev.arg0 is None or not (prev.arg0.is_arm or prev.arg0.instrument)
+            role = "ARGM-MNR" if by_manner else "ARG0"
+            added.append(
+                _replace(
+                    prev,
+                    token=head.i,
+                    verb_span=span,
+                    roles={**{k: r for k, r in prev.roles.items() if k in ("ARG1", "ARG2")}, role: span},
+                    arg0=prev.arg0 if by_manner else arm,
+                    manner=(arm,) if by_manner else (),
+                    condition=None,
+                    otherwise=True,
+                    next=False,
+                    until=None,
+                    connectors=(("ARGM-DIS", t.lower_),),
+                    coordination=prev.coordination if k else None,
+                )
+            )
+    return added
 
 
 def category_cond(marker: str, profile: DomainProfile) -> bool:

@@ -422,8 +422,8 @@ class Analyzer:
         for _pos, kind_of, item in sorted(events, key=lambda e: (e[0], e[1])):
             if kind_of == 0:
                 cond: LocalCondition = item
-                f = ltl.substitute(_each_arm(cond, setup, self.profile), term_resolver(cond))
-                resolved_conds[id(cond)] = f
+                if id(cond) not in resolved_conds:  # a trailing one its verb has already resolved
+                    resolved_conds[id(cond)] = ltl.substitute(_each_arm(cond, setup, self.profile), term_resolver(cond))
                 for atom in ltl.atoms(cond.formula):
                     # the subject of a state ("the ring is close to ...") is its ARG1: the place
                     # written first ("if the first arm is close to the ring" is close_to(ring,

@@ -1993,3 +1993,27 @@ def test_there_is_the_place_moved_to_before(analyzer: Analyzer) -> None:
         "The first arm moves to the peg and waits there.": ["move(first_arm, peg)", "wait(first_arm)"],
     }
     assert_templates(analyzer, cases)
+
+
+def test_an_otherwise_that_leaves_out_its_verb_repeats_the_branch_before(analyzer: Analyzer) -> None:
+    # "otherwise, the second arm" (and "else with arm 2") had no action: the branch was lost
+    # without a word, and the plan never used the second arm
+    cases = {
+        "If the ring is close to the first arm, the first arm grasps it; otherwise, the second arm.": [
+            "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+            "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "Approach the ring with arm 1 if it is within its workspace, otherwise with arm 2.": [
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "If the ring is close to the first arm, the first arm reaches it and grasps it; otherwise, the second arm.": [
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+            "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        # no arm named: nothing to repeat
+        "If the ring is visible, the first arm grasps it; otherwise, nothing.": "grasp(first_arm, ring) ← visible(ring)",
+    }
+    assert_templates(analyzer, cases)
