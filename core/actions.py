@@ -1129,8 +1129,8 @@ class SentenceAnalyser:
                     if h0 is not None:
                         arg0 = ref(h0)
                         spans["ARG0"] = by_pred[c.i].spans["ARG0"]
-            if arg1 is None and arg2 is None:
-                # "returns home": an adverb the profile knows as a place
+            if arg2 is None and (arg1 is None or arg1.is_arm or arg1.instrument):
+                # "returns home", "sends the arm back home": an adverb the profile knows as a place
                 for c in v.children:
                     if c.dep_ in ("advmod", "npadvmod") and c.lower_ in p.noun_phrases:
                         arg2 = ref(c.i) if c.pos_ in ("NOUN", "PROPN") else None
@@ -1283,7 +1283,7 @@ class SentenceAnalyser:
                 # the arm that lets it lets go of it ("lets the ring drop" is already drop, a release)
                 verb, action = f"let {lemma}", "release"
             lets_go = False  # "releases the ring onto the peg": placed, then let go (two actions)
-            if action in p.placeable_actions and arg1 is not None and not prt:
+            if action in p.placeable_actions and arg1 is not None and not prt and not (arg1.is_arm or arg1.instrument):
                 # "lowers / drops / slides the ring onto the peg": it ends on the peg, which is placing it
                 preps = p.place_preps | {"on"} if action == "release" else p.place_preps
                 # a release's "on it" may hang from the thing ("releases the ring on it"): were it

@@ -254,6 +254,19 @@ class _Builder:
             and (t.pos_ in ("AUX", "VERB") or any(c.dep_ == "acomp" for c in t.children))
         ]
         verbs = [t for t in toks if t.pos_ == "VERB" and t not in cops]
+        # "outside the workspace of the holding arm (the arm holding the ring)": a verb that modifies
+        # a noun after the predicate is not the clause's predicate, when it has another (on the
+        # subject, "the arm holding the ring is close to the peg", it stays what it was)
+        modifiers = [
+            t
+            for t in verbs
+            if t.dep_ in ("amod", "acl", "relcl")
+            and t.head.pos_ in ("NOUN", "PROPN")
+            and t.head in toks
+            and t.head.dep_ not in ("nsubj", "nsubjpass")
+        ]
+        if modifiers and (cops or len(modifiers) < len(verbs)):
+            verbs = [t for t in verbs if t not in modifiers]
         if verbs and cops and cops[0].pos_ == "VERB" and not any(v.tag_ == "VBN" for v in verbs):
             verbs = []
         f: ltl.Formula | None = None

@@ -2017,3 +2017,28 @@ def test_an_otherwise_that_leaves_out_its_verb_repeats_the_branch_before(analyze
         "If the ring is visible, the first arm grasps it; otherwise, nothing.": "grasp(first_arm, ring) ← visible(ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_sending_an_arm_home_and_an_arm_named_by_a_modifier(analyzer: Analyzer) -> None:
+    # "send the arm back home" was send(Agent, arm), "Bring the arm back home" move(Agent) (the place
+    # lost), "Move the camera there" place(Agent, camera); "outside the workspace of the holding arm"
+    # was grasp(peg, Agent): the modifier "holding" read as the condition's verb
+    cases = {
+        "Open the gripper and send the arm back home.": ["open(Agent, gripper)", "move(Agent, home)"],
+        "Send the first arm to the home position.": "move(first_arm, home)",
+        "Bring the arm back home.": "move(Agent, home)",
+        "The first arm returns home. Then, move the camera there.": "○ move(third_arm, home)",
+        "If the destination peg is outside the workspace of the holding arm, pass the ring to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the target peg is out of reach of the arm holding the ring, the arm transfers the ring.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_forceps_are_grippers_and_a_scope_is_a_camera(analyzer: Analyzer) -> None:
+    setup = "Robot setup: arm 1 and arm 2 are fitted with Cadiere forceps; arm 3 carries the 30-degree scope.\n\n"
+    doc = analyzer.analyze(setup + "Use the scope to locate the ring. Open the forceps of arm 1.")
+    assert [a.instruments for a in doc.setup.arms] == [("forceps",), ("forceps",), ("scope",)]
+    assert [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions] == [
+        "identify(third_arm, ring)",
+        "open(first_arm, gripper)",
+    ]

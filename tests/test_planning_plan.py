@@ -159,6 +159,56 @@ def test_real_text_plans_a_four_ring_scenario() -> None:
     assert all(s.sentence is not None for s in res.plan)
 
 
+# Texts written apart from texts/, in other words: a numbered imperative peg text with a forceps and
+# scope setup, "else"-less gapped otherwise, "outside the workspace of the holding arm" and "send
+# the arm back home"; and a dVRK tissue paragraph with "otherwise PSM2 moves there". Before, the
+# first planned no scenario at all and the second only refused ("does not know how to move").
+OTHER_WORDS = {
+    "peg": (
+        "Robot setup: arm 1 and arm 2 are fitted with Cadiere forceps; arm 3 carries the 30-degree scope.\n\n"
+        "Procedure:\n"
+        "1. Use the scope to locate the next ring.\n"
+        "2. Approach the ring with arm 1 if it is within its workspace, otherwise with arm 2.\n"
+        "3. Close the forceps around the ring.\n"
+        "4. If the ring sits on a peg, lift it off.\n"
+        "5. If the destination peg is outside the workspace of the holding arm, pass the ring to the other arm.\n"
+        "6. Bring the ring over its peg and lower it onto the peg.\n"
+        "7. Open the forceps and send the arm back home.\n"
+        "8. Go back to step 1 until all rings are on their pegs.\n"
+    ),
+    "tissue": (
+        "Setup: a dVRK with PSM1 and PSM2, both holding graspers, and the ECM with the endoscope.\n\n"
+        "The endoscope picks a grasping point far from the attachment points. PSM1 moves to the point if it is "
+        "closer to PSM1; otherwise PSM2 moves there. The grasper closes on the tissue. It lifts the flap until the "
+        "ROI becomes visible or the force limit is hit. If the ROI is still not visible, the grasper pulls the flap "
+        "towards the center. If the ROI remains hidden, the grasper opens and a new grasping point is chosen by the "
+        "endoscope. The whole thing is repeated until the ROI can be seen.\n"
+    ),
+}
+
+
+@pytest.mark.model
+@pytest.mark.parametrize(
+    ("task", "scenario"),
+    [
+        ("peg", "peg/peg-001.json"),
+        ("peg", "peg/peg-003.json"),
+        ("peg", "peg/peg-007.json"),
+        ("tissue", "tissue-n5/tissue-n5-000.json"),
+        ("tissue", "tissue-n5/tissue-n5-003.json"),
+    ],
+)
+def test_a_text_in_other_words_plans_as_the_shipped_one(task: str, scenario: str) -> None:
+    from core.pipeline import analyze
+
+    shipped = "peg_transfer_robot.txt" if task == "peg" else "tissue_retraction_robot.txt"
+    scn = load_scenario(ROOT / "scenarios" / scenario)
+    res = plan(analyze(OTHER_WORDS[task]), task, scn)
+    want = plan(analyze((ROOT / "texts" / shipped).read_text(encoding="utf-8")), task, scn)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]
+
+
 @pytest.mark.parametrize("program", ["templates", "expert"])
 def test_replan_while_holding_the_flap_continues_the_procedure(program: str) -> None:
     scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
