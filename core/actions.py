@@ -1502,27 +1502,36 @@ def _gapped_otherwise(
     parsed: ParsedSentence, out: list[LocalAction], ref: Callable[[int | None], NounRef | None], p: DomainProfile
 ) -> list[LocalAction]:
     """An otherwise that leaves out its verb: "the first arm grasps it; otherwise, the second arm",
-    "Approach the ring with arm 1 if it is close, else with arm 2". It is the action before it, by
-    the arm it names, as "otherwise, the second arm does" is (it had no action at all, and the
-    branch was lost without a word)."""
+    "Approach the ring with arm 1 if it is close, else with arm 2", "otherwise, the second arm is
+    used". It is the action before it, by the arm it names, as "otherwise, the second arm does" is
+    (it had no action at all, and the branch was lost without a word)."""
     doc = parsed.doc
-    words = {*p.connector_words("otherwise"), *p.connector_words("otherwise", "forbidden")}
+    markers = [m.split() for m in (*p.connector_words("otherwise"), *p.connector_words("otherwise", "forbidden"))]
     added: list[LocalAction] = []
     for t in doc:
-        if t.lower_ not in words:
+        # "otherwise", "else", "if not" (followed by a comma: not "if not visible")
+        n = next((len(m) for m in markers if [w.lower_ for w in doc[t.i : t.i + len(m)]] == m), 0)
+        if not n or (n > 1 and (t.i + n >= len(doc) or doc[t.i + n].text != ",")):
             continue
         tail = []
-        for w in doc[t.i + 1 :]:
+        for w in doc[t.i + n :]:
             if w.lower_ == ";":
                 break
             tail.append(w)
-        if any(w.pos_ in ("VERB", "AUX") for w in tail) or any(t.i < a.token <= tail[-1].i for a in out if tail):
+        # no verb of its own, or only a use-verb with no purpose: "otherwise, the second arm is used"
+        verbs = [w for w in tail if w.pos_ in ("VERB", "AUX") and not (w.pos_ == "AUX" and w.lemma_ == "be")]
+        if any(w.lemma_.lower() not in p.use_verbs for w in verbs) or any(
+            t.i < a.token <= tail[-1].i for a in out if tail
+        ):
             continue
-        head = next((w for w in tail if w.pos_ in ("NOUN", "PROPN")), None)
-        arm = ref(head.i) if head is not None else None
+        # the arm named ("otherwise, the surgeon uses the second arm": not the surgeon)
+        named = [
+            (w, r) for w in tail if w.pos_ in ("NOUN", "PROPN") for r in [ref(w.i)] if r and (r.is_arm or r.instrument)
+        ]
         before = [a for a in out if a.token < t.i and not a.otherwise]
-        if head is None or arm is None or not (arm.is_arm or arm.instrument) or not before:
+        if not named or not before:
             continue
+        head, arm = named[0]
         # the whole branch before: "reaches it and grasps it; otherwise, the second arm" does both
         group = [before[-1]]
         while group[0].coordination == "and" and len(group) < len(before):

@@ -79,7 +79,7 @@ def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) ->
                 alone.append((profile.cardinals.get(counted[0].lower_, 1), instr))
             continue
         n = profile.cardinals.get(w.lower_)
-        subject = w.dep_ == "nsubj" and w.head.lemma_.lower() in profile.docking_verbs
+        subject = w.dep_ in ("nsubj", "nsubjpass") and w.head.lemma_.lower() in profile.docking_verbs
         if (w.pos_ != "NUM" and not (subject and w.pos_ == "PRON")) or not n:
             continue
         if w.dep_ == "nummod" and w.head.lemma_.lower() in profile.arm_nouns:
@@ -100,8 +100,11 @@ def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) ->
             continue
         if w.i > 0 and w.doc[w.i - 1].lower_ in _OTHER:
             continue
-        if subject:  # "two carry grippers", "one carries a camera"
+        if subject:  # "two carry grippers", "one carries a camera", "two (of them) are equipped with grippers"
             obj = next((g for g in w.head.children if g.dep_ == "dobj"), None)
+            if w.dep_ == "nsubjpass":
+                prep = next((g for g in w.head.children if g.dep_ == "prep" and g.lower_ == "with"), None)
+                obj = next((g for g in prep.children if g.dep_ == "pobj"), None) if prep is not None else None
             instr = _instrument_at(obj, profile) if obj is not None else None
             if instr:
                 out.append((n, instr))
@@ -169,7 +172,12 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
 
     def names(p: list[Any]) -> tuple[bool, bool]:
         arm = any(
-            w.lemma_.lower() in profile.arm_nouns or _ordinal_one(w, profile) or profile.numbered_arm(w.text) for w in p
+            w.lemma_.lower() in profile.arm_nouns
+            or _ordinal_one(w, profile)
+            or profile.numbered_arm(w.text)
+            # "..., the other two with grippers"
+            or (w.lower_ in profile.cardinals and w.i > 0 and w.doc[w.i - 1].lower_ in _OTHER)
+            for w in p
         )
         instr = any(_instrument_at(w, profile) for w in p if w.pos_ in ("NOUN", "PROPN"))
         return arm, instr

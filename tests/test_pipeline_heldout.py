@@ -2013,6 +2013,15 @@ def test_an_otherwise_that_leaves_out_its_verb_repeats_the_branch_before(analyze
             "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
             "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
         ],
+        # a use-verb with no purpose, and "if not" (which the checker rewrites to "otherwise")
+        "If the point is close to the first arm, the surgeon uses the first arm to reach it; if not, the second arm is used.": [
+            "reach(first_arm, point) ← close_to(point, first_arm)",
+            "reach(second_arm, point) ← ¬close_to(point, first_arm)",
+        ],
+        "If the point is close to the first arm, the first arm reaches it; otherwise, the surgeon uses the second arm.": [
+            "reach(first_arm, point) ← close_to(point, first_arm)",
+            "reach(second_arm, point) ← ¬close_to(point, first_arm)",
+        ],
         # no arm named: nothing to repeat
         "If the ring is visible, the first arm grasps it; otherwise, nothing.": "grasp(first_arm, ring) ← visible(ring)",
     }

@@ -221,6 +221,20 @@ CASES = [
         "The left arm holds a gripper, the right arm holds a gripper and the centre arm holds the camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # counted arms in the passive: every arm had the grippers (the third a camera too), or none
+    (
+        "The robot has three arms. Two of them are equipped with grippers, the third one with an endoscopic camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. Two are equipped with grippers, the third with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    # "the other two" with the verb left out (they had nothing)
+    (
+        "The robot has three arms. One is equipped with a camera, the other two with grippers.",
+        {"first_arm": C, "second_arm": G, "third_arm": G},
+    ),
 ]
 
 

@@ -137,6 +137,13 @@ def test_unknown_atom_refuses_to_plan() -> None:
     assert res.problems[0].sentence == 13
 
 
+def test_an_unknown_atom_says_what_the_task_knows_of_that_predicate() -> None:
+    # "until the kidney is visible": the tissue task knows the visibility of the region of interest
+    text = [(k, substitute(f, lambda a: "kidney" if a == "roi" else a)) for k, f in TISSUE]
+    problems = compile_templates(text, "tissue").problems
+    assert problems and all("(it knows visible(roi))" in p.message for p in problems)
+
+
 def test_timeout_is_honoured() -> None:
     scn = peg(next(f"peg-{k:03d}" for k in range(100) if len(peg(f"peg-{k:03d}").rings) == 4))
     t = time.perf_counter()
@@ -184,6 +191,18 @@ OTHER_WORDS = {
         "towards the center. If the ROI remains hidden, the grasper opens and a new grasping point is chosen by the "
         "endoscope. The whole thing is repeated until the ROI can be seen.\n"
     ),
+    # the surgeon's words: "two of them are equipped with grippers, the third one with ..." (the
+    # third arm had had grippers too), "if not, the second arm is used" (lost), "the fat" (unknown)
+    "tissue-surgeon": (
+        "The robot used in this task has three arms. Two of them are equipped with grippers, the third one with "
+        "an endoscopic camera.\n\nA flap of fat covers the region of interest.\n\n"
+        "First, the surgeon selects a grasping point on the flap with the camera. If the point is reachable by the "
+        "first arm, the surgeon uses the first arm to reach it; if not, the second arm is used. The surgeon grasps "
+        "the fat at the point. Then the surgeon lifts the flap until either the region of interest becomes visible "
+        "or the maximum height is reached. If the region of interest is still not visible, the flap is pulled "
+        "towards the centre. If the region of interest still cannot be seen, the surgeon releases the fat and "
+        "selects a different point. These steps are repeated until the region of interest is exposed.\n"
+    ),
 }
 
 
@@ -196,14 +215,18 @@ OTHER_WORDS = {
         ("peg", "peg/peg-007.json"),
         ("tissue", "tissue-n5/tissue-n5-000.json"),
         ("tissue", "tissue-n5/tissue-n5-003.json"),
+        ("tissue-surgeon", "tissue-n5/tissue-n5-000.json"),
+        ("tissue-surgeon", "tissue-n5/tissue-n5-003.json"),
     ],
 )
 def test_a_text_in_other_words_plans_as_the_shipped_one(task: str, scenario: str) -> None:
     from core.pipeline import analyze
 
+    text = OTHER_WORDS[task]
+    task = task.split("-")[0]
     shipped = "peg_transfer_robot.txt" if task == "peg" else "tissue_retraction_robot.txt"
     scn = load_scenario(ROOT / "scenarios" / scenario)
-    res = plan(analyze(OTHER_WORDS[task]), task, scn)
+    res = plan(analyze(text), task, scn)
     want = plan(analyze((ROOT / "texts" / shipped).read_text(encoding="utf-8")), task, scn)
     assert res.status == "found", res.explanation
     assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]

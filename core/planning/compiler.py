@@ -318,7 +318,16 @@ class _Builder:
             sig = _signature(atom, self.arms)
             if sig in self.vocab.defines or (loop and sig in self.vocab.defines_all):
                 continue
-            self.problem(s, f"the planner does not know what `{ltl.unicode(atom)}` means", ltl.unicode(atom))
+            # what it does know, of this predicate or else (when that is a short list) of this thing:
+            # "visible(kidney)" -> visible(roi), "out(peg, reach)" -> close_to(peg, arm)
+            known = sorted(self.vocab.defines | self.vocab.defines_all)
+            pred = constant(atom.name)
+            thing = constant(str(atom.args[0])) if atom.args and not _is_agent(atom.args[0], self.arms) else None
+            near = [d for d in known if d.startswith(f"{pred}(")]
+            of_thing = [d for d in known if thing and d.split("(")[-1].split(",")[0].rstrip(")") == thing]
+            near = near or (of_thing if len(of_thing) <= 3 else [])
+            hint = f" (it knows {', '.join(dict.fromkeys(d.replace(',', ', ') for d in near))})" if near else ""
+            self.problem(s, f"the planner does not know what `{ltl.unicode(atom)}` means{hint}", ltl.unicode(atom))
 
     # -- rules
     def rules(self) -> tuple[list[str], list[str], list[str], set[str]]:

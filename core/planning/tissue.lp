@@ -30,8 +30,9 @@ means(move,point,reach).
 means(retract,tissue,lift).
 % "the camera locates (finds, identifies) the region of interest": the text's identify, the domain's locate
 means(identify,roi,locate).
-% the flap is the tissue retracted: "grasps the flap at the point and lifts it"
-synonym(flap,tissue).
+% the flap is the tissue retracted: "grasps the flap at the point and lifts it"; it is a flap of
+% fat ("grasps the fat at the point")
+synonym(flap,tissue). synonym(fat,tissue).
 
 #program decide(t).
 % -- the camera's choice: the first untried point in rank order
