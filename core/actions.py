@@ -1547,14 +1547,18 @@ def _gapped_otherwise(
                     prev,
                     token=head.i,
                     verb_span=span,
-                    roles={**{k: r for k, r in prev.roles.items() if k in ("ARG1", "ARG2")}, role: span},
+                    roles={
+                        **{k: r for k, r in prev.roles.items() if k in ("ARG1", "ARG2")},
+                        "ARGM-DIS": _char_span(parsed, t.i, t.i + n),
+                        role: span,
+                    },
                     arg0=prev.arg0 if by_manner else arm,
                     manner=(arm,) if by_manner else (),
                     condition=None,
                     otherwise=True,
                     next=False,
                     until=None,
-                    connectors=(("ARGM-DIS", t.lower_),),
+                    connectors=(("ARGM-DIS", " ".join(w.lower_ for w in doc[t.i : t.i + n])),),
                     coordination=prev.coordination if k else None,
                 )
             )
