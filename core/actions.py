@@ -266,6 +266,16 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and nxt is not None
                     and (nxt.pos_ in ("ADP", "ADV") or nxt.text in (".", ";", "!"))
                 )
+                # "the first arm extracts it and the second arm waits/NNS.": a clause joined to the
+                # one before, its subject a compound of the verb read as a noun
+                or (
+                    _arm_or_instrument(prev, profile)
+                    and prev.dep_ == "compound"
+                    and prev.head.i == t.i
+                    and t.left_edge.i > 0
+                    and doc[t.left_edge.i - 1].lower_ in ("and", "or", ",", ";")
+                    and (nxt is None or nxt.pos_ in ("ADP", "ADV", "DET", "PRON") or nxt.text in (".", ";", "!"))
+                )
                 # "The camera identifies/NNS where the ring is": a wh-clause as its object
                 or (
                     prev.dep_ == "compound"
@@ -671,6 +681,10 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d == "ROOT":
             return True
         head = cur.head
+        if d in ("appos", "dep") and cur is t and any(compound_subject(c, t) for c in t.children):
+            # "If the ring is close and the peg is far, the first arm transfers it": the parser hung
+            # the main clause on the condition's last noun, its subject a compound of its verb
+            return True
         if d == "relcl" and head.i in in_region and cur is t:
             # "If the ring is close to the first arm the first arm grasps it": a main clause the
             # parser hung under the condition's last noun as a relative clause

@@ -286,23 +286,19 @@ class _Builder:
                 prep, obj = self._object_after(toks, v.i)
                 if name in p.location_predicates.values() and (obj is None or prep not in p.location_predicates):
                     name = word  # "placed" without a place stays "placed"
+                able = self._ability(toks, v)
+                # "can be reached by (with) the first arm": the arm, its agent
+                agent_prep = prep == "by" or (prep == "with" and able is not None and name == "reached")
                 if (
                     obj is not None
                     and prep in p.location_predicates
                     and name in p.location_predicates.values()
                     or obj is not None
-                    and prep == "by"
+                    and agent_prep
                 ):
                     args.append(self.ref(obj))
                 f = ltl.Atom(name, tuple(args))
-                able = self._ability(toks, v)
-                if (
-                    name == "reached"
-                    and able is not None
-                    and len(args) == 2
-                    and prep == "by"
-                    and self._armlike(args[1])
-                ):
+                if name == "reached" and able is not None and len(args) == 2 and agent_prep and self._armlike(args[1]):
                     # "if the ring can(not) be reached by the first arm": closeness, not a reach done
                     f, negated = ltl.Atom("close_to", tuple(args)), negated != able
             else:

@@ -277,7 +277,22 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
         elif (marker in ("until", "till") and not opens_segment) or clause_head is None:
             end = seg_end
         else:
-            sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i]
+            # "In case the ring's peg is too far ..., the ring is handed to the other arm": the parser
+            # made the main clause (its own subject, after a comma) a conjunct of the opening one's verb
+            main = (
+                [
+                    c
+                    for c in clause_head.children
+                    if c.dep_ == "conj"
+                    and c.pos_ in ("VERB", "AUX")
+                    and any(g.dep_ in ("nsubj", "nsubjpass") for g in c.children)
+                    and any(doc[k].text == "," for k in range(t.i, c.i))
+                ]
+                if opens_segment
+                else []
+            )
+            inside = {w.i for c in main for w in c.subtree}
+            sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i and w.i not in inside]
             end = min(max([t.i + length - 1, *sub]) + 1, seg_end)
             # The clause runs at least to the first comma after its verb when it opens the segment.
             if end < seg_end and doc[end].text != ",":

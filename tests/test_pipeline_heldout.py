@@ -2051,3 +2051,25 @@ def test_forceps_are_grippers_and_a_scope_is_a_camera(analyzer: Analyzer) -> Non
         "identify(third_arm, ring)",
         "open(first_arm, gripper)",
     ]
+
+
+def test_a_main_clause_the_parser_hid_and_a_ring_lifted_from_its_peg(analyzer: Analyzer) -> None:
+    # the first two were scenes (no step: the main verb hung on the condition's noun, or made its
+    # conjunct); "the second arm waits" was extract(first_arm, wait); "lifted from its peg" was a
+    # lift, and "can be reached with PSM1" reached(ring), which the planner reads as a reach done
+    cases = {
+        "In case the ring's peg is too far from the arm that holds it, the ring is handed to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the ring is on a peg, the first arm extracts it and the second arm waits.": [
+            "extract(first_arm, ring) ← on(ring, peg)",
+            "wait(second_arm) ← on(ring, peg)",
+        ],
+        "The ring is then lifted from its peg, unless it already lies on the board.": "○ (extract(Agent, ring) ← ¬on(ring, board))",
+        "The first arm lifts the tissue from the board.": "lift(first_arm, tissue)",
+        "If the ring cannot be reached with the first arm, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+    }
+    assert_templates(analyzer, cases)
+    # (its "it" is the nearer peg: the pipeline has no types to prefer the ring a transfer takes)
+    doc = analyzer.analyze(THREE_ARMS + "If the ring is close and the peg is far, the first arm transfers it.")
+    (act,) = doc.sentences[-1].actions
+    assert doc.sentences[-1].kind == "procedural" and (act.action, act.agent) == ("transfer", "first_arm")
+    assert ltl.unicode(act.condition) == "close_to(ring, first_arm) ∧ ¬close_to(peg, first_arm)"

@@ -76,6 +76,16 @@ def test_peg_plans_validate(name: str, program: str) -> None:
     assert sentences <= set(range(4, 12)) if program == "templates" else sentences == {None}
 
 
+@pytest.mark.parametrize("name", ["peg-000", "peg-004", "peg-007"])
+def test_unless_the_ring_lies_on_the_board_is_read_after_the_grasp(name: str) -> None:
+    # "The ring is then lifted from its peg, unless it lies on the board": a ring grasped on the
+    # board had been off it at once, so its extract was always tried, and failed
+    text = [
+        p if p[0] != 7 else (7, Implies(Not(Atom("on", ("ring", "board"))), Atom("extract", (A, "ring")))) for p in PEG
+    ]
+    assert_plans_as_shipped(text, "peg", peg(name))
+
+
 def test_template_plan_follows_the_text() -> None:
     scn = peg("peg-003")
     res = plan(compile_templates(PEG, "peg"), "peg", scn)

@@ -37,6 +37,20 @@ def test_good_plan_reaches_the_goal() -> None:
     assert v.final_state["rings"]["ring_red"] == {"on": "red", "held_by": None, "board": False}
 
 
+def test_a_ring_grasped_on_the_board_stays_on_it_until_it_is_carried_away() -> None:
+    # a grasp had taken the ring off the board at once, so "unless it lies on the board" (after the
+    # grasp) always extracted, and the extract of a board ring failed
+    board = {**PEG, "rings": [{"color": "red", "at": "board", "reach": ["first_arm"]}]}
+    grasped = steps(
+        ("identify", "third_arm", ("ring_red",)),
+        ("reach", "first_arm", ("ring_red",)),
+        ("grasp", "first_arm", ("ring_red",)),
+    )
+    assert validate_plan(load_scenario(board), grasped).final_state["rings"]["ring_red"]["board"] is True
+    carried = [*grasped, PlanStep(4, "reach", "first_arm", ("red",))]
+    assert validate_plan(load_scenario(board), carried).final_state["rings"]["ring_red"]["board"] is False
+
+
 def test_unreachable_ring_fails_at_that_step() -> None:
     plan = [GOOD[0], PlanStep(2, "reach", "first_arm", ("ring_red",))]
     v = validate_plan(load_scenario(PEG), plan)

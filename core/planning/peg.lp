@@ -131,6 +131,13 @@ ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
 % opening the gripper drops a ring that is not on a peg onto the board (read on state t-1 here,
 % so that state(t) never reads state t-1 negatively and grounds in one call with decide(t))
 lands(R,t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not onpeg(R,t-1).
+% a ring grasped on the board is still on it until its arm carries it away (or hands it over):
+% "The ring is then lifted from its peg, unless it lies on the board" reads on(ring, board) after
+% the grasp
+carried(R,t) :- occ(reach(A,_),t), holds(hold(A,R),t-1).
+carried(R,t) :- occ(move(A,home),t), holds(hold(A,R),t-1).
+carried(R,t) :- occ(transfer(_,R,_),t).
+ab(board(R),t) :- carried(R,t), holds(board(R),t-1).
 
 #program state(t).
 % -- effects and inertia
@@ -157,7 +164,6 @@ adds(move(A,home),at(A,home)) :- arm(A).
 wipes(move(A,home),at(A)) :- arm(A).
 adds(grasp(A,R),hold(A,R)) :- arm(A), ring(R).
 adds(grasp(A,R),closed(A)) :- arm(A), ring(R).
-wipes(grasp(A,R),board(R)) :- arm(A), ring(R).
 wipes(extract(A,R),on(R)) :- arm(A), ring(R).
 adds(transfer(A,R,B),hold(B,R)) :- arm(A), arm(B), A != B, ring(R).
 adds(transfer(A,R,B),closed(B)) :- arm(A), arm(B), A != B, ring(R).

@@ -117,6 +117,7 @@ class _PegWorld:
                     held = self.holding(arm)
                     if held and self.on.get(held):
                         raise _Fail(f"{held} is still on peg {self.on[held]}: it must be extracted first")
+                self.board.discard(self.holding(arm) or "")  # a ring it holds goes with it
                 self.at[arm] = target
             case "grasp":
                 arm = self.gripper_arm(a)
@@ -128,8 +129,7 @@ class _PegWorld:
                 if r.id in self.held_by:
                     raise _Fail(f"{r.id} is already held by {self.held_by[r.id]}")
                 self.held_by[r.id] = arm
-                self.closed.add(arm)
-                self.board.discard(r.id)
+                self.closed.add(arm)  # still on the board, until it is carried away (as in peg.lp)
             case "extract":
                 arm = self.gripper_arm(a)
                 r = self.ring(args[0])
@@ -152,6 +152,7 @@ class _PegWorld:
                 if other in self.closed or self.holding(other):
                     raise _Fail(f"the gripper of {other} is not free")
                 self.held_by[r.id] = other
+                self.board.discard(r.id)
                 self.closed.discard(arm)
                 self.closed.add(other)
                 self.at[other] = r.id
@@ -183,6 +184,7 @@ class _PegWorld:
                 held = self.holding(arm)
                 if held and self.on.get(held):
                     raise _Fail(f"{arm} holds {held}, which is on peg {self.on[held]}: moving would pull it off")
+                self.board.discard(held or "")
                 self.at[arm] = args[0] if args else "home"
             case "wait":
                 _waiting_arm(a)
