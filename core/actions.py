@@ -731,7 +731,17 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d == "dep" and cur.tag_ in ("VBZ", "VBP"):
             cur = head
             continue
-        return False
+        # "Raise the flap until the ROI is uncovered, the maximum height is reached or ...": the
+        # parser hung the opening imperative on a verb of the until clause
+        return (
+            d == "advcl"
+            and cur is t
+            and t.tag_ == "VB"
+            and head.i in in_region
+            and head.i > t.i
+            and not any(c.dep_ in ("mark", "aux", "nsubj", "nsubjpass") for c in t.children)
+            and all(w.is_punct or w.pos_ in ("ADV", "CCONJ") for w in t.doc[: t.i])
+        )
     return False
 
 

@@ -424,7 +424,11 @@ class _Builder:
                     ),
                     None,
                 )
-                if adj is not None and adj.lower_ in p.threshold_adjectives and subj is not None:
+                too = adj is not None and any(c.lower_ == "too" for c in adj.children)
+                if adj is not None and subj is not None and too and adj.lower_ in p.excess_adjectives:
+                    # "the force gets too high" -> reached(max_force): past its limit
+                    f = ltl.Atom("reached", (f"{p.excess_adjectives[adj.lower_]}_{self.refs[int(args[0][1:])].norm}",))
+                elif adj is not None and adj.lower_ in p.threshold_adjectives and subj is not None:
                     # "the force is maximal" -> reached(max_force)
                     limit = p.threshold_adjectives[adj.lower_] + "_" + self.refs[int(args[0][1:])].norm
                     f = ltl.Atom("reached", (limit,))

@@ -359,7 +359,10 @@ def noun_ref(
     of_words: list[Any] = []
     for c in head.rights:
         if c.dep_ == "prep" and c.lower_ == "of":
-            of_words = [c, *[w for w in c.subtree if w.i > c.i and w.dep_ not in ("det",)]]
+            # up to a phrase of its own: "the region of interest with the endoscope"
+            sub = [w for w in c.subtree if w.i > c.i and w.dep_ not in ("det",)]
+            cut = next((k for k, w in enumerate(sub) if w.dep_ == "prep"), len(sub))
+            of_words = [c, *sub[:cut]]
             break
     lemmas = [w.lemma_.lower() if w.i == head.i else w.lower_ for w in toks if w.lower_ not in _DETERMINERS]
     lemmas = [w for w in lemmas if w not in ("'s", "’s")]

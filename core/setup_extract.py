@@ -165,7 +165,12 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
         colon.pop()
 
     def has_verb(p: list[Any]) -> bool:
-        return any(w.pos_ in ("VERB", "AUX") for w in p)
+        # not the verb of an instrument's name ("grasping forceps")
+        return any(
+            w.pos_ in ("VERB", "AUX")
+            and not (w.i + 1 < len(doc) and profile.instrument(f"{w.lower_} {doc[w.i + 1].lower_}"))
+            for w in p
+        )
 
     def dangling(p: list[Any]) -> bool:  # "the first |", "PSM1 |" (and PSM2 hold ...)
         return bool(p) and (p[-1].lower_ in profile.ordinals or profile.numbered_arm(p[-1].text) is not None)
@@ -206,7 +211,9 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
     carry: list[Any] = []
     for k, p in enumerate(pieces):
         if labelled[k]:
-            out.append((p, True, True))
+            # "The first | and second arms: grippers": the dangling ordinal before it is its own
+            out.append((carry + p, True, True))
+            carry = []
             continue
         if has_verb(p):
             if carry and all(names(carry)) and any(names(p)):

@@ -2073,3 +2073,16 @@ def test_a_main_clause_the_parser_hid_and_a_ring_lifted_from_its_peg(analyzer: A
     (act,) = doc.sentences[-1].actions
     assert doc.sentences[-1].kind == "procedural" and (act.action, act.agent) == ("transfer", "first_arm")
     assert ltl.unicode(act.condition) == "close_to(ring, first_arm) ∧ ¬close_to(peg, first_arm)"
+
+
+def test_an_imperative_before_an_until_and_a_force_that_gets_too_high(analyzer: Analyzer) -> None:
+    # the first was a scene: the parser hung "Raise" on the until clause's "reached"; "gets too
+    # high" was high(force), and "the region of interest with the endoscope" was region
+    cases = {
+        "Raise the flap until the ROI is uncovered, the maximum height is reached or the force gets too high.": "lift(Agent, flap) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))",
+        "The first arm lifts the flap until the force is too high.": "lift(first_arm, flap) U reached(max_force)",
+        "Locate the region of interest with the endoscope.": "identify(third_arm, roi)",
+        # a high force, not too high, is what it says
+        "If the force is high, the first arm waits.": "wait(first_arm) ← high(force)",
+    }
+    assert_templates(analyzer, cases)

@@ -230,6 +230,15 @@ CASES = [
         "The robot has three arms. Two are equipped with grippers, the third with a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # labelled lines of two arms (the first arm had nothing), one with a two-word instrument
+    (
+        "Robot: three arms. Arms 1 and 2: grasping forceps. Arm 3: endoscope.",
+        {"first_arm": ("forceps",), "second_arm": ("forceps",), "third_arm": ("endoscope",)},
+    ),
+    (
+        "The first and second arms: grippers. The third arm: a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # "the other two" with the verb left out (they had nothing)
     (
         "The robot has three arms. One is equipped with a camera, the other two with grippers.",
