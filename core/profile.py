@@ -105,6 +105,8 @@ class DomainProfile:
     # actions whose object is where the arm ends up, which a later "there" names ("reaches the
     # ring. Then, the second arm goes there")
     arriving_actions: frozenset[str] = frozenset()
+    # "Should the ROI be covered, ...": auxiliaries that open an inverted condition
+    inversion_markers: frozenset[str] = frozenset()
     # "the force gets too high": past the limit this names (reached(max_force))
     excess_adjectives: dict[str, str] = field(default_factory=dict)
     # "keeps track of", "takes hold of": verbs whose bare action noun with "of" names the action
@@ -234,6 +236,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         arm_relative_predicates=frozenset(data.get("arm_relative_predicates", ())),
         arriving_actions=frozenset(data.get("arriving_actions", ())),
         excess_adjectives=dict(data.get("excess_adjectives", {})),
+        inversion_markers=frozenset(data.get("inversion_markers", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),
         verb_to_action=verb_to_action,
         composition_verbs=frozenset(data.get("composition_verbs", ())),

@@ -210,6 +210,19 @@ def _cut_main_clause(doc: Any, start: int, end: int, profile: DomainProfile) -> 
     return end
 
 
+def inverted_condition(doc: Any, t: Any, profile: DomainProfile) -> bool:
+    """``t`` opens an inverted condition: "*Should* the ROI still be covered, pull the flap" (an
+    auxiliary before its subject at the opening of the sentence, a comma after it)."""
+    return (
+        t.lower_ in profile.inversion_markers
+        and t.dep_ == "aux"
+        and t.head.pos_ in ("VERB", "AUX")
+        and any(c.dep_ in ("nsubj", "nsubjpass") and c.i > t.i for c in t.head.children)
+        and all(w.is_punct or w.pos_ in ("ADV", "CCONJ") for w in doc[: t.i])
+        and any(w.text == "," for w in doc[t.i :])
+    )
+
+
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
     segs = segments(doc)
@@ -227,9 +240,10 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             or (t.i == 0 or doc[t.i - 1].text in (",", ";", ":"))
             or t.lower_ in ("until", "once")
         )
-        if t.pos_ not in ("SCONJ", "ADP", "ADV"):
+        inverted = inverted_condition(doc, t, profile)
+        if t.pos_ not in ("SCONJ", "ADP", "ADV") and not inverted:
             continue
-        found = _marker_of(doc, t, profile)
+        found = (t.lower_, 1) if inverted else _marker_of(doc, t, profile)
         if found is None:
             continue
         marker, length = found
@@ -246,12 +260,12 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             continue  # "Afterwards, the arm ...": an adverb, it opens no clause
         if marker in ("after", "before", "following") and t.dep_ != "mark":
             continue  # "after" as a preposition ("after the grasp") opens no clause
-        category = category_of(marker, profile)
+        category = "condition" if inverted else category_of(marker, profile)
         seg = segs[t.i]
         seg_end = max(i for i in range(n) if segs[i] == seg) + 1
         # The clause's own verb is the head of the marker (or of the marker's last word).
         last = doc[t.i + length - 1]
-        clause_head = t.head if t.dep_ == "mark" or wh_mark else last.head if last.dep_ == "mark" else None
+        clause_head = t.head if t.dep_ == "mark" or wh_mark or inverted else last.head if last.dep_ == "mark" else None
         if clause_head is not None and t.dep_ == "mark":
             # "If the needle slips, PSM2 grasps it": the parser hung "If" on the main verb after the
             # comma; the clause's verb is the one before the comma
@@ -285,7 +299,11 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                     for c in clause_head.children
                     if c.dep_ == "conj"
                     and c.pos_ in ("VERB", "AUX")
-                    and any(g.dep_ in ("nsubj", "nsubjpass") for g in c.children)
+                    # its own subject, or an imperative ("Should the ROI be covered, pull the flap")
+                    and (
+                        any(g.dep_ in ("nsubj", "nsubjpass") for g in c.children)
+                        or (inverted and not any(g.dep_ in ("aux", "auxpass") for g in c.children))
+                    )
                     and any(doc[k].text == "," for k in range(t.i, c.i))
                 ]
                 if opens_segment
@@ -293,7 +311,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             )
             inside = {w.i for c in main for w in c.subtree}
             sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i and w.i not in inside]
-            end = min(max([t.i + length - 1, *sub]) + 1, seg_end)
+            end = min(max([t.i + length - 1, *sub]) + 1, seg_end, *(c.left_edge.i for c in main))
             # The clause runs at least to the first comma after its verb when it opens the segment.
             if end < seg_end and doc[end].text != ",":
                 for k in range(end, seg_end):

@@ -106,6 +106,34 @@ def test_text_output_reads_like_a_compiler(tmp_path: Path, capsys: pytest.Captur
 
 
 @pytest.mark.model
+def test_an_inverted_condition_is_a_connector_with_an_if_rewrite(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # "Should it remain covered, ..." was a modal error whose fix ("It remains") dropped the
+    # condition, "let go" a past tense, and the step ran unconditionally
+    f = tmp_path / "inverted.txt"
+    text = (
+        SETUP + "The first arm lifts the tissue. Should the region of interest still be covered, pull the flap. "
+        "Should it remain covered, let go of the flap. The camera should identify a ring.\n"
+    )
+    f.write_text(text, encoding="utf-8")
+    _status, out, _ = run(capsys, str(f), "--format", "json")
+    got = [
+        (d["rule"], text[d["start"] : d["end"]], d["suggestion"])
+        for d in json.loads(out)["documents"][0]["diagnostics"]
+    ]
+    assert got == [
+        (
+            "condition-connector",
+            "Should the region of interest still be covered",
+            "If the region of interest still is covered",
+        ),
+        ("condition-connector", "Should it remain covered", "If it remains covered"),
+        ("modal", "should identify", "identifies"),  # a modal elsewhere is still one
+    ]
+
+
+@pytest.mark.model
 def test_json_output_is_exactly_the_documented_shape(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     bad, good = tmp_path / "bad.txt", tmp_path / "good.txt"
     bad.write_text(BAD, encoding="utf-8")

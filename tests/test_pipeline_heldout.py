@@ -2086,3 +2086,18 @@ def test_an_imperative_before_an_until_and_a_force_that_gets_too_high(analyzer: 
         "If the force is high, the first arm waits.": "wait(first_arm) ← high(force)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_an_inverted_condition_is_an_if(analyzer: Analyzer) -> None:
+    # "Should the ROI still be covered, pull the flap" was a scene (no step), then, once the step
+    # was found, a pull with no condition
+    cases = {
+        "The first arm lifts the flap. Should the ROI still be covered, pull the flap towards the middle.": "pull(Agent, flap) ← ¬visible(roi)",
+        "Should the ROI still be covered, pull the flap. Should it remain covered, let go of the flap and choose another point.": [
+            "release(Agent, flap) ← ¬visible(roi)",
+            "select(Agent, point) ← ¬visible(roi)",
+        ],
+        "Should the ring be on a peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+        "The camera should identify the ring.": "identify(third_arm, ring)",
+    }
+    assert_templates(analyzer, cases)

@@ -66,6 +66,7 @@ class CheckVocab:
     # third-person forms of the profile's action verbs ("moves"): a verb the tagger took for a noun
     action_forms: frozenset[str] = frozenset()
     units: frozenset[str] = frozenset()  # "cm", "degree", "second"
+    inversion_markers: frozenset[str] = frozenset()  # "Should the ROI be covered, ...": an inverted "if"
 
     @property
     def aspect_verbs(self) -> frozenset[str]:
@@ -126,6 +127,7 @@ def vocab_of(profile: Any) -> CheckVocab:
         typos={str(k).lower(): str(v) for k, v in (getattr(profile, "typos", {}) or {}).items()},
         action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
         units=_words(getattr(profile, "units", ()) or ()),
+        inversion_markers=_words(getattr(profile, "inversion_markers", ()) or ()),
     )
 
 

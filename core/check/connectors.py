@@ -190,6 +190,8 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     for i in range(len(doc)):
         tok = doc[i]
         candidates = by_first.get(tok.lower_, []) + by_first.get(tok.lemma_.lower(), [])
+        if tok.lower_ in vocab.inversion_markers:
+            continue  # a modal, or an inverted condition (inverted_findings)
         if not candidates or i in taken or any(_match_at(doc, i, p) for p in prep_phrases.get(tok.lower_, ())):
             continue
         for words, category in sorted(set(candidates), key=lambda c: -len(c[0])):
@@ -223,6 +225,46 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
             taken.update(t.i for t in tokens)
             yield _finding(doc, tokens, category, repl, verb)
             break
+
+
+def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
+    """ "Should the ROI still be covered, pull the flap": a condition-connector finding whose
+    suggestion writes the condition with "If" ("If the ROI still is covered")."""
+    from core.check.grammar import person_of
+
+    for tok in doc:
+        if tok.is_punct or tok.pos_ in ("ADV", "CCONJ"):
+            continue
+        head = tok.head
+        if not (
+            tok.lower_ in vocab.inversion_markers
+            and tok.dep_ == "aux"
+            and head.pos_ in ("VERB", "AUX")
+            and any(c.dep_ in ("nsubj", "nsubjpass") and c.i > tok.i for c in head.children)
+        ):
+            return
+        comma = next((w.i for w in doc[tok.i :] if w.text == ","), None)
+        if comma is None:
+            return
+        clause = doc[tok.i + 1 : comma]
+        # the verb the auxiliary left bare: "be" of "be covered", or the verb itself ("remain")
+        bare = next((w for w in clause if w.tag_ == "VB" and (w.i == head.i or w.head.i == head.i)), None)
+        if bare is None:
+            return
+        words = [inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text for w in clause]
+        body = "".join(w + t.whitespace_ for w, t in zip(words, clause, strict=True)).strip()
+        suggestion = inflect.match_case(f"if {body}", tok.text)
+        start, end = tok.idx, doc[comma - 1].idx + len(doc[comma - 1].text)
+        yield finding(
+            "condition-connector",
+            start,
+            end,
+            suggestion,
+            found=tok.text,
+            advice=f'write "{suggestion}"',
+            what="a condition",
+        )
+        return
 
 
 def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, verb: bool) -> Finding:

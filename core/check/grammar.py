@@ -165,7 +165,16 @@ def _passive_conjunct(verb: Token) -> bool:
 def verb_findings(doc: Doc, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
     """tense, modal, verb-form, negated-action (and loop-connector for "keep ... -ing") on the main verbs."""
     for head in main_verbs(doc):
+        if _inverted(head, vocab):
+            continue  # "Should it remain covered, ...": an inverted condition (connectors.py), not a step
         yield from _verb_group_findings(head, vocab, has_loop)
+
+
+def _inverted(verb: Token, vocab: CheckVocab) -> bool:
+    """The verb of an inverted condition: "*Should* it remain covered, ..." opens with its auxiliary."""
+    return any(
+        a.dep_ == "aux" and a.lower_ in vocab.inversion_markers and a.i == verb.left_edge.i for a in verb.children
+    )
 
 
 def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
@@ -210,6 +219,16 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         what = "future tense"
     elif any(a.lemma_ == "have" and a.dep_ == "aux" for a in auxes) and semi_modal is None:
         what = "past perfect tense" if any(a.tag_ == "VBD" for a in auxes if a.lemma_ == "have") else "perfect tense"
+    # "..., let go of the flap": a verb whose past is its base form, with no subject, is an imperative
+    imperative = (
+        head.tag_ == "VBD"
+        and head.lower_ == lemma
+        and not auxes
+        # no subject, or only the inverted condition's it was joined to ("Should it remain ..., let go")
+        and (subject_of(head) is None or (head.dep_ == "conj" and _inverted(head.head, vocab)))
+    )
+    if imperative:
+        pass
     elif semi_modal is None and (
         head.tag_ == "VBD"
         or any(a.tag_ == "VBD" for a in auxes)

@@ -13,7 +13,7 @@ from spacy.tokens import Doc, Token
 
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
-from core.check.connectors import connector_findings, phrase_pattern
+from core.check.connectors import connector_findings, inverted_findings, phrase_pattern
 from core.check.grammar import is_verb, main_verbs, verb_findings
 
 # Beyond this many words a sentence gets a long-sentence warning; the rules still run on it.
@@ -139,6 +139,7 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
     findings: list[Finding] = []
     findings.extend(verb_findings(doc, vocab, has_loop))
     findings.extend(connector_findings(doc, vocab))
+    findings.extend(inverted_findings(doc, vocab))
     findings.extend(_quantity_findings(doc, vocab))
     for t in doc:
         fix = vocab.typos.get(t.lower_)
