@@ -276,6 +276,16 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and doc[t.left_edge.i - 1].lower_ in ("and", "or", ",", ";")
                     and (nxt is None or nxt.pos_ in ("ADP", "ADV", "DET", "PRON") or nxt.text in (".", ";", "!"))
                 )
+                # "The arm closest to the ring moves/NNS towards it": the arm's modifier took the
+                # main verb for the noun of its place ("ring moves")
+                or (
+                    t.dep_ == "pobj"
+                    and prev.dep_ == "compound"
+                    and prev.head.i == t.i
+                    and nxt is not None
+                    and (nxt.pos_ in ("ADP", "ADV") or nxt.text in (".", ";", "!"))
+                    and _modifies_arm(t, profile)
+                )
                 # "The camera identifies/NNS where the ring is": a wh-clause as its object
                 or (
                     prev.dep_ == "compound"
@@ -370,6 +380,19 @@ def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
         if any(c.tag_ in ("VBZ", "VBP") and c.dep_ in ("advcl", "ccomp", "conj") for c in near):
             out.add(t.i)
     return out
+
+
+def _modifies_arm(t: Any, profile: DomainProfile) -> bool:
+    """``t`` is the noun of a place phrase that modifies an arm or instrument ("the arm closest to
+    the ring", "the gripper near the peg"): up through prepositions and adjectives to it."""
+    cur = t
+    for _ in range(4):
+        if cur.dep_ not in ("pobj", "prep", "amod", "advmod") or cur.head.i == cur.i:
+            return False
+        cur = cur.head
+        if cur.pos_ in ("NOUN", "PROPN"):
+            return _arm_or_instrument(cur, profile)
+    return False
 
 
 def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:

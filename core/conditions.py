@@ -365,6 +365,13 @@ class _Builder:
                     f = ltl.Atom(name, tuple(args))
         elif cops:
             c = cops[0]
+            going = next((x for x in cops[1:] if x.tag_ == "VBG" and x.i > c.i), None)
+            if (
+                c.lemma_ == "be"
+                and going is not None
+                and all(self.doc[k].pos_ == "ADV" for k in range(c.i + 1, going.i))
+            ):
+                c = going  # "is sitting (lying, resting) on a peg": sits on it, is on it
             subj = self._subject(toks, c.i)
             pivot = c.i  # what follows it says what holds of the subject
             if subj is not None and subj.dep_ == "expl":

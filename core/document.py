@@ -9,7 +9,7 @@ white space follows its point. A semicolon does not end a sentence. A line
 break ends one when the line has no final punctuation (or ends in ":") and the next line opens with
 a capitalised word, unless the line ends in a word that cannot end a sentence ("the", "with"): so a
 step per line without periods, and a heading ("Procedure:"), are sentences of their own, while
-hard-wrapped prose ("... secured with a\nBabcock clamp") is not cut. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•")
+hard-wrapped prose ("... secured with a\nBabcock clamp") is not cut. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•", "Step 2:")
 is not a sentence and not part of the one it introduces. Every span satisfies
 ``text[start:end] == span_text`` and has no leading or trailing white space.
 """
@@ -27,7 +27,8 @@ _BLANK_LINE = re.compile(r"\r?\n[ \t\f\v\r]*\n(?:[ \t\f\v\r]*\n)*")
 _END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
 # a list item's marker: a number, a letter or a roman numeral with "." or ")" (or in brackets), or
 # a bullet; then blanks. _ITEM: such a marker opening a line (group "n": the number, letter or numeral).
-_MARKER_RE = r"(?:\(?(?P<n>\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–])[ \t]+"
+# "Step 2:" (or "Step 2.") is a label of its own, like a bullet
+_MARKER_RE = r"(?:\(?(?P<n>\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–]|[Ss]tep[ \t]+\d{1,3}[ \t]*[:.)])[ \t]+"
 _MARKER = re.compile(_MARKER_RE)
 _ITEM = re.compile(r"^[ \t]*" + _MARKER_RE, re.MULTILINE)
 _FIRST_VALUES = {"1", "a", "A", "i", "I"}

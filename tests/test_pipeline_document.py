@@ -130,6 +130,19 @@ def test_list_markers_open_items_and_are_not_sentences() -> None:
     assert [s.text for s in sents] == ["The arm moves 2.", "Then it opens 1.5 mm.\n3 rings lie on the board."]
 
 
+def test_a_step_label_is_a_marker() -> None:
+    # "Step 2:" had stayed in the sentence, and the parser read the step under it as a scene
+    text = "Step 1: The camera finds the ring.\nstep 2. The arm grasps it\nStep 3) It lifts it.\nStep 4 is optional."
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "The camera finds the ring.",
+        "The arm grasps it",
+        "It lifts it.",
+        "Step 4 is optional.",
+    ]
+    check_offsets(text)
+
+
 def test_a_number_that_opens_a_line_of_wrapped_prose_is_not_an_item() -> None:
     text = "The first arm reaches peg number\n3. Then, it places the ring on the peg."
     _, sents = segment(text)

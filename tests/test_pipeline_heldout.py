@@ -2101,3 +2101,16 @@ def test_an_inverted_condition_is_an_if(analyzer: Analyzer) -> None:
         "The camera should identify the ring.": "identify(third_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_step_labels_an_arm_closest_to_a_thing_and_a_ring_sitting_on_a_peg(analyzer: Analyzer) -> None:
+    # "Step 4: If ..." was a scene (the label in the parse); "The arm closest to the ring moves
+    # towards it" was grasp(Agent, move) (the tagger's noun "ring moves"); "is sitting on a peg"
+    # was sit(ring, peg)
+    cases = {
+        "Step 4: If the target peg cannot be reached by the first arm, it passes the ring to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, first_arm)",
+        "The arm closest to the ring moves towards it and picks it up.": ["move(Agent, ring)", "grasp(Agent, ring)"],
+        "If the ring is sitting on a peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+        "If the ring is still lying on the board, the first arm grasps it.": "grasp(first_arm, ring) ← on(ring, board)",
+    }
+    assert_templates(analyzer, cases)
