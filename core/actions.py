@@ -1586,7 +1586,7 @@ def _gapped_otherwise(
         # the phrase itself: the parser may have made the arm the root of the whole sentence
         phrase = [w.i for w in head.subtree if tail[0].i <= w.i <= tail[-1].i and not w.is_punct]
         span = _char_span(parsed, min(phrase), max(phrase) + 1)
-        for k, prev in enumerate(group):
+        for j, prev in enumerate(group):
             by_manner = prev.arg0 is None or not (prev.arg0.is_arm or prev.arg0.instrument)
             role = "ARGM-MNR" if by_manner else "ARG0"
             added.append(
@@ -1606,7 +1606,7 @@ def _gapped_otherwise(
                     next=False,
                     until=None,
                     connectors=(("ARGM-DIS", " ".join(w.lower_ for w in doc[t.i : t.i + n])),),
-                    coordination=prev.coordination if k else None,
+                    coordination=prev.coordination if j else None,
                 )
             )
     return added

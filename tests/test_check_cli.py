@@ -131,6 +131,11 @@ def test_an_inverted_condition_is_a_connector_with_an_if_rewrite(
         ("condition-connector", "Should it remain covered", "If it remains covered"),
         ("modal", "should identify", "identifies"),  # a modal elsewhere is still one
     ]
+    # the imperative's exception leaves the other tenses as they were
+    f.write_text(SETUP + "The first arm had reached the ring.\n", encoding="utf-8")
+    _status, out, _ = run(capsys, str(f), "--format", "json")
+    (d,) = json.loads(out)["documents"][0]["diagnostics"]
+    assert d["message"] == '"had reached" is past perfect tense; write "reaches"'
 
 
 @pytest.mark.model

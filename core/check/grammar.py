@@ -214,11 +214,6 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
     if modal is not None or semi_modal is not None:
         name = semi_modal or _NORMAL.get(modal.lower_, modal.lower_)  # type: ignore[union-attr]
         yield finding("modal", group.start, group.end, fix, found=found, modal=name, fix=fix)
-    what: str | None = None
-    if going_to or any(a.lower_ in FUTURE for a in auxes):
-        what = "future tense"
-    elif any(a.lemma_ == "have" and a.dep_ == "aux" for a in auxes) and semi_modal is None:
-        what = "past perfect tense" if any(a.tag_ == "VBD" for a in auxes if a.lemma_ == "have") else "perfect tense"
     # "..., let go of the flap": a verb whose past is its base form, with no subject, is an imperative
     imperative = (
         head.tag_ == "VBD"
@@ -227,16 +222,23 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         # no subject, or only the inverted condition's it was joined to ("Should it remain ..., let go")
         and (subject_of(head) is None or (head.dep_ == "conj" and _inverted(head.head, vocab)))
     )
-    if imperative:
-        pass
-    elif semi_modal is None and (
-        head.tag_ == "VBD"
-        or any(a.tag_ == "VBD" for a in auxes)
-        or (
-            head.tag_ == "VBN"
-            and not auxes
-            and not shared_passive
-            and (subject_of(head) is not None or head.dep_ == "ROOT")
+    what: str | None = None
+    if going_to or any(a.lower_ in FUTURE for a in auxes):
+        what = "future tense"
+    elif any(a.lemma_ == "have" and a.dep_ == "aux" for a in auxes) and semi_modal is None:
+        what = "past perfect tense" if any(a.tag_ == "VBD" for a in auxes if a.lemma_ == "have") else "perfect tense"
+    elif (
+        not imperative
+        and semi_modal is None
+        and (
+            head.tag_ == "VBD"
+            or any(a.tag_ == "VBD" for a in auxes)
+            or (
+                head.tag_ == "VBN"
+                and not auxes
+                and not shared_passive
+                and (subject_of(head) is not None or head.dep_ == "ROOT")
+            )
         )
     ):
         what = "past tense"
