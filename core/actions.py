@@ -1025,6 +1025,13 @@ class SentenceAnalyser:
                 return None  # "moves in order to grasp the ring": a purpose, not a thing
             return noun_ref(doc, h, p, off, text)
 
+        def word_ref(c: Any, norm: str, pronoun: bool = False) -> NounRef:
+            """A one-word phrase that is no noun: "home" in "returns home", "there"."""
+            start, end = off[c.idx], off[c.idx + len(c.text) - 1] + 1
+            return NounRef(
+                start=start, end=end, text=text[start:end], head=c.lower_, norm=norm, token=c.i, pronoun=pronoun
+            )
+
         by_pred = {r.predicate: r for r in labelled}
         arg0_of: dict[int, NounRef | None] = {}
         manner_of: dict[int, list[NounRef]] = {}
@@ -1177,38 +1184,23 @@ class SentenceAnalyser:
                         arg0 = ref(h0)
                         spans["ARG0"] = by_pred[c.i].spans["ARG0"]
             if arg2 is None and (arg1 is None or arg1.is_arm or arg1.instrument):
-                # "returns home", "sends the arm back home": an adverb the profile knows as a place
                 for c in v.children:
                     if c.dep_ in ("advmod", "npadvmod") and c.lower_ in p.noun_phrases:
-                        arg2 = ref(c.i) if c.pos_ in ("NOUN", "PROPN") else None
-                        if arg2 is None:
-                            arg2 = NounRef(
-                                start=off[c.idx],
-                                end=off[c.idx + len(c.text) - 1] + 1,
-                                text=text[off[c.idx] : off[c.idx + len(c.text) - 1] + 1],
-                                head=c.lower_,
-                                norm=p.noun_phrases[c.lower_],
-                                token=c.i,
-                            )
-                        spans["ARG2"] = (c.i, c.i + 1)
-                        break
-                    if (
+                        # "returns home", "sends the arm back home": an adverb the profile knows as a place
+                        arg2 = (ref(c.i) if c.pos_ in ("NOUN", "PROPN") else None) or word_ref(
+                            c, p.noun_phrases[c.lower_]
+                        )
+                    elif (
                         c.dep_ == "advmod"
                         and c.lower_ in p.place_adverbs
                         and p.canonical_verb(v.lemma_) in p.motion_actions
                     ):
                         # "otherwise PSM2 moves there": a place said before, resolved as "to it" is
-                        arg2 = NounRef(
-                            start=off[c.idx],
-                            end=off[c.idx + len(c.text) - 1] + 1,
-                            text=text[off[c.idx] : off[c.idx + len(c.text) - 1] + 1],
-                            head=c.lower_,
-                            norm=c.lower_,
-                            token=c.i,
-                            pronoun=True,
-                        )
-                        spans["ARG2"] = (c.i, c.i + 1)
-                        break
+                        arg2 = word_ref(c, c.lower_, pronoun=True)
+                    else:
+                        continue
+                    spans["ARG2"] = (c.i, c.i + 1)
+                    break
             arg0_of[pr.predicate] = arg0
             manner_of[pr.predicate] = manner
             lemma = v.lemma_.lower()

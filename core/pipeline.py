@@ -634,14 +634,15 @@ class Analyzer:
             if obj_ref.pronoun:
                 role = "ARG1" if obj_ref is la.arg1 else "ARG2"
                 exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
-                # an otherwise mirrors its if-branch; "If the ring is visible, ... identifies it"
-                preferred = history.parallel(action, s.index) if la.otherwise and role == "ARG1" else None
-                if preferred is None and role == "ARG1" and action in p.perception_actions:
-                    preferred = history.in_sentence("COND", s.index)
-                if preferred is None and role == "ARG1" and action in p.taking_actions:
-                    preferred = history.in_sentence("DEST", s.index)
                 if obj_ref.head in p.place_adverbs:
                     preferred = history.place(p.arriving_actions)  # "otherwise, PSM2 moves there"
+                else:
+                    # an otherwise mirrors its if-branch; "If the ring is visible, ... identifies it"
+                    preferred = history.parallel(action, s.index) if la.otherwise and role == "ARG1" else None
+                    if preferred is None and role == "ARG1" and action in p.perception_actions:
+                        preferred = history.in_sentence("COND", s.index)
+                    if preferred is None and role == "ARG1" and action in p.taking_actions:
+                        preferred = history.in_sentence("DEST", s.index)
                 obj = (
                     preferred
                     or history.resolve(role, exclude=exclude, sentence=s.index, plural=obj_ref.plural)

@@ -17,6 +17,7 @@ labeller can replace this one by implementing :class:`RoleLabeller`.
 
 from __future__ import annotations
 
+from collections.abc import Container
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -210,11 +211,12 @@ def _cut_main_clause(doc: Any, start: int, end: int, profile: DomainProfile) -> 
     return end
 
 
-def inverted_condition(doc: Any, t: Any, profile: DomainProfile) -> bool:
-    """``t`` opens an inverted condition: "*Should* the ROI still be covered, pull the flap" (an
-    auxiliary before its subject at the opening of the sentence, a comma after it)."""
+def inverted_condition(doc: Any, t: Any, markers: Container[str]) -> bool:
+    """``t`` opens an inverted condition: "*Should* the ROI still be covered, pull the flap" (one of
+    ``markers``, an auxiliary before its subject at the opening of the sentence, a comma after it).
+    The clause regions and the checker both read it from here."""
     return (
-        t.lower_ in profile.inversion_markers
+        t.lower_ in markers
         and t.dep_ == "aux"
         and t.head.pos_ in ("VERB", "AUX")
         and any(c.dep_ in ("nsubj", "nsubjpass") and c.i > t.i for c in t.head.children)
@@ -240,7 +242,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             or (t.i == 0 or doc[t.i - 1].text in (",", ";", ":"))
             or t.lower_ in ("until", "once")
         )
-        inverted = inverted_condition(doc, t, profile)
+        inverted = inverted_condition(doc, t, profile.inversion_markers)
         if t.pos_ not in ("SCONJ", "ADP", "ADV") and not inverted:
             continue
         found = (t.lower_, 1) if inverted else _marker_of(doc, t, profile)

@@ -17,6 +17,7 @@ from spacy.tokens import Doc, Token
 
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
+from core.roles import inverted_condition
 
 # A connector phrase is never a noun, an adjective in a noun phrase, or a noun phrase's object.
 _NOT_CONNECTOR_DEPS = {"amod", "compound", "nsubj", "nsubjpass", "dobj", "pobj", "attr", "poss", "nmod"}
@@ -232,39 +233,29 @@ def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     suggestion writes the condition with "If" ("If the ROI still is covered")."""
     from core.check.grammar import person_of
 
-    for tok in doc:
-        if tok.is_punct or tok.pos_ in ("ADV", "CCONJ"):
-            continue
-        head = tok.head
-        if not (
-            tok.lower_ in vocab.inversion_markers
-            and tok.dep_ == "aux"
-            and head.pos_ in ("VERB", "AUX")
-            and any(c.dep_ in ("nsubj", "nsubjpass") and c.i > tok.i for c in head.children)
-        ):
-            return
-        comma = next((w.i for w in doc[tok.i :] if w.text == ","), None)
-        if comma is None:
-            return
-        clause = doc[tok.i + 1 : comma]
-        # the verb the auxiliary left bare: "be" of "be covered", or the verb itself ("remain")
-        bare = next((w for w in clause if w.tag_ == "VB" and (w.i == head.i or w.head.i == head.i)), None)
-        if bare is None:
-            return
-        words = [inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text for w in clause]
-        body = "".join(w + t.whitespace_ for w, t in zip(words, clause, strict=True)).strip()
-        suggestion = inflect.match_case(f"if {body}", tok.text)
-        start, end = tok.idx, doc[comma - 1].idx + len(doc[comma - 1].text)
-        yield finding(
-            "condition-connector",
-            start,
-            end,
-            suggestion,
-            found=tok.text,
-            advice=f'write "{suggestion}"',
-            what="a condition",
-        )
+    tok = next((t for t in doc if not (t.is_punct or t.pos_ in ("ADV", "CCONJ"))), None)
+    if tok is None or not inverted_condition(doc, tok, vocab.inversion_markers):
         return
+    head = tok.head
+    comma = next(w.i for w in doc[tok.i :] if w.text == ",")
+    clause = doc[tok.i + 1 : comma]
+    # the verb the auxiliary left bare: "be" of "be covered", or the verb itself ("remain")
+    bare = next((w for w in clause if w.tag_ == "VB" and (w.i == head.i or w.head.i == head.i)), None)
+    if bare is None:
+        return
+    words = [inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text for w in clause]
+    body = "".join(w + t.whitespace_ for w, t in zip(words, clause, strict=True)).strip()
+    suggestion = inflect.match_case(f"if {body}", tok.text)
+    end = doc[comma - 1].idx + len(doc[comma - 1].text)
+    yield finding(
+        "condition-connector",
+        tok.idx,
+        end,
+        suggestion,
+        found=tok.text,
+        advice=f'write "{suggestion}"',
+        what="a condition",
+    )
 
 
 def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, verb: bool) -> Finding:

@@ -16,7 +16,7 @@ from spacy.tokens import Doc, Token
 
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
-from core.roles import negation
+from core.roles import inverted_condition, negation
 
 MODALS = {"should", "must", "can", "ca", "could", "may", "might", "would", "ought"}
 FUTURE = {"will", "shall", "'ll", "wo", "sha"}
@@ -172,9 +172,7 @@ def verb_findings(doc: Doc, vocab: CheckVocab, has_loop: bool) -> Iterator[Findi
 
 def _inverted(verb: Token, vocab: CheckVocab) -> bool:
     """The verb of an inverted condition: "*Should* it remain covered, ..." opens with its auxiliary."""
-    return any(
-        a.dep_ == "aux" and a.lower_ in vocab.inversion_markers and a.i == verb.left_edge.i for a in verb.children
-    )
+    return any(a.dep_ == "aux" and inverted_condition(verb.doc, a, vocab.inversion_markers) for a in verb.children)
 
 
 def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
