@@ -52,14 +52,22 @@ def peg(name: str):
     return load_scenario(ROOT / "scenarios" / "peg" / f"{name}.json")
 
 
-def assert_plans_as_shipped(text: list, task: str, scn) -> None:
-    """``text`` (templates by sentence) compiles with no problem and plans on ``scn`` exactly the
-    steps that the shipped text's templates do."""
+def planned(text: list, task: str, scn):
+    """``text`` (templates by sentence) compiles with no problem and plans on ``scn`` a plan that
+    the validator accepts; the plan result."""
     compiled = compile_templates(text, task)
     assert compiled.problems == ()
     res = plan(compiled, task, scn, timeout=60)
-    shipped = plan(compile_templates(PEG if task == "peg" else TISSUE, task), task, scn, timeout=60)
     assert res.status == "found", res.explanation
+    assert validate_plan(scn, res.plan).ok
+    return res
+
+
+def assert_plans_as_shipped(text: list, task: str, scn) -> None:
+    """``text`` plans on ``scn`` (:func:`planned`) exactly the steps that the shipped text's
+    templates do."""
+    res = planned(text, task, scn)
+    shipped = plan(compile_templates(PEG if task == "peg" else TISSUE, task), task, scn, timeout=60)
     assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
 
 
@@ -312,35 +320,24 @@ def test_locating_the_region_of_interest_is_the_tissue_task_locate() -> None:
     # "The camera locates the region of interest." is identify(third_arm, roi) in the text (locate is a
     # synonym of identify), and the planner refused the whole text: it knew only locate(roi)
     located = [(4, Atom("identify", ("third_arm", "roi"))), *TISSUE]
-    compiled = compile_templates(located, "tissue")
-    assert compiled.problems == ()
     scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
-    res = plan(compiled, "tissue", scn, timeout=60)
-    assert res.status == "found", res.explanation
+    res = planned(located, "tissue", scn)
     assert [(s.action, s.agent) for s in res.plan[:2]] == [("locate", "third_arm"), ("select", "third_arm")]
-    assert validate_plan(scn, res.plan).ok
 
 
 def test_an_arm_that_waits_is_a_plan_step_that_changes_nothing() -> None:
     # "The third arm waits." (or "stays at the home position") is wait(third_arm): the planners knew
     # no wait, and refused the whole text
     waits = [*PEG[:4], (6, Atom("wait", ("third_arm",))), *PEG[4:]]
-    compiled = compile_templates(waits, "peg")
-    assert compiled.problems == ()
     scn = peg("peg-001")
-    res = plan(compiled, "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
+    res = planned(waits, "peg", scn)
     without = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60).plan
     assert [(s.action, s.agent, s.args) for s in res.plan if s.action != "wait"] == [
         (s.action, s.agent, s.args) for s in without
     ]
     assert [s.agent for s in res.plan if s.action == "wait"] == ["third_arm"] * len(scn.current_rings)
-    assert validate_plan(scn, res.plan).ok
     tissue = [(6, Atom("wait", (A,))), *TISSUE]
-    scn_t = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
-    res_t = plan(compile_templates(tissue, "tissue"), "tissue", scn_t, timeout=60)
-    assert res_t.status == "found", res_t.explanation
-    assert validate_plan(scn_t, res_t.plan).ok
+    planned(tissue, "tissue", load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0]))
     # the validator still knows who may wait
     bad = (*res.plan[:1], PlanStep(2, "wait", "fourth_arm", ()))
     assert "fourth_arm is not an arm of the robot" in validate_plan(scn, bad).reason
@@ -354,12 +351,7 @@ def test_a_condition_on_an_open_gripper_names_its_arm() -> None:
         for k, f in PEG
     ]
     assert opened != PEG
-    compiled = compile_templates(opened, "peg")
-    assert compiled.problems == ()
-    scn = peg("peg-004")
-    res = plan(compiled, "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
-    assert validate_plan(scn, res.plan).ok
+    planned(opened, "peg", peg("peg-004"))
     assert (
         compile_templates([(1, Implies(Atom("open", (A,)), Atom("release", (A, "tissue"))))], "tissue").problems == ()
     )
@@ -396,12 +388,9 @@ def test_both_arms_go_home_when_one_never_left() -> None:
     both = Next(And((Atom("move", ("first_arm", "home")), Atom("move", ("second_arm", "home")))))
     text = [(k, both) if f == Next(Atom("move", (A, "home"))) else (k, f) for k, f in PEG]
     assert text != PEG
-    scn = peg("peg-000")
-    res = plan(compile_templates(text, "peg"), "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
+    res = planned(text, "peg", peg("peg-000"))
     homes = [s.agent for s in res.plan if s.action == "move"]
     assert set(homes) == {"first_arm", "second_arm"}
-    assert validate_plan(scn, res.plan).ok
 
 
 def test_a_release_onto_the_peg_after_placing_it_plans() -> None:
@@ -411,9 +400,7 @@ def test_a_release_onto_the_peg_after_placing_it_plans() -> None:
     at = PEG.index(opens)
     text = [*PEG[:at], (11, Next(Atom("place", (A, "ring")))), (11, Next(Atom("release", (A, "ring")))), *PEG[at + 1 :]]
     scn = peg("peg-004")
-    res = plan(compile_templates(text, "peg"), "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
-    assert validate_plan(scn, res.plan).ok
+    res = planned(text, "peg", scn)
     shipped = plan(compile_templates(PEG, "peg"), "peg", scn, timeout=60)
     rings = {s.args[0] for s in shipped.plan if s.action == "place"}
     assert [s.action for s in res.plan].count("place") == 2 * len(rings)
@@ -423,12 +410,7 @@ def test_a_repeat_with_no_until_plans_to_the_goal() -> None:
     # "The procedure is repeated." (and "Do this for all rings", "until no rings remain") is
     # repeat(procedure) U goal, which the planner refused: "does not know what `goal` means"
     text = [(k, Until(Atom("repeat", ("procedure",)), Atom("goal"))) if k == 12 else (k, f) for k, f in PEG]
-    compiled = compile_templates(text, "peg")
-    assert compiled.problems == ()
-    scn = peg("peg-001")
-    res = plan(compiled, "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
-    assert validate_plan(scn, res.plan).ok
+    planned(text, "peg", peg("peg-001"))
 
 
 def test_selecting_a_ring_and_moving_to_it_or_carrying_it_are_peg_actions() -> None:
@@ -476,7 +458,4 @@ def test_opening_again_after_a_drop_onto_the_peg_plans() -> None:
     dropped = [(10, Next(Atom("place", (A, "ring")))), (10, Next(Atom("release", (A, "ring"))))]
     at = PEG.index((10, Next(Atom("place", (A, "ring")))))
     text = [*PEG[:at], *dropped, *PEG[at + 1 :]]
-    scn = peg("peg-001")
-    res = plan(compile_templates(text, "peg"), "peg", scn, timeout=60)
-    assert res.status == "found", res.explanation
-    assert validate_plan(scn, res.plan).ok
+    planned(text, "peg", peg("peg-001"))
