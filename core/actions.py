@@ -684,6 +684,9 @@ def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
         for c in root.children:
             if c.dep_ not in _NOUN_PHRASE_DEPS:
                 heads[c.i] = verb.i  # "Then, the arm ...": the sentence's, not the noun's
+        for c in rel.children:
+            if c.i > verb.i and c.dep_ in ("cc", "conj"):
+                heads[c.i] = verb.i  # "... moves to the peg and releases/conj-of-holds it": the main verb's
         return heads, deps, pos, tags, lemmas
     return None
 

@@ -242,8 +242,20 @@ class _Builder:
     def atom(self, toks: list[Any]) -> ltl.Formula:
         p = self.profile
         negated = any(t.lower_ in p.negations or t.dep_ == "neg" for t in toks)
+        # "if the ROI is still not visible after that (after the lift)": a phrase of time, a sequence
+        # connector's, says when the state is looked at, not what it is of
+        timed = {
+            w.i
+            for t in toks
+            if t.dep_ == "prep" and t.lower_ in p.connector_words("sequence", "forbidden")
+            for w in t.subtree
+        }
         toks = [
-            t for t in toks if not t.is_punct and t.lower_ not in ("still", "yet", "already", "also", "longer", "fully")
+            t
+            for t in toks
+            if not t.is_punct
+            and t.i not in timed
+            and t.lower_ not in ("still", "yet", "already", "also", "longer", "fully")
         ]
         # "becomes/remains visible": a copular verb, not an event
         cops = [
@@ -374,7 +386,8 @@ class _Builder:
                 c = going  # "is sitting (lying, resting) on a peg": sits on it, is on it
             subj = self._subject(toks, c.i)
             pivot = c.i  # what follows it says what holds of the subject
-            if subj is not None and subj.dep_ == "expl":
+            existential = subj is not None and subj.dep_ == "expl"
+            if existential:
                 # "if there is a ring on the peg" = "if a ring is on the peg": on(ring, peg), not be(there, ring)
                 real = next((t for t in toks if t.i > c.i and t.dep_ in ("attr", "nsubj") and self._noun(t)), None)
                 if real is not None:
@@ -452,7 +465,23 @@ class _Builder:
                     f = ltl.Atom(name, tuple(args))
                 else:
                     prep, obj = self._object_after(toks, pivot)
+                    rest = [t for t in after if t.pos_ != "DET"]
+                    restated = (
+                        c.lemma_ == "be"
+                        and not existential
+                        and (
+                            not rest
+                            and "so" in p.same_condition_words
+                            or len(rest) == 1
+                            and rest[0].lemma_.lower() in p.same_condition_words
+                        )
+                    )
                     name = p.location_predicates.get(prep or "", prep or "be")
+                    if restated:
+                        # "if it is not", "if this is (not) the case": the condition before, which
+                        # the pipeline fills in as for "if so"
+                        same = ltl.Atom(rest[0].lemma_.lower() if rest else "so")
+                        return ltl.Not(same) if negated else same
                     if obj is None and name == "be" and c.lemma_.lower() in p.condition_predicates:
                         name = p.condition_predicates[c.lemma_.lower()]  # "if the region of interest appears"
                     if obj is not None:

@@ -559,9 +559,12 @@ class Analyzer:
         if arg0 is not None and arg0.relative and not arg0.pronoun:
             # "the arm that holds the ring moves it": what the relative clause names comes before *it*
             for rel in local.doc[arg0.token].rights:
-                held = (
-                    next((c for c in rel.children if c.dep_ == "dobj"), None) if rel.dep_ in ("relcl", "acl") else None
-                )
+                held = None
+                if rel.dep_ in ("relcl", "acl"):
+                    held = next((c for c in rel.children if c.dep_ == "dobj"), None)
+                    # "the arm that is nearer to the point goes to it"
+                    near = next((c for c in rel.children if c.dep_ == "acomp" and modifier_object(c) is not None), None)
+                    held = modifier_object(near) if held is None and near is not None else held
                 if held is None and modifier_phrase(rel):  # "the arm closest to the ring reaches it"
                     held = modifier_object(rel)
                 if held is not None and held.pos_ in ("NOUN", "PROPN"):
@@ -569,6 +572,10 @@ class Analyzer:
                     seen = any(m.sentence == s.index and m.norm == r.norm for m in history.mentions)
                     if not r.agentive and not seen:  # once: joined verbs share the subject
                         history.add("ARG1", r.norm, False, s.index)
+                        # and in this sentence a place too, before the places of the sentences
+                        # before: "... picks a point on the free edge. The arm closest to the
+                        # point moves to *it*" (the point, not the edge)
+                        history.add("ARG1c", r.norm, False, s.index)
         obj: str | None = None
         obj_ref = la.arg1
         # right after the verb: not an emphatic "the first arm lifts the ring itself"
@@ -702,22 +709,33 @@ class Analyzer:
                     condition, agent if agent is not None else ltl.Var("Agent"), setup, p
                 )
         nxt = la.next
-        if isinstance(condition, ltl.Atom) and not condition.args:
-            if condition.name in p.completion_predicates:
-                # "When done, the first arm opens": once the step before is done, a next (○)
-                condition, nxt = None, True
-            elif condition.name in p.same_condition_words and last_condition is not None:
-                # "If so, the first arm waits": the condition of the sentence before
-                condition = last_condition
-        if la.otherwise:
+
+        def before() -> ltl.Formula | None:
+            """The condition this action's answers: the sentence's last if before its verb (not its
+            own), else the sentence before's."""
             prev = None
             for c in local.conditions:
-                if c.start < la.verb_span[0] and c.marker in (
-                    *p.connector_words("condition"),
-                    *p.connector_words("condition", "forbidden"),
+                if (
+                    c is not la.condition
+                    and c.start < la.verb_span[0]
+                    and c.marker in (*p.connector_words("condition"), *p.connector_words("condition", "forbidden"))
                 ):
                     prev = resolved_conds.get(id(c), prev)
-            prev = prev if prev is not None else last_condition
+            return prev if prev is not None else last_condition
+
+        restated = condition.operand if isinstance(condition, ltl.Not) else condition
+        if isinstance(condition, ltl.Atom) and not condition.args and condition.name in p.completion_predicates:
+            # "When done, the first arm opens": once the step before is done, a next (○)
+            condition, nxt = None, True
+        elif isinstance(restated, ltl.Atom) and not restated.args and restated.name in p.same_condition_words:
+            # "If so, the first arm waits", "...; if it is not (if this is not the case), the
+            # second arm reaches it": the condition before, again or negated
+            prev = before()
+            if prev is not None:
+                negate = restated is not condition
+                condition = (prev.operand if isinstance(prev, ltl.Not) else ltl.Not(prev)) if negate else prev
+        if la.otherwise:
+            prev = before()
             if prev is not None:
                 neg = ltl.Not(prev)
                 condition = neg if condition is None else ltl.And((neg, condition))

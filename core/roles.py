@@ -133,12 +133,31 @@ class ClauseRegion:
     marker_end: int = 0
 
 
-def segments(doc: Any) -> list[int]:
-    """Segment number of each token: a new segment starts after ``;``/``:`` and at "otherwise"."""
+def otherwise_marker(doc: Any, t: Any, profile: DomainProfile) -> tuple[str, int] | None:
+    """The alternative of a condition in the profile's words starting at ``t``, as (marker, length
+    in tokens): "otherwise" anywhere; "else", "or else", "alternatively" where a clause starts (not
+    "anything else"). Not "if not": a condition's own word, which opens its clause like an if."""
+    words = [w.lower_ for w in doc[t.i : t.i + 3]]
+    conditional = {m.split()[0] for w in ("allowed", "forbidden") for m in profile.connector_words("condition", w)}
+    markers = (*profile.connector_words("otherwise"), *profile.connector_words("otherwise", "forbidden"))
+    for m in sorted(markers, key=lambda m: -len(m.split())):
+        parts = m.split()
+        if parts[0] in conditional or words[: len(parts)] != parts:
+            continue
+        prev = doc[t.i - 1] if t.i else None
+        if m == "otherwise" or prev is None or prev.is_punct or (prev.pos_ == "CCONJ" and len(parts) == 1):
+            return m, len(parts)
+    return None
+
+
+def segments(doc: Any, profile: DomainProfile | None = None) -> list[int]:
+    """Segment number of each token: a new segment starts after ``;``/``:`` and at "otherwise"
+    (with a ``profile``, at its other words for it too: "else", "alternatively")."""
     seg = 0
     out: list[int] = []
     for t in doc:
-        if t.lower_ == "otherwise" and out:
+        alternative = t.lower_ == "otherwise" or (profile is not None and otherwise_marker(doc, t, profile) is not None)
+        if alternative and out and not (t.i and doc[t.i - 1].lower_ == "or" and t.lower_ == "else"):
             seg += 1
         out.append(seg)
         if t.text in (";", ":"):
@@ -227,7 +246,7 @@ def inverted_condition(doc: Any, t: Any, markers: Container[str]) -> bool:
 
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
-    segs = segments(doc)
+    segs = segments(doc, profile)
     out: list[ClauseRegion] = []
     n = len(doc)
     covered_upto = -1
@@ -258,6 +277,8 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                 continue
         if marker in ("repeat", "keep", "continue", "loop", "iterate", "otherwise", "then", "next"):
             continue
+        if otherwise_marker(doc, t, profile) is not None:
+            continue  # "Else, the second arm grasps it": an adverb like "otherwise", it opens no clause
         if marker in profile.temporal_advmods or (marker == "after" and t.pos_ == "ADV"):
             continue  # "Afterwards, the arm ...": an adverb, it opens no clause
         if marker in ("after", "before", "following") and t.dep_ != "mark":
@@ -718,7 +739,7 @@ class DependencyRoleLabeller:
                 spans["ARGM-MOD"] = (c.i, c.i + 1)
             elif d == "advmod":
                 low = c.lower_
-                if low == "otherwise":
+                if otherwise_marker(doc, c, self.profile) is not None:
                     spans["ARGM-DIS"] = (c.i, c.i + 1)
                 elif low in self.profile.temporal_advmods:
                     spans.setdefault("ARGM-TMP", (c.i, c.i + 1))
@@ -808,7 +829,7 @@ class DependencyRoleLabeller:
         return PredicateRoles(v.i, spans, heads, tuple(manner))
 
     def label(self, doc: Any, predicates: list[int], regions: list[ClauseRegion]) -> list[PredicateRoles]:
-        segs = segments(doc)
+        segs = segments(doc, self.profile)
         out: list[PredicateRoles] = []
         base = {p: self.core_roles(doc, doc[p]) for p in predicates}
         # Positional connectors: regions and adverbs govern predicates of their segment.
@@ -839,24 +860,29 @@ class DependencyRoleLabeller:
                     key = role + "-2" if role + "-2" not in governs[p] else role + "-3"
                 governs[p][key] = (r.marker, r.start, r.end)
         in_region = {i for r in regions for i in range(r.start, r.end)}
+        within = -1  # the last token of the "or else" just read
         for t in doc:
             low, width = t.lower_, 1
-            if t.i in in_region:
+            if t.i in in_region or t.i <= within:
                 continue
             phrase = _sequence_phrase(doc, t, self.profile)
-            if phrase is not None:
+            alt = otherwise_marker(doc, t, self.profile)
+            if alt is not None:
+                low, width = alt
+                within = t.i + width - 1
+            elif phrase is not None:
                 low, width = phrase
             elif t.pos_ not in ("ADV", "ADJ", "SCONJ", "CCONJ", "PROPN", "NOUN"):
                 continue
             if (
-                low == "otherwise"
+                alt is not None
                 or phrase is not None
                 or (
                     low in self.profile.temporal_advmods
                     and t.dep_ in ("advmod", "npadvmod", "ROOT", "dep", "amod", "intj", "prep")
                 )
             ):
-                if low != "otherwise" and t.dep_ == "amod" and t.head.pos_ == "NOUN":
+                if alt is None and t.dep_ == "amod" and t.head.pos_ == "NOUN":
                     continue  # "the first arm"
                 if low in ("first", "second", "third") and t.head.pos_ == "NOUN" and t.dep_ != "advmod":
                     continue
@@ -873,7 +899,7 @@ class DependencyRoleLabeller:
                 if nxt:
                     after = [p for p in after if p < nxt[0]]
                 targets = after or [p for p in same if p < t.i][-1:]
-                role = "ARGM-DIS" if low == "otherwise" else "ARGM-TMP"
+                role = "ARGM-DIS" if alt is not None else "ARGM-TMP"
                 for p in targets:
                     key = role if role not in governs[p] else role + "-2"
                     if key in governs[p]:

@@ -2114,3 +2114,62 @@ def test_step_labels_an_arm_closest_to_a_thing_and_a_ring_sitting_on_a_peg(analy
         "If the ring is still lying on the board, the first arm grasps it.": "grasp(first_arm, ring) ← on(ring, board)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_condition_restated_by_it_is_not_or_the_case(analyzer: Analyzer) -> None:
+    # "if it is not" was ¬be(ring) and "if this is not the case" ¬be(ring, case): conditions that
+    # no planner knows. They restate the condition before, in the sentence or the one before
+    cases = {
+        "PSM1 approaches the ring when it is within its reach; if it is not, PSM2 approaches the ring instead.": [
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "If the ring is close to the first arm, the first arm reaches it. If this is not the case, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        "If the ring is not on a peg, the first arm grasps it; if it isn't, the second arm extracts it.": [
+            "grasp(first_arm, ring) ← ¬on(ring, peg)",
+            "extract(second_arm, ring) ← on(ring, peg)",
+        ],
+        # "if so" in the same sentence is its if, not the sentence before's
+        "The camera identifies the ring. If the ring is on a peg, the arm reaches it; if so, the arm extracts it.": [
+            "reach(Agent, ring) ← on(ring, peg)",
+            "extract(Agent, ring) ← on(ring, peg)",
+        ],
+        "If the ring is there, the arm grasps it.": "grasp(Agent, ring) ← be(ring)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_a_time_in_a_condition_a_home_pose_and_the_arm_nearer_to_a_thing(analyzer: Analyzer) -> None:
+    # "still not visible after that" was ¬visible(area, that); "its home pose" was move(pose);
+    # "The instrument arm that is nearer to the point goes to it" went to the edge of the sentence
+    # before; "The arm that holds the ring moves to the peg and releases it" lost its release (the
+    # parser's "releases" was a second verb of "holds")
+    pick = "First, the camera arm picks a grasping point on the free edge of the tissue. "
+    cases = {
+        "If the region of interest is still not visible after that, the arm lets go of the tissue.": "release(Agent, tissue) ← ¬visible(roi)",
+        "Afterwards the first arm returns to its home pose.": "○ move(first_arm, home)",
+        pick + "The instrument arm that is nearer to the point goes to it.": "move(Agent, point)",
+        pick + "The arm closest to the point moves towards it.": "move(Agent, point)",
+        "The arm that holds the ring moves to the peg and releases it.": ["move(Agent, peg)", "release(Agent, ring)"],
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_else_or_else_and_alternatively_are_otherwise(analyzer: Analyzer) -> None:
+    # a clause opened by "Else" or "Alternatively" was a scene with no step (a region as an if's),
+    # "or else" lost its negation, and "..., else with arm 2" read as ¬close_to ∧ close_to
+    first = "If the first arm can reach the ring, the first arm grasps it. "
+    cases = {
+        first + "Else the second arm grasps it.": "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        first + "Alternatively, the second arm grasps it.": "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        "If the ring is close to the first arm, the first arm grasps it; or else the second arm grasps it.": [
+            "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+            "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "Approach the ring with arm 1 if it is within its workspace, else with arm 2.": [
+            "reach(first_arm, ring) ← close_to(ring, first_arm)",
+            "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "The camera identifies something else.": "identify(third_arm, something)",
+    }
+    assert_templates(analyzer, cases)

@@ -221,6 +221,30 @@ OTHER_WORDS = {
         "towards the centre. If the region of interest still cannot be seen, the surgeon releases the fat and "
         "selects a different point. These steps are repeated until the region of interest is exposed.\n"
     ),
+    # "the target area" for the ROI (an unknown visible(area)), "if it is not" for the otherwise
+    # (¬be(ring)), "the arm that is nearer to the point goes to it" (to the edge), "returns to its
+    # home pose" (move(pose)), "after that" in a condition (visible(area, that))
+    "tissue-target-area": (
+        "The system consists of three robotic arms: two instrument arms with grippers and one camera arm.\n\n"
+        "A thin layer of tissue lies over the target area. It is fixed to the surrounding organ along one edge.\n\n"
+        "First, the camera arm picks a grasping point on the free edge of the tissue. The instrument arm that is "
+        "nearer to the point goes to it. The tissue is then grasped by that arm. The arm raises the tissue slowly "
+        "until the target area becomes visible or the force limit is reached. When the target area is still "
+        "hidden, the arm pulls the tissue towards the fixed edge. If the target area is still not visible after "
+        "that, the arm lets go of the tissue, and the camera arm chooses a new grasping point. This is repeated "
+        "until the target area can be seen.\n"
+    ),
+    "peg-psm": (
+        "Setup: the dVRK has two patient-side manipulators, PSM1 and PSM2, each with a large needle driver, and an "
+        "endoscopic camera manipulator (ECM) holding a stereo endoscope.\n\n"
+        "The peg board carries six pegs. Three rings are placed on the left pegs at the start.\n\n"
+        "The ECM locates the next ring and the peg it must go to. PSM1 approaches the ring when it is within its "
+        "reach; if it is not, PSM2 approaches the ring instead. The PSM that approached the ring closes its jaws on "
+        "it. When the ring is on a peg, the PSM lifts it off the peg. If the destination peg lies outside the "
+        "workspace of that PSM, the ring is passed to the other PSM. The PSM holding the ring then moves over the "
+        "destination peg, lowers the ring onto it and opens its jaws. Afterwards it returns to its home pose. These "
+        "steps are repeated until every ring sits on its destination peg.\n"
+    ),
 }
 
 
@@ -235,6 +259,8 @@ OTHER_WORDS = {
         ("tissue", "tissue-n5/tissue-n5-003.json"),
         ("tissue-surgeon", "tissue-n5/tissue-n5-000.json"),
         ("tissue-surgeon", "tissue-n5/tissue-n5-003.json"),
+        ("tissue-target-area", "tissue-n5/tissue-n5-003.json"),
+        ("peg-psm", "peg/peg-003.json"),
     ],
 )
 def test_a_text_in_other_words_plans_as_the_shipped_one(task: str, scenario: str) -> None:
