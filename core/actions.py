@@ -938,8 +938,18 @@ def facts(v: Any) -> tuple[str, str | None, str, bool, bool]:
         while src.dep_ == "conj" and not any(c.dep_ in ("aux", "auxpass") for c in src.children):
             src = src.head
         auxes = [c for c in src.children if c.dep_ in ("aux", "auxpass")]
-    passive = any(c.dep_ in ("nsubjpass", "auxpass") for c in v.children) or (
-        v.tag_ == "VBN" and any(c.dep_ == "auxpass" for c in auxes)
+    # "The ring is lifted and dropped/VBD onto the peg": a conjunct with no subject of its own
+    # shares the passive of its head; the tagger's past tense is its participle
+    shared_passive = (
+        src is not v
+        and v.tag_ == "VBD"
+        and any(c.dep_ == "auxpass" for c in auxes)
+        and not any(c.dep_ in ("nsubj", "nsubjpass", "expl", "csubj") for c in v.children)
+    )
+    passive = (
+        any(c.dep_ in ("nsubjpass", "auxpass") for c in v.children)
+        or (v.tag_ == "VBN" and any(c.dep_ == "auxpass" for c in auxes))
+        or shared_passive
     )
     modal = next((c.lower_ for c in auxes if c.tag_ == "MD"), None)
     has_subject = any(c.dep_ in ("nsubj", "nsubjpass", "expl", "csubj") for c in v.children) or (
@@ -949,7 +959,7 @@ def facts(v: Any) -> tuple[str, str | None, str, bool, bool]:
         tense = "future"
     elif any(c.lemma_.lower() == "have" for c in auxes) and v.tag_ == "VBN":
         tense = "perfect"
-    elif v.tag_ == "VBD" or any(c.tag_ == "VBD" for c in auxes):
+    elif (v.tag_ == "VBD" and not shared_passive) or any(c.tag_ == "VBD" for c in auxes):
         tense = "past"
     elif not has_subject and v.tag_ == "VB" and not auxes and v.dep_ in ("ROOT", "conj", "ccomp", "parataxis"):
         tense = "imperative"
@@ -1107,7 +1117,11 @@ class SentenceAnalyser:
             neg = negation(carrier) if carrier is not None and "ARGM-NEG" not in spans else None
             if neg is not None:
                 spans["ARGM-NEG"] = (neg.left_edge.i, neg.right_edge.i + 1)
-            h = _shared_subject_verb(v, arg0_of) if arg0 is None and not passive else None
+            h = _shared_subject_verb(v, arg0_of) if arg0 is None else None
+            if h is not None and passive and not (v.dep_ == "conj" and facts(h)[3]):
+                # a passive shares only a passive's agent: "The ring is grasped by the first arm and
+                # lifted off the peg" (the first arm lifts it)
+                h = None
             if h is not None:
                 if h.i in arg0_of:
                     arg0 = arg0_of[h.i]
@@ -1160,7 +1174,12 @@ class SentenceAnalyser:
                 # as a particle and the peg as the object; the peg is the place, the ring the object
                 arg1 = None
                 spans.pop("ARG1", None)
-            if arg1 is None and v.dep_ == "conj" and (v.tag_ == "VBN" or off_place) and v.head.pos_ == "VERB":
+            if (
+                arg1 is None
+                and v.dep_ == "conj"
+                and (v.tag_ == "VBN" or off_place or passive)
+                and v.head.pos_ == "VERB"
+            ):
                 # "The ring is grasped and lifted", "… grasped, lifted and placed": the passive
                 # conjuncts share the subject of the first
                 h = v.head
@@ -1204,6 +1223,15 @@ class SentenceAnalyser:
                         continue
                     spans["ARG2"] = (c.i, c.i + 1)
                     break
+            if arg2 is None and arg1 is not None and v.lemma_.lower() in p.carrying_verbs:
+                # "carries the ring above the peg": the parser hung the place on the ring
+                to = next((c for c in doc[arg1.token].children if c.dep_ == "prep" and c.lower_ in p.goal_preps), None)
+                place = next((c for c in to.children if c.dep_ == "pobj"), None) if to is not None else None
+                if place is not None:
+                    arg2 = ref(place.i)
+                    spans["ARG2"] = (to.i, place.right_edge.i + 1)
+                    if "ARG1" in spans:
+                        spans["ARG1"] = (spans["ARG1"][0], to.i)
             arg0_of[pr.predicate] = arg0
             manner_of[pr.predicate] = manner
             lemma = v.lemma_.lower()
@@ -1344,6 +1372,17 @@ class SentenceAnalyser:
                 )
                 if onto is None and there is not None:
                     onto = there
+                elif (
+                    onto is None
+                    and lemma in p.dropping_verbs
+                    and out
+                    and out[-1].action in p.arriving_actions
+                    and out[-1].arg2 is not None
+                    and doc[out[-1].arg2.token].head.lower_ in p.goal_preps
+                ):
+                    # "carries it to the target peg and drops it": dropped where it was carried, as
+                    # "drops it there" (it was a release in the air, and the ring never on the peg)
+                    onto = doc[out[-1].arg2.token].head
                 elif onto is not None and not any(
                     g.dep_ == "pobj" and (onto.lower_ != "on" or g.lower_ not in p.side_words) for g in onto.children
                 ):
@@ -1438,7 +1477,9 @@ class SentenceAnalyser:
             )
             has_connector = bool(connectors)
             state = lemma in p.state_verbs
-            if lemma in p.state_unless_agent and not agentive and not (passive and has_connector):
+            # "The ring is carried to the target peg": a thing moved to a place, not one that carries
+            moved = action == "move" and any(c.dep_ == "prep" and c.lower_ in p.goal_preps for c in v.children)
+            if lemma in p.state_unless_agent and not agentive and not (passive and has_connector) and not moved:
                 state = True
             if (
                 passive

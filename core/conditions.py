@@ -272,10 +272,7 @@ class _Builder:
         modifiers = [
             t
             for t in verbs
-            if t.dep_ in ("amod", "acl", "relcl")
-            and t.head.pos_ in ("NOUN", "PROPN")
-            and t.head in toks
-            and t.head.dep_ not in ("nsubj", "nsubjpass")
+            if t.dep_ in ("amod", "acl", "relcl") and t.head.pos_ in ("NOUN", "PROPN") and t.head in toks
         ]
         if modifiers and (cops or len(modifiers) < len(verbs)):
             verbs = [t for t in verbs if t not in modifiers]

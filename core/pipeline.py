@@ -441,6 +441,10 @@ class Analyzer:
                             arm = resolve_ref(r, setup, self.profile).agent
                             if arm is not None:
                                 last_agent = arm
+                            elif r.relative:
+                                # "If the arm holding the ring cannot reach the peg, it hands the
+                                # ring over": "it" is that arm, whichever it is, not the one before
+                                last_agent = None
                             second = next((a for a in placed if a != first_arg), None)
                             if second is not None:
                                 r2 = cond.refs[int(second[1:])]  # ... and "it" the ring it holds
@@ -601,6 +605,18 @@ class Analyzer:
                     extra["ambiguous_agent"] = True
                     if r2.candidates:
                         extra["agent_candidates"] = list(r2.candidates)
+            obj_ref = la.arg2
+        elif (
+            action == "move"
+            and la.verb in p.carrying_verbs
+            and obj_ref is not None
+            and not obj_ref.agentive
+            and la.arg2 is not None
+            and not la.arg2.agentive
+            and local.doc[la.arg2.token].head.lower_ in p.goal_preps
+        ):
+            # "carries the ring to the target peg": the arm moves to the peg with it (it was
+            # move(ring), a move to where the ring was); the ring stays what a later "it" names
             obj_ref = la.arg2
         elif (
             agent is None
@@ -801,8 +817,9 @@ class Analyzer:
         if la.arg1 is not None and obj is not None and not la.loop and not (la.arg1.agentive and la.arg1.is_arm):
             plural_mention = la.arg1.plural or bool(la.arg1.conjuncts)
             in_if = la.condition is not None and la.condition.marker in ("if", "in case") and not la.otherwise
-            norm = obj if la.arg1 is obj_ref else la.arg1.norm
-            history.add("ARG1", norm, False, s.index, plural_mention, action if in_if else "")
+            if la.arg1 is obj_ref or not la.arg1.pronoun:  # "carries it to the peg": "it" is named before
+                norm = obj if la.arg1 is obj_ref else la.arg1.norm
+                history.add("ARG1", norm, False, s.index, plural_mention, action if in_if else "")
         if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
             history.add("ARG2", la.arg2.norm, False, s.index)
             if la.arg1 is None and obj_ref is la.arg2 and obj is not None and not la.loop:

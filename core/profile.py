@@ -105,6 +105,12 @@ class DomainProfile:
     # actions whose object is where the arm ends up, which a later "there" names ("reaches the
     # ring. Then, the second arm goes there")
     arriving_actions: frozenset[str] = frozenset()
+    # "carries (brings) the ring to the target peg": the arm moves to the place with the thing, a
+    # move to the place; "the ring is carried to the peg" is that step, not a scene
+    carrying_verbs: frozenset[str] = frozenset()
+    goal_preps: frozenset[str] = frozenset()
+    # "... carries it to the peg and drops it": a let-go that leaves the thing where it was carried
+    dropping_verbs: frozenset[str] = frozenset()
     # "Should the ROI be covered, ...": auxiliaries that open an inverted condition
     inversion_markers: frozenset[str] = frozenset()
     # "the force gets too high": past the limit this names (reached(max_force))
@@ -235,6 +241,9 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         place_adverbs=frozenset(data.get("place_adverbs", ())),
         arm_relative_predicates=frozenset(data.get("arm_relative_predicates", ())),
         arriving_actions=frozenset(data.get("arriving_actions", ())),
+        carrying_verbs=frozenset(data.get("carrying_verbs", ())),
+        goal_preps=frozenset(data.get("goal_preps", ())),
+        dropping_verbs=frozenset(data.get("dropping_verbs", ())),
         excess_adjectives=dict(data.get("excess_adjectives", {})),
         inversion_markers=frozenset(data.get("inversion_markers", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),

@@ -2173,3 +2173,49 @@ def test_else_or_else_and_alternatively_are_otherwise(analyzer: Analyzer) -> Non
         "The camera identifies something else.": "identify(third_arm, something)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_condition_on_the_arm_holding_the_ring_is_about_that_arm(analyzer: Analyzer) -> None:
+    # the subject's own verb was the condition: ¬held(ring, Agent) for "If the arm holding the
+    # ring cannot reach the target peg", held(ring, Agent) for "... is far from the target peg",
+    # and "it" the arm of the sentence before
+    before = "The first arm grasps the ring. "
+    cases = {
+        before
+        + "If the arm holding the ring cannot reach the target peg, it hands the ring to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        before
+        + "If the arm that holds the ring is far from the target peg, it hands the ring to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the arm holding the ring is not close to the target peg, the ring is handed to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_a_thing_carried_to_a_place_and_dropped_there(analyzer: Analyzer) -> None:
+    # "carries the ring to the target peg" was move(ring), a move to where the ring was; "The ring
+    # is carried to the target peg" was a scene (carrying as a state); "... and dropped onto it"
+    # (the tagger's past tense) a release of "it" with no place; "... and drops it" a release in
+    # the air
+    cases = {
+        "The first arm carries the ring to the target peg.": "move(first_arm, peg)",
+        "The first arm brings the ring over the target peg.": "move(first_arm, peg)",
+        "The ring is carried to the target peg and dropped onto it.": [
+            "move(Agent, peg)",
+            "place(Agent, ring)",
+            "release(Agent, ring)",
+        ],
+        "The first arm grasps the ring. It carries it above the target peg and drops it.": [
+            "move(first_arm, peg)",
+            "place(first_arm, ring)",
+            "release(first_arm, ring)",
+        ],
+        "The ring is lifted and dropped onto the peg.": [
+            "lift(Agent, ring)",
+            "place(Agent, ring)",
+            "release(Agent, ring)",
+        ],
+        "The ring is grasped by the first arm and then lifted.": ["grasp(first_arm, ring)", "○ lift(first_arm, ring)"],
+        # a move towards a place keeps its object: the tissue task's pull
+        "The first arm brings the tissue towards the centre.": "move(first_arm, tissue)",
+        "The first arm drops the ring.": "release(first_arm, ring)",
+    }
+    assert_templates(analyzer, cases)
