@@ -1227,7 +1227,7 @@ class SentenceAnalyser:
                 # "carries the ring above the peg": the parser hung the place on the ring
                 to = next((c for c in doc[arg1.token].children if c.dep_ == "prep" and c.lower_ in p.goal_preps), None)
                 place = next((c for c in to.children if c.dep_ == "pobj"), None) if to is not None else None
-                if place is not None:
+                if to is not None and place is not None:
                     arg2 = ref(place.i)
                     spans["ARG2"] = (to.i, place.right_edge.i + 1)
                     if "ARG1" in spans:
