@@ -55,6 +55,7 @@ from core.roles import (
 from core.synonyms import canonical_action
 
 _WS = re.compile(r"\s+")
+_SUBJECTS = frozenset({"nsubj", "nsubjpass", "expl", "csubj"})
 _INDEFINITE = frozenset(
     {"a", "an", "some", "several", "many", "few", "various", "two", "three", "four", "five", "six", "eight"}
 )
@@ -1118,9 +1119,14 @@ class SentenceAnalyser:
             if neg is not None:
                 spans["ARGM-NEG"] = (neg.left_edge.i, neg.right_edge.i + 1)
             h = _shared_subject_verb(v, arg0_of) if arg0 is None else None
-            if h is not None and passive and not (v.dep_ == "conj" and facts(h)[3]):
-                # a passive shares only a passive's agent: "The ring is grasped by the first arm and
-                # lifted off the peg" (the first arm lifts it)
+            if (
+                h is not None
+                and passive
+                and not (v.dep_ == "conj" and facts(h)[3] and not any(c.dep_ in _SUBJECTS for c in v.children))
+            ):
+                # a passive shares only a passive's agent, and only with no subject of its own: "The
+                # ring is grasped by the first arm and lifted off the peg" (the first arm lifts it;
+                # in "... and it is moved to the peg", who moves it is not said)
                 h = None
             if h is not None:
                 if h.i in arg0_of:

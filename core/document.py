@@ -196,3 +196,36 @@ def segment(text: str) -> tuple[list[ParagraphSpan], list[SentenceSpan]]:
     for p in paras:
         sents.extend(sentences_in(text, p, len(sents)))
     return paras, sents
+
+
+# "Scene:", "Task description:": a label of up to three words and a colon opening a sentence
+_LABEL = re.compile(r"^[ \t]*(?P<label>[A-Za-z][A-Za-z\-]*(?:[ \t]+[A-Za-z\-]+){0,2})[ \t]*:")
+
+
+def described(
+    sents: list[SentenceSpan], scene_labels: frozenset[str], remark_labels: frozenset[str]
+) -> dict[int, tuple[int, int]]:
+    """The sentences that a label of a description covers, each with the label's span in the
+    document: from a sentence that opens with one ("Scene: three rings lie on the pegs.") to the end
+    of its paragraph, or to the next label ("Procedure:") within it. A label alone in its paragraph
+    (a heading) covers the next paragraph too. A remark's label ("Note:") changes nothing."""
+    out: dict[int, tuple[int, int]] = {}
+    label: tuple[int, int] | None = None
+    paragraph, heading_only = -1, False
+    for s in sents:
+        if s.paragraph != paragraph:
+            if not heading_only:
+                label = None
+            paragraph, heading_only = s.paragraph, True
+        m = _LABEL.match(s.text)
+        if m is None:
+            heading_only = False
+        else:
+            word = " ".join(m.group("label").lower().split())
+            if word not in remark_labels:
+                label = (s.start + m.start("label"), s.start + m.end("label")) if word in scene_labels else None
+            if s.text[m.end() :].strip():
+                heading_only = False  # more than a label
+        if label is not None:
+            out[s.index] = label
+    return out

@@ -28,7 +28,7 @@ from core.actions import LocalAction, ParsedSentence, SentenceAnalyser, Sentence
 from core.agents import carries, resolve_agent, resolve_ref
 from core.conditions import LocalCondition
 from core.coref import CorefHistory
-from core.document import segment
+from core.document import described, segment
 from core.kinds import ProceduralScorer, decide_kind
 from core.profile import DomainProfile, default_profile
 from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, modifier_object, modifier_phrase, noun_ref
@@ -301,13 +301,16 @@ class Analyzer:
         last_condition: ltl.Formula | None = None
         last_agent: str | None = None
         out: list[Sentence] = []
+        labelled = described(sents, self.profile.scene_labels, self.profile.remark_labels)
         for s, local in zip(sents, locals_):
             in_setup = setup.contains(s.index, s.paragraph)
             score = scores.get(s.text)
             contextual = _contextual(local)
+            # the label of a description ("Scene:") that covers it
+            scene = text[labelled[s.index][0] : labelled[s.index][1]] if s.index in labelled else None
             # no offset in the key: an edit earlier in the document shifts every later sentence,
             # whose cached result is then moved by the difference instead of recomputed
-            key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score)
+            key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score, scene)
             if contextual:
                 # pronouns and "otherwise" read the context: key on it too (a running hash)
                 key = (*key, history.state, last_condition, last_agent)
@@ -327,7 +330,7 @@ class Analyzer:
                 continue
             before = len(history.mentions)
             sentence, cond_out, agent_out = self._resolve_sentence(
-                s, local, setup, history, last_condition, last_agent, in_setup, score
+                s, local, setup, history, last_condition, last_agent, in_setup, score, scene
             )
             mentions = tuple((m.role, m.norm, m.agentive, m.plural, m.verb) for m in history.mentions[before:])
             self._resolved.put(
@@ -360,12 +363,13 @@ class Analyzer:
         last_agent: str | None,
         in_setup: bool,
         score: float | None,
+        scene: str | None = None,
     ) -> tuple[Sentence, ltl.Formula | None, str | None]:
         acting = [a for a in local.actions if not a.state]
         remark = local.extra.get("remark")
         state_only = (bool(local.actions) and not acting) or _copular(local)
         heading = s.text.rstrip()[-1:] not in (".", "!", "?", ";")
-        kind = decide_kind(in_setup, bool(acting), state_only, score, remark is not None, heading)
+        kind = decide_kind(in_setup, bool(acting), state_only, score, remark is not None or scene is not None, heading)
         actions: list[Action] = []
         resolved_conds: dict[int, ltl.Formula] = {}
         before = last_agent  # the agent of the sentence before: an if-branch a lone "Otherwise, ..." answers
@@ -481,6 +485,10 @@ class Analyzer:
         if remark is not None:
             # the label's span, and the remark's actions, which are not extracted (the checker names them)
             extra |= {"remark": remark, "remark_actions": [s.text[a.verb_span[0] : a.verb_span[1]] for a in acting]}
+        elif scene is not None and not in_setup and acting:
+            # "Scene: ... Each ring must go to its peg.": in a labelled description, an action is
+            # no step either; the checker names it at its verb
+            extra |= {"scene": scene, "scene_actions": [list(a.verb_span) for a in acting]}
         sentence = Sentence(
             index=s.index,
             start=s.start,

@@ -71,6 +71,9 @@ class DomainProfile:
     read_as: dict[str, str] = field(default_factory=dict)
     # a sentence that opens with one of these and a colon ("Note:", "Caution:") is a remark, not a step
     remark_labels: frozenset[str] = frozenset()
+    # a sentence that opens with one of these and a colon ("Scene:", "Task description:") starts a
+    # description of the scene: it and the rest of its paragraph are no steps (core.document.described)
+    scene_labels: frozenset[str] = frozenset()
     # closing an instrument on (around) a thing grasps it: "closes the gripper on the tissue"
     grip_preps: frozenset[str] = frozenset()
     # plurals that name one thing: "the jaws close" is one gripper, not every gripper
@@ -226,6 +229,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         typos=dict(data.get("typos", {})),
         read_as=dict(data.get("read_as", {})),
         remark_labels=frozenset(data.get("remark_labels", ())),
+        scene_labels=frozenset(data.get("scene_labels", ())),
         grip_preps=frozenset(data.get("grip_preps", ())),
         pair_nouns=frozenset(data.get("pair_nouns", ())),
         side_words=frozenset(data.get("side_words", ())),

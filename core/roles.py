@@ -322,10 +322,11 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                     for c in clause_head.children
                     if c.dep_ == "conj"
                     and c.pos_ in ("VERB", "AUX")
-                    # its own subject, or an imperative ("Should the ROI be covered, pull the flap")
+                    # its own subject, or an imperative ("Should the ROI be covered, pull the flap",
+                    # "In case the ring is near PSM1, move PSM1 to it")
                     and (
                         any(g.dep_ in ("nsubj", "nsubjpass") for g in c.children)
-                        or (inverted and not any(g.dep_ in ("aux", "auxpass") for g in c.children))
+                        or ((inverted or c.tag_ == "VB") and not any(g.dep_ in ("aux", "auxpass") for g in c.children))
                     )
                     and any(doc[k].text == "," for k in range(t.i, c.i))
                 ]

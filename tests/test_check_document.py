@@ -402,6 +402,32 @@ def test_a_remark_is_no_step_and_says_what_it_holds(analyzer) -> None:  # type: 
     assert tip.severity == "info" and '"waits" is not extracted' in tip.message
 
 
+def test_a_labelled_description_holds_no_step_up_to_the_next_label(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "Task description: ... Each must go to the peg of its colour." was a step, move(Agent, peg),
+    # which no plan could do before a ring was held
+    text = (
+        SETUP
+        + "Task description: three rings sit on the left pegs. Each must go to the peg of its colour.\n"
+        + "Procedure:\nThe camera identifies a ring.\nNote: the first arm waits.\n\n"
+        + "Scene:\n\nThe first arm grasps the ring.\n\nThe first arm grasps the ring."
+    )
+    doc = run(analyzer, text)
+    kinds = [(s.text, s.kind) for s in doc.sentences if s.kind != "setup"]
+    assert kinds == [
+        ("Task description: three rings sit on the left pegs.", "descriptive"),
+        ("Each must go to the peg of its colour.", "descriptive"),
+        ("Procedure:", "descriptive"),
+        ("The camera identifies a ring.", "procedural"),
+        ("Note: the first arm waits.", "descriptive"),
+        ("Scene:", "descriptive"),
+        ("The first arm grasps the ring.", "descriptive"),  # under a heading alone in its paragraph
+        ("The first arm grasps the ring.", "procedural"),
+    ]
+    assert flagged(doc, "scene-action") == ["go", "grasps"]
+    note = next(d for d in doc.all_diagnostics if d.rule == "scene-action")
+    assert note.severity == "info" and note.message.startswith('"Task description" makes this a description')
+
+
 def test_a_step_that_drops_its_label_is_a_step_again(analyzer) -> None:  # type: ignore[no-untyped-def]
     doc = run(analyzer, SETUP + LEAD + "The second arm waits. Step 2: the first arm grasps the ring.")
     assert [[ltl.unicode(t) for t in s.templates] for s in doc.sentences[-2:]] == [

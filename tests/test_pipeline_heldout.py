@@ -1794,7 +1794,7 @@ def test_releasing_a_ring_onto_a_peg_places_it_and_lets_go(analyzer: Analyzer) -
         ],
         # "there": the place just reached (the parser hangs it on the verb or on the thing)
         "Then it carries the ring to the target peg and drops it there.": [
-            "○ move(Agent, ring)",
+            "○ move(Agent, peg)",
             "○ place(Agent, ring)",
             "○ release(Agent, ring)",
         ],

@@ -179,7 +179,15 @@ class Checker:
             for a in s.actions
             if a.extra.get("unknown_agent") or a.extra.get("unresolved_pronoun")
         )
-        key = (s.text, s.kind, prev is not None and prev.has_condition, setup_token, bool(s.actions), flagged)
+        key = (
+            s.text,
+            s.kind,
+            prev is not None and prev.has_condition,
+            setup_token,
+            bool(s.actions),
+            flagged,
+            s.extra.get("scene"),
+        )
         with self._lock:
             hit = self._findings.get(key)
             if hit is not None:
@@ -187,7 +195,8 @@ class Checker:
                 return hit
         local = f.findings
         remark = s.extra.get("remark")
-        if s.kind == "descriptive" and (not f.names_agent or remark is not None):
+        scene = s.extra.get("scene_actions")
+        if s.kind == "descriptive" and (not f.names_agent or remark is not None or scene):
             # a scene, not a step ("Four rings have been placed on the pegs before the task"), or
             # a remark ("Note: the gripper must stay closed")
             local = tuple(x for x in local if x.rule not in _STEP_RULES)
@@ -198,6 +207,8 @@ class Checker:
                 *local,
                 finding("remark", remark[0], remark[1], None, label=s.text[remark[0] : remark[1]], what=what),
             )
+        for vs, ve in scene or ():
+            local = (*local, finding("scene-action", vs, ve, None, label=s.extra["scene"], verb=s.text[vs:ve]))
         if s.kind != "procedural":
             # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops them
             local = tuple(x for x in local if x.rule != "quantity")

@@ -315,6 +315,18 @@ _RULES = (
         fixed_example="The second arm waits at the home position.",
     ),
     Rule(
+        id="scene-action",
+        severity="info",
+        message='"{label}" makes this a description of the scene, not a step: "{verb}" is not extracted',
+        explanation=(
+            'A paragraph that opens with "Scene:", "Task description:", "Environment:" or the like '
+            "describes the scene, up to its end or the next label: no action or template is taken from "
+            "it. When a sentence there is a step the robot is meant to do, move it to the procedure."
+        ),
+        example="Scene: three rings lie on the left pegs. Each ring goes to the peg of its colour.",
+        fixed_example="Scene: three rings lie on the left pegs, and each has a peg of its colour.",
+    ),
+    Rule(
         id="long-sentence",
         severity="info",
         message="this sentence has {words} words; {what}",
