@@ -181,7 +181,8 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
     is still the text as written ("arm #2")."""
     pattern = _ARM_NUMBERS.get(profile.name)
     if pattern is None:
-        number = r"(?:#|(?:number|no\.|nr\.|num\.) ?)?(\d+)"
+        # "arm 2", "arm #2", "arm B" (a capital letter, in the order of the alphabet)
+        number = r"(?:#|(?:number|no\.|nr\.|num\.) ?)?(\d+|(?-i:[A-F]))"
         # not "moves the arm 10 mm up": a number with a unit is a quantity
         units = "|".join(re.escape(u) for u in sorted(profile.units, key=len, reverse=True))
         pattern = _ARM_NUMBERS.setdefault(
@@ -197,7 +198,7 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
     kept: list[int] = []
     pos = 0
     for m in pattern.finditer(norm):
-        numbers = [int(g) for g in m.groups()[2:] if g and g.isdigit()]
+        numbers = [int(g) if g.isdigit() else ord(g) - ord("A") + 1 for g in (m.group(3), m.group(5)) if g]
         if any(n not in words for n in numbers) or (m.group("cc") and not m.group("noun").lower().endswith("s")):
             continue  # "arm 25", and "arm 1 and 2": left as written
         out.append(norm[pos : m.start()])
@@ -521,7 +522,14 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
     """The parse with the garden paths below hung as the sentence reads."""
     # the relative clause before the opening clause: under one ("If the ring is visible, the arm
     # that holds the ring moves ..."), its main verb is then the one _subordinate_root roots on
-    for surgery in (_adjective_subject, _relative_subject, _subordinate_root, _let_thing_fall, _comma_clause):
+    for surgery in (
+        _adjective_subject,
+        _relative_subject,
+        _participle_subject,
+        _subordinate_root,
+        _let_thing_fall,
+        _comma_clause,
+    ):
         tree = surgery(doc, profile)
         if tree is not None:
             doc = _with_tree(doc, tree)
@@ -692,6 +700,37 @@ def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     return None
 
 
+def _participle_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """A subject with a participle whose object the parser took for a noun compound of the main
+    verb read as a plural noun: "The arm now holding/ROOT the ring/compound moves/NNS to the peg".
+    The participle was the root, so the step was grasp(Agent, move). The main verb becomes the
+    root, the participle a modifier of the subject, the ring its object; what hung on the
+    participle after the verb ("... and places it") hangs on the main verb."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.tag_ != "VBG" or any(c.dep_ in ("aux", "auxpass") for c in root.children):
+        return None
+    subj = next((c for c in root.children if c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN")), None)
+    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    verb = next((c for c in root.rights if c.dep_ == "dobj" and c.tag_ in ("NNS", "NNPS") and c.lower_ in forms), None)
+    if subj is None or verb is None:
+        return None
+    obj = next((c for c in verb.lefts if c.dep_ == "compound"), None)
+    if obj is None:
+        return None
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+    pos[verb.i], tags[verb.i], lemmas[verb.i] = "VERB", "VBZ", forms[verb.lower_]
+    heads[root.i], deps[root.i] = subj.i, "acl"
+    heads[subj.i] = verb.i
+    heads[obj.i], deps[obj.i] = root.i, "dobj"
+    for c in obj.lefts:  # "the" of "the ring"
+        heads[c.i] = obj.i
+    for c in root.children:
+        if c.i > verb.i or c.dep_ == "punct":
+            heads[c.i] = verb.i  # "... and places the ring on it", the final stop
+    return heads, deps, pos, tags, lemmas
+
+
 def parsed_from_doc(doc: Any) -> ParsedSentence:
     """Wrap a hand-built ``Doc`` (tests) as if the parser had produced it."""
     text = doc.text
@@ -717,6 +756,18 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             # parser hung under the condition's last noun as a relative clause
             subj = next((c for c in cur.children if c.dep_ == "nsubj"), None)
             return subj is not None and subj.tag_ not in ("WDT", "WP") and subj.lower_ not in ("that", "which", "who")
+        if (
+            d == "relcl"
+            and cur is t
+            and head.dep_ == "pobj"
+            and any(
+                c.lower_ == "where" and c.tag_ == "WRB" and c.i > 0 and t.doc[c.i - 1].text == "," for c in t.children
+            )
+        ):
+            # "both arms move to the hand-off position, where the ring is passed to the other arm":
+            # what is done at the place just reached, a step of its own
+            cur = head.head.head if head.head.dep_ == "prep" else head
+            continue
         if d == "conj":
             cur = head
             continue
@@ -1256,17 +1307,19 @@ class SentenceAnalyser:
                 None,
             )
             action = None
-            if prt and f"{lemma} {prt}" in p.phrasal_actions:
+            off_phrasal = any(c.dep_ == "prep" and c.lower_ == "off" for c in v.children) and (
+                f"{lemma} off" in p.phrasal_actions
+            )
+            if prt and f"{lemma} {prt}" in p.phrasal_actions and not (off_phrasal and prt == "up"):
                 verb = f"{lemma} {prt}"
                 action = p.phrasal_actions[verb]
             elif framed is not None:
                 # "keeps the ring in view": the verb, the preposition and its noun name the action
                 verb, action = framed, p.phrasal_actions[framed]
-            elif (
-                any(c.dep_ == "prep" and c.lower_ == "off" for c in v.children) and f"{lemma} off" in p.phrasal_actions
-            ):
-                # "pulls it off the peg", "is lifted off the peg": off a place is the phrasal verb, which
-                # keeps its own object ("pulls the needle out of the tissue" stays *pull*)
+            elif off_phrasal:
+                # "pulls it off the peg", "is lifted off the peg", "pulls it up off the peg": off a
+                # place is the phrasal verb, which keeps its own object ("pulls the needle out of the
+                # tissue" stays *pull*)
                 verb = f"{lemma} off"
                 action = p.phrasal_actions[verb]
             # "the gripper lets go": the parser makes "lets" an auxiliary of "go", or its subject

@@ -114,6 +114,8 @@ class DomainProfile:
     goal_preps: frozenset[str] = frozenset()
     # "... carries it to the peg and drops it": a let-go that leaves the thing where it was carried
     dropping_verbs: frozenset[str] = frozenset()
+    # "both arms meet at the hand-off position": a move whose "at" names where to
+    meeting_verbs: frozenset[str] = frozenset()
     # "Should the ROI be covered, ...": auxiliaries that open an inverted condition
     inversion_markers: frozenset[str] = frozenset()
     # "the force gets too high": past the limit this names (reached(max_force))
@@ -248,6 +250,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         carrying_verbs=frozenset(data.get("carrying_verbs", ())),
         goal_preps=frozenset(data.get("goal_preps", ())),
         dropping_verbs=frozenset(data.get("dropping_verbs", ())),
+        meeting_verbs=frozenset(data.get("meeting_verbs", ())),
         excess_adjectives=dict(data.get("excess_adjectives", {})),
         inversion_markers=frozenset(data.get("inversion_markers", ())),
         support_verbs=frozenset(data.get("support_verbs", ())),

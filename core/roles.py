@@ -345,6 +345,26 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                         ):
                             end = k
                         break
+        if end < seg_end and doc[end].lower_ in ("and", "or") and t.i > 0:
+            # "lifts it as long as the ROI is hidden and the maximum force is not reached": the parser
+            # made the second state a conjunct of the main verb; a state of a thing (no arm's act)
+            # joined right after a clause that follows its verb is still that clause's
+            state = next((c for c in doc[end + 1 : seg_end] if c.pos_ in ("VERB", "AUX") and c.dep_ == "conj"), None)
+            subj = (
+                next((c for c in state.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+                if state is not None
+                else None
+            )
+            if (
+                state is not None
+                and subj is not None
+                and (state.tag_ == "VBN" or state.lemma_ == "be")
+                and any(c.dep_ in ("auxpass", "acomp", "attr") or c.lemma_ == "be" for c in state.children)
+                and not any(c.dep_ == "agent" for c in state.children)  # "... is lifted by the second arm"
+                and subj.lemma_.lower() not in profile.arm_nouns
+                and profile.instrument(subj.lemma_.lower()) is None
+            ):
+                end = max(end, state.right_edge.i + 1)
         if marker not in ("until", "till"):
             end = _cut_main_clause(doc, t.i + length, end, profile)
         while end > t.i + length and doc[end - 1].is_punct:
@@ -710,6 +730,8 @@ class DependencyRoleLabeller:
                 role = self._prep_role(phrase)
                 if prep.lower_ == "by" and passive and "ARG0" not in spans:
                     role = "ARG0"
+                if role == "ARGM-LOC" and v.lemma_.lower() in self.profile.meeting_verbs:
+                    role = "ARG2"  # "both arms meet at the hand-off position": where they go
                 obj = noun_head(prep)
                 if obj.lemma_.lower() in self.profile.temporal_advmods or obj.lower_ == "meantime":
                     role = "ARGM-TMP"  # "waits in the meantime": a time, not a place

@@ -31,7 +31,7 @@ def build_template(
 ) -> ltl.Formula:
     f: ltl.Formula = atom
     if until is not None:
-        f = ltl.Until(f, until)
+        f = ltl.Until(f, simplify(until))
     elif loop:
         f = ltl.Until(f, GOAL)
     if condition is not None:
@@ -42,9 +42,18 @@ def build_template(
 
 
 def simplify(f: ltl.Formula) -> ltl.Formula:
-    """Remove double negations ("otherwise" of "if ... not ...")."""
+    """Remove double negations ("otherwise" of "if ... not ..."), also through a conjunction or
+    disjunction of negations: "as long as the ROI is hidden and the force is not reached", until
+    ¬(¬visible(roi) ∧ ¬reached(max_force)), reads visible(roi) ∨ reached(max_force)."""
     if isinstance(f, ltl.Not) and isinstance(f.operand, ltl.Not):
         return simplify(f.operand.operand)
+    if (
+        isinstance(f, ltl.Not)
+        and isinstance(f.operand, (ltl.And, ltl.Or))
+        and all(isinstance(o, ltl.Not) for o in f.operand.operands)
+    ):
+        flipped = tuple(simplify(o.operand) for o in f.operand.operands if isinstance(o, ltl.Not))
+        return ltl.Or(flipped) if isinstance(f.operand, ltl.And) else ltl.And(flipped)
     if isinstance(f, ltl.And):
         return ltl.And(tuple(simplify(o) for o in f.operands))
     if isinstance(f, ltl.Or):

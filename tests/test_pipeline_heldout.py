@@ -2219,3 +2219,54 @@ def test_a_thing_carried_to_a_place_and_dropped_there(analyzer: Analyzer) -> Non
         "The first arm drops the ring.": "release(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_an_imperative_after_an_in_case_clause_is_the_step(analyzer: Analyzer) -> None:
+    # the "in case" clause ran on over the imperative after its comma: the if-branch was lost, and
+    # the otherwise read ¬(close_to(ring, first_arm) ∧ move(first_arm))
+    cases = {
+        "In case the ring is near PSM1, move PSM1 to the ring; otherwise move PSM2 to it.": [
+            "move(first_arm, ring) ← close_to(ring, first_arm)",
+            "move(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "In case the ring is on a peg, lift it off the peg.": "extract(Agent, ring) ← on(ring, peg)",
+    }
+    assert_templates(analyzer, cases)
+
+
+def test_arms_named_by_letters(analyzer: Analyzer) -> None:
+    # "Arm A and arm B hold graspers" docked nothing, and "arm A grasps it" had no agent
+    setup = "The robot has three arms. Arm A and arm B hold graspers; arm C holds the camera.\n\n"
+    cases = {
+        "If the ring is close to arm A, arm A grasps it; otherwise, arm B grasps it.": [
+            "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+            "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+        ],
+        "Arms A and B wait.": "wait(first_arm) ∧ wait(second_arm)",
+        "The camera identifies the ring.": "identify(third_arm, ring)",
+        "Move the arm a few millimetres up.": "move(Agent)",
+    }
+    assert_templates(analyzer, cases, setup)
+
+
+def test_a_participle_subject_pull_up_off_as_long_as_both_and_a_where_clause(analyzer: Analyzer) -> None:
+    # "The arm now holding the ring moves ..." was grasp(Agent, move) (the tagger's noun "moves");
+    # "pulls it up off the peg" a lift, not an extract; "as long as the ROI is hidden and the
+    # maximum force is not reached" an unconditional lift and ¬reach(Agent, max_force) U ...; "both
+    # arms meet at the hand-off position, where the ring is passed to the idle arm" was
+    # identify(first_arm) ∧ identify(second_arm) (WordNet's "meet"), and the hand-over lost
+    cases = {
+        "The arm now holding the ring moves to the target peg and places the ring on it.": [
+            "move(Agent, peg)",
+            "place(Agent, ring)",
+        ],
+        "If the ring is on a peg, the arm pulls it up off the peg.": "extract(Agent, ring) ← on(ring, peg)",
+        "The first arm lifts the ring up.": "lift(first_arm, ring)",
+        "It lifts the flap as long as the region of interest is hidden and the maximum force is not reached.": "lift(Agent, flap) U (visible(roi) ∨ reached(max_force))",
+        "If the target peg is too far away from the arm, both arms meet at the hand-off position, where the ring is passed to the idle arm.": [
+            "move(first_arm, handoff) ∧ move(second_arm, handoff) ← ¬close_to(peg, Agent)",
+            "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        ],
+        "The camera identifies the peg where the ring lies.": "identify(third_arm, peg)",
+    }
+    assert_templates(analyzer, cases)
