@@ -527,6 +527,8 @@ def compile_templates(
         pairs = list(source)
         arm_ids = frozenset(arms or ()) | frozenset(KNOWN_ARMS)
     b = _Builder(task, arm_ids, spans)
+    if isinstance(source, DocumentResult):
+        _check_setup(source, b)
     for s, f in pairs:
         b.add(s, f)
     if not b.flow and not b.problems:
@@ -553,6 +555,38 @@ def compile_templates(
         tuple(tables),
         frozenset(features),
     )
+
+
+def _check_setup(doc: DocumentResult, b: _Builder) -> None:
+    """The text's setup against the benchmark robot, whose first and second arms hold grippers and
+    whose third arm holds the camera: "The robot consists of a camera arm and two gripper arms"
+    numbers the camera arm first, and its select was then "not possible: no point to select"."""
+    from core.profile import default_profile
+
+    profile = default_profile()
+    for arm in doc.setup.arms:
+        kinds = {profile.instrument_class(i) for i in arm.instruments}
+        if not kinds or arm.id not in KNOWN_ARMS:
+            continue
+        camera_arm = arm.id == CAMERA_ARM
+        if (camera_arm and "camera" not in kinds) or (not camera_arm and "camera" in kinds):
+            where = next(
+                (
+                    s.index
+                    for s in doc.sentences
+                    if arm.span is not None
+                    and s.start <= arm.span.start < s.end
+                    or arm.span is None
+                    and doc.setup.contains(s.index, s.paragraph)
+                ),
+                None,
+            )
+            b.problem(
+                where,
+                f"in the text, the {arm.label} carries {' and '.join('the ' + i for i in arm.instruments)}, but "
+                f"the robot's {arm.id.replace('_', ' ')} holds {'the camera' if camera_arm else 'a gripper'} (its "
+                "first and second arms hold grippers, the third the camera): number the arms as the robot does",
+            )
 
 
 @cache
