@@ -62,6 +62,34 @@ def _side_of_arm(w: Any, profile: DomainProfile) -> bool:
     return bool(head.lemma_.lower() in profile.arm_nouns and head.i > w.i)
 
 
+def _kinds_with_sides(doc: Any, profile: DomainProfile) -> list[tuple[str, list[Any]]] | None:
+    """The arms of "a camera arm and two gripper arms, the left arm and the right arm" (and of "two
+    gripper arms, the left arm and the right arm, and a camera arm"): arms named by their instrument,
+    and by their side after a plural of them, as [(instrument, [side arm token or None per arm])] in
+    the order named; None for any other sentence. (The sides had been numbered first, so the camera
+    arm was the left arm and the third arm was lost.)"""
+    groups: list[tuple[str, int, list[Any]]] = []
+    for t in doc:
+        if t.lemma_.lower() not in profile.arm_nouns:
+            continue
+        if any(c.lower_ in profile.ordinals for c in t.lefts):
+            return None  # "the first arm": numbered as written
+        kind = next((profile.instrument(c.lemma_.lower()) for c in t.lefts if c.dep_ in ("compound", "amod")), None)
+        side = any(c.lower_ in profile.side_words for c in t.lefts)
+        if kind and not side:
+            n = next((profile.cardinals.get(c.lower_, 0) for c in t.lefts if c.dep_ == "nummod"), 1)
+            if n < 1:
+                return None
+            groups.append((kind, n, []))
+        elif side and not kind and groups and groups[-1][1] > len(groups[-1][2]) and groups[-1][1] > 1:
+            groups[-1][2].append(t)  # "two gripper arms, the left arm and the right arm"
+        else:
+            return None
+    if not any(members for _, _, members in groups) or any(members and len(members) != n for _, n, members in groups):
+        return None
+    return [(kind, members or [None] * n) for kind, n, members in groups]
+
+
 def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) -> list[tuple[int, str]]:
     """ "two with grippers and one with a camera", "two carry grippers, one carries a camera", "two
     carry grippers, the other one a camera": (how many arms, the instrument), in text order.
@@ -264,6 +292,24 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
 
     for ps, base in zip(parsed, starts):
         doc, off = ps.doc, ps.offsets
+        kinds = _kinds_with_sides(doc, profile)
+        if kinds is not None:
+            o = max([*ordinals, *links], default=0) + 1
+            for instr, members in kinds:
+                for arm_tok in members:
+                    if arm_tok is None:
+                        ordinals.setdefault(o, None)
+                    else:
+                        side = next(c.lower_ for c in arm_tok.lefts if c.lower_ in profile.side_words)
+                        sides[side] = o
+                        names.setdefault(o, []).append(f"{side} arm")
+                        first = next(c for c in arm_tok.lefts if c.lower_ in profile.side_words)
+                        s, e = off[first.idx], off[arm_tok.idx + len(arm_tok.text) - 1] + 1
+                        ordinals[o] = Span(ps.text[s:e], base + s, base + e)
+                    add_link(o, instr)
+                    o += 1
+            count = max(count, o - 1)
+            continue
         # arms mentioned, with ordinals
         for t in doc:
             low = t.lower_

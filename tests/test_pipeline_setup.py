@@ -239,6 +239,16 @@ CASES = [
         "The first and second arms: grippers. The third arm: a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # arms named by their instrument and by their side: the sides had been numbered first, so the
+    # camera arm was the left arm (and the third arm lost), or the camera was lost
+    (
+        "The robot consists of a camera arm and two gripper arms, the left arm and the right arm.",
+        {"first_arm": C, "second_arm": G, "third_arm": G},
+    ),
+    (
+        "The robot has two gripper arms, the left arm and the right arm, and a camera arm.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # "the other two" with the verb left out (they had nothing)
     (
         "The robot has three arms. One is equipped with a camera, the other two with grippers.",
@@ -329,6 +339,12 @@ def test_arms_named_by_where_they_stand(analyzer: Analyzer) -> None:
         ("reach", "second_arm", None),
         ("open", "first_arm", None),
         ("wait", None, None),
+    ]
+    doc = analyzer.analyze(CASES[-2][0] + "\n\nThe left arm grasps the ring. The right arm waits.")
+    assert [a.label for a in doc.setup.arms] == ["first arm (left arm)", "second arm (right arm)", "third arm"]
+    assert [(a.action, a.agent) for s in doc.sentences[-2:] for a in s.actions] == [
+        ("grasp", "first_arm"),
+        ("wait", "second_arm"),
     ]
     # a side the setup does not name is no arm of it
     doc = analyzer.analyze(CASES[1][0] + "\n\nThe left arm grasps the ring.")
