@@ -294,21 +294,20 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         doc, off = ps.doc, ps.offsets
         kinds = _kinds_with_sides(doc, profile)
         if kinds is not None:
-            o = max([*ordinals, *links], default=0) + 1
-            for instr, members in kinds:
+            number = max([*ordinals, *links], default=0) + 1
+            for kind_of, members in kinds:
                 for arm_tok in members:
                     if arm_tok is None:
-                        ordinals.setdefault(o, None)
+                        ordinals.setdefault(number, None)
                     else:
-                        side = next(c.lower_ for c in arm_tok.lefts if c.lower_ in profile.side_words)
-                        sides[side] = o
-                        names.setdefault(o, []).append(f"{side} arm")
-                        first = next(c for c in arm_tok.lefts if c.lower_ in profile.side_words)
-                        s, e = off[first.idx], off[arm_tok.idx + len(arm_tok.text) - 1] + 1
-                        ordinals[o] = Span(ps.text[s:e], base + s, base + e)
-                    add_link(o, instr)
-                    o += 1
-            count = max(count, o - 1)
+                        side_tok = next(c for c in arm_tok.lefts if c.lower_ in profile.side_words)
+                        sides[side_tok.lower_] = number
+                        names.setdefault(number, []).append(f"{side_tok.lower_} arm")
+                        a, b = off[side_tok.idx], off[arm_tok.idx + len(arm_tok.text) - 1] + 1
+                        ordinals[number] = Span(ps.text[a:b], base + a, base + b)
+                    add_link(number, kind_of)
+                    number += 1
+            count = max(count, number - 1)
             continue
         # arms mentioned, with ordinals
         for t in doc:
