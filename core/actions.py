@@ -526,6 +526,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _adjective_subject,
         _relative_subject,
         _participle_subject,
+        _joined_subject,
         _subordinate_root,
         _let_thing_fall,
         _comma_clause,
@@ -729,6 +730,37 @@ def _participle_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
         if c.i > verb.i or c.dep_ == "punct":
             heads[c.i] = verb.i  # "... and places the ring on it", the final stop
     return heads, deps, pos, tags, lemmas
+
+
+def _joined_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """A second clause whose subject the parser joined to the first clause's object: "the PSM opens
+    its jaws and/cc the ECM/conj-of-jaws picks/ccomp a new point". The verb had no subject, so the
+    ECM's step was lost. The arm becomes the subject of its verb, a conjunct of the first verb."""
+    for v in doc:
+        if (
+            v.dep_ not in ("ccomp", "dep")
+            or v.tag_ not in ("VBZ", "VBP")
+            or any(c.dep_ in _SUBJECTS for c in v.children)
+        ):
+            continue
+        subj = doc[v.i - 1] if v.i else None
+        if subj is None or subj.dep_ != "conj" or subj.pos_ not in ("NOUN", "PROPN"):
+            continue
+        obj = subj.head
+        cc = next((c for c in obj.children if c.dep_ == "cc" and c.i < subj.i), None)
+        arm = (
+            subj.lemma_.lower() in profile.arm_nouns
+            or profile.instrument(subj.lemma_.lower()) is not None
+            or profile.numbered_arm(subj.text) is not None
+        )
+        if obj.dep_ != "dobj" or obj.head.i != v.head.i or cc is None or not arm:
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[subj.i], deps[subj.i] = v.i, "nsubj"
+        heads[cc.i] = v.head.i
+        heads[v.i], deps[v.i] = v.head.i, "conj"
+        return heads, deps, pos, tags, lemmas
+    return None
 
 
 def parsed_from_doc(doc: Any) -> ParsedSentence:

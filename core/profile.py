@@ -95,7 +95,8 @@ class DomainProfile:
     outside_preps: frozenset[str] = frozenset()
     # "the ring is in view", "out of sight (of the camera)": a state of the thing alone, visible(ring)
     view_nouns: dict[str, str] = field(default_factory=dict)
-    # "if the camera sees the ring": in a condition, a verb of sight is the seen thing's visible()
+    # "if the camera sees the ring", "if that does not expose the ROI": in a condition, a verb of
+    # sight (or of showing) is the seen thing's visible()
     sight_verbs: frozenset[str] = frozenset()
     # "lowers the ring onto the peg": these actions with an object and one of these prepositions
     # (or adverbs: "drops it there", the place just reached) place the object there

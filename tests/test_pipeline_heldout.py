@@ -2270,3 +2270,18 @@ def test_a_participle_subject_pull_up_off_as_long_as_both_and_a_where_clause(ana
         "The camera identifies the peg where the ring lies.": "identify(third_arm, peg)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_condition_that_says_what_shows_and_a_subject_joined_to_the_object(analyzer: Analyzer) -> None:
+    # "If that does not expose the target region" was ¬retract(that, region) ("expose" read as
+    # the retraction), and "... opens its jaws and the ECM picks a new grasping point" lost the
+    # pick (the parser joined "the ECM" to "its jaws")
+    cases = {
+        "If that does not expose the region of interest, the first arm opens its gripper and the camera picks a new grasping point.": [
+            "open(first_arm, gripper) ← ¬visible(roi)",
+            "select(third_arm, point) ← ¬visible(roi)",
+        ],
+        "If the lift does not reveal the region of interest, the first arm releases the tissue.": "release(first_arm, tissue) ← ¬visible(roi)",
+        "The first arm grasps the ring and the peg.": "grasp(first_arm, ring) ∧ grasp(first_arm, peg)",
+    }
+    assert_templates(analyzer, cases)

@@ -234,6 +234,18 @@ OTHER_WORDS = {
         "that, the arm lets go of the tissue, and the camera arm chooses a new grasping point. This is repeated "
         "until the target area can be seen.\n"
     ),
+    # "...; else PSM2 approaches it" (a scene), "If that does not expose the target region"
+    # (¬retract(that, region)), "... opens its jaws and the ECM picks a new grasping point" (lost)
+    "tissue-psm": (
+        "Setup: PSM1 and PSM2 are equipped with large needle drivers; the ECM carries a stereo endoscope.\n\n"
+        "A flap of connective tissue covers the target region. The flap is fixed along its lower edge.\n\n"
+        "The ECM picks the grasping point with the best score. PSM1 approaches the point if the point lies "
+        "within its workspace; else PSM2 approaches it. The approaching PSM closes its jaws on the flap. Next, "
+        "the PSM raises the flap until the target region is visible or the maximum height is reached. If the "
+        "target region is still hidden, the PSM moves the flap towards the middle of the flap. If that does not "
+        "expose the target region, the PSM opens its jaws and the ECM picks a new grasping point. The steps are "
+        "repeated until the target region is exposed.\n"
+    ),
     "peg-psm": (
         "Setup: the dVRK has two patient-side manipulators, PSM1 and PSM2, each with a large needle driver, and an "
         "endoscopic camera manipulator (ECM) holding a stereo endoscope.\n\n"
@@ -260,6 +272,7 @@ OTHER_WORDS = {
         ("tissue-surgeon", "tissue-n5/tissue-n5-000.json"),
         ("tissue-surgeon", "tissue-n5/tissue-n5-003.json"),
         ("tissue-target-area", "tissue-n5/tissue-n5-003.json"),
+        ("tissue-psm", "tissue-n5/tissue-n5-003.json"),
         ("peg-psm", "peg/peg-003.json"),
     ],
 )
