@@ -527,6 +527,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _relative_subject,
         _participle_subject,
         _joined_subject,
+        _free_relative_subject,
         _subordinate_root,
         _let_thing_fall,
         _comma_clause,
@@ -761,6 +762,37 @@ def _joined_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
         heads[v.i], deps[v.i] = v.head.i, "conj"
         return heads, deps, pos, tags, lemmas
     return None
+
+
+def _free_relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """A subject that is a free relative: "Whichever arm is closer to the ring grasps it". The
+    parser made the relative's "is" the root and hung the main verb under it, so the sentence had no
+    step. The main verb becomes the root, the arm its subject, the relative's verb a relative clause
+    of the arm."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None:
+        return None
+    subj = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass") and c.i < root.i), None)
+    if subj is None or not any(c.lower_ in ("whichever", "whatever") for c in subj.children):
+        return None
+    verb = next(
+        (
+            c
+            for c in root.rights
+            if c.tag_ in ("VBZ", "VBP") and c.pos_ == "VERB" and not any(g.dep_ in _SUBJECTS for g in c.children)
+        ),
+        None,
+    )
+    if verb is None:
+        return None
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+    heads[subj.i], deps[subj.i] = verb.i, "nsubj"
+    heads[root.i], deps[root.i] = subj.i, "relcl"
+    for c in root.children:
+        if c.dep_ == "punct" and c.i > verb.i:
+            heads[c.i] = verb.i
+    return heads, deps, pos, tags, lemmas
 
 
 def parsed_from_doc(doc: Any) -> ParsedSentence:

@@ -2285,3 +2285,14 @@ def test_a_condition_that_says_what_shows_and_a_subject_joined_to_the_object(ana
         "The first arm grasps the ring and the peg.": "grasp(first_arm, ring) ∧ grasp(first_arm, peg)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_whichever_arm_is_closer_does_the_step(analyzer: Analyzer) -> None:
+    # a scene with no step: the parser made the free relative's "is" the root
+    pick = "First, the camera arm picks a grasping point on the free edge of the tissue. "
+    cases = {
+        "Whichever arm is closer to the ring grasps it.": "grasp(Agent, ring)",
+        pick + "Whichever arm is closer to the point moves to it.": "move(Agent, point)",
+        "Whichever arm is closer grasps the ring.": "grasp(Agent, ring)",
+    }
+    assert_templates(analyzer, cases)
