@@ -1060,7 +1060,7 @@ def facts(v: Any) -> tuple[str, str | None, str, bool, bool]:
         src is not v
         and v.tag_ == "VBD"
         and any(c.dep_ == "auxpass" for c in auxes)
-        and not any(c.dep_ in ("nsubj", "nsubjpass", "expl", "csubj") for c in v.children)
+        and not any(c.dep_ in _SUBJECTS for c in v.children)
     )
     passive = (
         any(c.dep_ in ("nsubjpass", "auxpass") for c in v.children)

@@ -735,7 +735,7 @@ class Analyzer:
         nxt = la.next
 
         def before() -> ltl.Formula | None:
-            """The condition this action's answers: the sentence's last if before its verb (not its
+            """The condition this action answers: the sentence's last if before its verb (not its
             own), else the sentence before's."""
             prev = None
             for c in local.conditions:

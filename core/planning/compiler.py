@@ -560,7 +560,8 @@ def compile_templates(
 def _check_setup(doc: DocumentResult, b: _Builder) -> None:
     """The text's setup against the benchmark robot, whose first and second arms hold grippers and
     whose third arm holds the camera: "The robot consists of a camera arm and two gripper arms"
-    numbers the camera arm first, and its select was then "not possible: no point to select"."""
+    numbers the camera arm first, and its select was then "not possible: no point to select". The
+    benchmark robot is the surgical profile's, so its instrument classes say what is a camera."""
     from core.profile import default_profile
 
     profile = default_profile()
