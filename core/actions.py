@@ -1613,6 +1613,17 @@ class SentenceAnalyser:
                 and not loop
             ):
                 state = True
+            if (
+                action in p.motion_actions
+                and arg0 is not None
+                and not agentive
+                and not passive
+                and not has_connector
+                and doc[arg0.token].pos_ in ("NOUN", "PROPN")
+            ):
+                # "The ring goes to the peg of its colour", "The flap moves up": a thing that moves
+                # of itself says where things end up (a goal, an outcome), not a step an arm does
+                state = True
             if action not in p.actions and not agentive and not has_connector:
                 # a verb outside the domain's actions, said of a thing ("Grey pegs serve as
                 # obstacles", "The ring falls on the board"): the sentence describes

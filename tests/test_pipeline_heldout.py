@@ -2217,6 +2217,12 @@ def test_a_thing_carried_to_a_place_and_dropped_there(analyzer: Analyzer) -> Non
         # a move towards a place keeps its object: the tissue task's pull
         "The first arm brings the tissue towards the centre.": "move(first_arm, tissue)",
         "The first arm drops the ring.": "release(first_arm, ring)",
+        # a thing that moves of itself is where things end up, no step ("Each must go to the peg of
+        # its colour" had planned as a move no arm could do)
+        "The ring goes to the peg of its colour.": [],
+        "The flap moves up.": [],
+        "The robot moves the first arm to the ring.": "move(first_arm, ring)",
+        "PSM1 moves to the ring.": "move(first_arm, ring)",
     }
     assert_templates(analyzer, cases)
 
