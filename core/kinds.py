@@ -12,7 +12,9 @@ score is evidence against the rule's verdict, and it must be strong to overturn 
    of interest", "4 rings are placed on a base"), or whose main verb is a copula ("The wound edges
    are close together", to which the model gives 0.99), is ``descriptive``, whatever the score; so
    is a remark (``remark``: "Note: the lift is slow", "Caution: ..."), which its author labelled as
-   one for the reader (the checker says so when it holds an action);
+   one for the reader (the checker says so when it holds an action), and so is a sentence under a
+   label of a description ("Scene:", "Task description:"; ``core.document.described``), which the
+   pipeline passes as a remark too;
 3. a sentence with a main action is ``procedural`` unless the model is sure it is not
    (score < ``VETO`` = 0.05): advice or an outcome phrased with an action verb;
 4. a sentence without a main action is ``descriptive`` unless the model is sure it is procedural

@@ -133,31 +133,60 @@ class ClauseRegion:
     marker_end: int = 0
 
 
-def otherwise_marker(doc: Any, t: Any, profile: DomainProfile) -> tuple[str, int] | None:
-    """The alternative of a condition in the profile's words starting at ``t``, as (marker, length
-    in tokens): "otherwise" anywhere; "else", "or else", "alternatively" where a clause starts (not
-    "anything else"). Not "if not": a condition's own word, which opens its clause like an if."""
-    words = [w.lower_ for w in doc[t.i : t.i + 3]]
+def otherwise_markers(doc: Any, profile: DomainProfile) -> dict[int, tuple[str, int]]:
+    """Where the alternative of a condition is written in the profile's words, by its first token:
+    (marker, length in tokens). "otherwise" anywhere; "else", "or else", "alternatively" where a
+    clause starts (not "anything else"), the longest first, so the "else" of "or else" is no marker
+    of its own. Not "if not": a condition's own word, which opens its clause like an if."""
     conditional = {m.split()[0] for w in ("allowed", "forbidden") for m in profile.connector_words("condition", w)}
-    markers = (*profile.connector_words("otherwise"), *profile.connector_words("otherwise", "forbidden"))
-    for m in sorted(markers, key=lambda m: -len(m.split())):
-        parts = m.split()
-        if parts[0] in conditional or words[: len(parts)] != parts:
+    markers = sorted(
+        (
+            m.split()
+            for m in (*profile.connector_words("otherwise"), *profile.connector_words("otherwise", "forbidden"))
+            if m.split()[0] not in conditional
+        ),
+        key=lambda parts: -len(parts),
+    )
+    out: dict[int, tuple[str, int]] = {}
+    k = 0
+    while k < len(doc):
+        words = [w.lower_ for w in doc[k : k + 3]]
+        prev = doc[k - 1] if k else None
+        found = next(
+            (
+                parts
+                for parts in markers
+                if words[: len(parts)] == parts
+                and (
+                    parts == ["otherwise"]
+                    or prev is None
+                    or prev.is_punct
+                    or (prev.pos_ == "CCONJ" and len(parts) == 1)
+                )
+            ),
+            None,
+        )
+        if found is None:
+            k += 1
             continue
-        prev = doc[t.i - 1] if t.i else None
-        if m == "otherwise" or prev is None or prev.is_punct or (prev.pos_ == "CCONJ" and len(parts) == 1):
-            return m, len(parts)
-    return None
+        out[k] = (" ".join(found), len(found))
+        k += len(found)
+    return out
+
+
+def otherwise_tokens(doc: Any, profile: DomainProfile) -> set[int]:
+    """Every token of the :func:`otherwise_markers` of ``doc``."""
+    return {k + j for k, (_m, n) in otherwise_markers(doc, profile).items() for j in range(n)}
 
 
 def segments(doc: Any, profile: DomainProfile | None = None) -> list[int]:
     """Segment number of each token: a new segment starts after ``;``/``:`` and at "otherwise"
     (with a ``profile``, at its other words for it too: "else", "alternatively")."""
+    starts = otherwise_markers(doc, profile) if profile is not None else {}
     seg = 0
     out: list[int] = []
     for t in doc:
-        alternative = t.lower_ == "otherwise" or (profile is not None and otherwise_marker(doc, t, profile) is not None)
-        if alternative and out and not (t.i and doc[t.i - 1].lower_ == "or" and t.lower_ == "else"):
+        if (t.lower_ == "otherwise" or t.i in starts) and out:
             seg += 1
         out.append(seg)
         if t.text in (";", ":"):
@@ -247,6 +276,7 @@ def inverted_condition(doc: Any, t: Any, markers: Container[str]) -> bool:
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
     segs = segments(doc, profile)
+    alternatives = otherwise_tokens(doc, profile)
     out: list[ClauseRegion] = []
     n = len(doc)
     covered_upto = -1
@@ -277,7 +307,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                 continue
         if marker in ("repeat", "keep", "continue", "loop", "iterate", "otherwise", "then", "next"):
             continue
-        if otherwise_marker(doc, t, profile) is not None:
+        if t.i in alternatives:
             continue  # "Else, the second arm grasps it": an adverb like "otherwise", it opens no clause
         if marker in profile.temporal_advmods or (marker == "after" and t.pos_ == "ADV"):
             continue  # "Afterwards, the arm ...": an adverb, it opens no clause
@@ -762,7 +792,7 @@ class DependencyRoleLabeller:
                 spans["ARGM-MOD"] = (c.i, c.i + 1)
             elif d == "advmod":
                 low = c.lower_
-                if otherwise_marker(doc, c, self.profile) is not None:
+                if c.i in otherwise_tokens(doc, self.profile):
                     spans["ARGM-DIS"] = (c.i, c.i + 1)
                 elif low in self.profile.temporal_advmods:
                     spans.setdefault("ARGM-TMP", (c.i, c.i + 1))
@@ -883,16 +913,15 @@ class DependencyRoleLabeller:
                     key = role + "-2" if role + "-2" not in governs[p] else role + "-3"
                 governs[p][key] = (r.marker, r.start, r.end)
         in_region = {i for r in regions for i in range(r.start, r.end)}
-        within = -1  # the last token of the "or else" just read
+        alternatives = otherwise_markers(doc, self.profile)
         for t in doc:
             low, width = t.lower_, 1
-            if t.i in in_region or t.i <= within:
+            if t.i in in_region:
                 continue
             phrase = _sequence_phrase(doc, t, self.profile)
-            alt = otherwise_marker(doc, t, self.profile)
+            alt = alternatives.get(t.i)
             if alt is not None:
                 low, width = alt
-                within = t.i + width - 1
             elif phrase is not None:
                 low, width = phrase
             elif t.pos_ not in ("ADV", "ADJ", "SCONJ", "CCONJ", "PROPN", "NOUN"):
