@@ -35,6 +35,7 @@ is repaired by re-parsing with an unambiguous verb in its place and keeping the 
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Callable, Container
 from dataclasses import dataclass, field
@@ -144,9 +145,12 @@ def normalise_whitespace(text: str) -> tuple[str, tuple[int, ...]]:
 
 
 _REMARKS: dict[str, re.Pattern[str]] = {}
+ArmNames = tuple[tuple[str, int], ...]  # names the setup gives its arms: (("A1", 1), ("A2", 2))
 
 
-def parser_input(text: str, profile: DomainProfile) -> tuple[str, tuple[int, ...], tuple[int, int] | None]:
+def parser_input(
+    text: str, profile: DomainProfile, names: ArmNames = ()
+) -> tuple[str, tuple[int, ...], tuple[int, int] | None]:
     """What the parser reads of a sentence, where each of its characters is in the sentence, and
     the span of a remark's label. White space is collapsed to one space, and the label of a remark
     ("Note:", "Caution:", "Safety warning:", "Note that"; the profile's ``remark_labels``) is left
@@ -161,6 +165,7 @@ def parser_input(text: str, profile: DomainProfile) -> tuple[str, tuple[int, ...
             re.compile(rf"(?:please )?(?:(?:[a-z]+ )?(?:{labels})s? ?:|note that\b) ?", re.IGNORECASE),
         )
     norm, offsets = _arm_numbers(norm, offsets, profile)
+    norm, offsets = _called_arms(norm, offsets, names, profile)
     m = pattern.match(norm) if profile.remark_labels else None
     if m is None:
         return norm, offsets, None
@@ -194,26 +199,83 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
             ),
         )
     words = {n: w for w, n in profile.ordinals.items() if w.isalpha()}
-    out: list[str] = []
-    kept: list[int] = []
-    pos = 0
+    found: list[tuple[int, int, str]] = []
     for m in pattern.finditer(norm):
         numbers = [int(g) if g.isdigit() else ord(g) - ord("A") + 1 for g in (m.group(3), m.group(5)) if g]
         if any(n not in words for n in numbers) or (m.group("cc") and not m.group("noun").lower().endswith("s")):
             continue  # "arm 25", and "arm 1 and 2": left as written
-        out.append(norm[pos : m.start()])
-        kept.extend(range(pos, m.start()))
         the = m.group("the") or m.group("noun")
         phrase = ("The" if the[0].isupper() else "the") + " " + f" {m.group('cc')} ".join(words[n] for n in numbers)
         phrase = phrase.replace(" , ", ", ") + (" arms" if len(numbers) > 1 else " arm")
-        out.append(phrase)
-        kept.extend([m.start()] * (len(phrase) - 1) + [m.end() - 1])
-        pos = m.end()
-    if not out:
+        found.append((m.start(), m.end(), phrase))
+    return _rewritten(norm, offsets, found)
+
+
+def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, str]]) -> tuple[str, tuple[int, ...]]:
+    """``norm`` with each ``(start, end, phrase)`` (in order, not overlapping) written in, and the
+    offsets of the result: a phrase's characters sit at the start of what it replaces, its last
+    one at the replaced text's last character, so a noun phrase's span is still the text as written."""
+    if not found:
         return norm, offsets
+    out: list[str] = []
+    kept: list[int] = []
+    pos = 0
+    for start, end, phrase in found:
+        out.append(norm[pos:start])
+        kept.extend(range(pos, start))
+        out.append(phrase)
+        kept.extend([start] * (len(phrase) - 1) + [end - 1])
+        pos = end
     out.append(norm[pos:])
     kept.extend(range(pos, len(offsets)))
     return "".join(out), tuple(offsets[k] for k in kept)
+
+
+_ARTICLE_NAMES = frozenset({"a", "i"})  # names that are English words as well
+_AFTER_A_NAME = frozenset(
+    {"and", "or", "then", "now", "also", "first", "again", "is", "has", "does", "must", "can", "should", "will"}
+)
+
+
+def _article_before(rest: str, profile: DomainProfile) -> bool:
+    """Whether "A" is the article before ``rest``: it is followed by a word that is neither a verb
+    of the domain ("A grasps it", "A moves to the ring"), an auxiliary, a conjunction ("A and B
+    open") nor an adverb."""
+    m = re.match(r" ([a-z]+)\b", rest)
+    if m is None:
+        return False
+    word = m.group(1)
+    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    return word not in forms and word not in _AFTER_A_NAME and not word.endswith("ly")
+
+
+@functools.lru_cache(maxsize=64)
+def _names_pattern(names: tuple[str, ...]) -> re.Pattern[str]:
+    alternatives = "|".join(re.escape(n) for n in sorted(names, key=len, reverse=True))
+    return re.compile(rf"(?<![\w-])(?:([Tt]he) )?({alternatives})(?![\w-])")
+
+
+def _called_arms(
+    norm: str, offsets: tuple[int, ...], names: ArmNames, profile: DomainProfile
+) -> tuple[str, tuple[int, ...]]:
+    """The names a setup declares ("three arms (A1, A2 and A3)") read as the arms they name: "A1
+    grasps it" parses as "The first arm grasps it". The parser alone reads "A1" as some proper noun,
+    and "A1 moves to the ring" as a thing that moves of itself; "closer to A1" was ``close_to(ring,
+    a1)``. Case-sensitive, whole words only."""
+    if not names:
+        return norm, offsets
+    words = {n: w for w, n in profile.ordinals.items() if w.isalpha()}
+    ordinal = {name: words[o] for name, o in names if o in words}
+    if not ordinal:
+        return norm, offsets
+    pattern = _names_pattern(tuple(ordinal))
+    found = []
+    for m in pattern.finditer(norm):
+        if m.group(2).lower() in _ARTICLE_NAMES and _article_before(norm[m.end() :], profile):
+            continue  # "A ring lies on the board": the article, not the arm called "A"
+        the = m.group(1) or ("The" if m.start() == 0 else "the")
+        found.append((m.start(), m.end(), f"{the} {ordinal[m.group(2)]} arm"))
+    return _rewritten(norm, offsets, found)
 
 
 def _third_person_forms(profile: DomainProfile) -> dict[str, str]:
@@ -436,9 +498,10 @@ def _verbless_clause(doc: Any, t: Any, profile: DomainProfile, after_plural: boo
     )
 
 
-def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None) -> ParsedSentence:
-    """Parse one sentence (``doc``: its parse of :func:`parser_input`, when already batched)."""
-    norm, offsets, remark = parser_input(text, profile)
+def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, names: ArmNames = ()) -> ParsedSentence:
+    """Parse one sentence (``doc``: its parse of :func:`parser_input`, when already batched;
+    ``names``: the names the setup gives its arms)."""
+    norm, offsets, remark = parser_input(text, profile, names)
     if doc is None:
         doc = nlp(norm)
     fixes = _repairs(doc, profile)

@@ -18,13 +18,14 @@ lock and every call into spaCy by another.
 
 from __future__ import annotations
 
+import re
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
 from typing import Any
 
 from core import ltl, nlp
-from core.actions import LocalAction, ParsedSentence, SentenceAnalyser, SentenceLocal, parse_text
+from core.actions import ArmNames, LocalAction, ParsedSentence, SentenceAnalyser, SentenceLocal, parse_text
 from core.agents import carries, resolve_agent, resolve_ref
 from core.conditions import LocalCondition
 from core.coref import CorefHistory
@@ -148,16 +149,19 @@ class Analyzer:
             self._resolved = _LRU(self._resolved.size)
 
     # -- sentence-local (cached by text) -----------------------------------------------------
-    def parsed(self, text: str) -> ParsedSentence:
+    def parsed(self, text: str, names: ArmNames = ()) -> ParsedSentence:
+        """The parse of one sentence, cached by its text (and ``names``, the names the setup gives
+        its arms, which are read as those arms: see :func:`core.actions.parser_input`)."""
+        key = (text, names) if names else text
         with self._lock:
-            hit = self._parsed.get(text)
+            hit = self._parsed.get(key)
         if hit is not None:
             return hit  # type: ignore[no-any-return]
         model = nlp.load()
         with self._nlp_lock:
-            ps = parse_text(model, text, self.profile)
+            ps = parse_text(model, text, self.profile, names=names)
         with self._lock:
-            self._parsed.put(text, ps)
+            self._parsed.put(key, ps)
         return ps
 
     def parse(self, sentence_text: str) -> Any:
@@ -165,34 +169,38 @@ class Analyzer:
         one space before parsing; ``parsed(text).offsets`` maps its characters back."""
         return self.parsed(sentence_text).doc
 
-    def _parse_many(self, texts: Sequence[str]) -> None:
+    def _parse_many(self, texts: Sequence[str], names: ArmNames = ()) -> None:
         from core.actions import parser_input
 
+        def key(t: str) -> Any:
+            return (t, names) if names else t
+
         with self._lock:
-            todo = [t for t in dict.fromkeys(texts) if t not in self._parsed.data]
+            todo = [t for t in dict.fromkeys(texts) if key(t) not in self._parsed.data]
         if not todo:
             return
         model = nlp.load()
         with self._nlp_lock:
-            norms = [parser_input(t, self.profile)[0] for t in todo]
+            norms = [parser_input(t, self.profile, names)[0] for t in todo]
             docs = list(model.pipe(norms, batch_size=64))
-            out = [parse_text(model, t, self.profile, doc=d) for t, d in zip(todo, docs)]
+            out = [parse_text(model, t, self.profile, doc=d, names=names) for t, d in zip(todo, docs)]
         with self._lock:
             for t, ps in zip(todo, out):
-                self._parsed.put(t, ps)
+                self._parsed.put(key(t), ps)
 
-    def sentence_analysis(self, text: str) -> SentenceLocal:
+    def sentence_analysis(self, text: str, names: ArmNames = ()) -> SentenceLocal:
+        key = (text, names) if names else text
         with self._lock:
-            hit = self._local.get(text)
+            hit = self._local.get(key)
         if hit is not None:
             return hit  # type: ignore[no-any-return]
-        parsed = self.parsed(text)
+        parsed = self.parsed(text, names)
         try:
             local = self._analyser.analyse(parsed)
         except Exception as exc:  # one odd sentence must not sink the document
             local = SentenceLocal(parsed, (), (), (), {"error": f"{type(exc).__name__}: {exc}"})
         with self._lock:
-            self._local.put(text, local)
+            self._local.put(key, local)
         return local
 
     def prime(self, doc: Any) -> None:
@@ -213,7 +221,31 @@ class Analyzer:
         paras, sents = segment(text)
         self._parse_many([s.text for s in sents])
         locals_ = [self.sentence_analysis(s.text) for s in sents]
+        setup = self._setup(paras, sents, locals_)
+        names = self.arm_names(setup)
+        if names:
+            # "A1 grasps it" after "three arms (A1, A2 and A3)": parsed again with the names read
+            # as the arms they name (the setup's own sentences are read with them already)
+            pattern = re.compile(r"(?<![\w-])(?:" + "|".join(re.escape(n) for n, _ in names) + r")(?![\w-])")
+            again = [
+                k for k, s in enumerate(sents) if not setup.contains(s.index, s.paragraph) and pattern.search(s.text)
+            ]
+            self._parse_many([sents[k].text for k in again], names)
+            for k in again:
+                locals_[k] = self.sentence_analysis(sents[k].text, names)
         return self.resolve(text, paras, sents, locals_, path)
+
+    def arm_names(self, setup: Setup) -> ArmNames:
+        """The names the setup declares for its arms ("three arms (A1, A2 and A3)", "the first arm
+        (L)"), as (name, ordinal); not the ones every text reads the same way ("PSM1", "the ECM",
+        "the left arm")."""
+        p = self.profile
+        return tuple(
+            (n, a.ordinal)
+            for a in setup.arms
+            for n in a.names
+            if " " not in n and p.numbered_arm(n) is None and n.lower() not in p.instrument_arms
+        )
 
     def _setup(self, paras: list[Any], sents: list[Any], locals_: list[SentenceLocal]) -> Setup:
         """The setup: the first paragraph with a verb (a title line before it is skipped). When

@@ -8,7 +8,9 @@ on, "is on", or a WordNet synonym of one) and which names both arms and instrume
 of the clause gets every instrument of it ("the first and second arms are equipped with grippers"
 → both get "gripper"), or they pair up one to one when the counts match and the instruments
 differ. Aliases follow: the ordinal name, the instrument, the ordinal instrument ("first
-gripper") and the instrument arm ("camera arm").
+gripper") and the instrument arm ("camera arm"). Names the text declares ("three arms (A1, A2 and
+A3)", "the first arm (L)") are aliases too; the pipeline reads them in later sentences as the arms
+they name (``core.actions.parser_input``).
 """
 
 from __future__ import annotations
@@ -88,6 +90,42 @@ def _kinds_with_sides(doc: Any, profile: DomainProfile) -> list[tuple[str, list[
     if not any(members for _, _, members in groups) or any(members and len(members) != n for _, n, members in groups):
         return None
     return [(kind, members or [None] * n) for kind, n, members in groups]
+
+
+_NAMING_VERBS = frozenset({"call", "name", "label", "designate", "denote", "refer"})
+
+
+def _declared_names(arm: Any, profile: DomainProfile) -> list[str]:
+    """The names the text gives the arms of ``arm`` (an arm noun), in order: "three arms (A1, A2
+    and A3)", "three arms: L, R and C", "three arms, called Alpha, Beta and Gamma", "the first arm
+    (A1)". A name is one word that says nothing else: no instrument, arm noun, ordinal or number
+    word ("two arms, the first with ..." names nothing). Without this, "A1 grasps it" had no agent."""
+    heads = [c for c in arm.rights if c.dep_ == "appos"]
+    for c in arm.rights:  # "called/named X, Y and Z", "referred to as X"
+        if c.dep_ == "acl" and c.lemma_.lower() in _NAMING_VERBS:
+            heads += [g for g in c.children if g.dep_ in ("oprd", "dobj", "attr")]
+            heads += [g for p in c.children if p.dep_ == "prep" for g in p.children if g.dep_ == "pobj"]
+    names: list[str] = []
+    listed: list[Any] = []
+    while heads:  # "(A1, A2 and A3)": A2 is in apposition to A1, and A3 joined to A2
+        w = heads.pop(0)
+        listed.append(w)
+        heads[:0] = [c for c in w.rights if c.dep_ in ("appos", "conj")]
+    for w in listed:
+        low = w.lower_
+        if (
+            w.pos_ not in ("PROPN", "NOUN", "X", "NUM")
+            or any(c.dep_ in ("det", "amod", "compound", "nummod", "prep") for c in w.children)
+            or low in profile.ordinals
+            or low in profile.cardinals
+            or w.lemma_.lower() in profile.arm_nouns
+            or _instrument_at(w, profile)
+            or not (w.text[:1].isupper() or any(ch.isdigit() for ch in w.text))
+        ):
+            return []  # not a list of names: "three arms, two with grippers"
+        if w.text not in names:
+            names.append(w.text)
+    return names
 
 
 def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) -> list[tuple[int, str]]:
@@ -283,6 +321,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
     kind_arms: list[tuple[str, str]] = []  # the arms named by their instrument ("the ECM"): (name, carried)
     names: dict[int, list[str]] = {}  # "PSM1": what the text calls an arm, besides "the first arm"
     sides: dict[str, int] = {}  # "the left arm": numbered in the order the setup names them
+    called: dict[str, int] = {}  # "three arms (A1, A2 and A3)": the names the setup declares
     wn_cache: dict[str, bool] = {}
 
     def add_link(o: int, instr: str) -> None:
@@ -324,6 +363,22 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             ordinals.setdefault(n, None)  # "arm 1", "arm one"
                         elif not any(g.lower_ in _PART_OF for g in t.lefts):
                             count = max(count, n)  # "three arms", not "the first two arms"
+            if t.lemma_.lower() in profile.arm_nouns or low.rstrip("s") in profile.arm_nouns:
+                declared = _declared_names(t, profile)
+                numbered_as = [
+                    profile.ordinals[w.lower_] for c in t.lefts for w in c.subtree if w.lower_ in profile.ordinals
+                ]
+                if declared and len(numbered_as) == len(declared):
+                    first = numbered_as  # "the first arm (A1)"
+                elif declared and not numbered_as and len(declared) >= count:
+                    first = list(range(1, len(declared) + 1))  # "three arms (A1, A2 and A3)"
+                else:
+                    first = []
+                for num, name in zip(first, declared):
+                    ordinals.setdefault(num, None)
+                    if name not in names.setdefault(num, []):
+                        names[num].append(name)
+                    called[name] = num
             if _side_of_arm(t, profile) and low not in sides:
                 number = next(k for k in range(1, len(ordinals) + 2) if k not in ordinals)
                 sides[low] = number
@@ -402,6 +457,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     arm_numbers.add(w.i)
                     o = profile.cardinals.get(low) or (int(w.text) if w.text.isdigit() else None)  # "arm 2"
                 o = o if o is not None else profile.numbered_arm(w.text)  # "PSM2"
+                o = o if o is not None else called.get(w.text)  # "A2", as the setup named it
                 if o is None and low in sides and _side_of_arm(w, profile):
                     o = sides[low]  # "the left arm"
                 if o is None and w.lemma_.lower() in profile.instrument_arms and w.tag_ not in ("NNS", "NNPS"):
@@ -463,6 +519,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     for o in free[:n]:
                         add_link(o, instr)
                     free = free[n:]
+                prev_docking = True  # "two with grippers and one with a camera (the third)": docks the next too
                 continue
             if not arms and plural_arms:
                 arms = sorted(set(ordinals) | set(range(1, count + 1)))

@@ -239,6 +239,11 @@ CASES = [
         "The first and second arms: grippers. The third arm: a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # the camera of "one with a camera (the third)" was docked nowhere
+    (
+        "The robot will use three arms: two with grippers and one with a camera (the third).",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # arms named by their instrument and by their side: the sides had been numbered first, so the
     # camera arm was the left arm (and the third arm lost), or the camera was lost
     (
@@ -350,3 +355,44 @@ def test_arms_named_by_where_they_stand(analyzer: Analyzer) -> None:
     doc = analyzer.analyze(CASES[1][0] + "\n\nThe left arm grasps the ring.")
     action = doc.sentences[-1].actions[0]
     assert (action.agent, action.extra.get("unknown_agent")) == (None, True)
+
+
+def test_arms_named_by_the_setup(analyzer: Analyzer) -> None:
+    # "three arms (A1, A2 and A3)" declared no names: "A1 and A2 carry grippers" docked nothing,
+    # "A1 grasps it" had no agent, "closer to A1" was close_to(ring, a1), and "A1 moves to the ring"
+    # was a scene (a thing that moves of itself)
+    text = (
+        "The robot has three arms (A1, A2 and A3). A1 and A2 carry grippers; A3 carries the endoscope.\n\n"
+        "A3 looks for the ring. If the ring is closer to A1, A1 grasps it; otherwise A2 grasps it. "
+        "A1 moves to the peg. If A2 holds the ring, it opens its gripper."
+    )
+    doc = analyzer.analyze(text)
+    assert [a.label for a in doc.setup.arms] == ["first arm (A1)", "second arm (A2)", "third arm (A3)"]
+    assert [a.instruments for a in doc.setup.arms] == [G, G, ("endoscope",)]
+    got = [(s.kind, a.action, a.agent, ltl.unicode(a.template)) for s in doc.sentences[2:] for a in s.actions]
+    assert got == [
+        ("procedural", "identify", "third_arm", "identify(third_arm, ring)"),
+        ("procedural", "grasp", "first_arm", "grasp(first_arm, ring) ← close_to(ring, first_arm)"),
+        ("procedural", "grasp", "second_arm", "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)"),
+        ("procedural", "move", "first_arm", "move(first_arm, peg)"),
+        ("procedural", "open", "second_arm", "open(second_arm, gripper) ← held(ring, second_arm)"),
+    ]
+    # the spans still point at the names as written
+    first = doc.sentences[3].actions[0].agent_span
+    assert first is not None and text[first.start : first.end] == "A1"
+
+
+def test_one_letter_names_and_the_article(analyzer: Analyzer) -> None:
+    # an arm called "A" is not the article of "A ring lies on the board"
+    text = (
+        "The first arm (A) and the second arm (B) carry grippers. The third arm (C) carries a camera.\n\n"
+        "A ring lies on the board. C finds the ring. A moves to the ring. A and B open their grippers."
+    )
+    doc = analyzer.analyze(text)
+    got = [(s.kind, [(a.action, a.agent, a.extra.get("agents")) for a in s.actions]) for s in doc.sentences[2:]]
+    assert got == [
+        ("descriptive", []),
+        ("procedural", [("identify", "third_arm", None)]),
+        ("procedural", [("move", "first_arm", None)]),
+        ("procedural", [("open", None, ["first_arm", "second_arm"])]),
+    ]
