@@ -230,6 +230,14 @@ class _Builder:
             obj = seen if seen is not None and seen.lemma_.lower() in p.view_nouns else obj
         if obj is not None and obj.lemma_.lower() in p.view_nouns:
             return p.view_nouns[obj.lemma_.lower()], None, prep.lower_ in p.outside_preps
+        if obj is not None and obj.lemma_.lower() == "side" and prep.lower_ in ("on", "at"):
+            # "if the goal peg is on the far side": out of reach of the arm; "on the near side":
+            # within it (it had been on(peg, side)). Not "the other side": other than which?
+            near = {a.lower_ for a in obj.lefts if a.dep_ == "amod"}
+            if near & p.far_side_words:
+                return "close_to", None, True
+            if near & p.near_side_words:
+                return "close_to", None, False
         if obj is None or obj.lemma_.lower() not in p.reach_nouns:
             return None
         of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)

@@ -93,6 +93,9 @@ class DomainProfile:
     # predicate their place gives (close_to); "out of", "outside", "beyond" negate it
     reach_nouns: dict[str, str] = field(default_factory=dict)
     outside_preps: frozenset[str] = frozenset()
+    # "on the far (near) side": out of (within) the arm's reach, close_to
+    far_side_words: frozenset[str] = frozenset()
+    near_side_words: frozenset[str] = frozenset()
     # "the ring is in view", "out of sight (of the camera)": a state of the thing alone, visible(ring)
     view_nouns: dict[str, str] = field(default_factory=dict)
     # "if the camera sees the ring", "if that does not expose the ROI": in a condition, a verb of
@@ -241,6 +244,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         instrument_arms=dict(data.get("instrument_arms", {})),
         reach_nouns=dict(data.get("reach_nouns", {})),
         outside_preps=frozenset(data.get("outside_preps", ())),
+        far_side_words=frozenset(data.get("far_side_words", ())),
+        near_side_words=frozenset(data.get("near_side_words", ())),
         view_nouns=dict(data.get("view_nouns", {})),
         sight_verbs=frozenset(data.get("sight_verbs", ())),
         placeable_actions=frozenset(data.get("placeable_actions", ())),

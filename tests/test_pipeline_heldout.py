@@ -1967,6 +1967,9 @@ def test_a_condition_that_leaves_out_the_arm_is_about_the_acting_arm(analyzer: A
         "If the target peg is far away, the gripper transfers the ring.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
         "If the target peg is out of reach, the first arm transfers the ring.": "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
         "If the target peg is not reachable by the first arm, the first arm transfers the ring.": "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
+        # "on the far side" was on(peg, side)
+        "If the goal peg is on the far side, hand the ring over to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+        "If the ring is on the near side of the board, the first arm grasps it.": "grasp(first_arm, ring) ← close_to(ring, first_arm)",
         # the otherwise keeps the if-branch's arm
         "If the ring is close, the first arm reaches it; otherwise, the second arm reaches it.": [
             "reach(first_arm, ring) ← close_to(ring, first_arm)",

@@ -3,6 +3,8 @@ domain does not define come back as problems with their sentence."""
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from core import ltl
@@ -128,7 +130,7 @@ def test_flow_tables_are_facts_from_the_compiler() -> None:
             "after(1,1).",
         ]
     )
-    assert out.features == {"plain", "ustop", "noloop"}
+    assert out.features == {"plain", "ustop", "noloop", "noapproach"}
 
 
 def test_focused_program_keeps_only_the_flow_rules_the_text_uses() -> None:
@@ -187,3 +189,14 @@ def test_every_rule_keeps_its_sentence() -> None:
     out = compile_templates(pairs, "peg")
     assert [ft.sentence for ft in out.flow] == [5, 7]
     assert "% s7:" in out.asp
+
+
+def test_the_approach_rules_are_kept_only_for_a_text_that_sends_no_arm() -> None:
+    # "A1 grasps it" with no reach anywhere in the text: the arm goes to the ring first; a text that
+    # reaches the ring itself keeps the program it had (the approach rules cost grounding time)
+    A = Var("Agent")
+    grasp_only = compile_templates([(2, Atom("grasp", (A, "ring"))), (3, Atom("place", (A, "ring")))], "peg")
+    reached = compile_templates([(2, Atom("reach", (A, "ring"))), (3, Atom("grasp", (A, "ring")))], "peg")
+    rule = re.compile(r"^approach\(t\)\s*:-", re.MULTILINE)
+    assert "approach" in grasp_only.features and rule.search(focused_program("peg", grasp_only))
+    assert "noapproach" in reached.features and not rule.search(focused_program("peg", reached))

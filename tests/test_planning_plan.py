@@ -257,6 +257,26 @@ OTHER_WORDS = {
         "destination peg, lowers the ring onto it and opens its jaws. Afterwards it returns to its home pose. These "
         "steps are repeated until every ring sits on its destination peg.\n"
     ),
+    # arms the setup names ("A1 grasps it" had no agent), a grasp with no reach before it and "places
+    # it on the target peg" with no move there (neither could be done: the arm was not at the ring,
+    # or at the peg), "lets go" with no object (the planner knew no release)
+    "peg-named": (
+        "The robot has three arms (A1, A2 and A3). A1 and A2 carry grippers; A3 carries the endoscope.\n\n"
+        "Pegs stand on a board, and coloured rings sit on some of them.\n\n"
+        "A3 looks for a ring and its target peg. If the ring is closer to A1, A1 grasps it; otherwise A2 grasps "
+        "it. If the ring is on a peg, the arm lifts it off. If the target peg is on the far side, the ring is "
+        "handed to the other arm. The arm holding the ring then places it on the target peg, lets go and moves "
+        "home. This is repeated until every ring is on its target peg.\n"
+    ),
+    # "the first arm grasps the tissue at the point" with no reach before it (it could not be done)
+    "tissue-grasp": (
+        "The robot has three arms. The first and second arms carry grippers, and the third arm carries a "
+        "camera.\n\nA flap of tissue covers the region of interest.\n\n"
+        "The camera selects a grasping point far from the attachment points. If the point is close to the first "
+        "arm, the first arm grasps the tissue at the point; otherwise, the second arm grasps it. Then, the arm "
+        "lifts the flap until the region of interest is visible or the maximum height is reached. If the region "
+        "of interest is still hidden, the arm releases the tissue and the procedure is repeated.\n"
+    ),
 }
 
 
@@ -274,6 +294,9 @@ OTHER_WORDS = {
         ("tissue-target-area", "tissue-n5/tissue-n5-003.json"),
         ("tissue-psm", "tissue-n5/tissue-n5-003.json"),
         ("peg-psm", "peg/peg-003.json"),
+        ("peg-named", "peg/peg-001.json"),
+        ("peg-named", "peg/peg-007.json"),
+        ("tissue-grasp", "tissue-n5/tissue-n5-003.json"),
     ],
 )
 def test_a_text_in_other_words_plans_as_the_shipped_one(task: str, scenario: str) -> None:

@@ -96,6 +96,10 @@ class DomainVocabulary:
     means: frozenset[tuple[str, str, str]] = frozenset()
     # (word, the domain's word for the same thing): "the flap" is the tissue of tissue retraction
     synonyms: frozenset[tuple[str, str]] = frozenset()
+    # (action, word): an arm asked to do it where it is not goes there first ("A1 grasps it" with no
+    # reach before it), when the text never sends an arm anywhere itself (no ``arrives`` template)
+    approaches: frozenset[tuple[str, str]] = frozenset()
+    arrives: frozenset[tuple[str, str]] = frozenset()
 
 
 def domain_path(task: str) -> Path:
@@ -116,6 +120,8 @@ def vocabulary(task: str) -> DomainVocabulary:
     entails: set[tuple[str, str, str]] = set()
     means: set[tuple[str, str, str]] = set()
     synonyms: set[tuple[str, str]] = set()
+    approaches: set[tuple[str, str]] = set()
+    arrives: set[tuple[str, str]] = set()
     for a in ctl.symbolic_atoms:
         s = a.symbol
         if s.name == "knows" and len(s.arguments) == 2:
@@ -132,6 +138,8 @@ def vocabulary(task: str) -> DomainVocabulary:
             means.add((action, word, domain_action))
         elif s.name == "synonym" and len(s.arguments) == 2:
             synonyms.add((str(s.arguments[0]), str(s.arguments[1])))
+        elif s.name in ("approaches", "arrives") and len(s.arguments) == 2:
+            (approaches if s.name == "approaches" else arrives).add((str(s.arguments[0]), str(s.arguments[1])))
     return DomainVocabulary(
         frozenset(knows),
         frozenset(defines),
@@ -139,6 +147,8 @@ def vocabulary(task: str) -> DomainVocabulary:
         frozenset(entails),
         frozenset(means),
         frozenset(synonyms),
+        frozenset(approaches),
+        frozenset(arrives),
     )
 
 
@@ -281,6 +291,11 @@ class _Builder:
                 s, f"the scenario has no `{agent}`: the robot's arms are {', '.join(KNOWN_ARMS)}", ltl.unicode(a)
             )
             return
+        if not args and (name, word) not in self.vocab.knows:
+            # "... and lets go", "the gripper opens": an action with no object is done to the one
+            # thing the domain does it to (release the ring in the peg task, the tissue in retraction)
+            only = sorted(w for n, w in self.vocab.knows if n == name)
+            word = only[0] if len(only) == 1 else word
         if (name, word) not in self.vocab.knows:
             # "pulls the tissue toward the centre": the domain says which of its actions that is
             name = next(
@@ -379,6 +394,11 @@ class _Builder:
                 step.append(f"loop_cond(t) :- {', '.join(body)}.")
         else:
             features.add("noloop")
+        acts = {(ft.action, ft.word) for ft in self.flow}
+        if acts & self.vocab.approaches and not acts & self.vocab.arrives:
+            features.add("approach")  # the domain's approach rules: "A1 grasps it", never sent to it
+        else:
+            features.add("noapproach")
         return base, step, tables, features
 
     def _tables(self, ft: FlowTemplate, lifted: bool) -> list[str]:
@@ -603,7 +623,7 @@ _HEAD_COND = re.compile(r"^(cond|cond_all)\((\w+)(?:\(([^()]*)\))?,t\)")
 _HEAD_POSS = re.compile(r"^poss\((\w+),\w+,(\w+),t\)")
 _BODY_DO = re.compile(r":-\s*do\((\w+),\w+,(\w+),t\)")
 _MARK = re.compile(r"%(only|always)\b[ \t]*(\w*)")
-_VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all|means|synonym)\([^.%:]*\)\.\s*)+$")
+_VOCABULARY = re.compile(r"^(?:(?:knows|defines|defines_all|means|synonym|approaches|arrives)\([^.%:]*\)\.\s*)+$")
 
 
 def _statements(text: str) -> list[str]:
@@ -667,7 +687,7 @@ def focused_program(task: str, compiled: CompiledProgram) -> str:
         if m and (m.group(1), m.group(2)) not in acts:
             continue
         m = _BODY_DO.search(code)
-        if m and code.startswith("occ(") and m.group(1) not in action_names:
-            continue
+        if m and m.group(1).islower() and m.group(1) not in action_names:
+            continue  # what an action of the domain does (occ/2, approach/1) when the text never asks for it
         kept.append(st)
     return "\n".join(kept) + "\n"

@@ -31,6 +31,7 @@
 % uses feature F (compiler.focused_program): a text without a loop never grounds the loop rules.
 
 #program base.
+#defined approach/1.
 agent(A) :- arm(A).      %only agent_guard
 agent(A) :- camera(A).   %only agent_guard
 % who wins a tie between arms that can both do a lifted action (the lower rank)
@@ -66,7 +67,11 @@ lastag(A,t) :- lastag(A,t-1), not acted(t).
 
 #program decide(t).
 % -- where the flow is after step t
-pos(J,t)   :- fire(K,_,t), after(K,J).
+% an approach (approach/1, from the domain): the arm first went to what the action needs, and the
+% action itself is still to come, so the flow stays where it is
+pos(J,t)   :- fire(K,_,t), after(K,J).                    %only noapproach
+pos(J,t)   :- fire(K,_,t), after(K,J), not approach(t).    %only approach
+pos(K,t)   :- fire(K,_,t), approach(t).                    %only approach
 pos(K+1,t) :- pos(K,t), tk(K), not want(K,t).
 pos(0,t)   :- pos(M,t), ntpl(M), loop, not loop_cond(t).   %only loop
 at(K,t)    :- pos(K,t), want(K,t).

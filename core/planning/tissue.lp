@@ -24,6 +24,9 @@ defines(open(arm)).  % "if the gripper is open": it holds nothing
 defines_all(visible(roi)).
 % "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
 means(pull,tissue,move).
+% "the first arm grasps the tissue at the point" in a text that never sends an arm to the point:
+% the arm goes there first (the approach rules, kept only for such a text)
+approaches(grasp,tissue). approaches(grasp,point). arrives(reach,point). arrives(move,point).
 % "moves to the grasping point": an arm moving to the point reaches it
 means(move,point,reach).
 % "retracts (peels) the flap until the ROI is exposed": retracting the tissue is lifting it
@@ -68,6 +71,10 @@ poss(locate,C,roi,t)     :- camera(C).
 poss(reach,A,point,t)    :- arm(A), holds(sel(P),t), preach(P,A), not busy(A,t).
 poss(grasp,A,tissue,t)   :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
 poss(grasp,A,point,t)    :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
+% "the first arm grasps the tissue at the point" with no reach before it: an arm that can get to
+% the selected point goes there first (the approach of step(t) below), then grasps
+poss(grasp,A,tissue,t)   :- arm(A), holds(sel(P),t), preach(P,A), not busy(A,t), not grasped(t).   %only approach
+poss(grasp,A,point,t)    :- arm(A), holds(sel(P),t), preach(P,A), not busy(A,t), not grasped(t).   %only approach
 poss(lift,A,tissue,t)    :- busy(A,t), holds(height(H),t), maxh(M), H < M, not force_reached(t).
 poss(move,A,tissue,t)    :- busy(A,t), holds(height(H),t), H > 0, not holds(moved,t).
 poss(release,A,tissue,t) :- busy(A,t).
@@ -89,7 +96,11 @@ achieved(move,tissue)  :- holds(grasp(_,_),0), holds(moved,0).
 occ(select(C,P),t)  :- do(select,C,point,t), best(P,t-1).
 occ(select(C,P),t)  :- do(identify,C,point,t), best(P,t-1).
 occ(reach(A,P),t)   :- do(reach,A,point,t), holds(sel(P),t-1).
-occ(grasp(A,P),t)   :- do(grasp,A,_,t), holds(at(A,P),t-1).
+% an approach: the arm asked to grasp is not at the selected point; it reaches the point in this
+% step, and the flow stays at the template (flow.lp)
+approach(t)         :- do(grasp,A,_,t), holds(sel(P),t-1), not holds(at(A,P),t-1).   %only approach
+occ(reach(A,P),t)   :- do(grasp,A,_,t), holds(sel(P),t-1), approach(t).   %only approach
+occ(grasp(A,P),t)   :- do(grasp,A,_,t), holds(at(A,P),t-1), not approach(t).
 occ(X,t) :- do(N,A,O,t), simple(N,A,O,X).   %always
 
 % -- what the action of step t ends: a time-independent table (base) read by one generic rule
