@@ -166,6 +166,7 @@ def parser_input(
         )
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
+    norm, offsets = _stopping_when(norm, offsets)
     m = pattern.match(norm) if profile.remark_labels else None
     if m is None:
         return norm, offsets, None
@@ -229,6 +230,28 @@ def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, 
     out.append(norm[pos:])
     kept.extend(range(pos, len(offsets)))
     return "".join(out), tuple(offsets[k] for k in kept)
+
+
+# "..., and stops when", "; it stops as soon as", ", stopping (lifting) when": the end of the
+# action before, read as "until"; "halt" and "cease" too
+_STOPPING = re.compile(
+    r"(?:,? and(?: then)?|;(?: (?:it|then|and then))?|,)(?: then)? (?P<stop>(?:stop|halt|ceas)(?:s|e?s|p?ing)\b)"
+    r"(?: [a-z]+ing\b)?(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
+    re.IGNORECASE,
+)
+
+
+def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The arm lifts the flap and stops when the ROI is visible" read as "... lifts the flap until
+    the ROI is visible": the stop ends the action before it. The parser made "stops" a noun and the
+    lift conditional (lift ← visible(roi)), "; it stops as soon as" a wait after the lift, and
+    ", stopping when ..." lost the condition. Only after an action in the same sentence (a
+    separator before the stop): "The arm stops when the force is too high" stays as written."""
+    found: list[tuple[int, int, str]] = []
+    for m in _STOPPING.finditer(norm):
+        if m.start() > 0:  # the separator goes; "until" stands where the stop was written
+            found += [(m.start(), m.start("stop"), " "), (m.start("stop"), m.end(), "until")]
+    return _rewritten(norm, offsets, found)
 
 
 _ARTICLE_NAMES = frozenset({"a", "i"})  # names that are English words as well

@@ -323,6 +323,12 @@ class _Builder:
                 name = p.canonical_verb(lemma) or lemma
                 args = [self.ref(subj)] if subj is not None else []
                 obj = next((t for t in toks if t.dep_ in ("dobj", "attr") and t.head.i == v.i), None)
+                if lemma in p.outcome_verbs and subj is not None and subj.lower_ in ("that", "this") and obj is None:
+                    # "if (even) that fails", "if this does not work (help)": the step before did
+                    # not change what the condition before is about, so it still holds (it had been
+                    # fail(that)); "if that works" is its negation. The pipeline fills it in as for "if so"
+                    failed = (p.outcome_verbs[lemma] == "fail") != negated
+                    return ltl.Atom("so") if failed else ltl.Not(ltl.Atom("so"))
                 if obj is None:
                     _prep, obj = self._object_after(toks, v.i)
                 if obj is not None:

@@ -790,6 +790,9 @@ class Analyzer:
             if prev is not None:
                 negate = restated is not condition
                 condition = (prev.operand if isinstance(prev, ltl.Not) else ltl.Not(prev)) if negate else prev
+                if la.condition is not None:
+                    # what a later "if so" ("if that fails too") restates: this, not the word "so"
+                    resolved_conds[id(la.condition)] = condition
         if la.otherwise:
             prev = before()
             if prev is not None:

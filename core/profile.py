@@ -93,6 +93,10 @@ class DomainProfile:
     # predicate their place gives (close_to); "out of", "outside", "beyond" negate it
     reach_nouns: dict[str, str] = field(default_factory=dict)
     outside_preps: frozenset[str] = frozenset()
+    # "if that fails (does not work)": the condition before still holds; "works" -> "succeed"
+    outcome_verbs: dict[str, str] = field(default_factory=dict)
+    # instruments named by a word that says no more than that ("two instrument arms with graspers")
+    generic_instruments: frozenset[str] = frozenset()
     # "on the far (near) side": out of (within) the arm's reach, close_to
     far_side_words: frozenset[str] = frozenset()
     near_side_words: frozenset[str] = frozenset()
@@ -245,6 +249,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         reach_nouns=dict(data.get("reach_nouns", {})),
         outside_preps=frozenset(data.get("outside_preps", ())),
         far_side_words=frozenset(data.get("far_side_words", ())),
+        generic_instruments=frozenset(data.get("generic_instruments", ())),
+        outcome_verbs=dict(data.get("outcome_verbs", {})),
         near_side_words=frozenset(data.get("near_side_words", ())),
         view_nouns=dict(data.get("view_nouns", {})),
         sight_verbs=frozenset(data.get("sight_verbs", ())),

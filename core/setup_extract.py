@@ -92,6 +92,26 @@ def _kinds_with_sides(doc: Any, profile: DomainProfile) -> list[tuple[str, list[
     return [(kind, members or [None] * n) for kind, n, members in groups]
 
 
+def _kind_of_arm(t: Any, profile: DomainProfile) -> str | None:
+    """The instrument an arm noun says it carries: "a camera arm", "two arms with grippers", "two
+    instrument arms, both with graspers" (a generic word, "instrument" or "tool", gives way to the
+    instrument named after it)."""
+    kind = next((profile.instrument(c.lemma_.lower()) for c in t.lefts if c.dep_ in ("compound", "amod")), None)
+    if kind is None or kind in profile.generic_instruments:
+        named = next(
+            (
+                _instrument_at(g, profile)
+                for c in t.rights
+                if c.dep_ == "prep" and c.lower_ == "with"
+                for g in c.children
+                if g.dep_ == "pobj"
+            ),
+            None,
+        )
+        kind = named or kind
+    return kind
+
+
 _NAMING_VERBS = frozenset({"call", "name", "label", "designate", "denote", "refer"})
 
 
@@ -363,7 +383,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             ordinals.setdefault(n, None)  # "arm 1", "arm one"
                         elif not any(g.lower_ in _PART_OF for g in t.lefts):
                             count = max(count, n)  # "three arms", not "the first two arms"
-            if t.lemma_.lower() in profile.arm_nouns or low.rstrip("s") in profile.arm_nouns:
+            if (t.lemma_.lower() in profile.arm_nouns or low.rstrip("s") in profile.arm_nouns) and not _kind_of_arm(
+                t, profile
+            ):
+                # (the names of "two gripper arms (L and R) and a camera arm (C)" go with the arms'
+                # numbers in the order named, below)
                 declared = _declared_names(t, profile)
                 numbered_as = [
                     profile.ordinals[w.lower_] for c in t.lefts for w in c.subtree if w.lower_ in profile.ordinals
@@ -375,7 +399,6 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 else:
                     first = []
                 for num, name in zip(first, declared):
-                    ordinals.setdefault(num, None)
                     if name not in names.setdefault(num, []):
                         names[num].append(name)
                     called[name] = num
@@ -561,20 +584,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             for t in ps.doc:
                 if t.lemma_.lower() not in profile.arm_nouns:
                     continue
-                kind = next(
-                    (profile.instrument(c.lemma_.lower()) for c in t.lefts if c.dep_ in ("compound", "amod")), None
-                )
-                if kind is None:  # "two arms with grippers and one arm with a camera"
-                    kind = next(
-                        (
-                            _instrument_at(g, profile)
-                            for c in t.rights
-                            if c.dep_ == "prep" and c.lower_ == "with"
-                            for g in c.children
-                            if g.dep_ == "pobj"
-                        ),
-                        None,
-                    )
+                kind = _kind_of_arm(t, profile)
                 if kind is None:
                     continue
                 n = next(
@@ -585,8 +595,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     ),
                     1,
                 )
-                for o in range(next_o, next_o + max(n, 1)):
+                declared = _declared_names(t, profile)  # "two gripper arms (L and R)"
+                for k, o in enumerate(range(next_o, next_o + max(n, 1))):
                     sequential.setdefault(o, []).append(kind)
+                    if len(declared) == max(n, 1) and declared[k] not in names.setdefault(o, []):
+                        names[o].append(declared[k])
                 next_o += max(n, 1)
         if sequential:
             links = sequential

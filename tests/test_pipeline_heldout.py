@@ -2305,3 +2305,35 @@ def test_whichever_arm_is_closer_does_the_step(analyzer: Analyzer) -> None:
         "Whichever arm is closer grasps the ring.": "grasp(Agent, ring)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_stopping_when_ends_the_action_before(analyzer: Analyzer) -> None:
+    # "and stops when" made the lift conditional (lift ← visible(roi)), "; it stops as soon as" a
+    # wait after the lift, and ", stopping when" lost the condition
+    cases = {
+        "The first arm lifts the flap and stops when the ROI is visible.": "lift(first_arm, flap) U visible(roi)",
+        "The first arm lifts the flap; it stops as soon as the ROI can be seen, or when the force limit is "
+        "reached.": "lift(first_arm, flap) U (visible(roi) ∨ reached(max_force))",
+        "The first arm lifts the flap, stopping when the ROI is visible.": "lift(first_arm, flap) U visible(roi)",
+        "The first arm raises the flap and stops lifting once the maximum height is reached.": (
+            "lift(first_arm, flap) U reached(max_height)"
+        ),
+        # a stop with no action before it is still a step of its own
+        "The first arm stops when the force is too high.": "wait(first_arm) ← reached(max_force)",
+    }
+    assert_templates(analyzer, cases)
+    doc = analyzer.analyze(THREE_ARMS + "The first arm lifts the flap and stops when the ROI is visible.")
+    stop = doc.sentences[-1].actions[0].roles["ARGM-TMP"]
+    assert stop.text == "stops when the ROI is visible"  # the span is the text as written
+
+
+def test_if_that_fails_is_the_condition_before_still_holding(analyzer: Analyzer) -> None:
+    # "if even that fails" was fail(that); a second "if so" in a row was the word "so"
+    pull = "If the ROI is still covered, the first arm pulls the flap toward its centre. "
+    cases = {
+        pull + "If even that fails, the arm opens its gripper.": "open(Agent, gripper) ← ¬visible(roi)",
+        pull + "If this does not work, the second arm waits.": "wait(second_arm) ← ¬visible(roi)",
+        pull + "If that works, the camera finds the ring.": "identify(third_arm, ring) ← visible(roi)",
+        pull + "If so, the second arm waits. If so, the first arm waits.": "wait(first_arm) ← ¬visible(roi)",
+    }
+    assert_templates(analyzer, cases)

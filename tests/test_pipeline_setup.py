@@ -396,3 +396,22 @@ def test_one_letter_names_and_the_article(analyzer: Analyzer) -> None:
         ("procedural", [("move", "first_arm", None)]),
         ("procedural", [("open", None, ["first_arm", "second_arm"])]),
     ]
+
+
+def test_names_of_arms_numbered_in_the_order_named(analyzer: Analyzer) -> None:
+    # "two gripper arms (L and R) and a camera arm (C)" lost the camera arm (the names had numbered
+    # the arms, so the arms were no longer numbered by their kinds), and "two instrument arms, both
+    # with graspers" docked an "instrument"
+    for text, want in [
+        ("The robot has two gripper arms (L and R) and a camera arm (C).", ["L", "R", "C"]),
+        ("The robot has a camera arm (C) and two gripper arms (L and R).", ["C", "L", "R"]),
+        ("Robot: two instrument arms (L and R), both with graspers, and a camera arm (C).", ["L", "R", "C"]),
+    ]:
+        doc = analyzer.analyze(text + "\n\nC finds the ring. L grasps it.")
+        assert [a.names for a in doc.setup.arms] == [(n,) for n in want], text
+        kinds = {a.names[0]: a.instruments for a in doc.setup.arms}
+        assert kinds["C"] == C and kinds["L"] == kinds["R"] != C, text
+        agents = [a.agent for s in doc.sentences[1:] for a in s.actions]
+        assert agents == [next(a.id for a in doc.setup.arms if a.names == (n,)) for n in ("C", "L")], text
+    doc = analyzer.analyze("The robot has two instrument arms with graspers and a camera arm.")
+    assert [a.instruments for a in doc.setup.arms] == [("grasper",), ("grasper",), C]

@@ -36,8 +36,9 @@ means(identify,roi,locate).
 % the flap is the tissue retracted: "grasps the flap at the point and lifts it"; it is a flap of
 % fat ("grasps the fat at the point")
 synonym(flap,tissue). synonym(fat,tissue).
-% the region the retraction exposes: "until the target area (site, region, structure) becomes visible"
-synonym(area,roi). synonym(site,roi). synonym(region,roi). synonym(structure,roi).
+% the region the retraction exposes: "until the target area (site, region, structure) becomes visible",
+% "until the target is exposed"
+synonym(area,roi). synonym(site,roi). synonym(region,roi). synonym(structure,roi). synonym(target,roi).
 
 #program decide(t).
 % -- the camera's choice: the first untried point in rank order
