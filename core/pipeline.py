@@ -863,7 +863,9 @@ class Analyzer:
             if la.arg1 is obj_ref or not la.arg1.pronoun:  # "carries it to the peg": "it" is named before
                 norm = obj if la.arg1 is obj_ref else la.arg1.norm
                 history.add("ARG1", norm, False, s.index, plural_mention, action if in_if else "")
-        if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun:
+        if la.arg2 is not None and not la.arg2.agentive and not la.arg2.pronoun and action not in p.perception_actions:
+            # (not "chooses a point on the flap": where the thing seen lies is no place a later
+            # "goes to it" goes to; that was the flap)
             history.add("ARG2", la.arg2.norm, False, s.index)
             if la.arg1 is None and obj_ref is la.arg2 and obj is not None and not la.loop:
                 # "moves to the ring": the place moved to, a later "grasps it" takes (coref.py)

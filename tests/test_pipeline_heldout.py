@@ -2327,6 +2327,15 @@ def test_stopping_when_ends_the_action_before(analyzer: Analyzer) -> None:
     assert stop.text == "stops when the ROI is visible"  # the span is the text as written
 
 
+def test_going_to_a_point_chosen_on_the_flap_goes_to_the_point(analyzer: Analyzer) -> None:
+    # "goes to it" went to the flap: where the chosen point lies was taken as a place to go to
+    cases = {
+        "The camera chooses a point on the flap. The first arm goes to it.": "move(first_arm, point)",
+        "The camera selects a grasping point on the flap. Then, the second arm moves to it.": "○ move(second_arm, point)",
+    }
+    assert_templates(analyzer, cases)
+
+
 def test_if_that_fails_is_the_condition_before_still_holding(analyzer: Analyzer) -> None:
     # "if even that fails" was fail(that); a second "if so" in a row was the word "so"
     pull = "If the ROI is still covered, the first arm pulls the flap toward its centre. "

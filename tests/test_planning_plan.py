@@ -277,6 +277,19 @@ OTHER_WORDS = {
         "lifts the flap until the region of interest is visible or the maximum height is reached. If the region "
         "of interest is still hidden, the arm releases the tissue and the procedure is repeated.\n"
     ),
+    # arms named in the setup ("(L and R)", "(C)"): "C chooses a point" had no agent, and "two
+    # instrument arms, both with graspers, and a camera arm (C)" had lost the camera arm; "goes to it"
+    # went to the flap (where the point lies), "closes its grasper" was unknown, "; it stops as soon as"
+    # was a wait after the lift, "if even that fails" fail(that), and "the target" an unknown
+    "tissue-names": (
+        "Robot: two instrument arms (L and R), both with graspers, and a camera arm (C).\n\n"
+        "A fat flap hides the target. It is attached at a few points.\n\n"
+        "C chooses a point on the flap, away from the attachment points. The arm on the side of the point "
+        "(L or R) goes to it and closes its grasper. The arm then raises the flap slowly; it stops as soon as "
+        "the target can be seen, or when the force limit is reached. If the target is still covered, the arm "
+        "pulls the flap toward its centre. If even that fails, the arm opens its grasper and C chooses another "
+        "point. Repeat until the target is exposed.\n"
+    ),
 }
 
 
@@ -297,6 +310,8 @@ OTHER_WORDS = {
         ("peg-named", "peg/peg-001.json"),
         ("peg-named", "peg/peg-007.json"),
         ("tissue-grasp", "tissue-n5/tissue-n5-003.json"),
+        ("tissue-names", "tissue-n5/tissue-n5-000.json"),
+        ("tissue-names", "tissue-n5/tissue-n5-003.json"),
     ],
 )
 def test_a_text_in_other_words_plans_as_the_shipped_one(task: str, scenario: str) -> None:

@@ -18,7 +18,7 @@ holds(F,0) :- init(F).
 % against these; an atom outside them is reported with its sentence)
 knows(identify,ring). knows(reach,ring). knows(reach,peg). knows(grasp,ring). knows(extract,ring).
 knows(transfer,ring). knows(place,ring). knows(open,gripper). knows(move,home). knows(release,ring).
-knows(wait,none).
+knows(wait,none). knows(close,gripper).
 defines(close_to(ring,arm)). defines(close_to(peg,arm)). defines(on(ring,peg)). defines(on(ring,board)).
 defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(reached(ring)).
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
@@ -87,6 +87,8 @@ poss(grasp,A,ring,t)    :- arm(A), denotes(ring,R,t), holds(at(A,R),t), not hold
 % approach of step(t) below), then grasps; so does "places it on the target peg" for the arm that
 % holds the ring and can get to its target peg
 poss(grasp,A,ring,t)    :- to_ring(A,t), not holds(closed(A),t).   %only approach
+% "reaches the ring and closes its gripper": closing the gripper at the ring grasps it
+poss(close,A,gripper,t) :- arm(A), denotes(ring,R,t), holds(at(A,R),t), not holds(closed(A),t), not held(R,t).
 poss(extract,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t), onpeg(R,t).
 poss(transfer,A,ring,t) :- denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t),
                            arm(B), B != A, not holds(closed(B),t).
@@ -114,6 +116,7 @@ poss(wait,C,none,t)     :- camera(C).
 #program start.
 % -- actions of the text already done in a sensed state (the flow resumes after them)
 achieved(grasp,ring)   :- holds(current(R),0), holds(hold(_,R),0).
+achieved(close,gripper) :- holds(current(R),0), holds(hold(_,R),0).
 achieved(extract,ring) :- holds(current(R),0), holds(hold(_,R),0), not holds(on(R,_),0).
 achieved(reach,peg)    :- holds(current(R),0), target(R,P), holds(hold(A,R),0), holds(at(A,P),0).
 achieved(place,ring)   :- holds(current(R),0), target(R,P), holds(hold(_,R),0), holds(on(R,P),0).
@@ -130,6 +133,7 @@ over_peg(A,t)          :- do(place,A,ring,t), holds(at(A,P),t-1), peg(P).   %onl
 occ(reach(A,R),t)      :- do(grasp,A,ring,t), denotes(ring,R,t-1), approach(t).   %only approach
 occ(reach(A,P),t)      :- do(place,A,ring,t), denotes(peg,P,t-1), approach(t).   %only approach
 occ(grasp(A,R),t)      :- do(grasp,A,ring,t), denotes(ring,R,t-1), not approach(t).
+occ(grasp(A,R),t)      :- do(close,A,gripper,t), denotes(ring,R,t-1).
 occ(extract(A,R),t)    :- do(extract,A,ring,t), denotes(ring,R,t-1).
 occ(transfer(A,R,B),t) :- do(transfer,A,ring,t), denotes(ring,R,t-1), arm(B), B != A.
 occ(place(A,R,P),t)    :- do(place,A,ring,t), denotes(ring,R,t-1), holds(at(A,P),t-1), peg(P), not approach(t).

@@ -16,7 +16,7 @@ holds(F,0) :- init(F).
 holds(height(0),0) :- not init(height(_)).   % the flap lies flat unless the scenario says otherwise
 % maxrank/1 (the last rank) comes with the scenario facts
 
-knows(select,point). knows(reach,point). knows(grasp,tissue). knows(grasp,point). knows(lift,tissue).
+knows(close,gripper). knows(select,point). knows(reach,point). knows(grasp,tissue). knows(grasp,point). knows(lift,tissue).
 knows(move,tissue). knows(release,tissue). knows(open,gripper). knows(identify,point). knows(locate,roi). knows(wait,none).
 defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)).
 defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
@@ -72,6 +72,8 @@ poss(locate,C,roi,t)     :- camera(C).
 poss(reach,A,point,t)    :- arm(A), holds(sel(P),t), preach(P,A), not busy(A,t).
 poss(grasp,A,tissue,t)   :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
 poss(grasp,A,point,t)    :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
+% "goes to the point and closes its grasper": closing the gripper there grasps the tissue
+poss(close,A,gripper,t)  :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
 % "the first arm grasps the tissue at the point" with no reach before it: an arm that can get to
 % the selected point goes there first (the approach of step(t) below), then grasps
 poss(grasp,A,tissue,t)   :- arm(A), holds(sel(P),t), preach(P,A), not busy(A,t), not grasped(t).   %only approach
@@ -89,6 +91,7 @@ poss(wait,C,none,t)      :- camera(C).
 cond(visible(roi),0) :- init_visible.   %always
 % -- actions of the text already done in a sensed state (the flow resumes after them)
 achieved(grasp,tissue) :- holds(grasp(_,_),0).
+achieved(close,gripper) :- holds(grasp(_,_),0).
 achieved(lift,tissue)  :- holds(grasp(_,_),0), holds(height(H),0), H > 0.
 achieved(move,tissue)  :- holds(grasp(_,_),0), holds(moved,0).
 
@@ -102,6 +105,7 @@ occ(reach(A,P),t)   :- do(reach,A,point,t), holds(sel(P),t-1).
 approach(t)         :- do(grasp,A,_,t), holds(sel(P),t-1), not holds(at(A,P),t-1).   %only approach
 occ(reach(A,P),t)   :- do(grasp,A,_,t), holds(sel(P),t-1), approach(t).   %only approach
 occ(grasp(A,P),t)   :- do(grasp,A,_,t), holds(at(A,P),t-1), not approach(t).
+occ(grasp(A,P),t)   :- do(close,A,gripper,t), holds(at(A,P),t-1).
 occ(X,t) :- do(N,A,O,t), simple(N,A,O,X).   %always
 
 % -- what the action of step t ends: a time-independent table (base) read by one generic rule
