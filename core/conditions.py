@@ -23,6 +23,7 @@ from core.profile import DomainProfile
 from core.roles import NounRef, elided_arm, noun_ref
 
 # "the ring lies/sits/rests on a peg", "lies close to the first arm": verbs of posture read as "is"
+_PLACED_AT_FIRST = frozenset({"start", "begin"})
 _COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear", "lie", "sit", "rest", "stand"})
 
 
@@ -269,7 +270,12 @@ class _Builder:
         cops = [
             t
             for t in toks
-            if t.lemma_.lower() in _COPULA
+            if (
+                t.lemma_.lower() in _COPULA
+                # "if the ring starts (begins) on a peg": where it is, on(ring, peg); not "if the lift starts"
+                or t.lemma_.lower() in _PLACED_AT_FIRST
+                and any(c.dep_ == "prep" and c.lower_ in self.profile.location_predicates for c in t.children)
+            )
             # "stays/NNS covered": the tagger's noun, with the state as its complement
             and (t.pos_ in ("AUX", "VERB") or any(c.dep_ == "acomp" for c in t.children))
         ]

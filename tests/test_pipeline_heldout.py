@@ -2346,3 +2346,13 @@ def test_if_that_fails_is_the_condition_before_still_holding(analyzer: Analyzer)
         pull + "If so, the second arm waits. If so, the first arm waits.": "wait(first_arm) ← ¬visible(roi)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_ring_that_starts_on_a_peg_is_on_it(analyzer: Analyzer) -> None:
+    # "if the ring starts on a peg" was start(ring, peg), which no planner knows
+    cases = {
+        "If the ring starts on a peg, the arm extracts it.": "extract(Agent, ring) ← on(ring, peg)",
+        "If the ring begins on the board, the first arm grasps it.": "grasp(first_arm, ring) ← on(ring, board)",
+        "If the lift starts, the camera waits.": "wait(third_arm) ← start(lift)",
+    }
+    assert_templates(analyzer, cases)
