@@ -92,6 +92,12 @@ CASES = [
         And((Atom("identify", ("third_arm", "ring")), Atom("identify", ("third_arm", "peg")))),
         ["ntpl(1).", "plain(0).", "tpl(0,4,identify,third_arm,ring)."],
     ),
+    (
+        # "locates the flap and a point to grasp": the planner knew no identify(tissue)
+        "choosing a point on the tissue finds the tissue: one step",
+        And((Atom("identify", ("third_arm", "tissue")), Atom("identify", ("third_arm", "point")))),
+        ["ntpl(1).", "plain(0).", "tpl(0,4,identify,third_arm,point)."],
+    ),
 ]
 
 

@@ -36,6 +36,8 @@ means(identify,roi,locate).
 % the flap is the tissue retracted: "grasps the flap at the point and lifts it"; it is a flap of
 % fat ("grasps the fat at the point")
 synonym(flap,tissue). synonym(fat,tissue).
+% choosing a point on the flap finds the flap too: "the camera locates the flap and a point to grasp"
+entails(identify,point,tissue). entails(select,point,tissue).
 % the region the retraction exposes: "until the target area (site, region, structure) becomes visible",
 % "until the target is exposed"
 synonym(area,roi). synonym(site,roi). synonym(region,roi). synonym(structure,roi). synonym(target,roi).
