@@ -93,6 +93,12 @@ CASES = [
         ["ntpl(1).", "plain(0).", "tpl(0,4,identify,third_arm,ring)."],
     ),
     (
+        # "if the ring is on a peg, the PSM pulls it up": the peg planner knew no lift(ring)
+        "lifting a ring on a peg is its extraction",
+        Implies(Atom("on", ("ring", "peg")), Atom("lift", (A, "ring"))),
+        ["gpos(0,on(ring,peg)).", "ntpl(1).", "tpl(0,4,extract,any,ring)."],
+    ),
+    (
         # "locates the flap and a point to grasp": the planner knew no identify(tissue)
         "choosing a point on the tissue finds the tissue: one step",
         And((Atom("identify", ("third_arm", "tissue")), Atom("identify", ("third_arm", "point")))),

@@ -32,6 +32,8 @@ arrives(reach,ring). arrives(reach,peg). arrives(move,ring). arrives(move,peg).
 % on the state (poss/occ of move below): "moves to the ring" reaches it, and "carries (brings,
 % moves) the ring to the peg", by the arm that holds it, reaches the ring's target peg
 means(move,peg,reach).
+% "if the ring is on a peg, the PSM pulls it up (lifts it)": lifting a ring is lifting it off its peg
+means(lift,ring,extract).
 knows(move,ring).
 % identifying a ring identifies its target peg, the peg of its colour (target/2): "the camera
 % identifies a ring and its target peg" asks for one action
