@@ -413,5 +413,12 @@ def test_names_of_arms_numbered_in_the_order_named(analyzer: Analyzer) -> None:
         assert kinds["C"] == C and kinds["L"] == kinds["R"] != C, text
         agents = [a.agent for s in doc.sentences[1:] for a in s.actions]
         assert agents == [next(a.id for a in doc.setup.arms if a.names == (n,)) for n in ("C", "L")], text
+    # an ordinal arm named by its instrument keeps its name
+    doc = analyzer.analyze(
+        "The first gripper arm (G1) and the second gripper arm (G2) are mounted, and the third arm (C) has a "
+        "camera.\n\nG1 grasps the ring."
+    )
+    assert [a.names for a in doc.setup.arms] == [("G1",), ("G2",), ("C",)]
+    assert doc.sentences[-1].actions[0].agent == "first_arm"
     doc = analyzer.analyze("The robot has two instrument arms with graspers and a camera arm.")
     assert [a.instruments for a in doc.setup.arms] == [("grasper",), ("grasper",), C]
