@@ -167,6 +167,7 @@ def parser_input(
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _stopping_when(norm, offsets)
+    norm, offsets = _for_each_heading(norm, offsets)
     m = pattern.match(norm) if profile.remark_labels else None
     if m is None:
         return norm, offsets, None
@@ -252,6 +253,20 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
         if m.start() > 0:  # the separator goes; "until" stands where the stop was written
             found += [(m.start(), m.start("stop"), " "), (m.start("stop"), m.end(), "until")]
     return _rewritten(norm, offsets, found)
+
+
+_FOR_EACH = re.compile(r"(for)(?= (?:each|every|all|the remaining) [\w -]+:\s*$)", re.IGNORECASE)
+
+
+def _for_each_heading(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """A heading "For each ring:" over the steps that follow reads as "Repeat for each ring:": the
+    steps are done again for every ring, a repeat of the procedure to its goal (as "Do this for all
+    rings"). It had been a heading with no step, so the plan ended after the first ring."""
+    m = _FOR_EACH.match(norm)
+    if m is None:
+        return norm, offsets
+    verb = "Repeat" if m.group(1)[0].isupper() else "repeat"
+    return _rewritten(norm, offsets, [(0, m.end(1), verb), (m.end(1), m.end(1) + 1, " for ")])  # "For" is the verb
 
 
 _ARTICLE_NAMES = frozenset({"a", "i"})  # names that are English words as well

@@ -2356,3 +2356,16 @@ def test_a_ring_that_starts_on_a_peg_is_on_it(analyzer: Analyzer) -> None:
         "If the lift starts, the camera waits.": "wait(third_arm) ← start(lift)",
     }
     assert_templates(analyzer, cases)
+
+
+def test_a_for_each_heading_repeats_the_procedure(analyzer: Analyzer) -> None:
+    # "For each ring:" over a list of steps was a heading with no step
+    for heading in ("For each ring:", "For every ring:", "For all rings:", "For the remaining rings:"):
+        doc = analyzer.analyze(THREE_ARMS + heading + "\n- The camera finds the ring.")
+        first = doc.sentences[-2]
+        assert first.kind == "procedural", heading
+        assert [ltl.unicode(a.template) for a in first.actions] == ["repeat(procedure) U goal"], heading
+        assert doc.text[first.actions[0].verb_span.start : first.actions[0].verb_span.end] == "For"
+    # not a sentence that goes on after its "for each"
+    cases = {"For each ring, the camera finds the ring.": "identify(third_arm, ring)"}
+    assert_templates(analyzer, cases)

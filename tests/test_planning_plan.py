@@ -556,3 +556,29 @@ def test_a_setup_that_numbers_the_camera_arm_first_is_a_problem_of_its_sentence(
     assert "the robot's first arm holds a gripper" in problems[0].message
     shipped = analyze((ROOT / "texts" / "tissue_retraction_surgeon.txt").read_text(encoding="utf-8"))
     assert compile_templates(shipped, "tissue").problems == ()
+
+
+@pytest.mark.model
+def test_steps_under_a_for_each_heading_repeat_for_every_ring() -> None:
+    # "For each ring:" was a heading with no step: the plan ended after the first ring
+    from core.pipeline import analyze
+
+    text = (
+        "Setup: PSM1 and PSM2 hold Cadiere forceps. The ECM holds the endoscope.\n\n"
+        "For each ring:\n"
+        "- The ECM finds the ring and its peg.\n"
+        "- The PSM nearest to the ring grasps it.\n"
+        "- If the ring is on a peg, the PSM pulls it up.\n"
+        "- If the peg is out of its reach, the PSM hands the ring to the other PSM.\n"
+        "- The PSM holding the ring drops it onto the peg.\n"
+        "- It then opens the forceps and goes home.\n"
+    )
+    doc = analyze(text)
+    heading = doc.sentences[2]
+    assert heading.kind == "procedural" and [a.action for a in heading.actions] == ["repeat"]
+    for name in ("peg-000", "peg-007"):  # two rings (one on a grey peg) and four rings
+        scn = peg(name)
+        res = plan(doc, "peg", scn)
+        assert res.status == "found", res.explanation
+        assert validate_plan(scn, res.plan).ok
+        assert sum(s.action == "place" for s in res.plan) == len(scn.rings)
