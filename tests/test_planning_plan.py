@@ -442,8 +442,8 @@ def test_moving_to_the_peg_is_reaching_it_and_all_rings_transferred_is_the_goal(
     worded[-1] = (12, Until(Atom("repeat", ("procedure",)), Atom("transferred", ("ring",))))
     assert_plans_as_shipped(worded, "peg", peg("peg-004"))
     # an action the peg task has no meaning for is refused, with what it does with that thing
-    (problem,) = compile_templates([(3, Atom("lift", ("first_arm", "ring")))], "peg").problems
-    assert "`lift(ring)`" in problem.message
+    (problem,) = compile_templates([(3, Atom("rotate", ("first_arm", "ring")))], "peg").problems
+    assert "`rotate(ring)`" in problem.message
     assert (
         "what it does with a ring: extract, grasp, identify, move, place, reach, release, transfer" in problem.message
     )
