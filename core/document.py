@@ -97,9 +97,12 @@ def _is_abbreviation(
         return not (after[:1].isupper())
     if word in abbreviations:
         return True
-    # A single capital initial ("J. Smith"), but not a lone word like "A." at the end.
+    # A single capital initial ("J. Smith"), but not a lone word like "A." at the end, nor the last
+    # of a list ("three arms, called L, R and C. L and R hold grippers": the names of the arms)
     core = word[:-1]
-    return len(core) == 1 and core.isalpha() and text[i].isupper() and dot + 2 < len(text)
+    before = text[start:i].rstrip()
+    listed = before.endswith(",") or before.lower().endswith((" and", " or")) or before.lower() in ("and", "or")
+    return len(core) == 1 and core.isalpha() and text[i].isupper() and dot + 2 < len(text) and not listed
 
 
 _cache: OrderedDict[tuple[str, int], tuple[tuple[int, int], ...]] = OrderedDict()

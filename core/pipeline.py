@@ -291,7 +291,19 @@ class Analyzer:
                 run = [(s, loc) for s, loc in first if not acts(loc) and _declares(loc, p)]
         parsed = [loc.parsed for _, loc in run]
         if run and looks_like_setup(parsed, p):
-            setup = extract_setup(parsed, [s.start for s, _ in run], run[0][0].paragraph, p)
+            starts = [s.start for s, _ in run]
+            setup = extract_setup(parsed, starts, run[0][0].paragraph, p)
+            names = self.arm_names(setup)
+            if names:
+                # "three arms, called L, R and C. L and R hold grippers, ...": the sentences after
+                # the one that declares the names are read with them as the arms they name (the
+                # parser had made "hold" a noun); the declaring sentence stays as written
+                pattern = re.compile(r"(?<![\w-])(?:" + "|".join(re.escape(n) for n, _ in names) + r")(?![\w-])")
+                hits = [k for k, (s, _) in enumerate(run) if pattern.search(s.text)]
+                later = [self.parsed(s.text, names) if k in hits[1:] else parsed[k] for k, (s, _) in enumerate(run)]
+                if hits[1:]:
+                    again = extract_setup(later, starts, run[0][0].paragraph, p)
+                    setup = again if self.arm_names(again) == names else setup
             setup = Setup(setup.arms, setup.paragraph, tuple(s.index for s, _ in run))
         else:
             setup = Setup((), None)

@@ -143,8 +143,9 @@ def _declared_names(arm: Any, profile: DomainProfile) -> list[str]:
             or not (w.text[:1].isupper() or any(ch.isdigit() for ch in w.text))
         ):
             return []  # not a list of names: "three arms, two with grippers"
-        if w.text not in names:
-            names.append(w.text)
+        name = w.text.rstrip(".")  # "called L, R and C.": the tokenizer keeps a last initial's full stop
+        if name not in names:
+            names.append(name)
     return names
 
 

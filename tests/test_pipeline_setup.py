@@ -422,3 +422,13 @@ def test_names_of_arms_numbered_in_the_order_named(analyzer: Analyzer) -> None:
     assert doc.sentences[-1].actions[0].agent == "first_arm"
     doc = analyzer.analyze("The robot has two instrument arms with graspers and a camera arm.")
     assert [a.instruments for a in doc.setup.arms] == [("grasper",), ("grasper",), C]
+
+
+def test_one_letter_names_end_a_sentence_and_dock_in_the_next(analyzer: Analyzer) -> None:
+    # "called L, R and C. L and R hold ..." was one sentence (the "C." an initial), and the docking
+    # sentence after it, parsed with "hold" as a noun, docked nothing on the right arms
+    text = "The robot has three arms, called L, R and C. L and R hold grippers, and C holds the camera.\n\nC finds the ring."
+    doc = analyzer.analyze(text)
+    assert [s.kind for s in doc.sentences] == ["setup", "setup", "procedural"]
+    assert [(a.names, a.instruments) for a in doc.setup.arms] == [(("L",), G), (("R",), G), (("C",), C)]
+    assert doc.sentences[-1].actions[0].agent == "third_arm"
