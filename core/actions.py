@@ -200,7 +200,7 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
                 re.IGNORECASE,
             ),
         )
-    words = {n: w for w, n in profile.ordinals.items() if w.isalpha()}
+    words = _ordinal_words(profile)
     found: list[tuple[int, int, str]] = []
     for m in pattern.finditer(norm):
         numbers = [int(g) if g.isdigit() else ord(g) - ord("A") + 1 for g in (m.group(3), m.group(5)) if g]
@@ -211,6 +211,11 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
         phrase = phrase.replace(" , ", ", ") + (" arms" if len(numbers) > 1 else " arm")
         found.append((m.start(), m.end(), phrase))
     return _rewritten(norm, offsets, found)
+
+
+def _ordinal_words(profile: DomainProfile) -> dict[int, str]:
+    """Number -> ordinal word ("first", "second"): what "arm 2" and a declared "A2" are read as."""
+    return {n: w for w, n in profile.ordinals.items() if w.isalpha()}
 
 
 def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, str]]) -> tuple[str, tuple[int, ...]]:
@@ -283,12 +288,13 @@ def _article_before(rest: str, profile: DomainProfile) -> bool:
     if m is None:
         return False
     word = m.group(1)
-    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    forms = _verb_forms(profile)
     return word not in forms and word not in _AFTER_A_NAME and not word.endswith("ly")
 
 
 @functools.lru_cache(maxsize=64)
-def _names_pattern(names: tuple[str, ...]) -> re.Pattern[str]:
+def names_pattern(names: tuple[str, ...]) -> re.Pattern[str]:
+    """Where a text writes one of ``names`` (whole words, case-sensitive), with a "the" before it."""
     alternatives = "|".join(re.escape(n) for n in sorted(names, key=len, reverse=True))
     return re.compile(rf"(?<![\w-])(?:([Tt]he) )?({alternatives})(?![\w-])")
 
@@ -302,11 +308,11 @@ def _called_arms(
     a1)``. Case-sensitive, whole words only."""
     if not names:
         return norm, offsets
-    words = {n: w for w, n in profile.ordinals.items() if w.isalpha()}
+    words = _ordinal_words(profile)
     ordinal = {name: words[o] for name, o in names if o in words}
     if not ordinal:
         return norm, offsets
-    pattern = _names_pattern(tuple(ordinal))
+    pattern = names_pattern(tuple(ordinal))
     found = []
     for m in pattern.finditer(norm):
         if m.group(2).lower() in _ARTICLE_NAMES and _article_before(norm[m.end() :], profile):
@@ -331,9 +337,18 @@ def _third_person_forms(profile: DomainProfile) -> dict[str, str]:
 _FORMS: dict[str, dict[str, str]] = {}
 
 
+def _verb_forms(profile: DomainProfile) -> dict[str, str]:
+    """The third-person forms of the profile's action verbs, built once a profile (a setdefault
+    had built them again on every parse)."""
+    forms = _FORMS.get(profile.name)
+    if forms is None:
+        forms = _FORMS[profile.name] = _third_person_forms(profile)
+    return forms
+
+
 def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
     """Tokens the tagger read as nouns although they are known action verbs: index -> base verb."""
-    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    forms = _verb_forms(profile)
     out: dict[int, str] = {}
     for t in doc:
         low = t.lower_
@@ -776,7 +791,7 @@ def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     rel = next((c for c in root.rights if c.dep_ == "relcl"), None)
     if rel is None or not any(c.dep_ == "nsubj" and c.tag_ in ("WDT", "WP") for c in rel.children):
         return None
-    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    forms = _verb_forms(profile)
     for verb in rel.rights:
         as_noun = verb.tag_ in ("NNS", "NNPS") and verb.lower_ in forms and verb.dep_ == "dobj"
         if not (as_noun or (verb.dep_ in ("ccomp", "dobj") and verb.tag_ in ("VBZ", "VBP"))):
@@ -813,7 +828,7 @@ def _participle_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     if root is None or root.tag_ != "VBG" or any(c.dep_ in ("aux", "auxpass") for c in root.children):
         return None
     subj = next((c for c in root.children if c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN")), None)
-    forms = _FORMS.setdefault(profile.name, _third_person_forms(profile))
+    forms = _verb_forms(profile)
     verb = next((c for c in root.rights if c.dep_ == "dobj" and c.tag_ in ("NNS", "NNPS") and c.lower_ in forms), None)
     if subj is None or verb is None:
         return None

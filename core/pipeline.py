@@ -18,14 +18,21 @@ lock and every call into spaCy by another.
 
 from __future__ import annotations
 
-import re
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
 from typing import Any
 
 from core import ltl, nlp
-from core.actions import ArmNames, LocalAction, ParsedSentence, SentenceAnalyser, SentenceLocal, parse_text
+from core.actions import (
+    ArmNames,
+    LocalAction,
+    ParsedSentence,
+    SentenceAnalyser,
+    SentenceLocal,
+    names_pattern,
+    parse_text,
+)
 from core.agents import carries, resolve_agent, resolve_ref
 from core.conditions import LocalCondition
 from core.coref import CorefHistory
@@ -226,7 +233,7 @@ class Analyzer:
         if names:
             # "A1 grasps it" after "three arms (A1, A2 and A3)": parsed again with the names read
             # as the arms they name (the setup's own sentences are read with them already)
-            pattern = re.compile(r"(?<![\w-])(?:" + "|".join(re.escape(n) for n, _ in names) + r")(?![\w-])")
+            pattern = names_pattern(tuple(n for n, _ in names))
             again = [
                 k for k, s in enumerate(sents) if not setup.contains(s.index, s.paragraph) and pattern.search(s.text)
             ]
@@ -298,10 +305,10 @@ class Analyzer:
                 # "three arms, called L, R and C. L and R hold grippers, ...": the sentences after
                 # the one that declares the names are read with them as the arms they name (the
                 # parser had made "hold" a noun); the declaring sentence stays as written
-                pattern = re.compile(r"(?<![\w-])(?:" + "|".join(re.escape(n) for n, _ in names) + r")(?![\w-])")
+                pattern = names_pattern(tuple(n for n, _ in names))
                 hits = [k for k, (s, _) in enumerate(run) if pattern.search(s.text)]
-                later = [self.parsed(s.text, names) if k in hits[1:] else parsed[k] for k, (s, _) in enumerate(run)]
                 if hits[1:]:
+                    later = [self.parsed(s.text, names) if k in hits[1:] else parsed[k] for k, (s, _) in enumerate(run)]
                     again = extract_setup(later, starts, run[0][0].paragraph, p)
                     setup = again if self.arm_names(again) == names else setup
             setup = Setup(setup.arms, setup.paragraph, tuple(s.index for s, _ in run))

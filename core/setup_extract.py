@@ -384,12 +384,12 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             ordinals.setdefault(n, None)  # "arm 1", "arm one"
                         elif not any(g.lower_ in _PART_OF for g in t.lefts):
                             count = max(count, n)  # "three arms", not "the first two arms"
-            numbered_as = [
-                profile.ordinals[w.lower_] for c in t.lefts for w in c.subtree if w.lower_ in profile.ordinals
-            ]
-            if (t.lemma_.lower() in profile.arm_nouns or low.rstrip("s") in profile.arm_nouns) and (
-                numbered_as or not _kind_of_arm(t, profile)
-            ):
+            numbered_as = (
+                [profile.ordinals[w.lower_] for c in t.lefts for w in c.subtree if w.lower_ in profile.ordinals]
+                if t.lemma_.lower() in profile.arm_nouns or low.rstrip("s") in profile.arm_nouns
+                else None
+            )
+            if numbered_as is not None and (numbered_as or not _kind_of_arm(t, profile)):
                 # (the names of "two gripper arms (L and R) and a camera arm (C)" go with the arms'
                 # numbers in the order named, below)
                 declared = _declared_names(t, profile)
