@@ -975,6 +975,12 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d == "xcomp" and head.lemma_.lower() in profile.aspectual_verbs:
             cur = head
             continue
+        if _begun_by(cur, profile):
+            cur = head.head  # "starts by grasping the ring"
+            continue
+        if d == "xcomp" and _obliged(cur, profile):
+            cur = head  # "needs to grasp the ring", "is to locate the flap"
+            continue
         if (
             d == "advcl"
             and not any(c.dep_ == "mark" for c in cur.children)
@@ -1093,6 +1099,43 @@ def _in_order_to(t: Any, profile: DomainProfile) -> Any:
     return None
 
 
+def _begun_by(t: Any, profile: DomainProfile) -> bool:
+    """ "starts (begins) by grasping the ring": the gerund is the step, the aspect verb its frame."""
+    return (
+        t.dep_ == "pcomp"
+        and t.tag_ == "VBG"
+        and t.head.lower_ == "by"
+        and t.head.dep_ == "prep"
+        and t.head.head.lemma_.lower() in profile.aspectual_verbs
+    )
+
+
+def _obliged(t: Any, profile: DomainProfile) -> bool:
+    """ "needs to grasp", "is to grasp", "is required to grasp": a to-infinitive under a verb of
+    obligation, which says the step must be done (the infinitive is the step)."""
+    head = t.head
+    to = any(c.dep_ == "aux" and c.lower_ == "to" for c in t.children)
+    passive = t.tag_ == "VBN" and any(c.dep_ == "auxpass" for c in t.children)
+    if not (
+        t.dep_ == "xcomp"
+        and (t.tag_ == "VB" or passive)
+        and head.i < t.i
+        and head.lemma_.lower() in profile.obligation_verbs
+        and to
+    ):
+        return False
+    if head.lemma_.lower() != "be" or passive:
+        return True  # "needs to grasp", "is to be grasped"
+    # "the first arm is to grasp": only a doer is to do; "the goal is to place all rings" says what
+    # the task is for
+    subj = next((c for c in head.children if c.dep_ == "nsubj"), None)
+    return subj is not None and (
+        _arm_or_instrument(subj, profile)
+        or subj.pos_ in ("PROPN", "PRON")
+        or subj.lemma_.lower() in profile.person_nouns
+    )
+
+
 def _let_go(t: Any) -> bool:
     """ "lets go of the thread": *let* with a bare *go* and no object of its own."""
     return t.lemma_.lower() == "let" and any(
@@ -1136,6 +1179,12 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             c.dep_ == "xcomp" and c.pos_ == "VERB" and c.i > t.i for c in t.children
         ):
             continue  # "keeps lifting the tissue": the action is "lift" (the checker flags "keep")
+        if t.lemma_.lower() in profile.aspectual_verbs and any(
+            _begun_by(g, profile) for c in t.children if c.dep_ == "prep" for g in c.children
+        ):
+            continue  # "starts by grasping the ring": the action is "grasp"
+        if t.lemma_.lower() in profile.obligation_verbs and any(_obliged(c, profile) for c in t.children):
+            continue  # "needs to grasp the ring": the action is "grasp"
         causer = t.head if t.head.lemma_.lower() in profile.causative_verbs and t.dep_ in ("ccomp", "xcomp") else None
         if causer is not None and t.tag_ == "VB" and causer.i < t.i:
             introduced[t.i] = causer.i
@@ -1325,9 +1374,23 @@ class SentenceAnalyser:
                         spans["ARG0"] = (u_subj.left_edge.i, u_subj.right_edge.i + 1)
                     tense, modal, form, passive, imperative = (*facts(use)[:3], passive, facts(use)[4])
             aspect = None
-            if v.dep_ == "xcomp" and v.head.lemma_.lower() in p.aspectual_verbs:
-                # "the gripper keeps lifting the tissue": subject, tense and modal are the aspect verb's
-                asp = v.head
+            if _obliged(v, p):
+                # "the first arm needs to grasp the ring": subject and tense are the obligation's
+                # (the checker flags it as a modal)
+                ob = v.head
+                s0 = next((c for c in ob.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+                if s0 is not None and passive and arg1 is None:
+                    # "the ring is to be grasped": the obligation's subject is what is done to
+                    arg1 = ref(s0.i)
+                    spans["ARG1"] = (s0.left_edge.i, s0.right_edge.i + 1)
+                elif s0 is not None and arg0 is None:
+                    arg0 = ref(s0.i)
+                    spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
+                tense, _o_modal, _o_form, _o_passive, imperative = facts(ob)
+            if (v.dep_ == "xcomp" and v.head.lemma_.lower() in p.aspectual_verbs) or _begun_by(v, p):
+                # "the gripper keeps lifting the tissue", "starts by locating the ring": subject,
+                # tense and modal are the aspect verb's
+                asp = v.head if v.dep_ == "xcomp" else v.head.head
                 aspect = asp.lemma_.lower()
                 if arg0 is None:
                     s0 = next((c for c in asp.children if c.dep_ == "nsubj"), None)
@@ -1527,13 +1590,20 @@ class SentenceAnalyser:
                         arg1 = ref(s1.i)
                         spans["ARG1"] = (s1.left_edge.i, s1.right_edge.i + 1)
                 prt = "go"
-            if action is None and not prt and arg1 is None and not passive:
+            # "points the camera at the ring": the tool pointed is the instrument, the ring the object
+            pointed = arg1 if arg1 is not None and arg1.instrument and not arg1.is_arm else None
+            if action is None and not prt and (arg1 is None or pointed is not None) and not passive:
                 # "looks for the ring", "points at the peg": a verb + preposition the profile lists
                 # (only with no object of its own: "pulls the needle out of the tissue" stays *pull*)
-                for c in v.children:
+                # ("aims its endoscope at the ring": the parser may hang "at" on the tool)
+                hung = list(doc[pointed.token].children) if pointed is not None else []
+                for c in [*v.children, *hung]:
                     if c.dep_ == "prep" and f"{lemma} {c.lower_}" in p.phrasal_actions:
                         verb = f"{lemma} {c.lower_}"
                         action = p.phrasal_actions[verb]
+                        if pointed is not None and "ARG1" in spans:
+                            manner.insert(0, pointed)
+                            spans.setdefault("ARGM-MNR", spans["ARG1"])
                         pobj = next((g for g in c.children if g.dep_ == "pobj"), None)
                         if pobj is not None:
                             for role, h in pr.heads.items():

@@ -112,6 +112,14 @@ def _declares(loc: SentenceLocal, p: DomainProfile) -> bool:
     return False
 
 
+def _own_tool(obj_ref: NounRef, dest: NounRef | None, agent: str | None, setup: Setup, p: DomainProfile) -> bool:
+    """ "the first arm moves (brings) its gripper to the ring": an arm moving its own tool somewhere
+    moves there itself."""
+    if dest is None or agent is None or obj_ref.is_arm or not obj_ref.instrument:
+        return False
+    return resolve_ref(obj_ref, setup, p).agent in (None, agent)
+
+
 class Analyzer:
     def __init__(
         self,
@@ -655,7 +663,7 @@ class Analyzer:
             and obj_ref is not None
             and (obj_ref.is_arm or obj_ref.instrument)
             and (la.arg2 is not None or agent is None)
-            and (arg0 is None or not arg0.agentive)
+            and (arg0 is None or not arg0.agentive or _own_tool(obj_ref, la.arg2, agent, setup, p))
         ):
             r2 = resolve_ref(obj_ref, setup, p)
             if agent is None:

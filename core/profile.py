@@ -119,6 +119,8 @@ class DomainProfile:
     # "carries (brings) the ring to the target peg": the arm moves to the place with the thing, a
     # move to the place; "the ring is carried to the peg" is that step, not a scene
     carrying_verbs: frozenset[str] = frozenset()
+    # "needs to grasp", "is to grasp", "is required to grasp": the action is the infinitive
+    obligation_verbs: frozenset[str] = frozenset()
     goal_preps: frozenset[str] = frozenset()
     # "... carries it to the peg and drops it": a let-go that leaves the thing where it was carried
     dropping_verbs: frozenset[str] = frozenset()
@@ -260,6 +262,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         arm_relative_predicates=frozenset(data.get("arm_relative_predicates", ())),
         arriving_actions=frozenset(data.get("arriving_actions", ())),
         carrying_verbs=frozenset(data.get("carrying_verbs", ())),
+        obligation_verbs=frozenset(data.get("obligation_verbs", ())),
         goal_preps=frozenset(data.get("goal_preps", ())),
         dropping_verbs=frozenset(data.get("dropping_verbs", ())),
         meeting_verbs=frozenset(data.get("meeting_verbs", ())),

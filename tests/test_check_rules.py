@@ -21,6 +21,10 @@ VOCAB = vocab_of(load_profile("surgical"))
 _VOCAB = spacy.blank("en").vocab
 
 PARSES = {
+    "The first arm is to grasp the ring.": "The|DT|det|2|the|DET first|JJ|amod|2|first|ADJ arm|NN|nsubj|3|arm|NOUN is|VBZ|ROOT|3|be|AUX to|TO|aux|5|to|PART grasp|VB|xcomp|3|grasp|VERB the|DT|det|7|the|DET ring|NN|dobj|5|ring|NOUN .|.|punct|3|.|PUNCT",
+    "The ring is to be placed on the peg.": "The|DT|det|1|the|DET ring|NN|nsubj|2|ring|NOUN is|VBZ|ROOT|2|be|AUX to|TO|aux|5|to|PART be|VB|auxpass|5|be|AUX placed|VBN|xcomp|2|place|VERB on|IN|prep|5|on|ADP the|DT|det|8|the|DET peg|NN|pobj|6|peg|NOUN .|.|punct|2|.|PUNCT",
+    "The first arm is required to reach the ring.": "The|DT|det|2|the|DET first|JJ|amod|2|first|ADJ arm|NN|nsubjpass|4|arm|NOUN is|VBZ|auxpass|4|be|AUX required|VBN|ROOT|4|require|VERB to|TO|aux|6|to|PART reach|VB|xcomp|4|reach|VERB the|DT|det|8|the|DET ring|NN|dobj|6|ring|NOUN .|.|punct|4|.|PUNCT",
+    "The goal is to place the rings on the pegs.": "The|DT|det|1|the|DET goal|NN|nsubj|2|goal|NOUN is|VBZ|ROOT|2|be|AUX to|TO|aux|4|to|PART place|VB|xcomp|2|place|VERB the|DT|det|6|the|DET rings|NNS|dobj|4|ring|NOUN on|IN|prep|6|on|ADP the|DT|det|9|the|DET pegs|NNS|pobj|7|peg|NOUN .|.|punct|2|.|PUNCT",
     "The first arm grasped the ring.": "The|DT|det|2|the|DET first|JJ|amod|2|first|ADJ arm|NN|nsubj|3|arm|NOUN grasped|VBD|ROOT|3|grasp|VERB the|DT|det|5|the|DET ring|NN|dobj|3|ring|NOUN .|.|punct|3|.|PUNCT",
     "The first arm had reached the ring.": "The|DT|det|2|the|DET first|JJ|amod|2|first|ADJ arm|NN|nsubj|4|arm|NOUN had|VBD|aux|4|have|AUX reached|VBN|ROOT|4|reach|VERB the|DT|det|6|the|DET ring|NN|dobj|4|ring|NOUN .|.|punct|4|.|PUNCT",
     "The gripper will reach the peg.": "The|DT|det|1|the|DET gripper|NN|nsubj|3|gripper|NOUN will|MD|aux|3|will|AUX reach|VB|ROOT|3|reach|VERB the|DT|det|5|the|DET peg|NN|dobj|3|peg|NOUN .|.|punct|3|.|PUNCT",
@@ -94,12 +98,21 @@ def findings(sentence: str, vocab: CheckVocab = VOCAB) -> list[tuple[str, str, s
         ("The camera should identify a ring.", ("modal", "should identify", "identifies")),
         ("The gripper must not release the tissue.", ("modal", "must not release", "does not release")),
         ("The gripper has to grasp the ring.", ("modal", "has to grasp", "grasps")),
+        # "is to", "is required to": obligations in other words (they were no finding at all)
+        ("The first arm is to grasp the ring.", ("modal", "is to grasp", "grasps")),
+        ("The ring is to be placed on the peg.", ("modal", "is to be placed", "is placed")),
+        ("The first arm is required to reach the ring.", ("modal", "is required to reach", "reaches")),
         ("The camera is identifying a ring.", ("verb-form", "is identifying", "identifies")),
         ("The surgeon keeps pulling the thread until the knot is tight.", ("verb-form", "keeps pulling", "pulls")),
     ],
 )
 def test_verb_rules_name_the_verb_group_and_inflect_the_fix(sentence: str, expected: tuple[str, str, str]) -> None:
     assert expected in findings(sentence)
+
+
+def test_what_a_goal_is_to_do_is_no_modal() -> None:
+    # "is to" of a thing that does nothing says what the task is for, not an obligation
+    assert findings("The goal is to place the rings on the pegs.") == []
 
 
 def test_past_tense_message_reads_like_a_compiler() -> None:

@@ -452,7 +452,7 @@ EXPECTED = {
             "procedural",
             [
                 ("grasp", "first_arm", "needle", ("next",), "○ grasp(first_arm, needle)"),
-                ("move", None, "needle", ("next",), "○ move(Agent, needle)"),
+                ("move", None, "peg", ("next",), "○ move(Agent, peg)"),
             ],
         ),
         ("procedural", [("place", "second_arm", "ring", (), "place(second_arm, ring)")]),
@@ -1094,7 +1094,7 @@ def test_a_condition_about_every_arm_names_each_arm(analyzer: Analyzer) -> None:
 def test_what_a_relative_clause_names_is_an_antecedent(analyzer: Analyzer) -> None:
     # *it* named nothing: the ring of "the arm that holds the ring" was no candidate
     cases = {
-        "The arm that holds the ring moves it to the peg.": ["move(Agent, ring)"],
+        "The arm that holds the ring places it on the peg.": ["place(Agent, ring)"],
         "The arm holding the ring releases it.": ["release(Agent, ring)"],
         "The arm that holds the needle grasps the ring and lifts it.": ["grasp(Agent, ring)", "lift(Agent, ring)"],
     }
@@ -1332,7 +1332,8 @@ def test_a_list_of_verbs_keeps_every_verb(analyzer: Analyzer) -> None:
                 "move(first_arm, ring)",
                 "grasp(first_arm, ring)",
                 "lift(first_arm, ring)",
-                "move(first_arm, ring)",
+                # moving the ring to the peg is the arm's move to the peg, with the ring
+                "move(first_arm, peg)",
             ],
         },
     )
@@ -1462,9 +1463,10 @@ def test_lowering_a_thing_onto_a_place_places_it(analyzer: Analyzer) -> None:
         # dropping it there also lets go of it (test_releasing_a_ring_onto_a_peg_places_it_and_lets_go)
         "The first arm drops the ring onto the peg.": ["place(first_arm, ring)", "release(first_arm, ring)"],
         "The first arm slides the ring onto the peg.": "place(first_arm, ring)",
-        # with no object, or to a place, it is still a motion
+        # with no object, or to a place, it is still a motion: to the place the ring is taken to
+        # (it was move(first_arm, ring), a move to where the ring was)
         "The first arm moves onto the board.": "move(first_arm, board)",
-        "The first arm moves the ring to the peg.": "move(first_arm, ring)",
+        "The first arm moves the ring to the peg.": "move(first_arm, peg)",
     }
     assert_templates(analyzer, cases)
 
@@ -2369,3 +2371,55 @@ def test_a_for_each_heading_repeats_the_procedure(analyzer: Analyzer) -> None:
     # not a sentence that goes on after its "for each"
     cases = {"For each ring, the camera finds the ring.": "identify(third_arm, ring)"}
     assert_templates(analyzer, cases)
+
+
+def test_an_obligation_in_other_words_is_the_step_it_asks_for(analyzer: Analyzer) -> None:
+    # "needs to", "is to", "is required to" made the sentence descriptive, with no step (only
+    # "has to" was read); the checker flags each as a modal
+    assert_templates(
+        analyzer,
+        {
+            "The first arm needs to grasp the ring.": "grasp(first_arm, ring)",
+            "The camera is to locate the ring first.": "identify(third_arm, ring)",
+            "The first arm is required to reach the ring.": "reach(first_arm, ring)",
+            "The ring is to be placed on the peg by the second arm.": "place(second_arm, ring)",
+            "The ring needs to be grasped by the first arm.": "grasp(first_arm, ring)",
+        },
+    )
+    doc = analyzer.analyze(THREE_ARMS + "The goal is to place the rings on their pegs.")
+    assert doc.sentences[-1].kind == "descriptive" and not doc.sentences[-1].actions
+
+
+def test_starting_by_doing_a_thing_is_doing_it(analyzer: Analyzer) -> None:
+    # "starts by grasping the ring" was start(first_arm), the grasp lost
+    assert_templates(
+        analyzer,
+        {
+            "The first arm starts by grasping the ring.": "grasp(first_arm, ring)",
+            "Begin by locating the ring with the camera.": "identify(third_arm, ring)",
+        },
+    )
+
+
+def test_pointing_a_tool_at_a_thing_acts_on_the_thing(analyzer: Analyzer) -> None:
+    # "points the camera at the rings" was select(third_arm, camera); "aims its endoscope at the
+    # ring" was grasp(third_arm, endoscope) ("aim" is "take" in WordNet)
+    assert_templates(
+        analyzer,
+        {
+            "The third arm points the camera at the rings.": "identify(third_arm, ring)",
+            "The camera arm aims its camera at the ring.": "identify(third_arm, ring)",
+        },
+    )
+
+
+def test_an_arm_moving_its_own_tool_somewhere_goes_there(analyzer: Analyzer) -> None:
+    # "moves its gripper to the ring" was move(first_arm, gripper), a move to its own tool
+    assert_templates(
+        analyzer,
+        {
+            "The first arm moves its gripper to the ring.": "move(first_arm, ring)",
+            "The first arm brings the gripper to the ring.": "move(first_arm, ring)",
+            "The second arm moves the ring to the centre.": "move(second_arm, centre)",
+        },
+    )

@@ -88,7 +88,7 @@ EXPECTED = {
                 ("release", "first_arm", "needle", ("next",), "○ release(first_arm, needle)"),
             ],
         ),
-        ("procedural", [("move", "second_arm", "needle", ("next",), "○ move(second_arm, needle)")]),
+        ("procedural", [("move", "second_arm", "tissue", ("next",), "○ move(second_arm, tissue)")]),
         ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U held(needle, second_arm)")]),
     ],
     "peg_transfer_robot.txt": [

@@ -21,6 +21,8 @@ from core.roles import inverted_condition, negation
 MODALS = {"should", "must", "can", "ca", "could", "may", "might", "would", "ought"}
 FUTURE = {"will", "shall", "'ll", "wo", "sha"}
 SEMI_MODALS = {"have", "need"}  # "has to grasp", "needs to grasp"
+# "is required (supposed, expected) to grasp"; "is to grasp" with a doer for its subject
+PASSIVE_MODALS = {"require", "suppose", "expect", "oblige"}
 _NORMAL = {"ca": "can", "wo": "will", "sha": "shall", "'ll": "will"}
 _CLAUSE_LINKS = {"conj", "ccomp", "parataxis"}
 _SUBJECTS = {"nsubj", "nsubjpass", "csubj", "csubjpass", "expl"}
@@ -175,6 +177,23 @@ def _inverted(verb: Token, vocab: CheckVocab) -> bool:
     return any(a.dep_ == "aux" and inverted_condition(verb.doc, a, vocab.inversion_markers) for a in verb.children)
 
 
+def _obligation(head: Token, vocab: CheckVocab) -> bool:
+    """ "is required to grasp", "is to be grasped", or "is to grasp" said of an arm, a tool or a
+    person (not "the goal is to place all rings")."""
+    lemma = head.lemma_.lower()
+    if lemma in PASSIVE_MODALS:
+        return any(a.dep_ == "auxpass" for a in head.children)
+    if lemma != "be":
+        return False
+    if any(
+        c.dep_ == "xcomp" and c.tag_ == "VBN" and any(a.dep_ == "auxpass" for a in c.children) for c in head.children
+    ):
+        return True  # "the ring is to be grasped"
+    subj = next((c for c in head.children if c.dep_ == "nsubj"), None)
+    doers = vocab.arm_nouns | vocab.instrument_nouns | vocab.surgeon_nouns
+    return subj is not None and (subj.lemma_.lower() in doers or subj.pos_ in ("PROPN", "PRON"))
+
+
 def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
     lemma = head.lemma_.lower()
     action = head
@@ -185,10 +204,11 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         inner = _xcomp(head, ("VBG",), with_to=False) or _xcomp(head, ("VB",), with_to=True)
         if inner is not None:
             action, aspect = inner, True
-    elif lemma in SEMI_MODALS:
+    elif lemma in SEMI_MODALS or _obligation(head, vocab):
         inner = _xcomp(head, ("VB", "VBN"), with_to=True)
         if inner is not None:
-            action, semi_modal = inner, f"{head.text} to"
+            words = [a.text for a in head.children if a.dep_ == "auxpass" and a.i < head.i]
+            action, semi_modal = inner, " ".join([*words, head.text, "to"])
     elif lemma == "go" and head.tag_ == "VBG":
         inner = _xcomp(head, ("VB",), with_to=True)
         if inner is not None and any(a.lemma_ == "be" for a in head.children if a.dep_ == "aux"):
