@@ -241,7 +241,8 @@ def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, 
 # "..., and stops when", "; it stops as soon as", ", stopping (lifting) when": the end of the
 # action before, read as "until"; "halt" and "cease" too
 _STOPPING = re.compile(
-    r"(?:,? and(?: then)?|;(?: (?:it|then|and then))?|,)(?: then)? (?P<stop>(?:stop|halt|ceas)(?:s|e?s|p?ing)\b)"
+    r"(?:,? and(?: then)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing))?|,)(?: then)? "
+    r"(?P<stop>(?:stop|halt|ceas)(?:s|e?s|p?ing)\b)"
     r"(?: [a-z]+ing\b)?(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
     re.IGNORECASE,
 )
@@ -250,14 +251,21 @@ _STOPPING = re.compile(
 def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "The arm lifts the flap and stops when the ROI is visible" read as "... lifts the flap until
     the ROI is visible": the stop ends the action before it. The parser made "stops" a noun and the
-    lift conditional (lift ← visible(roi)), "; it stops as soon as" a wait after the lift, and
-    ", stopping when ..." lost the condition. Only after an action in the same sentence (a
-    separator before the stop): "The arm stops when the force is too high" stays as written."""
+    lift conditional (lift ← visible(roi)), "; it stops as soon as" (or "; raising stops once", the
+    action named by its gerund) a wait after the lift, and ", stopping when ..." lost the condition.
+    Only after an action in the same sentence (a separator before the stop): "The arm stops when
+    the force is too high" stays as written."""
     found: list[tuple[int, int, str]] = []
     for m in _STOPPING.finditer(norm):
         if m.start() > 0:  # the separator goes; "until" stands where the stop was written
             found += [(m.start(), m.start("stop"), " "), (m.start("stop"), m.end(), "until")]
+            # "... stops once the ROI is seen, or once the height limit is reached": the second
+            # "once" is the same until's ("or" alone), not a step after it
+            found += [(k.start(), k.end(), "or") for k in _OR_ONCE.finditer(norm, m.end())]
     return _rewritten(norm, offsets, found)
+
+
+_OR_ONCE = re.compile(r"\bor (?:once|when|as soon as)\b", re.IGNORECASE)
 
 
 _FOR_EACH = re.compile(r"(for)(?= (?:each|every|all|the remaining) [\w -]+:\s*$)", re.IGNORECASE)
@@ -393,15 +401,28 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and doc[t.left_edge.i - 1].lower_ in ("and", "or", ",", ";")
                     and (nxt is None or nxt.pos_ in ("ADP", "ADV", "DET", "PRON") or nxt.text in (".", ";", "!"))
                 )
-                # "The arm closest to the ring moves/NNS towards it": the arm's modifier took the
-                # main verb for the noun of its place ("ring moves")
+                # "The arm closest to the ring moves/NNS towards it", "Whichever arm is closer to
+                # that ring moves/NNS to it": the arm's modifier (the free relative) took the main
+                # verb for the noun of its place ("ring moves")
                 or (
                     t.dep_ == "pobj"
                     and prev.dep_ == "compound"
                     and prev.head.i == t.i
                     and nxt is not None
                     and (nxt.pos_ in ("ADP", "ADV") or nxt.text in (".", ";", "!"))
-                    and _modifies_arm(t, profile)
+                    and (_modifies_arm(t, profile) or _in_free_relative(t))
+                )
+                # "The arm holding the ring moves/NNS over the peg and lowers it": the participle
+                # took the main verb for a second object
+                or (
+                    prev.dep_ == "dobj"
+                    and t.dep_ == "dobj"
+                    and prev.head.i == t.head.i
+                    and t.head.tag_ == "VBG"
+                    and t.head.dep_ == "acl"
+                    and _arm_or_instrument(t.head.head, profile)
+                    and nxt is not None
+                    and (nxt.pos_ in ("ADP", "ADV") or nxt.text in (".", ";", "!"))
                 )
                 # "The camera identifies/NNS where the ring is": a wh-clause as its object
                 or (
@@ -450,6 +471,11 @@ def _for_each_thing(v: Any) -> bool:
     return False
 
 
+def _step_letter(t: Any) -> bool:
+    """A step's letter label: "a" of "step a", "(b)", "c)"."""
+    return len(t.text) == 1 and "a" <= t.lower_ <= "h" and t.dep_ in ("dobj", "pobj", "nummod", "appos", "npadvmod")
+
+
 def _to_a_step(v: Any) -> bool:
     """``v`` goes "to step 2" (its to-phrase names a numbered step, or the first one)."""
     # "goes back to ...": the parser may hang the to-phrase on "back"
@@ -460,8 +486,10 @@ def _to_a_step(v: Any) -> bool:
         )
         if step is None and c.lower_ == "step" and any(g.lower_ == "to" for g in c.children):
             step = c  # the parser read "to step 3" as an infinitive
-        if step is not None and step.lower_ == "step" and any(g.like_num for g in step.children):
-            return True
+        if step is not None and step.lower_ == "step" and any(g.like_num or _step_letter(g) for g in step.children):
+            return True  # "to step 2", "to step a", "to step (b)"
+        if step is not None and _step_letter(step) and step.i + 1 < len(step.doc) and step.doc[step.i + 1].text == ")":
+            return True  # "goes back to a)": the label of a step of a lettered list
         # "goes back to the first step", "to the beginning", "to the start"
         if step is not None and (
             (step.lower_ == "step" and any(g.lower_ in ("first", "1st", "initial") for g in step.children))
@@ -497,6 +525,22 @@ def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
         if any(c.tag_ in ("VBZ", "VBP") and c.dep_ in ("advcl", "ccomp", "conj") for c in near):
             out.add(t.i)
     return out
+
+
+def _in_free_relative(t: Any) -> bool:
+    """``t`` is the noun of a place phrase of a free relative's predicate ("whichever arm is closer
+    to *the ring*"): up through prepositions and adjectives to a verb whose subject is "whichever"."""
+    cur = t
+    for _ in range(4):
+        if cur.dep_ not in ("pobj", "prep", "acomp", "advmod", "amod") or cur.head.i == cur.i:
+            return False
+        cur = cur.head
+        if cur.pos_ in ("VERB", "AUX"):
+            return any(
+                c.dep_ == "nsubj" and any(g.lower_ in ("whichever", "whatever") for g in c.children)
+                for c in cur.children
+            )
+    return False
 
 
 def _modifies_arm(t: Any, profile: DomainProfile) -> bool:
@@ -908,6 +952,8 @@ def _free_relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     for c in root.children:
         if c.dep_ == "punct" and c.i > verb.i:
             heads[c.i] = verb.i
+        elif c.dep_ in ("cc", "conj") and c.i > verb.i and not any(g.dep_ in _SUBJECTS for g in c.children):
+            heads[c.i] = verb.i  # "... moves to it and closes its gripper": the main verb's conjunct
     return heads, deps, pos, tags, lemmas
 
 
@@ -1590,9 +1636,10 @@ class SentenceAnalyser:
                         arg1 = ref(s1.i)
                         spans["ARG1"] = (s1.left_edge.i, s1.right_edge.i + 1)
                 prt = "go"
-            # "points the camera at the ring": the tool pointed is the instrument, the ring the object
+            # "points the camera at the ring", "the camera is pointed at the ring": the tool pointed
+            # is the instrument, the ring the object
             pointed = arg1 if arg1 is not None and arg1.instrument and not arg1.is_arm else None
-            if action is None and not prt and (arg1 is None or pointed is not None) and not passive:
+            if action is None and not prt and (arg1 is None or pointed is not None) and (not passive or pointed):
                 # "looks for the ring", "points at the peg": a verb + preposition the profile lists
                 # (only with no object of its own: "pulls the needle out of the tissue" stays *pull*)
                 # ("aims its endoscope at the ring": the parser may hang "at" on the tool)
@@ -1702,6 +1749,11 @@ class SentenceAnalyser:
                     lets_go = action == "release"
                     verb, action = f"{lemma} {onto.lower_}", "place"
             closed = arg1 if arg1 is not None else arg0  # "closes the gripper on", "the gripper closes on"
+            shared = None
+            if closed is None and v.dep_ == "conj":
+                # "the grasper is brought to it and closes on the flap": the subject of the verb before
+                s0 = next((c for c in v.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+                closed = shared = ref(s0.i) if s0 is not None else None
             if action == "close" and closed is not None and closed.instrument is not None and not passive:
                 # "closes its gripper on the tissue", "the jaws close around the needle": closing an
                 # instrument on a thing grasps it (it was close(Agent, gripper), which no planner knows)
@@ -1726,7 +1778,7 @@ class SentenceAnalyser:
                     if arg2 is not None and arg2.token == held_ref.token:
                         arg2 = None
                         spans.pop("ARG2", None)
-                    if closed is arg1 and arg0 is None:
+                    if (closed is arg1 or closed is shared) and arg0 is None:
                         manner.insert(0, closed)  # "Close the first gripper on the ring": its arm acts
                     arg1 = held_ref
                     spans["ARG1"] = (held.left_edge.i, held.right_edge.i + 1)
@@ -1765,9 +1817,21 @@ class SentenceAnalyser:
                 # of the procedure (the checker warns that it is the whole procedure); it was move(Agent)
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG2", None)
-            if lemma in ("do", "perform") and _for_each_thing(v) and (arg1 is None or arg1.head in _DONE_AGAIN):
-                # "Do the same for the remaining rings", "Do this for all rings": a repeat of the
-                # procedure (it was do(Agent, this)); the procedure's goal says when it ends
+            if (
+                lemma in p.carrying_verbs
+                and action not in (None, "move")
+                and arg1 is not None
+                and not arg1.agentive
+                and any(c.dep_ == "prep" and c.lower_ in p.goal_preps for c in v.children)
+            ):
+                # "takes it (over) to the matching peg": carried there, a move (it was grasp)
+                action = "move"
+            if (lemma in ("do", "perform") or (lemma == "carry" and prt == "out")) and (
+                _for_each_thing(v) and (arg1 is None or arg1.head in _DONE_AGAIN)
+            ):
+                # "Do the same for the remaining rings", "Do this for all rings", "These steps are
+                # carried out for the remaining rings": a repeat of the procedure (it was do(Agent,
+                # this), move(Agent, step)); the procedure's goal says when it ends
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
             loop = action == "repeat"
@@ -1797,6 +1861,9 @@ class SentenceAnalyser:
                 and arg1 is not None
                 and _is_indefinite(doc, arg1.token)
                 and not loop
+                # "A grasp site is picked": choosing or finding a thing is an event, a step; "A ring
+                # is placed on each peg", "Four rings are selected for the task" say how the scene is
+                and not (action in p.perception_actions and doc[arg1.token].tag_ in ("NN", "NNP"))
             ):
                 state = True
             if (

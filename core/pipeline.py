@@ -733,12 +733,20 @@ class Analyzer:
                         preferred = history.in_sentence("COND", s.index)
                     if preferred is None and role == "ARG1" and action in p.taking_actions:
                         preferred = history.in_sentence("DEST", s.index)
-                obj = (
-                    preferred
-                    or history.resolve(role, exclude=exclude, sentence=s.index, plural=obj_ref.plural)
-                    or history.resolve("COND", exclude=exclude)
-                    or history.resolve("DEST", exclude=exclude)
-                )
+                for _ in range(3):
+                    obj = (
+                        preferred
+                        or history.resolve(role, exclude=exclude, sentence=s.index, plural=obj_ref.plural)
+                        or history.resolve("COND", exclude=exclude)
+                        or history.resolve("DEST", exclude=exclude)
+                        # "... is brought to the ring and closes on it": the place moved to
+                        or (history.resolve("ARG2", exclude=exclude) if exclude and action == "grasp" else None)
+                    )
+                    if obj is None or action != "grasp" or p.instrument(obj) is None or obj in exclude:
+                        break
+                    # "the gripper is brought to the ring and closes on it": what a grasp takes is no
+                    # gripper (the passive's gripper was the last thing named)
+                    exclude, preferred = exclude | {obj}, None
                 if obj is None:
                     extra["unresolved_pronoun"] = obj_ref.text
                     obj = obj_ref.norm

@@ -222,6 +222,16 @@ def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> b
 _BOUNDARY = frozenset({",", ";", ":", "and", "while", "whereas", "but", "."})
 
 
+def _with_instrument(chunk: list[Any], profile: DomainProfile) -> bool:
+    """The verbless piece names an arm *with* an instrument ("PSM1 with a grasper")."""
+    return any(
+        w.lower_ == "with"
+        and (w.head.lemma_.lower() in profile.arm_nouns or profile.numbered_arm(w.head.text) is not None)
+        and any(g.dep_ == "pobj" and _instrument_at(g, profile) for g in w.children)
+        for w in chunk
+    )
+
+
 def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bool]]:
     """Split a setup sentence at commas/conjunctions into clauses; ``(tokens, gapped, labelled)``.
 
@@ -343,6 +353,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
     names: dict[int, list[str]] = {}  # "PSM1": what the text calls an arm, besides "the first arm"
     sides: dict[str, int] = {}  # "the left arm": numbered in the order the setup names them
     called: dict[str, int] = {}  # "three arms (A1, A2 and A3)": the names the setup declares
+    by_kind: dict[str, int] = {}  # "a camera arm" beside "a left arm and a right arm"
     wn_cache: dict[str, bool] = {}
 
     def add_link(o: int, instr: str) -> None:
@@ -411,6 +422,22 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 s, e = off[t.idx], off[arm.idx + len(arm.text) - 1] + 1
                 ordinals[number] = Span(ps.text[s:e], base + s, base + e)
                 continue
+            kind = (
+                _kind_of_arm(t, profile)
+                if numbered_as == [] and t.tag_ == "NN" and not any(c.lower_ in profile.side_words for c in t.lefts)
+                else None
+            )
+            if kind is not None and (sides or any(_side_of_arm(w, profile) for w in doc)):
+                # "a left arm and a right arm, each with a gripper, and a camera arm": beside arms
+                # named by their side, an arm named by its instrument is the next one (it was lost)
+                if kind not in by_kind:
+                    number = next(k for k in range(1, len(ordinals) + 2) if k not in ordinals)
+                    by_kind[kind] = number
+                    first = next((c for c in t.lefts if c.dep_ in ("compound", "amod")), t)
+                    s, e = off[first.idx], off[t.idx + len(t.text) - 1] + 1
+                    ordinals[number] = Span(ps.text[s:e], base + s, base + e)
+                add_link(by_kind[kind], kind)
+                continue
             numbered = profile.numbered_arm(t.text)
             if numbered is not None:  # "PSM1"
                 if t.text not in names.setdefault(numbered, []):
@@ -433,6 +460,32 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 last = doc[max(t.i, head.i)]
                 e = off[last.idx + len(last.text) - 1] + 1
                 ordinals[o] = Span(ps.text[s:e], base + s, base + e)
+        for w in doc:
+            # "a left arm and a right arm with grippers", "has PSM1 and PSM2 with graspers": a
+            # plural instrument after coordinated arms is each one's (the first arm had none)
+            plural = next(
+                (
+                    _instrument_at(g, profile)
+                    for g in w.children
+                    if w.lower_ == "with" and g.dep_ == "pobj" and g.tag_ in ("NNS", "NNPS")
+                ),
+                None,
+            )
+            held = w.head if w.head.pos_ != "VERB" else next((c for c in w.head.children if c.dep_ == "dobj"), None)
+            if not plural or held is None:
+                continue
+            first = held.head if held.dep_ == "conj" else held
+            group = [a for a in (first, *first.conjuncts) if a.i < w.i]  # not "..., and a camera arm"
+            if len(group) < 2:
+                continue
+            for a in group:
+                arm_no: int | None = next((sides[c.lower_] for c in a.lefts if c.lower_ in sides), None)
+                arm_no = arm_no or next(
+                    (profile.ordinals[c.lower_] for c in a.lefts if c.lower_ in profile.ordinals), None
+                )
+                arm_no = arm_no or profile.numbered_arm(a.text) or called.get(a.text)
+                if arm_no is not None and (a.lemma_.lower() in profile.arm_nouns or profile.numbered_arm(a.text)):
+                    add_link(arm_no, plural)
         # docking clauses, found by position (the parser often mis-attaches long setup sentences)
         prev_docking = False
         for chunk, gapped, labelled in _clauses(doc, profile):
@@ -453,6 +506,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     if w.pos_ == "VERB" or w.lemma_ == "have"
                 )
                 or (gapped and prev_docking)
+                # "(PSM1 with a grasper, PSM2 with a grasper)": an arm with its instrument, no verb
+                or (gapped and _with_instrument(chunk, profile))
                 or labelled  # "Arm 1: gripper"
                 # "the camera is on the third arm"
                 or any(w.lemma_ == "be" and any(c.lower_ == "on" for c in w.children) for w in verbs)
@@ -526,7 +581,10 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     instr = _instrument_at(w, profile)
                     if instr and w.lemma_.lower() not in profile.arm_nouns and instr not in instruments:
                         instruments.append(instr)
-                    elif w.lemma_.lower() in profile.arm_nouns:
+                    elif w.lemma_.lower() in profile.arm_nouns and not (
+                        by_kind and _kind_of_arm(w, profile) in by_kind
+                    ):
+                        # (not the camera arm numbered beside the side-named ones: it is linked)
                         for c in w.lefts:
                             ci = profile.instrument(c.lemma_.lower())
                             if ci and ci not in instruments:
@@ -567,6 +625,29 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 for o in arms:
                     for instr in instruments:
                         add_link(o, instr)
+    for ps in parsed:
+        for t in ps.doc:
+            lemma = t.lemma_.lower()
+            seen = t.text in (n for n, _ in kind_arms) or any(t.text in v and k in links for k, v in names.items())
+            if lemma not in profile.instrument_arms or t.tag_ not in ("NN", "NNP") or seen:
+                continue
+            head = t.head
+            appos_of = (
+                next((profile.ordinals[c.lower_] for c in head.lefts if c.lower_ in profile.ordinals), None)
+                or next((int(c.text) for c in head.rights if c.dep_ == "nummod" and c.text.isdigit()), None)
+                if t.dep_ == "appos" and head.lemma_.lower() in profile.arm_nouns
+                else None
+            )
+            if appos_of is not None:
+                # "Arm 3 (the ECM) holds a stereo camera": another name of that arm
+                if t.text not in names.setdefault(appos_of, []):
+                    names[appos_of].append(t.text)
+                if appos_of not in links:
+                    add_link(appos_of, profile.instrument_arms[lemma])
+            else:
+                # "PSM1 and PSM2 with graspers and an ECM": an arm its instrument names, docked with
+                # nothing else, carries that instrument (it was lost)
+                kind_arms.append((t.text, profile.instrument_arms[lemma]))
     for name, instr in kind_arms:
         # "PSM1 and PSM2 hold grippers, and the ECM holds the endoscope": the ECM is the arm left
         # without an instrument (of those counted), else the next one

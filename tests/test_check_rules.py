@@ -21,6 +21,9 @@ VOCAB = vocab_of(load_profile("surgical"))
 _VOCAB = spacy.blank("en").vocab
 
 PARSES = {
+    "The gripper lifts the tissue as long as the region of interest stays hidden.": "The|DT|det|1|the|DET gripper|NN|nsubj|2|gripper|NOUN lifts|VBZ|ROOT|2|lift|VERB the|DT|det|4|the|DET tissue|NN|dobj|2|tissue|NOUN as|RB|advmod|6|as|ADV long|RB|advmod|2|long|ADV as|IN|mark|12|as|SCONJ the|DT|det|9|the|DET region|NN|nsubj|12|region|NOUN of|IN|prep|9|of|ADP interest|NN|pobj|10|interest|NOUN stays|VBZ|advcl|6|stay|VERB hidden|VBN|acomp|12|hide|VERB .|.|punct|2|.|PUNCT",
+    "The gripper lifts the tissue while the region of interest is still hidden.": "The|DT|det|1|the|DET gripper|NN|nsubj|2|gripper|NOUN lifts|VBZ|ROOT|2|lift|VERB the|DT|det|4|the|DET tissue|NN|dobj|2|tissue|NOUN while|IN|mark|12|while|SCONJ the|DT|det|7|the|DET region|NN|nsubjpass|12|region|NOUN of|IN|prep|7|of|ADP interest|NN|pobj|8|interest|NOUN is|VBZ|auxpass|12|be|AUX still|RB|advmod|12|still|ADV hidden|VBN|advcl|2|hide|VERB .|.|punct|2|.|PUNCT",
+    "The gripper lifts the tissue while the tissue is free.": "The|DT|det|1|the|DET gripper|NN|nsubj|2|gripper|NOUN lifts|VBZ|ROOT|2|lift|VERB the|DT|det|4|the|DET tissue|NN|dobj|2|tissue|NOUN while|IN|mark|8|while|SCONJ the|DT|det|7|the|DET tissue|NN|nsubj|8|tissue|NOUN is|VBZ|advcl|2|be|AUX free|JJ|acomp|8|free|ADJ .|.|punct|2|.|PUNCT",
     "The first arm is to grasp the ring.": "The|DT|det|2|the|DET first|JJ|amod|2|first|ADJ arm|NN|nsubj|3|arm|NOUN is|VBZ|ROOT|3|be|AUX to|TO|aux|5|to|PART grasp|VB|xcomp|3|grasp|VERB the|DT|det|7|the|DET ring|NN|dobj|5|ring|NOUN .|.|punct|3|.|PUNCT",
     "The ring is to be placed on the peg.": "The|DT|det|1|the|DET ring|NN|nsubj|2|ring|NOUN is|VBZ|ROOT|2|be|AUX to|TO|aux|5|to|PART be|VB|auxpass|5|be|AUX placed|VBN|xcomp|2|place|VERB on|IN|prep|5|on|ADP the|DT|det|8|the|DET peg|NN|pobj|6|peg|NOUN .|.|punct|2|.|PUNCT",
     "The first arm is required to reach the ring.": "The|DT|det|2|the|DET first|JJ|amod|2|first|ADJ arm|NN|nsubjpass|4|arm|NOUN is|VBZ|auxpass|4|be|AUX required|VBN|ROOT|4|require|VERB to|TO|aux|6|to|PART reach|VB|xcomp|4|reach|VERB the|DT|det|8|the|DET ring|NN|dobj|6|ring|NOUN .|.|punct|4|.|PUNCT",
@@ -147,6 +150,28 @@ def test_keep_ing_with_until_is_only_a_verb_form() -> None:
             ),
         ),
         ("The gripper pulls the thread again and again.", ("loop-connector", "again and again", None)),
+        # a state the profile has a word for the negation of says it ("does not stay hidden",
+        # "is not still hidden" before); "free" has none that the rewrite may use
+        (
+            "The gripper lifts the tissue as long as the region of interest stays hidden.",
+            (
+                "loop-connector",
+                "as long as the region of interest stays hidden",
+                "until the region of interest is visible",
+            ),
+        ),
+        (
+            "The gripper lifts the tissue while the region of interest is still hidden.",
+            (
+                "loop-connector",
+                "while the region of interest is still hidden",
+                "until the region of interest is visible",
+            ),
+        ),
+        (
+            "The gripper lifts the tissue while the tissue is free.",
+            ("loop-connector", "while the tissue is free", "until the tissue is not free"),
+        ),
     ],
 )
 def test_connectors(sentence: str, expected: tuple[str, str, str | None]) -> None:

@@ -2423,3 +2423,61 @@ def test_an_arm_moving_its_own_tool_somewhere_goes_there(analyzer: Analyzer) -> 
             "The second arm moves the ring to the centre.": "move(second_arm, centre)",
         },
     )
+
+
+def test_a_verb_the_tagger_took_for_a_noun_after_a_modified_arm(analyzer: Analyzer) -> None:
+    # "the arm holding the ring moves/NNS over the peg": the move was lost; "whichever arm is closer
+    # to that ring moves/NNS to it and closes ...": the move was lost, or (with "the ring") the close
+    assert_templates(
+        analyzer,
+        {
+            "The arm holding the ring moves over the target peg and lowers the ring onto it.": [
+                "move(Agent, peg)",
+                "place(Agent, ring)",
+            ],
+            "Whichever gripper arm is closer to that ring moves to it and closes its gripper.": [
+                "move(Agent, ring)",
+                "close(Agent, gripper)",
+            ],
+            "Whichever gripper arm is closer to the ring moves to it and closes its gripper.": [
+                "move(Agent, ring)",
+                "close(Agent, gripper)",
+            ],
+        },
+    )
+
+
+def test_going_back_to_a_lettered_step_repeats(analyzer: Analyzer) -> None:
+    # "Go back to a) until ..." was move(Agent, a) U ..., "to step a" a move with no object
+    assert_templates(
+        analyzer,
+        {
+            "Go back to a) until every ring is on its target peg.": "repeat(procedure) U on(ring, peg)",
+            "Go back to step a until every ring is on its target peg.": "repeat(procedure) U on(ring, peg)",
+            "Return to step (a) until every ring is on its peg.": "repeat(procedure) U on(ring, peg)",
+        },
+    )
+
+
+def test_more_ways_to_say_a_step(analyzer: Analyzer) -> None:
+    cases = {
+        # "; raising stops once X, or once Y" ends the lift (it was a lift with no until, then ○)
+        "The first arm raises the tissue slowly; raising stops once the region of interest can be seen, "
+        "or once the gripper reaches its height limit.": "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_height))",
+        # closing on a thing after a passive grasps it, by the gripper's arm, and "it" is no gripper
+        # (it was close(Agent, ring), then grasp(Agent, gripper))
+        "The first gripper is brought to the ring and closes on it.": [
+            "move(first_arm, ring)",
+            "grasp(first_arm, ring)",
+        ],
+        # carried to a place, and a procedure carried out again (they were grasp, move(Agent, step))
+        "The first arm takes the ring over to the target peg.": "move(first_arm, peg)",
+        "These steps are carried out again for the remaining rings.": "repeat(procedure) U goal",
+        # the passive of pointing a tool (it was select(Agent, camera))
+        "The camera is pointed at the ring.": "identify(third_arm, ring)",
+        # an agentless passive that chooses one thing is a step (it was a scene sentence)
+        "A grasp site is picked.": "select(Agent, point)",
+    }
+    assert_templates(analyzer, cases)
+    doc = analyzer.analyze(THREE_ARMS + "Four rings are selected for the task. A ring is placed on each peg.")
+    assert [s.kind for s in doc.sentences[-2:]] == ["descriptive", "descriptive"]

@@ -254,6 +254,24 @@ CASES = [
         "The robot has two gripper arms, the left arm and the right arm, and a camera arm.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
+    # an arm named by its instrument beside arms named by their side was lost, and a plural
+    # instrument after coordinated arms docked on the last of them only
+    (
+        "The robot has a left arm and a right arm, each with a gripper, and a camera arm in the middle.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has a left arm and a right arm with grippers, and a camera arm.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has a camera arm, a left arm and a right arm. The left and right arms hold grippers.",
+        {"first_arm": C, "second_arm": G, "third_arm": G},
+    ),
+    (
+        "The robot has the first arm and the second arm with grippers, and the third arm with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # "the other two" with the verb left out (they had nothing)
     (
         "The robot has three arms. One is equipped with a camera, the other two with grippers.",
@@ -316,6 +334,35 @@ def test_the_dvrk_names_its_arms(analyzer: Analyzer) -> None:
     assert ltl.unicode(doc.sentences[-1].actions[0].template) == "reach(first_arm, ring) ← close_to(ring, first_arm)"
 
 
+def test_dvrk_arms_listed_with_their_instruments(analyzer: Analyzer) -> None:
+    # "(PSM1 with a grasper, PSM2 with a grasper) and an endoscope manipulator (ECM)" gave the first
+    # arm the endoscope and both names, and PSM2 nothing; "PSM1 and PSM2 with graspers and an ECM"
+    # gave PSM1 nothing and lost the ECM; "Arm 3 (the ECM)" did not name the third arm
+    grasper = ("grasper",)
+    for setup in (
+        "Equipment: two patient-side manipulators (PSM1 with a grasper, PSM2 with a grasper) and an "
+        "endoscope manipulator (ECM).",
+        "The robot has PSM1 and PSM2 with graspers and an ECM.",
+    ):
+        doc = analyzer.analyze(setup + "\n\nThe ECM identifies the ring. PSM2 grasps it.")
+        assert [(a.id, a.instruments, a.names) for a in doc.setup.arms] == [
+            ("first_arm", grasper, ("PSM1",)),
+            ("second_arm", grasper, ("PSM2",)),
+            ("third_arm", ("endoscope",), ("ECM",)),
+        ], setup
+        assert [(a.action, a.agent) for s in doc.sentences[-2:] for a in s.actions] == [
+            ("identify", "third_arm"),
+            ("grasp", "second_arm"),
+        ]
+    doc = analyzer.analyze("Arm 3 (the ECM) holds a stereo camera. Arms 1 and 2 hold graspers.\n\nThe ECM waits.")
+    assert [(a.id, a.instruments, a.names) for a in doc.setup.arms] == [
+        ("first_arm", grasper, ()),
+        ("second_arm", grasper, ()),
+        ("third_arm", ("camera",), ("ECM",)),
+    ]
+    assert doc.sentences[-1].actions[0].agent == "third_arm"
+
+
 def test_a_dvrk_name_the_setup_does_not_give_is_unknown(analyzer: Analyzer) -> None:
     # "PSM3 grasps the ring" was grasp(third_arm, ring): the third arm is the ECM here
     text = "PSM1 and PSM2 are equipped with grippers, and the ECM holds the endoscope.\n\nPSM3 grasps the ring."
@@ -345,7 +392,8 @@ def test_arms_named_by_where_they_stand(analyzer: Analyzer) -> None:
         ("open", "first_arm", None),
         ("wait", None, None),
     ]
-    doc = analyzer.analyze(CASES[-2][0] + "\n\nThe left arm grasps the ring. The right arm waits.")
+    sides = next(setup for setup, _ in CASES if setup.startswith("The robot has two gripper arms, the left arm"))
+    doc = analyzer.analyze(sides + "\n\nThe left arm grasps the ring. The right arm waits.")
     assert [a.label for a in doc.setup.arms] == ["first arm (left arm)", "second arm (right arm)", "third arm"]
     assert [(a.action, a.agent) for s in doc.sentences[-2:] for a in s.actions] == [
         ("grasp", "first_arm"),

@@ -138,6 +138,24 @@ def test_missing_transfer_sentence_blocks_with_explanation() -> None:
     assert "cannot reach peg" in res.explanation
 
 
+def test_a_grasp_by_an_arm_that_cannot_get_to_the_ring_says_so() -> None:
+    # a text that never reaches (the planner's approach rules are on) and always grasps with the
+    # first arm: the explanation had said "first_arm is not at ring_yellow", although the planner
+    # would have sent it there; the ring is out of its reach
+    text = [
+        (0, Atom("identify", ("third_arm", "ring"))),
+        (1, Atom("grasp", ("first_arm", "ring"))),
+        (2, Atom("transfer", ("first_arm", "ring"))),
+        (3, Atom("place", ("second_arm", "ring"))),
+        (4, Until(Atom("repeat", ("procedure",)), Atom("on", ("ring", "peg")))),
+    ]
+    scn = peg("peg-000")
+    res = plan(compile_templates(text, "peg"), "peg", scn, timeout=30)
+    assert res.status == "unsatisfiable"
+    assert "sentence 2" in res.explanation
+    assert "first_arm cannot reach ring_yellow (only second_arm can)" in res.explanation
+
+
 def test_loop_that_stops_early_is_explained() -> None:
     early = [p for p in PEG if p[0] != 12] + [(12, Until(Atom("repeat", ("procedure",)), Atom("on", ("ring", "peg"))))]
     early[-1] = (12, Until(Atom("repeat", ("procedure",)), Atom("held", ("ring",))))
@@ -156,8 +174,9 @@ def test_unknown_atom_refuses_to_plan() -> None:
 
 
 def test_an_unknown_atom_says_what_the_task_knows_of_that_predicate() -> None:
-    # "until the kidney is visible": the tissue task knows the visibility of the region of interest
-    text = [(k, substitute(f, lambda a: "kidney" if a == "roi" else a)) for k, f in TISSUE]
+    # "until the board is visible": the tissue task knows the visibility of the region of interest
+    # (a kidney it reads as that region: test_the_flap_and_the_organ_it_hides_are_the_tissue_and_the_roi)
+    text = [(k, substitute(f, lambda a: "board" if a == "roi" else a)) for k, f in TISSUE]
     problems = compile_templates(text, "tissue").problems
     assert problems and all("(it knows visible(roi))" in p.message for p in problems)
 
@@ -383,11 +402,20 @@ def test_pulling_the_tissue_is_the_tissue_task_move() -> None:
     assert "does not know how to `pull(ring)`" in out.problems[0].message
 
 
-def test_the_flap_is_the_tissue_of_tissue_retraction() -> None:
-    # "grasps the flap at the point and lifts it": grasp(flap), lift(flap), ... were four problems
-    flap = [(k, substitute(f, lambda a: "flap" if a == "tissue" else a)) for k, f in TISSUE]
-    assert flap != TISSUE
-    compiled = compile_templates(flap, "tissue")
+@pytest.mark.parametrize(
+    ("word", "said"),
+    [
+        # "grasps the flap at the point and lifts it": grasp(flap), lift(flap), ... were four problems
+        ("tissue", "flap"),
+        # "until the kidney can be seen": the organ the flap hides is the region of interest
+        # (visible(kidney) was a condition the planner did not know)
+        ("roi", "kidney"),
+    ],
+)
+def test_the_flap_and_the_organ_it_hides_are_the_tissue_and_the_roi(word: str, said: str) -> None:
+    text = [(k, substitute(f, lambda a: said if a == word else a)) for k, f in TISSUE]
+    assert text != TISSUE
+    compiled = compile_templates(text, "tissue")
     assert compiled.problems == ()
     scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
     assert plan(compiled, "tissue", scn).plan == plan(compile_templates(TISSUE, "tissue"), "tissue", scn).plan
@@ -400,6 +428,15 @@ def test_locating_the_region_of_interest_is_the_tissue_task_locate() -> None:
     scn = load_scenario(sorted((ROOT / "scenarios" / "tissue-n5").glob("*.json"))[0])
     res = planned(located, "tissue", scn)
     assert [(s.action, s.agent) for s in res.plan[:2]] == [("locate", "third_arm"), ("select", "third_arm")]
+    # "The ECM identifies the flap.": finding the flap over the region of interest is that locate (the
+    # planner refused the text: it knew no identify(tissue))
+    for thing in ("tissue", "flap"):
+        found = [(4, Atom("identify", ("third_arm", thing))), *TISSUE]
+        res = planned(found, "tissue", scn)
+        assert [(s.action, s.agent, s.args) for s in res.plan[:2]] == [
+            ("locate", "third_arm", ("roi",)),
+            ("select", "third_arm", ("p(2,2)",)),
+        ]
 
 
 def test_an_arm_that_waits_is_a_plan_step_that_changes_nothing() -> None:

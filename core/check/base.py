@@ -67,6 +67,9 @@ class CheckVocab:
     action_forms: frozenset[str] = frozenset()
     units: frozenset[str] = frozenset()  # "cm", "degree", "second"
     inversion_markers: frozenset[str] = frozenset()  # "Should the ROI be covered, ...": an inverted "if"
+    # states with a word for their negation, for the rewrite of "while it stays hidden" ("hidden" ->
+    # "visible": "until it is visible")
+    opposites: Mapping[str, str] = field(default_factory=dict)
 
     @property
     def aspect_verbs(self) -> frozenset[str]:
@@ -128,6 +131,13 @@ def vocab_of(profile: Any) -> CheckVocab:
         action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
         units=_words(getattr(profile, "units", ()) or ()),
         inversion_markers=_words(getattr(profile, "inversion_markers", ()) or ()),
+        # (only opposites that a camera sees, which read as a state after "is": "visible", not the
+        # predicate close_to, nor "held", which "empty" or "free" do not mean)
+        opposites={
+            str(k).lower(): str(v)
+            for k, v in (getattr(profile, "negated_predicates", {}) or {}).items()
+            if str(v) in (getattr(profile, "perceptual_predicates", ()) or ())
+        },
     )
 
 

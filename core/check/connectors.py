@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import functools
 import re
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from typing import Any
 
 from spacy.tokens import Doc, Token
@@ -79,12 +79,31 @@ def clause_tokens(head: Token, skip: set[int]) -> list[Token]:
     return toks
 
 
-def negate(tokens: list[Token], head: Token) -> str | None:
-    """The clause text with its verb negated ("is visible" -> "is not visible", and back)."""
+def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None = None) -> str | None:
+    """The clause text with its verb negated ("is visible" -> "is not visible", and back). With
+    ``opposites`` (the profile's "hidden" -> "visible"), a state that has a word for its negation says
+    it: "stays hidden" -> "is visible", not "does not stay hidden"."""
     if not tokens:
         return None
     negs = [t for t in head.children if t.dep_ == "neg"]
     pieces: list[str] = []
+    opposites = opposites or {}
+    # "stays hidden" (an adjective), "is still hidden" (a passive: "hidden" is the head)
+    be = next((c for c in head.children if c.dep_ == "auxpass" and c.lemma_ == "be"), None)
+    state = head if be is not None and head.lower_ in opposites else None
+    state = state or next((c for c in head.children if c.dep_ == "acomp" and c.lower_ in opposites), None)
+    verb = be if state is head else head
+    if not negs and state is not None and verb is not None and verb.lemma_.lower() in ("be", "stay", "remain"):
+        person: inflect.Person = "3sg" if verb.tag_ == "VBZ" else "plural"
+        drop = {c.i for c in head.children if c.dep_ == "advmod" and c.lower_ in ("still", "yet")}
+        for t in tokens:
+            if t.i == verb.i:
+                pieces.append(f"{inflect.present('be', person)}{t.whitespace_}")
+            elif t.i == state.i:
+                pieces.append(f"{opposites[t.lower_]}{t.whitespace_}")
+            elif t.i not in drop:
+                pieces.append(t.text_with_ws)
+        return "".join(pieces).strip()
     if negs:
         for t in tokens:
             if t.i not in {n.i for n in negs}:
@@ -97,7 +116,7 @@ def negate(tokens: list[Token], head: Token) -> str | None:
             pieces.append(t.text_with_ws if t.i != pivot.i else f"{t.text} not{t.whitespace_ or ' '}")
         return "".join(pieces).strip()
     if head.tag_ in ("VBZ", "VBP", "VBD"):
-        person: inflect.Person = "3sg" if head.tag_ == "VBZ" else "plural"
+        person = "3sg" if head.tag_ == "VBZ" else "plural"
         lemma = head.lemma_.lower() or inflect.lemma_of(head.text)
         for t in tokens:
             pieces.append(t.text_with_ws if t.i != head.i else f"{inflect.do(person)} not {lemma}{t.whitespace_}")
@@ -224,7 +243,7 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
             if category == "condition" and _is_complement(tokens):
                 continue
             taken.update(t.i for t in tokens)
-            yield _finding(doc, tokens, category, repl, verb)
+            yield _finding(doc, tokens, category, repl, verb, vocab.opposites)
             break
 
 
@@ -258,7 +277,9 @@ def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     )
 
 
-def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, verb: bool) -> Finding:
+def _finding(
+    doc: Doc, tokens: list[Token], category: str, repl: str | None, verb: bool, opposites: Mapping[str, str]
+) -> Finding:
     from core.check.grammar import person_of
 
     start = tokens[0].idx
@@ -276,7 +297,7 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
             head = _clause_head(tokens)
             if head is not None:
                 clause = clause_tokens(head, {t.i for t in tokens})
-                body = negate(clause, head)
+                body = negate(clause, head, opposites)
                 if body is not None and clause:
                     s_end = clause[-1].idx + len(clause[-1].text)
                     suggestion = f"{inflect.match_case(word, found)} {body}"

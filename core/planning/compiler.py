@@ -334,7 +334,7 @@ class _Builder:
             if sig in self.vocab.defines or (loop and sig in self.vocab.defines_all):
                 continue
             # what it does know, of this predicate or else (when that is a short list) of this thing:
-            # "visible(kidney)" -> visible(roi), "out(peg, reach)" -> close_to(peg, arm)
+            # "visible(board)" -> visible(roi), "out(peg, reach)" -> close_to(peg, arm)
             known = sorted(self.vocab.defines | self.vocab.defines_all)
             pred = constant(atom.name)
             thing = constant(str(atom.args[0])) if atom.args and not _is_agent(atom.args[0], self.arms) else None

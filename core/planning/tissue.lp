@@ -33,6 +33,9 @@ means(move,point,reach).
 means(retract,tissue,lift).
 % "the camera locates (finds, identifies) the region of interest": the text's identify, the domain's locate
 means(identify,roi,locate).
+% "the camera identifies (finds, locates) the flap": the flap lies over the region of interest, so
+% finding it is the camera's locate step (it was an action the planner did not know)
+knows(identify,tissue).
 % the flap is the tissue retracted: "grasps the flap at the point and lifts it"; it is a flap of
 % fat ("grasps the fat at the point")
 synonym(flap,tissue). synonym(fat,tissue).
@@ -41,6 +44,11 @@ entails(identify,point,tissue). entails(select,point,tissue).
 % the region the retraction exposes: "until the target area (site, region, structure) becomes visible",
 % "until the target is exposed"
 synonym(area,roi). synonym(site,roi). synonym(region,roi). synonym(structure,roi). synonym(target,roi).
+% what a flap of fat hides in the task is its region of interest, named by the organ: "until the
+% kidney (vessel, ureter, tumour) can be seen"
+synonym(kidney,roi). synonym(liver,roi). synonym(organ,roi). synonym(vessel,roi). synonym(artery,roi).
+synonym(vein,roi). synonym(ureter,roi). synonym(nerve,roi). synonym(tumour,roi). synonym(tumor,roi).
+synonym(lesion,roi).
 
 #program decide(t).
 % -- the camera's choice: the first untried point in rank order
@@ -71,6 +79,7 @@ cond_all(visible(roi),t)   :- cond(visible(roi),t).
 poss(select,C,point,t)   :- camera(C), best(_,t).
 poss(identify,C,point,t) :- camera(C), best(_,t).
 poss(locate,C,roi,t)     :- camera(C).
+poss(identify,C,tissue,t) :- camera(C).
 poss(reach,A,point,t)    :- arm(A), holds(sel(P),t), preach(P,A), not busy(A,t).
 poss(grasp,A,tissue,t)   :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
 poss(grasp,A,point,t)    :- arm(A), holds(sel(P),t), holds(at(A,P),t), not grasped(t).
@@ -125,6 +134,7 @@ holds(F,t) :- holds(F,t-1), not ab(F,t).
 % -- the effects of each ground action: adds(X,F) makes F true; wipes(X,K) ends every fluent of
 %    kind K (kind/2) that held before (the add wins when the action re-asserts it)
 simple(locate,C,roi,locate(C,roi)) :- camera(C).
+simple(identify,C,tissue,locate(C,roi)) :- camera(C).
 simple(wait,A,none,wait(A)) :- arm(A).
 simple(wait,C,none,wait(C)) :- camera(C).
 simple(lift,A,tissue,lift(A,tissue)) :- arm(A).

@@ -350,8 +350,12 @@ def validate_plan(scn: Scenario, plan: Iterable[PlanStep] | Sequence[dict[str, A
     return Validation(True, "goal reached", w.state())
 
 
-def why_not(scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str | None, word: str) -> str:
-    """Why the action a sentence asks for cannot be done after ``prefix`` (for explanations)."""
+def why_not(
+    scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str | None, word: str, approach: bool = False
+) -> str:
+    """Why the action a sentence asks for cannot be done after ``prefix`` (for explanations). With
+    ``approach`` (the domain's approach rules are on: the text never sends an arm to the thing), a
+    grasp or a place by an arm not there is tried after the reach the planner would add."""
     w = _world(scn)
     for s in prefix:
         try:
@@ -369,17 +373,38 @@ def why_not(scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str |
         if needs and isinstance(w, _PegWorld) and w.held_by.get(w.current or "") != a:
             reasons.append(f"{a} does not hold {w.current}")
             continue
+        first = _approach(w, action, a, word) if approach else None
         try:
             w2 = _world(scn)
             for s in prefix:
                 w2.apply(s)
-            w2.apply(PlanStep(0, step[0], a, step[1]))
+            try:
+                w2.apply(PlanStep(0, step[0], a, step[1]))
+            except _Fail:
+                if first is None:
+                    raise
+                # the arm goes there first, as the planner would: "first_arm cannot reach ring_yellow"
+                w2.apply(PlanStep(0, first[0], a, first[1]))
+                after = _concrete(w2, action, a, word) or step
+                w2.apply(PlanStep(0, after[0], a, after[1]))
         except _Fail as exc:
             reasons.append(str(exc))
         else:
             reasons.append(f"{a} could, but the text does not ask for it at this point")
     uniq = list(dict.fromkeys(reasons))
     return ("no arm can: " if agent is None and len(uniq) > 1 else "") + "; ".join(uniq)
+
+
+def _approach(w: _PegWorld | _TissueWorld, action: str, agent: str, word: str) -> tuple[str, tuple[str, ...]] | None:
+    """The reach that the approach rules of peg.lp and tissue.lp put before a grasp (a place) by an
+    arm that is not at the ring (the point; at the ring's target peg)."""
+    if isinstance(w, _PegWorld):
+        if w.current is None or word != "ring" or action not in ("grasp", "place"):
+            return None
+        return ("reach", (w.current,) if action == "grasp" else (w.ring(w.current).color,))
+    if action == "grasp" and word in ("tissue", "point") and w.selected:
+        return ("reach", (point_arg(w.selected),))
+    return None
 
 
 def _needs_ring(action: str, word: str) -> bool:
