@@ -234,16 +234,33 @@ class Analyzer:
     # -- document level ------------------------------------------------------------------------
     def analyze(self, text: str, path: str | None = None) -> DocumentResult:
         paras, sents = segment(text)
-        self._parse_many([s.text for s in sents])
-        locals_ = [self.sentence_analysis(s.text) for s in sents]
-        setup = self._setup(paras, sents, locals_)
+        # The setup is the first paragraph with a verb (_setup): the paragraphs up to it are parsed
+        # first, and the sentences after it with the names the setup gives its arms, so that a
+        # sentence that uses them is parsed once.
+        locals_: list[SentenceLocal] = []
+        setup = Setup((), None)
+        for para in paras:
+            group = [s for s in sents if s.paragraph == para.index]
+            self._parse_many([s.text for s in group])
+            locals_ += [self.sentence_analysis(s.text) for s in group]
+            setup = self._setup(paras, sents[: len(locals_)], locals_)
+            if setup.paragraph is not None or any(t.pos_ in ("VERB", "AUX") for loc in locals_ for t in loc.doc):
+                break
         names = self.arm_names(setup)
-        if names:
-            # "A1 grasps it" after "three arms (A1, A2 and A3)": parsed again with the names read
-            # as the arms they name (the setup's own sentences are read with them already)
-            pattern = names_pattern(tuple(n for n, _ in names))
+        pattern = names_pattern(tuple(n for n, _ in names)) if names else None
+        rest = sents[len(locals_) :]
+        named = {s.index for s in rest if pattern is not None and pattern.search(s.text)}
+        self._parse_many([s.text for s in rest if s.index not in named])
+        self._parse_many([s.text for s in rest if s.index in named], names)
+        locals_ += [self.sentence_analysis(s.text, names if s.index in named else ()) for s in rest]
+        if pattern is not None:
+            # "A1 grasps it" after "three arms (A1, A2 and A3)": the sentences before the setup's
+            # end that are not its own are parsed again with the names read as the arms they name
+            # (the setup's own sentences are read with them already)
             again = [
-                k for k, s in enumerate(sents) if not setup.contains(s.index, s.paragraph) and pattern.search(s.text)
+                k
+                for k, s in enumerate(sents[: len(locals_) - len(rest)])
+                if not setup.contains(s.index, s.paragraph) and pattern.search(s.text)
             ]
             self._parse_many([sents[k].text for k in again], names)
             for k in again:
@@ -251,16 +268,11 @@ class Analyzer:
         return self.resolve(text, paras, sents, locals_, path)
 
     def arm_names(self, setup: Setup) -> ArmNames:
-        """The names the setup declares for its arms ("three arms (A1, A2 and A3)", "the first arm
-        (L)"), as (name, ordinal); not the ones every text reads the same way ("PSM1", "the ECM",
-        "the left arm")."""
-        p = self.profile
-        return tuple(
-            (n, a.ordinal)
-            for a in setup.arms
-            for n in a.names
-            if " " not in n and p.numbered_arm(n) is None and n.lower() not in p.instrument_arms
-        )
+        """The one-word names the setup gives its arms ("three arms (A1, A2 and A3)", "the first arm
+        (L)", "PSM1", "the ECM"), as (name, ordinal), which sentences are parsed with as "the first
+        arm" and so on: the parser reads "PSM1 lets go" after "If the grasp slips," as nouns ("PSM1
+        lets"), and the sentence had no step. Not "the left arm", which parses as an arm."""
+        return tuple((n, a.ordinal) for a in setup.arms for n in a.names if " " not in n)
 
     def _setup(self, paras: list[Any], sents: list[Any], locals_: list[SentenceLocal]) -> Setup:
         """The setup: the first paragraph with a verb (a title line before it is skipped). When

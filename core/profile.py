@@ -121,6 +121,8 @@ class DomainProfile:
     carrying_verbs: frozenset[str] = frozenset()
     # "needs to grasp", "is to grasp", "is required to grasp": the action is the infinitive
     obligation_verbs: frozenset[str] = frozenset()
+    # "make sure (ensure, verify, check whether) the ring is on the peg": a state to check, no step
+    verification_verbs: frozenset[str] = frozenset()
     goal_preps: frozenset[str] = frozenset()
     # "... carries it to the peg and drops it": a let-go that leaves the thing where it was carried
     dropping_verbs: frozenset[str] = frozenset()
@@ -263,6 +265,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         arriving_actions=frozenset(data.get("arriving_actions", ())),
         carrying_verbs=frozenset(data.get("carrying_verbs", ())),
         obligation_verbs=frozenset(data.get("obligation_verbs", ())),
+        verification_verbs=frozenset(data.get("verification_verbs", ())),
         goal_preps=frozenset(data.get("goal_preps", ())),
         dropping_verbs=frozenset(data.get("dropping_verbs", ())),
         meeting_verbs=frozenset(data.get("meeting_verbs", ())),

@@ -471,7 +471,12 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 ),
                 None,
             )
-            held = w.head if w.head.pos_ != "VERB" else next((c for c in w.head.children if c.dep_ == "dobj"), None)
+            held = (
+                w.head
+                if w.head.pos_ != "VERB"
+                # (the object; "The dVRK has PSM1/nsubj and PSM2 with ...": any noun between them)
+                else next((c for c in w.head.children if c.dep_ in ("dobj", "nsubj") and w.head.i < c.i < w.i), None)
+            )
             if not plural or held is None:
                 continue
             first = held.head if held.dep_ == "conj" else held

@@ -21,6 +21,11 @@ VOCAB = vocab_of(load_profile("surgical"))
 _VOCAB = spacy.blank("en").vocab
 
 PARSES = {
+    "Make sure the ring is on the peg.": "Make|VB|ROOT|0|make|VERB sure|JJ|ccomp|0|sure|ADJ the|DT|det|3|the|DET ring|NN|nsubj|4|ring|NOUN is|VBZ|ccomp|1|be|AUX on|IN|prep|4|on|ADP the|DT|det|7|the|DET peg|NN|pobj|5|peg|NOUN .|.|punct|0|.|PUNCT",
+    "Check whether the ring is on a peg.": "Check|VB|ROOT|0|check|VERB whether|IN|mark|4|whether|SCONJ the|DT|det|3|the|DET ring|NN|nsubj|4|ring|NOUN is|VBZ|ccomp|0|be|AUX on|IN|prep|4|on|ADP a|DT|det|7|a|DET peg|NN|pobj|5|peg|NOUN .|.|punct|0|.|PUNCT",
+    "The camera checks the ring.": "The|DT|det|1|the|DET camera|NN|nsubj|2|camera|NOUN checks|VBZ|ROOT|2|check|VERB the|DT|det|4|the|DET ring|NN|dobj|2|ring|NOUN .|.|punct|2|.|PUNCT",
+    "While the first arm lifts the ring, the second arm waits.": "While|IN|mark|4|while|SCONJ the|DT|det|3|the|DET first|JJ|amod|3|first|ADJ arm|NN|nsubj|4|arm|NOUN lifts|VBZ|advcl|11|lift|VERB the|DT|det|6|the|DET ring|NN|dobj|4|ring|NOUN ,|,|punct|11|,|PUNCT the|DT|det|11|the|DET second|JJ|amod|10|second|ADJ arm|NN|compound|11|arm|NOUN waits|NNS|ROOT|11|wait|NOUN .|.|punct|11|.|PUNCT",
+    "The first arm lifts the ring while the second arm waits.": "The|DT|det|2|the|DET first|JJ|amod|2|first|ADJ arm|NN|nsubj|3|arm|NOUN lifts|VBZ|ROOT|3|lift|VERB the|DT|det|5|the|DET ring|NN|dobj|3|ring|NOUN while|IN|mark|10|while|SCONJ the|DT|det|10|the|DET second|JJ|amod|9|second|ADJ arm|NN|compound|10|arm|NOUN waits|NNS|advcl|3|wait|NOUN .|.|punct|3|.|PUNCT",
     "The gripper lifts the tissue as long as the region of interest stays hidden.": "The|DT|det|1|the|DET gripper|NN|nsubj|2|gripper|NOUN lifts|VBZ|ROOT|2|lift|VERB the|DT|det|4|the|DET tissue|NN|dobj|2|tissue|NOUN as|RB|advmod|6|as|ADV long|RB|advmod|2|long|ADV as|IN|mark|12|as|SCONJ the|DT|det|9|the|DET region|NN|nsubj|12|region|NOUN of|IN|prep|9|of|ADP interest|NN|pobj|10|interest|NOUN stays|VBZ|advcl|6|stay|VERB hidden|VBN|acomp|12|hide|VERB .|.|punct|2|.|PUNCT",
     "The gripper lifts the tissue while the region of interest is still hidden.": "The|DT|det|1|the|DET gripper|NN|nsubj|2|gripper|NOUN lifts|VBZ|ROOT|2|lift|VERB the|DT|det|4|the|DET tissue|NN|dobj|2|tissue|NOUN while|IN|mark|12|while|SCONJ the|DT|det|7|the|DET region|NN|nsubjpass|12|region|NOUN of|IN|prep|7|of|ADP interest|NN|pobj|8|interest|NOUN is|VBZ|auxpass|12|be|AUX still|RB|advmod|12|still|ADV hidden|VBN|advcl|2|hide|VERB .|.|punct|2|.|PUNCT",
     "The gripper lifts the tissue while the tissue is free.": "The|DT|det|1|the|DET gripper|NN|nsubj|2|gripper|NOUN lifts|VBZ|ROOT|2|lift|VERB the|DT|det|4|the|DET tissue|NN|dobj|2|tissue|NOUN while|IN|mark|8|while|SCONJ the|DT|det|7|the|DET tissue|NN|nsubj|8|tissue|NOUN is|VBZ|advcl|2|be|AUX free|JJ|acomp|8|free|ADJ .|.|punct|2|.|PUNCT",
@@ -122,6 +127,31 @@ def test_past_tense_message_reads_like_a_compiler() -> None:
     doc = parse("The first arm grasped the ring.")
     (f,) = sentence_facts(doc, VOCAB).findings
     assert f.message == '"grasped" is past tense; write "grasps"'
+
+
+@pytest.mark.parametrize(
+    "sentence",
+    [
+        "While the first arm lifts the ring, the second arm waits.",
+        "The first arm lifts the ring while the second arm waits.",
+    ],
+)
+def test_while_between_two_steps_says_so_and_offers_no_rewrite(sentence: str) -> None:
+    # the rewrite was "Until the first arm does not lift the ring": a step is no state to wait for
+    doc = parse(sentence)
+    loops = [f for f in sentence_facts(doc, VOCAB).findings if f.rule == "loop-connector"]
+    assert [(sentence[f.start : f.end].lower(), f.suggestion) for f in loops] == [("while", None)]
+    assert "two steps done at once" in loops[0].message
+
+
+def test_a_state_to_check_is_no_step() -> None:
+    # "Make sure ...", "Check whether ..." passed the checker, and the planner knew no make(Agent)
+    assert [(r, span) for r, span, _ in findings("Make sure the ring is on the peg.")] == [
+        ("verification", "Make sure")
+    ]
+    assert [(r, span) for r, span, _ in findings("Check whether the ring is on a peg.")] == [("verification", "Check")]
+    # checking a thing is the camera's step (so is "the camera checks whether ...")
+    assert findings("The camera checks the ring.") == []
 
 
 def test_keep_ing_without_until_is_also_a_loop() -> None:

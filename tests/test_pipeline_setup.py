@@ -363,6 +363,30 @@ def test_dvrk_arms_listed_with_their_instruments(analyzer: Analyzer) -> None:
     assert doc.sentences[-1].actions[0].agent == "third_arm"
 
 
+def test_dvrk_names_parse_as_the_arms_they_name(analyzer: Analyzer) -> None:
+    # after "If the grasp (tissue) slips,", the parser read "PSM1 lets go" and "PSM1 grasps it" as
+    # nouns: the sentences had no step (with "the first arm" they had one)
+    text = (
+        "The dVRK has PSM1 and PSM2 with large needle drivers, and the ECM holds the endoscope.\n\n"
+        "If the grasp slips, PSM1 lets go. If the tissue slips, PSM1 grasps it again. The ECM waits."
+    )
+    doc = analyzer.analyze(text)
+    # (PSM1, parsed as a subject after "has", had no needle driver, and the ECM was the first arm)
+    assert [(a.instruments, a.names) for a in doc.setup.arms] == [
+        (N, ("PSM1",)),
+        (N, ("PSM2",)),
+        (("endoscope",), ("ECM",)),
+    ]
+    got = [(s.kind, [ltl.unicode(a.template) for a in s.actions]) for s in doc.sentences[1:]]
+    assert got == [
+        ("procedural", ["release(first_arm) ← slip(grasp)"]),
+        ("procedural", ["grasp(first_arm, tissue) ← slip(tissue)"]),
+        ("procedural", ["wait(third_arm)"]),
+    ]
+    # the spans are still the text as written
+    assert doc.sentences[1].actions[0].agent_span.text == "PSM1"
+
+
 def test_a_dvrk_name_the_setup_does_not_give_is_unknown(analyzer: Analyzer) -> None:
     # "PSM3 grasps the ring" was grasp(third_arm, ring): the third arm is the ECM here
     text = "PSM1 and PSM2 are equipped with grippers, and the ECM holds the endoscope.\n\nPSM3 grasps the ring."

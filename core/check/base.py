@@ -70,6 +70,8 @@ class CheckVocab:
     # states with a word for their negation, for the rewrite of "while it stays hidden" ("hidden" ->
     # "visible": "until it is visible")
     opposites: Mapping[str, str] = field(default_factory=dict)
+    # "make sure", "ensure", "verify", "check": with a clause, a state to check, no step
+    verification_verbs: frozenset[str] = frozenset()
 
     @property
     def aspect_verbs(self) -> frozenset[str]:
@@ -131,6 +133,7 @@ def vocab_of(profile: Any) -> CheckVocab:
         action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
         units=_words(getattr(profile, "units", ()) or ()),
         inversion_markers=_words(getattr(profile, "inversion_markers", ()) or ()),
+        verification_verbs=_words(getattr(profile, "verification_verbs", ()) or ()),
         # (only opposites that a camera sees, which read as a state after "is": "visible", not the
         # predicate close_to, nor "held", which "empty" or "free" do not mean)
         opposites={

@@ -124,6 +124,18 @@ def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None
     return None
 
 
+def _concurrent(tokens: list[Token], vocab: CheckVocab) -> bool:
+    """The clause after a loop connector is a step: an action verb whose subject is an arm, an
+    instrument or a named arm ("while the first arm lifts the ring")."""
+    head = _clause_head(tokens)
+    if head is None or head.lower_ not in vocab.action_forms:
+        return False
+    # ("while the second arm waits/NNS": the tagger's noun, its subject a compound)
+    subj = next((c for c in head.children if c.dep_ == "nsubj" or (c.dep_ == "compound" and c.i < head.i)), None)
+    doers = vocab.arm_nouns | vocab.instrument_nouns | vocab.surgeon_nouns
+    return subj is not None and (subj.lemma_.lower() in doers or subj.pos_ == "PROPN")
+
+
 def _advice(category: str, repl: str | None) -> str:
     if category == "sequence":
         if repl is None:
@@ -243,7 +255,7 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
             if category == "condition" and _is_complement(tokens):
                 continue
             taken.update(t.i for t in tokens)
-            yield _finding(doc, tokens, category, repl, verb, vocab.opposites)
+            yield _finding(doc, tokens, category, repl, verb, vocab)
             break
 
 
@@ -277,9 +289,7 @@ def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     )
 
 
-def _finding(
-    doc: Doc, tokens: list[Token], category: str, repl: str | None, verb: bool, opposites: Mapping[str, str]
-) -> Finding:
+def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, verb: bool, vocab: CheckVocab) -> Finding:
     from core.check.grammar import person_of
 
     start = tokens[0].idx
@@ -297,13 +307,22 @@ def _finding(
             head = _clause_head(tokens)
             if head is not None:
                 clause = clause_tokens(head, {t.i for t in tokens})
-                body = negate(clause, head, opposites)
+                body = negate(clause, head, vocab.opposites)
                 if body is not None and clause:
                     s_end = clause[-1].idx + len(clause[-1].text)
                     suggestion = f"{inflect.match_case(word, found)} {body}"
         elif repl not in _SUBORDINATORS or _is_marker(tokens):
             suggestion = inflect.match_case(repl, found)
         # else "After the transfer, ...": "once" needs a clause after it, not a noun phrase
-    advice = f'write "{suggestion}"' if suggestion is not None else _advice(category, None)
+    if category == "loop" and _concurrent(tokens, vocab):
+        # "While the first arm lifts the ring, the second arm waits": not a state to wait for, but
+        # two steps at once ("until the first arm does not lift the ring" was the rewrite)
+        suggestion, s_end = None, end
+        advice = (
+            "here it joins two steps done at once, and the robot does one step at a time: write them "
+            'one after the other, joined by "then"'
+        )
+    else:
+        advice = f'write "{suggestion}"' if suggestion is not None else _advice(category, None)
     what = "the alternative of a condition" if category == "otherwise" else "a condition"
     return finding(rule, start, s_end, suggestion, found=found, advice=advice, what=what)

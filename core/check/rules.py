@@ -121,6 +121,18 @@ _RULES = (
         rewrite='"until" with the condition negated ("while X is hidden" -> "until X is not hidden")',
     ),
     Rule(
+        id="verification",
+        severity="error",
+        message='"{found}" asks for a state to hold, which is no step; {advice}',
+        explanation=(
+            'A step says what the robot does. "Make sure", "ensure", "verify", "check whether" and the '
+            "like ask for a state to hold, which the robot cannot do as such: write the state as the "
+            "condition of the steps it decides, or write the step that brings it about."
+        ),
+        example="Make sure that the ring is on its peg.",
+        fixed_example="If the ring is not on its peg, the gripper places it on the peg.",
+    ),
+    Rule(
         id="otherwise-without-condition",
         severity="error",
         message='"{found}" has no "if" or "in case" before it in this or the previous sentence',

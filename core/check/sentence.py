@@ -126,6 +126,46 @@ def _quantity_findings(doc: Doc, vocab: CheckVocab) -> list[Finding]:
     return out
 
 
+def _verification_findings(doc: Doc, vocab: CheckVocab) -> list[Finding]:
+    """ "Make sure (that) the ring is on the peg", "Verify that the ring is held", "Check whether the
+    ring is on a peg": a main verb of checking with a clause, a state to hold and no step ("The
+    camera checks the ring", with an object, is the camera's step)."""
+    out: list[Finding] = []
+    for v in main_verbs(doc):
+        lemma = v.lemma_.lower()
+        sure = next(
+            (
+                c
+                for c in v.children
+                if c.lower_ in ("sure", "certain") and c.dep_ in ("acomp", "oprd", "ccomp", "amod", "xcomp")
+            ),
+            None,
+        )
+        name = f"{lemma} {sure.lower_}" if sure is not None else lemma
+        if name not in vocab.verification_verbs:
+            continue
+        clause = any(
+            c.dep_ in ("ccomp", "advcl") and is_verb(c)
+            for c in (*v.children, *(sure.children if sure is not None else ()))
+        )
+        subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
+        if not clause or (subj is not None and subj.lemma_.lower() not in vocab.surgeon_nouns | {"you", "we"}):
+            continue  # "The camera checks whether the ring is on the peg": the camera's step
+        last = sure if sure is not None and sure.i > v.i else v
+        out.append(
+            finding(
+                "verification",
+                v.idx,
+                last.idx + len(last.text),
+                None,
+                found=doc[v.i : last.i + 1].text,
+                advice='write the state as the condition of the steps it decides ("If ... is not ..., ...") or the step '
+                "that brings it about",
+            )
+        )
+    return out
+
+
 def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -> SentenceFacts:
     """Run the sentence-local rules on a parsed sentence."""
     words = sum(1 for t in doc if not t.is_punct and not t.is_space)
@@ -141,6 +181,7 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
     findings.extend(connector_findings(doc, vocab))
     findings.extend(inverted_findings(doc, vocab))
     findings.extend(_quantity_findings(doc, vocab))
+    findings.extend(_verification_findings(doc, vocab))
     for t in doc:
         fix = vocab.typos.get(t.lower_)
         if fix is not None:
