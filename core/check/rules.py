@@ -118,7 +118,10 @@ _RULES = (
         ),
         example="The gripper lifts the tissue while the region of interest is not visible.",
         fixed_example="The gripper lifts the tissue until the region of interest is visible.",
-        rewrite='"until" with the condition negated ("while X is hidden" -> "until X is not hidden")',
+        rewrite=(
+            '"until" with the condition negated ("while X is hidden" -> "until X is visible", '
+            '"while X is on the peg" -> "until X is not on the peg")'
+        ),
     ),
     Rule(
         id="verification",
