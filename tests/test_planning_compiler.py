@@ -211,4 +211,14 @@ def test_the_approach_rules_are_kept_only_for_a_text_that_sends_no_arm() -> None
     reached = compile_templates([(2, Atom("reach", (A, "ring"))), (3, Atom("grasp", (A, "ring")))], "peg")
     rule = re.compile(r"^approach\(t\)\s*:-", re.MULTILINE)
     assert "approach" in grasp_only.features and rule.search(focused_program("peg", grasp_only))
+    assert {"approach_ring", "approach_peg"} <= grasp_only.features
     assert "noapproach" in reached.features and not rule.search(focused_program("peg", reached))
+    # per place an arm goes to: a text that reaches the target peg but never the ring approaches
+    # only the ring (all approaches had been off)
+    peg_only = compile_templates(
+        [(2, Atom("grasp", (A, "ring"))), (3, Atom("reach", (A, "peg"))), (4, Atom("place", (A, "ring")))], "peg"
+    )
+    assert "approach_ring" in peg_only.features and "approach_peg" not in peg_only.features
+    program = focused_program("peg", peg_only)
+    assert "do(grasp,A,ring,t), denotes(ring,R,t-1), not holds(at(A,R),t-1)" in program
+    assert "do(place,A,ring,t), not over_peg(A,t)" not in program

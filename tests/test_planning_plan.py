@@ -138,6 +138,16 @@ def test_missing_transfer_sentence_blocks_with_explanation() -> None:
     assert "cannot reach peg" in res.explanation
 
 
+def test_a_text_that_reaches_the_peg_but_never_the_ring_plans() -> None:
+    # "It is then picked up by the gripper arm that is closer to it" with no reach of the ring, in a
+    # text that does reach the target peg: every approach had been off, so the grasp was impossible
+    no_ring_reach = [p for p in PEG if p[0] != 5]
+    for name in ("peg-000", "peg-003"):
+        res = planned(no_ring_reach, "peg", peg(name))
+        assert res.plan[1].action == "reach" and res.plan[2].action == "grasp"
+        assert res.plan[1].sentence == res.plan[2].sentence  # the reach is the grasp sentence's
+
+
 def test_a_grasp_by_an_arm_that_cannot_get_to_the_ring_says_so() -> None:
     # a text that never reaches (the planner's approach rules are on) and always grasps with the
     # first arm: the explanation had said "first_arm is not at ring_yellow", although the planner

@@ -96,9 +96,10 @@ class DomainVocabulary:
     means: frozenset[tuple[str, str, str]] = frozenset()
     # (word, the domain's word for the same thing): "the flap" is the tissue of tissue retraction
     synonyms: frozenset[tuple[str, str]] = frozenset()
-    # (action, word): an arm asked to do it where it is not goes there first ("A1 grasps it" with no
-    # reach before it), when the text never sends an arm anywhere itself (no ``arrives`` template)
-    approaches: frozenset[tuple[str, str]] = frozenset()
+    # (action, word, where): an arm asked to do it where it is not goes there first ("A1 grasps it"
+    # with no reach before it), when the text never sends an arm there itself (no ``arrives``
+    # template of that word): the domain's rules marked ``%only approach_<where>``
+    approaches: frozenset[tuple[str, str, str]] = frozenset()
     arrives: frozenset[tuple[str, str]] = frozenset()
 
 
@@ -120,7 +121,7 @@ def vocabulary(task: str) -> DomainVocabulary:
     entails: set[tuple[str, str, str]] = set()
     means: set[tuple[str, str, str]] = set()
     synonyms: set[tuple[str, str]] = set()
-    approaches: set[tuple[str, str]] = set()
+    approaches: set[tuple[str, str, str]] = set()
     arrives: set[tuple[str, str]] = set()
     for a in ctl.symbolic_atoms:
         s = a.symbol
@@ -138,8 +139,11 @@ def vocabulary(task: str) -> DomainVocabulary:
             means.add((action, word, domain_action))
         elif s.name == "synonym" and len(s.arguments) == 2:
             synonyms.add((str(s.arguments[0]), str(s.arguments[1])))
-        elif s.name in ("approaches", "arrives") and len(s.arguments) == 2:
-            (approaches if s.name == "approaches" else arrives).add((str(s.arguments[0]), str(s.arguments[1])))
+        elif s.name == "approaches" and len(s.arguments) == 3:
+            action, word, where = (str(x) for x in s.arguments)
+            approaches.add((action, word, where))
+        elif s.name == "arrives" and len(s.arguments) == 2:
+            arrives.add((str(s.arguments[0]), str(s.arguments[1])))
     return DomainVocabulary(
         frozenset(knows),
         frozenset(defines),
@@ -395,10 +399,12 @@ class _Builder:
         else:
             features.add("noloop")
         acts = {(ft.action, ft.word) for ft in self.flow}
-        if acts & self.vocab.approaches and not acts & self.vocab.arrives:
-            features.add("approach")  # the domain's approach rules: "A1 grasps it", never sent to it
-        else:
-            features.add("noapproach")
+        reached = {w for _, w in acts & self.vocab.arrives}
+        # the domain's approach rules: "A1 grasps it" in a text that never sends an arm to the ring
+        # (to the peg, for a place), per place an arm goes to
+        places = {where for a, w, where in self.vocab.approaches if (a, w) in acts and where not in reached}
+        features.update(f"approach_{where}" for where in places)
+        features.add("approach" if places else "noapproach")
         return base, step, tables, features
 
     def _tables(self, ft: FlowTemplate, lifted: bool) -> list[str]:

@@ -24,9 +24,10 @@ defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(rea
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
 defines(open(arm)).  % "if the gripper is open": the condition names the gripper's arm
 defines_all(on(ring,peg)). defines_all(placed(ring)). defines_all(transferred(ring)).
-% "A1 grasps it", "places it on the target peg" in a text that never sends an arm to the ring or
-% to the peg: the arm goes there first (the approach rules, kept only for such a text)
-approaches(grasp,ring). approaches(place,ring).
+% "A1 grasps it" in a text that never sends an arm to the ring, "places it on the target peg" in
+% one that never sends an arm to the peg: the arm goes there first (the approach rules, kept only
+% for such a text: approaches(Action, Word, where the arm goes), and approach_ring / approach_peg)
+approaches(grasp,ring,ring). approaches(place,ring,peg).
 arrives(reach,ring). arrives(reach,peg). arrives(move,ring). arrives(move,peg).
 % "moves to the target peg", "goes to the peg": an arm moving to a peg reaches it. A ring is read
 % on the state (poss/occ of move below): "moves to the ring" reaches it, and "carries (brings,
@@ -88,7 +89,7 @@ poss(grasp,A,ring,t)    :- arm(A), denotes(ring,R,t), holds(at(A,R),t), not hold
 % "A1 grasps it" with no reach before it: an arm that can get to the ring goes there first (the
 % approach of step(t) below), then grasps; so does "places it on the target peg" for the arm that
 % holds the ring and can get to its target peg
-poss(grasp,A,ring,t)    :- to_ring(A,t), not holds(closed(A),t).   %only approach
+poss(grasp,A,ring,t)    :- to_ring(A,t), not holds(closed(A),t).   %only approach_ring
 % "reaches the ring and closes its gripper": closing the gripper at the ring grasps it
 poss(close,A,gripper,t) :- arm(A), denotes(ring,R,t), holds(at(A,R),t), not holds(closed(A),t), not held(R,t).
 poss(extract,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t), onpeg(R,t).
@@ -96,7 +97,7 @@ poss(transfer,A,ring,t) :- denotes(ring,R,t), holds(hold(A,R),t), not onpeg(R,t)
                            arm(B), B != A, not holds(closed(B),t).
 poss(reach,A,peg,t)     :- to_peg(A,t).
 poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), peg(P), not onpeg(R,t).
-poss(place,A,ring,t)    :- to_peg(A,t).   %only approach
+poss(place,A,ring,t)    :- to_peg(A,t).   %only approach_peg
 % placing a ring where it already is changes nothing, as in the validator and the simulator: "places
 % the ring on the peg, then releases the ring onto the peg" (the release is read as place + let go)
 poss(place,A,ring,t)    :- denotes(ring,R,t), holds(hold(A,R),t), holds(at(A,P),t), holds(on(R,P),t).
@@ -129,11 +130,11 @@ occ(identify(C,R),t) :- do(identify,C,ring,t), next_ring(R,t-1).
 occ(reach(A,X),t)      :- do(reach,A,O,t), denotes(O,X,t-1).
 % an approach: the arm asked to grasp the ring (to place it) is not at it (at a peg) yet; it
 % reaches the ring (the ring's target peg) in this step, and the flow stays at the template
-approach(t)            :- do(grasp,A,ring,t), denotes(ring,R,t-1), not holds(at(A,R),t-1).   %only approach
-approach(t)            :- do(place,A,ring,t), not over_peg(A,t).   %only approach
-over_peg(A,t)          :- do(place,A,ring,t), holds(at(A,P),t-1), peg(P).   %only approach
-occ(reach(A,R),t)      :- do(grasp,A,ring,t), denotes(ring,R,t-1), approach(t).   %only approach
-occ(reach(A,P),t)      :- do(place,A,ring,t), denotes(peg,P,t-1), approach(t).   %only approach
+approach(t)            :- do(grasp,A,ring,t), denotes(ring,R,t-1), not holds(at(A,R),t-1).   %only approach_ring
+approach(t)            :- do(place,A,ring,t), not over_peg(A,t).   %only approach_peg
+over_peg(A,t)          :- do(place,A,ring,t), holds(at(A,P),t-1), peg(P).   %only approach_peg
+occ(reach(A,R),t)      :- do(grasp,A,ring,t), denotes(ring,R,t-1), approach(t).   %only approach_ring
+occ(reach(A,P),t)      :- do(place,A,ring,t), denotes(peg,P,t-1), approach(t).   %only approach_peg
 occ(grasp(A,R),t)      :- do(grasp,A,ring,t), denotes(ring,R,t-1), not approach(t).
 occ(grasp(A,R),t)      :- do(close,A,gripper,t), denotes(ring,R,t-1).
 occ(extract(A,R),t)    :- do(extract,A,ring,t), denotes(ring,R,t-1).

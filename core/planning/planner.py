@@ -168,7 +168,7 @@ def explain(
         t, k = blocked[0]
         ft = flow[k]
         prefix = tuple(s for s in steps if s.step <= t)
-        reason = why_not(scn, prefix, ft.action, ft.agent, ft.word, "approach" in compiled.features)
+        reason = why_not(scn, prefix, ft.action, ft.agent, ft.word, compiled.features)
         act = ltl.unicode(ft.source)
         return f"{_sentence_ref(doc, ft.sentence)}: `{act}` cannot be done after step {t}: {reason}"
     ended = sorted(a.arguments[0].number for a in by_name.get("ended", []))

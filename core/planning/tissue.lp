@@ -26,7 +26,7 @@ defines_all(visible(roi)).
 means(pull,tissue,move).
 % "the first arm grasps the tissue at the point" in a text that never sends an arm to the point:
 % the arm goes there first (the approach rules, kept only for such a text)
-approaches(grasp,tissue). approaches(grasp,point). arrives(reach,point). arrives(move,point).
+approaches(grasp,tissue,point). approaches(grasp,point,point). arrives(reach,point). arrives(move,point).
 % "moves to the grasping point": an arm moving to the point reaches it
 means(move,point,reach).
 % "retracts (peels) the flap until the ROI is exposed": retracting the tissue is lifting it

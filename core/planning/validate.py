@@ -351,11 +351,17 @@ def validate_plan(scn: Scenario, plan: Iterable[PlanStep] | Sequence[dict[str, A
 
 
 def why_not(
-    scn: Scenario, prefix: Sequence[PlanStep], action: str, agent: str | None, word: str, approach: bool = False
+    scn: Scenario,
+    prefix: Sequence[PlanStep],
+    action: str,
+    agent: str | None,
+    word: str,
+    features: frozenset[str] = frozenset(),
 ) -> str:
     """Why the action a sentence asks for cannot be done after ``prefix`` (for explanations). With
-    ``approach`` (the domain's approach rules are on: the text never sends an arm to the thing), a
-    grasp or a place by an arm not there is tried after the reach the planner would add."""
+    the domain's approach rules on (``features`` of the compiled text: it never sends an arm to the
+    ring, the peg or the point), a grasp or a place by an arm not there is tried after the reach the
+    planner would add."""
     w = _world(scn)
     for s in prefix:
         try:
@@ -373,7 +379,7 @@ def why_not(
         if needs and isinstance(w, _PegWorld) and w.held_by.get(w.current or "") != a:
             reasons.append(f"{a} does not hold {w.current}")
             continue
-        first = _approach(w, action, a, word) if approach else None
+        first = _approach(w, action, a, word, features)
         try:
             w2 = _world(scn)
             for s in prefix:
@@ -395,14 +401,20 @@ def why_not(
     return ("no arm can: " if agent is None and len(uniq) > 1 else "") + "; ".join(uniq)
 
 
-def _approach(w: _PegWorld | _TissueWorld, action: str, agent: str, word: str) -> tuple[str, tuple[str, ...]] | None:
+def _approach(
+    w: _PegWorld | _TissueWorld, action: str, agent: str, word: str, features: frozenset[str]
+) -> tuple[str, tuple[str, ...]] | None:
     """The reach that the approach rules of peg.lp and tissue.lp put before a grasp (a place) by an
-    arm that is not at the ring (the point; at the ring's target peg)."""
+    arm that is not at the ring (the point; at the ring's target peg), when they are on."""
     if isinstance(w, _PegWorld):
-        if w.current is None or word != "ring" or action not in ("grasp", "place"):
+        if w.current is None or word != "ring":
             return None
-        return ("reach", (w.current,) if action == "grasp" else (w.ring(w.current).color,))
-    if action == "grasp" and word in ("tissue", "point") and w.selected:
+        if action == "grasp" and "approach_ring" in features:
+            return ("reach", (w.current,))
+        if action == "place" and "approach_peg" in features:
+            return ("reach", (w.ring(w.current).color,))
+        return None
+    if action == "grasp" and word in ("tissue", "point") and w.selected and "approach_point" in features:
         return ("reach", (point_arg(w.selected),))
     return None
 
