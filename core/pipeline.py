@@ -238,17 +238,18 @@ class Analyzer:
         # first, and the sentences after it with the names the setup gives its arms, so that a
         # sentence that uses them is parsed once.
         locals_: list[SentenceLocal] = []
-        setup = Setup((), None)
         for para in paras:
             group = [s for s in sents if s.paragraph == para.index]
             self._parse_many([s.text for s in group])
-            locals_ += [self.sentence_analysis(s.text) for s in group]
-            setup = self._setup(paras, sents[: len(locals_)], locals_)
-            if setup.paragraph is not None or any(t.pos_ in ("VERB", "AUX") for loc in locals_ for t in loc.doc):
+            found = [self.sentence_analysis(s.text) for s in group]
+            locals_ += found
+            if self._opens_setup(list(zip(group, found))):
                 break
+        head = len(locals_)  # the sentences up to the setup's paragraph, parsed without names
+        setup = self._setup(paras, sents[:head], locals_)
         names = self.arm_names(setup)
         pattern = names_pattern(tuple(n for n, _ in names)) if names else None
-        rest = sents[len(locals_) :]
+        rest = sents[head:]
         named = {s.index for s in rest if pattern is not None and pattern.search(s.text)}
         self._parse_many([s.text for s in rest if s.index not in named])
         self._parse_many([s.text for s in rest if s.index in named], names)
@@ -259,7 +260,7 @@ class Analyzer:
             # (the setup's own sentences are read with them already)
             again = [
                 k
-                for k, s in enumerate(sents[: len(locals_) - len(rest)])
+                for k, s in enumerate(sents[:head])
                 if not setup.contains(s.index, s.paragraph) and pattern.search(s.text)
             ]
             self._parse_many([sents[k].text for k in again], names)
@@ -284,7 +285,7 @@ class Analyzer:
         first: list[tuple[Any, SentenceLocal]] = []
         for para in paras:
             group = by_para.get(para.index, [])
-            if any(t.pos_ in ("VERB", "AUX") for _, loc in group for t in loc.doc) or self._docks(group):
+            if self._opens_setup(group):
                 first = group
                 break
         if not first:
@@ -337,6 +338,11 @@ class Analyzer:
         with self._lock:
             self._setups.put(key, setup)
         return setup
+
+    def _opens_setup(self, group: list[tuple[Any, SentenceLocal]]) -> bool:
+        """The paragraph is the one the setup is taken from: the first with a verb, or one that
+        docks without a verb (a title line before it is skipped)."""
+        return any(t.pos_ in ("VERB", "AUX") for _, loc in group for t in loc.doc) or self._docks(group)
 
     def _docks(self, group: list[tuple[Any, SentenceLocal]]) -> bool:
         """A paragraph with no verb that still docks an instrument on an arm: "Arm 1: gripper.",

@@ -222,11 +222,16 @@ def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> b
 _BOUNDARY = frozenset({",", ";", ":", "and", "while", "whereas", "but", "."})
 
 
+def _arm_word(t: Any, profile: DomainProfile) -> bool:
+    """``t`` names an arm: an arm noun, or a dVRK name ("PSM1")."""
+    return t.lemma_.lower() in profile.arm_nouns or profile.numbered_arm(t.text) is not None
+
+
 def _with_instrument(chunk: list[Any], profile: DomainProfile) -> bool:
     """The verbless piece names an arm *with* an instrument ("PSM1 with a grasper")."""
     return any(
         w.lower_ == "with"
-        and (w.head.lemma_.lower() in profile.arm_nouns or profile.numbered_arm(w.head.text) is not None)
+        and _arm_word(w.head, profile)
         and any(g.dep_ == "pobj" and _instrument_at(g, profile) for g in w.children)
         for w in chunk
     )
@@ -356,6 +361,19 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
     by_kind: dict[str, int] = {}  # "a camera arm" beside "a left arm and a right arm"
     wn_cache: dict[str, bool] = {}
 
+    def number_of(a: Any) -> int | None:
+        """The number of the arm that the arm word ``a`` names: by its side ("the left arm"), its
+        ordinal ("the third arm", also for "Arm 3", which the parser reads so), its dVRK name or
+        the name the setup gave it."""
+        if not _arm_word(a, profile):
+            return None
+        return (
+            next((sides[c.lower_] for c in a.lefts if c.lower_ in sides), None)
+            or next((profile.ordinals[c.lower_] for c in a.lefts if c.lower_ in profile.ordinals), None)
+            or profile.numbered_arm(a.text)
+            or called.get(a.text)
+        )
+
     def add_link(o: int, instr: str) -> None:
         lst = links.setdefault(o, [])
         if instr not in lst:
@@ -484,12 +502,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             if len(group) < 2:
                 continue
             for a in group:
-                arm_no: int | None = next((sides[c.lower_] for c in a.lefts if c.lower_ in sides), None)
-                arm_no = arm_no or next(
-                    (profile.ordinals[c.lower_] for c in a.lefts if c.lower_ in profile.ordinals), None
-                )
-                arm_no = arm_no or profile.numbered_arm(a.text) or called.get(a.text)
-                if arm_no is not None and (a.lemma_.lower() in profile.arm_nouns or profile.numbered_arm(a.text)):
+                arm_no = number_of(a)
+                if arm_no is not None:
                     add_link(arm_no, plural)
         # docking clauses, found by position (the parser often mis-attaches long setup sentences)
         prev_docking = False
@@ -633,16 +647,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
     for ps in parsed:
         for t in ps.doc:
             lemma = t.lemma_.lower()
-            seen = t.text in (n for n, _ in kind_arms) or any(t.text in v and k in links for k, v in names.items())
-            if lemma not in profile.instrument_arms or t.tag_ not in ("NN", "NNP") or seen:
+            if lemma not in profile.instrument_arms or t.tag_ not in ("NN", "NNP"):
                 continue
-            head = t.head
-            appos_of = (
-                next((profile.ordinals[c.lower_] for c in head.lefts if c.lower_ in profile.ordinals), None)
-                or next((int(c.text) for c in head.rights if c.dep_ == "nummod" and c.text.isdigit()), None)
-                if t.dep_ == "appos" and head.lemma_.lower() in profile.arm_nouns
-                else None
-            )
+            if t.text in (n for n, _ in kind_arms) or any(t.text in v and k in links for k, v in names.items()):
+                continue  # docked already, by name
+            appos_of = number_of(t.head) if t.dep_ == "appos" else None
             if appos_of is not None:
                 # "Arm 3 (the ECM) holds a stereo camera": another name of that arm
                 if t.text not in names.setdefault(appos_of, []):

@@ -7,6 +7,7 @@ sentence sits in the document. The vocabulary comes from the domain profile (:fu
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -72,6 +73,11 @@ class CheckVocab:
     opposites: Mapping[str, str] = field(default_factory=dict)
     # "make sure", "ensure", "verify", "check": with a clause, a state to check, no step
     verification_verbs: frozenset[str] = frozenset()
+
+    @functools.cached_property
+    def doers(self) -> frozenset[str]:
+        """The nouns of what can act: an arm, an instrument, the surgeon."""
+        return self.arm_nouns | self.instrument_nouns | self.surgeon_nouns
 
     @property
     def aspect_verbs(self) -> frozenset[str]:

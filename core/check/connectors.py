@@ -132,8 +132,7 @@ def _concurrent(tokens: list[Token], vocab: CheckVocab) -> bool:
         return False
     # ("while the second arm waits/NNS": the tagger's noun, its subject a compound)
     subj = next((c for c in head.children if c.dep_ == "nsubj" or (c.dep_ == "compound" and c.i < head.i)), None)
-    doers = vocab.arm_nouns | vocab.instrument_nouns | vocab.surgeon_nouns
-    return subj is not None and (subj.lemma_.lower() in doers or subj.pos_ == "PROPN")
+    return subj is not None and (subj.lemma_.lower() in vocab.doers or subj.pos_ == "PROPN")
 
 
 def _advice(category: str, repl: str | None) -> str:

@@ -190,8 +190,7 @@ def _obligation(head: Token, vocab: CheckVocab) -> bool:
     ):
         return True  # "the ring is to be grasped"
     subj = next((c for c in head.children if c.dep_ == "nsubj"), None)
-    doers = vocab.arm_nouns | vocab.instrument_nouns | vocab.surgeon_nouns
-    return subj is not None and (subj.lemma_.lower() in doers or subj.pos_ in ("PROPN", "PRON"))
+    return subj is not None and (subj.lemma_.lower() in vocab.doers or subj.pos_ in ("PROPN", "PRON"))
 
 
 def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:

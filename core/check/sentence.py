@@ -214,8 +214,7 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
     has_main_verb = bool(main_verbs(doc)) or any(
         t.lower_ in vocab.action_forms and t.tag_ in ("NNS", "NNPS", "NN") for t in doc
     )
-    agents = vocab.arm_nouns | vocab.instrument_nouns | vocab.surgeon_nouns
-    names_agent = any(t.lemma_.lower() in agents for t in doc)
+    names_agent = any(t.lemma_.lower() in vocab.doers for t in doc)
     return SentenceFacts(
         findings=tuple(findings),
         mentions=mentions,

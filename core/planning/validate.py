@@ -379,7 +379,7 @@ def why_not(
         if needs and isinstance(w, _PegWorld) and w.held_by.get(w.current or "") != a:
             reasons.append(f"{a} does not hold {w.current}")
             continue
-        first = _approach(w, action, a, word, features)
+        first = _approach(w, action, word, features)
         try:
             w2 = _world(scn)
             for s in prefix:
@@ -402,7 +402,7 @@ def why_not(
 
 
 def _approach(
-    w: _PegWorld | _TissueWorld, action: str, agent: str, word: str, features: frozenset[str]
+    w: _PegWorld | _TissueWorld, action: str, word: str, features: frozenset[str]
 ) -> tuple[str, tuple[str, ...]] | None:
     """The reach that the approach rules of peg.lp and tissue.lp put before a grasp (a place) by an
     arm that is not at the ring (the point; at the ring's target peg), when they are on."""
