@@ -455,6 +455,25 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
 _DONE_AGAIN = frozenset({"same", "this", "that", "these", "those", "it", "step", "procedure", "task"})
 
 
+def _done_again(v: Any, arg1: NounRef | None, arm_acts: bool, until: bool, p: DomainProfile) -> bool:
+    """Doing (performing, carrying out) ``arg1`` again is a repeat of the procedure: for every thing
+    ("Do this for all rings"), again ("This is done again until the ROI can be seen", "Perform these
+    steps again"), or until a condition when what is done is the steps or the same ("These steps are
+    done until ...", "The same is done until every ring is placed"). "Do this until the ROI is
+    visible" alone may mean the action before, so it stays what it says."""
+    if arg1 is not None and arg1.head not in _DONE_AGAIN and arg1.head not in p.repeat_objects:
+        return False
+    if _for_each_thing(v):
+        return True
+    if arg1 is None or (arm_acts and arg1.head not in p.repeat_objects):
+        return False  # "The first arm does it again": its own action before (a proverb, below)
+    return _again(v) or (until and (arg1.head == "same" or arg1.head in p.repeat_objects))
+
+
+def _again(v: Any) -> bool:
+    return any(c.dep_ == "advmod" and c.lower_ in ("again", "repeatedly") for c in v.children)
+
+
 def _for_each_thing(v: Any) -> bool:
     """``v`` is done "for all rings", "for each ring", "for the remaining rings", "for the rest"."""
     for c in v.children:
@@ -1826,12 +1845,13 @@ class SentenceAnalyser:
             ):
                 # "takes it (over) to the matching peg": carried there, a move (it was grasp)
                 action = "move"
-            if (lemma in ("do", "perform") or (lemma == "carry" and prt == "out")) and (
-                _for_each_thing(v) and (arg1 is None or arg1.head in _DONE_AGAIN)
+            if (lemma in ("do", "perform") or (lemma == "carry" and prt == "out")) and _done_again(
+                v, arg1, arg0 is not None and arg0.is_arm, until is not None, p
             ):
                 # "Do the same for the remaining rings", "Do this for all rings", "These steps are
-                # carried out for the remaining rings": a repeat of the procedure (it was do(Agent,
-                # this), move(Agent, step)); the procedure's goal says when it ends
+                # carried out for the remaining rings", "This is done again until the ROI can be
+                # seen": a repeat of the procedure (it was do(Agent, this), move(Agent, step)); the
+                # procedure's goal (or the until) says when it ends
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
             loop = action == "repeat"
@@ -1901,6 +1921,14 @@ class SentenceAnalyser:
                     break
             proverb = lemma == "do" and (
                 (arg1 is not None and doc[arg1.token].lower_ in p.proverb_words)
+                # "the second arm does it again": its action before, once more
+                or (
+                    arg0 is not None
+                    and arg0.is_arm
+                    and arg1 is not None
+                    and doc[arg1.token].lower_ in ("it", "this", "that")
+                    and _again(v)
+                )
                 or any(c.dep_ == "advmod" and c.lower_ in p.proverb_words for c in v.children)
                 # "otherwise, the second arm does", "the second arm does too": the verb left out
                 or (

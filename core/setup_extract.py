@@ -121,6 +121,8 @@ def _declared_names(arm: Any, profile: DomainProfile) -> list[str]:
     (A1)". A name is one word that says nothing else: no instrument, arm noun, ordinal or number
     word ("two arms, the first with ..." names nothing). Without this, "A1 grasps it" had no agent."""
     heads = [c for c in arm.rights if c.dep_ == "appos"]
+    # "two gripper arms (left and right)", "two arms, left and right,": named by where they stand
+    heads += [c for c in arm.rights if c.dep_ in ("acl", "amod") and c.lower_ in profile.side_words]
     for c in arm.rights:  # "called/named X, Y and Z", "referred to as X"
         if c.dep_ == "acl" and c.lemma_.lower() in _NAMING_VERBS:
             heads += [g for g in c.children if g.dep_ in ("oprd", "dobj", "attr")]
@@ -130,7 +132,12 @@ def _declared_names(arm: Any, profile: DomainProfile) -> list[str]:
     while heads:  # "(A1, A2 and A3)": A2 is in apposition to A1, and A3 joined to A2
         w = heads.pop(0)
         listed.append(w)
-        heads[:0] = [c for c in w.rights if c.dep_ in ("appos", "conj")]
+        # not "(L and R) and a camera arm", which the parser joins to the last name
+        heads[:0] = [c for c in w.rights if c.dep_ in ("appos", "conj") and c.lemma_.lower() not in profile.arm_nouns]
+    sides = [w.lower_ for w in listed if w.lower_ in profile.side_words]
+    if sides:
+        # "the left arm" afterwards, as for "a left arm and a right arm"
+        return [f"{side} arm" for side in dict.fromkeys(sides)] if len(sides) == len(listed) else []
     for w in listed:
         low = w.lower_
         if (
@@ -432,6 +439,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     if name not in names.setdefault(num, []):
                         names[num].append(name)
                     called[name] = num
+                    if name.endswith(" arm"):  # "three arms (left, right and middle)"
+                        sides[name.removesuffix(" arm")] = num
             if _side_of_arm(t, profile) and low not in sides:
                 number = next(k for k in range(1, len(ordinals) + 2) if k not in ordinals)
                 sides[low] = number

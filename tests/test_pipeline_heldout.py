@@ -2481,3 +2481,19 @@ def test_more_ways_to_say_a_step(analyzer: Analyzer) -> None:
     assert_templates(analyzer, cases)
     doc = analyzer.analyze(THREE_ARMS + "Four rings are selected for the task. A ring is placed on each peg.")
     assert [s.kind for s in doc.sentences[-2:]] == ["descriptive", "descriptive"]
+
+
+def test_steps_done_again_repeat_the_procedure(analyzer: Analyzer) -> None:
+    # "This is done again until ..." was do(Agent, this) U ..., which no planner knows; an arm that
+    # does it again does its own action before once more (it was do(first_arm, step))
+    assert_templates(
+        analyzer,
+        {
+            "This is done again until the ROI can be seen.": "repeat(procedure) U visible(roi)",
+            "Do this again until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+            "Perform these steps again until the ROI is visible.": "repeat(procedure) U visible(roi)",
+            "The same is done until every ring is placed.": "repeat(procedure) U placed(ring)",
+        },
+    )
+    doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. The second arm does it again.")
+    assert ltl.unicode(doc.sentences[-1].actions[0].template) == "grasp(second_arm, ring)"

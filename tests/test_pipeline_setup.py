@@ -504,3 +504,30 @@ def test_one_letter_names_end_a_sentence_and_dock_in_the_next(analyzer: Analyzer
     assert [s.kind for s in doc.sentences] == ["setup", "setup", "procedural"]
     assert [(a.names, a.instruments) for a in doc.setup.arms] == [(("L",), G), (("R",), G), (("C",), C)]
     assert doc.sentences[-1].actions[0].agent == "third_arm"
+
+
+def test_arms_named_by_their_side_or_a_name_in_apposition(analyzer: Analyzer) -> None:
+    # "two gripper arms (left and right)" named nothing, so "the left arm goes to it" had no agent;
+    # in "two gripper arms (L and R) and a camera arm" the parser joins the camera arm to "R", and
+    # the names were lost
+    steps = "\n\nIf the ring is close to the left arm, the left arm grasps it; otherwise, R grasps it."
+    for setup, names in [
+        ("The robot has two gripper arms (left and right) and a camera arm.", ["left arm", "right arm"]),
+        ("The robot has two gripper arms, left and right, and a camera arm.", ["left arm", "right arm"]),
+        ("The robot has two gripper arms (L and R) and a camera arm.", ["L", "R"]),
+    ]:
+        doc = analyzer.analyze(setup + steps)
+        assert [a.names for a in doc.setup.arms] == [(names[0],), (names[1],), ()], setup
+        assert [a.instruments for a in doc.setup.arms] == [G, G, C], setup
+        agents = [a.agent for a in doc.sentences[-1].actions]
+        assert agents == (["first_arm", None] if names[0] == "left arm" else [None, "second_arm"]), setup
+    doc = analyzer.analyze(
+        "The robot has three arms (left, right and middle). The left and right arms hold grippers, and the "
+        "middle arm holds a camera.\n\nThe middle arm finds the ring. The right arm grasps it."
+    )
+    assert [(a.names, a.instruments) for a in doc.setup.arms] == [
+        (("left arm",), G),
+        (("right arm",), G),
+        (("middle arm",), C),
+    ]
+    assert [a.agent for s in doc.sentences[-2:] for a in s.actions] == ["third_arm", "second_arm"]
