@@ -365,7 +365,8 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             prev = doc[t.i - 1]
             if (
                 # "Then the first arm transfers/NNS the ring", "the camera moves/NNS.": no verb but this one
-                _verbless_clause(doc, t, profile)
+                # (not "Both arms return/NN to their home positions/NNS": "return" is the verb)
+                _verbless_clause(doc, t, profile, verbs=out)
                 # "the camera moves/NNS and identifies the ring": a verb joined to a verb, also
                 # past a place ("the arm holding the ring moves/NNS to the peg and releases it")
                 or (
@@ -449,6 +450,15 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             and _verbless_clause(doc, t, profile, after_plural=True)
         ):
             out[t.i] = low  # "The jaws close/RB on the needle": the plural's verb read as an adverb
+        elif (
+            t.tag_ == "NN"
+            and low in profile.verb_to_action
+            and t.i > 0
+            and doc[t.i - 1].tag_ in ("NNS", "NNPS")
+            and _arm_or_instrument(doc[t.i - 1], profile)
+            and _verbless_clause(doc, t, profile, after_plural=True)
+        ):
+            out[t.i] = low  # "Both gripper arms return/NN to their home positions": the plural's verb
     return out
 
 
@@ -590,11 +600,13 @@ def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:
 _SUBORDINATORS = frozenset({"until", "if", "once", "when", "while", "unless", "because", "before", "after", "as"})
 
 
-def _verbless_clause(doc: Any, t: Any, profile: DomainProfile, after_plural: bool = False) -> bool:
+def _verbless_clause(
+    doc: Any, t: Any, profile: DomainProfile, after_plural: bool = False, verbs: Container[int] = ()
+) -> bool:
     """``t`` follows a singular noun (a plural one with ``after_plural``), or an adverb after one
     ("the gripper carefully waits"), and nothing from the last comma/semicolon to the end is a
-    finite verb. An arm or instrument word counts as the noun even when the tagger made it an
-    adjective ("The second gripper/JJ moves/NNS to the peg")."""
+    finite verb (``verbs``: tokens already repaired to one). An arm or instrument word counts as the
+    noun even when the tagger made it an adjective ("The second gripper/JJ moves/NNS to the peg")."""
     k = t.i - 1
     if k > 0 and doc[k].tag_ == "RB" and doc[k].lower_.endswith("ly"):
         k -= 1
@@ -610,7 +622,12 @@ def _verbless_clause(doc: Any, t: Any, profile: DomainProfile, after_plural: boo
     # "the camera moves until the ring is visible": the "is" is the other clause's
     end = next((k for k in range(t.i + 1, len(doc)) if doc[k].text == ";" or doc[k].lower_ in _SUBORDINATORS), len(doc))
     return not any(
-        w.pos_ in ("VERB", "AUX") and w.tag_ in ("VBZ", "VBP", "VBD", "MD") for w in doc[start:end] if w.i != t.i
+        w.i in verbs
+        or (w.pos_ in ("VERB", "AUX") and w.tag_ in ("VBZ", "VBP", "VBD", "MD"))
+        # a plural's verb tagged as a base form, with its subject: "The gripper arms return/VB to ..."
+        or (w.tag_ == "VB" and any(c.dep_ == "nsubj" for c in w.children))
+        for w in doc[start:end]
+        if w.i != t.i
     )
 
 
@@ -633,17 +650,21 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
             subst[i] = "next"
         for i in nearest:
             subst[i] = "near"  # its re-parse's word class too: a preposition
-        for verb in ("grasps", "opens"):
+        for verb, plural in (("grasps", "grasp"), ("opens", "open"), ("moves", "move")):
             # a verb the parser knows in its place; "The second gripper grasps." is still read as
-            # a noun phrase (so is "moves", "lifts"), "opens" is not
+            # a noun phrase (so is "lifts"), "opens" is not; after a plural, its plural form, of
+            # which only "move" is read as the verb of "Both gripper arms move to their ..."
             for i in fixes:
-                subst[i] = verb.capitalize()[:-1] if i == 0 else verb
+                subst[i] = verb.capitalize()[:-1] if i == 0 else plural if doc[i].tag_ == "NN" else verb
             doc2 = nlp(Doc(nlp.vocab, words=subst, spaces=spaces))
-            if all(doc2[i].tag_.startswith("VB") for i in fixes):
+            if all(doc2[i].tag_.startswith("VB") and doc2[i].dep_ != "amod" for i in fixes):
                 break
         # the repaired verbs are verbs; a repaired modifier keeps its own word class
         lemmas = [fixes.get(t.i, t.lemma_) if t.i not in modifiers else doc[t.i].lemma_ for t in doc2]
-        tags = [t.tag_ if t.i not in fixes else ("VB" if t.i == 0 else "VBZ") for t in doc2]
+        tags = [
+            t.tag_ if t.i not in fixes else ("VB" if t.i == 0 else "VBP" if doc[t.i].tag_ == "NN" else "VBZ")
+            for t in doc2
+        ]
         pos = [t.pos_ if t.i not in fixes else "VERB" for t in doc2]
         for i in modifiers:
             tags[i], pos[i] = doc[i].tag_, doc[i].pos_

@@ -99,6 +99,9 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
             ids = tuple(a.id for a in setup.arms if carries(a.instruments, ref.instrument, profile))
             if len(ids) == 1:
                 return AgentResolution(ids[0], ref)
+            if len(ids) > 1 and ref.every and not ref.other:
+                # "both gripper arms", "the gripper arms": every arm that carries one, as "the grippers"
+                return AgentResolution(None, ref, candidates=ids, collective=True)
             return AgentResolution(None, ref, ambiguous=bool(ids), unknown=not ids, candidates=ids)
         if len(setup.arms) == 1 and not ref.other:
             return AgentResolution(setup.arms[0].id, ref)

@@ -26,6 +26,8 @@ from core.roles import NounRef, elided_arm, noun_ref
 _PLACED_AT_FIRST = frozenset({"start", "begin"})
 _COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear", "lie", "sit", "rest", "stand"})
 
+_PLACES = frozenset({"point", "peg", "site", "spot", "location", "position"})  # where an arm goes
+
 
 @dataclass(frozen=True)
 class LocalCondition:
@@ -239,6 +241,22 @@ class _Builder:
                 return "close_to", None, True
             if near & p.near_side_words:
                 return "close_to", None, False
+            # "if the point lies on its side" (the arm of the step), "on the side of PSM1", "on
+            # PSM1's side": within that arm's reach (it had been on(point, side))
+            owner = next((c for c in obj.children if c.dep_ == "poss"), None)
+            of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+            owner = owner or next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else owner
+            subject = next((c for c in prep.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+            if (
+                owner is not None
+                and owner.lower_ in ("its", "their")
+                # a place, which lies on no side of its own ("the ring is on its side" is how it lies)
+                and subject is not None
+                and subject.lemma_.lower() in _PLACES
+            ):
+                return "close_to", None, False
+            if owner is not None and owner.pos_ in ("NOUN", "PROPN") and not near:
+                return "close_to", owner, False
         if obj is None or obj.lemma_.lower() not in p.reach_nouns:
             return None
         of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)

@@ -15,6 +15,7 @@ they name (``core.actions.parser_input``).
 
 from __future__ import annotations
 
+import itertools
 from typing import Any
 
 from core.actions import ParsedSentence
@@ -235,13 +236,24 @@ def _arm_word(t: Any, profile: DomainProfile) -> bool:
 
 
 def _with_instrument(chunk: list[Any], profile: DomainProfile) -> bool:
-    """The verbless piece names an arm *with* an instrument ("PSM1 with a grasper")."""
-    return any(
-        w.lower_ == "with"
-        and _arm_word(w.head, profile)
-        and any(g.dep_ == "pobj" and _instrument_at(g, profile) for g in w.children)
-        for w in chunk
-    )
+    """The verbless piece names an arm *with* an instrument ("PSM1 with a grasper"), or its
+    instrument in brackets after it ("PSM1 (large needle driver)", "ECM (30° endoscope)")."""
+    for k, w in enumerate(chunk):
+        if (
+            w.lower_ == "with"
+            and _arm_word(w.head, profile)
+            and any(g.dep_ == "pobj" and _instrument_at(g, profile) for g in w.children)
+        ):
+            return True
+        if (
+            w.text == "("
+            and k > 0
+            and (_arm_word(chunk[k - 1], profile) or chunk[k - 1].lemma_.lower() in profile.instrument_arms)
+        ):
+            inside = list(itertools.takewhile(lambda g: g.text != ")", chunk[k + 1 :]))
+            if inside and any(_instrument_at(g, profile) for g in inside if g.pos_ in ("NOUN", "PROPN")):
+                return True
+    return False
 
 
 def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bool]]:
@@ -277,7 +289,8 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
         # not the verb of an instrument's name ("grasping forceps")
         return any(
             w.pos_ in ("VERB", "AUX")
-            and not (w.i + 1 < len(doc) and profile.instrument(f"{w.lower_} {doc[w.i + 1].lower_}"))
+            # (the two words are the name itself: "are gripper" only ends in one, so "are" is a verb)
+            and not (w.i + 1 < len(doc) and f"{w.lower_} {doc[w.i + 1].lower_}" in profile.instrument_nouns)
             for w in p
         )
 

@@ -2497,3 +2497,25 @@ def test_steps_done_again_repeat_the_procedure(analyzer: Analyzer) -> None:
     )
     doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. The second arm does it again.")
     assert ltl.unicode(doc.sentences[-1].actions[0].template) == "grasp(second_arm, ring)"
+
+
+def test_plural_gripper_arms_and_the_side_of_an_arm(analyzer: Analyzer) -> None:
+    # "Both gripper arms return/NN to their home positions" was a scene (and "positions" its verb);
+    # "the gripper arms" were one arm left to the planner; "on its side" was on(point, side)
+    assert_templates(
+        analyzer,
+        {
+            "Both gripper arms return to their home positions.": "move(first_arm, home) ∧ move(second_arm, home)",
+            "The gripper arms return to their home positions.": "move(first_arm, home) ∧ move(second_arm, home)",
+            "Both gripper arms go home.": "move(first_arm, home) ∧ move(second_arm, home)",
+            "The first arm approaches the point if the point lies on its side; else the second arm approaches it.": [
+                "reach(first_arm, point) ← close_to(point, first_arm)",
+                "reach(second_arm, point) ← ¬close_to(point, first_arm)",
+            ],
+            "If the ring is on the side of the second arm, the second arm grasps it.": (
+                "grasp(second_arm, ring) ← close_to(ring, second_arm)"
+            ),
+            # how a ring lies is no place
+            "If the ring is on its side, the camera finds it.": "identify(third_arm, ring) ← on(ring, side)",
+        },
+    )

@@ -277,6 +277,26 @@ CASES = [
         "The robot has three arms. One is equipped with a camera, the other two with grippers.",
         {"first_arm": C, "second_arm": G, "third_arm": G},
     ),
+    # arms that are gripper arms: "are gripper" had been taken for an instrument's two-word name, so
+    # the clause had no verb and every arm got both instruments
+    (
+        "Three arms are used. The first and second arms are gripper arms; the third arm is a camera arm.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The first and second arms are gripper arms, and the third arm is a camera arm.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    # a dVRK arm with its instrument in brackets, no verb: the first arm had got the endoscope and
+    # the ECM's name, the second nothing, and the third arm was lost
+    (
+        "Robot configuration: PSM1 (large needle driver), PSM2 (large needle driver), ECM (30° endoscope).",
+        {"first_arm": N, "second_arm": N, "third_arm": ("endoscope",)},
+    ),
+    (
+        "The robot has PSM1 (needle driver), PSM2 (needle driver) and the ECM (endoscope).",
+        {"first_arm": N, "second_arm": N, "third_arm": ("endoscope",)},
+    ),
 ]
 
 

@@ -106,6 +106,15 @@ an epoch), the shipped configuration otherwise, folds 1 / 2 against 0.853 / 0.86
 0.865 (members alone 0.844 0.841 0.833 0.786 / 0.843 0.862 0.861 0.865), w = 0.2 0.828 / 0.864.
 Pulling the two classes apart in the embedding does not help a head that already separates them;
 not kept, and test was not scored.
+
+Eighth round, EDA-style augmentation (Wei and Zou 2019): one seeded copy of every training sentence
+with WordNet synonyms (of spaCy-tagged nouns, verbs, adjectives and adverbs, first three senses) in
+place of some words, the shipped configuration otherwise (the schedule counts the doubled data).
+Synonyms for 10% of the words and 10% of the words deleted: 0.813 / 0.844 on folds 1 / 2 (members
+alone 0.833 0.818 0.807 0.806 / 0.839 0.839 0.865 0.828), against 0.853 / 0.864; synonyms for 5%,
+no deletion: 0.828 on fold 1. WordNet's synonyms are general English ("the iliac vessels" became
+"the iliac watercraft", "the paracolic gutter" "the paracolic toilet"), and the copies keep a label
+that the changed words may no longer support; not kept, and test was not scored.
 """
 
 from __future__ import annotations
