@@ -166,8 +166,10 @@ def parser_input(
         )
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
+    norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _stopping_when(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
+    norm, offsets = _where_it_started(norm, offsets)
     m = pattern.match(norm) if profile.remark_labels else None
     if m is None:
         return norm, offsets, None
@@ -282,6 +284,21 @@ def _for_each_heading(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[i
     return _rewritten(norm, offsets, [(0, m.end(1), verb), (m.end(1), m.end(1) + 1, " for ")])  # "For" is the verb
 
 
+# "moves back to where it started", "returns to where they began": the place it started from
+_WHERE_IT_STARTED = re.compile(
+    r"(?<=\bto )where (?:it|they) (?:started|began|came from|started from|was at the start)\b", re.IGNORECASE
+)
+
+
+def _where_it_started(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Then it moves back to where it started" reads as "... to its home position", the domain's
+    place an arm starts at; the parser made "started" a clause of the preposition, so the move had
+    no place (``move(Agent)``)."""
+    return _rewritten(
+        norm, offsets, [(m.start(), m.end(), "its home position") for m in _WHERE_IT_STARTED.finditer(norm)]
+    )
+
+
 _ARTICLE_NAMES = frozenset({"a", "i"})  # names that are English words as well
 _AFTER_A_NAME = frozenset(
     {"and", "or", "then", "now", "also", "first", "again", "is", "has", "does", "must", "can", "should", "will"}
@@ -328,6 +345,24 @@ def _called_arms(
         the = m.group(1) or ("The" if m.start() == 0 else "the")
         found.append((m.start(), m.end(), f"{the} {ordinal[m.group(2)]} arm"))
     return _rewritten(norm, offsets, found)
+
+
+_ACRONYMS: dict[str, re.Pattern[str] | None] = {}
+
+
+def _acronym_arms(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
+    """An arm noun written as an acronym ("the PSM", "that PSM", "both PSMs") reads as "arm": the
+    parser took "The PSM now holding the ring puts it ..." for a proper noun with "holding" its verb,
+    and lost the place and the release. (An arm its instrument names, "the ECM", is the setup's.)"""
+    if profile.name not in _ACRONYMS:
+        nouns = [
+            n.upper() for n in profile.arm_nouns if n.isalpha() and n not in profile.instrument_arms and len(n) <= 4
+        ]
+        _ACRONYMS[profile.name] = re.compile(rf"\b({'|'.join(nouns)})(s?)\b") if nouns else None
+    pattern = _ACRONYMS[profile.name]
+    if pattern is None:
+        return norm, offsets
+    return _rewritten(norm, offsets, [(m.start(), m.end(), "arm" + m.group(2)) for m in pattern.finditer(norm)])
 
 
 def _third_person_forms(profile: DomainProfile) -> dict[str, str]:
@@ -1186,14 +1221,17 @@ def _in_order_to(t: Any, profile: DomainProfile) -> Any:
 
 
 def _begun_by(t: Any, profile: DomainProfile) -> bool:
-    """ "starts (begins) by grasping the ring": the gerund is the step, the aspect verb its frame."""
-    return (
-        t.dep_ == "pcomp"
-        and t.tag_ == "VBG"
-        and t.head.lower_ == "by"
-        and t.head.dep_ == "prep"
-        and t.head.head.lemma_.lower() in profile.aspectual_verbs
+    """ "starts (begins) by grasping the ring", "carries (goes) on lifting the flap": the gerund is
+    the step, the aspect verb its frame (the parser reads "on" as a preposition, not a particle)."""
+    if t.dep_ != "pcomp" or t.tag_ != "VBG" or t.head.dep_ != "prep":
+        return False
+    frame = t.head.head.lemma_.lower()
+    return (t.head.lower_ == "by" and frame in profile.aspectual_verbs) or (
+        t.head.lower_ == "on" and frame in _GOING_ON
     )
+
+
+_GOING_ON = frozenset({"go", "carry", "keep"})  # "goes on lifting", "carries on", "keeps on"
 
 
 def _obliged(t: Any, profile: DomainProfile) -> bool:
@@ -1265,10 +1303,10 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             c.dep_ == "xcomp" and c.pos_ == "VERB" and c.i > t.i for c in t.children
         ):
             continue  # "keeps lifting the tissue": the action is "lift" (the checker flags "keep")
-        if t.lemma_.lower() in profile.aspectual_verbs and any(
+        if (t.lemma_.lower() in profile.aspectual_verbs or t.lemma_.lower() in _GOING_ON) and any(
             _begun_by(g, profile) for c in t.children if c.dep_ == "prep" for g in c.children
         ):
-            continue  # "starts by grasping the ring": the action is "grasp"
+            continue  # "starts by grasping the ring", "carries on lifting it": the action is the gerund
         if t.lemma_.lower() in profile.obligation_verbs and any(_obliged(c, profile) for c in t.children):
             continue  # "needs to grasp the ring": the action is "grasp"
         causer = t.head if t.head.lemma_.lower() in profile.causative_verbs and t.dep_ in ("ccomp", "xcomp") else None
@@ -1875,6 +1913,18 @@ class SentenceAnalyser:
                 # procedure's goal (or the until) says when it ends
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
+            going_on = arg0 or arg1
+            if (
+                lemma in ("go", "carry")
+                and prt == "on"
+                and going_on is not None
+                and (going_on.head in p.repeat_objects or going_on.head in _DONE_AGAIN)
+                and not any(c.dep_ in ("xcomp", "prep", "dobj") and c.i > v.i for c in v.children)
+            ):
+                # "The task goes on until every ring is on its peg", "This carries on until ...": the
+                # procedure repeats (it was a move to nowhere, or a scene); not "goes on to the peg"
+                action, arg1, arg2 = "repeat", None, None
+                spans.pop("ARG1", None)
             loop = action == "repeat"
             if loop and (arg1 is None or arg1.head in p.repeat_objects or passive):
                 subj = arg1 if passive else (arg1 or arg0)
@@ -1893,7 +1943,13 @@ class SentenceAnalyser:
             state = lemma in p.state_verbs
             # "The ring is carried to the target peg": a thing moved to a place, not one that carries
             moved = action == "move" and any(c.dep_ == "prep" and c.lower_ in p.goal_preps for c in v.children)
-            if lemma in p.state_unless_agent and not agentive and not (passive and has_connector) and not moved:
+            if (
+                lemma in p.state_unless_agent
+                and not agentive
+                and not (passive and has_connector)
+                and not moved
+                and not loop  # "The procedure carries on until ...": a repeat
+            ):
                 state = True
             if (
                 passive

@@ -10,7 +10,8 @@ break ends one when the line has no final punctuation (or ends in ":") and the n
 a capitalised word, unless the line ends in a word that cannot end a sentence ("the", "with"): so a
 step per line without periods, and a heading ("Procedure:"), are sentences of their own, while
 hard-wrapped prose ("... secured with a\nBabcock clamp") is not cut. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•", "Step 2:")
-is not a sentence and not part of the one it introduces. Every span satisfies
+is not a sentence and not part of the one it introduces, and nor is a rule line ("-----" under a
+heading, "***"). Every span satisfies
 ``text[start:end] == span_text`` and has no leading or trailing white space.
 """
 
@@ -43,6 +44,9 @@ _UNFINISHED_WORDS = (
     "were be been being has have had not no"
 )
 _UNFINISHED = frozenset(_UNFINISHED_WORDS.split())
+# a line of one mark repeated ("-----" or "=====" under a heading, "***" between parts): no words,
+# so it is no sentence and no part of one, and it ends the one before it
+_RULE = re.compile(r"^[ \t]*([-=_*~#])(?:[ \t]*\1){2,}[ \t\r]*$", re.MULTILINE)
 
 
 @dataclass(frozen=True)
@@ -167,8 +171,13 @@ def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[
     abbreviations, final = profile.abbreviations, profile.final_abbreviations
     out: list[SentenceSpan] = []
     # a list item, and a line after one with no final period, start a new sentence
-    cuts = sorted({para.start, para.end, *_item_starts(text, para), *_line_starts(text, para)})
+    rules = [(m.start(), m.end()) for m in _RULE.finditer(text, para.start, para.end)]
+    cuts = sorted(
+        {para.start, para.end, *_item_starts(text, para), *_line_starts(text, para), *(x for r in rules for x in r)}
+    )
     for item_start, item_end in zip(cuts, cuts[1:]):
+        if (item_start, item_end) in rules:
+            continue
         # an item (and a paragraph) starts a line: a marker there is skipped
         marker = _MARKER.match(text, *_strip(text, item_start, item_end))
         pos = marker.end() if marker is not None else item_start

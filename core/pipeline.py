@@ -610,6 +610,20 @@ class Analyzer:
             agent, agent_ref = None, None
         elif arg0 is not None and arg0.pronoun and not la.passive:
             agent, agent_ref = last_agent, arg0  # "it grasps the ring": the previous agent
+            # "If the ring is close to the first arm, it grasps the ring", "Where the peg is too far
+            # for that arm, it passes the ring": the one arm the condition before it names, nearer
+            # than any agent before (it had been the previous agent, or none)
+            named = {
+                res_c.agent
+                for c in local.conditions
+                if c.end <= arg0.start
+                for r in c.refs
+                if r.agentive and not r.pronoun
+                for res_c in [resolve_ref(r, setup, p)]
+                if res_c.agent is not None
+            }
+            if len(named) == 1:
+                agent = next(iter(named))
         elif (
             arg0 is not None
             and arg0.anaphoric

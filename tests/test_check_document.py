@@ -477,3 +477,17 @@ def test_doing_two_things_at_the_same_time_is_flagged_and_keeps_the_step(analyze
         "identify(third_arm, ring)",
         "grasp(first_arm, ring) ∧ grasp(second_arm, ring)",
     ]
+
+
+def test_where_is_a_condition_only_where_it_opens_a_clause(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # a fronted "Where X, ..." is a condition in other words (it had passed, its condition lost); a
+    # "where" inside its clause says a place
+    text = (
+        SETUP
+        + LEAD
+        + "Where the target peg is too far for the first arm, it passes the ring to the second arm. "
+        + "The second arm places the ring where the peg is. Then it moves back to where it started."
+    )
+    doc = run(analyzer, text)
+    assert flagged(doc, "condition-connector") == ["Where"]
+    assert not [d for d in doc.all_diagnostics if d.rule == "unresolved-pronoun"]

@@ -182,3 +182,23 @@ def test_a_step_per_line_without_periods_and_a_heading_are_sentences_of_their_ow
         "The arm opens 1.5 mm\n3 rings lie on the board.",
     ):
         assert [s.text for s in segment(text)[1]] == [text]
+
+
+def test_a_rule_line_under_a_heading_is_no_sentence_and_ends_the_one_before() -> None:
+    # "Setup\n-----\nThe robot is a dVRK." was one sentence, "Setup ----- The robot is a dVRK."
+    text = "Setup\n-----\nThe robot is a dVRK. PSM1 holds a grasper.\n\nTask\n====\nThe ECM finds the ring.\n* * *\nPSM1 grasps it."
+    paras, sents = segment(text)
+    assert [(s.paragraph, s.text) for s in sents] == [
+        (0, "Setup"),
+        (0, "The robot is a dVRK."),
+        (0, "PSM1 holds a grasper."),
+        (1, "Task"),
+        (1, "The ECM finds the ring."),
+        (1, "PSM1 grasps it."),
+    ]
+    check_offsets(text)
+    # a bullet is still a bullet, and dashes inside a line are text
+    assert [s.text for s in segment("- The arm waits.\n- The camera moves -- slowly.")[1]] == [
+        "The arm waits.",
+        "The camera moves -- slowly.",
+    ]

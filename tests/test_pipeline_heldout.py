@@ -2519,3 +2519,39 @@ def test_plural_gripper_arms_and_the_side_of_an_arm(analyzer: Analyzer) -> None:
             "If the ring is on its side, the camera finds it.": "identify(third_arm, ring) ← on(ring, side)",
         },
     )
+
+
+def test_going_on_where_a_condition_where_it_started_and_the_arm_of_a_condition(analyzer: Analyzer) -> None:
+    # "The task goes on until ..." was a move to nowhere (or a scene); "carries on lifting" was
+    # move(Agent, flap); "Where X, it ..." lost its condition; "to where it started" had no place;
+    # a subject "it" after a condition that names one arm had no agent
+    assert_templates(
+        analyzer,
+        {
+            "The task goes on until every ring is on its peg.": "repeat(procedure) U on(ring, peg)",
+            "The procedure carries on until every ring is placed.": "repeat(procedure) U placed(ring)",
+            "The first arm goes on to the peg.": "move(first_arm, peg)",
+            "The arm carries on lifting the flap until the ROI is visible.": "lift(Agent, flap) U visible(roi)",
+            "Where the target peg is too far for the first arm, it passes the ring to the second arm.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
+            "If the ring is close to the first arm, it grasps the ring.": "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+            "The first arm places the ring where the peg is.": "place(first_arm, ring)",
+            "Then the first arm moves back to where it started.": "○ move(first_arm, home)",
+            "The first arm goes back to its start position.": "move(first_arm, home)",
+        },
+    )
+
+
+def test_the_psm_as_a_word_is_an_arm(analyzer: Analyzer) -> None:
+    # "The PSM now holding the ring puts it on the peg and lets go" was grasp(Agent, ring) alone: the
+    # parser read "PSM" as a name and "holding" as the verb
+    dvrk = "The robot is a dVRK. PSM1 and PSM2 hold graspers, and the ECM holds the endoscope.\n\n"
+    assert_templates(
+        analyzer,
+        {
+            "The PSM now holding the ring puts it on the peg and lets go.": ["place(Agent, ring)", "release(Agent)"],
+            "Both PSMs open their grippers.": "open(first_arm, gripper) ∧ open(second_arm, gripper)",
+        },
+        setup=dvrk,
+    )
