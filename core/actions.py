@@ -164,6 +164,8 @@ def parser_input(
             profile.name,
             re.compile(rf"(?:please )?(?:(?:[a-z]+ )?(?:{labels})s? ?:|note that\b) ?", re.IGNORECASE),
         )
+    norm, offsets = _table_row(norm, offsets)
+    norm, offsets = _handed(norm, offsets)
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _acronym_arms(norm, offsets, profile)
@@ -282,6 +284,36 @@ def _for_each_heading(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[i
         return norm, offsets
     verb = "Repeat" if m.group(1)[0].isupper() else "repeat"
     return _rewritten(norm, offsets, [(0, m.end(1), verb), (m.end(1), m.end(1) + 1, " for ")])  # "For" is the verb
+
+
+_HANDED = re.compile(
+    r"\b(left|right)[- ]hand(?:ed)?\b(?= (?:arm|manipulator|gripper|grasper|side|one)s?\b)", re.IGNORECASE
+)
+
+
+def _handed(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "the left-hand arm" reads as "the left arm": the tokenizer splits "left-hand" in three, so
+    "a left-hand arm and a right-hand arm, both fitted with grippers" had docked no gripper."""
+    return _rewritten(norm, offsets, [(m.start(), m.end(), m.group(1)) for m in _HANDED.finditer(norm)])
+
+
+_TABLE_ROW = re.compile(r"^\|\s*(?P<cells>.*?\S)\s*\|$")
+_CELL_BAR = re.compile(r"\s*\|\s*")
+
+
+def _table_row(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """A table's row, "| Arm 1 | Gripper |", reads as "Arm 1: Gripper.", the labelled setup line it
+    says (and a row of a step table as its words). The first bar goes with the first letter, the
+    ones between cells become ": ", and the last one is the full stop, so every span is still the
+    text as written."""
+    m = _TABLE_ROW.match(norm)
+    if m is None or "|" not in m.group("cells"):
+        return norm, offsets
+    a, b = m.start("cells"), m.end("cells")
+    found = [(0, a + 1, norm[a])]
+    found += [(k.start(), k.end(), ": ") for k in _CELL_BAR.finditer(norm, a, b)]
+    found.append((b, len(norm), "."))
+    return _rewritten(norm, offsets, found)
 
 
 # "moves back to where it started", "returns to where they began": the place it started from
@@ -949,6 +981,8 @@ def _participle_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     subj = next((c for c in root.children if c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN")), None)
     forms = _verb_forms(profile)
     verb = next((c for c in root.rights if c.dep_ == "dobj" and c.tag_ in ("NNS", "NNPS") and c.lower_ in forms), None)
+    if subj is not None and verb is None:
+        return _participle_with_pronoun(doc, root, subj)
     if subj is None or verb is None:
         return None
     obj = next((c for c in verb.lefts if c.dep_ == "compound"), None)
@@ -965,6 +999,29 @@ def _participle_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     for c in root.children:
         if c.i > verb.i or c.dep_ == "punct":
             heads[c.i] = verb.i  # "... and places the ring on it", the final stop
+    return heads, deps, pos, tags, lemmas
+
+
+def _participle_with_pronoun(doc: Any, root: Any, subj: Any) -> _Tree | None:
+    """ "(If the ring is on a peg,) the arm holding/ROOT it/nsubj lifts/ccomp it off": the pronoun
+    after the participle is its object, not the subject of the main verb. The step had been
+    grasp(Agent) ← ..., beside the lift. The main verb becomes the root, the participle a modifier
+    of the subject, and what hung on the participle (the opening condition, the stop) its own."""
+    verb = next((c for c in root.rights if c.dep_ == "ccomp" and c.tag_ in ("VBZ", "VBP")), None)
+    pron = (
+        next((c for c in verb.children if c.dep_ == "nsubj" and c.pos_ == "PRON" and c.i == root.i + 1), None)
+        if verb is not None
+        else None
+    )
+    if verb is None or pron is None or subj.i > root.i:
+        return None
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+    for c in root.children:
+        if c.i != verb.i:
+            heads[c.i] = verb.i
+    heads[root.i], deps[root.i] = subj.i, "acl"
+    heads[pron.i], deps[pron.i] = root.i, "dobj"
     return heads, deps, pos, tags, lemmas
 
 

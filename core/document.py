@@ -11,7 +11,8 @@ a capitalised word, unless the line ends in a word that cannot end a sentence ("
 step per line without periods, and a heading ("Procedure:"), are sentences of their own, while
 hard-wrapped prose ("... secured with a\nBabcock clamp") is not cut. A list marker at the start of a line ("1.", "2)", "(a)", "iv.", "-", "*", "•", "Step 2:")
 is not a sentence and not part of the one it introduces, and nor is a rule line ("-----" under a
-heading, "***"). Every span satisfies
+heading, "***", a table's "|---|---|"); a table's row ("| Arm 1 | gripper |") is a sentence of its
+own. Every span satisfies
 ``text[start:end] == span_text`` and has no leading or trailing white space.
 """
 
@@ -28,8 +29,10 @@ _BLANK_LINE = re.compile(r"\r?\n[ \t\f\v\r]*\n(?:[ \t\f\v\r]*\n)*")
 _END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
 # a list item's marker: a number, a letter or a roman numeral with "." or ")" (or in brackets), or
 # a bullet; then blanks. _ITEM: such a marker opening a line (group "n": the number, letter or numeral).
-# "Step 2:" (or "Step 2.") is a label of its own, like a bullet
-_MARKER_RE = r"(?:\(?(?P<n>\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–]|[Ss]tep[ \t]+\d{1,3}[ \t]*[:.)])[ \t]+"
+# "Step 2:" (or "Step 2.", "Step 2 —") is a label of its own, like a bullet
+_MARKER_RE = (
+    r"(?:\(?(?P<n>\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–]|[Ss]tep[ \t]+\d{1,3}(?:[ \t]*[:.)]|[ \t]+[—–-]))[ \t]+"
+)
 _MARKER = re.compile(_MARKER_RE)
 _ITEM = re.compile(r"^[ \t]*" + _MARKER_RE, re.MULTILINE)
 _FIRST_VALUES = {"1", "a", "A", "i", "I"}
@@ -47,6 +50,10 @@ _UNFINISHED = frozenset(_UNFINISHED_WORDS.split())
 # a line of one mark repeated ("-----" or "=====" under a heading, "***" between parts): no words,
 # so it is no sentence and no part of one, and it ends the one before it
 _RULE = re.compile(r"^[ \t]*([-=_*~#])(?:[ \t]*\1){2,}[ \t\r]*$", re.MULTILINE)
+# a table's rows ("| Arm 1 | gripper |") are sentences of their own, and its separator row
+# ("|-----|:---|") is a rule
+_ROW = re.compile(r"^[ \t]*\|(?=.*\|[ \t\r]*$)", re.MULTILINE)
+_TABLE_RULE = re.compile(r"^[ \t]*\|?[ \t:|]*-{3,}[-| \t:]*[ \t\r]*$", re.MULTILINE)
 
 
 @dataclass(frozen=True)
@@ -171,9 +178,17 @@ def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[
     abbreviations, final = profile.abbreviations, profile.final_abbreviations
     out: list[SentenceSpan] = []
     # a list item, and a line after one with no final period, start a new sentence
-    rules = [(m.start(), m.end()) for m in _RULE.finditer(text, para.start, para.end)]
+    rules = [(m.start(), m.end()) for r in (_RULE, _TABLE_RULE) for m in r.finditer(text, para.start, para.end)]
+    rows = [m.start() for m in _ROW.finditer(text, para.start, para.end)]
     cuts = sorted(
-        {para.start, para.end, *_item_starts(text, para), *_line_starts(text, para), *(x for r in rules for x in r)}
+        {
+            para.start,
+            para.end,
+            *_item_starts(text, para),
+            *_line_starts(text, para),
+            *rows,
+            *(x for r in rules for x in r),
+        }
     )
     for item_start, item_end in zip(cuts, cuts[1:]):
         if (item_start, item_end) in rules:

@@ -273,6 +273,14 @@ def inverted_condition(doc: Any, t: Any, markers: Container[str]) -> bool:
     )
 
 
+def where_in_clause(t: Any) -> bool:
+    """ "moves back to where it started", "the hand-off position, where the ring is passed", "the
+    point where the flap is thinnest": a "where" inside its sentence says a place; only one that
+    opens the sentence (or a part after ";") is a condition ("Where the peg is too far for that
+    arm, ...")."""
+    return t.lower_ == "where" and t.i > 0 and t.doc[t.i - 1].text not in (";", ":")
+
+
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
     segs = segments(doc, profile)
@@ -292,7 +300,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             or t.lower_ in ("until", "once")
         )
         inverted = inverted_condition(doc, t, profile.inversion_markers)
-        if t.pos_ not in ("SCONJ", "ADP", "ADV") and not inverted:
+        if (t.pos_ not in ("SCONJ", "ADP", "ADV") and not inverted) or where_in_clause(t):
             continue
         found = (t.lower_, 1) if inverted else _marker_of(doc, t, profile)
         if found is None:

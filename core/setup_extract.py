@@ -467,9 +467,18 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 if numbered_as == [] and t.tag_ == "NN" and not any(c.lower_ in profile.side_words for c in t.lefts)
                 else None
             )
-            if kind is not None and (sides or any(_side_of_arm(w, profile) for w in doc)):
+            # ("a first arm and a second arm, ..., and a camera arm": not beside dVRK names, whose
+            # "an endoscope manipulator (ECM)" is the ECM, numbered below)
+            introduced = (
+                t.dep_ == "conj"
+                and any(c.lower_ in ("a", "an") for c in t.lefts)
+                and any(w.lower_ in profile.ordinals for w in doc)
+                and not any(profile.numbered_arm(w.text) for w in doc)
+            )
+            if kind is not None and (sides or introduced or any(_side_of_arm(w, profile) for w in doc)):
                 # "a left arm and a right arm, each with a gripper, and a camera arm": beside arms
-                # named by their side, an arm named by its instrument is the next one (it was lost)
+                # named by their side (or "a first arm and a second arm, ..."), an arm named by its
+                # instrument is the next one (it was lost)
                 if kind not in by_kind:
                     number = next(k for k in range(1, len(ordinals) + 2) if k not in ordinals)
                     by_kind[kind] = number
@@ -614,7 +623,10 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     first_n = [c for c in w.lefts if c.dep_ == "nummod" and c.lower_ in profile.cardinals]
                     if first_n and any(c.lower_ == "first" for c in w.lefts):
                         arms.extend(o for o in range(1, profile.cardinals[first_n[0].lower_] + 1) if o not in arms)
-                elif w.pos_ == "PRON" and low in ("it", "them", "they"):
+                elif (w.pos_ == "PRON" and low in ("it", "them", "they")) or (
+                    # "a left arm and a right arm, both fitted with grippers": the arms just named
+                    low in ("both", "each", "all") and w.dep_ in ("nsubj", "nsubjpass")
+                ):
                     pronoun = True
                 if w.pos_ in ("NOUN", "PROPN") and not (
                     nxt is not None and w.dep_ == "compound" and nxt.pos_ == "NOUN"

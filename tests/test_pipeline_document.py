@@ -202,3 +202,12 @@ def test_a_rule_line_under_a_heading_is_no_sentence_and_ends_the_one_before() ->
         "The arm waits.",
         "The camera moves -- slowly.",
     ]
+
+
+def test_a_table_row_is_a_sentence_and_step_dash_labels_are_markers() -> None:
+    # a table was one sentence, and "Step 1 — The camera ..." kept its label in the sentence
+    text = "| Arm | Instrument |\n|-----|:---------:|\n| Arm 1 | Gripper |\n| Arm 3 | Camera |"
+    assert [s.text for s in segment(text)[1]] == ["| Arm | Instrument |", "| Arm 1 | Gripper |", "| Arm 3 | Camera |"]
+    check_offsets(text)
+    text = "Step 1 — The camera finds a ring.\nStep 2 – The first arm grasps it.\nStep 3 - It waits."
+    assert [s.text for s in segment(text)[1]] == ["The camera finds a ring.", "The first arm grasps it.", "It waits."]

@@ -1824,8 +1824,8 @@ def test_whether_an_arm_can_reach_a_thing_is_closeness(analyzer: Analyzer) -> No
         "If the first arm is able to reach the ring, the first arm reaches it.": "reach(first_arm, ring) ← close_to(ring, first_arm)",
         "If the ring cannot be reached by the first arm, the second arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
         "If the first arm can't reach the target peg, it transfers the ring.": "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
-        # a reach done, and a limit reached, are unchanged
-        "If the first arm reaches the ring, it grasps it.": "grasp(Agent, ring) ← reached(ring)",
+        # a reach done, and a limit reached, are unchanged ("it" is the arm the condition names)
+        "If the first arm reaches the ring, it grasps it.": "grasp(first_arm, ring) ← reached(ring)",
         "The first arm lifts the tissue until the force can reach its maximum.": "lift(first_arm, tissue) U reached(max_force)",
     }
     assert_templates(analyzer, cases)
@@ -2113,7 +2113,7 @@ def test_step_labels_an_arm_closest_to_a_thing_and_a_ring_sitting_on_a_peg(analy
     # towards it" was grasp(Agent, move) (the tagger's noun "ring moves"); "is sitting on a peg"
     # was sit(ring, peg)
     cases = {
-        "Step 4: If the target peg cannot be reached by the first arm, it passes the ring to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, first_arm)",
+        "Step 4: If the target peg cannot be reached by the first arm, it passes the ring to the other arm.": "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
         "The arm closest to the ring moves towards it and picks it up.": ["move(Agent, ring)", "grasp(Agent, ring)"],
         "If the ring is sitting on a peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
         "If the ring is still lying on the board, the first arm grasps it.": "grasp(first_arm, ring) ← on(ring, board)",
@@ -2538,6 +2538,8 @@ def test_going_on_where_a_condition_where_it_started_and_the_arm_of_a_condition(
             "If the ring is close to the first arm, it grasps the ring.": "grasp(first_arm, ring) ← close_to(ring, first_arm)",
             "The first arm places the ring where the peg is.": "place(first_arm, ring)",
             "Then the first arm moves back to where it started.": "○ move(first_arm, home)",
+            # "holding it" was the root, so the step had been grasp(Agent) beside the lift
+            "If the ring is on a peg, the arm holding it lifts it off.": "extract(Agent, ring) ← on(ring, peg)",
             "The first arm goes back to its start position.": "move(first_arm, home)",
         },
     )

@@ -551,3 +551,31 @@ def test_arms_named_by_their_side_or_a_name_in_apposition(analyzer: Analyzer) ->
         (("middle arm",), C),
     ]
     assert [a.agent for s in doc.sentences[-2:] for a in s.actions] == ["third_arm", "second_arm"]
+
+
+def test_a_setup_table_docks_each_row(analyzer: Analyzer) -> None:
+    # a markdown table was one sentence with no setup: "no setup paragraph found", every arm unknown
+    text = (
+        "| Arm | Instrument |\n|-----|------------|\n| Arm 1 | Gripper |\n| Arm 2 | Gripper |\n| Arm 3 | Camera |\n\n"
+        "If arm 1 is nearer to the ring, arm 1 grasps it."
+    )
+    doc = analyzer.analyze(text)
+    assert [a.instruments for a in doc.setup.arms] == [G, G, C]
+    assert [s.kind for s in doc.sentences] == ["setup"] * 4 + ["procedural"]
+    # the spans are the text as written, bars and all
+    arm = doc.setup.arms[2].span
+    assert arm is not None and text[arm.start : arm.end] == "Arm 3"
+    assert doc.sentences[-1].actions[0].agent == "first_arm"
+
+
+def test_arms_introduced_with_their_instruments_after_them(analyzer: Analyzer) -> None:
+    # "both fitted with grippers" docked nothing, "left-hand arm" was no side, and "a camera arm"
+    # after "a first arm and a second arm" was lost
+    for setup, names in [
+        ("Our robot has a left-hand arm and a right-hand arm, both fitted with grippers, plus a camera arm.", True),
+        ("The robot has a first arm and a second arm, both fitted with grippers, and a camera arm.", False),
+    ]:
+        doc = analyzer.analyze(setup + "\n\nThe camera arm finds the ring. The right-hand arm grasps it.")
+        assert [a.instruments for a in doc.setup.arms] == [G, G, C], setup
+        agents = [a.agent for s in doc.sentences[1:] for a in s.actions]
+        assert agents == (["third_arm", "second_arm"] if names else ["third_arm", None]), setup

@@ -17,7 +17,7 @@ from spacy.tokens import Doc, Token
 
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
-from core.roles import inverted_condition
+from core.roles import inverted_condition, where_in_clause
 
 # A connector phrase is never a noun, an adjective in a noun phrase, or a noun phrase's object.
 _NOT_CONNECTOR_DEPS = {"amod", "compound", "nsubj", "nsubjpass", "dobj", "pobj", "attr", "poss", "nmod"}
@@ -183,19 +183,6 @@ def _is_complement(tokens: list[Token]) -> bool:
     return False
 
 
-def _is_place(doc: Doc, tokens: list[Token]) -> bool:
-    """ "moves back to where it started", "places the ring where the peg is", "the point where the
-    flap is thinnest": a "where" inside its clause says a place; only one that opens the sentence
-    or a clause ("Where the peg is too far for that arm, ...") is a condition."""
-    first = tokens[0]
-    return (
-        len(tokens) == 1
-        and first.lower_ == "where"
-        and first.i > 0
-        and not (doc[first.i - 1].is_punct or doc[first.i - 1].pos_ == "CCONJ")
-    )
-
-
 def _stands_alone(doc: Doc, tokens: list[Token]) -> bool:
     """ "If not, ..." / "else" / "alternatively": the phrase is a clause of its own."""
     after = tokens[-1].i + 1
@@ -264,7 +251,7 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
                 continue
             if category == "otherwise" and not _stands_alone(doc, tokens):
                 continue  # "if not visible" is a condition, not an "otherwise" in other words
-            if category == "condition" and (_is_complement(tokens) or _is_place(doc, tokens)):
+            if category == "condition" and (_is_complement(tokens) or where_in_clause(tokens[0])):
                 continue
             taken.update(t.i for t in tokens)
             yield _finding(doc, tokens, category, repl, verb, vocab)
