@@ -26,6 +26,16 @@ from core.roles import NounRef, elided_arm, noun_ref
 _PLACED_AT_FIRST = frozenset({"start", "begin"})
 _COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear", "lie", "sit", "rest", "stand"})
 
+
+def _a_side(tok: Any, profile: DomainProfile) -> bool:
+    """ "the left" alone, where an arm stands: "if the point is on the left"."""
+    return (
+        tok.lower_ in profile.side_words
+        and tok.dep_ == "pobj"
+        and not any(c.dep_ not in ("det",) for c in tok.children)
+    )
+
+
 _PLACES = frozenset({"point", "peg", "site", "spot", "location", "position"})  # where an arm goes
 
 
@@ -127,6 +137,8 @@ class _Builder:
 
     def ref(self, tok: Any) -> str:
         r = noun_ref(self.doc, tok, self.profile, self.offsets, self.sentence)
+        if _a_side(tok, self.profile):
+            r = replace(r, is_arm=True, sides=(tok.lower_,))  # "on the left": the left arm's side
         for k, old in enumerate(self.refs):
             if old.token == r.token:
                 return f"#{k}"
@@ -257,6 +269,10 @@ class _Builder:
                 return "close_to", None, False
             if owner is not None and owner.pos_ in ("NOUN", "PROPN") and not near:
                 return "close_to", owner, False
+        if obj is not None and _a_side(obj, p) and prep.lower_ in ("on", "to", "at"):
+            # "if the point is on the left (to the right)": within reach of the arm the setup
+            # names by that side (it had been on(point))
+            return "close_to", obj, False
         if obj is None or obj.lemma_.lower() not in p.reach_nouns:
             return None
         of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)

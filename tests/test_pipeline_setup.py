@@ -579,3 +579,12 @@ def test_arms_introduced_with_their_instruments_after_them(analyzer: Analyzer) -
         assert [a.instruments for a in doc.setup.arms] == [G, G, C], setup
         agents = [a.agent for s in doc.sentences[1:] for a in s.actions]
         assert agents == (["third_arm", "second_arm"] if names else ["third_arm", None]), setup
+    # the side an arm stands on is closeness to it (it was on(point), on(point, right))
+    doc = analyzer.analyze(
+        "The robot has a left arm and a right arm with grippers, and a camera arm.\n\n"
+        "The left arm moves to the point if the point is on the left; if it is on the right, the right arm moves there."
+    )
+    assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [
+        "move(first_arm, point) ← close_to(point, first_arm)",
+        "move(second_arm, point) ← close_to(point, second_arm)",
+    ]
