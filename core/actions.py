@@ -192,14 +192,18 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
     is still the text as written ("arm #2")."""
     pattern = _ARM_NUMBERS.get(profile.name)
     if pattern is None:
-        # "arm 2", "arm #2", "arm B" (a capital letter, in the order of the alphabet)
-        number = r"(?:#|(?:number|no\.|nr\.|num\.) ?)?(\d+|(?-i:[A-F]))"
+        # "arm 2", "arm #2", "arm B" (a capital letter, in the order of the alphabet), "manipulator
+        # two" (a number word, not "the arm one more time")
+        words_re = "|".join(w for w, n in profile.cardinals.items() if 0 < n <= 8 and w.isalpha())
+        number = (
+            rf"(?:#|(?:number|no\.|nr\.|num\.) ?)?(\d+|(?-i:[A-F])|(?:{words_re})(?! (?:more|step|time|last|by)\b))"
+        )
         # not "moves the arm 10 mm up": a number with a unit is a quantity
         units = "|".join(re.escape(u) for u in sorted(profile.units, key=len, reverse=True))
         pattern = _ARM_NUMBERS.setdefault(
             profile.name,
             re.compile(
-                rf"\b(?P<the>the )?(?P<noun>arms?) ?{number}(?: ?(?P<cc>,|and|or) ?{number})?\b"
+                rf"\b(?P<the>the )?(?P<noun>(?:arm|manipulator)s?) ?{number}(?: ?(?P<cc>,|and|or) ?{number})?\b"
                 rf"(?! ?(?:\.\d|(?:{units})(?!\w)))",
                 re.IGNORECASE,
             ),
@@ -207,7 +211,11 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
     words = _ordinal_words(profile)
     found: list[tuple[int, int, str]] = []
     for m in pattern.finditer(norm):
-        numbers = [int(g) if g.isdigit() else ord(g) - ord("A") + 1 for g in (m.group(3), m.group(5)) if g]
+        numbers = [
+            int(g) if g.isdigit() else profile.cardinals[g.lower()] if len(g) > 1 else ord(g) - ord("A") + 1
+            for g in (m.group(3), m.group(5))
+            if g
+        ]
         if any(n not in words for n in numbers) or (m.group("cc") and not m.group("noun").lower().endswith("s")):
             continue  # "arm 25", and "arm 1 and 2": left as written
         the = m.group("the") or m.group("noun")
@@ -790,6 +798,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
     # the relative clause before the opening clause: under one ("If the ring is visible, the arm
     # that holds the ring moves ..."), its main verb is then the one _subordinate_root roots on
     for surgery in (
+        _instrument_name,
         _adjective_subject,
         _relative_subject,
         _participle_subject,
@@ -803,6 +812,37 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         if tree is not None:
             doc = _with_tree(doc, tree)
     return doc
+
+
+def _instrument_name(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "Arms 1 and 2 have/aux grasping/ROOT forceps", "PSM1 holds grasping/xcomp forceps": the
+    participle is the first word of the instrument's name, not a verb (the setup sentence had been
+    the step grasp(first_arm, forceps), and the rest of the setup a procedure). "have" (or the verb
+    it hung on) becomes the verb, the participle a modifier of the instrument."""
+    for t in doc:
+        nxt = doc[t.i + 1] if t.i + 1 < len(doc) else None
+        if (
+            t.tag_ != "VBG"
+            or nxt is None
+            or nxt.head.i != t.i
+            or f"{t.lower_} {nxt.lower_}" not in profile.instrument_nouns
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        if t.dep_ == "ROOT":
+            aux = next((c for c in t.children if c.dep_ == "aux" and c.lemma_ == "have"), None)
+            if aux is None:
+                return None
+            heads[aux.i], deps[aux.i], pos[aux.i] = aux.i, "ROOT", "VERB"
+            for c in t.children:
+                heads[c.i] = aux.i
+            verb = aux.i
+        else:
+            verb = t.head.i
+        heads[nxt.i], deps[nxt.i] = verb, "dobj"
+        heads[t.i], deps[t.i], pos[t.i], tags[t.i] = nxt.i, "amod", "ADJ", "JJ"
+        return heads, deps, pos, tags, lemmas
+    return None
 
 
 def _subordinate_root(doc: Any, profile: DomainProfile) -> _Tree | None:
@@ -1839,6 +1879,14 @@ class SentenceAnalyser:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs
                 action = canonical_action(lemma, p, use_wordnet=not quiet)
+            if (
+                lemma == "pull"
+                and not prt
+                and any(c.dep_ == "advmod" and c.lower_ in ("upward", "upwards") for c in v.children)
+            ):
+                # "Pull the flap upward": lifting it, as "pulls the flap up" is (it was pull, a move
+                # of the tissue, which the planner only does to a lifted flap)
+                verb, action = f"pull {next(c.lower_ for c in v.children if c.lower_ in ('upward', 'upwards'))}", "lift"
             if let_fall and action not in p.actions:
                 # "lets the ring fall / slip": the thing does what the domain has no action for;
                 # the arm that lets it lets go of it ("lets the ring drop" is already drop, a release)
@@ -1973,10 +2021,13 @@ class SentenceAnalyser:
             going_on = arg0 or arg1
             if (
                 lemma in ("go", "carry")
-                and prt == "on"
-                and going_on is not None
-                and (going_on.head in p.repeat_objects or going_on.head in _DONE_AGAIN)
-                and not any(c.dep_ in ("xcomp", "prep", "dobj") and c.i > v.i for c in v.children)
+                and (
+                    (prt == "on" and going_on is not None)
+                    # "Keep going until the target structure can be seen": no one goes anywhere
+                    or (lemma == "go" and v.dep_ == "xcomp" and v.head.lemma_.lower() in ("keep", "continue"))
+                )
+                and (going_on is None or going_on.head in p.repeat_objects or going_on.head in _DONE_AGAIN)
+                and not any(c.dep_ in ("xcomp", "prep", "dobj", "advmod") and c.i > v.i for c in v.children)
             ):
                 # "The task goes on until every ring is on its peg", "This carries on until ...": the
                 # procedure repeats (it was a move to nowhere, or a scene); not "goes on to the peg"

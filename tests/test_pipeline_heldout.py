@@ -2531,6 +2531,14 @@ def test_going_on_where_a_condition_where_it_started_and_the_arm_of_a_condition(
             "The task goes on until every ring is on its peg.": "repeat(procedure) U on(ring, peg)",
             "The procedure carries on until every ring is placed.": "repeat(procedure) U placed(ring)",
             "The first arm goes on to the peg.": "move(first_arm, peg)",
+            # "Keep going" was move(Agent) U ...; "Pull the flap upward" a pull, which needs a lift first
+            "Keep going until the target structure can be seen.": "repeat(procedure) U visible(structure)",
+            "Keep going home.": "move(Agent, home)",
+            "The first arm pulls the tissue upwards until the ROI is visible.": "lift(first_arm, tissue) U visible(roi)",
+            # the goal peg is the target peg (it was close_to(goal, ...))
+            "If the goal peg is out of reach of the first arm, it hands the ring over.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
             "The arm carries on lifting the flap until the ROI is visible.": "lift(Agent, flap) U visible(roi)",
             "Where the target peg is too far for the first arm, it passes the ring to the second arm.": (
                 "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"

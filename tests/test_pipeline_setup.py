@@ -588,3 +588,19 @@ def test_arms_introduced_with_their_instruments_after_them(analyzer: Analyzer) -
         "move(first_arm, point) ← close_to(point, first_arm)",
         "move(second_arm, point) ← close_to(point, second_arm)",
     ]
+
+
+def test_manipulators_by_number_word_and_an_instrument_named_with_a_participle(analyzer: Analyzer) -> None:
+    # "Manipulators one and two have grasping forceps" was the step grasp(first_arm, forceps) ∧ ...
+    # (the participle the verb), so the rest of the setup was a procedure and no arm docked
+    # anything; "manipulator one" in the steps named no arm
+    doc = analyzer.analyze(
+        "Hardware: three manipulators. Manipulators one and two have grasping forceps. Manipulator three has "
+        "the laparoscope.\n\nMove manipulator one to the point if it is nearer to manipulator one."
+    )
+    assert [s.kind for s in doc.sentences] == ["setup", "setup", "setup", "procedural"]
+    assert [a.instruments for a in doc.setup.arms] == [("forceps",), ("forceps",), ("laparoscope",)]
+    (move,) = doc.sentences[-1].actions
+    assert ltl.unicode(move.template) == "move(first_arm, point) ← close_to(point, first_arm)"
+    doc = analyzer.analyze("The robot has three arms. PSM1 holds grasping forceps. PSM2 holds grasping forceps.")
+    assert [a.instruments for a in doc.setup.arms][:2] == [("forceps",), ("forceps",)]
