@@ -194,7 +194,7 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
     if pattern is None:
         # "arm 2", "arm #2", "arm B" (a capital letter, in the order of the alphabet), "manipulator
         # two" (a number word, not "the arm one more time")
-        words_re = "|".join(w for w, n in profile.cardinals.items() if 0 < n <= 8 and w.isalpha())
+        words_re = "|".join(w for w, n in profile.cardinals.items() if 0 < n <= 8 and w not in ("single", "both"))
         number = (
             rf"(?:#|(?:number|no\.|nr\.|num\.) ?)?(\d+|(?-i:[A-F])|(?:{words_re})(?! (?:more|step|time|last|by)\b))"
         )

@@ -29,11 +29,7 @@ _COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear", 
 
 def _a_side(tok: Any, profile: DomainProfile) -> bool:
     """ "the left" alone, where an arm stands: "if the point is on the left"."""
-    return (
-        tok.lower_ in profile.side_words
-        and tok.dep_ == "pobj"
-        and not any(c.dep_ not in ("det",) for c in tok.children)
-    )
+    return tok.lower_ in profile.side_words and tok.dep_ == "pobj" and all(c.dep_ == "det" for c in tok.children)
 
 
 _PLACES = frozenset({"point", "peg", "site", "spot", "location", "position"})  # where an arm goes
@@ -257,7 +253,8 @@ class _Builder:
             # PSM1's side": within that arm's reach (it had been on(point, side))
             owner = next((c for c in obj.children if c.dep_ == "poss"), None)
             of = next((c for c in obj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
-            owner = owner or next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else owner
+            if owner is None and of is not None:
+                owner = next((c for c in of.children if c.dep_ == "pobj"), None)
             subject = next((c for c in prep.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
             if (
                 owner is not None

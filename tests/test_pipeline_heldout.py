@@ -2534,6 +2534,9 @@ def test_going_on_where_a_condition_where_it_started_and_the_arm_of_a_condition(
             # "Keep going" was move(Agent) U ...; "Pull the flap upward" a pull, which needs a lift first
             "Keep going until the target structure can be seen.": "repeat(procedure) U visible(structure)",
             "Keep going home.": "move(Agent, home)",
+            # an arm's number as a word, but not "both" ("arms both" is no second arm)
+            "Arm one grasps the ring.": "grasp(first_arm, ring)",
+            "The arms both open their grippers.": "open(Agent, gripper)",
             "The first arm pulls the tissue upwards until the ROI is visible.": "lift(first_arm, tissue) U visible(roi)",
             # the goal peg is the target peg (it was close_to(goal, ...))
             "If the goal peg is out of reach of the first arm, it hands the ring over.": (
