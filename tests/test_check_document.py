@@ -491,3 +491,14 @@ def test_where_is_a_condition_only_where_it_opens_a_clause(analyzer) -> None:  #
     doc = run(analyzer, text)
     assert flagged(doc, "condition-connector") == ["Where"]
     assert not [d for d in doc.all_diagnostics if d.rule == "unresolved-pronoun"]
+
+
+def test_keep_going_until_is_fixed_as_a_repeat(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # the fix of "Keep going until ..." was "Go until ...", a move to nowhere; the sentence is a repeat
+    text = SETUP + LEAD + "Keep going until the ring is on its peg."
+    doc = run(analyzer, text)
+    (d,) = [d for d in doc.all_diagnostics if d.rule == "verb-form"]
+    assert (text[d.start : d.end], d.suggestion) == ("Keep going", "Repeat")
+    fixed = run(analyzer, text[: d.start] + d.suggestion + text[d.end :])
+    assert [ltl.unicode(t) for t in fixed.sentences[-1].templates] == ["repeat(procedure) U on(ring, peg)"]
+    assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == ["repeat(procedure) U on(ring, peg)"]

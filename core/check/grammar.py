@@ -226,6 +226,10 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
     found = group.text
     person = person_of(head)
     fix = rewrite(group, person)
+    if aspect and alemma == "go" and not any(c.dep_ in ("prep", "dobj", "advmod", "prt") for c in action.children):
+        # "Keep going until the ROI is visible": the procedure repeats, which "repeat" says (the
+        # fix had been "Go until ...", a move to nowhere)
+        fix = ("Repeat" if found[:1].isupper() else "repeat") if subject_of(head) is None else "repeats"
     auxes = group.auxes()
     modal = next((a for a in auxes if a.tag_ == "MD" and a.lower_ in MODALS), None)
     if modal is not None or semi_modal is not None:
