@@ -1879,14 +1879,11 @@ class SentenceAnalyser:
                 # WordNet (slow to load) only for verbs that may be actions: not state or docking verbs
                 quiet = lemma in p.state_verbs or lemma in p.state_unless_agent or lemma in p.docking_verbs
                 action = canonical_action(lemma, p, use_wordnet=not quiet)
-            if (
-                lemma == "pull"
-                and not prt
-                and any(c.dep_ == "advmod" and c.lower_ in ("upward", "upwards") for c in v.children)
-            ):
+            upward = next((c for c in v.children if c.dep_ == "advmod" and c.lower_ in ("upward", "upwards")), None)
+            if lemma == "pull" and not prt and upward is not None:
                 # "Pull the flap upward": lifting it, as "pulls the flap up" is (it was pull, a move
                 # of the tissue, which the planner only does to a lifted flap)
-                verb, action = f"pull {next(c.lower_ for c in v.children if c.lower_ in ('upward', 'upwards'))}", "lift"
+                verb, action = f"pull {upward.lower_}", "lift"
             if let_fall and action not in p.actions:
                 # "lets the ring fall / slip": the thing does what the domain has no action for;
                 # the arm that lets it lets go of it ("lets the ring drop" is already drop, a release)
