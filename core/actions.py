@@ -170,6 +170,7 @@ def parser_input(
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _stopping_when(norm, offsets)
+    norm, offsets = _stop_sentence(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
     norm, offsets = _where_it_started(norm, offsets)
     m = pattern.match(norm) if profile.remark_labels else None
@@ -254,7 +255,7 @@ def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, 
 # action before, read as "until"; "halt" and "cease" too
 _STOPPING = re.compile(
     r"(?:,? and(?: then)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing))?|,)(?: then)? "
-    r"(?P<stop>(?:stop|halt|ceas)(?:s|e?s|p?ing)\b)"
+    r"(?P<stop>(?:stop|halt|ceas)(?:e|s|es|p?ing)?\b)"
     r"(?: [a-z]+ing\b)?(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
     re.IGNORECASE,
 )
@@ -264,7 +265,8 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     """ "The arm lifts the flap and stops when the ROI is visible" read as "... lifts the flap until
     the ROI is visible": the stop ends the action before it. The parser made "stops" a noun and the
     lift conditional (lift ← visible(roi)), "; it stops as soon as" (or "; raising stops once", the
-    action named by its gerund) a wait after the lift, and ", stopping when ..." lost the condition.
+    action named by its gerund) a wait after the lift, ", stopping when ..." lost the condition, and "Lift the flap; stop
+    when ..." was a lift and a wait.
     Only after an action in the same sentence (a separator before the stop): "The arm stops when
     the force is too high" stays as written."""
     found: list[tuple[int, int, str]] = []
@@ -275,6 +277,28 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
             # "once" is the same until's ("or" alone), not a step after it
             found += [(k.start(), k.end(), "or") for k in _OR_ONCE.finditer(norm, m.end())]
     return _rewritten(norm, offsets, found)
+
+
+# "Stop when ...", "It stops once ...", "Then the gripper halts as soon as ...": a sentence that is a stop
+_STOP_SENTENCE = re.compile(
+    r"^(?:(?:then|finally),? )?(?:(?:it|they|the(?: [\w-]+){1,3}|[A-Z][\w-]*) )?"
+    r"(?P<stop>stop|halt|cease)(?P<s>s?) (?P<when>when|once|as soon as)\b",
+    re.IGNORECASE,
+)
+
+
+def _stop_sentence(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Stop when the ROI is visible, or the force limit is reached." read as "Wait until ...":
+    parsed as written, "when" took the first condition alone and the parser hung the others on it
+    (a reach of the force limit). The pipeline then reads the wait as the end of the step before
+    (``pipeline._stops_end_the_step_before``): "Pull the flap upward. Stop when ..." is the lift
+    until then, as "...; stop when" is in one sentence."""
+    m = _STOP_SENTENCE.match(norm)
+    if m is None:
+        return norm, offsets
+    wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + m.group("s")
+    stop, when = (m.start("stop"), m.end("s")), (m.start("when"), m.end("when"))
+    return _rewritten(norm, offsets, [(*stop, wait), (*when, "until")])
 
 
 _OR_ONCE = re.compile(r"\bor (?:once|when|as soon as)\b", re.IGNORECASE)
@@ -391,14 +415,14 @@ _ACRONYMS: dict[str, re.Pattern[str] | None] = {}
 
 
 def _acronym_arms(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
-    """An arm noun written as an acronym ("the PSM", "that PSM", "both PSMs") reads as "arm": the
-    parser took "The PSM now holding the ring puts it ..." for a proper noun with "holding" its verb,
+    """An arm noun written as an acronym ("the PSM", "that PSM", "both PSMs") reads as "arm" (not a
+    name, "PSM-1"): the parser took "The PSM now holding the ring puts it ..." for a proper noun with "holding" its verb,
     and lost the place and the release. (An arm its instrument names, "the ECM", is the setup's.)"""
     if profile.name not in _ACRONYMS:
         nouns = [
             n.upper() for n in profile.arm_nouns if n.isalpha() and n not in profile.instrument_arms and len(n) <= 4
         ]
-        _ACRONYMS[profile.name] = re.compile(rf"\b({'|'.join(nouns)})(s?)\b") if nouns else None
+        _ACRONYMS[profile.name] = re.compile(rf"\b({'|'.join(nouns)})(s?)\b(?!-\d)") if nouns else None
     pattern = _ACRONYMS[profile.name]
     if pattern is None:
         return norm, offsets
@@ -1208,6 +1232,17 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             cur = head
             continue
         if _joined_by_adverbs(cur) and not any(c.dep_ in ("mark", "nsubj", "nsubjpass") for c in cur.children):
+            cur = head
+            continue
+        if (
+            d == "advcl"
+            and cur.tag_ == "VB"
+            and head.i > cur.i
+            and not any(c.dep_ in ("mark", "aux", "nsubj", "nsubjpass") for c in cur.children)
+            and any(w.text == ";" for w in t.doc[cur.right_edge.i + 1 : head.i])
+        ):
+            # "Grasp the ring; if it is on a peg, extract it.": the parser hung the first
+            # imperative on the second, across the semicolon, and the grasp was lost
             cur = head
             continue
         if d == "dep" and cur.tag_ in ("VBZ", "VBP"):

@@ -422,6 +422,7 @@ class Analyzer:
             )
             last_condition, last_agent = cond_out, agent_out
             out.append(sentence)
+        out = _stops_end_the_step_before(out)
         return DocumentResult(
             text=text,
             paragraphs=tuple(Paragraph(p.index, p.start, p.end) for p in paras),
@@ -659,6 +660,11 @@ class Analyzer:
                 extra["received_by"] = res.agent if res is not None else None
                 for key in ("ambiguous_agent", "agent_candidates"):
                     extra.pop(key, None)
+        handled = p.handling_senses.get(la.verb)
+        if handled is not None and _handles(agent, arg0, setup, p):
+            # "PSM-1 picks the ring if it is nearer": a gripper arm picks a thing up; it was a
+            # select, which the planner gives the camera only
+            action = handled
         if arg0 is not None and arg0.relative and not arg0.pronoun:
             # "the arm that holds the ring moves it": what the relative clause names comes before *it*
             for rel in local.doc[arg0.token].rights:
@@ -951,6 +957,66 @@ def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainPro
     """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm)."""
     arm = next((a for a in setup.arms if a.id == arm_id), None)
     return arm is not None and (ref.instrument is None or carries(arm.instruments, ref.instrument, profile))
+
+
+# a stop, as written ("Stops", "halt", "ceases"), that ends what the step before does
+_STOP_VERBS = frozenset({"stop", "halt", "cease"})
+
+
+def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
+    """ "Pull the flap upward. Stop when the ROI is visible.": the stop (read as "Wait until the ROI
+    is visible", ``actions._stop_sentence``) ends the step before it, which goes on until then
+    (``lift(Agent, flap) U visible(roi)``), as "...; stop when" does in one sentence. It had been a
+    wait of its own (``wait(Agent) ← visible(roi)``), and the lift was done once. Only a stop with
+    no object that answers a step of the same arm (or of no arm named); a stop with no such step
+    before it is a wait that its condition starts (``wait(Agent) ← ...``), as written."""
+    out = list(sentences)
+    for k, s in enumerate(out):
+        if s.kind != "procedural" or len(s.actions) != 1:
+            continue
+        stop = s.actions[0]
+        verb = stop.verb_span.text.lower().removesuffix("s")  # the parser read it as "wait"
+        if (
+            stop.action != "wait"
+            or verb not in _STOP_VERBS
+            or stop.object is not None
+            or not isinstance(stop.template, ltl.Until)
+        ):
+            continue
+        until = stop.template.right
+        before = out[k - 1] if k > 0 else None
+        step = before.actions[-1] if before is not None and before.kind == "procedural" and before.actions else None
+        if (
+            before is None
+            or step is None
+            or step.action in ("wait", "repeat")
+            or "until" in step.operators
+            or stop.agent not in (None, step.agent)
+        ):
+            template = build_template(action_atom("wait", stop.agent, None), condition=until)
+            waits = _with(stop, verb=verb, template=template, condition=until)
+            out[k] = _with(s, actions=(waits,), templates=(template,))
+            continue
+        template = build_template(action_atom(step.action, step.agent, step.object), until=until)
+        ended = _with(
+            stop,
+            verb=verb,
+            action=step.action,
+            agent=step.agent,
+            object=step.object,
+            template=template,
+            extra={**stop.extra, "ends_step_of": before.index},
+        )
+        out[k] = _with(s, actions=(ended,), templates=(template,))
+    return out
+
+
+def _handles(agent: str | None, arg0: NounRef | None, setup: Setup, profile: DomainProfile) -> bool:
+    """Whether the doer sees nothing, and so handles what it picks: its arm (or, of no arm, the
+    instrument the subject names, "the gripper") carries no camera."""
+    arm = next((a for a in setup.arms if a.id == agent), None)
+    kinds = arm.instruments if arm is not None else (arg0.instrument,) if arg0 is not None and arg0.instrument else ()
+    return bool(kinds) and not any(carries(kinds, k, profile) for k in profile.sensing_instruments)
 
 
 def _relative_to(f: ltl.Formula, arm: ltl.Term, setup: Setup, profile: DomainProfile) -> ltl.Formula:

@@ -16,7 +16,7 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-_NUMBERED = re.compile(r"^([A-Za-z]+)(\d{1,2})$")  # "PSM1", "arm2"
+_NUMBERED = re.compile(r"^([A-Za-z]+)-?(\d{1,2})$")  # "PSM1", "arm2", "PSM-1"
 
 PROFILES_DIR = Path(__file__).parent / "profiles"
 
@@ -57,6 +57,11 @@ class DomainProfile:
     perception_actions: frozenset[str]
     # actions that take hold of what is at a place the arm just moved to: "moves to the ring and grasps it"
     taking_actions: frozenset[str]
+    # verbs of choosing that an arm which sees nothing does with its hands: "PSM1 picks the ring" is
+    # its grasp, "the camera picks a point" a select (verb -> action)
+    handling_senses: dict[str, str]
+    # the kinds of instrument that only see ("camera"): the arms that carry one pick by choosing
+    sensing_instruments: frozenset[str]
     # actions whose object is never one shared from a joined verb: "the camera moves and identifies the ring"
     motion_actions: frozenset[str]
     threshold_adjectives: dict[str, str]  # "the force is maximal" -> reached(max_force)
@@ -234,6 +239,8 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         perceptual_predicates=frozenset(data.get("perceptual_predicates", ())),
         perception_actions=frozenset(data.get("perception_actions", ())),
         taking_actions=frozenset(data.get("taking_actions", ())),
+        handling_senses=dict(data.get("handling_senses", {})),
+        sensing_instruments=frozenset(data.get("sensing_instruments", ())),
         motion_actions=frozenset(data.get("motion_actions", ())),
         threshold_adjectives=dict(data.get("threshold_adjectives", {})),
         negations=frozenset(data["negations"]),

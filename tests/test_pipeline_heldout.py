@@ -2568,3 +2568,56 @@ def test_the_psm_as_a_word_is_an_arm(analyzer: Analyzer) -> None:
         },
         setup=dvrk,
     )
+
+
+def test_hyphenated_psm_names_and_an_arm_that_picks_a_thing(analyzer: Analyzer) -> None:
+    # "PSM-1" read as "arm-1" (the acronym "PSM" was taken for the word "arm"), so the setup had the
+    # ECM alone, as its first arm; and "PSM-1 picks the ring" was a select, which only the camera does
+    dvrk = "Set-up: the dVRK has PSM-1 and PSM-2, each with a gripper, and an ECM carrying the endoscope.\n\n"
+    doc = analyzer.analyze(dvrk + "The ECM spots a ring.")
+    assert [(a.id, a.names, a.instruments) for a in doc.setup.arms] == [
+        ("first_arm", ("PSM-1",), ("gripper",)),
+        ("second_arm", ("PSM-2",), ("gripper",)),
+        ("third_arm", ("ECM",), ("endoscope",)),
+    ]
+    assert_templates(
+        analyzer,
+        {
+            "PSM-1 picks the ring if it is nearer to PSM-1; if not, PSM-2 picks it.": [
+                "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+                "grasp(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+            "The ECM picks a ring.": "select(third_arm, ring)",
+            "The gripper picks the ring.": "grasp(Agent, ring)",
+        },
+        setup=dvrk,
+    )
+
+
+def test_an_imperative_before_a_semicolon_and_a_stop_that_ends_the_step_before(analyzer: Analyzer) -> None:
+    # "Grasp the ring; if ..." lost the grasp (the parser hung it on "extract"); "; stop when" and
+    # "Stop when ..." after a step were a wait (the lift was done once), and the list after "when"
+    # took its first condition alone (a reach of the force limit)
+    assert_templates(
+        analyzer,
+        {
+            "Grasp the ring; if it is on a peg, extract it.": [
+                "grasp(Agent, ring)",
+                "extract(Agent, ring) ← on(ring, peg)",
+            ],
+            "Lift the tissue; stop when the ROI is visible.": "lift(Agent, tissue) U visible(roi)",
+            "Pull the flap upward. Stop when the ROI is visible.": "lift(Agent, flap) U visible(roi)",
+            "The gripper lifts the tissue. It stops when the maximum height is reached, the maximum force is reached"
+            " or the region of interest is visible.": (
+                "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))"
+            ),
+            # a stop with no step of its arm before it is a wait, as written
+            "The first arm lifts the tissue. The second arm stops once the ROI is visible.": (
+                "wait(second_arm) ← visible(roi)"
+            ),
+            "Stop when the ROI is visible.": "wait(Agent) ← visible(roi)",
+        },
+    )
+    doc = analyzer.analyze(THREE_ARMS + "Pull the flap upward. Stop when the ROI is visible.")
+    stop = doc.sentences[-1].actions[0]
+    assert (stop.verb, stop.verb_span.text) == ("stop", "Stop")
