@@ -52,6 +52,7 @@ from core.roles import (
     negation,
     noun_head,
     noun_ref,
+    steps_joined_after,
 )
 from core.synonyms import canonical_action
 
@@ -171,6 +172,8 @@ def parser_input(
     norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _stopping_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets)
+    norm, offsets = _late_otherwise(norm, offsets)
+    norm, offsets = _unless_first(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
     norm, offsets = _where_it_started(norm, offsets)
     m = pattern.match(norm) if profile.remark_labels else None
@@ -244,7 +247,8 @@ def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, 
         out.append(norm[pos:start])
         kept.extend(range(pos, start))
         out.append(phrase)
-        kept.extend([start] * (len(phrase) - 1) + [end - 1])
+        if phrase:  # (an empty one deletes; one in no text, start == end, is put in at start)
+            kept.extend([start] * (len(phrase) - 1) + [max(end - 1, start)])
         pos = end
     out.append(norm[pos:])
     kept.extend(range(pos, len(offsets)))
@@ -299,6 +303,45 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + m.group("s")
     stop, when = (m.start("stop"), m.end("s")), (m.start("when"), m.end("when"))
     return _rewritten(norm, offsets, [(*stop, wait), (*when, "until")])
+
+
+# "...; the second arm reaches it otherwise.": an otherwise at the end of the clause after a condition
+_LATE_OTHERWISE = re.compile(
+    r"\b(?:if|when|in case|provided)\b[^;]*?(?:; |, and |, )(?P<clause>(?!otherwise\b)[^;,]*?)"
+    r"(?P<late>,? otherwise)(?=[.;!]|$)",
+    re.IGNORECASE,
+)
+
+
+def _late_otherwise(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Alpha reaches the point if it is closer to Alpha; Beta reaches it otherwise." read with the
+    otherwise where the method writes it, before its clause ("; otherwise, Beta reaches it"): the
+    otherwise at the end had opened a part of its own with nothing in it, and Beta's reach was
+    done whatever the condition (``reach(second_arm, point)``, no ``¬close_to``)."""
+    m = _LATE_OTHERWISE.search(norm)
+    if m is None:
+        return norm, offsets
+    start = m.start("clause")
+    word = "Otherwise" if start == 0 else "otherwise"
+    return _rewritten(norm, offsets, [(start, start, f"{word}, "), (m.start("late"), m.end("late"), "")])
+
+
+# "until the ROI is visible, unless the force limit is reached first": a second end of the until
+_UNLESS_FIRST = re.compile(
+    r"\buntil\b[^.;]*?(?P<unless>,? unless)\b[^.;]*?(?P<first> (?:first|earlier|sooner|before that|beforehand))"
+    r"(?=[.;,!]|$)",
+    re.IGNORECASE,
+)
+
+
+def _unless_first(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "lifts the tissue until the ROI is visible, unless the maximum force is reached first" read
+    as "... until the ROI is visible or the maximum force is reached": whichever comes first ends
+    the lift. As a condition (unless: if not) it had been ``lift U (visible ∧ reached) ← ¬reached``."""
+    m = _UNLESS_FIRST.search(norm)
+    if m is None:
+        return norm, offsets
+    return _rewritten(norm, offsets, [(*m.span("unless"), " or"), (*m.span("first"), "")])
 
 
 _OR_ONCE = re.compile(r"\bor (?:once|when|as soon as)\b", re.IGNORECASE)
@@ -1190,6 +1233,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             # what is done at the place just reached, a step of its own
             cur = head.head.head if head.head.dep_ == "prep" else head
             continue
+        if d == "conj" and head.dep_ == "advcl" and head.head.i < head.i and cur in steps_joined_after(head, profile):
+            cur = head.head  # "... if the peg is far away, and puts it on the peg": the main verb's step
+            continue
         if d == "conj":
             cur = head
             continue
@@ -1668,7 +1714,7 @@ class SentenceAnalyser:
             neg = negation(carrier) if carrier is not None and "ARGM-NEG" not in spans else None
             if neg is not None:
                 spans["ARGM-NEG"] = (neg.left_edge.i, neg.right_edge.i + 1)
-            h = _shared_subject_verb(v, arg0_of) if arg0 is None else None
+            h = _shared_subject_verb(v, arg0_of, p) if arg0 is None else None
             if (
                 h is not None
                 and passive
@@ -2318,7 +2364,7 @@ def _joined_by_adverbs(v: Any) -> bool:
     )
 
 
-def _shared_subject_verb(v: Any, done: Container[int]) -> Any:
+def _shared_subject_verb(v: Any, done: Container[int], profile: DomainProfile) -> Any:
     """The verb whose subject ``v`` shares, when ``v`` has none of its own (None otherwise).
 
     "grasps the ring and lifts it": ``lifts`` is a conj of ``grasps`` (the nearest conj head whose
@@ -2329,6 +2375,8 @@ def _shared_subject_verb(v: Any, done: Container[int]) -> Any:
     """
     if v.dep_ == "conj":
         h = v.head
+        if h.dep_ == "advcl" and h.head.i < h.i and v in steps_joined_after(h, profile):
+            h = h.head  # "passes it on if the peg is far away, and puts it on the peg": the pass's
         while h.dep_ == "conj" and h.i not in done:
             h = h.head
         return h

@@ -762,6 +762,10 @@ class Analyzer:
             if obj_ref.pronoun:
                 role = "ARG1" if obj_ref is la.arg1 else "ARG2"
                 exclude = {la.arg1.norm} if role == "ARG2" and la.arg1 is not None else set()
+                if role == "ARG1" and la.arg2 is not None and not la.arg2.pronoun and not la.arg2.agentive:
+                    # "If the peg is far, the first arm puts it on the peg": what is put there is
+                    # not the place it is put (it was place(first_arm, peg))
+                    exclude = {la.arg2.norm}
                 if obj_ref.head in p.place_adverbs:
                     preferred = history.place(p.arriving_actions)  # "otherwise, PSM2 moves there"
                 else:

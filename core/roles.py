@@ -281,6 +281,35 @@ def where_in_clause(t: Any) -> bool:
     return t.lower_ == "where" and t.i > 0 and t.doc[t.i - 1].text not in (";", ":")
 
 
+def steps_joined_after(clause_head: Any, profile: DomainProfile) -> list[Any]:
+    """ "... passes it on if the peg is far away, and puts it on the peg": the parser joined the
+    next step to the condition's verb; an action verb with no subject of its own after the
+    condition of a thing (not an arm's) is the main clause going on, not a part of the condition
+    (which had been ``... ∧ place(peg)``, and the place was lost)."""
+    subj = next((c for c in clause_head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if subj is None or is_arm_head(subj, profile) or profile.instrument(subj.lemma_.lower()) is not None:
+        return []
+    return [
+        c
+        for c in clause_head.children
+        if c.dep_ == "conj"
+        and c.pos_ == "VERB"
+        and c.tag_ in ("VBZ", "VBP", "VB")
+        and not any(g.dep_ in ("nsubj", "nsubjpass", "aux", "auxpass") for g in c.children)
+        and c.lemma_.lower() in profile.verb_to_action
+        and c.lemma_.lower() not in profile.state_verbs
+    ]
+
+
+def _opens_a_clause(doc: Any, start: int) -> bool:
+    """The region at ``start`` follows "and" or "or" (an adverb between: "and then if ..."): it
+    opens the next clause, not ends the one before."""
+    k = start - 1
+    while k >= 0 and doc[k].pos_ == "ADV":
+        k -= 1
+    return k >= 0 and doc[k].pos_ == "CCONJ"
+
+
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
     segs = segments(doc, profile)
@@ -371,6 +400,8 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                 if opens_segment
                 else []
             )
+            if not opens_segment:
+                main += steps_joined_after(clause_head, profile)
             inside = {w.i for c in main for w in c.subtree}
             sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i and w.i not in inside]
             end = min(max([t.i + length - 1, *sub]) + 1, seg_end, *(c.left_edge.i for c in main))
@@ -908,7 +939,13 @@ class DependencyRoleLabeller:
             before = [p for p in same if p < r.start]
             if r.marker in ("until", "till"):
                 targets = before[-1:] or after[:1]
-            elif before and not any(doc[k].text == "," for k in range(before[-1], r.start)) and not after:
+            elif (
+                before
+                and not any(doc[k].text == "," for k in range(before[-1], r.start))
+                and (not after or not _opens_a_clause(doc, r.start))
+            ):
+                # "extracts the ring if it is on a peg and passes it on": the condition of the verb
+                # it follows (it had been the pass's); not "... and if it is close, grasps it"
                 targets = before[-1:]
             elif after:
                 targets = after

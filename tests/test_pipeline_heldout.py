@@ -2621,3 +2621,42 @@ def test_an_imperative_before_a_semicolon_and_a_stop_that_ends_the_step_before(a
     doc = analyzer.analyze(THREE_ARMS + "Pull the flap upward. Stop when the ROI is visible.")
     stop = doc.sentences[-1].actions[0]
     assert (stop.verb, stop.verb_span.text) == ("stop", "Stop")
+
+
+def test_a_late_otherwise_a_second_end_of_an_until_and_conditions_after_their_verb(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the otherwise at the end opened a part of its own: the second reach had no condition
+            "The first arm reaches the point if it is close to the first arm; the second arm reaches it otherwise.": [
+                "reach(first_arm, point) ← close_to(point, first_arm)",
+                "reach(second_arm, point) ← ¬close_to(point, first_arm)",
+            ],
+            # "unless ... first" was a condition: lift U (visible ∧ reached) ← ¬reached
+            "The first arm lifts the tissue until the ROI is visible, unless the maximum force is reached first.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))"
+            ),
+            "The first arm lifts the flap unless the force is too high.": "lift(first_arm, flap) ← ¬reached(max_force)",
+            # a condition after its verb went to the next verb; the step after a condition of the peg
+            # was a part of it (∧ place(peg)), and "puts it on the peg" put the peg
+            "The first arm extracts the ring if it is on a peg and passes it to the second arm.": [
+                "extract(first_arm, ring) ← on(ring, peg)",
+                "transfer(first_arm, ring)",
+            ],
+            "The first arm grabs the ring, extracts it if it is on a peg, passes it to the second arm if the peg is"
+            " far away, and puts it on the peg.": [
+                "grasp(first_arm, ring)",
+                "extract(first_arm, ring) ← on(ring, peg)",
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)",
+                "place(first_arm, ring)",
+            ],
+            "The first arm grasps the ring. If the peg is far, the first arm puts it on the peg.": (
+                "place(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
+            # a condition that opens the next clause stays that clause's
+            "The camera identifies the ring and if it is close to the first arm, the first arm grasps it.": [
+                "identify(third_arm, ring)",
+                "grasp(first_arm, ring) ← close_to(ring, first_arm)",
+            ],
+        },
+    )
