@@ -874,11 +874,30 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _subordinate_root,
         _let_thing_fall,
         _comma_clause,
+        _object_conjunct,
     ):
         tree = surgery(doc, profile)
         if tree is not None:
             doc = _with_tree(doc, tree)
     return doc
+
+
+def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "Using the camera, locate a ring and the peg it must go to": the parser joined "the peg" to
+    the verb, not to its object, and the peg was not located. A noun joined to a verb after the
+    verb's object (by "and" or "or") is joined to the object."""
+    for t in doc:
+        verb = t.head
+        if t.dep_ != "conj" or t.pos_ not in ("NOUN", "PROPN") or verb.pos_ != "VERB":
+            continue
+        obj = next((c for c in verb.children if c.dep_ == "dobj" and c.i < t.i), None)
+        cc = next((c for c in verb.children if c.dep_ == "cc" and obj is not None and obj.i < c.i < t.i), None)
+        if obj is None or cc is None:
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
 
 
 def _instrument_name(doc: Any, profile: DomainProfile) -> _Tree | None:

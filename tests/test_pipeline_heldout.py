@@ -2660,3 +2660,15 @@ def test_a_late_otherwise_a_second_end_of_an_until_and_conditions_after_their_ve
             ],
         },
     )
+
+
+def test_a_noun_the_parser_joined_to_the_verb_is_joined_to_its_object(analyzer: Analyzer) -> None:
+    # "the peg" hung on "locate" as its conjunct, and the peg was not located
+    assert_templates(
+        analyzer,
+        {
+            "Using the camera, locate a ring and the peg it must go to.": (
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+            ),
+        },
+    )
