@@ -418,6 +418,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     number += 1
             count = max(count, number - 1)
             continue
+        # "a camera arm and two gripper arms, PSM1 and PSM2": beside the arms the dVRK names (when
+        # no name is its instrument's, "the ECM"), the arm named by its instrument is the one after
+        # them (it had been PSM1, or its camera every PSM's)
+        named = {num for w in doc if (num := profile.numbered_arm(w.text)) is not None}
+        beside_names = bool(named) and not any(w.lemma_.lower() in profile.instrument_arms for w in doc)
         # arms mentioned, with ordinals
         for t in doc:
             low = t.lower_
@@ -470,17 +475,21 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             # ("a first arm and a second arm, ..., and a camera arm": not beside dVRK names, whose
             # "an endoscope manipulator (ECM)" is the ECM, numbered below)
             introduced = (
-                t.dep_ == "conj"
+                t.dep_ in ("conj", "dobj")  # not "the third arm is a camera arm"
                 and any(c.lower_ in ("a", "an") for c in t.lefts)
                 and any(w.lower_ in profile.ordinals for w in doc)
                 and not any(profile.numbered_arm(w.text) for w in doc)
             )
-            if kind is not None and (sides or introduced or any(_side_of_arm(w, profile) for w in doc)):
+            if kind is not None and (sides or introduced or beside_names or any(_side_of_arm(w, profile) for w in doc)):
                 # "a left arm and a right arm, each with a gripper, and a camera arm": beside arms
                 # named by their side (or "a first arm and a second arm, ..."), an arm named by its
                 # instrument is the next one (it was lost)
                 if kind not in by_kind:
-                    number = next(k for k in range(1, len(ordinals) + 2) if k not in ordinals)
+                    # (the numbers the sentence gives the other arms, named after it or not)
+                    taken = set(ordinals) | (named if beside_names else set())
+                    if introduced:
+                        taken |= {profile.ordinals[w.lower_] for w in doc if w.lower_ in profile.ordinals}
+                    number = next(k for k in range(1, len(taken) + 2) if k not in taken)
                     by_kind[kind] = number
                     first = next((c for c in t.lefts if c.dep_ in ("compound", "amod")), t)
                     s, e = off[first.idx], off[t.idx + len(t.text) - 1] + 1
@@ -658,6 +667,16 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 continue
             if not arms and plural_arms:
                 arms = sorted(set(ordinals) | set(range(1, count + 1)))
+                # not the arm named by another instrument ("two gripper arms, PSM1 and PSM2, and a
+                # camera arm": the gripper arms' grippers are not the camera arm's)
+                arms = [
+                    o
+                    for o in arms
+                    if not any(
+                        n == o and all(profile.instrument_class(i) != profile.instrument_class(k) for i in instruments)
+                        for k, n in by_kind.items()
+                    )
+                ]
                 if other_arms:  # "the other two arms": those without an instrument so far
                     arms = [o for o in arms if o not in links]
                 if not arms and other_one and links:

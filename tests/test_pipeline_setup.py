@@ -10,6 +10,18 @@ pytestmark = pytest.mark.model
 G, C, N = ("gripper",), ("camera",), ("needle driver",)
 
 CASES = [
+    # a camera arm beside gripper arms the text numbers (by dVRK name, "Arm A", "arm 1") had been the
+    # first arm, or the PSMs had its camera too
+    *(
+        (text, {"first_arm": G, "second_arm": G, "third_arm": C})
+        for text in (
+            "Our robot has a camera arm and two gripper arms, PSM1 and PSM2.",
+            "Our robot has two gripper arms, PSM1 and PSM2, and a camera arm.",
+            "Our robot has a camera arm and two gripper arms (PSM1 and PSM2).",
+            "Our robot has a camera arm and two gripper arms, Arm A and Arm B.",
+            "The robot has a camera arm, and the first and second arms carry grippers.",
+        )
+    ),
     ("The robot has two gripper arms and a camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
     (
         "The robot has three arms: the first and the second arm hold grippers and the third arm holds a camera.",
