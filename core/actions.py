@@ -174,6 +174,7 @@ def parser_input(
     norm, offsets = _stop_sentence(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
     norm, offsets = _unless_first(norm, offsets)
+    norm, offsets = _numbered_steps(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
     norm, offsets = _where_it_started(norm, offsets)
     m = pattern.match(norm) if profile.remark_labels else None
@@ -342,6 +343,20 @@ def _unless_first(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     if m is None:
         return norm, offsets
     return _rewritten(norm, offsets, [(*m.span("unless"), " or"), (*m.span("first"), "")])
+
+
+# "..., and steps 1 to 5 are repeated": numbered steps after a joining word
+_NUMBERED_STEPS = re.compile(
+    r"(?:\band|\bthen|,) (?P<steps>steps? (?:\d+|one|two|three|four|five|six)\b)", re.IGNORECASE
+)
+
+
+def _numbered_steps(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "the gripper releases the tissue, and steps 1 to 5 are repeated" read as "..., and the steps
+    1 to 5 are repeated": the parser took "steps" for a verb (a step of no arm, ``step(Agent)``,
+    which no planner knows) beside the repeat."""
+    found = [(m.start("steps"), m.start("steps"), "the ") for m in _NUMBERED_STEPS.finditer(norm)]
+    return _rewritten(norm, offsets, found)
 
 
 _OR_ONCE = re.compile(r"\bor (?:once|when|as soon as)\b", re.IGNORECASE)

@@ -2672,3 +2672,18 @@ def test_a_noun_the_parser_joined_to_the_verb_is_joined_to_its_object(analyzer: 
             ),
         },
     )
+
+
+def test_numbered_steps_after_a_joining_word_are_repeated_not_stepped(analyzer: Analyzer) -> None:
+    # "steps" was read as a verb: step(Agent), which no planner knows, beside the repeat
+    assert_templates(
+        analyzer,
+        {
+            "If the ROI is still hidden after that, the gripper releases the tissue, and steps 1 to 5 are repeated"
+            " with a new point.": [
+                "release(Agent, tissue) ← ¬visible(roi)",
+                "repeat(procedure) U goal ← ¬visible(roi)",
+            ],
+            "Steps 1 to 5 are repeated.": "repeat(procedure) U goal",
+        },
+    )
