@@ -1886,7 +1886,10 @@ class SentenceAnalyser:
                 None,
             )
             action = None
-            off_phrasal = any(c.dep_ == "prep" and c.lower_ == "off" for c in v.children) and (
+            # ("pulls it up and off the peg": the parser joined "off" to the particle)
+            particles = [c for c in v.children if c.dep_ == "prt"]
+            offs = [*v.children, *(g for c in particles for g in c.children if g.dep_ == "conj")]
+            off_phrasal = any(c.dep_ in ("prep", "conj") and c.lower_ == "off" for c in offs) and (
                 f"{lemma} off" in p.phrasal_actions
             )
             if prt and f"{lemma} {prt}" in p.phrasal_actions and not (off_phrasal and prt == "up"):
@@ -2184,7 +2187,7 @@ class SentenceAnalyser:
             ):
                 state = True
             if (
-                action in p.motion_actions
+                (action in p.motion_actions or action == "wait")
                 and arg0 is not None
                 and not agentive
                 and not passive
@@ -2192,7 +2195,8 @@ class SentenceAnalyser:
                 and doc[arg0.token].pos_ in ("NOUN", "PROPN")
             ):
                 # "The ring goes to the peg of its colour", "The flap moves up": a thing that moves
-                # of itself says where things end up (a goal, an outcome), not a step an arm does
+                # of itself says where things end up (a goal, an outcome), not a step an arm does;
+                # so does one that stops or waits ("Each ring must end on the peg of its colour")
                 state = True
             if action not in p.actions and not agentive and not has_connector:
                 # a verb outside the domain's actions, said of a thing ("Grey pegs serve as

@@ -27,9 +27,17 @@ _PLACED_AT_FIRST = frozenset({"start", "begin"})
 _COPULA = frozenset({"be", "become", "get", "remain", "stay", "seem", "appear", "lie", "sit", "rest", "stand"})
 
 
-def _a_side(tok: Any, profile: DomainProfile) -> bool:
-    """ "the left" alone, where an arm stands: "if the point is on the left"."""
-    return tok.lower_ in profile.side_words and tok.dep_ == "pobj" and all(c.dep_ == "det" for c in tok.children)
+def _side_named(tok: Any, profile: DomainProfile) -> str | None:
+    """The side where an arm stands that ``tok`` names: "left" of "if the point is on the left"
+    ("the left" alone) and of "on the left side"; None for anything else."""
+    if tok.dep_ != "pobj":
+        return None
+    if tok.lower_ in profile.side_words and all(c.dep_ == "det" for c in tok.children):
+        return str(tok.lower_)
+    sides = [c for c in tok.children if c.dep_ == "amod" and c.lower_ in profile.side_words]
+    if tok.lemma_.lower() == "side" and len(sides) == 1 and all(c.dep_ in ("det", "amod") for c in tok.children):
+        return str(sides[0].lower_)
+    return None
 
 
 _PLACES = frozenset({"point", "peg", "site", "spot", "location", "position"})  # where an arm goes
@@ -133,8 +141,9 @@ class _Builder:
 
     def ref(self, tok: Any) -> str:
         r = noun_ref(self.doc, tok, self.profile, self.offsets, self.sentence)
-        if _a_side(tok, self.profile):
-            r = replace(r, is_arm=True, sides=(tok.lower_,))  # "on the left": the left arm's side
+        side = _side_named(tok, self.profile)
+        if side is not None:
+            r = replace(r, is_arm=True, sides=(side,))  # "on the left (side)": the left arm's side
         for k, old in enumerate(self.refs):
             if old.token == r.token:
                 return f"#{k}"
@@ -243,7 +252,8 @@ class _Builder:
             return p.view_nouns[obj.lemma_.lower()], None, prep.lower_ in p.outside_preps
         if obj is not None and obj.lemma_.lower() == "side" and prep.lower_ in ("on", "at"):
             # "if the goal peg is on the far side": out of reach of the arm; "on the near side":
-            # within it (it had been on(peg, side)). Not "the other side": other than which?
+            # within it (it had been on(peg, side)); "on the other (opposite) side" too: the side
+            # other than the arm's of the step ("... on the other side, the arm hands the ring over")
             near = {a.lower_ for a in obj.lefts if a.dep_ == "amod"}
             if near & p.far_side_words:
                 return "close_to", None, True
@@ -266,9 +276,9 @@ class _Builder:
                 return "close_to", None, False
             if owner is not None and owner.pos_ in ("NOUN", "PROPN") and not near:
                 return "close_to", owner, False
-        if obj is not None and _a_side(obj, p) and prep.lower_ in ("on", "to", "at"):
-            # "if the point is on the left (to the right)": within reach of the arm the setup
-            # names by that side (it had been on(point))
+        if obj is not None and _side_named(obj, p) is not None and prep.lower_ in ("on", "to", "at"):
+            # "if the point is on the left (to the right, on the left side)": within reach of the
+            # arm the setup names by that side (it had been on(point), on(ring, side))
             return "close_to", obj, False
         if obj is None or obj.lemma_.lower() not in p.reach_nouns:
             return None

@@ -121,9 +121,10 @@ def _declared_names(arm: Any, profile: DomainProfile) -> list[str]:
     and A3)", "three arms: L, R and C", "three arms, called Alpha, Beta and Gamma", "the first arm
     (A1)". A name is one word that says nothing else: no instrument, arm noun, ordinal or number
     word ("two arms, the first with ..." names nothing). Without this, "A1 grasps it" had no agent."""
-    heads = [c for c in arm.rights if c.dep_ == "appos"]
-    # "two gripper arms (left and right)", "two arms, left and right,": named by where they stand
-    heads += [c for c in arm.rights if c.dep_ in ("acl", "amod") and c.lower_ in profile.side_words]
+    heads = [c for c in arm.rights if c.dep_ == "appos" and c.pos_ != "PRON"]  # not "..., each with"
+    # "two gripper arms (left and right)", "two arms, left and right,", "the first arm (left)":
+    # named by where they stand
+    heads += [c for c in arm.rights if c.dep_ in ("acl", "amod", "parataxis") and c.lower_ in profile.side_words]
     for c in arm.rights:  # "called/named X, Y and Z", "referred to as X"
         if c.dep_ == "acl" and c.lemma_.lower() in _NAMING_VERBS:
             heads += [g for g in c.children if g.dep_ in ("oprd", "dobj", "attr")]

@@ -2687,3 +2687,31 @@ def test_numbered_steps_after_a_joining_word_are_repeated_not_stepped(analyzer: 
             "Steps 1 to 5 are repeated.": "repeat(procedure) U goal",
         },
     )
+
+
+def test_sides_of_the_board_arms_named_by_side_off_a_peg_and_a_thing_that_ends_somewhere(analyzer: Analyzer) -> None:
+    sided = (
+        "Robot setup: the first arm (left) and the second arm (right) each hold a gripper, and the third arm"
+        " holds the camera.\n\n"
+    )
+    doc = analyzer.analyze(sided + "The camera finds a ring.")
+    assert [a.names for a in doc.setup.arms] == [("left arm",), ("right arm",), ()]
+    assert_templates(
+        analyzer,
+        {
+            # on(ring, side) and on(peg, side), which no planner knows; the right gripper was no arm
+            "If the ring is on the left side, the left gripper reaches it; otherwise the right gripper reaches it.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+            "If the target peg is on the other side of the board, the first arm hands the ring to the second arm.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
+            # a lift: "off" hangs on the particle "up"
+            "The first arm pulls the ring up and off the peg.": "extract(first_arm, ring)",
+        },
+        setup=sided,
+    )
+    # a wait of the ring (wait(Agent, peg)), a step in the scene
+    doc = analyzer.analyze(THREE_ARMS + "Four rings sit on pegs. Each ring must end on the peg of its colour.")
+    assert [s.kind for s in doc.sentences[-2:]] == ["descriptive", "descriptive"]
