@@ -1063,6 +1063,34 @@ def _let_thing_fall(doc: Any, profile: DomainProfile) -> _Tree | None:
 _NOUN_PHRASE_DEPS = frozenset({"det", "amod", "compound", "nummod", "poss", "relcl", "nmod", "quantmod"})
 
 
+def _relative_subject_of_a_list(doc: Any, root: Any) -> _Tree | None:
+    """ "The arm that holds the ring approaches/ccomp the peg, places/ROOT the ring on it and
+    releases it": in a list of steps, the parser made the ring the subject of the first step, a
+    clause of "holds", and the reach was lost. The first step becomes the root, with the arm its
+    subject and the ring the relative verb's object; the rest of the list is joined to it."""
+    subj = next((c for c in root.children if c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN")), None)
+    rel = next((c for c in subj.rights if c.dep_ == "relcl"), None) if subj is not None else None
+    if (
+        subj is None
+        or rel is None
+        or root.pos_ != "VERB"
+        or not any(c.dep_ == "nsubj" and c.tag_ == "WDT" for c in rel.children)
+    ):
+        return None
+    verb = next((c for c in rel.rights if c.dep_ == "ccomp" and c.tag_ in ("VBZ", "VBP") and c.i < root.i), None)
+    obj = next((c for c in verb.lefts if c.dep_ == "nsubj" and c.i > rel.i), None) if verb is not None else None
+    after = verb.right_edge.i + 1 if verb is not None else len(doc)
+    if verb is None or obj is None or after >= len(doc) or doc[after].text != ",":
+        return None
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    heads[obj.i], deps[obj.i] = rel.i, "dobj"
+    heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+    heads[subj.i] = verb.i
+    heads[root.i], deps[root.i] = verb.i, "conj"
+    heads[after] = verb.i
+    return heads, deps, pos, tags, lemmas
+
+
 def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     """A subject with a relative clause whose object the parser made the subject of the main verb:
     "The arm that holds the ring moves/ccomp to the peg" (and "... the ring/compound waits/dobj",
@@ -1073,6 +1101,9 @@ def _relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     if len(roots) != 1:
         return None
     root = roots[0]
+    listed = _relative_subject_of_a_list(doc, root)
+    if listed is not None:
+        return listed
     if root.pos_ not in ("NOUN", "PROPN"):
         # "If the ring is visible, the arm/appos that holds ...": the subject hung on the opening
         # clause's; its verb then hangs there too, for _subordinate_root to make it the root

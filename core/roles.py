@@ -310,6 +310,9 @@ def _opens_a_clause(doc: Any, start: int) -> bool:
     return k >= 0 and doc[k].pos_ == "CCONJ"
 
 
+_TIME_NOUNS = frozenset({"time", "moment", "instant", "stage", "phase", "step", "day", "minute", "second"})
+
+
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
     segs = segments(doc, profile)
@@ -322,6 +325,15 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             continue
         # "... releases it when the force is too high": a wh-adverb opens its clause like a mark
         wh_mark = t.dep_ == "advmod" and t.tag_ == "WRB" and t.head.dep_ == "advcl" and t.head.i > t.i
+        # "... goes to the point when it can reach it": the parser made the clause a relative
+        # clause of the place (and the condition was lost); not "the moment when ..."
+        wh_mark = wh_mark or (
+            t.lower_ == "when"
+            and t.dep_ == "advmod"
+            and t.head.dep_ == "relcl"
+            and t.head.i > t.i
+            and t.head.head.lemma_.lower() not in _TIME_NOUNS
+        )
         is_mark = (
             t.dep_ == "mark"
             or wh_mark

@@ -2715,3 +2715,29 @@ def test_sides_of_the_board_arms_named_by_side_off_a_peg_and_a_thing_that_ends_s
     # a wait of the ring (wait(Agent, peg)), a step in the scene
     doc = analyzer.analyze(THREE_ARMS + "Four rings sit on pegs. Each ring must end on the peg of its colour.")
     assert [s.kind for s in doc.sentences[-2:]] == ["descriptive", "descriptive"]
+
+
+def test_a_when_clause_the_parser_hung_on_a_place_and_a_list_after_a_relative_subject(analyzer: Analyzer) -> None:
+    dvrk = "Three arms are available: PSM1 and PSM2 carry grippers, and the ECM carries the camera.\n\n"
+    assert_templates(
+        analyzer,
+        {
+            # "when it can reach it" was a relative clause of "the point": no condition at all
+            "PSM1 goes to the point when it can reach it; PSM2 goes there otherwise.": [
+                "move(first_arm, point) ← close_to(point, first_arm)",
+                "move(second_arm, point) ← ¬close_to(point, first_arm)",
+            ],
+        },
+        setup=dvrk,
+    )
+    assert_templates(
+        analyzer,
+        {
+            # the ring was the subject of "approaches", a clause of "holds": the reach was lost
+            "The arm that holds the ring approaches the peg, places the ring on it and releases it.": [
+                "reach(Agent, peg)",
+                "place(Agent, ring)",
+                "release(Agent, ring)",
+            ],
+        },
+    )
