@@ -473,9 +473,10 @@ _ACRONYMS: dict[str, re.Pattern[str] | None] = {}
 
 
 def _acronym_arms(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
-    """An arm noun written as an acronym ("the PSM", "that PSM", "both PSMs") reads as "arm" (not a
-    name, "PSM-1"): the parser took "The PSM now holding the ring puts it ..." for a proper noun with "holding" its verb,
-    and lost the place and the release. (An arm its instrument names, "the ECM", is the setup's.)"""
+    """An arm noun written as an acronym ("the PSM", "that PSM", "both PSMs") reads as "arm" (not
+    a name, "PSM-1"): the parser took "The PSM now holding the ring puts it ..." for a proper noun
+    with "holding" its verb, and lost the place and the release. (An arm its instrument names, "the
+    ECM", is the setup's.)"""
     if profile.name not in _ACRONYMS:
         nouns = [
             n.upper() for n in profile.arm_nouns if n.isalpha() and n not in profile.instrument_arms and len(n) <= 4
