@@ -270,10 +270,10 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     """ "The arm lifts the flap and stops when the ROI is visible" read as "... lifts the flap until
     the ROI is visible": the stop ends the action before it. The parser made "stops" a noun and the
     lift conditional (lift ← visible(roi)), "; it stops as soon as" (or "; raising stops once", the
-    action named by its gerund) a wait after the lift, ", stopping when ..." lost the condition, and "Lift the flap; stop
-    when ..." was a lift and a wait.
-    Only after an action in the same sentence (a separator before the stop): "The arm stops when
-    the force is too high" stays as written."""
+    action named by its gerund) a wait after the lift, ", stopping when ..." lost the condition, and
+    "Lift the flap; stop when ..." was a lift and a wait. Only after an action in the same sentence
+    (a separator before the stop): "The arm stops when the force is too high" stays as written
+    here (``_stop_sentence`` reads a stop that is a sentence of its own)."""
     found: list[tuple[int, int, str]] = []
     for m in _STOPPING.finditer(norm):
         if m.start() > 0:  # the separator goes; "until" stands where the stop was written

@@ -670,14 +670,9 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 arms = sorted(set(ordinals) | set(range(1, count + 1)))
                 # not the arm named by another instrument ("two gripper arms, PSM1 and PSM2, and a
                 # camera arm": the gripper arms' grippers are not the camera arm's)
-                arms = [
-                    o
-                    for o in arms
-                    if not any(
-                        n == o and all(profile.instrument_class(i) != profile.instrument_class(k) for i in instruments)
-                        for k, n in by_kind.items()
-                    )
-                ]
+                docked = {profile.instrument_class(i) for i in instruments}
+                others = {n for k, n in by_kind.items() if profile.instrument_class(k) not in docked}
+                arms = [o for o in arms if o not in others]
                 if other_arms:  # "the other two arms": those without an instrument so far
                     arms = [o for o in arms if o not in links]
                 if not arms and other_one and links:
