@@ -971,7 +971,8 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
     """ "Pull the flap upward. Stop when the ROI is visible.": the stop (read as "Wait until the ROI
     is visible", ``actions._stop_sentence``) ends the step before it, which goes on until then
     (``lift(Agent, flap) U visible(roi)``), as "...; stop when" does in one sentence. It had been a
-    wait of its own (``wait(Agent) ← visible(roi)``), and the lift was done once. Only a stop with
+    wait of its own (``wait(Agent) ← visible(roi)``), and the lift was done once. So does a stop
+    that its condition opens ("As soon as the ROI is visible, it stops lifting"). Only a stop with
     no object that answers a step of the same arm (or of no arm named); a stop with no such step
     before it is a wait that its condition starts (``wait(Agent) ← ...``), as written."""
     out = list(sentences)
@@ -980,14 +981,17 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             continue
         stop = s.actions[0]
         verb = stop.verb_span.text.lower().removesuffix("s")  # the parser read it as "wait"
-        if (
-            stop.action != "wait"
-            or verb not in _STOP_VERBS
-            or stop.object is not None
-            or not isinstance(stop.template, ltl.Until)
-        ):
+        # "It stops when C" (read as "waits until C"); "As soon as C, it stops (lifting)", "If C,
+        # the arm stops": a stop that C starts
+        inner = stop.template.operand if isinstance(stop.template, ltl.Next) else stop.template
+        if stop.action != "wait" or verb not in _STOP_VERBS or stop.object is not None:
             continue
-        until = stop.template.right
+        if isinstance(stop.template, ltl.Until):
+            until = stop.template.right
+        elif isinstance(inner, ltl.Implies) and stop.condition is not None:
+            until = stop.condition
+        else:
+            continue
         before = out[k - 1] if k > 0 else None
         step = before.actions[-1] if before is not None and before.kind == "procedural" and before.actions else None
         if (
@@ -997,6 +1001,8 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             or "until" in step.operators
             or stop.agent not in (None, step.agent)
         ):
+            if not isinstance(stop.template, ltl.Until):
+                continue  # a stop that its condition starts, as written
             template = build_template(action_atom("wait", stop.agent, None), condition=until)
             waits = _with(stop, verb=verb, template=template, condition=until)
             out[k] = _with(s, actions=(waits,), templates=(template,))
@@ -1009,6 +1015,7 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             agent=step.agent,
             object=step.object,
             template=template,
+            condition=None,
             extra={**stop.extra, "ends_step_of": before.index},
         )
         out[k] = _with(s, actions=(ended,), templates=(template,))

@@ -2616,6 +2616,11 @@ def test_an_imperative_before_a_semicolon_and_a_stop_that_ends_the_step_before(a
                 "wait(second_arm) ← visible(roi)"
             ),
             "Stop when the ROI is visible.": "wait(Agent) ← visible(roi)",
+            # a stop its condition opens ("○ (wait(Agent) ← visible(roi))" after the lift)
+            "The grasper lifts the flap. As soon as the region of interest is visible, it stops lifting.": (
+                "lift(Agent, flap) U visible(roi)"
+            ),
+            "As soon as the region of interest is visible, the first arm stops.": "○ (wait(first_arm) ← visible(roi))",
         },
     )
     doc = analyzer.analyze(THREE_ARMS + "Pull the flap upward. Stop when the ROI is visible.")
