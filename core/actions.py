@@ -276,6 +276,8 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     here (``_stop_sentence`` reads a stop that is a sentence of its own)."""
     found: list[tuple[int, int, str]] = []
     for m in _STOPPING.finditer(norm):
+        if norm[: m.start()].strip().lower() in _LEAD_ADVERBS:
+            continue  # "Then, it stops when ...": no action before it (a stop sentence, _stop_sentence)
         if m.start() > 0:  # the separator goes; "until" stands where the stop was written
             found += [(m.start(), m.start("stop"), " "), (m.start("stop"), m.end(), "until")]
             # "... stops once the ROI is seen, or once the height limit is reached": the second
@@ -284,9 +286,11 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     return _rewritten(norm, offsets, found)
 
 
+_LEAD_ADVERBS = frozenset({"then", "finally", "next", "afterwards", "after that"})
+
 # "Stop when ...", "It stops once ...", "Then the gripper halts as soon as ...": a sentence that is a stop
 _STOP_SENTENCE = re.compile(
-    r"^(?:(?:then|finally),? )?(?:(?:it|they|the(?: [\w-]+){1,3}|[A-Z][\w-]*) )?"
+    r"^(?:(?:then|finally|next|afterwards|after that),? )?(?:(?:it|they|the(?: [\w-]+){1,3}|[A-Z][\w-]*) )?"
     r"(?P<stop>stop|halt|cease)(?P<s>s?) (?P<when>when|once|as soon as)\b",
     re.IGNORECASE,
 )

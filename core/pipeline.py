@@ -986,8 +986,10 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
         inner = stop.template.operand if isinstance(stop.template, ltl.Next) else stop.template
         if stop.action != "wait" or verb not in _STOP_VERBS or stop.object is not None:
             continue
-        if isinstance(stop.template, ltl.Until):
-            until = stop.template.right
+        # ("Then, it stops when C": the then's next stays; an "as soon as" that opens it is the until's)
+        nxt = isinstance(stop.template, ltl.Next) and isinstance(inner, ltl.Until)
+        if isinstance(inner, ltl.Until):
+            until = inner.right
         elif isinstance(inner, ltl.Implies) and stop.condition is not None:
             until = stop.condition
         else:
@@ -1001,13 +1003,13 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             or "until" in step.operators
             or stop.agent not in (None, step.agent)
         ):
-            if not isinstance(stop.template, ltl.Until):
+            if not isinstance(inner, ltl.Until):
                 continue  # a stop that its condition starts, as written
-            template = build_template(action_atom("wait", stop.agent, None), condition=until)
+            template = build_template(action_atom("wait", stop.agent, None), condition=until, next_=nxt)
             waits = _with(stop, verb=verb, template=template, condition=until)
             out[k] = _with(s, actions=(waits,), templates=(template,))
             continue
-        template = build_template(action_atom(step.action, step.agent, step.object), until=until)
+        template = build_template(action_atom(step.action, step.agent, step.object), until=until, next_=nxt)
         ended = _with(
             stop,
             verb=verb,

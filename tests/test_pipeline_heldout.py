@@ -2621,6 +2621,8 @@ def test_an_imperative_before_a_semicolon_and_a_stop_that_ends_the_step_before(a
                 "lift(Agent, flap) U visible(roi)"
             ),
             "As soon as the region of interest is visible, the first arm stops.": "○ (wait(first_arm) ← visible(roi))",
+            "The first arm lifts the flap. Then, it stops when the ROI is visible.": "○ (lift(first_arm, flap) U visible(roi))",
+            "Then, the first arm stops when the ROI is visible.": "○ (wait(first_arm) ← visible(roi))",
         },
     )
     doc = analyzer.analyze(THREE_ARMS + "Pull the flap upward. Stop when the ROI is visible.")
