@@ -479,7 +479,7 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 t.dep_ in ("conj", "dobj")  # not "the third arm is a camera arm"
                 and any(c.lower_ in ("a", "an") for c in t.lefts)
                 and any(w.lower_ in profile.ordinals for w in doc)
-                and not any(profile.numbered_arm(w.text) for w in doc)
+                and not named
             )
             if kind is not None and (sides or introduced or beside_names or any(_side_of_arm(w, profile) for w in doc)):
                 # "a left arm and a right arm, each with a gripper, and a camera arm": beside arms
