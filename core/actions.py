@@ -256,11 +256,15 @@ def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, 
     return "".join(out), tuple(offsets[k] for k in kept)
 
 
+# the verbs of a stop that ends the action before it (``pipeline`` reads a stop sentence with them too)
+STOP_VERBS = ("stop", "halt", "cease")
+_STOP_STEMS = "|".join(v.removesuffix("e") for v in STOP_VERBS)  # "ceas" of "ceases", "ceasing"
+
 # "..., and stops when", "; it stops as soon as", ", stopping (lifting) when": the end of the
 # action before, read as "until"; "halt" and "cease" too
 _STOPPING = re.compile(
     r"(?:,? and(?: then)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing))?|,)(?: then)? "
-    r"(?P<stop>(?:stop|halt|ceas)(?:e|s|es|p?ing)?\b)"
+    rf"(?P<stop>(?:{_STOP_STEMS})(?:e|s|es|p?ing)?\b)"
     r"(?: [a-z]+ing\b)?(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
     re.IGNORECASE,
 )
@@ -286,12 +290,12 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     return _rewritten(norm, offsets, found)
 
 
-_LEAD_ADVERBS = frozenset({"then", "finally", "next", "afterwards", "after that"})
+_LEAD_ADVERBS = ("then", "finally", "next", "afterwards", "after that")
 
 # "Stop when ...", "It stops once ...", "Then the gripper halts as soon as ...": a sentence that is a stop
 _STOP_SENTENCE = re.compile(
-    r"^(?:(?:then|finally|next|afterwards|after that),? )?(?:(?:it|they|the(?: [\w-]+){1,3}|[A-Z][\w-]*) )?"
-    r"(?P<stop>stop|halt|cease)(?P<s>s?) (?P<when>when|once|as soon as)\b",
+    rf"^(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?:(?:it|they|the(?: [\w-]+){{1,3}}|[A-Z][\w-]*) )?"
+    rf"(?P<stop>{'|'.join(STOP_VERBS)})(?P<s>s?) (?P<when>when|once|as soon as)\b",
     re.IGNORECASE,
 )
 

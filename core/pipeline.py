@@ -25,6 +25,7 @@ from typing import Any
 
 from core import ltl, nlp
 from core.actions import (
+    STOP_VERBS,
     ArmNames,
     LocalAction,
     ParsedSentence,
@@ -963,10 +964,6 @@ def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainPro
     return arm is not None and (ref.instrument is None or carries(arm.instruments, ref.instrument, profile))
 
 
-# a stop, as written ("Stops", "halt", "ceases"), that ends what the step before does
-_STOP_VERBS = frozenset({"stop", "halt", "cease"})
-
-
 def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
     """ "Pull the flap upward. Stop when the ROI is visible.": the stop (read as "Wait until the ROI
     is visible", ``actions._stop_sentence``) ends the step before it, which goes on until then
@@ -984,7 +981,7 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
         # "It stops when C" (read as "waits until C"); "As soon as C, it stops (lifting)", "If C,
         # the arm stops": a stop that C starts
         inner = stop.template.operand if isinstance(stop.template, ltl.Next) else stop.template
-        if stop.action != "wait" or verb not in _STOP_VERBS or stop.object is not None:
+        if stop.action != "wait" or verb not in STOP_VERBS or stop.object is not None:
             continue
         # ("Then, it stops when C": the then's next stays; an "as soon as" that opens it is the until's)
         nxt = isinstance(stop.template, ltl.Next) and isinstance(inner, ltl.Until)
