@@ -49,10 +49,10 @@ from core.roles import (
     RoleLabeller,
     clause_regions,
     compound_subject,
+    continues_main_clause,
     negation,
     noun_head,
     noun_ref,
-    steps_joined_after,
 )
 from core.synonyms import canonical_action
 
@@ -1307,7 +1307,7 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             # what is done at the place just reached, a step of its own
             cur = head.head.head if head.head.dep_ == "prep" else head
             continue
-        if d == "conj" and head.dep_ == "advcl" and head.head.i < head.i and cur in steps_joined_after(head, profile):
+        if continues_main_clause(cur, profile):
             cur = head.head  # "... if the peg is far away, and puts it on the peg": the main verb's step
             continue
         if d == "conj":
@@ -2453,7 +2453,7 @@ def _shared_subject_verb(v: Any, done: Container[int], profile: DomainProfile) -
     """
     if v.dep_ == "conj":
         h = v.head
-        if h.dep_ == "advcl" and h.head.i < h.i and v in steps_joined_after(h, profile):
+        if continues_main_clause(v, profile):
             h = h.head  # "passes it on if the peg is far away, and puts it on the peg": the pass's
         while h.dep_ == "conj" and h.i not in done:
             h = h.head

@@ -281,7 +281,7 @@ def where_in_clause(t: Any) -> bool:
     return t.lower_ == "where" and t.i > 0 and t.doc[t.i - 1].text not in (";", ":")
 
 
-def steps_joined_after(clause_head: Any, profile: DomainProfile) -> list[Any]:
+def _steps_joined_after(clause_head: Any, profile: DomainProfile) -> list[Any]:
     """ "... passes it on if the peg is far away, and puts it on the peg": the parser joined the
     next step to the condition's verb; an action verb with no subject of its own after the
     condition of a thing (not an arm's) is the main clause going on, not a part of the condition
@@ -299,6 +299,13 @@ def steps_joined_after(clause_head: Any, profile: DomainProfile) -> list[Any]:
         and c.lemma_.lower() in profile.verb_to_action
         and c.lemma_.lower() not in profile.state_verbs
     ]
+
+
+def continues_main_clause(v: Any, profile: DomainProfile) -> bool:
+    """``v`` is one of the :func:`_steps_joined_after` a condition that follows its main verb: it
+    belongs to that main verb (its clause, its subject), not to the condition."""
+    h = v.head
+    return v.dep_ == "conj" and h.dep_ == "advcl" and h.head.i < h.i and v in _steps_joined_after(h, profile)
 
 
 def _opens_a_clause(doc: Any, start: int) -> bool:
@@ -413,7 +420,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
                 else []
             )
             if not opens_segment:
-                main += steps_joined_after(clause_head, profile)
+                main += _steps_joined_after(clause_head, profile)
             inside = {w.i for c in main for w in c.subtree}
             sub = [w.i for w in clause_head.subtree if segs[w.i] == seg and w.i >= t.i and w.i not in inside]
             end = min(max([t.i + length - 1, *sub]) + 1, seg_end, *(c.left_edge.i for c in main))
