@@ -568,6 +568,15 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and doc[t.left_edge.i - 1].lower_ in ("and", "or", ",", ";")
                     and (nxt is None or nxt.pos_ in ("ADP", "ADV", "DET", "PRON") or nxt.text in (".", ";", "!"))
                 )
+                # "... while the second arm waits/NNS.", "if the camera arm moves/NNS": a clause of
+                # a condition or a time, its subject a compound of the verb read as a noun
+                or (
+                    _arm_or_instrument(prev, profile)
+                    and prev.dep_ in ("compound", "nsubj")
+                    and prev.head.i == t.i
+                    and any(c.dep_ == "mark" and c.lower_ in _SUBORDINATORS for c in t.children)
+                    and (nxt is None or nxt.pos_ in ("ADP", "ADV", "DET", "PRON") or nxt.text in (".", ";", "!", ","))
+                )
                 # "The arm closest to the ring moves/NNS towards it", "Whichever arm is closer to
                 # that ring moves/NNS to it": the arm's modifier (the free relative) took the main
                 # verb for the noun of its place ("ring moves")

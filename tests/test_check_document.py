@@ -301,6 +301,37 @@ def test_the_planners_own_problems_are_accepted(analyzer) -> None:  # type: igno
     assert ("unknown-condition", "shiny") in rules
 
 
+@pytest.mark.parametrize(
+    ("sentence", "span"),
+    [
+        ("The first arm reaches the ring if needed.", "if needed"),
+        ("If necessary, the first arm grasps the ring.", "If necessary"),
+        ("If still unsuccessful, the second arm grasps the ring.", "If still unsuccessful"),
+        ("In case of failure, the second arm grasps the ring.", "In case of failure"),
+    ],
+)
+def test_a_condition_that_names_no_state_is_a_warning(analyzer, sentence: str, span: str) -> None:  # type: ignore[no-untyped-def]
+    # the planner cannot read "needed" from the world: the step under it never ran, without a word
+    doc = run(analyzer, SETUP + LEAD + sentence)
+    assert flagged(doc, "vague-condition") == [span]
+    assert [d.severity for d in doc.all_diagnostics] == ["warning"]
+    # a condition of the scene, a loop's end, an "if so" that restates the one before: no warning
+    for fine in (
+        "If the ring is on a peg, the first arm grasps it.",
+        "The procedure is repeated.",
+        "If the ring is far away, the first arm reaches it. If so, the first arm grasps it.",
+    ):
+        assert flagged(run(analyzer, SETUP + LEAD + fine), "vague-condition") == []
+
+
+def test_a_vague_condition_is_said_once_with_the_planners_problem(analyzer) -> None:  # type: ignore[no-untyped-def]
+    compile_templates = pytest.importorskip("core.planning").compile_templates
+    text = SETUP + "The camera identifies a ring. The first arm reaches it if needed."
+    doc = analyzer.analyze(text)
+    out = check(doc, analyzer, problems=compile_templates(doc, "peg").problems)
+    assert [(d.rule, text[d.start : d.end]) for d in out.all_diagnostics] == [("vague-condition", "if needed")]
+
+
 def test_a_ten_thousand_word_sentence_is_checked_not_hung_on() -> None:
     """The checker's own work on one sentence is bounded (the parse of 10,000 words takes ~2 s)."""
     import time

@@ -2748,3 +2748,14 @@ def test_a_when_clause_the_parser_hung_on_a_place_and_a_list_after_a_relative_su
             ],
         },
     )
+
+
+def test_a_verb_the_tagger_took_for_a_noun_in_a_condition_keeps_its_arm(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # "waits" was a noun: the condition was `wait`, of no arm, which no planner can read
+            "The first arm lifts the ring while the second arm waits.": "lift(first_arm, ring) U ¬wait(second_arm)",
+            "If the camera arm waits, the first arm lifts the ring.": "lift(first_arm, ring) ← wait(third_arm)",
+        },
+    )

@@ -20,6 +20,7 @@ from core import ltl
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.rules import CATALOGUE
 from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
+from core.templates import GOAL
 from core.types import Arm, Diagnostic, DocumentResult, Sentence, Setup
 
 _CACHE_SIZE = 4096
@@ -144,7 +145,13 @@ class Checker:
             if f is not None:
                 found = self._sentence_findings(doc, s, f, prev, setup_token)
             if i in extra:
-                found = tuple(_dedupe([*found, *extra[i]]))
+                vague = [(x.start, x.end) for x in found if x.rule == "vague-condition"]
+                more = [  # the planner's "does not know what `needed` means" says it again
+                    x
+                    for x in extra[i]
+                    if not (x.rule == "unknown-condition" and any(a < x.end and x.start < b for a, b in vague))
+                ]
+                found = tuple(_dedupe([*found, *more]))
             prev = f
             if not found and not s.diagnostics:
                 sentences.append(s)
@@ -234,6 +241,7 @@ class Checker:
             out.append(finding("analysis-error", 0, len(s.text.rstrip()), None, error=s.extra["error"]))
         out.extend(_agent_findings(doc.setup, s, f, self.vocab))
         out.extend(_pronoun_findings(doc, s))
+        out.extend(_vague_conditions(s))
         if any(a.object == "procedure" for a in s.actions):  # a loop (repeat(procedure))
             out.extend(
                 finding("partial-repeat", m.start(), m.end(), None, found=m.group(0))
@@ -348,6 +356,33 @@ def _pronoun_findings(doc: DocumentResult, s: Sentence) -> list[Finding]:
         start, end = span.start - s.start, span.end - s.start
         if 0 <= start < end <= len(s.text):
             out.append(finding("unresolved-pronoun", start, end, None, found=s.text[start:end], role=role))
+    return out
+
+
+# a condition of no thing that still says something: the loop's end, and an empty condition
+_SUBJECTLESS = frozenset({GOAL.name, "true"})
+_CONDITION_OPENER = (
+    r"\b(?:if|in\s+case(?:\s+of)?|when(?:ever)?|once|unless|until|while|as\s+soon\s+as)\s+(?:\w+\s+){0,2}?"
+)
+
+
+def _vague_conditions(s: Sentence) -> list[Finding]:
+    """``vague-condition`` on "if needed", "if unsuccessful", "in case of failure": a condition
+    with no thing in it (an atom with no argument, ``needed``), which no planner can read from the
+    world. Each is flagged once, on its words and the connector before them."""
+    out: list[Finding] = []
+    seen: set[str] = set()
+    for a in s.actions:
+        for atom in ltl.atoms(a.template):
+            if atom.args or atom.name == a.action or atom.name in _SUBJECTLESS or atom.name in seen:
+                continue
+            seen.add(atom.name)
+            words = r"\W+".join(re.escape(w) for w in atom.name.split("_") if w)
+            m = re.search(_CONDITION_OPENER + words + r"\b", s.text, re.IGNORECASE) or re.search(
+                r"\b" + words + r"\b", s.text, re.IGNORECASE
+            )
+            if m is not None:  # else carried from the sentence before ("If so, ..."), flagged there
+                out.append(finding("vague-condition", m.start(), m.end(), None, found=m.group(0)))
     return out
 
 

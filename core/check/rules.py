@@ -241,6 +241,19 @@ _RULES = (
         fixed_example="If the ring is close to the first arm, the first arm reaches it.",
     ),
     Rule(
+        id="vague-condition",
+        severity="warning",
+        message='"{found}" names no state of the scene that the robot can observe; say what must hold, e.g. "if the ring is on a peg"',
+        explanation=(
+            'A condition says which state of the scene decides the branch: "if the ring is on a '
+            'peg", "in case the point is out of reach". "If needed", "if possible", "if unsuccessful" '
+            'or "when ready" name no thing and no state, so the planner cannot read them from the '
+            "world and the step that depends on them never runs."
+        ),
+        example="If needed, the second arm grasps the tissue.",
+        fixed_example="If the first arm cannot reach the point, the second arm grasps the tissue.",
+    ),
+    Rule(
         id="planner",
         severity="warning",
         message="{found}",
