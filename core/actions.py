@@ -812,6 +812,10 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
     norm, offsets, remark = parser_input(text, profile, names)
     if doc is None:
         doc = nlp(norm)
+    gap = _gapped_verb(doc, profile)
+    if gap is not None:
+        norm, offsets = _rewritten(norm, offsets, [gap])
+        doc = nlp(norm)
     fixes = _repairs(doc, profile)
     modifiers = _modifier_repairs(doc, profile)
     nearest = _superlative_preps(doc, profile)
@@ -857,6 +861,35 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
 
 
 _OPENERS = _SUBORDINATORS | {"whenever", "in", "provided", "given", "assuming"}
+
+
+def _gapped_verb(doc: Any, profile: DomainProfile) -> tuple[int, int, str] | None:
+    """ "The camera locates a ring, then its target peg", "... and then its target peg": the second
+    object is a step of its own, done after the first, with the verb left out. The parser hung
+    "its target peg" on the verb as a loose noun phrase (npadvmod, conj), so the peg was lost or
+    joined to the ring (``○ (identify(ring) ∧ identify(peg))``). Returns the verb to write in after
+    "then" (``_rewritten``'s insertion), so the sentence reads "..., then locates its target peg".
+    Only a verb in the present or the imperative, with no auxiliary: the copy is checked as it is."""
+    for t in doc:
+        verb = t.head
+        if t.dep_ == "appos" and verb.dep_ == "nsubj":
+            verb = verb.head  # "The camera first locates a ring, then the peg ...": hung on "camera"
+        then = next((c for c in t.children if c.dep_ == "advmod" and c.lower_ == "then" and c.i < t.i), None)
+        if (
+            then is None
+            or t.pos_ not in ("NOUN", "PROPN")
+            or _arm_or_instrument(t, profile)  # "grasps the ring, then the second arm": its subject
+            or t.dep_ not in ("npadvmod", "conj", "appos", "dobj", "dep")
+            or verb.pos_ != "VERB"
+            or verb.tag_ not in ("VB", "VBZ", "VBP")
+            or verb.i > then.i
+            or any(c.dep_ in ("aux", "auxpass", "neg") for c in verb.children)
+            or not any(c.dep_ == "dobj" and c.i < then.i for c in verb.children)
+        ):
+            continue
+        start = doc[then.i + 1].idx
+        return start, start, verb.lower_ + " "
+    return None
 
 
 # a parse's tree as lists by token: heads, deps, pos, tags, lemmas
@@ -908,6 +941,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _let_thing_fall,
         _comma_clause,
         _object_conjunct,
+        _then_step,
     ):
         tree = surgery(doc, profile)
         if tree is not None:
@@ -929,6 +963,29 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _then_step(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "Locate a ring, then locate the peg": the parser hung the second imperative on the first as
+    a loose dep, and "then" on the first verb, so the second step was lost and the first one was
+    the next (``○ identify(Agent, ring)``). The second verb is joined to the first, "then" its own."""
+    for t in doc:
+        then = doc[t.i - 1] if t.i > 0 else None
+        if (
+            then is None
+            or t.dep_ != "dep"
+            or t.tag_ != "VB"
+            or then.lower_ != "then"
+            or then.dep_ != "advmod"
+            or then.head.i != t.head.i
+            or t.head.pos_ != "VERB"
+            or t.head.i > then.i
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[then.i], deps[t.i] = t.i, "conj"
         return heads, deps, pos, tags, lemmas
     return None
 

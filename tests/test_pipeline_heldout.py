@@ -2759,3 +2759,19 @@ def test_a_verb_the_tagger_took_for_a_noun_in_a_condition_keeps_its_arm(analyzer
             "If the camera arm waits, the first arm lifts the ring.": "lift(first_arm, ring) ← wait(third_arm)",
         },
     )
+
+
+def test_a_second_object_after_then_is_a_step_of_its_own(analyzer: Analyzer) -> None:
+    ring_then_peg = ["identify(third_arm, ring)", "○ identify(third_arm, peg)"]
+    assert_templates(
+        analyzer,
+        {
+            # the peg had been lost, or joined to the ring under the next: ○ (identify(ring) ∧ identify(peg))
+            "The camera first locates a ring, then its target peg.": ring_then_peg,
+            "The camera locates a ring and then its target peg.": ring_then_peg,
+            "The camera first locates a ring, then the peg it must go to.": ring_then_peg,
+            # the second imperative had been lost, and the first one was the next
+            "Locate a ring, then locate the peg.": ["identify(Agent, ring)", "○ identify(Agent, peg)"],
+            "Locate a ring, then the peg it must go to.": ["identify(Agent, ring)", "○ identify(Agent, peg)"],
+        },
+    )
