@@ -172,6 +172,7 @@ def parser_input(
     norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _stopping_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets)
+    norm, offsets = _in_case(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
     norm, offsets = _unless_first(norm, offsets)
     norm, offsets = _numbered_steps(norm, offsets)
@@ -333,6 +334,21 @@ def _late_otherwise(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int
     start = m.start("clause")
     word = "Otherwise" if start == 0 else "otherwise"
     return _rewritten(norm, offsets, [(start, start, f"{word}, "), (m.start("late"), m.end("late"), "")])
+
+
+# "in case the ring falls", "In case that ...": the condition connector before a clause (not "in
+# case of failure", a noun phrase)
+_IN_CASE = re.compile(r"\b(?P<in>in case)(?: that)?(?= (?!of\b)\w)", re.IGNORECASE)
+
+
+def _in_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "In case the ROI does not appear, the gripper lets go of the tissue" read with "if", which
+    the method takes as the same connector: the parser made "in case" a phrase of place and the
+    clause after it the sentence's root, so the main clause hung under it ("lets" the subject of
+    "go", a move of its own), and "In case the maximum force is reached first, ..." had a reach
+    step ``reach(Agent)``. The checker still sees "in case" where it is written."""
+    found = [(m.start(), m.end(), "If" if norm[m.start()] == "I" else "if") for m in _IN_CASE.finditer(norm)]
+    return _rewritten(norm, offsets, found)
 
 
 # "until the ROI is visible, unless the force limit is reached first": a second end of the until
@@ -942,6 +958,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _comma_clause,
         _object_conjunct,
         _then_step,
+        _loose_object,
     ):
         tree = surgery(doc, profile)
         if tree is not None:
@@ -964,6 +981,24 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
         return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _loose_object(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "...; otherwise move PSM2/npadvmod to it": the arm right after an imperative verb with no
+    object is its object, not a loose noun phrase; the move had lost its arm (``move(Agent, ring)``)."""
+    for t in doc:
+        verb = t.head
+        if (
+            t.dep_ == "npadvmod"
+            and t.i == verb.i + 1
+            and verb.pos_ == "VERB"
+            and (t.pos_ == "PROPN" or _arm_or_instrument(t, profile))
+            and not any(c.dep_ in ("dobj", "nummod") for c in (*verb.children, *t.children))
+        ):
+            heads, deps, pos, tags, lemmas = _tree(doc)
+            deps[t.i] = "dobj"
+            return heads, deps, pos, tags, lemmas
     return None
 
 
@@ -2195,6 +2230,8 @@ class SentenceAnalyser:
             if aspect is not None and aspect in p.connector_words("loop", "forbidden"):
                 connectors.append(("ARGM-TMP", aspect))  # "keeps lifting": a loop the checker flags
             for role, (marker, s, e) in sorted(pr.connectors.items(), key=lambda kv: kv[1][1]):
+                if marker == "if" and text[off[doc[s].idx] :][:7].lower() == "in case":
+                    marker = "in case"  # as written: parser_input had it read as "if" (_in_case)
                 connectors.append((role, marker))
                 region = conds.get((s, e))
                 # a forbidden connector (which the checker flags) is read as what it rewrites to:

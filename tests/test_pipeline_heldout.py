@@ -2775,3 +2775,31 @@ def test_a_second_object_after_then_is_a_step_of_its_own(analyzer: Analyzer) -> 
             "Locate a ring, then the peg it must go to.": ["identify(Agent, ring)", "○ identify(Agent, peg)"],
         },
     )
+
+
+def test_in_case_before_a_clause_is_read_as_if(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the condition had been `interest`, and "lets go" a release and a move
+            "In case the region of interest does not appear, the gripper lets go of the tissue.": (
+                "release(Agent, tissue) ← ¬visible(roi)"
+            ),
+            # a reach step had come from "is reached first"
+            "In case the maximum force or the maximum height is reached first, the arm releases the tissue.": (
+                "release(Agent, tissue) ← reached(max_force) ∨ reached(max_height)"
+            ),
+        },
+    )
+    assert_templates(
+        analyzer,
+        {
+            # "PSM2" was a loose noun phrase of the second move, which had lost its arm
+            "If the ring is near PSM1, move PSM1 to the ring; otherwise move PSM2 to it.": [
+                "move(first_arm, ring) ← close_to(ring, first_arm)",
+                "move(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+        },
+    )
+    doc = analyzer.analyze(THREE_ARMS + "In case the ring falls, the first arm grasps it.")
+    assert [a.extra["connectors"] for a in doc.sentences[-1].actions] == [["in case"]]  # as written
