@@ -1741,6 +1741,16 @@ def _char_span(parsed: ParsedSentence, lo: int, hi: int) -> tuple[int, int]:
     return off[first.idx], off[last.idx + len(last.text) - 1] + 1
 
 
+# "in turn", "one by one", "one after another (the other)", "one at a time": things done in a series
+_ONE_BY_ONE = re.compile(r"\b(?:in turn|one (?:by one|after (?:another|the other)|at a time))\b", re.IGNORECASE)
+
+
+def _one_by_one(v: Any) -> bool:
+    """Whether the verb ``v`` says its things are done in a series ("are moved one by one")."""
+    modifiers = [c for c in v.children if c.dep_ in ("prep", "advmod", "npadvmod", "dep", "nummod")]
+    return any(_ONE_BY_ONE.search(" ".join(t.text for t in c.subtree)) for c in modifiers)
+
+
 def _is_indefinite(doc: Any, head_i: int) -> bool:
     h = doc[head_i]
     dets = [c.lower_ for c in h.children if c.dep_ in ("det", "nummod", "quantmod")]
@@ -2328,6 +2338,10 @@ class SentenceAnalyser:
                 # is placed on each peg", "Four rings are selected for the task" say how the scene is
                 and not (action in p.perception_actions and doc[arg1.token].tag_ in ("NN", "NNP"))
             ):
+                state = True
+            if passive and not agentive and not has_connector and not loop and _one_by_one(v):
+                # "Each ring is transferred in turn", "The rings are moved one by one": how the task
+                # goes as a whole, before its steps; it had been the first step (transfer(Agent, ring))
                 state = True
             if (
                 (action in p.motion_actions or action == "wait")

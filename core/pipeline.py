@@ -626,6 +626,17 @@ class Analyzer:
             }
             if len(named) == 1:
                 agent = next(iter(named))
+            elif agent is not None and not _handles(agent, None, setup, p) and _handling(la.action, p):
+                # "The camera identifies a ring. ... Then, it grasps the ring": no camera grasps; it
+                # is the nearest arm before that can (it had been the camera arm), or any one
+                agent = next(
+                    (
+                        m.norm
+                        for m in reversed(history.mentions)
+                        if m.role == "ARG0" and m.agentive and _handles(m.norm, None, setup, p)
+                    ),
+                    None,
+                )
         elif (
             arg0 is not None
             and arg0.anaphoric
@@ -1019,6 +1030,12 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
         )
         out[k] = _with(s, actions=(ended,), templates=(template,))
     return out
+
+
+def _handling(action: str, profile: DomainProfile) -> bool:
+    """Whether ``action`` handles a thing (grasp, place, lift ...): not seeing it, moving or waiting,
+    which an arm with a camera does too."""
+    return action not in profile.perception_actions | profile.motion_actions and action != "wait"
 
 
 def _handles(agent: str | None, arg0: NounRef | None, setup: Setup, profile: DomainProfile) -> bool:

@@ -2803,3 +2803,27 @@ def test_in_case_before_a_clause_is_read_as_if(analyzer: Analyzer) -> None:
     )
     doc = analyzer.analyze(THREE_ARMS + "In case the ring falls, the first arm grasps it.")
     assert [a.extra["connectors"] for a in doc.sentences[-1].actions] == [["in case"]]  # as written
+
+
+def test_it_after_the_camera_is_no_camera_when_it_grasps(analyzer: Analyzer) -> None:
+    text = THREE_ARMS + "The camera identifies a ring and its target peg. Then, it grasps the ring."
+    # it had been the camera arm, `○ grasp(third_arm, ring)`, which no plan can do
+    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["○ grasp(Agent, ring)"]
+    text = THREE_ARMS + "The first arm reaches the ring. The camera identifies the peg. Then, it grasps the ring."
+    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == [
+        "○ grasp(first_arm, ring)"
+    ]
+    # the camera arm moving is the camera arm still
+    text = THREE_ARMS + "The camera identifies the ring. Then, it moves to the peg."
+    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["○ move(third_arm, peg)"]
+
+
+def test_manoeuvre_is_a_move_and_a_task_done_one_by_one_is_no_step(analyzer: Analyzer) -> None:
+    # "manoeuvres" was a noun: the sentence had no step, and the checker called it one with no action
+    assert_templates(analyzer, {"The first gripper manoeuvres to the ring.": "move(first_arm, ring)"})
+    for overview in ("Each ring is transferred in turn.", "The rings are moved one by one to their pegs."):
+        # it had been the first step, transfer(Agent, ring), which no plan can do before a grasp
+        last = analyzer.analyze(THREE_ARMS + overview).sentences[-1]
+        assert (last.kind, last.actions) == ("descriptive", ()), overview
+    last = analyzer.analyze(THREE_ARMS + "The rings are grasped one at a time by the first arm.").sentences[-1]
+    assert [ltl.unicode(a.template) for a in last.actions] == ["grasp(first_arm, ring)"]
