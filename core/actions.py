@@ -956,6 +956,8 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _subordinate_root,
         _let_thing_fall,
         _comma_clause,
+        _noun_read_as_clause,
+        _gerund_kept_on,
         _object_conjunct,
         _then_step,
         _loose_object,
@@ -981,6 +983,68 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
         return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _gerund_base(word: str, profile: DomainProfile) -> str | None:
+    """The action verb of an -ing form ("lifting" lift, "moving" move, "dragging" drag), if any."""
+    stem = word.lower().removesuffix("ing")
+    if stem == word.lower():
+        return None
+    doubled = stem[:-1] if len(stem) > 2 and stem[-1] == stem[-2] else None
+    return next((c for c in (stem, stem + "e", doubled) if c and c in profile.verb_to_action), None)
+
+
+def _gerund_kept_on(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "it keeps lifting/dobj until ...": the parser made the -ing form the object of "keep", so the
+    step was a grasp ("keep" as "hold") of nothing, or of "lifting". The -ing form is the action
+    that goes on, as in "keeps lifting the flap"."""
+    for t in doc:
+        base = _gerund_base(t.text, profile) if t.dep_ == "dobj" else None
+        if (
+            base is not None
+            and t.head.lemma_.lower() in profile.aspectual_verbs
+            and t.head.i < t.i
+            and not any(c.dep_ in ("det", "poss", "amod") for c in t.children)
+        ):
+            heads, deps, pos, tags, lemmas = _tree(doc)
+            deps[t.i], pos[t.i], tags[t.i], lemmas[t.i] = "xcomp", "VERB", "VBG", base
+            return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _noun_read_as_clause(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "The camera identifies the tissue flap": the parser read "the tissue flap/ccomp" as a clause,
+    "tissue" its subject, so the camera identified nothing (``identify(third_arm)``); in "grasps
+    the tissue/dobj flap/advcl" the grasp was of the tissue. A noun that the tagger calls a noun,
+    as the clause of a verb after it, right after a noun that is the clause's subject or the
+    verb's object, is the verb's object, and that noun its modifier."""
+    for t in doc:
+        verb = t.head
+        subj = doc[t.i - 1] if t.i > 0 else None
+        if (
+            t.dep_ in ("ccomp", "advcl", "dep")
+            and t.tag_ in ("NN", "NNS")
+            and verb.pos_ == "VERB"
+            and verb.i < t.i
+            and subj is not None
+            and subj.pos_ == "NOUN"
+            and (
+                subj.dep_ == "nsubj"
+                and subj.head.i == t.i
+                and not any(c.dep_ == "dobj" for c in verb.children)
+                or subj.dep_ == "dobj"
+                and subj.head.i == verb.i
+                and t.dep_ != "ccomp"
+                and not any(c.dep_ in ("nsubj", "mark", "aux") for c in t.children)
+            )
+        ):
+            heads, deps, pos, tags, lemmas = _tree(doc)
+            heads[subj.i], deps[subj.i] = t.i, "compound"
+            heads[t.i], deps[t.i] = verb.i, "dobj"
+            for c in subj.children:  # "the" of "the tissue flap" is the flap's
+                heads[c.i] = t.i
+            return heads, deps, pos, tags, lemmas
     return None
 
 
@@ -1143,12 +1207,13 @@ def _comma_clause(doc: Any, profile: DomainProfile) -> _Tree | None:
 
 
 # what a thing does when an arm lets it: "lets the ring fall/NN" (the tagger's noun compound)
-_LET_FALL = frozenset({"fall", "slip", "drop", "slide", "sink", "descend"})
+_LET_FALL = frozenset({"fall", "slip", "drop", "slide", "sink", "descend", "go"})
 
 
 def _let_thing_fall(doc: Any, profile: DomainProfile) -> _Tree | None:
     """ "The first arm lets the ring fall/NN": the tagger made "the ring fall" one noun phrase, the
-    object of *let* (so the step was release(first_arm, fall)). The thing becomes the subject of
+    object of *let* (so the step was release(first_arm, fall); "lets the flap go" was
+    release(first_arm, go)). The thing becomes the subject of
     the verb, and the verb the clause that *let* governs, as in "lets it fall"."""
     for t in doc:
         if not (

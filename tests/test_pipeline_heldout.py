@@ -2827,3 +2827,26 @@ def test_manoeuvre_is_a_move_and_a_task_done_one_by_one_is_no_step(analyzer: Ana
         assert (last.kind, last.actions) == ("descriptive", ()), overview
     last = analyzer.analyze(THREE_ARMS + "The rings are grasped one at a time by the first arm.").sentences[-1]
     assert [ltl.unicode(a.template) for a in last.actions] == ["grasp(first_arm, ring)"]
+
+
+def test_a_tissue_flap_let_go_and_a_lift_kept_on(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # "the tissue flap" was a clause ("tissue" its subject): the camera identified nothing
+            "The camera identifies the tissue flap and a grasping point on the flap.": (
+                "identify(third_arm, flap) ∧ identify(third_arm, point)"
+            ),
+            # the grasp had been of the tissue, "flap" a clause of its own
+            "The first arm grasps the tissue flap.": "grasp(first_arm, flap)",
+            # release(first_arm, go)
+            "The first arm lets the flap go.": "release(first_arm, flap)",
+            # "keeps lifting" had been a grasp ("keep" as "hold") of nothing, or of "lifting"
+            "The arm keeps lifting while the region of interest is not visible.": "lift(Agent) U visible(roi)",
+            "The arm lifts the flap, and it keeps lifting until the region of interest is visible.": [
+                "lift(Agent, flap)",
+                "lift(Agent) U visible(roi)",
+            ],
+            "The arm keeps the ring.": "grasp(Agent, ring)",
+        },
+    )
