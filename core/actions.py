@@ -725,6 +725,36 @@ def _arm_or_instrument(t: Any, profile: DomainProfile) -> bool:
     return lemma in profile.arm_nouns or profile.instrument(lemma) is not None
 
 
+def _instruments_read_as_adjectives(doc: Any, profile: DomainProfile) -> list[int]:
+    """ "The gripper/JJ closest/nsubj to that ring moves to it": before a superlative or comparative
+    with "to", the tagger read the instrument as an adjective of it, so the sentence had no subject
+    (and was a scene, or lost its move). Such a sentence is parsed with "arm" in the instrument's
+    place (``_reparsed_with_arms``), which the parser reads as the noun it is."""
+    return [
+        t.i
+        for t in doc
+        if t.tag_ == "JJ"
+        and _arm_or_instrument(t, profile)
+        and t.head.i == t.i + 1
+        and t.head.tag_ in ("JJS", "JJR")
+        and t.i + 2 < len(doc)
+        and doc[t.i + 2].lower_ in ("to", "from")
+    ]
+
+
+def _reparsed_with_arms(nlp: Any, doc: Any, nouns: Container[int]) -> Any:
+    """``doc`` parsed with "arm" for each token in ``nouns``; its words, and the nouns' own lemmas,
+    are kept."""
+    from spacy.tokens import Doc
+
+    words = ["arm" if t.i in nouns else t.text for t in doc]
+    doc2 = nlp(Doc(nlp.vocab, words=words, spaces=[bool(t.whitespace_) for t in doc]))
+    pos = ["NOUN" if t.i in nouns else t.pos_ for t in doc2]
+    tags = ["NN" if t.i in nouns else t.tag_ for t in doc2]
+    lemmas = [doc[t.i].lower_ if t.i in nouns else t.lemma_ for t in doc2]
+    return _with_tree(doc, ([t.head.i for t in doc2], [t.dep_ for t in doc2], pos, tags, lemmas), doc2)
+
+
 def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
     """Adjectives the parser made the predicate of a subject they only modify: "The arm nearest
     to the ring grasps it" (nearest/ROOT, grasps/advcl). Re-parsed with "next" in their place."""
@@ -832,6 +862,9 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
     if gap is not None:
         norm, offsets = _rewritten(norm, offsets, [gap])
         doc = nlp(norm)
+    nouns = _instruments_read_as_adjectives(doc, profile)
+    if nouns:
+        doc = _reparsed_with_arms(nlp, doc, nouns)
     fixes = _repairs(doc, profile)
     modifiers = _modifier_repairs(doc, profile)
     nearest = _superlative_preps(doc, profile)
@@ -841,6 +874,8 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
         words = [t.text for t in doc]
         spaces = [bool(t.whitespace_) for t in doc]
         subst = list(words)
+        for i in nouns:
+            subst[i] = "arm"  # as _reparsed_with_arms
         for i in modifiers:
             subst[i] = "next"
         for i in nearest:
@@ -863,6 +898,8 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
         pos = [t.pos_ if t.i not in fixes else "VERB" for t in doc2]
         for i in modifiers:
             tags[i], pos[i] = doc[i].tag_, doc[i].pos_
+        for i in nouns:
+            tags[i], pos[i], lemmas[i] = "NN", "NOUN", doc[i].lemma_
         heads = [t.head.i for t in doc2]
         for i in fixes:
             t = doc2[i]
@@ -957,6 +994,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _let_thing_fall,
         _comma_clause,
         _noun_read_as_clause,
+        _one_of_them,
         _gerund_kept_on,
         _object_conjunct,
         _then_step,
@@ -986,6 +1024,29 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
     return None
 
 
+def _one_of_them(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "selects one of the rings", "identifies each of the rings": the thing acted on is a ring,
+    not "one" (``select(third_arm, one)``, which no planner knows). The noun of the of-phrase heads
+    the object, in the singular, with "one" ("each") its modifier, as in "selects one ring" (the
+    "of" stays under "one", inside the noun phrase)."""
+    for t in doc:
+        of = next((c for c in t.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+        noun = None if of is None else next((c for c in of.children if c.dep_ == "pobj"), None)
+        if (
+            noun is None
+            or t.lower_ not in ("one", "each", "either", "any")
+            or t.dep_ not in ("dobj", "pobj")
+            or noun.pos_ != "NOUN"
+            or noun.tag_ != "NNS"
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[noun.i], deps[noun.i], tags[noun.i] = t.head.i, t.dep_, "NN"
+        heads[t.i], deps[t.i] = noun.i, "nummod" if t.tag_ == "CD" else "det"
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
 def _gerund_base(word: str, profile: DomainProfile) -> str | None:
     """The action verb of an -ing form ("lifting" lift, "moving" move, "dragging" drag), if any."""
     stem = word.lower().removesuffix("ing")
@@ -1004,6 +1065,7 @@ def _gerund_kept_on(doc: Any, profile: DomainProfile) -> _Tree | None:
         if (
             base is not None
             and t.head.lemma_.lower() in profile.aspectual_verbs
+            and t.head.lemma_.lower() not in STOP_VERBS  # "it stops lifting" ends the lift before
             and t.head.i < t.i
             and not any(c.dep_ in ("det", "poss", "amod") for c in t.children)
         ):

@@ -2850,3 +2850,18 @@ def test_a_tissue_flap_let_go_and_a_lift_kept_on(analyzer: Analyzer) -> None:
             "The arm keeps the ring.": "grasp(Agent, ring)",
         },
     )
+
+
+def test_the_gripper_closest_to_a_ring_and_one_of_the_rings(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # "gripper" was an adjective of "closest": the move was lost, and "it" was the peg
+            "The gripper closest to that ring moves to it and takes it.": ["move(Agent, ring)", "grasp(Agent, ring)"],
+            # a scene, with no step
+            "The gripper closest to the ring moves to it.": "move(Agent, ring)",
+            # select(third_arm, one), identify(third_arm, each): no thing a planner knows
+            "The camera selects one of the rings.": "select(third_arm, ring)",
+            "The camera identifies each of the rings.": "identify(third_arm, ring)",
+        },
+    )
