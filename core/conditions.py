@@ -35,10 +35,18 @@ def _side_named(tok: Any, profile: DomainProfile) -> str | None:
     if tok.lower_ in profile.side_words and all(c.dep_ == "det" for c in tok.children):
         return str(tok.lower_)
     sides = [c for c in tok.children if c.dep_ == "amod" and c.lower_ in profile.side_words]
-    if tok.lemma_.lower() == "side" and len(sides) == 1 and all(c.dep_ in ("det", "amod") for c in tok.children):
+    if (
+        tok.lemma_.lower() in _SIDE_NOUNS
+        and len(sides) == 1
+        # "on the left half of the board": of the scene, not of an arm ("the left side of PSM1" is none)
+        and all(c.dep_ in ("det", "amod") or (c.dep_ == "prep" and c.lower_ == "of") for c in tok.children)
+    ):
         return str(sides[0].lower_)
     return None
 
+
+# "on the left side", "the right half of the board", "the far part": where on the scene a thing is
+_SIDE_NOUNS = frozenset({"side", "half", "part"})
 
 _PLACES = frozenset({"point", "peg", "site", "spot", "location", "position"})  # where an arm goes
 
@@ -250,7 +258,7 @@ class _Builder:
             obj = seen if seen is not None and seen.lemma_.lower() in p.view_nouns else obj
         if obj is not None and obj.lemma_.lower() in p.view_nouns:
             return p.view_nouns[obj.lemma_.lower()], None, prep.lower_ in p.outside_preps
-        if obj is not None and obj.lemma_.lower() == "side" and prep.lower_ in ("on", "at"):
+        if obj is not None and obj.lemma_.lower() in _SIDE_NOUNS and prep.lower_ in ("on", "at", "in"):
             # "if the goal peg is on the far side": out of reach of the arm; "on the near side":
             # within it (it had been on(peg, side)); "on the other (opposite) side" too: the side
             # other than the arm's of the step ("... on the other side, the arm hands the ring over")

@@ -257,6 +257,14 @@ def _with_instrument(chunk: list[Any], profile: DomainProfile) -> bool:
     return False
 
 
+def _open_bracket(tokens: list[Any]) -> bool:
+    """Whether a bracket opened in ``tokens`` is still open at their end."""
+    depth = 0
+    for w in tokens:
+        depth += (w.text == "(") - (w.text == ")")
+    return depth > 0
+
+
 def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bool]]:
     """Split a setup sentence at commas/conjunctions into clauses; ``(tokens, gapped, labelled)``.
 
@@ -337,6 +345,11 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
             # "The first | and second arms: grippers": the dangling ordinal before it is its own
             out.append((carry + p, True, True))
             carry = []
+            continue
+        if out and not strong[k] and not carry and _open_bracket(out[-1][0]):
+            # "two arms (PSM1 | and PSM2) with grippers": the list in brackets goes on, and so does
+            # the clause (its grippers had gone to PSM2 alone)
+            out[-1][0].extend(p)
             continue
         if has_verb(p):
             if carry and all(names(carry)) and any(names(p)):
@@ -641,7 +654,9 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 if w.pos_ in ("NOUN", "PROPN") and not (
                     nxt is not None and w.dep_ == "compound" and nxt.pos_ == "NOUN"
                 ):
-                    instr = _instrument_at(w, profile)
+                    # (not a role: "needle drivers used as grippers" carry needle drivers)
+                    role = w.dep_ == "pobj" and w.head.lower_ == "as"
+                    instr = None if role else _instrument_at(w, profile)
                     if instr and w.lemma_.lower() not in profile.arm_nouns and instr not in instruments:
                         instruments.append(instr)
                     elif w.lemma_.lower() in profile.arm_nouns and not (

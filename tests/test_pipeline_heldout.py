@@ -2865,3 +2865,22 @@ def test_the_gripper_closest_to_a_ring_and_one_of_the_rings(analyzer: Analyzer) 
             "The camera identifies each of the rings.": "identify(third_arm, ring)",
         },
     )
+
+
+def test_a_half_of_the_board_is_a_side(analyzer: Analyzer) -> None:
+    sides = "The robot has three arms: a left arm and a right arm with grippers, and a camera arm.\n\n"
+    assert_templates(
+        analyzer,
+        {
+            # on(ring, half), which no planner knows
+            "The first arm reaches the ring when the ring is on the left half of the board; the second arm "
+            "reaches it when the ring is on the right half.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← close_to(ring, second_arm)",
+            ],
+            "If the target peg is on the other half, the ring is handed to the other arm.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+        },
+        setup=sides,
+    )

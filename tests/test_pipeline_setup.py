@@ -23,6 +23,18 @@ CASES = [
         )
     ),
     ("The robot has two gripper arms and a camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
+    # dVRK names in brackets before the instrument: the grippers had gone to PSM2 alone, and the
+    # ECM (with the camera) had been PSM1; "used as grippers" had given PSM2 a gripper of its own
+    (
+        "The dVRK has two patient-side manipulators (PSM1 and PSM2) with grippers, and an endoscopic "
+        "camera manipulator (ECM).",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "Our dVRK has two patient-side manipulators (PSM1 and PSM2) with needle drivers used as grippers, "
+        "and an endoscopic camera manipulator (ECM).",
+        {"first_arm": N, "second_arm": N, "third_arm": C},
+    ),
     (
         "The robot has three arms: the first and the second arm hold grippers and the third arm holds a camera.",
         {"first_arm": G, "second_arm": G, "third_arm": C},
