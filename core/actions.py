@@ -999,6 +999,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _object_conjunct,
         _then_step,
         _loose_object,
+        _second_destination,
     ):
         tree = surgery(doc, profile)
         if tree is not None:
@@ -1107,6 +1108,26 @@ def _noun_read_as_clause(doc: Any, profile: DomainProfile) -> _Tree | None:
             for c in subj.children:  # "the" of "the tissue flap" is the flap's
                 heads[c.i] = t.i
             return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _second_destination(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "Move the gripper that is closest to the point to it": the parser hung the second "to" on
+    "closest", inside the relative clause, so the move had no place (``move(Agent)``). An adjective
+    has one "to"; the second is the destination of the verb whose object the clause describes."""
+    for t in doc:
+        adj = t.head
+        if t.dep_ != "prep" or t.lower_ != "to" or adj.pos_ != "ADJ":
+            continue
+        first = next((c for c in adj.children if c.dep_ == "prep" and c.lower_ == "to" and c.i < t.i), None)
+        clause = adj.head if adj.dep_ == "acomp" else None
+        noun = clause.head if clause is not None and clause.dep_ == "relcl" else None
+        verb = noun.head if noun is not None and noun.dep_ == "dobj" else None
+        if first is None or verb is None or verb.pos_ != "VERB":
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i] = verb.i
+        return heads, deps, pos, tags, lemmas
     return None
 
 

@@ -677,9 +677,13 @@ class Analyzer:
             # "PSM-1 picks the ring if it is nearer": a gripper arm picks a thing up; it was a
             # select, which the planner gives the camera only
             action = handled
-        if arg0 is not None and arg0.relative and not arg0.pronoun:
+        # "Move the gripper that is closest to the point to it": the arm moved, which moves
+        moved_arm = la.arg1 if action == "move" and la.arg1 is not None and la.arg1.agentive else None
+        for who in (arg0, moved_arm):
+            if who is None or not who.relative or who.pronoun:
+                continue
             # "the arm that holds the ring moves it": what the relative clause names comes before *it*
-            for rel in local.doc[arg0.token].rights:
+            for rel in local.doc[who.token].rights:
                 held = None
                 if rel.dep_ in ("relcl", "acl"):
                     held = next((c for c in rel.children if c.dep_ == "dobj"), None)

@@ -2884,3 +2884,12 @@ def test_a_half_of_the_board_is_a_side(analyzer: Analyzer) -> None:
         },
         setup=sides,
     )
+
+
+def test_move_the_gripper_that_is_closest_to_the_point_to_it(analyzer: Analyzer) -> None:
+    text = (
+        THREE_ARMS
+        + "Identify the tissue flap and a grasping point. Move the grasper that is closest to the point to it."
+    )
+    # the second "to" hung on "closest": the move had no place (move(Agent)); then "it" was the flap
+    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["move(Agent, point)"]
