@@ -772,7 +772,13 @@ def _modifier_repairs(doc: Any, profile: DomainProfile) -> set[int]:
             continue
         # its verb hangs under it, or beside it ("..., and the arm closest to it reaches it")
         near = [*t.children, *(c for c in t.head.children if c.i > t.i and t.dep_ == "conj")]
-        if any(c.tag_ in ("VBZ", "VBP") and c.dep_ in ("advcl", "ccomp", "conj") for c in near):
+        # (or a verb the tagger read as a noun: "Then, the arm nearest to that point moves/NNS there")
+        forms = _verb_forms(profile)
+        if any(
+            (c.tag_ in ("VBZ", "VBP") or (c.tag_ == "NNS" and c.lower_ in forms))
+            and c.dep_ in ("advcl", "ccomp", "conj")
+            for c in near
+        ):
             out.add(t.i)
     return out
 

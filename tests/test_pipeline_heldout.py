@@ -2893,3 +2893,20 @@ def test_move_the_gripper_that_is_closest_to_the_point_to_it(analyzer: Analyzer)
     )
     # the second "to" hung on "closest": the move had no place (move(Agent)); then "it" was the flap
     assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["move(Agent, point)"]
+
+
+def test_nearest_arm_moving_there_pulling_back_and_picking_out(analyzer: Analyzer) -> None:
+    text = THREE_ARMS + "The camera chooses a point. Then, the arm nearest to that point moves there."
+    # "moves" was a noun under "nearest": a scene, with no step
+    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["○ move(Agent, point)"]
+    assert_templates(
+        analyzer,
+        {
+            # pull(first_arm, flap), which the tissue planner does not know
+            "The first arm pulls the flap back.": "retract(first_arm, flap)",
+            # select(third_arm, peg), which the peg planner refuses: the camera sees it
+            "The camera picks out a ring and the peg of the same colour.": (
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+            ),
+        },
+    )
