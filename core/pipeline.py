@@ -455,6 +455,11 @@ class Analyzer:
         branch_agents: set[str | None] = set()  # agents of this sentence's if- and otherwise-branches
         answered = False
 
+        if_markers = (
+            *self.profile.connector_words("condition"),
+            *self.profile.connector_words("condition", "forbidden"),
+        )
+
         def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
             subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
             # "if it remains hidden": what can be hidden is what an earlier condition saw, not the
@@ -473,6 +478,8 @@ class Analyzer:
                 ref = cond.refs[int(arg[1:])]
                 if ref.agentive:
                     res = resolve_ref(ref, setup, self.profile)
+                    if res.agent is None and ref.other and cond.marker in if_markers:
+                        return _OTHER_ARM  # "closer to the other arm": than to the step's (_relative_to)
                     return res.agent if res.agent else ltl.Var("Agent")
                 if ref.pronoun and arg not in subjects:
                     # "... if it is close to *it*": a pronoun in the relation's second place is the arm
@@ -857,6 +864,11 @@ class Analyzer:
                 condition = resolved_conds[id(la.condition)] = _relative_to(
                     condition, agent if agent is not None else ltl.Var("Agent"), setup, p
                 )
+            else:
+                condition = ltl.map_atoms(
+                    condition,
+                    lambda a: ltl.Atom(a.name, tuple(ltl.Var("Agent") if t == _OTHER_ARM else t for t in a.args)),
+                )
         nxt = la.next
 
         def before() -> ltl.Formula | None:
@@ -1050,6 +1062,10 @@ def _handles(agent: str | None, arg0: NounRef | None, setup: Setup, profile: Dom
     return bool(kinds) and not any(carries(kinds, k, profile) for k in profile.sensing_instruments)
 
 
+# the arm other than the step's, in a condition ("closer to the other arm"), until _relative_to reads it
+_OTHER_ARM = ltl.Var("OtherArm")
+
+
 def _relative_to(f: ltl.Formula, arm: ltl.Term, setup: Setup, profile: DomainProfile) -> ltl.Formula:
     """``f`` with ``arm`` as the arm of every relation to an arm that names none (``close_to(peg)``
     of "the target peg is out of reach", "far away", "unreachable": ``close_to(peg, arm)``)."""
@@ -1059,6 +1075,10 @@ def _relative_to(f: ltl.Formula, arm: ltl.Term, setup: Setup, profile: DomainPro
         thing = a.args[0] if len(a.args) == 1 else None
         if a.name in profile.arm_relative_predicates and isinstance(thing, str) and thing not in arms:
             return ltl.Atom(a.name, (thing, arm))
+        if _OTHER_ARM in a.args:
+            # "if the target peg is closer to the other arm": not close to this step's arm
+            # (it had been close_to(peg, Agent), the arm that acts)
+            return ltl.Not(ltl.Atom(a.name, tuple(arm if t == _OTHER_ARM else t for t in a.args)))
         return a
 
     return ltl.map_atoms(f, fill)

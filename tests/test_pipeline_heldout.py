@@ -2910,3 +2910,18 @@ def test_nearest_arm_moving_there_pulling_back_and_picking_out(analyzer: Analyze
             ),
         },
     )
+
+
+def test_closer_to_the_other_arm_is_not_close_to_the_arm_that_acts(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # close_to(peg, Agent): the handover was planned when the peg was near the arm holding it
+            "If the target peg is closer to the other arm, the ring is transferred to the other arm.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+            "If the target peg is close to the other arm, the first arm transfers the ring to the other arm.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
+        },
+    )
