@@ -455,6 +455,7 @@ class Analyzer:
         branch_agents: set[str | None] = set()  # agents of this sentence's if- and otherwise-branches
         answered = False
 
+        # the if-connectors, allowed and forbidden ("if", "in case", "when", ...)
         if_markers = (
             *self.profile.connector_words("condition"),
             *self.profile.connector_words("condition", "forbidden"),
@@ -558,12 +559,8 @@ class Analyzer:
         if kind != "procedural":
             actions = []
         # the last if-condition of the sentence is what a later "otherwise" negates
-        conditional = (
-            *self.profile.connector_words("condition"),
-            *self.profile.connector_words("condition", "forbidden"),
-        )
         for c in local.conditions:
-            if c.marker in conditional:
+            if c.marker in if_markers:
                 last_condition = resolved_conds.get(id(c), last_condition)
         extra: dict[str, Any] = {
             k: local.extra[k] for k in ("truncated_at_token", "tokens", "error") if k in local.extra
