@@ -2455,6 +2455,16 @@ class SentenceAnalyser:
                 # procedure repeats (it was a move to nowhere, or a scene); not "goes on to the peg"
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
+            if (
+                lemma in ("start", "begin")
+                and going_on is not None
+                and going_on.head in p.repeat_objects
+                and any(c.dep_ in ("advmod", "prt") and c.lower_ in ("again", "over", "anew") for c in v.children)
+            ):
+                # "the whole procedure starts again", "The procedure begins anew": a repeat (it was
+                # a scene, or nothing)
+                action, arg1, arg2 = "repeat", None, None
+                spans.pop("ARG1", None)
             loop = action == "repeat"
             if loop and (arg1 is None or arg1.head in p.repeat_objects or passive):
                 subj = arg1 if passive else (arg1 or arg0)

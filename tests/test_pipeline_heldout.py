@@ -2925,3 +2925,15 @@ def test_closer_to_the_other_arm_is_not_close_to_the_arm_that_acts(analyzer: Ana
             ),
         },
     )
+
+
+def test_the_whole_procedure_starts_again_is_a_repeat(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the repeat had been lost (a scene alone, or nothing beside the open)
+            "If the region of interest is still covered, the arm opens its gripper and the whole procedure "
+            "starts again.": ["open(Agent, gripper) ← ¬visible(roi)", "repeat(procedure) U goal ← ¬visible(roi)"],
+            "The procedure starts over until the ROI is visible.": "repeat(procedure) U visible(roi)",
+        },
+    )
