@@ -533,3 +533,13 @@ def test_keep_going_until_is_fixed_as_a_repeat(analyzer) -> None:  # type: ignor
     fixed = run(analyzer, text[: d.start] + d.suggestion + text[d.end :])
     assert [ltl.unicode(t) for t in fixed.sentences[-1].templates] == ["repeat(procedure) U on(ring, peg)"]
     assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == ["repeat(procedure) U on(ring, peg)"]
+
+
+def test_while_over_two_clauses_offers_no_rewrite_that_negates_only_the_first(analyzer) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + LEAD + "The arm lifts the ring while the ring is not visible and the maximum force is not reached."
+    (d,) = [d for d in run(analyzer, text).all_diagnostics if d.rule == "loop-connector"]
+    # it had offered "until the ring is visible and the maximum force is not reached", which ^f applied
+    assert d.suggestion is None and "until" in d.message
+    one = SETUP + LEAD + "The arm lifts the ring while the ring is not visible."
+    (d,) = [d for d in run(analyzer, one).all_diagnostics if d.rule == "loop-connector"]
+    assert d.suggestion == "until the ring is visible"

@@ -304,7 +304,10 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
             suggestion = inflect.match_case(inflect.present(repl, person_of(tokens[0])), found)
         elif negation.strip() == "not":
             head = _clause_head(tokens)
-            if head is not None:
+            # not a clause of two ("while X is not visible and Y is not reached"): negating its first
+            # verb only ("until X is visible and Y is not reached") would change what it says
+            joined = head is not None and any(c.dep_ == "conj" and c.pos_ in ("VERB", "AUX") for c in head.children)
+            if head is not None and not joined:
                 clause = clause_tokens(head, {t.i for t in tokens})
                 body = negate(clause, head, vocab.opposites)
                 if body is not None and clause:
