@@ -2806,16 +2806,18 @@ def test_in_case_before_a_clause_is_read_as_if(analyzer: Analyzer) -> None:
 
 
 def test_it_after_the_camera_is_no_camera_when_it_grasps(analyzer: Analyzer) -> None:
-    text = THREE_ARMS + "The camera identifies a ring and its target peg. Then, it grasps the ring."
-    # it had been the camera arm, `○ grasp(third_arm, ring)`, which no plan can do
-    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["○ grasp(Agent, ring)"]
-    text = THREE_ARMS + "The first arm reaches the ring. The camera identifies the peg. Then, it grasps the ring."
-    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == [
-        "○ grasp(first_arm, ring)"
-    ]
-    # the camera arm moving is the camera arm still
-    text = THREE_ARMS + "The camera identifies the ring. Then, it moves to the peg."
-    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["○ move(third_arm, peg)"]
+    assert_templates(
+        analyzer,
+        {
+            # it had been the camera arm, `○ grasp(third_arm, ring)`, which no plan can do
+            "The camera identifies a ring and its target peg. Then, it grasps the ring.": "○ grasp(Agent, ring)",
+            "The first arm reaches the ring. The camera identifies the peg. Then, it grasps the ring.": (
+                "○ grasp(first_arm, ring)"
+            ),
+            # the camera arm moving is the camera arm still
+            "The camera identifies the ring. Then, it moves to the peg.": "○ move(third_arm, peg)",
+        },
+    )
 
 
 def test_manoeuvre_is_a_move_and_a_task_done_one_by_one_is_no_step(analyzer: Analyzer) -> None:
@@ -2825,8 +2827,7 @@ def test_manoeuvre_is_a_move_and_a_task_done_one_by_one_is_no_step(analyzer: Ana
         # it had been the first step, transfer(Agent, ring), which no plan can do before a grasp
         last = analyzer.analyze(THREE_ARMS + overview).sentences[-1]
         assert (last.kind, last.actions) == ("descriptive", ()), overview
-    last = analyzer.analyze(THREE_ARMS + "The rings are grasped one at a time by the first arm.").sentences[-1]
-    assert [ltl.unicode(a.template) for a in last.actions] == ["grasp(first_arm, ring)"]
+    assert_templates(analyzer, {"The rings are grasped one at a time by the first arm.": "grasp(first_arm, ring)"})
 
 
 def test_a_tissue_flap_let_go_and_a_lift_kept_on(analyzer: Analyzer) -> None:
@@ -2887,21 +2888,17 @@ def test_a_half_of_the_board_is_a_side(analyzer: Analyzer) -> None:
 
 
 def test_move_the_gripper_that_is_closest_to_the_point_to_it(analyzer: Analyzer) -> None:
-    text = (
-        THREE_ARMS
-        + "Identify the tissue flap and a grasping point. Move the grasper that is closest to the point to it."
-    )
     # the second "to" hung on "closest": the move had no place (move(Agent)); then "it" was the flap
-    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["move(Agent, point)"]
+    text = "Identify the tissue flap and a grasping point. Move the grasper that is closest to the point to it."
+    assert_templates(analyzer, {text: "move(Agent, point)"})
 
 
 def test_nearest_arm_moving_there_pulling_back_and_picking_out(analyzer: Analyzer) -> None:
-    text = THREE_ARMS + "The camera chooses a point. Then, the arm nearest to that point moves there."
-    # "moves" was a noun under "nearest": a scene, with no step
-    assert [ltl.unicode(a.template) for a in analyzer.analyze(text).sentences[-1].actions] == ["○ move(Agent, point)"]
     assert_templates(
         analyzer,
         {
+            # "moves" was a noun under "nearest": a scene, with no step
+            "The camera chooses a point. Then, the arm nearest to that point moves there.": "○ move(Agent, point)",
             # pull(first_arm, flap), which the tissue planner does not know
             "The first arm pulls the flap back.": "retract(first_arm, flap)",
             # select(third_arm, peg), which the peg planner refuses: the camera sees it
