@@ -62,7 +62,10 @@ def _side_of_arm(w: Any, profile: DomainProfile) -> bool:
     if w.lower_ not in profile.side_words:
         return False
     head = w.head.head if w.dep_ == "conj" else w.head
-    return bool(head.lemma_.lower() in profile.arm_nouns and head.i > w.i)
+    if head.lemma_.lower() in profile.arm_nouns and head.i > w.i:
+        return True
+    # "the left and the right arm": the parser made the arm the side's conjunct
+    return any(c.dep_ == "conj" and c.lemma_.lower() in profile.arm_nouns for c in w.children)
 
 
 def _kinds_with_sides(doc: Any, profile: DomainProfile) -> list[tuple[str, list[Any]]] | None:
@@ -263,6 +266,16 @@ def _open_bracket(tokens: list[Any]) -> bool:
     for w in tokens:
         depth += (w.text == "(") - (w.text == ")")
     return depth > 0
+
+
+def _in_brackets(tokens: list[Any]) -> set[int]:
+    """The document indices of the tokens inside brackets."""
+    depth, inside = 0, set()
+    for w in tokens:
+        depth += (w.text == "(") - (w.text == ")")
+        if depth > 0 and w.text != "(":
+            inside.add(w.i)
+    return inside
 
 
 def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bool]]:
@@ -478,6 +491,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 sides[low] = number
                 names.setdefault(number, []).append(f"{low} arm")
                 arm = t.head.head if t.dep_ == "conj" else t.head
+                if arm.lemma_.lower() not in profile.arm_nouns or arm.i < t.i:
+                    arm = t  # "the left and the right arm": the side word alone
                 s, e = off[t.idx], off[arm.idx + len(arm.text) - 1] + 1
                 ordinals[number] = Span(ps.text[s:e], base + s, base + e)
                 continue
@@ -590,9 +605,13 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 docking = False  # "the second arm is not equipped with a gripper", "has no camera"
             arms: list[int] = []
             instruments: list[str] = []
-            pronoun = plural_arms = other_arms = other_one = False
+            pronoun = plural_arms = plural_named = other_arms = other_one = False
             named_by_kind = ""
             arm_numbers: set[int] = set()  # tokens taken as arm numbers ("arm 2")
+            bracketed = _in_brackets(chunk)
+            # "two with grippers (the left arm and the right arm)": arms named in brackets, which
+            # are the clause's arms only when it counts none ("two arms (PSM1 and PSM2) with ...")
+            named_inside: list[int] = []
             for k, w in enumerate(chunk):
                 low = profile.typos.get(w.lower_, w.lower_)
                 o = profile.ordinals.get(low)
@@ -633,7 +652,9 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     and nxt.lemma_.lower() not in profile.arm_nouns
                     and not (labelled and w.head.i != nxt.i)
                 ):
-                    if o not in arms:
+                    if w.i in bracketed:
+                        named_inside.append(o)
+                    elif o not in arms:
                         arms.append(o)
                     if o == 1 and nxt is not None and nxt.pos_ == "NUM" and nxt.lower_ in profile.cardinals:
                         # "the first two (arms) carry grippers"
@@ -642,6 +663,13 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     w.tag_ in ("NNS", "NNPS") or any(c.lower_ in ("each", "every", "all", "both") for c in w.lefts)
                 ):
                     plural_arms = True
+                    # (not "three arms" as the setup counts them: "three arms, two with grippers ...")
+                    counting = (
+                        count > 0
+                        and any(c.dep_ == "nummod" and profile.cardinals.get(c.lower_) == count for c in w.lefts)
+                        and not any(c.dep_ == "det" for c in w.lefts)
+                    )
+                    plural_named = plural_named or not counting
                     other_arms = other_arms or any(c.lower_ in ("other", "remaining") for c in w.lefts)
                     first_n = [c for c in w.lefts if c.dep_ == "nummod" and c.lower_ in profile.cardinals]
                     if first_n and any(c.lower_ == "first" for c in w.lefts):
@@ -670,8 +698,10 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                                 docking = True  # "the camera arm"
             # (not for "the first and second arms"; for "the other one a camera", yes)
             counted = (
-                _counted_instruments(chunk, profile, count) if not arms and (not plural_arms or other_arms) else []
+                _counted_instruments(chunk, profile, count) if not arms and (not plural_named or other_arms) else []
             )
+            if not arms and not counted:
+                arms = list(dict.fromkeys(named_inside))
             if counted and sum(n for n, _ in counted) <= max(count, len(ordinals)):
                 # "three arms: two with grippers and one with a camera": the arms in order, by count
                 free = [o for o in sorted(set(ordinals) | set(range(1, count + 1))) if o not in links]

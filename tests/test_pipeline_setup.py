@@ -24,6 +24,16 @@ CASES = [
     ),
     ("The robot has two gripper arms and a camera arm.", {"first_arm": G, "second_arm": G, "third_arm": C}),
     # dVRK names in brackets before the instrument: the grippers had gone to PSM2 alone, and the
+    # the arms named in brackets after a count are the counted ones: the right arm had carried the
+    # camera and the third arm nothing (and with a comma, the left arm both instruments)
+    (
+        "The robot has three arms: two with grippers (the left arm and the right arm) and one with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms, two with grippers (the left and the right arm) and one with a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # ECM (with the camera) had been PSM1; "used as grippers" had given PSM2 a gripper of its own
     (
         "The dVRK has two patient-side manipulators (PSM1 and PSM2) with grippers, and an endoscopic "
