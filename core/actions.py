@@ -1501,7 +1501,10 @@ def _free_relative_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     if root is None:
         return None
     subj = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass") and c.i < root.i), None)
-    if subj is None or not any(c.lower_ in ("whichever", "whatever") for c in subj.children):
+    if subj is None or not (
+        # "Whichever arm is closer ...", "Whichever of the two grippers is closer ..."
+        any(c.lower_ in ("whichever", "whatever") for c in subj.children) or subj.lower_ in ("whichever", "whatever")
+    ):
         return None
     verb = next(
         (

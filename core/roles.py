@@ -465,6 +465,7 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
 # -- noun phrases ----------------------------------------------------------------------------
 
 
+_CHOICE_WORDS = frozenset({"closer", "nearer", "closest", "nearest"})  # the tagger may make them nouns
 _NEAR = frozenset({"near", "nearest", "closest", "beside"})
 
 
@@ -555,7 +556,11 @@ def noun_ref(
     if arm_after is not None:
         ordinals, head_lemma = _ordinals_of([head], profile), arm_after.lemma_.lower()
         head_lemma = head_lemma[:-1] if head_lemma == "arms" else head_lemma
-    if not ordinals and not is_arm_head(head, profile):
+    # "the closer of the first and second arms": one of them, chosen (not each); the parser may hang
+    # the second arm on "closer" itself ("the closer of arm 1 and arm 2")
+    choice = head.tag_ in ("JJR", "JJS") or head.lower_ in _CHOICE_WORDS
+    choice = choice and any(c.dep_ == "prep" and c.lower_ == "of" for c in head.rights)
+    if not ordinals and not is_arm_head(head, profile) and not choice:
         for c in head.rights:  # "the gripper of the first arm"
             if c.dep_ == "prep" and c.lower_ == "of":
                 arm = next((g for g in c.children if g.dep_ == "pobj" and g.lemma_.lower() in profile.arm_nouns), None)
@@ -604,7 +609,7 @@ def noun_ref(
     start = offsets[doc[left].idx]
     end = offsets[doc[right].idx + len(doc[right].text) - 1] + 1
     conj: tuple[NounRef, ...] = ()
-    if with_conjuncts:
+    if with_conjuncts and not choice:
         conj = tuple(
             noun_ref(doc, c, profile, offsets, sentence, with_conjuncts=False)
             for c in head.conjuncts
@@ -683,6 +688,8 @@ def noun_head(tok: Any) -> Any:
         return tok
     if tok.pos_ == "ADJ" and tok.lower_ in ("first", "second", "third", "fourth", "fifth"):
         return tok
+    if tok.tag_ in ("JJR", "JJS") and any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children):
+        return tok  # "the closer of the two arms": one of them, not the arms
     for c in tok.children:
         if c.dep_ in ("pobj", "dobj", "pcomp"):
             return noun_head(c)

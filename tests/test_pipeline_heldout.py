@@ -2934,3 +2934,20 @@ def test_the_whole_procedure_starts_again_is_a_repeat(analyzer: Analyzer) -> Non
             "The procedure starts over until the ROI is visible.": "repeat(procedure) U visible(roi)",
         },
     )
+
+
+def test_the_closer_of_two_arms_is_one_of_them_chosen(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # both arms reached it (reach(first_arm, ring) ∧ reach(second_arm, ring))
+            "The closer of the first and second arms reaches the ring.": "reach(Agent, ring)",
+            # the first arm alone
+            "The closer of arm 1 and arm 2 reaches the point and grasps the flap there.": [
+                "reach(Agent, point)",
+                "grasp(Agent, flap)",
+            ],
+            # a scene, with no step
+            "Whichever of the two grippers is closer reaches the ring.": "reach(Agent, ring)",
+        },
+    )
