@@ -319,6 +319,29 @@ OTHER_WORDS = {
         "pulls the flap toward its centre. If even that fails, the arm opens its grasper and C chooses another "
         "point. Repeat until the target is exposed.\n"
     ),
+    # "As soon as the ring is found": the condition the planner did not know (found(ring), then
+    # identified(ring)); dVRK names with no numbers ("two PSMs ... and an ECM")
+    "peg-found": (
+        "Our robot has two PSMs with grippers and an ECM that carries the endoscope.\n\n"
+        "The board has four coloured pegs and four grey pegs; four coloured rings sit on the board or on "
+        "the grey pegs.\n\n"
+        "We use the ECM to find a ring and the peg of the same colour. As soon as the ring is found, the "
+        "PSM nearer to it approaches it and grips it. When the ring sits on a peg, the PSM lifts it off. "
+        "If the coloured peg is far from this PSM, the ring is handed over to the other PSM. The PSM with "
+        "the ring then goes to the coloured peg and drops the ring onto it. Afterwards it returns home. "
+        "We repeat this for every ring.\n"
+    ),
+    # "As soon as the point is selected": selected(point), which the planner did not know
+    "tissue-selected": (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers. The third arm "
+        "holds a camera.\n\nA flap of fat tissue covers a region of interest.\n\n"
+        "The camera selects a grasping point far from the attachment points. As soon as the point is selected, the "
+        "arm closest to it reaches it. Then, the gripper grasps the tissue at the point. The gripper lifts the "
+        "tissue until the maximum height is reached, the maximum force is reached or the region of interest is "
+        "visible. If the region of interest is not visible, the gripper moves the tissue toward the centre of the "
+        "flap. If the region of interest is still not visible, the gripper releases the tissue and the camera "
+        "selects another point. The procedure is repeated until the region of interest is visible.\n"
+    ),
 }
 
 
@@ -341,6 +364,8 @@ OTHER_WORDS = {
         ("tissue-grasp", "tissue-n5/tissue-n5-003.json"),
         ("tissue-names", "tissue-n5/tissue-n5-000.json"),
         ("tissue-names", "tissue-n5/tissue-n5-003.json"),
+        ("peg-found", "peg/peg-003.json"),
+        ("tissue-selected", "tissue-n5/tissue-n5-003.json"),
     ],
 )
 def test_a_text_in_other_words_plans_as_the_shipped_one(task: str, scenario: str) -> None:

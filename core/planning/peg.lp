@@ -23,6 +23,7 @@ defines(close_to(ring,arm)). defines(close_to(peg,arm)). defines(on(ring,peg)). 
 defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(reached(ring)).
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
 defines(open(arm)).  % "if the gripper is open": the condition names the gripper's arm
+defines(identified(ring)). defines(identified(peg)).  % "as soon as the ring is found (identified)"
 defines_all(on(ring,peg)). defines_all(placed(ring)). defines_all(transferred(ring)).
 % "A1 grasps it" in a text that never sends an arm to the ring, "places it on the target peg" in
 % one that never sends an arm to the peg: the arm goes there first (the approach rules, kept only
@@ -71,6 +72,8 @@ cond(reached(ring),t)    :- denotes(ring,R,t), holds(at(_,R),t).
 cond(reached(home),t)    :- arm(A), holds(at(A,home),t).
 cond(visible(ring),t)    :- denotes(ring,_,t).
 cond(visible(peg),t)     :- denotes(peg,_,t).
+cond(identified(ring),t) :- denotes(ring,_,t).  % the ring the camera has identified is the current one
+cond(identified(peg),t)  :- denotes(peg,_,t).
 cond(open(gripper),t)    :- arm(A), not holds(closed(A),t).
 cond(open(A),t)          :- arm(A), not holds(closed(A),t).
 cond_all(on(ring,peg),t) :- goal(t).

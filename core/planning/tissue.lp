@@ -21,6 +21,7 @@ knows(move,tissue). knows(release,tissue). knows(open,gripper). knows(identify,p
 defines(close_to(point,arm)). defines(visible(roi)). defines(reached(max_height)).
 defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). defines(reached(point)).
 defines(open(arm)).  % "if the gripper is open": it holds nothing
+defines(selected(point)). defines(identified(point)).  % "as soon as the point is selected (found)"
 defines_all(visible(roi)).
 % "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
 means(pull,tissue,move).
@@ -72,6 +73,8 @@ cond(reached(max_force),t) :- force_reached(t).
 cond(held(tissue),t)       :- grasped(t).
 cond(held(tissue,A),t)     :- busy(A,t).
 cond(reached(point),t)     :- holds(sel(P),t), holds(at(_,P),t).
+cond(selected(point),t)    :- holds(sel(_),t).
+cond(identified(point),t)  :- holds(sel(_),t).
 cond(open(A),t)            :- arm(A), not busy(A,t).
 cond_all(visible(roi),t)   :- cond(visible(roi),t).
 
