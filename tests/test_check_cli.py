@@ -126,7 +126,8 @@ def test_an_inverted_condition_is_a_connector_with_an_if_rewrite(
         (
             "condition-connector",
             "Should the region of interest still be covered",
-            "If the region of interest still is covered",
+            # (it had been "If the region of interest still is covered")
+            "If the region of interest is still covered",
         ),
         ("condition-connector", "Should it remain covered", "If it remains covered"),
         ("modal", "should identify", "identifies"),  # a modal elsewhere is still one

@@ -260,7 +260,7 @@ def connector_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
 
 def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     """ "Should the ROI still be covered, pull the flap": a condition-connector finding whose
-    suggestion writes the condition with "If" ("If the ROI still is covered")."""
+    suggestion writes the condition with "If" ("If the ROI is still covered")."""
     from core.check.grammar import person_of
 
     tok = next((t for t in doc if not (t.is_punct or t.pos_ in ("ADV", "CCONJ"))), None)
@@ -273,8 +273,15 @@ def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     bare = next((w for w in clause if w.tag_ == "VB" and (w.i == head.i or w.head.i == head.i)), None)
     if bare is None:
         return
-    words = [inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text for w in clause]
-    body = "".join(w + t.whitespace_ for w, t in zip(words, clause, strict=True)).strip()
+    pairs = [(inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text, w) for w in clause]
+    at = bare.i - clause.start
+    if bare.lemma_ == "be":
+        # "still be covered" -> "is still covered": a finite "be" goes before the adverbs
+        first = at
+        while first > 0 and clause[first - 1].dep_ == "advmod" and clause[first - 1].head.i == head.i:
+            first -= 1
+        pairs = [*pairs[:first], pairs[at], *pairs[first:at], *pairs[at + 1 :]]
+    body = "".join(w + (t.whitespace_ or " ") for w, t in pairs).strip()
     suggestion = inflect.match_case(f"if {body}", tok.text)
     end = doc[comma - 1].idx + len(doc[comma - 1].text)
     yield finding(
