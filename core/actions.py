@@ -1778,6 +1778,17 @@ def _let_go(t: Any) -> bool:
     )
 
 
+def _works_with_arms(t: Any, profile: DomainProfile) -> bool:
+    """ "We work with three arms", "The system operates with two arms": a use of the arms, as "We use
+    three arms" is, not a step (it had been work(Agent), and the setup paragraph a procedure)."""
+    return t.lemma_.lower() in ("work", "operate") and any(
+        c.dep_ == "prep"
+        and c.lower_ == "with"
+        and any(g.dep_ == "pobj" and g.lemma_.lower() in profile.arm_nouns for g in c.children)
+        for c in t.children
+    )
+
+
 def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfile) -> tuple[list[int], dict[int, int]]:
     """Main action verbs, and for verbs introduced by a use-verb the use-verb's index."""
     in_region = {i for r in regions for i in range(r.start, r.end)}
@@ -1790,7 +1801,7 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             continue
         if not _is_main(t, profile, frozenset(in_region)):
             continue
-        if t.lemma_.lower() in profile.use_verbs:
+        if t.lemma_.lower() in profile.use_verbs or _works_with_arms(t, profile):
             continue
         if t.lower_ == "go" and t.dep_ in ("xcomp", "ccomp") and _let_go(t.head):
             continue  # "lets go of": the action is *let go* (release), on "let"

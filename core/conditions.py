@@ -147,7 +147,16 @@ class _Builder:
         # of its own shares ("if PSM1 holds the ring and cannot reach the target peg")
         self.last_agent_arg: str | None = None
 
+    def _one_of_kind(self, tok: Any) -> Any | None:
+        """ "pulls it off the peg if it is on *one*": a "one" after a preposition is one of the things
+        the sentence has just put a place to (the peg), or None."""
+        if tok.lower_ != "one" or tok.dep_ != "pobj" or any(c.dep_ == "prep" for c in tok.children):
+            return None  # (not "one of the pegs", which names them)
+        before = [t for t in self.doc[: tok.i] if t.pos_ == "NOUN" and t.dep_ == "pobj"]
+        return before[-1] if before else None
+
     def ref(self, tok: Any) -> str:
+        tok = self._one_of_kind(tok) or tok
         r = noun_ref(self.doc, tok, self.profile, self.offsets, self.sentence)
         side = _side_named(tok, self.profile)
         if side is not None:
@@ -208,6 +217,8 @@ class _Builder:
 
     def _noun(self, t: Any) -> bool:
         """Heads a noun phrase: a noun, or an ordinal standing for an arm ("the first and the second arm")."""
+        if self._one_of_kind(t) is not None:
+            return True
         return (t.pos_ in ("NOUN", "PROPN", "PRON") or elided_arm(t, self.profile) is not None) and t.dep_ not in (
             "compound",
             "poss",
@@ -479,7 +490,8 @@ class _Builder:
                             (
                                 w
                                 for w in after[k + 1 :]
-                                if w.pos_ in ("NOUN", "PROPN", "PRON") and w.dep_ not in ("compound", "poss")
+                                if (w.pos_ in ("NOUN", "PROPN", "PRON") and w.dep_ not in ("compound", "poss"))
+                                or self._one_of_kind(w) is not None
                             ),
                             None,
                         )

@@ -2951,3 +2951,34 @@ def test_the_closer_of_two_arms_is_one_of_them_chosen(analyzer: Analyzer) -> Non
             "Whichever of the two grippers is closer reaches the ring.": "reach(Agent, ring)",
         },
     )
+
+
+def test_we_work_with_three_arms_is_the_setup(analyzer: Analyzer) -> None:
+    # the paragraph had been a procedure (work(Agent), and "carries the endoscope" a move), so the
+    # text had no setup and the endoscope's select no arm
+    doc = analyzer.analyze(
+        "We work with three arms: arm 1 and arm 2 each carry a grasper, and arm 3 carries the endoscope.\n\n"
+        "A layer of fat covers the region of interest.\n\n"
+        "We select a grasping point with the endoscope."
+    )
+    assert [(a.id, a.instruments) for a in doc.setup.arms] == [
+        ("first_arm", ("grasper",)),
+        ("second_arm", ("grasper",)),
+        ("third_arm", ("endoscope",)),
+    ]
+    assert [s.kind for s in doc.sentences] == ["setup", "descriptive", "procedural"]
+    assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == ["select(third_arm, point)"]
+
+
+def test_on_one_after_a_preposition_is_one_of_the_things_just_named(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # on(ring), which no planner knows
+            "The first arm pulls the ring off the peg if it is on one.": "extract(first_arm, ring) ← on(ring, peg)",
+            # (not the board, named before: "one of the pegs" says which)
+            "The first arm lifts the ring off the board if it is on one of the pegs.": (
+                "extract(first_arm, ring) ← on(ring, peg)"
+            ),
+        },
+    )
