@@ -115,6 +115,13 @@ alone 0.833 0.818 0.807 0.806 / 0.839 0.839 0.865 0.828), against 0.853 / 0.864;
 no deletion: 0.828 on fold 1. WordNet's synonyms are general English ("the iliac vessels" became
 "the iliac watercraft", "the paracolic gutter" "the paracolic toilet"), and the copies keep a label
 that the changed words may no longer support; not kept, and test was not scored.
+
+Ninth round, a larger ensemble in the same 5.3 MB: eight members of rank 8 (alpha 16, the same
+alpha / rank) instead of four of rank 16, the shipped configuration otherwise (11-14 min a fold in
+two workers). Folds 1 / 2: the eight-member ensemble 0.847 / 0.860 against 0.853 / 0.864 (members
+alone 0.847 0.858 0.833 0.811 0.815 0.841 0.821 0.814 / 0.856 0.852 0.843 0.828 0.859 0.831 0.839
+0.847; the mean of all four-member subsets 0.844 / 0.855). Rank-8 members are weaker than rank-16
+ones, and doubling them does not make that up; not kept, and test was not scored.
 """
 
 from __future__ import annotations
