@@ -175,6 +175,7 @@ def parser_input(
     norm, offsets = _in_case(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
     norm, offsets = _unless_first(norm, offsets)
+    norm, offsets = _or_until(norm, offsets)
     norm, offsets = _numbered_steps(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
     norm, offsets = _where_it_started(norm, offsets)
@@ -367,6 +368,17 @@ def _unless_first(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     if m is None:
         return norm, offsets
     return _rewritten(norm, offsets, [(*m.span("unless"), " or"), (*m.span("first"), "")])
+
+
+_OR_UNTIL = re.compile(r"\buntil\b[^.;]*?,? or (?P<until>until )", re.IGNORECASE)
+
+
+def _or_until(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "lifts the tissue until the ROI is visible, or until the force reaches its limit" read as
+    "... until the ROI is visible, or the force reaches its limit": one until, either state ending
+    it. The second until had taken the first one's place, so the lift went on past the ROI."""
+    found = [m.span("until") for m in _OR_UNTIL.finditer(norm)]
+    return _rewritten(norm, offsets, [(a, b, "") for a, b in found])
 
 
 # "..., and steps 1 to 5 are repeated": numbered steps after a joining word

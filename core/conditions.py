@@ -96,6 +96,13 @@ def _elided(cur: list[Any], rest: list[Any]) -> tuple[list[Any], Any | None] | N
     return shared, neg
 
 
+def _subject_of_later(rest: list[Any], toks: list[Any]) -> bool:
+    """ "..., or the height or the force reaches its limit": ``rest`` ("the height") is a subject of
+    a verb further on, not an object joined to the chunk before ("visible(roi, height)")."""
+    later = {t.i for t in toks if rest and t.i > rest[-1].i}
+    return any(w.dep_ in ("nsubj", "nsubjpass") and w.head.i in later for w in rest)
+
+
 def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
     """Split at connectives that separate predicates; return chunks and "and"/"or".
 
@@ -115,7 +122,7 @@ def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
                     break
                 rest.append(w)
             elided = _elided(cur, rest)
-            if elided is None and _has_predicate(rest):
+            if elided is None and (_has_predicate(rest) or _subject_of_later(rest, toks)):
                 elided = ([], None)
             if elided is not None:
                 # "not on a peg or on the board", "not close to A or to B": the negation of the
@@ -450,6 +457,21 @@ class _Builder:
                     if limit is not None and measured is not None and not (measured.pronoun or measured.agentive):
                         # "until the force reaches its maximum (the limit)": the force's maximum
                         args = [f"{limit}_{measured.norm}"]
+                        # "until the height or the force reaches its limit": each one's (the parser
+                        # may make both subjects of the verb)
+                        assert subj is not None
+                        more = [
+                            *(c.norm for c in measured.conjuncts),
+                            *(
+                                noun_ref(self.doc, t, p, self.offsets, self.sentence).norm
+                                for t in v.children
+                                if t.dep_ == subj.dep_ and t.i > subj.i and t.i not in {r.token for r in self.refs}
+                            ),
+                        ]
+                        if more:
+                            parts = tuple(ltl.Atom(name, (f"{limit}_{n}",)) for n in (measured.norm, *more))
+                            either = measured.alternative or any(c.lower_ == "or" for c in subj.children)
+                            f = ltl.Or(parts) if either else ltl.And(parts)
                 if f is None:
                     f = ltl.Atom(name, tuple(args))
         elif cops:
@@ -632,9 +654,10 @@ def build_condition(
     b.ongoing = profile.connector_reading(marker) == ("until", True)
     chunks, op = _split(toks)
     parts = [b.joined(b.atom(c)) for c in chunks] or [ltl.Atom("true")]
-    formula: ltl.Formula = (
-        parts[0] if len(parts) == 1 else (ltl.Or(tuple(parts)) if op == "or" else ltl.And(tuple(parts)))
-    )
+    joiner = ltl.Or if op == "or" else ltl.And
+    # "the ROI is visible, or the height or the force reaches its limit": one list of three
+    parts = [q for part in parts for q in (part.operands if isinstance(part, joiner) else (part,))]
+    formula: ltl.Formula = parts[0] if len(parts) == 1 else joiner(tuple(parts))
     if profile.connector_reading(marker)[1]:
         # "unless the ring is visible" is "if the ring is not visible", as the checker suggests
         formula = formula.operand if isinstance(formula, ltl.Not) else ltl.Not(formula)

@@ -2982,3 +2982,22 @@ def test_on_one_after_a_preposition_is_one_of_the_things_just_named(analyzer: An
             ),
         },
     )
+
+
+def test_or_until_and_limits_of_two_measures_end_one_lift(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the second until had taken the first one's place: lift U reached(max_height) alone
+            "The first arm lifts the tissue until the region of interest is visible, or until the height or the "
+            "force reaches its limit.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))"
+            ),
+            "The first arm lifts the tissue until the region of interest is visible or until the force reaches "
+            "its limit.": "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))",
+            # the force had been lost
+            "The first arm lifts the tissue until the height or the force reaches its limit.": (
+                "lift(first_arm, tissue) U (reached(max_height) ∨ reached(max_force))"
+            ),
+        },
+    )
