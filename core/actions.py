@@ -173,6 +173,8 @@ def parser_input(
     norm, offsets = _stopping_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets)
     norm, offsets = _in_case(norm, offsets)
+    norm, offsets = _condition_colon(norm, offsets)
+    norm, offsets = _in_that_case(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
     norm, offsets = _unless_first(norm, offsets)
     norm, offsets = _or_until(norm, offsets)
@@ -350,6 +352,79 @@ def _in_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]
     step ``reach(Agent)``. The checker still sees "in case" where it is written."""
     found = [(m.start(), m.end(), "If" if norm[m.start()] == "I" else "if") for m in _IN_CASE.finditer(norm)]
     return _rewritten(norm, offsets, found)
+
+
+# "The target peg may be out of reach; in that case the ring is handed over": a state that may
+# hold, then what is done if it does
+_MAY_BE = re.compile(
+    r"^(?P<state>[^;,.]+?) (?P<modal>may|might|could|can) be (?P<rest>[^;.]+?)(?P<join>;|,|,? and) "
+    r"(?P<marker>in that case,?)(?= )",
+    re.IGNORECASE,
+)
+_IN_THAT_CASE = re.compile(r"(?:^|(?<=[;,] ))(?P<marker>in that case,? )", re.IGNORECASE)
+
+
+def _in_that_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The target peg may be out of this gripper's reach; in that case the ring is handed to the
+    other gripper" read as "If the target peg is out of this gripper's reach, the ring is handed
+    ...": the transfer had been done always. An "in that case" with no such state before it (the
+    checker flags it, as a condition connector) is left out of the parse: read as a marker, it had
+    made its own clause the condition, and the sentence had no step."""
+    m = _MAY_BE.match(norm)
+    if m is not None:
+        return _rewritten(
+            norm,
+            offsets,
+            [
+                (0, 1, "If " + _opening(norm)[0]),
+                (m.start("modal"), m.end("modal") + len(" be"), _be_for(m.group("state"))),
+                (m.start("join"), m.end("marker"), ","),
+            ],
+        )
+    found = [(*k.span("marker"), "") for k in _IN_THAT_CASE.finditer(norm)]
+    return _rewritten(norm, offsets, found)
+
+
+def _opening(text: str) -> str:
+    """A sentence's opening words as the middle of one: "The ring" -> "the ring" (not "PSM1")."""
+    return text[0].lower() + text[1:] if text[1:2].islower() else text
+
+
+def _be_for(subject: str) -> str:
+    last = subject.split()[-1].lower()
+    return "are" if last.endswith("s") and not last.endswith("ss") and last not in ("its", "this", "his") else "is"
+
+
+def in_that_case(text: str) -> list[tuple[int, int, str | None]]:
+    """Each "in that case" of a sentence as written, for the checker (the parse no longer has it,
+    :func:`_in_that_case`): its span and, after a state that may hold ("The peg may be out of
+    reach; in that case ..."), the span from the sentence start and the condition that says it
+    ("If the peg is out of reach,")."""
+    norm, offsets = normalise_whitespace(text)
+    m = _MAY_BE.match(norm)
+    out: list[tuple[int, int, str | None]] = []
+    for k in re.finditer(r"\bin that case\b", norm, re.IGNORECASE):
+        start, end = offsets[k.start()], offsets[k.end() - 1] + 1
+        if m is not None and m.start("marker") == k.start():
+            state = _opening(m.group("state"))
+            comma = "" if norm[k.end() : k.end() + 1] == "," else ","
+            out.append((offsets[0], end, f"If {state} {_be_for(state)} {m.group('rest')}{comma}"))
+        else:
+            out.append((start, end, None))
+    return out
+
+
+# "If the organ is still hidden: move the flap": a colon that ends an opening condition
+_CONDITION_COLON = re.compile(r"^(?:if|in case|once|when|unless)\b[^:;,.]*?(?P<colon>:)(?= )", re.IGNORECASE)
+
+
+def _condition_colon(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "If the organ is still hidden: move the flap toward the centre" read with a comma: parsed
+    with the colon, the condition was a clause of its own, and the step under it had none."""
+    m = _CONDITION_COLON.match(norm)
+    if m is None:
+        return norm, offsets
+    return _rewritten(norm, offsets, [(*m.span("colon"), ",")])
 
 
 # "until the ROI is visible, unless the force limit is reached first": a second end of the until
@@ -722,6 +797,13 @@ def _to_a_step(v: Any) -> bool:
             return True  # "to step 2", "to step a", "to step (b)"
         if step is not None and _step_letter(step) and step.i + 1 < len(step.doc) and step.doc[step.i + 1].text == ")":
             return True  # "goes back to a)": the label of a step of a lettered list
+        if (
+            step is not None
+            and step.like_num
+            and not list(step.children)
+            and (backs or v.lemma_.lower() in ("return", "jump", "loop"))
+        ):
+            return True  # "go back to 1", "return to 2": a step of a numbered list, by its number
         # "goes back to the first step", "to the beginning", "to the start"
         if step is not None and (
             (step.lower_ == "step" and any(g.lower_ in ("first", "1st", "initial") for g in step.children))
@@ -2448,6 +2530,10 @@ class SentenceAnalyser:
                 # of the procedure (the checker warns that it is the whole procedure); it was move(Agent)
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG2", None)
+            if action in p.homing_actions and any(r is not None and r.norm == "home" for r in (arg1, arg2)):
+                # "retracts (withdraws) to its home position": the arm goes back, a move (it had
+                # been retract(home), which no planner knows)
+                action = "move"
             if (
                 lemma in p.carrying_verbs
                 and action not in (None, "move")

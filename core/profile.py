@@ -131,6 +131,8 @@ class DomainProfile:
     goal_preps: frozenset[str] = frozenset()
     # "... carries it to the peg and drops it": a let-go that leaves the thing where it was carried
     dropping_verbs: frozenset[str] = frozenset()
+    # "retracts (withdraws) to its home position": actions that, done toward home, are the arm's move
+    homing_actions: frozenset[str] = frozenset()
     # "both arms meet at the hand-off position": a move whose "at" names where to
     meeting_verbs: frozenset[str] = frozenset()
     # "Should the ROI be covered, ...": auxiliaries that open an inverted condition
@@ -275,6 +277,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         verification_verbs=frozenset(data.get("verification_verbs", ())),
         goal_preps=frozenset(data.get("goal_preps", ())),
         dropping_verbs=frozenset(data.get("dropping_verbs", ())),
+        homing_actions=frozenset(data.get("homing_actions", ())),
         meeting_verbs=frozenset(data.get("meeting_verbs", ())),
         excess_adjectives=dict(data.get("excess_adjectives", {})),
         inversion_markers=frozenset(data.get("inversion_markers", ())),

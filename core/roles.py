@@ -880,8 +880,11 @@ class DependencyRoleLabeller:
                     heads["ARG1"] = subj.i
                     break
                 if c.dep_ == "ccomp" and c.pos_ in ("ADV", "ADJ"):
-                    # "lifts the tissue higher": the parser made the object the subject of "higher"
-                    small = next((g for g in c.children if g.dep_ == "nsubj" and g.pos_ in ("NOUN", "PROPN")), None)
+                    # "lifts the tissue higher", "lifts it clear of the peg": the parser made the
+                    # object the subject of "higher"
+                    small = next(
+                        (g for g in c.children if g.dep_ == "nsubj" and g.pos_ in ("NOUN", "PROPN", "PRON")), None
+                    )
                     if small is not None and small.i < c.i:
                         spans["ARG1"] = (small.left_edge.i, small.right_edge.i + 1)
                         heads["ARG1"] = small.i

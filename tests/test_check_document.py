@@ -74,6 +74,13 @@ ROUND_TRIPS = [
     ("The gripper lifts the ring while the peg is not visible.", "loop-connector", None),
     ("The gripper keeps lifting the ring.", "loop-connector", None),
     ("Then, teh gripper grasps the ring.", "spelling", "Then, the gripper grasps the ring."),
+    # "in that case" after a state that may hold: the whole condition is rewritten (it had not been
+    # flagged, and the step under it had been done always)
+    (
+        "The target peg may be out of this gripper's reach; in that case the ring is handed to the other gripper.",
+        "condition-connector",
+        "If the target peg is out of this gripper's reach, the ring is handed to the other gripper.",
+    ),
 ]
 
 
@@ -543,3 +550,11 @@ def test_while_over_two_clauses_offers_no_rewrite_that_negates_only_the_first(an
     one = SETUP + LEAD + "The arm lifts the ring while the ring is not visible."
     (d,) = [d for d in run(analyzer, one).all_diagnostics if d.rule == "loop-connector"]
     assert d.suggestion == "until the ring is visible"
+
+
+def test_in_that_case_with_no_state_before_it_is_a_condition_connector(analyzer) -> None:  # type: ignore[no-untyped-def]
+    doc = run(analyzer, SETUP + LEAD + "In that case, the gripper extracts it.")
+    hits = [d for d in in_last_sentence(doc) if d.rule == "condition-connector"]
+    assert [(d.message, d.suggestion) for d in hits] == [
+        ('"In that case" introduces a condition; write "if" or "in case"', None)
+    ]

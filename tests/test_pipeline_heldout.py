@@ -3001,3 +3001,48 @@ def test_or_until_and_limits_of_two_measures_end_one_lift(analyzer: Analyzer) ->
             ),
         },
     )
+
+
+def test_markdown_list_conditions_jumps_and_homing(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # a colon after the condition: the move had no condition
+            "If the region of interest is still hidden: move the flap toward the centre.": (
+                "move(Agent, flap) ← ¬visible(roi)"
+            ),
+            # move(Agent, 1): a step of a numbered list, by its number
+            "The first arm releases the tissue. Then, go back to 1.": "○ (repeat(procedure) U goal)",
+            # retract(Agent, home), which no planner knows
+            "The arm then retracts to its home position.": "○ move(Agent, home)",
+            # lift(first_arm), with no object
+            "The first arm reaches the ring. The first arm lifts it clear of the peg.": "lift(first_arm, ring)",
+        },
+    )
+
+
+def test_a_state_that_may_hold_then_in_that_case(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the transfer had been done always
+            "The target peg may be out of this gripper's reach; in that case the ring is handed to the other "
+            "gripper.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+            # read as a marker of its own, "in that case" had made the sentence a scene, with no step
+            "The first arm grasps the ring. In that case, the first arm extracts it.": "extract(first_arm, ring)",
+        },
+    )
+
+
+def test_lowering_the_ring_where_it_was_carried_places_it(analyzer: Analyzer) -> None:
+    # move(first_arm, ring): the arm went back to the ring it holds, and the ring was never placed
+    assert_templates(
+        analyzer,
+        {
+            "The first arm grasps the ring. The first arm carries it over the target peg, lowers it and opens.": [
+                "move(first_arm, peg)",
+                "place(first_arm, ring)",
+                "open(first_arm, gripper)",
+            ],
+        },
+    )

@@ -654,3 +654,20 @@ def test_steps_under_a_for_each_heading_repeat_for_every_ring() -> None:
         assert res.status == "found", res.explanation
         assert validate_plan(scn, res.plan).ok
         assert sum(s.action == "place" for s in res.plan) == len(scn.rings)
+
+
+def test_the_target_peg_identified_in_a_sentence_of_its_own_plans() -> None:
+    # "It also finds that peg.": identify(peg) had been an action the planner did not know, though
+    # in the same sentence as the ring's ("identifies a ring and its target peg") it was the ring's
+    from core.pipeline import analyze
+
+    shipped = (ROOT / "texts" / "peg_transfer_robot.txt").read_text(encoding="utf-8")
+    text = shipped.replace(
+        "The camera identifies a ring and its target peg.", "The camera identifies a ring. It also finds that peg."
+    )
+    assert text != shipped
+    scn = load_scenario(ROOT / "scenarios" / "peg" / "peg-003.json")
+    res = plan(analyze(text), "peg", scn)
+    want = plan(analyze(shipped), "peg", scn)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]

@@ -17,6 +17,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from core import ltl
+from core.actions import in_that_case
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.rules import CATALOGUE
 from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
@@ -216,6 +217,21 @@ class Checker:
             )
         for vs, ve in scene or ():
             local = (*local, finding("scene-action", vs, ve, None, label=s.extra["scene"], verb=s.text[vs:ve]))
+        for cs, ce, condition in in_that_case(s.text):
+            # (read as "if" by the analysis, so no longer in the parse the connector rule reads)
+            advice = f'write "{condition}"' if condition else 'write "if" or "in case"'
+            local = (
+                *local,
+                finding(
+                    "condition-connector",
+                    cs,
+                    ce,
+                    condition,
+                    found=s.text[ce - len("in that case") : ce],
+                    advice=advice,
+                    what="a condition",
+                ),
+            )
         if s.kind != "procedural":
             # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops them
             local = tuple(x for x in local if x.rule != "quantity")

@@ -85,8 +85,8 @@ _RULES = (
         message='"{found}" introduces {what}; {advice}',
         explanation=(
             'A condition is introduced only by "if" or "in case", and its alternative by "otherwise". '
-            '"When", "whenever", "unless", "provided that" and the like are not understood, nor is an '
-            'inverted condition ("Should the ring fall, ...").'
+            '"When", "whenever", "unless", "provided that", "in that case" and the like are not understood, '
+            'nor is an inverted condition ("Should the ring fall, ...").'
         ),
         example="When the needle is close to the first arm, the first arm grasps it.",
         fixed_example="If the needle is close to the first arm, the first arm grasps it.",

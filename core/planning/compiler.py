@@ -311,7 +311,8 @@ class _Builder:
                 name,
             )
         if (name, word) not in self.vocab.knows and any(
-            ft.sentence == s
+            # (or in the step just before: "The camera finds a ring. It also finds that peg.")
+            (ft.sentence == s or ft is self.flow[-1])
             and ft.agent == agent
             and ft.guard == guard
             and ft.action == name
@@ -320,6 +321,7 @@ class _Builder:
         ):
             # "the camera selects a ring and identifies its target peg": the ring's identify (its
             # select) already identified the peg, as in "identifies a ring and its target peg"
+            # (it had been an action the planner did not know, when said in a sentence of its own)
             return
         if (name, word) not in self.vocab.knows:
             shown = f"{name}({word})" if args else name
