@@ -671,3 +671,20 @@ def test_the_target_peg_identified_in_a_sentence_of_its_own_plans() -> None:
     want = plan(analyze(shipped), "peg", scn)
     assert res.status == "found", res.explanation
     assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]
+
+
+def test_the_first_step_said_again_before_the_repeat_is_the_restart() -> None:
+    # "The camera identifies the next ring, and the procedure is repeated ...": the identify had
+    # been done twice a round, and once more after the last ring (no plan on any scenario)
+    from core.pipeline import analyze
+
+    shipped = (ROOT / "texts" / "peg_transfer_robot.txt").read_text(encoding="utf-8")
+    text = shipped.replace(
+        "The procedure is repeated until", "The camera identifies the next ring, and the procedure is repeated until"
+    )
+    assert text != shipped
+    scn = load_scenario(ROOT / "scenarios" / "peg" / "peg-003.json")
+    res = plan(analyze(text), "peg", scn)
+    want = plan(analyze(shipped), "peg", scn)
+    assert res.status == "found", res.explanation
+    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]

@@ -268,6 +268,22 @@ class _Builder:
             for g in conjuncts
         )
 
+    def drop_restart_step(self) -> None:
+        """ "The camera looks for the next ring, and the procedure is repeated": a last step that is
+        the procedure's first step, said again just before the loop restarts it, is that restart.
+        Kept, it was done twice a round, and once more after the last ring, when there was no ring
+        left to find (no plan)."""
+        if self.loop is None or len(self.flow) < 2:
+            return
+        first, last = self.flow[0], self.flow[-1]
+        if (
+            (last.action, last.agent, last.word, last.guard, last.until)
+            == (first.action, first.agent, first.word, first.guard, first.until)
+            and last.sentence != first.sentence
+            and (self.loop.sentence is None or last.sentence is None or self.loop.sentence >= last.sentence)
+        ):
+            self.flow.pop()
+
     def _loop(self, s: int | None, cond: ltl.Formula | None) -> None:
         if cond is not None:
             self._check_condition(s, cond, loop=True)
@@ -559,6 +575,7 @@ def compile_templates(
         _check_setup(source, b)
     for s, f in pairs:
         b.add(s, f)
+    b.drop_restart_step()
     if not b.flow and not b.problems:
         b.problem(None, "the text gives the planner no action to do (no procedural sentence with a template)")
     base, step, tables, features = b.rules()
