@@ -3046,3 +3046,14 @@ def test_lowering_the_ring_where_it_was_carried_places_it(analyzer: Analyzer) ->
             ],
         },
     )
+
+
+def test_a_spot_to_grasp_is_the_grasping_point(analyzer: Analyzer) -> None:
+    # select(third_arm, spot), which the tissue planner does not know
+    assert_templates(
+        analyzer,
+        {
+            "The camera picks a spot on the flap that is far from the attachment points.": "select(third_arm, point)",
+            "The camera selects a new grasping location.": "select(third_arm, point)",
+        },
+    )
