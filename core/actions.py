@@ -362,6 +362,8 @@ _MAY_BE = re.compile(
     re.IGNORECASE,
 )
 _IN_THAT_CASE = re.compile(r"(?:^|(?<=[;,] ))(?P<marker>in that case,? )", re.IGNORECASE)
+# "Arm one grasps the ring unless it is closer to arm two, in which case arm two grasps it"
+_UNLESS_IN_WHICH = re.compile(r"\b(?:unless|if)\b[^;.]*?(?P<marker>, in which case,?)(?= )", re.IGNORECASE)
 
 
 def _in_that_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -370,6 +372,11 @@ def _in_that_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     ...": the transfer had been done always. An "in that case" with no such state before it (the
     checker flags it, as a condition connector) is left out of the parse: read as a marker, it had
     made its own clause the condition, and the sentence had no step."""
+    w = _UNLESS_IN_WHICH.search(norm)
+    if w is not None:
+        # the exception "unless" makes is the case the clause after it is for: its otherwise (it
+        # had been a condition in(ring, case), and the second step was done always)
+        norm, offsets = _rewritten(norm, offsets, [(*w.span("marker"), "; otherwise,")])
     m = _MAY_BE.match(norm)
     if m is not None:
         return _rewritten(
@@ -395,22 +402,29 @@ def _be_for(subject: str) -> str:
     return "are" if last.endswith("s") and not last.endswith("ss") and last not in ("its", "this", "his") else "is"
 
 
-def in_that_case(text: str) -> list[tuple[int, int, str | None]]:
-    """Each "in that case" of a sentence as written, for the checker (the parse no longer has it,
-    :func:`_in_that_case`): its span and, after a state that may hold ("The peg may be out of
-    reach; in that case ..."), the span from the sentence start and the condition that says it
-    ("If the peg is out of reach,")."""
+def in_that_case(text: str) -> list[tuple[int, int, str, str | None]]:
+    """Each "in that case" and "in which case" of a sentence as written, for the checker (the parse
+    no longer has them, :func:`_in_that_case`): (start, end, the words, the rewrite or None). After
+    a state that may hold ("The peg may be out of reach; in that case ..."), the span runs from the
+    sentence start and the rewrite is the condition that says it ("If the peg is out of reach,");
+    after a condition ("... unless it is closer to arm two, in which case ..."), the rewrite is
+    "; otherwise,"."""
     norm, offsets = normalise_whitespace(text)
     m = _MAY_BE.match(norm)
-    out: list[tuple[int, int, str | None]] = []
-    for k in re.finditer(r"\bin that case\b", norm, re.IGNORECASE):
+    w = _UNLESS_IN_WHICH.search(norm)
+    out: list[tuple[int, int, str, str | None]] = []
+    for k in re.finditer(r"\bin (?:that|which) case\b", norm, re.IGNORECASE):
         start, end = offsets[k.start()], offsets[k.end() - 1] + 1
+        words = text[start:end]
         if m is not None and m.start("marker") == k.start():
             state = _opening(m.group("state"))
             comma = "" if norm[k.end() : k.end() + 1] == "," else ","
-            out.append((offsets[0], end, f"If {state} {_be_for(state)} {m.group('rest')}{comma}"))
+            out.append((offsets[0], end, words, f"If {state} {_be_for(state)} {m.group('rest')}{comma}"))
+        elif w is not None and w.start("marker") + 2 == k.start():
+            comma = "" if norm[k.end() : k.end() + 1] == "," else ","
+            out.append((offsets[w.start("marker")], end, words, f"; otherwise{comma}"))
         else:
-            out.append((start, end, None))
+            out.append((start, end, words, None))
     return out
 
 

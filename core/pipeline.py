@@ -298,9 +298,13 @@ class Analyzer:
             return hit  # type: ignore[no-any-return]
 
         def acts(loc: SentenceLocal) -> bool:
-            # an action that is neither docking nor a state ("Then, the ring is grasped ...")
+            # an action that is neither docking nor a state ("Then, the ring is grasped ..."), nor
+            # done to the robot itself ("The surgeon teleoperates a robot with three arms")
             return any(
-                a.verb not in p.docking_verbs and a.verb not in p.state_verbs and a.verb not in p.state_unless_agent
+                a.verb not in p.docking_verbs
+                and a.verb not in p.state_verbs
+                and a.verb not in p.state_unless_agent
+                and not (a.arg1 is not None and a.arg1.is_robot)
                 for a in loc.actions
             ) or any(r.marker in allowed for r in loc.regions)
 

@@ -558,3 +558,26 @@ def test_in_that_case_with_no_state_before_it_is_a_condition_connector(analyzer)
     assert [(d.message, d.suggestion) for d in hits] == [
         ('"In that case" introduces a condition; write "if" or "in case"', None)
     ]
+
+
+def test_unless_then_in_which_case_is_fixed_into_if_not_and_otherwise(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "in which case" had been a condition in(ring, case), not flagged, and the second grasp done always
+    text = (
+        SETUP
+        + LEAD
+        + "The first arm grasps the ring unless it is closer to the second arm, in which case the second arm grasps it."
+    )
+    for _ in range(2):
+        doc = run(analyzer, text)
+        d = next(d for d in in_last_sentence(doc) if d.rule == "condition-connector")
+        assert d.suggestion is not None
+        text = text[: d.start] + d.suggestion + text[d.end :]
+    assert text.endswith(
+        "The first arm grasps the ring if it is not closer to the second arm; otherwise, the second arm grasps it."
+    )
+    doc = run(analyzer, text)
+    assert [d for d in in_last_sentence(doc) if d.rule == "condition-connector"] == []
+    assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [
+        "grasp(first_arm, ring) ← ¬close_to(ring, second_arm)",
+        "grasp(second_arm, ring) ← close_to(ring, second_arm)",
+    ]

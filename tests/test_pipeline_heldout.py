@@ -3057,3 +3057,14 @@ def test_a_spot_to_grasp_is_the_grasping_point(analyzer: Analyzer) -> None:
             "The camera selects a new grasping location.": "select(third_arm, point)",
         },
     )
+
+
+def test_the_surgeon_teleoperating_the_robot_is_the_setup(analyzer: Analyzer) -> None:
+    # a first step, teleoperate(Agent, robot), which no planner knows
+    doc = analyzer.analyze(
+        "The surgeon teleoperates a robot with three arms. The first and second arms are equipped with "
+        "graspers; the third arm holds the endoscope.\n\nA fat flap covers the region of interest.\n\n"
+        "Using the endoscope, the surgeon chooses a grasping point."
+    )
+    assert [s.kind for s in doc.sentences] == ["setup", "setup", "descriptive", "procedural"]
+    assert [ltl.unicode(a.template) for s in doc.sentences for a in s.actions] == ["select(third_arm, point)"]

@@ -217,21 +217,12 @@ class Checker:
             )
         for vs, ve in scene or ():
             local = (*local, finding("scene-action", vs, ve, None, label=s.extra["scene"], verb=s.text[vs:ve]))
-        for cs, ce, condition in in_that_case(s.text):
-            # (read as "if" by the analysis, so no longer in the parse the connector rule reads)
-            advice = f'write "{condition}"' if condition else 'write "if" or "in case"'
-            local = (
-                *local,
-                finding(
-                    "condition-connector",
-                    cs,
-                    ce,
-                    condition,
-                    found=s.text[ce - len("in that case") : ce],
-                    advice=advice,
-                    what="a condition",
-                ),
-            )
+        for cs, ce, words, rewrite in in_that_case(s.text):
+            # (read as "if" or "otherwise" by the analysis, so no longer in the parse the connector
+            # rule reads)
+            advice = f'write "{rewrite}"' if rewrite else 'write "if" or "in case"'
+            what = "the alternative of a condition" if rewrite and rewrite.startswith("; otherwise") else "a condition"
+            local = (*local, finding("condition-connector", cs, ce, rewrite, found=words, advice=advice, what=what))
         if s.kind != "procedural":
             # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops them
             local = tuple(x for x in local if x.rule != "quantity")
