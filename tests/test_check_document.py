@@ -209,16 +209,17 @@ def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer)
     steps = (
         "Steps 2 to 5 are repeated until the kidney is visible. The last two steps are repeated until all rings"
         " are placed. Repeat the previous steps until every ring is on its peg. The procedure is repeated until"
-        " all rings are on their pegs."
+        " all rings are on their pegs. Then, go back to step 1. Then, go back to step 2."
     )
     text = SETUP + LEAD + steps
     doc = run(analyzer, text)
     hits = [(d.severity, text[d.start : d.end]) for d in doc.all_diagnostics if d.rule == "partial-repeat"]
-    assert hits == [("warning", "Steps 2 to 5"), ("warning", "last two steps")]
+    # (going back to step 1 is the whole procedure again: it had been flagged)
+    assert hits == [("warning", "Steps 2 to 5"), ("warning", "last two steps"), ("warning", "step 2")]
     # a step's own label is not the steps it repeats: "Step 6" was flagged too
     labelled = run(analyzer, SETUP + LEAD + "Step 6: Repeat steps 1 to 5 until all rings are on their pegs.")
     assert flagged(labelled, "partial-repeat") == ["steps 1 to 5"]
-    assert ltl.unicode(doc.sentences[-4].actions[0].template) == "repeat(procedure) U visible(kidney)"
+    assert ltl.unicode(doc.sentences[-6].actions[0].template) == "repeat(procedure) U visible(kidney)"
 
 
 def test_a_count_of_repeats_is_a_warning_the_procedure_repeats_until_its_goal(analyzer) -> None:  # type: ignore[no-untyped-def]

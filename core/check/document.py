@@ -255,6 +255,8 @@ class Checker:
                 for m in _STEP_RANGE.finditer(s.text)
                 # not the step's own label: "Step 6: Repeat steps 1 to 5 ..."
                 if not (s.text[: m.start()].strip() == "" and s.text[m.end() :].lstrip().startswith((":", ")", "-")))
+                # nor the first step alone: "Go to step 1", "repeat from step 1" restart the whole procedure
+                and not re.fullmatch(r"step\s+1", m.group(0), re.IGNORECASE)
             )
         if s.kind == "procedural":  # "is repeated three times", "lifts it twice": no template counts
             out.extend(
