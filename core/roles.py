@@ -204,6 +204,9 @@ def _marker_of(doc: Any, t: Any, profile: DomainProfile) -> tuple[str, int] | No
     for m in sorted(set(known), key=lambda s: -len(s.split())):
         parts = m.split()
         if words[: len(parts)] == parts:
+            after = doc[t.i + len(parts)] if t.i + len(parts) < len(doc) else None
+            if m == "if not" and after is not None and after.pos_ == "DET":
+                continue  # "if not all rings are on their pegs": an if whose clause is negated
             return m, len(parts)
     return None
 

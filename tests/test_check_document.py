@@ -72,6 +72,13 @@ ROUND_TRIPS = [
     ("Next, the gripper grasps the ring.", "sequence-connector", "Then, the gripper grasps the ring."),
     ("As soon as the peg is reached, the gripper places the ring.", "sequence-connector", None),
     ("The gripper lifts the ring while the peg is not visible.", "loop-connector", None),
+    # a quantified subject is negated as a whole: it had been "if all rings are not on their pegs",
+    # which says that no ring is
+    (
+        "The first arm grasps the ring unless all rings are on their pegs.",
+        "condition-connector",
+        "The first arm grasps the ring if not all rings are on their pegs.",
+    ),
     ("The gripper keeps lifting the ring.", "loop-connector", None),
     ("Then, teh gripper grasps the ring.", "spelling", "Then, the gripper grasps the ring."),
     # "in that case" after a state that may hold: the whole condition is rewritten (it had not been

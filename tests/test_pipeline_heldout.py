@@ -3068,3 +3068,13 @@ def test_the_surgeon_teleoperating_the_robot_is_the_setup(analyzer: Analyzer) ->
     )
     assert [s.kind for s in doc.sentences] == ["setup", "setup", "descriptive", "procedural"]
     assert [ltl.unicode(a.template) for s in doc.sentences for a in s.actions] == ["select(third_arm, point)"]
+
+
+def test_if_not_before_a_quantified_clause_is_an_if(analyzer: Analyzer) -> None:
+    # read as the alternative marker "if not" ("if not, ..."), the condition had been lost
+    assert_templates(
+        analyzer,
+        {
+            "The first arm grasps the ring if not all rings are on their pegs.": "grasp(first_arm, ring) ← ¬on(ring, peg)"
+        },
+    )

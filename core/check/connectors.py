@@ -79,6 +79,9 @@ def clause_tokens(head: Token, skip: set[int]) -> list[Token]:
     return toks
 
 
+_ALL_WORDS = frozenset({"all", "every", "each", "both"})
+
+
 def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None = None) -> str | None:
     """The clause text with its verb negated ("is visible" -> "is not visible", and back). With
     ``opposites`` (the profile's "hidden" -> "visible"), a state that has a word for its negation says
@@ -88,6 +91,11 @@ def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None
     negs = [t for t in head.children if t.dep_ == "neg"]
     pieces: list[str] = []
     opposites = opposites or {}
+    subject = next((c for c in head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if not negs and subject is not None and any(c.lower_ in _ALL_WORDS for c in subject.children):
+        # "all rings are on their pegs" -> "not all rings are on their pegs" (not "all rings are not
+        # on their pegs", which says that none is)
+        return "not " + "".join(t.text_with_ws for t in tokens).strip()
     # "stays hidden" (an adjective), "is still hidden" (a passive: "hidden" is the head)
     be = next((c for c in head.children if c.dep_ == "auxpass" and c.lemma_ == "be"), None)
     state = head if be is not None and head.lower_ in opposites else None
