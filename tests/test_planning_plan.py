@@ -68,7 +68,12 @@ def assert_plans_as_shipped(text: list, task: str, scn) -> None:
     templates do."""
     res = planned(text, task, scn)
     shipped = plan(compile_templates(PEG if task == "peg" else TISSUE, task), task, scn, timeout=60)
-    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in shipped.plan]
+    assert steps(res) == steps(shipped)
+
+
+def steps(res) -> list:  # type: ignore[no-untyped-def]
+    """A plan's steps, to compare two plans."""
+    return [(s.action, s.agent, s.args) for s in res.plan]
 
 
 @pytest.mark.parametrize("name", ["peg-000", "peg-001", "peg-004", "peg-010"])
@@ -205,7 +210,7 @@ def test_timeout_is_honoured() -> None:
 def test_real_text_plans_a_four_ring_scenario() -> None:
     from core.pipeline import analyze
 
-    text = (ROOT / "texts" / "peg_transfer_robot.txt").read_text(encoding="utf-8")
+    text = shipped_text("peg")
     doc = analyze(text)
     scn = peg(next(f"peg-{k:03d}" for k in range(100) if len(peg(f"peg-{k:03d}").rings) == 4))
     res = plan(doc, "peg", scn)
@@ -369,16 +374,23 @@ OTHER_WORDS = {
     ],
 )
 def test_a_text_in_other_words_plans_as_the_shipped_one(task: str, scenario: str) -> None:
+    assert_text_plans_as_shipped(OTHER_WORDS[task], task.split("-")[0], scenario)
+
+
+def shipped_text(task: str) -> str:
+    name = "peg_transfer_robot.txt" if task == "peg" else "tissue_retraction_robot.txt"
+    return (ROOT / "texts" / name).read_text(encoding="utf-8")
+
+
+def assert_text_plans_as_shipped(text: str, task: str, scenario: str) -> None:
+    """``text`` plans on ``scenario`` (a path under scenarios/) the same steps as the shipped text."""
     from core.pipeline import analyze
 
-    text = OTHER_WORDS[task]
-    task = task.split("-")[0]
-    shipped = "peg_transfer_robot.txt" if task == "peg" else "tissue_retraction_robot.txt"
     scn = load_scenario(ROOT / "scenarios" / scenario)
     res = plan(analyze(text), task, scn)
-    want = plan(analyze((ROOT / "texts" / shipped).read_text(encoding="utf-8")), task, scn)
+    want = plan(analyze(shipped_text(task)), task, scn)
     assert res.status == "found", res.explanation
-    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]
+    assert steps(res) == steps(want)
 
 
 @pytest.mark.parametrize("program", ["templates", "expert"])
@@ -656,35 +668,23 @@ def test_steps_under_a_for_each_heading_repeat_for_every_ring() -> None:
         assert sum(s.action == "place" for s in res.plan) == len(scn.rings)
 
 
-def test_the_target_peg_identified_in_a_sentence_of_its_own_plans() -> None:
-    # "It also finds that peg.": identify(peg) had been an action the planner did not know, though
-    # in the same sentence as the ring's ("identifies a ring and its target peg") it was the ring's
-    from core.pipeline import analyze
-
-    shipped = (ROOT / "texts" / "peg_transfer_robot.txt").read_text(encoding="utf-8")
-    text = shipped.replace(
-        "The camera identifies a ring and its target peg.", "The camera identifies a ring. It also finds that peg."
-    )
+@pytest.mark.parametrize(
+    ("written", "rewritten"),
+    [
+        # "It also finds that peg.": identify(peg) had been an action the planner did not know,
+        # though in the same sentence as the ring's ("identifies a ring and its target peg") it was
+        # the ring's
+        ("The camera identifies a ring and its target peg.", "The camera identifies a ring. It also finds that peg."),
+        # "The camera identifies the next ring, and the procedure is repeated ...": the identify had
+        # been done twice a round, and once more after the last ring (no plan on any scenario)
+        (
+            "The procedure is repeated until",
+            "The camera identifies the next ring, and the procedure is repeated until",
+        ),
+    ],
+)
+def test_a_shipped_peg_sentence_said_otherwise_plans_the_same(written: str, rewritten: str) -> None:
+    shipped = shipped_text("peg")
+    text = shipped.replace(written, rewritten)
     assert text != shipped
-    scn = load_scenario(ROOT / "scenarios" / "peg" / "peg-003.json")
-    res = plan(analyze(text), "peg", scn)
-    want = plan(analyze(shipped), "peg", scn)
-    assert res.status == "found", res.explanation
-    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]
-
-
-def test_the_first_step_said_again_before_the_repeat_is_the_restart() -> None:
-    # "The camera identifies the next ring, and the procedure is repeated ...": the identify had
-    # been done twice a round, and once more after the last ring (no plan on any scenario)
-    from core.pipeline import analyze
-
-    shipped = (ROOT / "texts" / "peg_transfer_robot.txt").read_text(encoding="utf-8")
-    text = shipped.replace(
-        "The procedure is repeated until", "The camera identifies the next ring, and the procedure is repeated until"
-    )
-    assert text != shipped
-    scn = load_scenario(ROOT / "scenarios" / "peg" / "peg-003.json")
-    res = plan(analyze(text), "peg", scn)
-    want = plan(analyze(shipped), "peg", scn)
-    assert res.status == "found", res.explanation
-    assert [(s.action, s.agent, s.args) for s in res.plan] == [(s.action, s.agent, s.args) for s in want.plan]
+    assert_text_plans_as_shipped(text, "peg", "peg/peg-003.json")
