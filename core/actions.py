@@ -459,14 +459,15 @@ def _unless_first(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     return _rewritten(norm, offsets, [(*m.span("unless"), " or"), (*m.span("first"), "")])
 
 
-_OR_UNTIL = re.compile(r"\buntil\b[^.;]*?,? or (?P<until>until )", re.IGNORECASE)
+_OR_UNTIL = re.compile(r"\bor (?P<until>until )", re.IGNORECASE)
+_UNTIL_BEFORE = re.compile(r"\buntil\b[^.;]*$", re.IGNORECASE)
 
 
 def _or_until(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "lifts the tissue until the ROI is visible, or until the force reaches its limit" read as
-    "... until the ROI is visible, or the force reaches its limit": one until, either state ending
-    it. The second until had taken the first one's place, so the lift went on past the ROI."""
-    found = [m.span("until") for m in _OR_UNTIL.finditer(norm)]
+    "... until the ROI is visible, or the force reaches its limit": one until, any of the states
+    ending it. The last until had taken the others' place, so the lift went on past the ROI."""
+    found = [m.span("until") for m in _OR_UNTIL.finditer(norm) if _UNTIL_BEFORE.search(norm, 0, m.start()) is not None]
     return _rewritten(norm, offsets, [(a, b, "") for a, b in found])
 
 

@@ -18,7 +18,7 @@ labeller can replace this one by implementing :class:`RoleLabeller`.
 from __future__ import annotations
 
 from collections.abc import Container
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 from core.profile import DomainProfile
@@ -508,6 +508,14 @@ def noun_ref(
     doc: Any, head: Any, profile: DomainProfile, offsets: list[int], sentence: str, with_conjuncts: bool = True
 ) -> NounRef:
     """Describe the noun phrase headed by ``head``; ``offsets`` maps parse chars to ``sentence`` chars."""
+    things = _of_plural(head, profile)
+    if things is not None and not is_arm_head(things, profile) and not profile.instrument(things.lemma_.lower()):
+        # "the first of the rings": one ring (the arms' case is elided_arm's)
+        inner = noun_ref(doc, things, profile, offsets, sentence, with_conjuncts)
+        left, right = doc[min(head.left_edge.i, things.left_edge.i)], doc[things.right_edge.i]
+        start, end = offsets[left.idx], offsets[right.idx + len(right.text) - 1] + 1
+        one = {"plural": False, "every": False, "each": False, "both": False}
+        return replace(inner, start=start, end=end, text=sentence[start:end], **one)
     toks = _np_tokens(head)
     # "region of interest", "height of the peg": an of-phrase joins the name when the profile knows it.
     of_words: list[Any] = []
@@ -559,6 +567,8 @@ def noun_ref(
     if arm_after is not None:
         ordinals, head_lemma = _ordinals_of([head], profile), arm_after.lemma_.lower()
         head_lemma = head_lemma[:-1] if head_lemma == "arms" else head_lemma
+        if arm_after.head.head is head:  # "the first of the two arms": the whole phrase
+            phrase_toks = sorted({*phrase_toks, *arm_after.head.subtree}, key=lambda w: w.i)
     # "the closer of the first and second arms": one of them, chosen (not each); the parser may hang
     # the second arm on "closer" itself ("the closer of arm 1 and arm 2")
     choice = head.tag_ in ("JJR", "JJS") or head.lower_ in _CHOICE_WORDS
@@ -670,10 +680,28 @@ def compound_subject(c: Any, v: Any) -> bool:
 def elided_arm(tok: Any, profile: DomainProfile) -> Any | None:
     """The arm noun that an ordinal stands in front of when it heads a phrase of its own: in "the
     first and the second arm" (and "the first or the second arm") the parser makes "first" the head
-    and "arm" its conjunct; "first" means the first arm. None for any other token."""
-    if tok.pos_ not in ("ADJ", "NUM") or not _ordinals_of([tok], profile):
+    and "arm" its conjunct; "first" means the first arm. So does "the first of the two arms" (or
+    of the grippers: the plural its of-object; the tagger may make "second" a noun there). None for
+    any other token."""
+    if tok.pos_ not in ("ADJ", "NUM", "NOUN") or not _ordinals_of([tok], profile):
         return None
-    return next((c for c in tok.conjuncts if is_arm_head(c, profile)), None)
+    if tok.pos_ != "NOUN":
+        conj = next((c for c in tok.conjuncts if is_arm_head(c, profile)), None)
+        if conj is not None:
+            return conj
+    arms = _of_plural(tok, profile)
+    if arms is None:
+        return None
+    return arms if is_arm_head(arms, profile) or profile.instrument(arms.lemma_.lower()) else None
+
+
+def _of_plural(tok: Any, profile: DomainProfile) -> Any | None:
+    """The plural noun after an ordinal and "of": "rings" in "the first of the rings"; else None."""
+    if tok.pos_ not in ("ADJ", "NUM", "NOUN") or not _ordinals_of([tok], profile):
+        return None
+    of = next((c for c in tok.rights if c.dep_ == "prep" and c.lower_ == "of"), None)
+    things = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+    return things if things is not None and things.tag_ == "NNS" else None
 
 
 def noun_head(tok: Any) -> Any:
@@ -831,6 +859,10 @@ class DependencyRoleLabeller:
                 if role == "ARGM-LOC" and v.lemma_.lower() in self.profile.meeting_verbs:
                     role = "ARG2"  # "both arms meet at the hand-off position": where they go
                 obj = noun_head(prep)
+                if role == "ARG2" and (obj.i == prep.i or self._measure(obj)):
+                    # "moves (back) to 2 cm above the ring": a distance, or nothing the parser
+                    # found; the place is the next phrase (it had been move(first_arm, cm))
+                    continue
                 if obj.lemma_.lower() in self.profile.temporal_advmods or obj.lower_ == "meantime":
                     role = "ARGM-TMP"  # "waits in the meantime": a time, not a place
                 if role == "ARGM-MNR":

@@ -2995,6 +2995,11 @@ def test_or_until_and_limits_of_two_measures_end_one_lift(analyzer: Analyzer) ->
             ),
             "The first arm lifts the tissue until the region of interest is visible or until the force reaches "
             "its limit.": "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))",
+            # three untils: the last had taken the place of the other two
+            "The first arm lifts the tissue until the region of interest is visible or until the force reaches "
+            "its limit or until the height reaches its limit.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force) ∨ reached(max_height))"
+            ),
             # the force had been lost
             "The first arm lifts the tissue until the height or the force reaches its limit.": (
                 "lift(first_arm, tissue) U (reached(max_height) ∨ reached(max_force))"
@@ -3076,5 +3081,30 @@ def test_if_not_before_a_quantified_clause_is_an_if(analyzer: Analyzer) -> None:
         analyzer,
         {
             "The first arm grasps the ring if not all rings are on their pegs.": "grasp(first_arm, ring) ← ¬on(ring, peg)"
+        },
+    )
+
+
+def test_the_first_of_the_two_arms_is_the_first_arm(analyzer: Analyzer) -> None:
+    # the arm had been unknown (grasp(Agent, ring)), and "the first of the rings" the object "first"
+    assert_templates(
+        analyzer,
+        {
+            "The first of the two arms grasps the ring.": "grasp(first_arm, ring)",
+            "The ring is grasped by the second of the two arms.": "grasp(second_arm, ring)",
+            "The first of the two grippers grasps the ring.": "grasp(first_arm, ring)",
+            "The first arm grasps the second of the four rings.": "grasp(first_arm, ring)",
+        },
+    )
+
+
+def test_a_distance_before_the_place_is_not_the_place(analyzer: Analyzer) -> None:
+    # move(first_arm, cm): the distance had taken the place of the ring
+    assert_templates(
+        analyzer,
+        {
+            "The first arm moves back to 2 cm above the ring.": "move(first_arm, ring)",
+            "The first arm moves to a point 2 cm above the ring.": "move(first_arm, ring)",
+            "The first arm moves to 2 cm above the ring.": "move(first_arm, ring)",
         },
     )
