@@ -514,8 +514,8 @@ def noun_ref(
         inner = noun_ref(doc, things, profile, offsets, sentence, with_conjuncts)
         left, right = doc[min(head.left_edge.i, things.left_edge.i)], doc[things.right_edge.i]
         start, end = offsets[left.idx], offsets[right.idx + len(right.text) - 1] + 1
-        one = {"plural": False, "every": False, "each": False, "both": False}
-        return replace(inner, start=start, end=end, text=sentence[start:end], **one)
+        text = sentence[start:end]
+        return replace(inner, start=start, end=end, text=text, plural=False, every=False, each=False, both=False)
     toks = _np_tokens(head)
     # "region of interest", "height of the peg": an of-phrase joins the name when the profile knows it.
     of_words: list[Any] = []
