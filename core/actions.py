@@ -2300,7 +2300,16 @@ class SentenceAnalyser:
             manner_of[pr.predicate] = manner
             lemma = v.lemma_.lower()
             verb = lemma
-            prt = next((c.lower_ for c in v.children if c.dep_ == "prt"), None)
+            prt_tok = next((c for c in v.children if c.dep_ == "prt"), None) or next(
+                # "pulls the flap back": the parser made the particle an adverb
+                (
+                    c
+                    for c in v.children
+                    if c.dep_ == "advmod" and c.i > v.i and f"{lemma} {c.lower_}" in p.phrasal_actions
+                ),
+                None,
+            )
+            prt = prt_tok.lower_ if prt_tok is not None else None
             framed = next(
                 (
                     key
@@ -2320,7 +2329,10 @@ class SentenceAnalyser:
             off_phrasal = any(c.dep_ in ("prep", "conj") and c.lower_ == "off" for c in offs) and (
                 f"{lemma} off" in p.phrasal_actions
             )
-            if prt and f"{lemma} {prt}" in p.phrasal_actions and not (off_phrasal and prt == "up"):
+            # "pulls it up from the peg", "lifts it up off the peg": up and away from a place is
+            # that phrasal verb's action (extract), not the particle's (lift)
+            up_from = prt == "up" and (off_phrasal or framed is not None)
+            if prt and f"{lemma} {prt}" in p.phrasal_actions and not up_from:
                 verb = f"{lemma} {prt}"
                 action = p.phrasal_actions[verb]
             elif framed is not None:
@@ -2384,8 +2396,7 @@ class SentenceAnalyser:
                         break
             if prt and prt != "go" and arg1 is None and not passive:
                 # "lifts up the tissue": the parser hung the object under the particle
-                pt = next(c for c in v.children if c.dep_ == "prt")
-                pobj = next((c for c in pt.children if c.dep_ == "pobj"), None)
+                pobj = next((c for c in prt_tok.children if c.dep_ == "pobj"), None) if prt_tok is not None else None
                 if pobj is not None:
                     arg1 = ref(pobj.i)
                     spans["ARG1"] = (pobj.left_edge.i, pobj.right_edge.i + 1)
@@ -2694,8 +2705,8 @@ class SentenceAnalyser:
             verb_lo, verb_hi = v.i, v.i + 1
             if prt == "go":
                 verb_hi = next(c.i for c in v.children if c.lower_ == "go") + 1
-            elif prt:
-                verb_hi = max(c.i for c in v.children if c.dep_ == "prt") + 1
+            elif prt_tok is not None:
+                verb_hi = max([prt_tok.i, *(c.i for c in v.children if c.dep_ == "prt")]) + 1
             out.append(
                 LocalAction(
                     token=v.i,

@@ -3108,3 +3108,18 @@ def test_a_distance_before_the_place_is_not_the_place(analyzer: Analyzer) -> Non
             "The first arm moves to 2 cm above the ring.": "move(first_arm, ring)",
         },
     )
+
+
+def test_particles_the_parser_took_for_adverbs_or_lost_to_a_place(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # "back" as an adverb: pull(second_arm, flap), which the tissue planner does not know
+            "The second arm pulls the flap back.": "retract(second_arm, flap)",
+            # "up ... from the peg" had been a lift, and the ring stayed on the peg
+            "The first arm lifts the ring up from the peg.": "extract(first_arm, ring)",
+            "The first arm pulls the ring up from the peg.": "extract(first_arm, ring)",
+            "The first arm pulls the ring up off the peg.": "extract(first_arm, ring)",
+            "The first arm pulls the tissue up.": "lift(first_arm, tissue)",
+        },
+    )
