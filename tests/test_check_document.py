@@ -550,14 +550,33 @@ def test_keep_going_until_is_fixed_as_a_repeat(analyzer) -> None:  # type: ignor
     assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == ["repeat(procedure) U on(ring, peg)"]
 
 
-def test_while_over_two_clauses_offers_no_rewrite_that_negates_only_the_first(analyzer) -> None:  # type: ignore[no-untyped-def]
-    text = SETUP + LEAD + "The arm lifts the ring while the ring is not visible and the maximum force is not reached."
-    (d,) = [d for d in run(analyzer, text).all_diagnostics if d.rule == "loop-connector"]
-    # it had offered "until the ring is visible and the maximum force is not reached", which ^f applied
-    assert d.suggestion is None and "until" in d.message
-    one = SETUP + LEAD + "The arm lifts the ring while the ring is not visible."
-    (d,) = [d for d in run(analyzer, one).all_diagnostics if d.rule == "loop-connector"]
-    assert d.suggestion == "until the ring is visible"
+@pytest.mark.parametrize(
+    ("sentence", "fixed"),
+    [
+        # it had offered "until the ring is visible and the maximum force is not reached" (negating
+        # the first state only), and then no rewrite at all
+        (
+            "The arm lifts the ring while the ring is not visible and the maximum force is not reached.",
+            "The arm lifts the ring until the ring is visible or the maximum force is reached.",
+        ),
+        # the parser hung the second state on the main verb: "is not reached" had been flagged as
+        # a negated action, and the rewrite had left it out
+        (
+            "The arm keeps lifting the ring while the ring is hidden and the maximum force is not reached.",
+            "The arm keeps lifting the ring until the ring is visible or the maximum force is reached.",
+        ),
+        ("The arm lifts the ring while the ring is not visible.", "The arm lifts the ring until the ring is visible."),
+    ],
+)
+def test_while_over_two_states_is_until_either_ends(analyzer, sentence: str, fixed: str) -> None:  # type: ignore[no-untyped-def]
+    text = SETUP + LEAD + sentence
+    doc = run(analyzer, text)
+    assert not [d for d in in_last_sentence(doc) if d.rule == "negated-action"]
+    (d,) = [d for d in in_last_sentence(doc) if d.rule == "loop-connector" and d.suggestion and "until" in d.suggestion]
+    new_text = text[: d.start] + d.suggestion + text[d.end :]
+    assert new_text == SETUP + LEAD + fixed
+    templates = [ltl.unicode(t) for t in analyzer.analyze(text).sentences[-1].templates]
+    assert [ltl.unicode(t) for t in analyzer.analyze(new_text).sentences[-1].templates] == templates
 
 
 def test_in_that_case_with_no_state_before_it_is_a_condition_connector(analyzer) -> None:  # type: ignore[no-untyped-def]

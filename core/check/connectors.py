@@ -79,6 +79,46 @@ def clause_tokens(head: Token, skip: set[int]) -> list[Token]:
     return toks
 
 
+def continued_clause(head: Token, doers: frozenset[str]) -> Token | None:
+    """The second half of a subordinate clause that the parser hung on the main verb: in "... keeps
+    lifting while the ROI is hidden and the maximum force is not reached", "reached" is a conjunct
+    of "keeps", not of "hidden". It joins the clause of ``head`` (an adverbial clause's verb) when
+    only "and"/"or" and commas stand between them and its subject is a thing, not an arm, an
+    instrument or a person (those start a step: "..., and the second arm waits"). None otherwise."""
+    if head.dep_ != "advcl":
+        return None
+    doc = head.doc
+    # ("keeps lifting the ring while ...": the clause hangs on "lifting", its second half on "keeps")
+    for c in (c for a in head.ancestors for c in a.children):
+        if c.dep_ != "conj" or c.i < head.i or c.pos_ not in ("VERB", "AUX"):
+            continue
+        subj = next((g for g in c.children if g.dep_ in ("nsubj", "nsubjpass")), None)
+        between = doc[head.right_edge.i + 1 : c.left_edge.i]
+        if (
+            subj is not None
+            and subj.pos_ in ("NOUN", "PROPN")
+            and subj.lemma_.lower() not in doers
+            and all(t.dep_ in ("cc", "punct") and t.lower_ in ("and", "or", ",") for t in between)
+        ):
+            return c
+    return None
+
+
+def _parts(head: Token, doers: frozenset[str]) -> tuple[list[Token], str] | None:
+    """The verbs of a clause of states joined by one word ("X is hidden and Y is not reached"), with
+    that word, or None when they are joined by both "and" and "or"."""
+    parts = [head, *(c for c in head.children if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX"))]
+    more = continued_clause(head, doers)
+    parts += [more] if more is not None else []
+    doc = head.doc
+    words = {
+        t.lower_ for a, b in zip(parts, parts[1:], strict=False) for t in doc[a.i : b.left_edge.i] if t.dep_ == "cc"
+    }
+    if len(parts) == 1:
+        return parts, "and"
+    return (parts, words.pop()) if len(words) == 1 else None
+
+
 _ALL_WORDS = frozenset({"all", "every", "each", "both"})
 
 
@@ -319,15 +359,27 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
             suggestion = inflect.match_case(inflect.present(repl, person_of(tokens[0])), found)
         elif negation.strip() == "not":
             head = _clause_head(tokens)
-            # not a clause of two ("while X is not visible and Y is not reached"): negating its first
-            # verb only ("until X is visible and Y is not reached") would change what it says
-            joined = head is not None and any(c.dep_ == "conj" and c.pos_ in ("VERB", "AUX") for c in head.children)
-            if head is not None and not joined:
-                clause = clause_tokens(head, {t.i for t in tokens})
-                body = negate(clause, head, vocab.opposites)
-                if body is not None and clause:
-                    s_end = clause[-1].idx + len(clause[-1].text)
-                    suggestion = f"{inflect.match_case(word, found)} {body}"
+            found_parts = _parts(head, vocab.doers) if head is not None else None
+            if found_parts is not None:
+                # a clause of two ("while X is not visible and Y is not reached") is negated part
+                # by part, its "and" an "or": "until X is visible or Y is reached"
+                parts, joint = found_parts
+                skip = {t.i for t in tokens}
+                bodies, last = [], None
+                for k, part in enumerate(parts):
+                    later = {w.i for q in parts[k + 1 :] if q.head.i == part.i for w in q.subtree}
+                    cc = {c.i for c in part.children if c.dep_ in ("cc", "punct") and c.i > part.i}
+                    clause = clause_tokens(part, skip | later | cc)
+                    body = negate(clause, part, vocab.opposites) if clause else None
+                    if body is None or (len(parts) > 1 and body.startswith("not ")):
+                        bodies = []
+                        break
+                    bodies.append(body)
+                    last = clause[-1]
+                if bodies and last is not None:
+                    s_end = last.idx + len(last.text)
+                    joined = f" {'or' if joint == 'and' else 'and'} ".join(bodies)
+                    suggestion = f"{inflect.match_case(word, found)} {joined}"
         elif repl not in _SUBORDINATORS or _is_marker(tokens):
             suggestion = inflect.match_case(repl, found)
         # else "After the transfer, ...": "once" needs a clause after it, not a noun phrase

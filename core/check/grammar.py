@@ -16,6 +16,7 @@ from spacy.tokens import Doc, Token
 
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
+from core.check.connectors import continued_clause
 from core.roles import inverted_condition, negation
 
 MODALS = {"should", "must", "can", "ca", "could", "may", "might", "would", "ought"}
@@ -166,9 +167,18 @@ def _passive_conjunct(verb: Token) -> bool:
 
 def verb_findings(doc: Doc, vocab: CheckVocab, has_loop: bool) -> Iterator[Finding]:
     """tense, modal, verb-form, negated-action (and loop-connector for "keep ... -ing") on the main verbs."""
+    continued = {
+        c.i
+        for t in doc
+        if any(m.dep_ == "mark" for m in t.children)
+        for c in (continued_clause(t, vocab.doers),)
+        if c is not None
+    }
     for head in main_verbs(doc):
         if _inverted(head, vocab):
             continue  # "Should it remain covered, ...": an inverted condition (connectors.py), not a step
+        if head.i in continued:
+            continue  # "... while the ROI is hidden and the force is not reached": the clause's second half
         yield from _verb_group_findings(head, vocab, has_loop)
 
 
