@@ -365,7 +365,8 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
                 # by part, its "and" an "or": "until X is visible or Y is reached"
                 parts, joint = found_parts
                 skip = {t.i for t in tokens}
-                bodies, last = [], None
+                bodies: list[str] = []
+                last: Token | None = None
                 for k, part in enumerate(parts):
                     later = {w.i for q in parts[k + 1 :] if q.head.i == part.i for w in q.subtree}
                     cc = {c.i for c in part.children if c.dep_ in ("cc", "punct") and c.i > part.i}
