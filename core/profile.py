@@ -133,6 +133,10 @@ class DomainProfile:
     dropping_verbs: frozenset[str] = frozenset()
     # "retracts (withdraws) to its home position": actions that, done toward home, are the arm's move
     homing_actions: frozenset[str] = frozenset()
+    # the robot's numbering of its arms by the kind of instrument they carry (the dVRK: PSM1 and PSM2
+    # with grippers, then the ECM with the camera); a setup that numbers no arm ("a camera arm and
+    # two gripper arms") is numbered so, and one that numbers them keeps its own numbers
+    arm_numbering: tuple[str, ...] = ()
     # "both arms meet at the hand-off position": a move whose "at" names where to
     meeting_verbs: frozenset[str] = frozenset()
     # "Should the ROI be covered, ...": auxiliaries that open an inverted condition
@@ -278,6 +282,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         goal_preps=frozenset(data.get("goal_preps", ())),
         dropping_verbs=frozenset(data.get("dropping_verbs", ())),
         homing_actions=frozenset(data.get("homing_actions", ())),
+        arm_numbering=tuple(data.get("arm_numbering", ())),
         meeting_verbs=frozenset(data.get("meeting_verbs", ())),
         excess_adjectives=dict(data.get("excess_adjectives", {})),
         inversion_markers=frozenset(data.get("inversion_markers", ())),

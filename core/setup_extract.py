@@ -395,6 +395,18 @@ def _clauses(doc: Any, profile: DomainProfile) -> list[tuple[list[Any], bool, bo
     return out
 
 
+def _numbers_arms(parsed: list[ParsedSentence], profile: DomainProfile) -> bool:
+    """Does the setup number any arm: an ordinal ("the first arm", "the third one"), a number ("arm
+    1", "Arm 3") or a numbered name ("PSM1")?"""
+    for ps in parsed:
+        for t in ps.doc:
+            if t.lower_ in profile.ordinals or profile.numbered_arm(t.text) is not None:
+                return True
+            if t.like_num and t.dep_ == "nummod" and t.i > t.head.i and t.head.lemma_.lower() in profile.arm_nouns:
+                return True
+    return False
+
+
 def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: int, profile: DomainProfile) -> Setup:
     """``parsed``: the setup paragraph's sentences; ``starts``: their offsets in the document."""
     ordinals: dict[int, Span | None] = {}
@@ -798,6 +810,19 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         ordinals.setdefault(n, None)
     for o in links:
         ordinals.setdefault(o, None)
+    if profile.arm_numbering and not _numbers_arms(parsed, profile):
+        # "a camera arm and two gripper arms, the left arm and the right arm": the text numbers no
+        # arm, so they take the robot's numbers (the camera arm had been the first arm, which the
+        # planner's robot has as a gripper arm: no plan)
+        def rank(o: int) -> int:
+            kinds = [profile.instrument_class(i) for i in links.get(o, ())]
+            order = profile.arm_numbering
+            return min((order.index(k) for k in kinds if k in order), default=len(order))
+
+        new = {o: k for k, o in enumerate(sorted(ordinals, key=lambda o: (rank(o), o)), start=1)}
+        ordinals = {new[o]: span for o, span in ordinals.items()}
+        links = {new[o]: v for o, v in links.items()}
+        names = {new[o]: v for o, v in names.items()}
     arms_out: list[Arm] = []
     for o in sorted(ordinals):
         carried = tuple(links.get(o, ()))

@@ -104,7 +104,7 @@ CASES = [
     ),
     (
         "The robot has three arms: one with a camera and two with grippers.",
-        {"first_arm": C, "second_arm": G, "third_arm": G},
+        {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
     (
         "The robot has three arms. The first two arms are equipped with grippers and the last one with a camera.",
@@ -279,10 +279,11 @@ CASES = [
         {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
     # arms named by their instrument and by their side: the sides had been numbered first, so the
-    # camera arm was the left arm (and the third arm lost), or the camera was lost
+    # camera arm was the left arm (and the third arm lost), or the camera was lost; the text numbers
+    # no arm, so the camera arm is the robot's third (it had been the first arm, and nothing planned)
     (
         "The robot consists of a camera arm and two gripper arms, the left arm and the right arm.",
-        {"first_arm": C, "second_arm": G, "third_arm": G},
+        {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
     (
         "The robot has two gripper arms, the left arm and the right arm, and a camera arm.",
@@ -300,7 +301,7 @@ CASES = [
     ),
     (
         "The robot has a camera arm, a left arm and a right arm. The left and right arms hold grippers.",
-        {"first_arm": C, "second_arm": G, "third_arm": G},
+        {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
     (
         "The robot has the first arm and the second arm with grippers, and the third arm with a camera.",
@@ -309,7 +310,7 @@ CASES = [
     # "the other two" with the verb left out (they had nothing)
     (
         "The robot has three arms. One is equipped with a camera, the other two with grippers.",
-        {"first_arm": C, "second_arm": G, "third_arm": G},
+        {"first_arm": G, "second_arm": G, "third_arm": C},
     ),
     # arms that are gripper arms: "are gripper" had been taken for an instrument's two-word name, so
     # the clause had no verb and every arm got both instruments
@@ -530,7 +531,8 @@ def test_names_of_arms_numbered_in_the_order_named(analyzer: Analyzer) -> None:
     # with graspers" docked an "instrument"
     for text, want in [
         ("The robot has two gripper arms (L and R) and a camera arm (C).", ["L", "R", "C"]),
-        ("The robot has a camera arm (C) and two gripper arms (L and R).", ["C", "L", "R"]),
+        # arms the text does not number take the robot's numbers: the camera arm is the third
+        ("The robot has a camera arm (C) and two gripper arms (L and R).", ["L", "R", "C"]),
         ("Robot: two instrument arms (L and R), both with graspers, and a camera arm (C).", ["L", "R", "C"]),
     ]:
         doc = analyzer.analyze(text + "\n\nC finds the ring. L grasps it.")

@@ -624,20 +624,22 @@ def test_opening_again_after_a_drop_onto_the_peg_plans() -> None:
 
 @pytest.mark.model
 def test_a_setup_that_numbers_the_camera_arm_first_is_a_problem_of_its_sentence() -> None:
-    # the camera arm named first is the text's first arm, and its select was "not possible: there
-    # is no point to select", far from the cause
+    # the camera on the text's first arm: its select was "not possible: there is no point to
+    # select", far from the cause
     from core.pipeline import analyze
 
-    doc = analyze(
-        "The robot consists of a camera arm and two gripper arms.\n\n"
-        "The camera arm selects a grasping point. The closer gripper arm reaches it and grasps the tissue.\n"
-    )
+    steps = "The camera arm selects a grasping point. The closer gripper arm reaches it and grasps the tissue.\n"
+    doc = analyze("The robot has three arms. The first arm holds the camera; the others have grippers.\n\n" + steps)
     problems = compile_templates(doc, "tissue").problems
     assert [(p.sentence, p.message.split(",")[1].strip()) for p in problems] == [
-        (0, "the first arm carries the camera"),
-        (0, "the third arm carries the gripper"),
+        (1, "the first arm carries the camera"),
+        (0, "the third arm carries the gripper"),  # docked by "the others": the setup's first sentence
     ]
     assert "the robot's first arm holds a gripper" in problems[0].message
+    # a setup that numbers no arm takes the robot's numbers: the camera arm is the third
+    doc = analyze("The robot consists of a camera arm and two gripper arms.\n\n" + steps)
+    assert compile_templates(doc, "tissue").problems == ()
+    assert [a.agent for s in doc.sentences for a in s.actions][0] == "third_arm"
     shipped = analyze((ROOT / "texts" / "tissue_retraction_surgeon.txt").read_text(encoding="utf-8"))
     assert compile_templates(shipped, "tissue").problems == ()
 
