@@ -172,12 +172,14 @@ def parser_input(
     norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _stopping_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets)
+    norm, offsets = _done_when(norm, offsets)
     norm, offsets = _in_case(norm, offsets)
     norm, offsets = _condition_colon(norm, offsets)
     norm, offsets = _in_that_case(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
     norm, offsets = _unless_first(norm, offsets)
     norm, offsets = _or_until(norm, offsets)
+    norm, offsets = _of_the_two(norm, offsets)
     norm, offsets = _numbered_steps(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
     norm, offsets = _where_it_started(norm, offsets)
@@ -316,6 +318,26 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + m.group("s")
     stop, when = (m.start("stop"), m.end("s")), (m.start("when"), m.end("when"))
     return _rewritten(norm, offsets, [(*stop, wait), (*when, "until")])
+
+
+# "We are done when ...", "The task is complete once ...", "The procedure ends when ...": its goal
+_DONE_WHEN = re.compile(
+    rf"^(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?P<done>(?:the (?:whole |entire )?(?:procedure|task|process|operation)"
+    r"|we|you) (?:(?:is|are) (?:done|finished|complete|completed|over)|ends|finishes)) (?P<when>when|once|as soon as|if)\b",
+    re.IGNORECASE,
+)
+
+
+def _done_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "We are done when the ROI can be seen", "The task is complete once all rings are on their
+    pegs" read as "The procedure is repeated until ...": the procedure goes on until then. It had
+    been an action ``do(Agent, we) ← visible(roi)`` that no planner knows, or a scene. ("If", the
+    checker's rewrite of "when", reads the same.)"""
+    m = _DONE_WHEN.match(norm)
+    if m is None:
+        return norm, offsets
+    repeated = ("T" if m.group("done")[0].isupper() else "t") + "he procedure is repeated"
+    return _rewritten(norm, offsets, [(*m.span("done"), repeated), (*m.span("when"), "until")])
 
 
 # "...; the second arm reaches it otherwise.": an otherwise at the end of the clause after a condition
@@ -469,6 +491,23 @@ def _or_until(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]
     ending it. The last until had taken the others' place, so the lift went on past the ROI."""
     found = [m.span("until") for m in _OR_UNTIL.finditer(norm) if _UNTIL_BEFORE.search(norm, 0, m.start()) is not None]
     return _rewritten(norm, offsets, [(a, b, "") for a, b in found])
+
+
+_OF_THE_TWO = re.compile(
+    r"(?:(?<=^)|(?<=, )|(?<=; ))(?P<of>(?:of|between) (?:the|these|both)(?: two| both)? (?P<noun>[a-z]+?)s?, the one)\b",
+    re.IGNORECASE,
+)
+
+
+def _of_the_two(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Of the two PSMs, the one closer to the point goes there" read as "The PSM closer to the
+    point goes there": the parser made "the one" an apposition of "PSMs" and the step a clause of
+    the next one, so it had no step. The plural noun in the singular takes the one's place."""
+    found = []
+    for m in _OF_THE_TWO.finditer(norm):
+        noun = m.group("noun")
+        found.append((*m.span("of"), ("The " if m.group("of")[0].isupper() else "the ") + noun))
+    return _rewritten(norm, offsets, found)
 
 
 # "..., and steps 1 to 5 are repeated": numbered steps after a joining word
@@ -2595,12 +2634,16 @@ class SentenceAnalyser:
                 spans.pop("ARG1", None)
             if (
                 lemma in ("start", "begin")
-                and going_on is not None
-                and going_on.head in p.repeat_objects
+                and (
+                    going_on is None
+                    or going_on.head in p.repeat_objects
+                    or going_on.is_person
+                    or going_on.head in ("we", "you")
+                )
                 and any(c.dep_ in ("advmod", "prt") and c.lower_ in ("again", "over", "anew") for c in v.children)
             ):
-                # "the whole procedure starts again", "The procedure begins anew": a repeat (it was
-                # a scene, or nothing)
+                # "the whole procedure starts again", "The procedure begins anew", "we start again
+                # at step 1", "Start over": a repeat (it was a scene, nothing, or start(Agent))
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
             loop = action == "repeat"

@@ -558,6 +558,10 @@ def noun_ref(
         head_lemma = profile.typos[head.lower_]
     if head.lower_ in ("arms", "grippers") and head_lemma == head.lower_:
         head_lemma = head.lower_[:-1]
+    if head.lower_ == "one" and head.dep_ == "nsubj" and any(modifier_phrase(c) for c in head.rights):
+        # "The one closer to the point goes there": who acts is an arm (the planner's choice); it
+        # had been no step
+        head_lemma = "arm"
     ordinals = _ordinals_of([w for w in toks if w.i != head.i], profile)
     sides = [w.lower_ for w in toks if w.i < head.i and w.lower_ in profile.side_words]
     numbered = profile.numbered_arm(head.text)

@@ -3123,3 +3123,24 @@ def test_particles_the_parser_took_for_adverbs_or_lost_to_a_place(analyzer: Anal
             "The first arm pulls the tissue up.": "lift(first_arm, tissue)",
         },
     )
+
+
+def test_the_one_closer_starting_again_and_being_done(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # "the one" an apposition of "arms" (no step), or an unknown agent that made it a scene
+            "Of the two arms, the one closer to the point reaches it.": "reach(Agent, point)",
+            "Then, of the two grippers, the one nearer to the point grasps the tissue.": "○ grasp(Agent, tissue)",
+            "The one nearest to the point grasps the tissue.": "grasp(Agent, tissue)",
+            # start(Agent)
+            "The first arm releases the tissue, and we start again at step 1.": [
+                "release(first_arm, tissue)",
+                "repeat(procedure) U goal",
+            ],
+            # do(Agent, we) ← visible(roi), or a scene
+            "We are done when the region of interest can be seen.": "repeat(procedure) U visible(roi)",
+            "The task is complete once all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+            "The procedure ends as soon as the region of interest is visible.": "repeat(procedure) U visible(roi)",
+        },
+    )

@@ -690,3 +690,23 @@ def test_a_shipped_peg_sentence_said_otherwise_plans_the_same(written: str, rewr
     text = shipped.replace(written, rewritten)
     assert text != shipped
     assert_text_plans_as_shipped(text, "peg", "peg/peg-003.json")
+
+
+@pytest.mark.model
+def test_a_numbered_tissue_list_in_other_words_plans_as_shipped() -> None:
+    # "Of the two PSMs, the one closer to the point goes there" had been no step (so no arm held
+    # the tissue), "pushes the tissue" an action the planner did not know, "we start again at (1)"
+    # start(Agent), and "We are done when ..." do(Agent, we): no scenario planned
+    text = (
+        "Robot setup: PSM1 and PSM2 carry graspers; the ECM carries the endoscope.\n\n"
+        "The flap of fat hides the region of interest. Several attachment points hold it in place.\n\n"
+        "(1) With the endoscope, pick a grasping point that is far from the attachment points.\n"
+        "(2) Of the two PSMs, the one closer to the point goes there; the other one stays still.\n"
+        "(3) It closes its grasper on the tissue.\n"
+        "(4) It raises the tissue slowly, stopping as soon as the region of interest becomes visible or the "
+        "force gets too high, or once the height limit is hit.\n"
+        "(5) If the region of interest is still covered, it pushes the tissue toward the middle of the flap.\n"
+        "(6) Should that fail too, it lets go of the tissue, and we start again at (1).\n"
+        "(7) We are done when the region of interest can be seen.\n"
+    )
+    assert_text_plans_as_shipped(text, "tissue", "tissue-n5/tissue-n5-000.json")

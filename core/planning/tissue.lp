@@ -23,8 +23,8 @@ defines(reached(max_force)). defines(held(tissue)). defines(held(tissue,arm)). d
 defines(open(arm)).  % "if the gripper is open": it holds nothing
 defines(selected(point)). defines(identified(point)).  % "as soon as the point is selected (found)"
 defines_all(visible(roi)).
-% "pulls the tissue toward the centre of the flap": pulling the held tissue is its move
-means(pull,tissue,move).
+% "pulls (pushes) the tissue toward the centre of the flap": pulling or pushing the held tissue is its move
+means(pull,tissue,move). means(push,tissue,move).
 % "the first arm grasps the tissue at the point" in a text that never sends an arm to the point:
 % the arm goes there first (the approach rules, kept only for such a text)
 approaches(grasp,tissue,point). approaches(grasp,point,point). arrives(reach,point). arrives(move,point).
