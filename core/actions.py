@@ -1740,6 +1740,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d in ("ccomp", "xcomp") and head.lemma_.lower() in profile.causative_verbs and cur.tag_ == "VB":
             cur = head
             continue
+        if d in ("xcomp", "advcl") and _sent_whichever(cur, profile):
+            cur = head.head  # "sends whichever arm is nearer to the ring to reach it"
+            continue
         if d == "xcomp" and head.lemma_.lower() in profile.aspectual_verbs:
             cur = head
             continue
@@ -1892,6 +1895,18 @@ def _begun_by(t: Any, profile: DomainProfile) -> bool:
 _GOING_ON = frozenset({"go", "carry", "keep"})  # "goes on lifting", "carries on", "keeps on"
 
 
+def _sent_whichever(t: Any, profile: DomainProfile) -> bool:
+    """ "sends whichever arm is nearer to the ring to reach it": the parser made "is nearer" a clause
+    under the causative and the infinitive ``t`` a part of it; the infinitive is the step."""
+    head = t.head
+    return (
+        _to_infinitive(t)
+        and head.lemma_ == "be"
+        and head.dep_ == "ccomp"
+        and head.head.lemma_.lower() in profile.causative_verbs
+    )
+
+
 def _obliged(t: Any, profile: DomainProfile) -> bool:
     """ "needs to grasp", "is to grasp", "is required to grasp": a to-infinitive under a verb of
     obligation, which says the step must be done (the infinitive is the step)."""
@@ -1908,6 +1923,8 @@ def _obliged(t: Any, profile: DomainProfile) -> bool:
         return False
     if head.lemma_.lower() != "be" or passive:
         return True  # "needs to grasp", "is to be grasped"
+    if any(c.dep_ == "acomp" for c in head.children):
+        return False  # "whichever arm is nearer to the ring to reach it": a purpose, no duty
     # "the first arm is to grasp": only a doer is to do; "the goal is to place all rings" says what
     # the task is for
     subj = next((c for c in head.children if c.dep_ == "nsubj"), None)
@@ -1964,6 +1981,12 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
         if t.lemma_.lower() in profile.causative_verbs and any(
             (c.dep_ in ("xcomp", "advcl") and _to_infinitive(c))
             or (c.dep_ == "dobj" and any(r.dep_ == "relcl" and _to_infinitive(r) for r in c.children))
+            # "sends whichever arm is nearer to the ring to reach it": the parser's clause "is nearer"
+            or (
+                c.dep_ == "ccomp"
+                and c.lemma_ == "be"
+                and any(g.dep_ in ("xcomp", "advcl") and _to_infinitive(g) for g in c.children)
+            )
             for c in t.children
             if c.i > t.i
         ):

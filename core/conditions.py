@@ -194,7 +194,11 @@ class _Builder:
             tok = self.doc[ref.token]
             if not more and k == 0 and tok.dep_ in ("nsubj", "nsubjpass"):
                 # "until the maximum force or the maximum height is reached": the parser made both subjects
-                sib = [t for t in tok.head.children if t.dep_ == tok.dep_ and t.i > tok.i and t.i not in used]
+                sib = [
+                    t
+                    for t in tok.head.children
+                    if t.dep_ == tok.dep_ and t.i > tok.i + 1 and t.i not in used  # ("the target peg": one)
+                ]
                 more = [noun_ref(self.doc, t, self.profile, self.offsets, self.sentence) for t in sib]
             arms = list(dict.fromkeys(ref.ordinals)) if ref.is_arm and not ref.other else []
             if more:
@@ -238,6 +242,16 @@ class _Builder:
     def _subject(self, toks: list[Any], pred_i: int) -> Any | None:
         for t in toks:
             if t.dep_ in ("nsubj", "nsubjpass", "expl") and t.i < pred_i and self._noun(t):
+                after = t.doc[t.i + 1] if t.i + 1 < pred_i else None
+                if (
+                    after is not None
+                    and self._noun(after)
+                    and (
+                        (after.dep_ == t.dep_ and after.head.i == t.head.i)
+                        or (after.dep_ == "appos" and after.head.i == t.i)
+                    )
+                ):
+                    return after  # "the target peg lies ...": the parser made "peg" a second subject or an apposition
                 return t
         before = [t for t in self._nouns(toks) if t.i < pred_i and t.dep_ not in ("pobj",)]
         if before:

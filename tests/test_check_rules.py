@@ -64,6 +64,7 @@ PARSES = {
     "The surgeon grasps the ring with the scalpel.": "The|DT|det|1|the|DET surgeon|NN|nsubj|2|surgeon|NOUN grasps|VBZ|ROOT|2|grasp|VERB the|DT|det|4|the|DET ring|NN|dobj|2|ring|NOUN with|IN|prep|2|with|ADP the|DT|det|7|the|DET scalpel|NN|pobj|5|scalpel|NOUN .|.|punct|2|.|PUNCT",
     "The camera arm identifies the ring.": "The|DT|det|2|the|DET camera|NN|compound|2|camera|NOUN arm|NN|nsubj|3|arm|NOUN identifies|VBZ|ROOT|3|identify|VERB the|DT|det|5|the|DET ring|NN|dobj|3|ring|NOUN .|.|punct|3|.|PUNCT",
     "The ring lay on the board.": "The|DT|det|1|the|DET ring|NN|nsubj|2|ring|NOUN lay|VBD|ROOT|2|lie|VERB on|IN|prep|2|on|ADP the|DT|det|5|the|DET board|NN|pobj|3|board|NOUN .|.|punct|2|.|PUNCT",
+    "You send whichever arm is nearer to the ring to reach it.": "You|PRP|nsubj|1|you|PRON send|VBP|ROOT|1|send|VERB whichever|WDT|det|3|whichever|DET arm|NN|nsubj|4|arm|NOUN is|VBZ|ccomp|1|be|AUX nearer|JJR|acomp|4|near|ADJ to|IN|prep|5|to|ADP the|DT|det|8|the|DET ring|NN|pobj|6|ring|NOUN to|TO|aux|10|to|PART reach|VB|xcomp|4|reach|VERB it|PRP|dobj|10|it|PRON .|.|punct|1|.|PUNCT",
 }
 
 
@@ -121,6 +122,8 @@ def test_verb_rules_name_the_verb_group_and_inflect_the_fix(sentence: str, expec
 def test_what_a_goal_is_to_do_is_no_modal() -> None:
     # "is to" of a thing that does nothing says what the task is for, not an obligation
     assert findings("The goal is to place the rings on the pegs.") == []
+    # an arm that is nearer to the ring "to reach it" has no duty either (it had been "is to reach")
+    assert findings("You send whichever arm is nearer to the ring to reach it.") == []
 
 
 def test_past_tense_message_reads_like_a_compiler() -> None:

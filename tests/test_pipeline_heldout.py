@@ -3144,3 +3144,23 @@ def test_the_one_closer_starting_again_and_being_done(analyzer: Analyzer) -> Non
             "The procedure ends as soon as the region of interest is visible.": "repeat(procedure) U visible(roi)",
         },
     )
+
+
+def test_sending_whichever_arm_and_a_target_peg_that_lies(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # move(Agent) with no object, then the grasp: the parser made "is nearer" a clause
+            "Send whichever arm is nearer to the ring to grasp the ring.": "grasp(Agent, ring)",
+            # tell(Agent, first_arm), place(Agent, second_arm): the order was the step
+            "You tell the first arm to grasp the ring.": "grasp(first_arm, ring)",
+            "Direct the second arm to move to the peg.": "move(second_arm, peg)",
+            # close_to(target, ...): "target" had been the subject, the parser's "peg" a second one
+            "If the target peg lies far from the first arm, the first arm passes the ring to the second arm.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
+            "When the target peg lies on the far side, the first arm passes the ring to the second arm.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
+        },
+    )

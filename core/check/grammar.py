@@ -193,8 +193,8 @@ def _obligation(head: Token, vocab: CheckVocab) -> bool:
     lemma = head.lemma_.lower()
     if lemma in PASSIVE_MODALS:
         return any(a.dep_ == "auxpass" for a in head.children)
-    if lemma != "be":
-        return False
+    if lemma != "be" or any(c.dep_ == "acomp" for c in head.children):
+        return False  # ("whichever arm is nearer to the ring to reach it": a purpose, no duty)
     if any(
         c.dep_ == "xcomp" and c.tag_ == "VBN" and any(a.dep_ == "auxpass" for a in c.children) for c in head.children
     ):
