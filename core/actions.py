@@ -96,6 +96,7 @@ class LocalAction:
     otherwise: bool = False
     next: bool = False  # then / once
     until: LocalCondition | None = None
+    also_until: tuple[LocalCondition, ...] = ()  # more untils, any of which ends the action too
     loop: bool = False  # a repeat of the procedure
     state: bool = False  # a pure state verb: the sentence describes, it does not act
     connectors: tuple[tuple[str, str], ...] = ()  # (role, marker) in text order
@@ -174,6 +175,7 @@ def parser_input(
     norm, offsets = _stop_sentence(norm, offsets)
     norm, offsets = _done_when(norm, offsets)
     norm, offsets = _in_case(norm, offsets)
+    norm, offsets = _other_case(norm, offsets)
     norm, offsets = _condition_colon(norm, offsets)
     norm, offsets = _in_that_case(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
@@ -269,7 +271,7 @@ _STOP_STEMS = "|".join(v.removesuffix("e") for v in STOP_VERBS)  # "ceas" of "ce
 # "..., and stops when", "; it stops as soon as", ", stopping (lifting) when": the end of the
 # action before, read as "until"; "halt" and "cease" too
 _STOPPING = re.compile(
-    r"(?:,? and(?: then)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing))?|,)(?: then)? "
+    r"(?:,? and(?: then)?|,? but(?: it)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing))?|,)(?: then)? "
     rf"(?P<stop>(?:{_STOP_STEMS})(?:e|s|es|p?ing)?\b)"
     r"(?: [a-z]+ing\b)?(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
     re.IGNORECASE,
@@ -288,7 +290,12 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     for m in _STOPPING.finditer(norm):
         if norm[: m.start()].strip().lower() in _LEAD_ADVERBS:
             continue  # "Then, it stops when ...": no action before it (a stop sentence, _stop_sentence)
-        if m.start() > 0:  # the separator goes; "until" stands where the stop was written
+        if m.start() > 0 and _UNTIL_BEFORE.search(norm, 0, m.start()):
+            # "lifts it until the ROI is visible, but stops if the force is too high": either ends
+            # the lift ("until A or until B", _or_until); it had been a wait after the lift
+            found += [(m.start(), m.end(), " or until")]
+            found += [(k.start(), k.end(), "or") for k in _OR_ONCE.finditer(norm, m.end())]
+        elif m.start() > 0:  # the separator goes; "until" stands where the stop was written
             found += [(m.start(), m.start("stop"), " "), (m.start("stop"), m.end(), "until")]
             # "... stops once the ROI is seen, or once the height limit is reached": the second
             # "once" is the same until's ("or" alone), not a step after it
@@ -366,13 +373,47 @@ def _late_otherwise(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int
 _IN_CASE = re.compile(r"\b(?P<in>in case)(?: that)?(?= (?!of\b)\w)", re.IGNORECASE)
 
 
+# "Provided that the ring is on a peg, ...", "Assuming the ring is ...", "..., given that it is ...":
+# connectors the checker rewrites as "if" (the profile's connector_rewrites); "provided" and
+# "assuming" without "that" only where a clause starts (not "the ring provided by the kit")
+_IF_LIKE = re.compile(
+    r"(?:\b(?:provided|providing|assuming|given|on (?:the )?condition|in the event) that\b"
+    r"|(?:^|(?<=[,;] ))(?:provided|providing|assuming)\b(?! that))(?= (?!by\b)\w)",
+    re.IGNORECASE,
+)
+
+
+# "in any other case, the second arm does": an otherwise in other words (the parser made "case"
+# the object of the left-out verb: reach(second_arm, case))
+_OTHER_CASE = re.compile(r"\bin (?:(?:any|every|the) other case|(?:all )?other cases)\b", re.IGNORECASE)
+
+
+def rewritten_connectors(text: str) -> list[tuple[int, int]]:
+    """Where ``text`` has a connector that the parse reads in the method's words ("if" for
+    "provided that", ``_in_case``; "otherwise" for "in any other case", ``_other_case``), other
+    than "in case" itself: the checker flags these on a parse of the text as written."""
+    return [m.span() for m in (*_IF_LIKE.finditer(text), *_OTHER_CASE.finditer(text))]
+
+
+def _other_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "In any other case" ("in all other cases", "in the other case") read as "otherwise"."""
+    found = [(*m.span(), "Otherwise" if norm[m.start()].isupper() else "otherwise") for m in _OTHER_CASE.finditer(norm)]
+    return _rewritten(norm, offsets, found)
+
+
 def _in_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "In case the ROI does not appear, the gripper lets go of the tissue" read with "if", which
     the method takes as the same connector: the parser made "in case" a phrase of place and the
     clause after it the sentence's root, so the main clause hung under it ("lets" the subject of
     "go", a move of its own), and "In case the maximum force is reached first, ..." had a reach
-    step ``reach(Agent)``. The checker still sees "in case" where it is written."""
-    found = [(m.start(), m.end(), "If" if norm[m.start()] == "I" else "if") for m in _IN_CASE.finditer(norm)]
+    step ``reach(Agent)``. So are "provided (that)", "assuming (that)", "given that", "on condition
+    that" and "in the event that": parsed as written, the condition was lost ("Provided that the
+    ring is on a peg, the arm pulls it off" pulled always). The checker still sees each connector
+    where it is written, and flags all but "in case"."""
+    found = [
+        (m.start(), m.end(), "If" if norm[m.start()].isupper() else "if")
+        for m in sorted([*_IN_CASE.finditer(norm), *_IF_LIKE.finditer(norm)], key=lambda m: m.start())
+    ]
     return _rewritten(norm, offsets, found)
 
 
@@ -524,7 +565,7 @@ def _numbered_steps(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int
     return _rewritten(norm, offsets, found)
 
 
-_OR_ONCE = re.compile(r"\bor (?:once|when|as soon as)\b", re.IGNORECASE)
+_OR_ONCE = re.compile(r"\bor (?:once|when|as soon as|if)\b", re.IGNORECASE)
 
 
 _FOR_EACH = re.compile(r"(for)(?= (?:each|every|all|the remaining) [\w -]+:\s*$)", re.IGNORECASE)
@@ -881,12 +922,21 @@ def _instruments_read_as_adjectives(doc: Any, profile: DomainProfile) -> list[in
     return [
         t.i
         for t in doc
-        if t.tag_ == "JJ"
-        and _arm_or_instrument(t, profile)
-        and t.head.i == t.i + 1
-        and t.head.tag_ in ("JJS", "JJR")
-        and t.i + 2 < len(doc)
-        and doc[t.i + 2].lower_ in ("to", "from")
+        if (
+            t.tag_ == "JJ"
+            and _arm_or_instrument(t, profile)
+            and t.head.i == t.i + 1
+            and t.head.tag_ in ("JJS", "JJR")
+            and t.i + 2 < len(doc)
+            and doc[t.i + 2].lower_ in ("to", "from")
+        )
+        # a bare instrument in notes written without articles: "Arm 1 has gripper/VBN",
+        # "Gripper/JJ places ring": the arm had no instrument, the step no subject
+        or (
+            (t.tag_ in ("VBN", "VBD") or (t.tag_ == "JJ" and t.i == 0))
+            and _arm_or_instrument(t, profile)
+            and not (t.i > 0 and doc[t.i - 1].pos_ in ("DET", "NUM"))
+        )
     ]
 
 
@@ -972,7 +1022,9 @@ def _superlative_preps(doc: Any, profile: DomainProfile) -> set[int]:
     return out
 
 
-_SUBORDINATORS = frozenset({"until", "if", "once", "when", "while", "unless", "because", "before", "after", "as"})
+_SUBORDINATORS = frozenset(
+    {"until", "if", "once", "when", "while", "whilst", "unless", "because", "before", "after", "as"}
+)
 
 
 def _verbless_clause(
@@ -1015,6 +1067,10 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
     gap = _gapped_verb(doc, profile)
     if gap is not None:
         norm, offsets = _rewritten(norm, offsets, [gap])
+        doc = nlp(norm)
+    bare = _bare_objects(doc, profile)
+    if bare:
+        norm, offsets = _rewritten(norm, offsets, bare)
         doc = nlp(norm)
     nouns = _instruments_read_as_adjectives(doc, profile)
     if nouns:
@@ -1097,6 +1153,38 @@ def _gapped_verb(doc: Any, profile: DomainProfile) -> tuple[int, int, str] | Non
         start = doc[then.i + 1].idx
         return start, start, verb.lower_ + " "
     return None
+
+
+def _bare_objects(doc: Any, profile: DomainProfile) -> list[tuple[int, int, str]]:
+    """ "Camera identifies ring", "Gripper places ring on target peg", "Grasp ring with gripper":
+    in notes written without articles the parser reads the verb and its object as one noun
+    phrase ("identifies ring", like "camera identifies" a noun), so the sentence had no step and
+    was a scene. Where a sentence's root is no verb, an action verb of the profile (its third
+    person, or its base form first in the sentence or after a plural) followed by a bare noun gets
+    "the" written in before that noun (``_rewritten``'s insertions), which the parser reads as the
+    verb and its object. The words as written are what is checked."""
+    if any(t.dep_ == "ROOT" and t.pos_ in ("VERB", "AUX") for t in doc):
+        return []
+    forms = _verb_forms(profile)
+    out: list[tuple[int, int, str]] = []
+    for t in doc[:-1]:
+        low, nxt = t.lower_, doc[t.i + 1]
+        prev = doc[t.i - 1] if t.i > 0 else None
+        if low in forms:
+            ok = prev is not None and prev.pos_ in ("NOUN", "PROPN", "ADJ") and prev.tag_ not in ("NNS", "NNPS")
+        elif low in profile.verb_to_action:
+            ok = prev is None or prev.tag_ in ("NNS", "NNPS")  # "Grasp ring", "Arms open grippers"
+        else:
+            continue
+        if (
+            ok
+            and t.dep_ != "ROOT"
+            and nxt.pos_ in ("NOUN", "PROPN", "ADJ", "VERB")
+            and nxt.lower_ not in forms
+            and not any(c.dep_ in ("det", "poss") for c in nxt.head.children if c.i > t.i)
+        ):
+            out.append((nxt.idx, nxt.idx, "the "))
+    return out
 
 
 # a parse's tree as lists by token: heads, deps, pos, tags, lemmas
@@ -2584,6 +2672,7 @@ class SentenceAnalyser:
             # connectors
             condition = None
             until = None
+            also_until: list[LocalCondition] = []
             nxt = False
             otherwise = False
             connectors: list[tuple[str, str]] = []
@@ -2600,7 +2689,12 @@ class SentenceAnalyser:
                 if reading == "otherwise" or marker in p.connector_words("otherwise", "forbidden"):
                     otherwise = True  # "if not", "else" too
                 elif reading == "until":
-                    until = region
+                    if until is not None and region is not None and region is not until:
+                        # "While the ROI is hidden, it lifts the tissue until the force is too
+                        # high": either ends the lift (the until had replaced the while)
+                        also_until.append(region)
+                    else:
+                        until = region
                 elif marker == "then" and any(
                     r.category == "condition" and r.end <= s and all(doc[k].is_punct for k in range(r.end, s))
                     for r in regions
@@ -2795,6 +2889,7 @@ class SentenceAnalyser:
                     otherwise=otherwise,
                     next=nxt,
                     until=until,
+                    also_until=tuple(also_until),
                     loop=loop,
                     state=state,
                     connectors=tuple(connectors),

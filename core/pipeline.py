@@ -180,6 +180,17 @@ class Analyzer:
             self._parsed.put(key, ps)
         return ps
 
+    def parse_as_written(self, text: str) -> tuple[Any, tuple[int, ...]]:
+        """The spaCy ``Doc`` of ``text`` with only its white space collapsed (none of
+        :func:`core.actions.parser_input`'s rewrites), and where each of its characters is in
+        ``text``; not cached. For the checker's rules on words the parse reads as others."""
+        from core.actions import normalise_whitespace
+
+        norm, offsets = normalise_whitespace(text)
+        model = nlp.load()
+        with self._nlp_lock:
+            return model(norm), offsets
+
     def parse(self, sentence_text: str) -> Any:
         """The spaCy ``Doc`` of one sentence (cached by text). White space runs are collapsed to
         one space before parsing; ``parsed(text).offsets`` maps its characters back."""
@@ -911,6 +922,11 @@ class Analyzer:
             until = resolved_conds.get(id(la.until))
             if until is None:
                 until = trailing(la.until)
+            for c in la.also_until:
+                more = resolved_conds.get(id(c))
+                more = trailing(c) if more is None else more
+                parts = [g for f in (until, more) for g in (f.operands if isinstance(f, ltl.Or) else (f,))]
+                until = ltl.Or(tuple(dict.fromkeys(parts)))
             if la.loop and _finished(until, p):
                 until = GOAL
         atom: ltl.Formula = action_atom(action, agent, obj, with_agent=not la.loop)

@@ -231,7 +231,7 @@ def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> b
     return cache[lemma]
 
 
-_BOUNDARY = frozenset({",", ";", ":", "and", "while", "whereas", "but", "."})
+_BOUNDARY = frozenset({",", ";", ":", "and", "while", "whilst", "whereas", "but", "."})
 
 
 def _arm_word(t: Any, profile: DomainProfile) -> bool:

@@ -88,6 +88,34 @@ ROUND_TRIPS = [
         "condition-connector",
         "If the target peg is out of this gripper's reach, the ring is handed to the other gripper.",
     ),
+    # connectors the parse reads as "if" and "otherwise" are still flagged where they are written
+    (
+        "Provided that the ring is on a peg, the first arm extracts it.",
+        "condition-connector",
+        "If the ring is on a peg, the first arm extracts it.",
+    ),
+    (
+        "The first arm extracts the ring on condition that it is on a peg.",
+        "condition-connector",
+        "The first arm extracts the ring if it is on a peg.",
+    ),
+    (
+        "If the ring is close to the first arm, the first arm reaches it; in any other case, the second arm does.",
+        "condition-connector",
+        "If the ring is close to the first arm, the first arm reaches it; otherwise, the second arm does.",
+    ),
+    ("Whilst the ROI is hidden, the gripper lifts the tissue.", "loop-connector", None),
+    # the rewrite of an inverted condition had been "the arm 's reach" and "the ring not is reachable"
+    (
+        "Should the target peg be out of the arm's reach, the ring is handed over to the other arm.",
+        "condition-connector",
+        "If the target peg is out of the arm's reach, the ring is handed over to the other arm.",
+    ),
+    (
+        "Should the ring not be reachable, the second arm reaches it.",
+        "condition-connector",
+        "If the ring is not reachable, the second arm reaches it.",
+    ),
 ]
 
 

@@ -3164,3 +3164,54 @@ def test_sending_whichever_arm_and_a_target_peg_that_lies(analyzer: Analyzer) ->
             ),
         },
     )
+
+
+def test_notes_written_without_articles(analyzer: Analyzer) -> None:
+    # each had been a scene with no step: the parser read "identifies ring" as a noun phrase
+    assert_templates(
+        analyzer,
+        {
+            "Camera identifies ring and its target peg.": "identify(third_arm, ring) ∧ identify(third_arm, peg)",
+            "Gripper places ring on target peg.": "place(Agent, ring)",
+            "Grasp ring with first gripper.": "grasp(first_arm, ring)",
+            "Gripper lifts tissue until ROI is visible.": "lift(Agent, tissue) U visible(roi)",
+            "Camera selects point on flap.": "select(third_arm, point)",
+        },
+    )
+    # "Arm 1 has gripper": the tagger made the bare instrument a participle, and the arm had none
+    doc = analyzer.analyze("Robot has three arms. Arm 1 has gripper, arm 2 has gripper, arm 3 has camera.\n\n")
+    assert [(a.id, a.instruments) for a in doc.setup.arms] == [
+        ("first_arm", ("gripper",)),
+        ("second_arm", ("gripper",)),
+        ("third_arm", ("camera",)),
+    ]
+
+
+def test_conditions_and_ends_in_other_words(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the condition had been lost: the extraction was done always
+            "Provided that the ring is on a peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+            "Assuming the ring is on a peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+            "The first arm extracts the ring, given that it is on a peg.": "extract(first_arm, ring) ← on(ring, peg)",
+            "The first arm grasps the ring provided by the kit.": "grasp(first_arm, ring)",
+            # reach(second_arm, case), done always
+            "If the ring is close to the first arm, the first arm reaches it; in any other case, the second arm does.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+            # "whilst" had been no connector, so the lift had no end
+            "The first arm lifts the tissue whilst the ROI is hidden.": "lift(first_arm, tissue) U visible(roi)",
+            # "but it stops if" had been a wait after the lift, and a while before an until had been lost
+            "The first arm lifts the tissue, but it stops if the force reaches its maximum.": (
+                "lift(first_arm, tissue) U reached(max_force)"
+            ),
+            "The first arm lifts the tissue until the ROI is visible, but it stops if the force is too high.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))"
+            ),
+            "While the ROI is hidden, the first arm lifts the tissue until the force is too high.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))"
+            ),
+        },
+    )

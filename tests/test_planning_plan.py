@@ -710,3 +710,35 @@ def test_a_numbered_tissue_list_in_other_words_plans_as_shipped() -> None:
         "(7) We are done when the region of interest can be seen.\n"
     )
     assert_text_plans_as_shipped(text, "tissue", "tissue-n5/tissue-n5-000.json")
+
+
+def test_notes_without_articles_plan_as_shipped() -> None:
+    # "Camera identifies ring", "Gripper places ring on target peg", "Arm 1 and arm 2 have gripper":
+    # no identify, no place and no gripper arm, so no scenario planned
+    text = (
+        "Robot has three arms. Arm 1 and arm 2 have gripper, arm 3 has camera.\n\n"
+        "Board has four pegs with colour and four grey pegs. Rings are on board or on grey pegs.\n\n"
+        "Camera identifies ring and its target peg. If ring is close to arm 1, arm 1 reaches ring; otherwise "
+        "arm 2 reaches ring. Gripper grasps ring. If ring is on peg, gripper extracts ring. If target peg is not "
+        "close to gripper, gripper gives ring to other arm. Arm with ring reaches target peg. Gripper places ring "
+        "on target peg. Arm opens gripper and goes to home position. Procedure is repeated until all rings are on "
+        "target pegs.\n"
+    )
+    assert_text_plans_as_shipped(text, "peg", "peg/peg-000.json")
+
+
+def test_a_tissue_text_with_whilst_and_but_it_stops_plans_as_shipped() -> None:
+    # "Whilst" had been no connector and "but it stops if ..." a wait after the lift, so the lift did
+    # not end when the ROI became visible
+    text = (
+        "The robot has three arms. The first arm and the second arm carry graspers; the third arm carries the "
+        "endoscope.\n\n"
+        "A flap of tissue hides the region of interest (ROI). The flap is fixed at several attachment points.\n\n"
+        "The endoscope selects a grasping point on the flap, away from the attachment points. Whichever grasper "
+        "is closer to that point moves to it and grasps the tissue there. Whilst the ROI is hidden, the grasper "
+        "lifts the tissue gently, but it stops if the force reaches its maximum or if the maximum height is "
+        "reached. If the ROI is still hidden afterwards, the grasper moves the tissue towards the centre of the "
+        "flap. If the ROI still cannot be seen, the grasper releases the tissue and the endoscope selects another "
+        "grasping point. The procedure ends once the ROI is visible.\n"
+    )
+    assert_text_plans_as_shipped(text, "tissue", "tissue-n5/tissue-n5-000.json")

@@ -324,12 +324,15 @@ def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     pairs = [(inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text, w) for w in clause]
     at = bare.i - clause.start
     if bare.lemma_ == "be":
-        # "still be covered" -> "is still covered": a finite "be" goes before the adverbs
+        # "still be covered" -> "is still covered", "not be reachable" -> "is not reachable": a finite
+        # "be" goes before the adverbs and the negation
         first = at
-        while first > 0 and clause[first - 1].dep_ == "advmod" and clause[first - 1].head.i == head.i:
+        while first > 0 and clause[first - 1].dep_ in ("advmod", "neg") and clause[first - 1].head.i == head.i:
             first -= 1
         pairs = [*pairs[:first], pairs[at], *pairs[first:at], *pairs[at + 1 :]]
-    body = "".join(w + (t.whitespace_ or " ") for w, t in pairs).strip()
+    # each word keeps the space after it as written ("the arm's reach", not "the arm 's reach"); the
+    # moved verb has one
+    body = "".join(w + (" " if t.i == bare.i else t.whitespace_) for w, t in pairs).strip()
     suggestion = inflect.match_case(f"if {body}", tok.text)
     end = doc[comma - 1].idx + len(doc[comma - 1].text)
     yield finding(

@@ -17,10 +17,11 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from core import ltl
-from core.actions import in_that_case
+from core.actions import in_that_case, rewritten_connectors
 from core.check.base import CheckVocab, Finding, finding, vocab_of
+from core.check.connectors import connector_findings
 from core.check.rules import CATALOGUE
-from core.check.sentence import Mention, SentenceFacts, remap, sentence_facts
+from core.check.sentence import Mention, SentenceFacts, remap, remap_findings, sentence_facts
 from core.templates import GOAL
 from core.types import Arm, Diagnostic, DocumentResult, Sentence, Setup
 
@@ -121,6 +122,7 @@ class Checker:
         if parsed is not None:  # the pipeline parses white-space-normalised text: map offsets back
             ps = parsed(sentence.text)
             facts = remap(sentence_facts(ps.doc, self.vocab), ps.offsets)
+            facts = self._as_written(sentence.text, facts)
         else:
             facts = sentence_facts(self.analyzer.parse(sentence.text), self.vocab)
         with self._lock:
@@ -128,6 +130,25 @@ class Checker:
             while len(self._facts) > _CACHE_SIZE:
                 self._facts.popitem(last=False)
         return facts
+
+    def _as_written(self, text: str, facts: SentenceFacts) -> SentenceFacts:
+        """``facts`` with the condition connectors that the parse reads in the method's words
+        ("Provided that", "assuming", "given that" as "if", "in any other case" as "otherwise":
+        ``core.actions.rewritten_connectors``), flagged on a parse of the text as written; the parse
+        the other rules see has the method's words in their place."""
+        spans = rewritten_connectors(text)
+        if not spans or not hasattr(self.analyzer, "parse_as_written"):
+            return facts
+        doc, offsets = self.analyzer.parse_as_written(text)
+        starts = {a for a, _ in spans}
+        found = [
+            f
+            for f in remap_findings(connector_findings(doc, self.vocab), offsets)
+            if f.rule == "condition-connector" and f.start in starts
+        ]
+        if not found:
+            return facts
+        return replace(facts, findings=tuple(sorted((*facts.findings, *found), key=lambda f: (f.start, f.end, f.rule))))
 
     # -- document -------------------------------------------------------------------------
     def check(self, doc: DocumentResult, problems: Iterable[Any] | None = None) -> DocumentResult:

@@ -7,6 +7,7 @@ Computing that once per distinct sentence text is what makes a re-check after an
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 
 from spacy.tokens import Doc, Token
@@ -235,6 +236,23 @@ def remap(facts: SentenceFacts, offsets: tuple[int, ...]) -> SentenceFacts:
     """
     if all(o == i for i, o in enumerate(offsets)):
         return facts
+    start, end = _mappers(offsets)
+    return replace(
+        facts,
+        findings=remap_findings(facts.findings, offsets),
+        mentions=tuple(replace(m, start=start(m.start), end=end(m.end)) for m in facts.mentions),
+        otherwise=tuple((start(a), end(b)) for a, b in facts.otherwise),
+        condition_before=tuple(start(a) for a in facts.condition_before),
+    )
+
+
+def remap_findings(findings: Iterable[Finding], offsets: tuple[int, ...]) -> tuple[Finding, ...]:
+    """``findings`` on the normalised text, moved to the text as written (as :func:`remap`)."""
+    start, end = _mappers(offsets)
+    return tuple(replace(f, start=start(f.start), end=end(f.end)) for f in findings)
+
+
+def _mappers(offsets: tuple[int, ...]) -> tuple[Callable[[int], int], Callable[[int], int]]:
     last = len(offsets) - 1
 
     def start(i: int) -> int:
@@ -243,10 +261,4 @@ def remap(facts: SentenceFacts, offsets: tuple[int, ...]) -> SentenceFacts:
     def end(i: int) -> int:
         return offsets[min(i - 1, last)] + 1 if i > 0 else offsets[0]
 
-    return replace(
-        facts,
-        findings=tuple(replace(f, start=start(f.start), end=end(f.end)) for f in facts.findings),
-        mentions=tuple(replace(m, start=start(m.start), end=end(m.end)) for m in facts.mentions),
-        otherwise=tuple((start(a), end(b)) for a, b in facts.otherwise),
-        condition_before=tuple(start(a) for a in facts.condition_before),
-    )
+    return start, end
