@@ -1155,6 +1155,40 @@ def _gapped_verb(doc: Any, profile: DomainProfile) -> tuple[int, int, str] | Non
     return None
 
 
+# nouns of a heading ("Transfer phase", "Grasp test"), besides the profile's repeat_objects
+# ("Release procedure"): not the bare object of a step
+_HEADING_NOUNS = frozenset(
+    {
+        "phase",
+        "stage",
+        "part",
+        "section",
+        "mode",
+        "overview",
+        "summary",
+        "test",
+        "trial",
+        "description",
+        "preparation",
+        "method",
+        "protocol",
+        "strategy",
+        "technique",
+        "approach",
+        "workflow",
+        "plan",
+        "instruction",
+        "checklist",
+        "note",
+        "example",
+        "experiment",
+        "exercise",
+        "training",
+        "time",
+    }
+)
+
+
 def _bare_objects(doc: Any, profile: DomainProfile) -> list[tuple[int, int, str]]:
     """ "Camera identifies ring", "Gripper places ring on target peg", "Grasp ring with gripper":
     in notes written without articles the parser reads the verb and its object as one noun
@@ -1163,8 +1197,8 @@ def _bare_objects(doc: Any, profile: DomainProfile) -> list[tuple[int, int, str]
     person, or its base form first in the sentence or after a plural) followed by a bare noun gets
     "the" written in before that noun (``_rewritten``'s insertions), which the parser reads as the
     verb and its object. The words as written are what is checked."""
-    if any(t.dep_ == "ROOT" and t.pos_ in ("VERB", "AUX") for t in doc):
-        return []
+    if any(t.dep_ == "ROOT" and t.pos_ in ("VERB", "AUX") for t in doc) or doc[-1].text == ":":
+        return []  # (and not a heading: "Grasp phase:")
     forms = _verb_forms(profile)
     out: list[tuple[int, int, str]] = []
     for t in doc[:-1]:
@@ -1182,6 +1216,10 @@ def _bare_objects(doc: Any, profile: DomainProfile) -> list[tuple[int, int, str]
             and nxt.pos_ in ("NOUN", "PROPN", "ADJ", "VERB")
             and nxt.lower_ not in forms
             and not any(c.dep_ in ("det", "poss") for c in nxt.head.children if c.i > t.i)
+            # a heading names a part of the text, not a thing: "Transfer phase", "Release procedure"
+            and not any(
+                w.lemma_.lower() in _HEADING_NOUNS or w.lemma_.lower() in profile.repeat_objects for w in doc[t.i + 1 :]
+            )
         ):
             out.append((nxt.idx, nxt.idx, "the "))
     return out

@@ -925,8 +925,8 @@ class Analyzer:
             for c in la.also_until:
                 more = resolved_conds.get(id(c))
                 more = trailing(c) if more is None else more
-                parts = [g for f in (until, more) for g in (f.operands if isinstance(f, ltl.Or) else (f,))]
-                until = ltl.Or(tuple(dict.fromkeys(parts)))
+                either = [g for f in (until, more) for g in (f.operands if isinstance(f, ltl.Or) else (f,))]
+                until = ltl.Or(tuple(dict.fromkeys(either)))
             if la.loop and _finished(until, p):
                 until = GOAL
         atom: ltl.Formula = action_atom(action, agent, obj, with_agent=not la.loop)

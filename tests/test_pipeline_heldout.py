@@ -3176,6 +3176,10 @@ def test_notes_written_without_articles(analyzer: Analyzer) -> None:
             "Grasp ring with first gripper.": "grasp(first_arm, ring)",
             "Gripper lifts tissue until ROI is visible.": "lift(Agent, tissue) U visible(roi)",
             "Camera selects point on flap.": "select(third_arm, point)",
+            # headings stay no step
+            "Transfer phase": [],
+            "Grasp phase:": [],
+            "Release procedure.": [],
         },
     )
     # "Arm 1 has gripper": the tagger made the bare instrument a participle, and the arm had none
