@@ -175,6 +175,7 @@ def parser_input(
     norm, offsets = _stop_sentence(norm, offsets)
     norm, offsets = _done_when(norm, offsets)
     norm, offsets = _in_case(norm, offsets)
+    norm, offsets = _repeat_steps(norm, offsets)
     norm, offsets = _other_case(norm, offsets)
     norm, offsets = _condition_colon(norm, offsets)
     norm, offsets = _in_that_case(norm, offsets)
@@ -398,6 +399,21 @@ def rewritten_connectors(text: str) -> list[tuple[int, int]]:
 def _other_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "In any other case" ("in all other cases", "in the other case") read as "otherwise"."""
     found = [(*m.span(), "Otherwise" if norm[m.start()].isupper() else "otherwise") for m in _OTHER_CASE.finditer(norm)]
+    return _rewritten(norm, offsets, found)
+
+
+# "Repeat steps 1 to 7 for each ring": the parser made "Repeat" a noun and "steps" the verb
+_REPEAT_STEPS = re.compile(
+    r"\b(?:repeat|redo|perform|execute|do)(?: again)? (?P<steps>steps?)\b(?= ?\d| (?:one|two|three|four|five|six|seven|eight|nine|ten)\b)",
+    re.IGNORECASE,
+)
+
+
+def _repeat_steps(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Repeat steps 1 to 7 for each ring" ("Repeat steps 1-6 until ...") read as "Repeat the steps
+    1 to 7 ...": parsed as written, "Repeat" was a noun and "steps" its verb, and the sentence was a
+    scene (or ``step(Agent, 7)``). The checker still sees the steps as written (``partial-repeat``)."""
+    found = [(m.start("steps"), m.start("steps"), "the ") for m in _REPEAT_STEPS.finditer(norm)]
     return _rewritten(norm, offsets, found)
 
 

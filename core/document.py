@@ -30,9 +30,7 @@ _END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
 # a list item's marker: a number, a letter or a roman numeral with "." or ")" (or in brackets), or
 # a bullet; then blanks. _ITEM: such a marker opening a line (group "n": the number, letter or numeral).
 # "Step 2:" (or "Step 2.", "Step 2 —") is a label of its own, like a bullet
-_MARKER_RE = (
-    r"(?:\(?(?P<n>\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–]|[Ss]tep[ \t]+\d{1,3}(?:[ \t]*[:.)]|[ \t]+[—–-]))[ \t]+"
-)
+_MARKER_RE = r"(?:\(?(?P<n>\d{1,3}(?:\.\d{1,2})+|\d{1,3}[a-z]|\d{1,3}|[A-Za-z]|[ivxIVX]{1,4})[.)]|[-*•–]|[Ss]tep[ \t]+\d{1,3}(?:[ \t]*[:.)]|[ \t]+[—–-]))[ \t]+"
 _MARKER = re.compile(_MARKER_RE)
 _ITEM = re.compile(r"^[ \t]*" + _MARKER_RE, re.MULTILINE)
 _FIRST_VALUES = {"1", "a", "A", "i", "I"}
@@ -142,6 +140,16 @@ def sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[S
         SentenceSpan(first_index + k, para.start + a, para.start + b, para.index, region[a:b])
         for k, (a, b) in enumerate(rel)
     ]
+
+
+_LINE_END = re.compile(r"[ \t]*\r?\n")
+
+
+def opens_items(text: str, end: int) -> bool:
+    """Whether the line that ends at ``end`` (a sentence ending with ":") is followed at once by a
+    list item: "2. Reach the ring:" over "2a. If ...", "2b. Otherwise, ..." is the items' title."""
+    m = _LINE_END.match(text, end)
+    return m is not None and _ITEM.match(text, m.end()) is not None
 
 
 def _item_starts(text: str, para: ParagraphSpan) -> list[int]:

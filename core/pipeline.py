@@ -37,7 +37,7 @@ from core.actions import (
 from core.agents import carries, resolve_agent, resolve_ref
 from core.conditions import LocalCondition
 from core.coref import CorefHistory
-from core.document import described, segment
+from core.document import described, opens_items, segment
 from core.kinds import ProceduralScorer, decide_kind
 from core.profile import DomainProfile, default_profile
 from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, modifier_object, modifier_phrase, noun_ref
@@ -403,7 +403,9 @@ class Analyzer:
             scene = text[labelled[s.index][0] : labelled[s.index][1]] if s.index in labelled else None
             # no offset in the key: an edit earlier in the document shifts every later sentence,
             # whose cached result is then moved by the difference instead of recomputed
-            key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score, scene)
+            # "2. Reach the ring:" over its sub-steps "2a. ...", "2b. ...": their title, no step of its own
+            title = s.text.rstrip().endswith(":") and opens_items(text, s.end)
+            key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score, scene, title)
             if contextual:
                 # pronouns and "otherwise" read the context: key on it too (a running hash)
                 key = (*key, history.state, last_condition, last_agent)
@@ -423,7 +425,7 @@ class Analyzer:
                 continue
             before = len(history.mentions)
             sentence, cond_out, agent_out = self._resolve_sentence(
-                s, local, setup, history, last_condition, last_agent, in_setup, score, scene
+                s, local, setup, history, last_condition, last_agent, in_setup, score, scene, title
             )
             mentions = tuple((m.role, m.norm, m.agentive, m.plural, m.verb) for m in history.mentions[before:])
             self._resolved.put(
@@ -458,8 +460,9 @@ class Analyzer:
         in_setup: bool,
         score: float | None,
         scene: str | None = None,
+        title: bool = False,
     ) -> tuple[Sentence, ltl.Formula | None, str | None]:
-        acting = [a for a in local.actions if not a.state]
+        acting = [] if title else [a for a in local.actions if not a.state]
         remark = local.extra.get("remark")
         state_only = (bool(local.actions) and not acting) or _copular(local)
         heading = s.text.rstrip()[-1:] not in (".", "!", "?", ";")

@@ -254,6 +254,12 @@ def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer)
     # a step's own label is not the steps it repeats: "Step 6" was flagged too
     labelled = run(analyzer, SETUP + LEAD + "Step 6: Repeat steps 1 to 5 until all rings are on their pegs.")
     assert flagged(labelled, "partial-repeat") == ["steps 1 to 5"]
+    # all the steps before the repeat of a numbered list are the whole procedure (it had been flagged)
+    numbered = (
+        SETUP + "1. The camera identifies a ring.\n2. The first arm grasps it.\n3. Repeat steps 1 to 2 for each ring.\n"
+    )
+    assert flagged(run(analyzer, numbered), "partial-repeat") == []
+    assert flagged(run(analyzer, numbered.replace("1 to 2", "2 to 2")), "partial-repeat") == ["steps 2 to 2"]
     assert ltl.unicode(doc.sentences[-6].actions[0].template) == "repeat(procedure) U visible(kidney)"
 
 

@@ -211,3 +211,16 @@ def test_a_table_row_is_a_sentence_and_step_dash_labels_are_markers() -> None:
     check_offsets(text)
     text = "Step 1 — The camera finds a ring.\nStep 2 – The first arm grasps it.\nStep 3 - It waits."
     assert [s.text for s in segment(text)[1]] == ["The camera finds a ring.", "The first arm grasps it.", "It waits."]
+
+
+def test_sub_item_markers_open_items() -> None:
+    # "2a." and "2.1." had been sentences of their own ("2b."), or the end of the step before
+    text = "2. Reach the ring:\n   2a. If it is close, the first arm reaches it.\n   2b. Otherwise, the second arm does.\n2.1. Lift it."
+    _, sents = segment(text)
+    assert [s.text for s in sents] == [
+        "Reach the ring:",
+        "If it is close, the first arm reaches it.",
+        "Otherwise, the second arm does.",
+        "Lift it.",
+    ]
+    check_offsets(text)

@@ -3217,5 +3217,8 @@ def test_conditions_and_ends_in_other_words(analyzer: Analyzer) -> None:
             "While the ROI is hidden, the first arm lifts the tissue until the force is too high.": (
                 "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))"
             ),
+            # "Repeat" had been a noun and "steps" its verb: a scene, or step(Agent, 7)
+            "Repeat steps 1 to 7 for each ring.": "repeat(procedure) U goal",
+            "Repeat steps 1-6 until the ROI is visible.": "repeat(procedure) U visible(roi)",
         },
     )

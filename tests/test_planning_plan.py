@@ -742,3 +742,23 @@ def test_a_tissue_text_with_whilst_and_but_it_stops_plans_as_shipped() -> None:
         "grasping point. The procedure ends once the ROI is visible.\n"
     )
     assert_text_plans_as_shipped(text, "tissue", "tissue-n5/tissue-n5-000.json")
+
+
+def test_a_list_with_sub_steps_under_a_title_plans_as_shipped() -> None:
+    # "2a."/"2b." had not been markers, "Reach the ring:" over them a reach of its own, and "Repeat
+    # steps 1 to 7 for each ring" a scene: no scenario planned as the shipped text does
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "1. The camera identifies a ring and its target peg.\n"
+        "2. Reach the ring:\n"
+        "   2a. If the ring is close to the first arm, the first arm reaches it.\n"
+        "   2b. Otherwise, the second arm reaches it.\n"
+        "3. The gripper grasps the ring.\n"
+        "4. If the ring is on a peg, the gripper extracts it.\n"
+        "5. Transfer if needed: if the target peg is not close to the gripper, the gripper transfers the ring to "
+        "the other arm.\n"
+        "6. The arm holding the ring reaches the target peg and places the ring on it.\n"
+        "7. The arm opens its gripper and moves to its home position.\n"
+        "8. Repeat steps 1 to 7 for each ring.\n"
+    )
+    assert_text_plans_as_shipped(text, "peg", "peg/peg-000.json")

@@ -278,6 +278,8 @@ class Checker:
                 if not (s.text[: m.start()].strip() == "" and s.text[m.end() :].lstrip().startswith((":", ")", "-")))
                 # nor the first step alone: "Go to step 1", "repeat from step 1" restart the whole procedure
                 and not re.fullmatch(r"step\s+1", m.group(0), re.IGNORECASE)
+                # nor all the steps before: "8. Repeat steps 1 to 7"
+                and not _all_steps_before(doc.text, s.start, m.group(0))
             )
         if s.kind == "procedural":  # "is repeated three times", "lifts it twice": no template counts
             out.extend(
@@ -294,6 +296,18 @@ class Checker:
                 finding("no-action", 0, len(s.text.rstrip()), None, what=what, hint='"the first arm reaches the ring"')
             )
         return out
+
+
+_ITEM_NUMBER = re.compile(r"(?:^|\n)[ \t]*\(?(\d{1,3})[.)][ \t]*$")
+_FROM_ONE = re.compile(r"steps?\s+1\s*(?:-|–|to|through)\s*(\d+)", re.IGNORECASE)
+
+
+def _all_steps_before(text: str, start: int, found: str) -> bool:
+    """ "steps 1 to 7" in item 8 of a numbered list: every step before the repeat, the whole
+    procedure (a range that ends earlier, or a list with no numbers, is not known to be)."""
+    item = _ITEM_NUMBER.search(text, max(0, start - 12), start)
+    span = _FROM_ONE.fullmatch(found)
+    return item is not None and span is not None and int(span.group(1)) == int(item.group(1)) - 1
 
 
 def _dedupe(found: list[Finding]) -> list[Finding]:
