@@ -2504,16 +2504,38 @@ class SentenceAnalyser:
             manner_of[pr.predicate] = manner
             lemma = v.lemma_.lower()
             verb = lemma
-            prt_tok = next((c for c in v.children if c.dep_ == "prt"), None) or next(
-                # "pulls the flap back": the parser made the particle an adverb
-                (
-                    c
-                    for c in v.children
-                    if c.dep_ == "advmod" and c.i > v.i and f"{lemma} {c.lower_}" in p.phrasal_actions
-                ),
-                None,
+            prt_tok = (
+                next((c for c in v.children if c.dep_ == "prt"), None)
+                or next(
+                    # "pulls the flap back": the parser made the particle an adverb
+                    (
+                        c
+                        for c in v.children
+                        if c.dep_ == "advmod" and c.i > v.i and f"{lemma} {c.lower_}" in p.phrasal_actions
+                    ),
+                    None,
+                )
+                or next(
+                    # "pulls it free", "pulls the ring loose": the parser made the adjective a clause of
+                    # its own or the ring's modifier (the ring was pulled, not taken off its peg)
+                    (
+                        c
+                        for c in v.subtree
+                        if c.lower_ in ("free", "loose")
+                        and v.i < c.i <= v.i + 4
+                        and c.pos_ == "ADJ"
+                        and f"{lemma} {c.lower_}" in p.phrasal_actions
+                    ),
+                    None,
+                )
             )
             prt = prt_tok.lower_ if prt_tok is not None else None
+            if arg1 is None and prt_tok is not None and prt_tok.pos_ == "ADJ":
+                # "pulls it free": the parser made "it" the adjective's subject
+                small = next((c for c in prt_tok.children if c.dep_ == "nsubj"), None)
+                if small is not None:
+                    arg1 = ref(small.i)
+                    spans["ARG1"] = (small.left_edge.i, small.right_edge.i + 1)
             framed = next(
                 (
                     key

@@ -3121,6 +3121,10 @@ def test_particles_the_parser_took_for_adverbs_or_lost_to_a_place(analyzer: Anal
             "The first arm pulls the ring up from the peg.": "extract(first_arm, ring)",
             "The first arm pulls the ring up off the peg.": "extract(first_arm, ring)",
             "The first arm pulls the tissue up.": "lift(first_arm, tissue)",
+            # "free"/"loose" had been lost: pull(first_arm) with no object, or a pull of the ring
+            "If the ring is on a peg, the first arm pulls it free.": "extract(first_arm, ring) ← on(ring, peg)",
+            "The first arm pulls the ring free of the peg.": "extract(first_arm, ring)",
+            "The first arm pulls the ring loose.": "extract(first_arm, ring)",
         },
     )
 

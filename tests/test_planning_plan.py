@@ -762,3 +762,18 @@ def test_a_list_with_sub_steps_under_a_title_plans_as_shipped() -> None:
         "8. Repeat steps 1 to 7 for each ring.\n"
     )
     assert_text_plans_as_shipped(text, "peg", "peg/peg-000.json")
+
+
+def test_a_dvrk_text_that_pulls_the_ring_free_plans_as_shipped() -> None:
+    # "pulls it free" had been pull(ring), which the peg planner does not know
+    text = (
+        "Hardware: the dVRK has two patient-side manipulators (PSM1, PSM2), each fitted with a large needle "
+        "driver, and an endoscope camera manipulator (ECM).\n\n"
+        "Four coloured rings are placed on the board. Each ring must go to the peg of its colour.\n\n"
+        "The ECM first looks for a ring, along with the matching peg. The PSM nearer to the ring then approaches "
+        "it, closes its jaws on it and, if it is sitting on a peg, pulls it free. When the matching peg lies "
+        "beyond this PSM's workspace, the ring is passed to the other PSM. The PSM now holding the ring carries "
+        "it over the matching peg, lowers it onto the peg and opens its jaws. It then returns home. These steps "
+        "are repeated for every ring.\n"
+    )
+    assert_text_plans_as_shipped(text, "peg", "peg/peg-001.json")
