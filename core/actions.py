@@ -953,6 +953,8 @@ def _instruments_read_as_adjectives(doc: Any, profile: DomainProfile) -> list[in
             and _arm_or_instrument(t, profile)
             and not (t.i > 0 and doc[t.i - 1].pos_ in ("DET", "NUM"))
         )
+        # "Left arm: Cadiere forceps": a plural-only instrument read as a verb ("forceps/VBZ")
+        or (t.tag_.startswith("VB") and t.lower_ in profile.pair_nouns and _arm_or_instrument(t, profile))
     ]
 
 

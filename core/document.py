@@ -152,6 +152,11 @@ def opens_items(text: str, end: int) -> bool:
     return m is not None and _ITEM.match(text, m.end()) is not None
 
 
+def _sub_item(value: str | None) -> bool:
+    """Whether a marker's value is a sub-item's: "2a", "2.1"."""
+    return value is not None and value[:1].isdigit() and ("." in value or value[-1].isalpha())
+
+
 def _item_starts(text: str, para: ParagraphSpan) -> list[int]:
     """Where the paragraph's list items start.
 
@@ -163,6 +168,8 @@ def _item_starts(text: str, para: ParagraphSpan) -> list[int]:
     starts: list[int] = []
     for m in _ITEM.finditer(text, para.start, para.end):
         value = m.group("n")
+        if starts == [] and _sub_item(value):
+            continue  # a sub-item ("2a.", "2.1.") only in a list: not "... a volume of\n1.5. Then ..."
         if value is not None and starts == [] and m.start() > para.start and value not in _FIRST_VALUES:
             before = text[para.start : m.start()].rstrip("\n")
             if not _ENDS_LINE.search(before):
@@ -188,11 +195,12 @@ def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[
     # a list item, and a line after one with no final period, start a new sentence
     rules = [(m.start(), m.end()) for r in (_RULE, _TABLE_RULE) for m in r.finditer(text, para.start, para.end)]
     rows = [m.start() for m in _ROW.finditer(text, para.start, para.end)]
+    items = _item_starts(text, para)
     cuts = sorted(
         {
             para.start,
             para.end,
-            *_item_starts(text, para),
+            *items,
             *_line_starts(text, para),
             *rows,
             *(x for r in rules for x in r),
@@ -203,6 +211,8 @@ def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[
             continue
         # an item (and a paragraph) starts a line: a marker there is skipped
         marker = _MARKER.match(text, *_strip(text, item_start, item_end))
+        if marker is not None and _sub_item(marker.group("n")) and item_start not in items:
+            marker = None  # "1.5. mL ..." opening a paragraph: a number, not a list's sub-item
         pos = marker.end() if marker is not None else item_start
         for m in _END.finditer(text, pos, item_end):
             end = m.end()
@@ -235,6 +245,7 @@ def segment(text: str) -> tuple[list[ParagraphSpan], list[SentenceSpan]]:
 
 # "Scene:", "Task description:": a label of up to three words and a colon opening a sentence
 _LABEL = re.compile(r"^[ \t]*(?P<label>[A-Za-z][A-Za-z\-]*(?:[ \t]+[A-Za-z\-]+){0,2})[ \t]*:")
+_BARE_LABEL = re.compile(r"(?P<label>[A-Z][A-Za-z\-]*(?:[ \t]+[A-Za-z\-]+){0,2})")
 
 
 def described(
@@ -252,7 +263,8 @@ def described(
             if not heading_only:
                 label = None
             paragraph, heading_only = s.paragraph, True
-        m = _LABEL.match(s.text)
+        # (or a heading line of the label alone, with no colon: "Task" over its paragraph)
+        m = _LABEL.match(s.text) or _BARE_LABEL.fullmatch(s.text)
         if m is None:
             heading_only = False
         else:

@@ -462,7 +462,8 @@ class Analyzer:
         scene: str | None = None,
         title: bool = False,
     ) -> tuple[Sentence, ltl.Formula | None, str | None]:
-        acting = [] if title else [a for a in local.actions if not a.state]
+        # (a title's own steps are its items'; "For each ring:" over them is still their repeat)
+        acting = [a for a in local.actions if not a.state and (a.loop or not title)]
         remark = local.extra.get("remark")
         state_only = (bool(local.actions) and not acting) or _copular(local)
         heading = s.text.rstrip()[-1:] not in (".", "!", "?", ";")

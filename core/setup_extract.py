@@ -234,6 +234,17 @@ def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> b
 _BOUNDARY = frozenset({",", ";", ":", "and", "while", "whilst", "whereas", "but", "."})
 
 
+def _other_name_of_a_kind_arm(t: Any, profile: DomainProfile) -> bool:
+    """ "a camera arm (ECM)", "Camera arm (ECM): endoscope": the ECM is that arm's other name, not
+    an arm of its own (it had been a fourth arm). Beside dVRK names ("PSM1 and PSM2 ..., and an
+    endoscopic camera manipulator (ECM)") the ECM is the arm, numbered after the PSMs."""
+    return (
+        t.dep_ == "appos"
+        and _kind_of_arm(t.head, profile) is not None
+        and not any(profile.numbered_arm(w.text) is not None for w in t.doc)
+    )
+
+
 def _arm_word(t: Any, profile: DomainProfile) -> bool:
     """``t`` names an arm: an arm noun, or a dVRK name ("PSM1")."""
     return t.lemma_.lower() in profile.arm_nouns or profile.numbered_arm(t.text) is not None
@@ -643,7 +654,12 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                 o = o if o is not None else called.get(w.text)  # "A2", as the setup named it
                 if o is None and low in sides and _side_of_arm(w, profile):
                     o = sides[low]  # "the left arm"
-                if o is None and w.lemma_.lower() in profile.instrument_arms and w.tag_ not in ("NNS", "NNPS"):
+                if (
+                    o is None
+                    and w.lemma_.lower() in profile.instrument_arms
+                    and w.tag_ not in ("NNS", "NNPS")
+                    and not _other_name_of_a_kind_arm(w, profile)
+                ):
                     named_by_kind = w.text  # "the ECM holds the endoscope": an arm its instrument names
                 nxt = chunk[k + 1] if k + 1 < len(chunk) else None
                 last = nxt is not None and (nxt.lower_ == "one" or nxt.lemma_.lower() in profile.arm_nouns)
@@ -758,6 +774,8 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             if t.text in (n for n, _ in kind_arms) or any(t.text in v and k in links for k, v in names.items()):
                 continue  # docked already, by name
             appos_of = number_of(t.head) if t.dep_ == "appos" else None
+            if appos_of is None and _other_name_of_a_kind_arm(t, profile):
+                continue
             if appos_of is not None:
                 # "Arm 3 (the ECM) holds a stereo camera": another name of that arm
                 if t.text not in names.setdefault(appos_of, []):

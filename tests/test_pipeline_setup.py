@@ -9,7 +9,17 @@ pytestmark = pytest.mark.model
 
 G, C, N = ("gripper",), ("camera",), ("needle driver",)
 
+F = ("forceps",)
+
 CASES = [
+    # "Cadiere forceps" had been a verb ("forceps/VBZ"), so no arm had an instrument and no setup was
+    # found; "Camera arm (ECM)" had been two arms, the camera arm and a fourth arm with the endoscope
+    (
+        "Setup\n- Left arm (PSM1): Cadiere forceps\n- Right arm (PSM2): Cadiere forceps\n"
+        "- Camera arm (ECM): 30-degree endoscope",
+        {"first_arm": F, "second_arm": F, "third_arm": C},
+    ),
+    ("The robot has a camera arm (ECM) and two gripper arms.", {"first_arm": G, "second_arm": G, "third_arm": C}),
     # a camera arm beside gripper arms the text numbers (by dVRK name, "Arm A", "arm 1") had been the
     # first arm, or the PSMs had its camera too
     *(

@@ -777,3 +777,23 @@ def test_a_dvrk_text_that_pulls_the_ring_free_plans_as_shipped() -> None:
         "are repeated for every ring.\n"
     )
     assert_text_plans_as_shipped(text, "peg", "peg/peg-001.json")
+
+
+def test_a_sectioned_surgeon_text_with_named_instruments_plans_as_shipped() -> None:
+    # the setup (forceps read as a verb, a fourth arm for "(ECM)") had been lost, and the "Task"
+    # paragraph's goal a step place(Agent, each)
+    text = (
+        "Setup\n- Left arm (PSM1): Cadiere forceps\n- Right arm (PSM2): Cadiere forceps\n"
+        "- Camera arm (ECM): 30-degree endoscope\n\n"
+        "Task\nFour rings sit on the board; each has to be put on the peg of its own colour.\n\n"
+        "Steps\n"
+        "1. Using the endoscope, identify a ring and its target peg.\n"
+        "2. If the ring is closer to the left arm, use the left arm to reach it; otherwise use the right arm.\n"
+        "3. Grasp the ring with the forceps of that arm.\n"
+        "4. If the ring is on a peg, lift it off the peg.\n"
+        "5. If the target peg is out of reach of the holding arm, hand the ring over to the other arm.\n"
+        "6. Move the ring above the target peg and release it onto the peg.\n"
+        "7. Bring the arm back to its home position.\n"
+        "8. Repeat until every ring is on its target peg.\n"
+    )
+    assert_text_plans_as_shipped(text, "peg", "peg/peg-000.json")
