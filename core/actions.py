@@ -379,6 +379,7 @@ _IN_CASE = re.compile(r"\b(?P<in>in case)(?: that)?(?= (?!of\b)\w)", re.IGNORECA
 # "assuming" without "that" only where a clause starts (not "the ring provided by the kit")
 _IF_LIKE = re.compile(
     r"(?:\b(?:provided|providing|assuming|given|on (?:the )?condition|in the event) that\b"
+    r"|\bin (?:the )?cases? (?:where|that)\b"
     r"|(?:^|(?<=[,;] ))(?:provided|providing|assuming)\b(?! that))(?= (?!by\b)\w)",
     re.IGNORECASE,
 )
@@ -851,7 +852,9 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
     return out
 
 
-_DONE_AGAIN = frozenset({"same", "this", "that", "these", "those", "it", "step", "procedure", "task"})
+_DONE_AGAIN = frozenset(
+    {"same", "this", "that", "these", "those", "it", "step", "procedure", "task", "all", "everything"}
+)
 
 
 def _done_again(v: Any, arg1: NounRef | None, arm_acts: bool, until: bool, p: DomainProfile) -> bool:
@@ -2076,6 +2079,18 @@ def _obliged(t: Any, profile: DomainProfile) -> bool:
         _arm_or_instrument(subj, profile)
         or subj.pos_ in ("PROPN", "PRON")
         or subj.lemma_.lower() in profile.person_nouns
+        or _step_said(subj)
+    )
+
+
+def _step_said(subj: Any) -> bool:
+    """ "The first thing to do is to find a ring", "The next step is to grasp it": a subject that
+    names a step of the procedure (a thing to do, or a step with its place in the order)."""
+    lemma = subj.lemma_.lower()
+    if lemma == "thing":
+        return any(c.dep_ in ("relcl", "acl") and c.lemma_ == "do" for c in subj.children)
+    return lemma in ("step", "action") and any(
+        c.dep_ == "amod" and c.lower_ in ("first", "next", "second", "third", "last", "final") for c in subj.children
     )
 
 

@@ -105,6 +105,11 @@ ROUND_TRIPS = [
         "If the ring is close to the first arm, the first arm reaches it; otherwise, the second arm does.",
     ),
     ("Whilst the ROI is hidden, the gripper lifts the tissue.", "loop-connector", None),
+    (
+        "In the case where the ring is on a peg, the first arm extracts it.",
+        "condition-connector",
+        "If the ring is on a peg, the first arm extracts it.",
+    ),
     # the rewrite of an inverted condition had been "the arm 's reach" and "the ring not is reachable"
     (
         "Should the target peg be out of the arm's reach, the ring is handed over to the other arm.",

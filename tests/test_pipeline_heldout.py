@@ -3221,6 +3221,16 @@ def test_conditions_and_ends_in_other_words(analyzer: Analyzer) -> None:
             "While the ROI is hidden, the first arm lifts the tissue until the force is too high.": (
                 "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))"
             ),
+            # the condition had been lost
+            "In the case where the ring is still on a peg, the first arm extracts it.": (
+                "extract(first_arm, ring) ← on(ring, peg)"
+            ),
+            # do(Agent, all) U ¬left(ring)
+            "All of this is done again until no ring is left off its peg.": "repeat(procedure) U goal",
+            # a scene with no step (as "The goal is to place all rings on their pegs" stays)
+            "The first thing to do is to find a ring with the camera.": "identify(third_arm, ring)",
+            "The next step is to grasp the ring with the first arm.": "grasp(first_arm, ring)",
+            "The goal is to place all rings on their pegs.": [],
             # "Repeat" had been a noun and "steps" its verb: a scene, or step(Agent, 7)
             "Repeat steps 1 to 7 for each ring.": "repeat(procedure) U goal",
             "Repeat steps 1-6 until the ROI is visible.": "repeat(procedure) U visible(roi)",

@@ -797,3 +797,19 @@ def test_a_sectioned_surgeon_text_with_named_instruments_plans_as_shipped() -> N
         "8. Repeat until every ring is on its target peg.\n"
     )
     assert_text_plans_as_shipped(text, "peg", "peg/peg-000.json")
+
+
+def test_a_narrative_peg_text_with_duties_plans_every_scenario() -> None:
+    # "The first thing to do is to find a ring" had been a scene, "In the case where ..." lost its
+    # condition and "All of this is done again" was do(all): no scenario planned
+    text = (
+        "We have a three-armed robot. The first two arms have grippers, while the third arm carries a camera.\n\n"
+        "There are four rings and four pegs of matching colours on the board.\n\n"
+        "The first thing to do is to find a ring and its peg with the camera. After that, the gripper that is "
+        "closer to the ring should reach it and close around it. In the case where the ring is still on a peg, "
+        "the gripper has to lift it off first. Whenever the goal peg cannot be reached by this gripper, the ring "
+        "needs to be handed to the other gripper. The ring is then carried to the goal peg by the gripper that "
+        "holds it, and dropped onto it. Then the gripper goes back to where it started. All of this is done "
+        "again until no ring is left off its peg.\n"
+    )
+    assert_text_plans_as_shipped(text, "peg", "peg/peg-000.json")

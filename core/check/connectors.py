@@ -197,8 +197,17 @@ def _advice(category: str, repl: str | None) -> str:
 
 def _is_marker(tokens: list[Token]) -> bool:
     """Does the phrase open a clause ("after the ring is grasped") rather than stand alone ("afterwards")?"""
-    return any(t.dep_ == "mark" for t in tokens) or (
-        tokens[-1].dep_ in ("advmod", "prep") and tokens[-1].head.dep_ == "advcl" and tokens[-1].i < tokens[-1].head.i
+    last = tokens[-1]
+    return (
+        any(t.dep_ == "mark" for t in tokens)
+        or (last.dep_ in ("advmod", "prep") and last.head.dep_ == "advcl" and last.i < last.head.i)
+        # "in the case where the ring is ...": the clause hangs on "case"
+        or (
+            len(tokens) > 1
+            and last.lower_ in ("where", "that")
+            and last.head.i > last.i
+            and last.head.pos_ in ("VERB", "AUX")
+        )
     )
 
 
