@@ -424,8 +424,8 @@ def _in_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]
     clause after it the sentence's root, so the main clause hung under it ("lets" the subject of
     "go", a move of its own), and "In case the maximum force is reached first, ..." had a reach
     step ``reach(Agent)``. So are "provided (that)", "assuming (that)", "given that", "on condition
-    that" and "in the event that": parsed as written, the condition was lost ("Provided that the
-    ring is on a peg, the arm pulls it off" pulled always). The checker still sees each connector
+    that", "in the event that" and "in the case where": parsed as written, the condition was lost
+    ("Provided that the ring is on a peg, the arm pulls it off" pulled always). The checker still sees each connector
     where it is written, and flags all but "in case"."""
     found = [
         (m.start(), m.end(), "If" if norm[m.start()].isupper() else "if")
