@@ -264,7 +264,10 @@ def described(
                 label = None
             paragraph, heading_only = s.paragraph, True
         # (or a heading line of the label alone, with no colon: "Task" over its paragraph)
-        m = _LABEL.match(s.text) or _BARE_LABEL.fullmatch(s.text)
+        m = _LABEL.match(s.text)
+        bare = _BARE_LABEL.fullmatch(s.text) if m is None else None
+        if bare is not None and " ".join(bare.group("label").lower().split()) in scene_labels:
+            m = bare  # (only a description's label: "Rings lie here" is no heading)
         if m is None:
             heading_only = False
         else:

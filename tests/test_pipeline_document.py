@@ -224,3 +224,14 @@ def test_sub_item_markers_open_items() -> None:
         "Lift it.",
     ]
     check_offsets(text)
+
+
+def test_a_label_alone_on_its_line_covers_its_paragraph() -> None:
+    # "Task" with no colon had covered nothing, so the goal under it was read as a step
+    from core.document import described
+
+    _, sents = segment("Task\nFour rings sit on the board.\n\nSteps\nThe camera finds a ring.")
+    assert sorted(described(sents, frozenset({"task"}), frozenset())) == [0, 1]
+    # a short line that is no label does not end the description it is in
+    _, sents = segment("Scene: the rings lie on the board.\nFour rings\nThe pegs are grey.")
+    assert sorted(described(sents, frozenset({"scene"}), frozenset())) == [0, 1, 2]
