@@ -936,8 +936,10 @@ def _arm_or_instrument(t: Any, profile: DomainProfile) -> bool:
 def _instruments_read_as_adjectives(doc: Any, profile: DomainProfile) -> list[int]:
     """ "The gripper/JJ closest/nsubj to that ring moves to it": before a superlative or comparative
     with "to", the tagger read the instrument as an adjective of it, so the sentence had no subject
-    (and was a scene, or lost its move). Such a sentence is parsed with "arm" in the instrument's
-    place (``_reparsed_with_arms``), which the parser reads as the noun it is."""
+    (and was a scene, or lost its move). So did a bare instrument in notes without articles ("Arm 1
+    has gripper/VBN", "Gripper/JJ places ring"), and a plural-only one read as a verb ("Cadiere
+    forceps/VBZ"). Such a sentence is parsed with "arm" in the instrument's place
+    (``_reparsed_with_arms``), which the parser reads as the noun it is."""
     return [
         t.i
         for t in doc

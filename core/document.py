@@ -152,6 +152,13 @@ def opens_items(text: str, end: int) -> bool:
     return m is not None and _ITEM.match(text, m.end()) is not None
 
 
+def item_value(text: str, start: int) -> str | None:
+    """The number, letter or numeral of the list marker right before ``start`` on its line ("8" of
+    "8. Repeat steps 1 to 7", the sentence starting at ``start``), or None."""
+    m = _ITEM.match(text, text.rfind("\n", 0, start) + 1)
+    return m.group("n") if m is not None and m.end() == start else None
+
+
 def _sub_item(value: str | None) -> bool:
     """Whether a marker's value is a sub-item's: "2a", "2.1"."""
     return value is not None and value[:1].isdigit() and ("." in value or value[-1].isalpha())

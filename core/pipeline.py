@@ -32,6 +32,7 @@ from core.actions import (
     SentenceAnalyser,
     SentenceLocal,
     names_pattern,
+    normalise_whitespace,
     parse_text,
 )
 from core.agents import carries, resolve_agent, resolve_ref
@@ -184,8 +185,6 @@ class Analyzer:
         """The spaCy ``Doc`` of ``text`` with only its white space collapsed (none of
         :func:`core.actions.parser_input`'s rewrites), and where each of its characters is in
         ``text``; not cached. For the checker's rules on words the parse reads as others."""
-        from core.actions import normalise_whitespace
-
         norm, offsets = normalise_whitespace(text)
         model = nlp.load()
         with self._nlp_lock:
@@ -858,6 +857,11 @@ class Analyzer:
         # conditions
         condition: ltl.Formula | None = None
 
+        def resolved(c: LocalCondition) -> ltl.Formula:
+            """The condition ``c`` resolved: as the sentence resolved it already, else ``trailing``."""
+            f = resolved_conds.get(id(c))
+            return trailing(c) if f is None else f
+
         def trailing(c: LocalCondition) -> ltl.Formula:
             # a clause after its verb ("reaches the ring if it is close", "holds the ring while the
             # second arm grasps it"): its pronouns may name the verb's own agent and object
@@ -871,9 +875,7 @@ class Analyzer:
             return f
 
         if la.condition is not None:
-            condition = resolved_conds.get(id(la.condition))
-            if condition is None:
-                condition = trailing(la.condition)
+            condition = resolved(la.condition)
             if not (res is not None and res.collective and agent is None):
                 # "if the target peg is out of reach, the arm hands the ring over": out of its reach,
                 # ¬close_to(peg, Agent); kept for the otherwise and the other actions of the if
@@ -923,12 +925,9 @@ class Analyzer:
                 extra["otherwise_without_if"] = True
         until = None
         if la.until is not None:
-            until = resolved_conds.get(id(la.until))
-            if until is None:
-                until = trailing(la.until)
+            until = resolved(la.until)
             for c in la.also_until:
-                more = resolved_conds.get(id(c))
-                more = trailing(c) if more is None else more
+                more = resolved(c)
                 either = [g for f in (until, more) for g in (f.operands if isinstance(f, ltl.Or) else (f,))]
                 until = ltl.Or(tuple(dict.fromkeys(either)))
             if la.loop and _finished(until, p):

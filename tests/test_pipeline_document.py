@@ -2,7 +2,7 @@
 
 import random
 
-from core.document import paragraphs, segment
+from core.document import described, paragraphs, segment
 
 
 def check_offsets(text: str) -> None:
@@ -228,8 +228,6 @@ def test_sub_item_markers_open_items() -> None:
 
 def test_a_label_alone_on_its_line_covers_its_paragraph() -> None:
     # "Task" with no colon had covered nothing, so the goal under it was read as a step
-    from core.document import described
-
     _, sents = segment("Task\nFour rings sit on the board.\n\nSteps\nThe camera finds a ring.")
     assert sorted(described(sents, frozenset({"task"}), frozenset())) == [0, 1]
     # a short line that is no label does not end the description it is in

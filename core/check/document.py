@@ -22,6 +22,7 @@ from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.connectors import connector_findings
 from core.check.rules import CATALOGUE
 from core.check.sentence import Mention, SentenceFacts, remap, remap_findings, sentence_facts
+from core.document import item_value
 from core.templates import GOAL
 from core.types import Arm, Diagnostic, DocumentResult, Sentence, Setup
 
@@ -298,16 +299,15 @@ class Checker:
         return out
 
 
-_ITEM_NUMBER = re.compile(r"(?:^|\n)[ \t]*\(?(\d{1,3})[.)][ \t]*$")
 _FROM_ONE = re.compile(r"steps?\s+1\s*(?:-|–|to|through)\s*(\d+)", re.IGNORECASE)
 
 
 def _all_steps_before(text: str, start: int, found: str) -> bool:
     """ "steps 1 to 7" in item 8 of a numbered list: every step before the repeat, the whole
     procedure (a range that ends earlier, or a list with no numbers, is not known to be)."""
-    item = _ITEM_NUMBER.search(text, max(0, start - 12), start)
+    item = item_value(text, start)
     span = _FROM_ONE.fullmatch(found)
-    return item is not None and span is not None and int(span.group(1)) == int(item.group(1)) - 1
+    return item is not None and item.isdigit() and span is not None and int(span.group(1)) == int(item) - 1
 
 
 def _dedupe(found: list[Finding]) -> list[Finding]:
