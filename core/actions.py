@@ -50,9 +50,11 @@ from core.roles import (
     clause_regions,
     compound_subject,
     continues_main_clause,
+    names_agent,
     negation,
     noun_head,
     noun_ref,
+    step_label_mark,
 )
 from core.synonyms import canonical_action
 
@@ -177,6 +179,7 @@ def parser_input(
     norm, offsets = _in_case(norm, offsets)
     norm, offsets = _repeat_steps(norm, offsets)
     norm, offsets = _other_case(norm, offsets)
+    norm, offsets = _label_dash(norm, offsets)
     norm, offsets = _condition_colon(norm, offsets)
     norm, offsets = _in_that_case(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
@@ -510,6 +513,19 @@ def in_that_case(text: str) -> list[tuple[int, int, str, str | None]]:
 
 # "If the organ is still hidden: move the flap": a colon that ends an opening condition
 _CONDITION_COLON = re.compile(r"^(?:if|in case|once|when|unless)\b[^:;,.]*?(?P<colon>:)(?= )", re.IGNORECASE)
+
+
+# "First arm - grasp the ring": a short label, a spaced dash, the step
+_LABEL_DASH = re.compile(r"^[^\W\d_][\w()]*(?: [\w()]+){0,3}(?P<dash> [-–—] )(?=[^\W\d_])")
+
+
+def _label_dash(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "first arm - grasp the ring" read as "first arm: grasp the ring": parsed with the dash, the
+    tagger made "first" a proper noun, and the label named no arm (roles' ``_step_label``)."""
+    m = _LABEL_DASH.match(norm)
+    if m is None:
+        return norm, offsets
+    return _rewritten(norm, offsets, [(*m.span("dash"), ": ")])
 
 
 def _condition_colon(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -1091,6 +1107,10 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
     if gap is not None:
         norm, offsets = _rewritten(norm, offsets, [gap])
         doc = nlp(norm)
+    heading = _heading_over_step(doc, profile)
+    if heading:
+        norm, offsets = _rewritten(norm, offsets, [(0, heading, "")])
+        doc = nlp(norm)
     bare = _bare_objects(doc, profile)
     if bare:
         norm, offsets = _rewritten(norm, offsets, bare)
@@ -1210,6 +1230,22 @@ _HEADING_NOUNS = frozenset(
         "time",
     }
 )
+
+
+def _heading_over_step(doc: Any, profile: DomainProfile) -> int:
+    """Where the step starts after a heading on its line ("Transfer phase: grasp the ring"), when
+    the parser hung the step under the heading's noun (as a relative "phase to grasp the ring", so
+    the line had no step) and the heading names no arm; 0 otherwise. The parser then reads the step
+    without it, as it reads a remark without its label; the words as written are what is checked."""
+    mark = step_label_mark(doc)
+    if mark is None or mark + 1 >= len(doc):
+        return 0
+    step = doc[mark + 1]
+    if step.tag_ != "VB" or step.dep_ == "ROOT" or step.head.i >= mark:
+        return 0
+    if any(t.pos_ in ("NOUN", "PROPN") and names_agent(t, profile) for t in doc[:mark]):
+        return 0
+    return int(step.idx)
 
 
 def _bare_objects(doc: Any, profile: DomainProfile) -> list[tuple[int, int, str]]:
@@ -1926,6 +1962,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d == "dep" and cur.tag_ in ("VBZ", "VBP"):
             cur = head
             continue
+        if _listed_imperative(cur):
+            cur = head  # "Move it over the target peg, release it."
+            continue
         # "Raise the flap until the ROI is uncovered, the maximum height is reached or ...": the
         # parser hung the opening imperative on a verb of the until clause
         return (
@@ -1938,6 +1977,21 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             and all(w.is_punct or w.pos_ in ("ADV", "CCONJ") for w in t.doc[: t.i])
         )
     return False
+
+
+def _listed_imperative(v: Any) -> bool:
+    """``v`` is a bare verb the parser left as a loose dep after a comma, the next verb of a list
+    of imperatives with no "and" ("Move it over the target peg, release it.")."""
+    head = v.head
+    return (
+        v.dep_ == "dep"
+        and v.tag_ == "VB"
+        and head.pos_ == "VERB"
+        and head.i < v.i
+        and v.left_edge.i > 0
+        and v.doc[v.left_edge.i - 1].text == ","
+        and not any(c.dep_ in ("mark", "aux", "nsubj", "nsubjpass") for c in v.children)
+    )
 
 
 def _names_arms(v: Any, profile: DomainProfile) -> bool:
@@ -3135,6 +3189,8 @@ def _shared_subject_verb(v: Any, done: Container[int], profile: DomainProfile) -
         return h
     if v.dep_ in ("dep", "parataxis") and v.tag_ in ("VBZ", "VBP") and v.head.pos_ == "VERB" and v.head.i < v.i:
         return v.head  # "The first arm reaches the ring, then grasps it"
+    if _listed_imperative(v):
+        return v.head  # "Arm 1: move it over the peg, release it"
     if _joined_by_adverbs(v):
         return v.head
     if v.dep_ == "ROOT":

@@ -661,6 +661,38 @@ def noun_ref(
     )
 
 
+def _step_label(doc: Any, v: Any, profile: DomainProfile) -> Any | None:
+    """The arm (instrument, person) that a step's leading label names, for the bare verb ``v``
+    after it: "camera" in "camera: find a ring; compute its grasping point", "arm" in "first arm:
+    grasp the ring" (and "first arm - grasp the ring", which the parser reads with a colon),
+    "gripper" in "gripper holding the ring: move it over the peg, release it". The parser left the
+    label a loose dep (or the subject of the first verb only). None when the step has no such label
+    ("Step 3: grasp the ring", "If the peg is far: hand the ring over")."""
+    mark = step_label_mark(doc)
+    if mark is None or v.i < mark:
+        return None
+    nouns = [t for t in doc[:mark] if t.pos_ in ("NOUN", "PROPN") and not (0 <= t.head.i < mark and t.head.i != t.i)]
+    who = nouns[-1] if nouns else None
+    if who is None:
+        return None
+    return who if names_agent(who, profile) else None
+
+
+def names_agent(tok: Any, profile: DomainProfile) -> bool:
+    """``tok`` is a noun that can name who does a step: an arm, an instrument, a person."""
+    lemma = tok.lemma_.lower()
+    return is_arm_head(tok, profile) or profile.instrument(lemma) is not None or lemma in profile.person_nouns
+
+
+def step_label_mark(doc: Any) -> int | None:
+    """The colon that ends a short label at the start of a step ("Camera:", "Transfer phase:"), a
+    label that is no clause of its own ("If the peg is far:" is; its colon is no label's)."""
+    mark = next((t.i for t in doc[1:8] if t.text == ":"), None)
+    if mark is None or any(t.pos_ in ("SCONJ", "AUX") or t.tag_ in ("VBZ", "VBP", "VBD", "MD") for t in doc[:mark]):
+        return None
+    return mark
+
+
 def is_arm_head(tok: Any, profile: DomainProfile) -> bool:
     return tok.lemma_.lower() in profile.arm_nouns
 
@@ -945,6 +977,11 @@ class DependencyRoleLabeller:
                     lo -= 1
                 spans["ARG0"] = (lo, k + 1)
                 heads["ARG0"] = k
+        if "ARG0" not in spans and not passive and v.tag_ == "VB":
+            who = _step_label(doc, v, self.profile)
+            if who is not None:
+                spans["ARG0"] = (0, who.i + 1)  # "camera: find a ring", "first arm - grasp it"
+                heads["ARG0"] = who.i
         # A manner phrase the parser hung lower ("moves the tissue toward the centre of the flap
         # with the gripper": "with" under "flap") still names the instrument.
         deep: list[Any] = []

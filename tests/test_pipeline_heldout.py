@@ -3236,3 +3236,26 @@ def test_conditions_and_ends_in_other_words(analyzer: Analyzer) -> None:
             "Repeat steps 1-6 until the ROI is visible.": "repeat(procedure) U visible(roi)",
         },
     )
+
+
+def test_a_label_before_a_colon_or_dash_is_the_agent_of_the_bare_verbs_after_it(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # identify(Agent, ring): the parser left the lower-case label a loose dep
+            "camera: find a ring; compute its grasping point.": [
+                "identify(third_arm, ring)",
+                "identify(third_arm, point)",
+            ],
+            "first arm - grasp the ring.": "grasp(first_arm, ring)",
+            "second gripper: if the ring is on a peg, lift it off.": "extract(second_arm, ring) ← on(ring, peg)",
+            # a label that names no arm is not an agent
+            "Transfer phase: grasp the ring.": "grasp(Agent, ring)",
+            # the release after the comma had been lost
+            "Move it over the target peg, release it.": ["move(Agent, peg)", "release(Agent, it)"],
+            "Arm 2: move the ring over the target peg, release it.": [
+                "move(second_arm, peg)",
+                "release(second_arm, ring)",
+            ],
+        },
+    )

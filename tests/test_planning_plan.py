@@ -813,3 +813,28 @@ def test_a_narrative_peg_text_with_duties_plans_every_scenario() -> None:
         "again until no ring is left off its peg.\n"
     )
     assert_text_plans_as_shipped(text, "peg", "peg/peg-000.json")
+
+
+def test_telegraphic_notes_that_let_go_above_the_peg_plan_every_scenario() -> None:
+    # "camera: find a ring" had no agent, "compute its grasping point" was unknown to the planner,
+    # "release it" after a comma was lost, and a ring let go above its peg fell on the board
+    text = (
+        "Robot: three arms. Arm 1 and arm 2: grippers. Arm 3: camera.\n"
+        "Scene: 4 rings on a base with 6 pegs.\n\n"
+        "camera: find a ring; compute its grasping point.\n"
+        "closer gripper: reach the ring, grasp it.\n"
+        "if the ring is on a peg: lift it off.\n"
+        "if the target peg is out of reach: hand the ring over to the other gripper.\n"
+        "gripper holding the ring: move it over the target peg, release it.\n"
+        "repeat until all rings are on their target pegs.\n"
+    )
+    from core.pipeline import analyze
+
+    doc = analyze(text)
+    for name in ("peg-000", "peg-001", "peg-007"):
+        scn = load_scenario(ROOT / "scenarios" / "peg" / f"{name}.json")
+        res = plan(doc, "peg", scn)
+        assert res.status == "found", res.explanation
+        assert validate_plan(scn, res.plan).ok
+        acts = [s.action for s in res.plan]
+        assert acts[0] == "identify" and acts[-2:] == ["reach", "open"], acts

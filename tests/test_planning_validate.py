@@ -99,6 +99,18 @@ def test_an_open_gripper_opened_again_changes_nothing_unless_another_is_closed()
     assert not v.ok and "already open" in v.reason
 
 
+def test_a_ring_let_go_above_a_peg_drops_down_it() -> None:
+    # "moves it over the target peg and releases it": the ring had landed on the board, so no such
+    # text planned, although in the simulation the ring falls down the peg
+    above = [*GOOD[:6], PlanStep(7, "open", "first_arm", ("gripper",))]
+    v = validate_plan(load_scenario(PEG), above)
+    assert v.ok, v.reason
+    assert v.final_state["rings"]["ring_red"] == {"on": "red", "held_by": None, "board": False}
+    # let go anywhere else, it still falls on the board
+    v = validate_plan(load_scenario(PEG), [*GOOD[:5], PlanStep(6, "open", "first_arm", ("gripper",))])
+    assert not v.ok and v.final_state["rings"]["ring_red"]["board"] is True
+
+
 def test_held_ring_is_not_placed() -> None:
     v = validate_plan(load_scenario(PEG), GOOD[:-1])
     assert v.steps_ok and not v.ok and "ring_red" in v.reason

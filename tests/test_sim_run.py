@@ -200,3 +200,20 @@ def test_a_wait_and_a_locate_of_the_text_are_run_in_the_physics() -> None:
     r = simulate(analyze(tissue_text), "tissue", scn, program="templates")
     assert r.success, r.reason
     assert [s.action for s in r.trace][:2] == ["locate", "select"]
+
+
+@pytest.mark.model
+def test_a_ring_let_go_above_its_peg_falls_down_the_peg_in_the_physics() -> None:
+    # the planner and the validator now read "moves it over the target peg and releases it" as the
+    # simulation does: the ring is on the peg (the planner had dropped it on the board)
+    from core.pipeline import analyze
+    from core.textio import read_text
+
+    text = read_text("texts/peg_transfer_robot.txt").text.replace(
+        "Once the peg is reached, the gripper places the ring on it. Then, the arm opens the gripper and",
+        "Then, the arm releases the ring and",
+    )
+    r = simulate(analyze(text), "peg", ONE_RING, program="templates")
+    assert r.success, r.reason
+    actions = [s.action for s in r.trace]
+    assert "place" not in actions and actions[actions.index("open") - 1] == "reach"

@@ -40,6 +40,8 @@ knows(move,ring).
 % identifying a ring identifies its target peg, the peg of its colour (target/2): "the camera
 % identifies a ring and its target peg" asks for one action
 entails(identify,ring,peg).
+% ... and where to grasp it: "finds a ring; computes its grasping point"
+entails(identify,ring,point).
 % "the camera selects a ring": choosing the ring to work on is identifying it
 means(select,ring,identify).
 
@@ -50,6 +52,7 @@ denotes(peg,P,t)  :- holds(current(R),t), target(R,P).
 held(R,t) :- holds(hold(_,R),t).
 busy(A,t) :- holds(hold(A,_),t).
 onpeg(R,t) :- holds(on(R,_),t).
+at_peg(A,t) :- holds(at(A,P),t), peg(P).
 placed(R,t) :- holds(on(R,P),t), target(R,P), not held(R,t).
 unplaced(t) :- ring(R), not placed(R,t).
 goal(t) :- not unplaced(t).
@@ -155,8 +158,10 @@ occ(wait(A),t)         :- do(wait,A,none,t).
 %    grounding cost is per rule and step, so the tables are grounded once)
 ab(F,t) :- occ(X,t), wipes(X,K), kind(F,K), holds(F,t-1).
 % opening the gripper drops a ring that is not on a peg onto the board (read on state t-1 here,
-% so that state(t) never reads state t-1 negatively and grounds in one call with decide(t))
-lands(R,t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not onpeg(R,t-1).
+% so that state(t) never reads state t-1 negatively and grounds in one call with decide(t)), or,
+% held above a peg, down that peg: "moves it over the target peg and releases it"
+lands(R,t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not onpeg(R,t-1), not at_peg(A,t-1).
+drops_on(R,P,t) :- occ(open(A,gripper),t), holds(hold(A,R),t-1), not onpeg(R,t-1), holds(at(A,P),t-1), peg(P).
 % a ring grasped on the board is still on it until its arm carries it away (or hands it over):
 % "The ring is then lifted from its peg, unless it lies on the board" reads on(ring, board) after
 % the grasp
@@ -169,6 +174,7 @@ ab(board(R),t) :- carried(R,t), holds(board(R),t-1).
 % -- effects and inertia
 holds(F,t) :- occ(X,t), adds(X,F).
 holds(board(R),t) :- lands(R,t).
+holds(on(R,P),t) :- drops_on(R,P,t).
 holds(F,t) :- holds(F,t-1), not ab(F,t).
 
 #program base.

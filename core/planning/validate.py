@@ -177,7 +177,9 @@ class _PegWorld:
                 held = self.holding(arm)
                 if held:
                     del self.held_by[held]
-                    if not self.on.get(held):
+                    if not self.on.get(held) and self.scn.peg(self.at.get(arm, "")) is not None:
+                        self.on[held] = self.at[arm]  # let go above a peg, the ring drops down it
+                    elif not self.on.get(held):
                         self.board.add(held)
             case "move":
                 arm = self.gripper_arm(a)
