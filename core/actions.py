@@ -921,10 +921,14 @@ def _to_a_step(v: Any) -> bool:
         step = (
             next((g for g in c.children if g.dep_ == "pobj"), None) if c.dep_ == "prep" and c.lower_ == "to" else None
         )
-        if step is None and c.lower_ == "step" and any(g.lower_ == "to" for g in c.children):
+        if step is None and c.lower_ in ("step", "state", "stage") and any(g.lower_ == "to" for g in c.children):
             step = c  # the parser read "to step 3" as an infinitive
-        if step is not None and step.lower_ == "step" and any(g.like_num or _step_letter(g) for g in step.children):
-            return True  # "to step 2", "to step a", "to step (b)"
+        if (
+            step is not None
+            and step.lower_ in ("step", "state", "stage")
+            and any(g.like_num or _step_letter(g) for g in step.children)
+        ):
+            return True  # "to step 2", "to step a", "to step (b)", "to state 1" (of a state machine)
         if step is not None and _step_letter(step) and step.i + 1 < len(step.doc) and step.doc[step.i + 1].text == ")":
             return True  # "goes back to a)": the label of a step of a lettered list
         if (
@@ -1233,19 +1237,34 @@ _HEADING_NOUNS = frozenset(
 
 
 def _heading_over_step(doc: Any, profile: DomainProfile) -> int:
-    """Where the step starts after a heading on its line ("Transfer phase: grasp the ring"), when
-    the parser hung the step under the heading's noun (as a relative "phase to grasp the ring", so
-    the line had no step) and the heading names no arm; 0 otherwise. The parser then reads the step
-    without it, as it reads a remark without its label; the words as written are what is checked."""
+    """Where the step starts after a heading on its line ("Transfer phase: grasp the ring", "State
+    1 (FIND): the camera finds a ring"), or 0 when the line opens with no such heading. Parsed with
+    the heading, the step was hung under its noun (as "phase to grasp the ring": the line had no
+    step), or its subject was lost ("if the ring is close to PSM1, PSM1 reaches it" had lost its
+    PSM1). The parser reads the step without it, as it reads a remark without its label; the words
+    as written are what is checked. A label that names who acts ("camera: find a ring"), the robot,
+    a description ("Goal:") or a connector ("Then:", "Otherwise:") is no such heading."""
     mark = step_label_mark(doc)
-    if mark is None or mark + 1 >= len(doc):
+    if mark is None or not any(t.pos_ in ("VERB", "AUX") for t in doc[mark + 1 :]):
         return 0
-    step = doc[mark + 1]
-    if step.tag_ != "VB" or step.dep_ == "ROOT" or step.head.i >= mark:
+    label = doc[:mark]
+    words = " ".join(t.lower_ for t in label)
+    if (
+        not any(t.pos_ in ("NOUN", "PROPN", "NUM") for t in label)
+        or words in profile.scene_labels
+        or any(
+            names_agent(t, profile) or t.lemma_.lower() in profile.robot_nouns or t.lower_ in profile.temporal_advmods
+            for t in label
+        )
+        or any(
+            re.search(rf"\b{re.escape(c)}\b", words)
+            for category in profile.connectors
+            for which in ("allowed", "forbidden")
+            for c in profile.connector_words(category, which)
+        )
+    ):
         return 0
-    if any(t.pos_ in ("NOUN", "PROPN") and names_agent(t, profile) for t in doc[:mark]):
-        return 0
-    return int(step.idx)
+    return int(doc[mark + 1].idx)
 
 
 def _bare_objects(doc: Any, profile: DomainProfile) -> list[tuple[int, int, str]]:

@@ -159,6 +159,29 @@ def item_value(text: str, start: int) -> str | None:
     return m.group("n") if m is not None and m.end() == start else None
 
 
+# the label of a step opening what follows: a list marker ("3."), or "Step 3" / "State 3" ("State
+# 3 (GRASP): ...")
+_STEP_LABEL = re.compile(r"\s*(?:\(?(?P<n>\d{1,3})[.)]|(?:step|state|stage)[ \t]+(?P<m>\d{1,3})\b)", re.IGNORECASE)
+# a sentence that only sends the flow to a step: "Go to state 2.", "Then proceed to step 4."
+_JUMP = re.compile(
+    r"(?:then,? |now,? )?(?:go|proceed|continue|move|jump|advance|pass|carry on)(?: on| ahead| forward| directly)?"
+    r"(?: with| to)? (?:step|state|stage) (?P<n>\d{1,3})[.!]?",
+    re.IGNORECASE,
+)
+
+
+def goes_on_to_next(text: str, start: int, end: int) -> bool:
+    """Whether the sentence from ``start`` to ``end`` only sends the flow on to the step that comes
+    next in the text: "Go to state 2." at the end of state 1, right before "State 2 (REACH): ...".
+    That is where the procedure goes anyway; read as a jump (a repeat of the procedure) it had
+    started the procedure again after every state."""
+    m = _JUMP.fullmatch(text[start:end].strip())
+    if m is None:
+        return False
+    nxt = _STEP_LABEL.match(text, end)
+    return nxt is not None and (nxt.group("n") or nxt.group("m")) == m.group("n")
+
+
 def _sub_item(value: str | None) -> bool:
     """Whether a marker's value is a sub-item's: "2a", "2.1"."""
     return value is not None and value[:1].isdigit() and ("." in value or value[-1].isalpha())

@@ -38,7 +38,7 @@ from core.actions import (
 from core.agents import carries, resolve_agent, resolve_ref
 from core.conditions import LocalCondition
 from core.coref import CorefHistory
-from core.document import described, opens_items, segment
+from core.document import described, goes_on_to_next, opens_items, segment
 from core.kinds import ProceduralScorer, decide_kind
 from core.profile import DomainProfile, default_profile
 from core.roles import DependencyRoleLabeller, NounRef, RoleLabeller, modifier_object, modifier_phrase, noun_ref
@@ -404,7 +404,9 @@ class Analyzer:
             # whose cached result is then moved by the difference instead of recomputed
             # "2. Reach the ring:" over its sub-steps "2a. ...", "2b. ...": their title, no step of its own
             title = s.text.rstrip().endswith(":") and opens_items(text, s.end)
-            key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score, scene, title)
+            # "Go to state 2." right before "State 2 (REACH): ...": the flow goes on there anyway
+            onward = goes_on_to_next(text, s.start, s.end)
+            key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score, scene, title, onward)
             if contextual:
                 # pronouns and "otherwise" read the context: key on it too (a running hash)
                 key = (*key, history.state, last_condition, last_agent)
@@ -424,7 +426,7 @@ class Analyzer:
                 continue
             before = len(history.mentions)
             sentence, cond_out, agent_out = self._resolve_sentence(
-                s, local, setup, history, last_condition, last_agent, in_setup, score, scene, title
+                s, local, setup, history, last_condition, last_agent, in_setup, score, scene, title, onward
             )
             mentions = tuple((m.role, m.norm, m.agentive, m.plural, m.verb) for m in history.mentions[before:])
             self._resolved.put(
@@ -439,7 +441,7 @@ class Analyzer:
             )
             last_condition, last_agent = cond_out, agent_out
             out.append(sentence)
-        out = _stops_end_the_step_before(out)
+        out = _no_stop_beside_a_repeat(_stops_end_the_step_before(out))
         return DocumentResult(
             text=text,
             paragraphs=tuple(Paragraph(p.index, p.start, p.end) for p in paras),
@@ -460,9 +462,10 @@ class Analyzer:
         score: float | None,
         scene: str | None = None,
         title: bool = False,
+        onward: bool = False,
     ) -> tuple[Sentence, ltl.Formula | None, str | None]:
         # (a title's own steps are its items'; "For each ring:" over them is still their repeat)
-        acting = [a for a in local.actions if not a.state and (a.loop or not title)]
+        acting = [a for a in local.actions if not a.state and (a.loop or not title) and not onward]
         remark = local.extra.get("remark")
         state_only = (bool(local.actions) and not acting) or _copular(local)
         heading = s.text.rstrip()[-1:] not in (".", "!", "?", ";")
@@ -1065,6 +1068,29 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             extra={**stop.extra, "ends_step_of": before.index},
         )
         out[k] = _with(s, actions=(ended,), templates=(template,))
+    return out
+
+
+def _no_stop_beside_a_repeat(sentences: list[Sentence]) -> list[Sentence]:
+    """ "If a ring is not on its target peg, go to state 1; otherwise stop.": the stop is where the
+    repeat ends, which its end (the procedure's goal, or its until) already says. It had been a wait
+    of its own, ``wait(Agent) ← on(ring, peg)``, a plan step after the last ring."""
+    out = list(sentences)
+    for k, s in enumerate(out):
+        if s.kind != "procedural" or not any(a.action == "repeat" for a in s.actions):
+            continue
+        kept = [
+            a
+            for a in s.actions
+            if not (
+                a.action == "wait"
+                and a.object is None
+                and a.condition is not None
+                and a.verb_span.text.lower().removesuffix("s") in STOP_VERBS
+            )
+        ]
+        if len(kept) < len(s.actions):
+            out[k] = _with(s, actions=tuple(kept), templates=tuple(a.template for a in kept))
     return out
 
 

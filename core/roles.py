@@ -687,7 +687,7 @@ def names_agent(tok: Any, profile: DomainProfile) -> bool:
 def step_label_mark(doc: Any) -> int | None:
     """The colon that ends a short label at the start of a step ("Camera:", "Transfer phase:"), a
     label that is no clause of its own ("If the peg is far:" is; its colon is no label's)."""
-    mark = next((t.i for t in doc[1:8] if t.text == ":"), None)
+    mark = next((t.i for t in doc[1:8] if t.pos_ == "PUNCT" and t.text.endswith(":")), None)  # (and "):")
     if mark is None or any(t.pos_ in ("SCONJ", "AUX") or t.tag_ in ("VBZ", "VBP", "VBD", "MD") for t in doc[:mark]):
         return None
     return mark

@@ -3259,3 +3259,23 @@ def test_a_label_before_a_colon_or_dash_is_the_agent_of_the_bare_verbs_after_it(
             ],
         },
     )
+
+
+def test_a_jump_to_the_state_that_comes_next_is_no_step(analyzer: Analyzer) -> None:
+    doc = analyzer.analyze(
+        THREE_ARMS + "State 1 (FIND): the camera finds a ring. Go to state 2.\n"
+        "State 2 (GRASP): the first arm grasps it. If it is on a peg, go to state 1; otherwise stop.\n"
+    )
+    got = [[ltl.unicode(a.template) for a in s.actions] for s in doc.sentences if s.kind != "setup"]
+    # "Go to state 2" had been a repeat of the procedure; the stop, a wait of its own
+    assert got == [
+        ["identify(third_arm, ring)"],
+        [],
+        ["grasp(first_arm, ring)"],
+        ["repeat(procedure) U goal ← on(ring, peg)"],
+    ]
+    # a jump to a state that does not come next is still a jump (a repeat)
+    doc = analyzer.analyze(
+        THREE_ARMS + "State 1: the camera finds a ring. Go to state 3.\nState 2: the first arm waits.\n"
+    )
+    assert [ltl.unicode(a.template) for a in doc.sentences[-2].actions] == ["repeat(procedure) U goal"]

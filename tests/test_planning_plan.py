@@ -838,3 +838,24 @@ def test_telegraphic_notes_that_let_go_above_the_peg_plan_every_scenario() -> No
         assert validate_plan(scn, res.plan).ok
         acts = [s.action for s in res.plan]
         assert acts[0] == "identify" and acts[-2:] == ["reach", "open"], acts
+
+
+STATE_MACHINE = (
+    "The robot has two gripper arms (PSM1, PSM2) and a camera arm (ECM).\n\n"
+    "State 1 (FIND): the ECM finds a ring and its target peg. Go to state 2.\n"
+    "State 2 (REACH): if the ring is close to PSM1, PSM1 reaches it; otherwise PSM2 reaches it. Go to state 3.\n"
+    "State 3 (GRASP): the arm closes its gripper on the ring. If the ring is on a peg, it pulls the ring off the "
+    "peg. Go to state 4.\n"
+    "State 4 (HANDOVER): if the target peg is out of reach of the arm, the arm hands the ring to the other PSM. "
+    "Go to state 5.\n"
+    "State 5 (PLACE): the arm holding the ring moves to the target peg and places the ring on it. Go to state 6.\n"
+    "State 6 (RELEASE): the arm opens its gripper and returns home. If a ring is not on its target peg, go to "
+    "state 1; otherwise stop.\n"
+)
+
+
+def test_a_state_machine_text_plans_as_shipped() -> None:
+    # each "Go to state N" had been a move to a "state", "PSM1 reaches it" under the state's heading
+    # had lost its PSM1, "returns home" was lost, and "otherwise stop" was a wait
+    assert_text_plans_as_shipped(STATE_MACHINE, "peg", "peg/peg-000.json")
+    assert_text_plans_as_shipped(STATE_MACHINE, "peg", "peg/peg-001.json")
