@@ -2803,6 +2803,18 @@ class SentenceAnalyser:
                     # it held (an arm lowers the ring onto the peg), so the text's release follows
                     lets_go = action == "release"
                     verb, action = f"{lemma} {onto.lower_}", "place"
+            # "picks up the ring from its peg", "grasps it off the peg": taken, then off the peg (two
+            # actions; it had been the grasp alone, and the ring stayed on its peg). The profile's
+            # "take from <place>" says which places taking a thing from is an extract
+            taken_off = action in p.taking_actions and any(
+                c.dep_ == "prep"
+                and c.lower_ in ("from", "off")
+                and any(
+                    g.dep_ == "pobj" and p.phrasal_actions.get(f"take from {g.lemma_.lower()}") == "extract"
+                    for g in c.children
+                )
+                for c in v.children
+            )
             closed = arg1 if arg1 is not None else arg0  # "closes the gripper on", "the gripper closes on"
             shared = None
             if closed is None and v.dep_ == "conj":
@@ -3069,6 +3081,8 @@ class SentenceAnalyser:
                     proverb=proverb,
                 )
             )
+            if taken_off:
+                out.append(_replace(out[-1], action="extract", coordination="and"))
             if lets_go:
                 placed = out[-1]
                 out.append(

@@ -3279,3 +3279,17 @@ def test_a_jump_to_the_state_that_comes_next_is_no_step(analyzer: Analyzer) -> N
         THREE_ARMS + "State 1: the camera finds a ring. Go to state 3.\nState 2: the first arm waits.\n"
     )
     assert [ltl.unicode(a.template) for a in doc.sentences[-2].actions] == ["repeat(procedure) U goal"]
+
+
+def test_picking_a_ring_up_from_its_peg_grasps_it_and_extracts_it(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the grasp alone: the ring stayed on its peg
+            "The first arm picks up the ring from the peg.": ["grasp(first_arm, ring)", "extract(first_arm, ring)"],
+            "The first arm picks the ring up off its peg.": ["grasp(first_arm, ring)", "extract(first_arm, ring)"],
+            "The second arm grasps the ring off the peg.": ["grasp(second_arm, ring)", "extract(second_arm, ring)"],
+            # from anywhere else it is only taken
+            "The first arm picks up the ring from the board.": "grasp(first_arm, ring)",
+        },
+    )

@@ -859,3 +859,15 @@ def test_a_state_machine_text_plans_as_shipped() -> None:
     # had lost its PSM1, "returns home" was lost, and "otherwise stop" was a wait
     assert_text_plans_as_shipped(STATE_MACHINE, "peg", "peg/peg-000.json")
     assert_text_plans_as_shipped(STATE_MACHINE, "peg", "peg/peg-001.json")
+
+
+def test_an_otherwise_after_an_if_branch_that_changes_its_condition_is_passed_over() -> None:
+    # "If the ring is on a peg, the gripper picks it up from the peg; otherwise, it grasps it": once
+    # the ring was off its peg, the otherwise's condition held, the ring was grasped again: no plan
+    text = shipped_text("peg").replace(
+        "Then, the gripper grasps the ring. If the ring is on a peg, the gripper extracts it.",
+        "If the ring is on a peg, the gripper picks it up from the peg; otherwise, the gripper grasps it.",
+    )
+    assert "picks it up" in text
+    for name in ("peg-000", "peg-001", "peg-002"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")

@@ -204,6 +204,7 @@ class _Builder:
         self.flow: list[FlowTemplate] = []
         self.loop: Loop | None = None
         self.problems: list[Problem] = []
+        self._past_otherwise: dict[int, int] = {}
 
     def problem(self, sentence: int | None, message: str, atom: str = "") -> None:
         start, end = self.spans.get(sentence, (None, None)) if sentence is not None else (None, None)
@@ -373,6 +374,7 @@ class _Builder:
         step: list[str] = []
         tables: list[str] = []
         features: set[str] = set()
+        self._past_otherwise = self._otherwise_skips()
         for ft in self.flow:
             ag = ft.agent if ft.agent is not None else "any"
             sent = ft.sentence if ft.sentence is not None else "none"
@@ -425,6 +427,27 @@ class _Builder:
         features.add("approach" if places else "noapproach")
         return base, step, tables, features
 
+    def _otherwise_skips(self) -> dict[int, int]:
+        """Where the flow goes after the last action of an if-branch: past the otherwise-branch of
+        the same sentence ("If the ring is on a peg, the gripper picks it up from the peg;
+        otherwise, it grasps it": the if-branch's grasp and extract, then what follows the
+        otherwise). Each template's condition is read when the flow reaches it, so the extract
+        (the ring no longer on a peg) had made the otherwise's condition true: the ring was grasped
+        again, and no plan was found."""
+        out: dict[int, int] = {}
+        flow = self.flow
+        for k, ft in enumerate(flow):
+            nxt = flow[k + 1] if k + 1 < len(flow) else None
+            if ft.guard is None or ft.until is not None or nxt is None or nxt.sentence != ft.sentence:
+                continue
+            if nxt.guard != ltl.Not(ft.guard):
+                continue
+            end = k + 1
+            while end < len(flow) and flow[end].sentence == ft.sentence and flow[end].guard == nxt.guard:
+                end += 1
+            out[k] = end
+        return out
+
     def _tables(self, ft: FlowTemplate, lifted: bool) -> list[str]:
         """The flow's time-independent facts for template ``ft`` (what flow.lp would otherwise
         derive in every plan): who may act (``lifted``: the compiler's ok/3 rules say), what it
@@ -436,7 +459,7 @@ class _Builder:
         out.append(f"tk({k}).")
         if ft.sentence is not None:
             out.append(f"tsent({k},{ft.sentence}).")
-        out.append(f"after({k},{k if ft.until is not None else k + 1}).")
+        out.append(f"after({k},{k if ft.until is not None else self._past_otherwise.get(k, k + 1)}).")
         return out
 
     def _guard_facts(self, ft: FlowTemplate) -> list[str] | None:
