@@ -200,6 +200,7 @@ class _Builder:
                     if t.dep_ == tok.dep_ and t.i > tok.i + 1 and t.i not in used  # ("the target peg": one)
                 ]
                 more = [noun_ref(self.doc, t, self.profile, self.offsets, self.sentence) for t in sib]
+            ref, more = self._shared_words(ref, more)
             arms = list(dict.fromkeys(ref.ordinals)) if ref.is_arm and not ref.other else []
             if more:
                 ref = self.refs[int(arg[1:])] = replace(ref, conjuncts=())
@@ -225,6 +226,43 @@ class _Builder:
                 either = ref.alternative and not (negated and "nor" in words)
             return ltl.Or(tuple(parts)) if either else ltl.And(tuple(parts))
         return f
+
+    def _shared_words(self, ref: NounRef, more: list[NounRef]) -> tuple[NounRef, list[NounRef]]:
+        """Joined nouns that share a word the text writes once, when the phrase with it is one the
+        profile names: "the maximum height or force" (the maximum force), "the height or force
+        limit", "the height or the force limit" (the height limit: it had been ``max_force`` alone,
+        or ``reached(height)``)."""
+        phrases = self.profile.noun_phrases
+
+        def named(words: str) -> str | None:
+            return phrases.get(words.lower())
+
+        tok = self.doc[ref.token]
+        used = {r.token for r in self.refs}
+        if not more:
+            # "the height or force limit": the modifiers are joined, under the one head noun
+            mod = next((c for c in tok.lefts if c.dep_ in ("nmod", "compound") and c.conjuncts), None)
+            if mod is None or any(m.i in used for m in mod.conjuncts):
+                return ref, more  # (or already joined)
+            norms = [named(f"{m.lemma_} {tok.lemma_}") for m in (mod, *mod.conjuncts)]
+            if None in norms:
+                return ref, more
+            shared = [replace(ref, norm=n, token=m.i, conjuncts=()) for m, n in zip(mod.conjuncts, norms[1:])]
+            return replace(ref, norm=norms[0], conjuncts=()), shared
+        out = []
+        for r in more:
+            other = self.doc[r.token]
+            mods = [c.lemma_ for c in tok.lefts if c.dep_ in ("amod", "compound")]
+            if r.norm == other.lemma_.lower() and mods and named(" ".join([*mods, other.lemma_])):
+                r = replace(r, norm=named(" ".join([*mods, other.lemma_])))  # "the maximum height or force"
+            out.append(r)
+        first = self.doc[out[0].token] if out else None
+        if ref.norm == tok.lemma_.lower() and first is not None and first.i > tok.i:
+            # "the height or the force limit": the last noun's head word ends the first phrase too
+            n = named(f"{tok.lemma_} {first.lemma_}")
+            if n is not None:
+                ref = replace(ref, norm=n)
+        return ref, out
 
     def _noun(self, t: Any) -> bool:
         """Heads a noun phrase: a noun, or an ordinal standing for an arm ("the first and the second arm")."""

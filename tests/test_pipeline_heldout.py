@@ -1480,7 +1480,8 @@ def test_taking_a_thing_from_an_arm_is_the_handover_by_that_arm(analyzer: Analyz
         # from a gripper that both gripper arms carry: one of them gives it
         "The other arm takes the ring from the gripper.": "transfer(Agent, ring)",
         "The first arm receives the ring.": "grasp(first_arm, ring)",
-        "The first arm grasps the ring from the peg.": "grasp(first_arm, ring)",
+        # from a peg it is no handover: taken, then off the peg
+        "The first arm grasps the ring from the peg.": ["grasp(first_arm, ring)", "extract(first_arm, ring)"],
     }
     assert_templates(analyzer, cases)
 
@@ -3291,5 +3292,30 @@ def test_picking_a_ring_up_from_its_peg_grasps_it_and_extracts_it(analyzer: Anal
             "The second arm grasps the ring off the peg.": ["grasp(second_arm, ring)", "extract(second_arm, ring)"],
             # from anywhere else it is only taken
             "The first arm picks up the ring from the board.": "grasp(first_arm, ring)",
+        },
+    )
+
+
+def test_joined_nouns_that_share_a_word_are_each_the_phrase_the_profile_names(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the height limit had been lost: lift U reached(max_force)
+            "The first arm lifts the tissue until the height or force limit is reached.": (
+                "lift(first_arm, tissue) U (reached(max_height) ∨ reached(max_force))"
+            ),
+            "The first arm lifts the tissue until the ROI is visible or the height or force limit is reached.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))"
+            ),
+            # reached(force), reached(height)
+            "The first arm lifts the tissue until the maximum height or force is reached.": (
+                "lift(first_arm, tissue) U (reached(max_height) ∨ reached(max_force))"
+            ),
+            "The first arm lifts the tissue until the height or the force limit is reached.": (
+                "lift(first_arm, tissue) U (reached(max_height) ∨ reached(max_force))"
+            ),
+            "If the height and force limits are not reached, the first arm lifts the tissue.": (
+                "lift(first_arm, tissue) ← ¬reached(max_height) ∧ ¬reached(max_force)"
+            ),
         },
     )
