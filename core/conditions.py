@@ -244,18 +244,18 @@ class _Builder:
             mod = next((c for c in tok.lefts if c.dep_ in ("nmod", "compound") and c.conjuncts), None)
             if mod is None or any(m.i in used for m in mod.conjuncts):
                 return ref, more  # (or already joined)
-            norms = [named(f"{m.lemma_} {tok.lemma_}") for m in (mod, *mod.conjuncts)]
-            if None in norms:
+            found = [named(f"{m.lemma_} {tok.lemma_}") for m in (mod, *mod.conjuncts)]
+            norms = [n for n in found if n is not None]
+            if len(norms) < len(found):
                 return ref, more
             shared = [replace(ref, norm=n, token=m.i, conjuncts=()) for m, n in zip(mod.conjuncts, norms[1:])]
             return replace(ref, norm=norms[0], conjuncts=()), shared
         out = []
+        mods = [c.lemma_ for c in tok.lefts if c.dep_ in ("amod", "compound")]
         for r in more:
             other = self.doc[r.token]
-            mods = [c.lemma_ for c in tok.lefts if c.dep_ in ("amod", "compound")]
-            if r.norm == other.lemma_.lower() and mods and named(" ".join([*mods, other.lemma_])):
-                r = replace(r, norm=named(" ".join([*mods, other.lemma_])))  # "the maximum height or force"
-            out.append(r)
+            n = named(" ".join([*mods, other.lemma_])) if mods and r.norm == other.lemma_.lower() else None
+            out.append(r if n is None else replace(r, norm=n))  # "the maximum height or force"
         first = self.doc[out[0].token] if out else None
         if ref.norm == tok.lemma_.lower() and first is not None and first.i > tok.i:
             # "the height or the force limit": the last noun's head word ends the first phrase too
