@@ -220,7 +220,7 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
         pattern = _ARM_NUMBERS.setdefault(
             profile.name,
             re.compile(
-                rf"\b(?P<the>the )?(?P<noun>(?:arm|manipulator)s?) ?{number}(?: ?(?P<cc>,|and|or) ?{number})?\b"
+                rf"\b(?P<the>the )?(?P<noun>(?:arm|manipulator)s?) ?{number}(?: ?(?P<cc>,|and|or|&) ?{number})?\b"
                 rf"(?! ?(?:\.\d|(?:{units})(?!\w)))",
                 re.IGNORECASE,
             ),
@@ -236,7 +236,8 @@ def _arm_numbers(norm: str, offsets: tuple[int, ...], profile: DomainProfile) ->
         if any(n not in words for n in numbers) or (m.group("cc") and not m.group("noun").lower().endswith("s")):
             continue  # "arm 25", and "arm 1 and 2": left as written
         the = m.group("the") or m.group("noun")
-        phrase = ("The" if the[0].isupper() else "the") + " " + f" {m.group('cc')} ".join(words[n] for n in numbers)
+        cc = "and" if m.group("cc") == "&" else m.group("cc")  # "arms 1 & 2"
+        phrase = ("The" if the[0].isupper() else "the") + " " + f" {cc} ".join(words[n] for n in numbers)
         phrase = phrase.replace(" , ", ", ") + (" arms" if len(numbers) > 1 else " arm")
         found.append((m.start(), m.end(), phrase))
     return _rewritten(norm, offsets, found)

@@ -3319,3 +3319,11 @@ def test_joined_nouns_that_share_a_word_are_each_the_phrase_the_profile_names(an
             ),
         },
     )
+
+
+def test_arms_joined_by_an_ampersand_are_both_arms(analyzer: Analyzer) -> None:
+    # the second arm had been lost: open(first_arm, gripper) alone
+    assert_templates(
+        analyzer,
+        {"Arms 1 & 2 open their grippers.": "open(first_arm, gripper) ∧ open(second_arm, gripper)"},
+    )
