@@ -602,11 +602,15 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
         for chunk, gapped, labelled in _clauses(doc, profile):
             verbs = [w for w in chunk if w.pos_ in ("VERB", "AUX")]
             # "The first two hold/NN grippers", "Arms 1 and 2 hold/NN grippers": with no verb at all,
-            # a docking verb the tagger read as a noun, before the instrument
+            # a docking verb the tagger read as a noun, before the instrument ("The first two arms
+            # end/NN in grippers": or before "in" and the instrument)
+            def names_instrument(k: int) -> bool:
+                return k < len(chunk) and (_instrument_at(chunk[k], profile) is not None or chunk[k].pos_ == "DET")
+
             noun_verb = not verbs and any(
                 w.pos_ == "NOUN"
                 and w.lower_.removesuffix("s") in profile.docking_verbs
-                and (_instrument_at(chunk[k + 1], profile) or chunk[k + 1].pos_ == "DET")
+                and (names_instrument(k + 1) or (chunk[k + 1].lower_ in ("in", "with") and names_instrument(k + 2)))
                 for k, w in enumerate(chunk[:-1])
             )
             docking = (

@@ -12,6 +12,15 @@ G, C, N = ("gripper",), ("camera",), ("needle driver",)
 F = ("forceps",)
 
 CASES = [
+    # "end in" docked nothing ("arms end" read as a noun), and every arm had an undocked-arm warning
+    (
+        "The robot has three arms. Its first two arms end in grippers, and the third arm ends in a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms. The first and second arms terminate in grippers; the third ends in a camera.",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # "Cadiere forceps" had been a verb ("forceps/VBZ"), so no arm had an instrument and no setup was
     # found; "Camera arm (ECM)" had been two arms, the camera arm and a fourth arm with the endoscope
     (
