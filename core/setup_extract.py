@@ -219,6 +219,11 @@ def _counted_instruments(chunk: list[Any], profile: DomainProfile, arms: int) ->
     return out
 
 
+def _opens_instrument(chunk: list[Any], k: int, profile: DomainProfile) -> bool:
+    """The ``k``-th word of the clause is an instrument, or the determiner of one."""
+    return k < len(chunk) and (_instrument_at(chunk[k], profile) is not None or chunk[k].pos_ == "DET")
+
+
 def _is_docking(lemma: str, profile: DomainProfile, cache: dict[str, bool]) -> bool:
     if lemma in profile.docking_verbs:
         return True
@@ -604,13 +609,13 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
             # "The first two hold/NN grippers", "Arms 1 and 2 hold/NN grippers": with no verb at all,
             # a docking verb the tagger read as a noun, before the instrument ("The first two arms
             # end/NN in grippers": or before "in" and the instrument)
-            def names_instrument(k: int) -> bool:
-                return k < len(chunk) and (_instrument_at(chunk[k], profile) is not None or chunk[k].pos_ == "DET")
-
             noun_verb = not verbs and any(
                 w.pos_ == "NOUN"
                 and w.lower_.removesuffix("s") in profile.docking_verbs
-                and (names_instrument(k + 1) or (chunk[k + 1].lower_ in ("in", "with") and names_instrument(k + 2)))
+                and (
+                    _opens_instrument(chunk, k + 1, profile)
+                    or (chunk[k + 1].lower_ in ("in", "with") and _opens_instrument(chunk, k + 2, profile))
+                )
                 for k, w in enumerate(chunk[:-1])
             )
             docking = (
