@@ -76,6 +76,9 @@ class ParsedSentence:
     doc: Any  # spacy.tokens.Doc of norm_text
     # a remark's label ("Note: "), sentence char offsets: the parser did not see it (see parser_input)
     remark: tuple[int, int] | None = None
+    # states written without their verb ("until the ROI visible"): (start, end, the state with it),
+    # sentence char offsets; the parser read them with it (see _copula_gaps)
+    copulas: tuple[tuple[int, int, str], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -1112,6 +1115,11 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
     if gap is not None:
         norm, offsets = _rewritten(norm, offsets, [gap])
         doc = nlp(norm)
+    gaps = _copula_gaps(doc, profile)
+    copulas = tuple((offsets[a], offsets[b - 1] + 1, f"{norm[a:at]} {verb}{norm[at:b]}") for a, at, b, verb in gaps)
+    if gaps:
+        norm, offsets = _rewritten(norm, offsets, [(at, at, f" {verb}") for _a, at, _b, verb in gaps])
+        doc = nlp(norm)
     heading = _heading_over_step(doc, profile)
     if heading:
         norm, offsets = _rewritten(norm, offsets, [(0, heading, "")])
@@ -1168,7 +1176,71 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
                     heads[cc.i] = heads[i]  # and its "and" with it, as the parser hangs one
         doc = _with_tree(doc, (heads, [t.dep_ for t in doc2], pos, tags, lemmas), doc2)
     doc = _regrafted(doc, profile)
-    return ParsedSentence(text, norm, offsets, doc, remark)
+    return ParsedSentence(text, norm, offsets, doc, remark, copulas)
+
+
+# what may follow a state's noun when its verb is left out: "the ROI visible", "the ring on a peg",
+# "the ROI still hidden", "the peg out of reach"
+_STATE_WORDS = frozenset({"on", "in", "at", "off", "out", "close", "near", "far", "above", "under", "inside", "within"})
+
+
+def _copula_gaps(doc: Any, profile: DomainProfile) -> list[tuple[int, int, int, str]]:
+    """ "until the ROI visible or the maximum force reached", "if ROI hidden:", "If the ring on a
+    peg, ...": a state of a condition or a loop written without its verb, which the parser reads
+    with it ("until the ROI is visible ..."): each as (where the state starts, where its verb goes,
+    where it ends, "is" or "are"), in parser-input chars. Parsed as written, the condition had
+    been ``roi`` or ``hide(roi)`` and the step a scene. The checker names each (``missing-verb``)."""
+    markers = {
+        w
+        for category in ("condition", "loop")
+        for which in ("allowed", "forbidden")
+        for w in profile.connector_words(category, which)
+        if " " not in w
+    }
+    out: list[tuple[int, int, int, str]] = []
+    for t in doc:
+        if t.lower_ not in markers or t.pos_ not in ("SCONJ", "ADP", "ADV"):
+            continue
+        end = t.i + 1
+        while end < len(doc) and doc[end].text not in (",", ";", ":", ".", "!", "?") and doc[end].lower_ not in markers:
+            end += 1
+        start = t.i + 1
+        for j in range(start, end + 1):
+            joined = (
+                j < end
+                and doc[j].lower_ in ("or", "and")
+                and j + 1 < end
+                and doc[j + 1].pos_ in ("DET", "NOUN", "PROPN")
+            )
+            if j == end or joined:
+                gap = _copula_gap(doc[start:j])
+                if gap is not None:
+                    out.append(gap)
+                start = j + 1
+    return out
+
+
+def _copula_gap(span: Any) -> tuple[int, int, int, str] | None:
+    """The state of one piece of a condition, when it has no verb: see :func:`_copula_gaps`."""
+    if len(span) < 2 or any(w.pos_ == "AUX" or w.tag_ in ("VB", "VBZ", "VBP", "MD", "VBG") for w in span):
+        return None
+    noun = None
+    for k, w in enumerate(span):
+        if w.pos_ in ("NOUN", "PROPN", "PRON"):
+            noun = k
+        elif w.pos_ not in ("DET", "ADJ", "NUM"):
+            break
+    if noun is None or noun + 1 >= len(span):
+        return None
+    pred = span[noun + 1]
+    after = span[noun + 2] if noun + 2 < len(span) else None
+    if pred.lower_ in ("still", "now", "not", "no", "yet") and after is not None:
+        pred = after  # "the ROI still hidden"
+    if not (pred.tag_ in ("JJ", "VBN", "VBD") or pred.lower_ in _STATE_WORDS):
+        return None
+    head = span[noun]
+    verb = "are" if head.tag_ in ("NNS", "NNPS") else "is"
+    return span[0].idx, head.idx + len(head.text), span[-1].idx + len(span[-1].text), verb
 
 
 _OPENERS = _SUBORDINATORS | {"whenever", "in", "provided", "given", "assuming"}

@@ -50,6 +50,17 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # a state with no verb had been read as a thing ("until roi"), and no rule named it
+    (
+        "The first arm lifts the tissue until the ROI visible.",
+        "missing-verb",
+        "The first arm lifts the tissue until the ROI is visible.",
+    ),
+    (
+        "If the ring on a peg, the first arm extracts it.",
+        "missing-verb",
+        "If the ring is on a peg, the first arm extracts it.",
+    ),
     ("The first arm grasped the ring.", "tense", "The first arm grasps the ring."),
     ("The first arm had reached the ring.", "tense", "The first arm reaches the ring."),
     ("The grippers will open.", "tense", "The grippers open."),

@@ -3327,3 +3327,20 @@ def test_arms_joined_by_an_ampersand_are_both_arms(analyzer: Analyzer) -> None:
         analyzer,
         {"Arms 1 & 2 open their grippers.": "open(first_arm, gripper) ∧ open(second_arm, gripper)"},
     )
+
+
+def test_a_state_written_without_its_verb_is_read_with_it(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # lift U roi, move ← hide(roi), a scene, lift U (visible(roi) ∨ reach(max_force))
+            "The first arm lifts the tissue until the ROI visible.": "lift(first_arm, tissue) U visible(roi)",
+            "If the ROI still hidden, the first arm releases the tissue.": "release(first_arm, tissue) ← ¬visible(roi)",
+            "If the ring on a peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+            "The first arm lifts the tissue until the ROI is visible or the maximum force reached.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))"
+            ),
+            # a condition with no state is left as written
+            "If needed, the second arm grasps the tissue.": "grasp(second_arm, tissue) ← needed",
+        },
+    )

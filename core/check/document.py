@@ -124,6 +124,13 @@ class Checker:
             ps = parsed(sentence.text)
             facts = remap(sentence_facts(ps.doc, self.vocab), ps.offsets)
             facts = self._as_written(sentence.text, facts)
+            missing = [
+                finding("missing-verb", a, b, fix, found=sentence.text[a:b], fix=fix)
+                for a, b, fix in getattr(ps, "copulas", ())
+            ]
+            if missing:
+                findings = sorted((*facts.findings, *missing), key=lambda f: (f.start, f.end, f.rule))
+                facts = replace(facts, findings=tuple(findings))
         else:
             facts = sentence_facts(self.analyzer.parse(sentence.text), self.vocab)
         with self._lock:

@@ -319,6 +319,20 @@ _RULES = (
         fixed_example="(the same sentence, reworded)",
     ),
     Rule(
+        id="missing-verb",
+        severity="warning",
+        message='"{found}" has no verb; write "{fix}"',
+        explanation=(
+            'A condition, or the end of a loop, is a clause with its verb: "until the ROI is '
+            'visible", "if the ring is on a peg". Written as a note ("until ROI visible", "if ring on '
+            'peg"), the analysis reads it with "is", but the text says less than it means and the '
+            "other rules cannot check it."
+        ),
+        example="The first arm lifts the tissue until the ROI visible.",
+        fixed_example="The first arm lifts the tissue until the ROI is visible.",
+        rewrite="the state with its verb",
+    ),
+    Rule(
         id="spelling",
         severity="info",
         message='"{found}" looks like a typo; write "{fix}"',
