@@ -1347,15 +1347,22 @@ def _bare_objects(doc: Any, profile: DomainProfile) -> list[tuple[int, int, str]
     was a scene. Where a sentence's root is no verb, an action verb of the profile (its third
     person, or its base form first in the sentence or after a plural) followed by a bare noun gets
     "the" written in before that noun (``_rewritten``'s insertions), which the parser reads as the
-    verb and its object. The words as written are what is checked."""
-    if any(t.dep_ == "ROOT" and t.pos_ in ("VERB", "AUX") for t in doc) or doc[-1].text == ":":
-        return []  # (and not a heading: "Grasp phase:")
+    verb and its object. So does a base form that opens a step of a list the parser read as a noun
+    ("reach point, grasp tissue", "camera: select grasping point"), whatever the root. The words
+    as written are what is checked."""
+    if doc[-1].text == ":":
+        return []  # (not a heading: "Grasp phase:")
+    verbal_root = any(t.dep_ == "ROOT" and t.pos_ in ("VERB", "AUX") for t in doc)
     forms = _verb_forms(profile)
     out: list[tuple[int, int, str]] = []
     for t in doc[:-1]:
         low, nxt = t.lower_, doc[t.i + 1]
         prev = doc[t.i - 1] if t.i > 0 else None
-        if low in forms:
+        if low in profile.verb_to_action and t.pos_ != "VERB" and prev is not None and prev.text in (",", ";", ":"):
+            ok = True  # "..., grasp tissue", "camera: select grasping point"
+        elif verbal_root:
+            continue
+        elif low in forms:
             ok = prev is not None and prev.pos_ in ("NOUN", "PROPN", "ADJ") and prev.tag_ not in ("NNS", "NNPS")
         elif low in profile.verb_to_action:
             ok = prev is None or prev.tag_ in ("NNS", "NNPS")  # "Grasp ring", "Arms open grippers"

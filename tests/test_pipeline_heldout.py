@@ -3344,3 +3344,17 @@ def test_a_state_written_without_its_verb_is_read_with_it(analyzer: Analyzer) ->
             "If needed, the second arm grasps the tissue.": "grasp(second_arm, tissue) ← needed",
         },
     )
+
+
+def test_a_bare_verb_after_a_comma_or_a_label_before_a_bare_noun_is_a_step(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the grasp had been read as a noun ("grasp tissue", like "grasp point")
+            "Arm 1: reach point, grasp tissue.": ["reach(first_arm, point)", "grasp(first_arm, tissue)"],
+            # a scene
+            "camera: select grasping point on flap.": "select(third_arm, point)",
+            # a heading still names no step
+            "Grasp phase:": [],
+        },
+    )

@@ -871,3 +871,19 @@ def test_an_otherwise_after_an_if_branch_that_changes_its_condition_is_passed_ov
     assert "picks it up" in text
     for name in ("peg-000", "peg-001", "peg-002"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_tissue_notes_without_articles_or_verbs_of_state_plan_as_shipped() -> None:
+    # "camera: select grasping point on flap" had been a scene, "grasp tissue" and "release tissue"
+    # after a comma were lost, "until ROI visible" was "U visible(roi)"'s "U reach(roi)", and
+    # "move tissue to centre" an action the tissue planner did not know
+    text = (
+        "Robot: 3 arms. Arm 1, arm 2: grippers. Arm 3: camera.\n\n"
+        "camera: select grasping point on flap.\n"
+        "closer gripper: reach point, grasp tissue.\n"
+        "gripper: lift tissue until ROI visible or max force reached.\n"
+        "if ROI hidden: move tissue to centre.\n"
+        "if ROI still hidden: release tissue, repeat from start.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")

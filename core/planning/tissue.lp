@@ -25,6 +25,9 @@ defines(selected(point)). defines(identified(point)).  % "as soon as the point i
 defines_all(visible(roi)).
 % "pulls (pushes) the tissue toward the centre of the flap": pulling or pushing the held tissue is its move
 means(pull,tissue,move). means(push,tissue,move).
+% "moves the tissue to the centre" (the destination read as the move's object): the move toward
+% the centre of the flap is the task's move of the tissue
+synonym(centre,tissue). synonym(center,tissue). synonym(middle,tissue).
 % "the first arm grasps the tissue at the point" in a text that never sends an arm to the point:
 % the arm goes there first (the approach rules, kept only for such a text)
 approaches(grasp,tissue,point). approaches(grasp,point,point). arrives(reach,point). arrives(move,point).
