@@ -1222,11 +1222,20 @@ def _copula_gaps(doc: Any, profile: DomainProfile) -> list[tuple[int, int, int, 
 
 def _copula_gap(span: Any) -> tuple[int, int, int, str] | None:
     """The state of one piece of a condition, when it has no verb: see :func:`_copula_gaps`."""
-    if len(span) < 2 or any(w.pos_ == "AUX" or w.tag_ in ("VB", "VBZ", "VBP", "MD", "VBG") for w in span):
+
+    def mistagged(w: Any) -> bool:
+        # "if ring close to arm 1": "ring" read as the -ing form of "re"; a true one ("until
+        # reaching the peg") has no state word after it
+        nxt = w.doc[w.i + 1] if w.i + 1 < len(w.doc) else None
+        return w.tag_ == "VBG" and nxt is not None and (nxt.tag_ in ("JJ", "VBN") or nxt.lower_ in _STATE_WORDS)
+
+    if len(span) < 2 or any(
+        w.pos_ == "AUX" or (w.tag_ in ("VB", "VBZ", "VBP", "MD", "VBG") and not mistagged(w)) for w in span
+    ):
         return None
     noun = None
     for k, w in enumerate(span):
-        if w.pos_ in ("NOUN", "PROPN", "PRON"):
+        if w.pos_ in ("NOUN", "PROPN", "PRON") or mistagged(w):
             noun = k
         elif w.pos_ not in ("DET", "ADJ", "NUM"):
             break

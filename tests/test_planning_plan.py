@@ -887,3 +887,21 @@ def test_tissue_notes_without_articles_or_verbs_of_state_plan_as_shipped() -> No
     )
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_peg_notes_without_articles_or_verbs_of_state_plan_as_shipped() -> None:
+    # "if ring close to arm 1" had been the condition re(first_arm) ("ring" read as the -ing form
+    # of "re"), and "if ring on peg", "until all rings on target pegs" had lost their states
+    text = (
+        "Robot: 3 arms. Arm 1, arm 2: grippers. Arm 3: camera.\n"
+        "Scene: 4 rings, 8 pegs.\n\n"
+        "camera: find ring, find target peg.\n"
+        "if ring close to arm 1: arm 1 reaches ring; else arm 2 reaches ring.\n"
+        "gripper: grasp ring; if ring on peg, lift ring off peg.\n"
+        "if target peg out of reach: pass ring to other gripper.\n"
+        "gripper holding ring: move ring over target peg, drop ring.\n"
+        "arm: return home.\n"
+        "repeat until all rings on target pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
