@@ -1116,7 +1116,7 @@ def parse_text(nlp: Any, text: str, profile: DomainProfile, doc: Any = None, nam
         norm, offsets = _rewritten(norm, offsets, [gap])
         doc = nlp(norm)
     gaps = _copula_gaps(doc, profile)
-    copulas = tuple((offsets[a], offsets[b - 1] + 1, f"{norm[a:at]} {verb}{norm[at:b]}") for a, at, b, verb in gaps)
+    copulas = tuple(_copula_fix(text, offsets, gap) for gap in gaps)
     if gaps:
         norm, offsets = _rewritten(norm, offsets, [(at, at, f" {verb}") for _a, at, _b, verb in gaps])
         doc = nlp(norm)
@@ -1218,6 +1218,15 @@ def _copula_gaps(doc: Any, profile: DomainProfile) -> list[tuple[int, int, int, 
                     out.append(gap)
                 start = j + 1
     return out
+
+
+def _copula_fix(text: str, offsets: tuple[int, ...], gap: tuple[int, int, int, str]) -> tuple[int, int, str]:
+    """A :func:`_copula_gaps` gap as the checker shows it: its span in the sentence as written, and
+    the state with its verb in the writer's own words ("ring close to arm 1" -> "ring is close to
+    arm 1", not the parser's "the first arm")."""
+    a, at, b, verb = gap
+    start, cut, end = offsets[a], offsets[at - 1] + 1, offsets[b - 1] + 1
+    return start, end, " ".join([*text[start:cut].split(), verb, *text[cut:end].split()])
 
 
 def _copula_gap(span: Any) -> tuple[int, int, int, str] | None:

@@ -61,6 +61,12 @@ ROUND_TRIPS = [
         "missing-verb",
         "If the ring is on a peg, the first arm extracts it.",
     ),
+    # in the writer's words: the rewrite had read "the first arm" for "arm 1"
+    (
+        "If the ring close to arm 1, arm 1 reaches it.",
+        "missing-verb",
+        "If the ring is close to arm 1, arm 1 reaches it.",
+    ),
     ("The first arm grasped the ring.", "tense", "The first arm grasps the ring."),
     ("The first arm had reached the ring.", "tense", "The first arm reaches the ring."),
     ("The grippers will open.", "tense", "The grippers open."),
