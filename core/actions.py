@@ -1190,13 +1190,7 @@ def _copula_gaps(doc: Any, profile: DomainProfile) -> list[tuple[int, int, int, 
     with it ("until the ROI is visible ..."): each as (where the state starts, where its verb goes,
     where it ends, "is" or "are"), in parser-input chars. Parsed as written, the condition had
     been ``roi`` or ``hide(roi)`` and the step a scene. The checker names each (``missing-verb``)."""
-    markers = {
-        w
-        for category in ("condition", "loop")
-        for which in ("allowed", "forbidden")
-        for w in profile.connector_words(category, which)
-        if " " not in w
-    }
+    markers = {w for w in profile.connector_phrases("condition", "loop") if " " not in w}
     out: list[tuple[int, int, int, str]] = []
     for t in doc:
         if t.lower_ not in markers or t.pos_ not in ("SCONJ", "ADP", "ADV"):
@@ -1347,12 +1341,7 @@ def _heading_over_step(doc: Any, profile: DomainProfile) -> int:
             names_agent(t, profile) or t.lemma_.lower() in profile.robot_nouns or t.lower_ in profile.temporal_advmods
             for t in label
         )
-        or any(
-            re.search(rf"\b{re.escape(c)}\b", words)
-            for category in profile.connectors
-            for which in ("allowed", "forbidden")
-            for c in profile.connector_words(category, which)
-        )
+        or any(re.search(rf"\b{re.escape(c)}\b", words) for c in profile.connector_phrases())
     ):
         return 0
     return int(doc[mark + 1].idx)
@@ -3205,7 +3194,7 @@ def _gapped_otherwise(
     used". It is the action before it, by the arm it names, as "otherwise, the second arm does" is
     (it had no action at all, and the branch was lost without a word)."""
     doc = parsed.doc
-    markers = [m.split() for m in (*p.connector_words("otherwise"), *p.connector_words("otherwise", "forbidden"))]
+    markers = [m.split() for m in p.connector_phrases("otherwise")]
     added: list[LocalAction] = []
     for t in doc:
         # "otherwise", "else", "if not" (followed by a comma: not "if not visible")
@@ -3265,7 +3254,7 @@ def _gapped_otherwise(
 
 
 def category_cond(marker: str, profile: DomainProfile) -> bool:
-    return any(marker in profile.connector_words("condition", w) for w in ("allowed", "forbidden"))
+    return marker in profile.connector_phrases("condition")
 
 
 def _replace(a: LocalAction, **kw: Any) -> LocalAction:

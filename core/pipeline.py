@@ -477,10 +477,7 @@ class Analyzer:
         answered = False
 
         # the if-connectors, allowed and forbidden ("if", "in case", "when", ...)
-        if_markers = (
-            *self.profile.connector_words("condition"),
-            *self.profile.connector_words("condition", "forbidden"),
-        )
+        if_markers = self.profile.connector_phrases("condition")
 
         def term_resolver(cond: LocalCondition, s_index: int = s.index) -> Any:
             subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
@@ -897,11 +894,7 @@ class Analyzer:
             own), else the sentence before's."""
             prev = None
             for c in local.conditions:
-                if (
-                    c is not la.condition
-                    and c.start < la.verb_span[0]
-                    and c.marker in (*p.connector_words("condition"), *p.connector_words("condition", "forbidden"))
-                ):
+                if c is not la.condition and c.start < la.verb_span[0] and c.marker in p.connector_phrases("condition"):
                     prev = resolved_conds.get(id(c), prev)
             return prev if prev is not None else last_condition
 
@@ -1027,11 +1020,11 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
         if s.kind != "procedural" or len(s.actions) != 1:
             continue
         stop = s.actions[0]
-        verb = stop.verb_span.text.lower().removesuffix("s")  # the parser read it as "wait"
+        verb = _stop_verb(stop)
         # "It stops when C" (read as "waits until C"); "As soon as C, it stops (lifting)", "If C,
         # the arm stops": a stop that C starts
         inner = stop.template.operand if isinstance(stop.template, ltl.Next) else stop.template
-        if stop.action != "wait" or verb not in STOP_VERBS or stop.object is not None:
+        if verb is None:
             continue
         # ("Then, it stops when C": the then's next stays; an "as soon as" that opens it is the until's)
         nxt = isinstance(stop.template, ltl.Next) and isinstance(inner, ltl.Until)
@@ -1071,6 +1064,13 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
     return out
 
 
+def _stop_verb(a: Action) -> str | None:
+    """The verb of a stop with no object ("stops", "halts"), which the parser read as a wait; None
+    for any other action."""
+    verb = a.verb_span.text.lower().removesuffix("s")
+    return verb if a.action == "wait" and a.object is None and verb in STOP_VERBS else None
+
+
 def _no_stop_beside_a_repeat(sentences: list[Sentence]) -> list[Sentence]:
     """ "If a ring is not on its target peg, go to state 1; otherwise stop.": the stop is where the
     repeat ends, which its end (the procedure's goal, or its until) already says. It had been a wait
@@ -1079,16 +1079,7 @@ def _no_stop_beside_a_repeat(sentences: list[Sentence]) -> list[Sentence]:
     for k, s in enumerate(out):
         if s.kind != "procedural" or not any(a.action == "repeat" for a in s.actions):
             continue
-        kept = [
-            a
-            for a in s.actions
-            if not (
-                a.action == "wait"
-                and a.object is None
-                and a.condition is not None
-                and a.verb_span.text.lower().removesuffix("s") in STOP_VERBS
-            )
-        ]
+        kept = [a for a in s.actions if a.condition is None or _stop_verb(a) is None]
         if len(kept) < len(s.actions):
             out[k] = _with(s, actions=tuple(kept), templates=tuple(a.template for a in kept))
     return out

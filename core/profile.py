@@ -180,6 +180,15 @@ class DomainProfile:
     def connector_words(self, category: str, which: str = "allowed") -> tuple[str, ...]:
         return self.connectors.get(category, {}).get(which, ())
 
+    def connector_phrases(self, *categories: str) -> tuple[str, ...]:
+        """Every connector of these categories (of all, with none named), allowed and forbidden."""
+        return tuple(
+            w
+            for category in categories or tuple(self.connectors)
+            for which in ("allowed", "forbidden")
+            for w in self.connector_words(category, which)
+        )
+
     def numbered_arm(self, word: str) -> int | None:
         """The number of an arm named in one word, as the dVRK names them ("PSM1", "arm2"), or None."""
         m = _NUMBERED.match(word)

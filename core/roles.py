@@ -138,13 +138,9 @@ def otherwise_markers(doc: Any, profile: DomainProfile) -> dict[int, tuple[str, 
     (marker, length in tokens). "otherwise" anywhere; "else", "or else", "alternatively" where a
     clause starts (not "anything else"), the longest first, so the "else" of "or else" is no marker
     of its own. Not "if not": a condition's own word, which opens its clause like an if."""
-    conditional = {m.split()[0] for w in ("allowed", "forbidden") for m in profile.connector_words("condition", w)}
+    conditional = {m.split()[0] for m in profile.connector_phrases("condition")}
     markers = sorted(
-        (
-            m.split()
-            for m in (*profile.connector_words("otherwise"), *profile.connector_words("otherwise", "forbidden"))
-            if m.split()[0] not in conditional
-        ),
+        (m.split() for m in profile.connector_phrases("otherwise") if m.split()[0] not in conditional),
         key=lambda parts: -len(parts),
     )
     out: dict[int, tuple[str, int]] = {}
