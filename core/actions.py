@@ -176,9 +176,9 @@ def parser_input(
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _acronym_arms(norm, offsets, profile)
-    norm, offsets = _stopping_when(norm, offsets)
-    norm, offsets = _stop_sentence(norm, offsets)
+    norm, offsets = _stopping_when(norm, offsets, profile)
     norm, offsets = _done_when(norm, offsets)
+    norm, offsets = _stop_sentence(norm, offsets, profile)
     norm, offsets = _in_case(norm, offsets)
     norm, offsets = _repeat_steps(norm, offsets)
     norm, offsets = _other_case(norm, offsets)
@@ -273,20 +273,41 @@ def _rewritten(norm: str, offsets: tuple[int, ...], found: list[tuple[int, int, 
 
 
 # the verbs of a stop that ends the action before it (``pipeline`` reads a stop sentence with them too)
-STOP_VERBS = ("stop", "halt", "cease")
+STOP_VERBS = ("stop", "halt", "cease", "end", "terminate", "finish")
 _STOP_STEMS = "|".join(v.removesuffix("e") for v in STOP_VERBS)  # "ceas" of "ceases", "ceasing"
+
+
+def stop_lemma(text: str) -> str | None:
+    """The stop verb of a finite form as written ("stops" stop, "finishes" finish, "ends the lift"
+    end: the text of a stop that ``_stop_sentence`` read as a wait)."""
+    w = (text.split() or [""])[0].lower()
+    return next((v for v in STOP_VERBS if w in (v, v + "s", v + "es")), None)
+
+
+# "ends the lift", "stops the lifting", "finishes lifting": what a stop may name, the step it ends
+_STOP_OBJECT = r"(?P<obj> (?:(?:the|its|this|that) )?(?!(?:it|there|then|when|once|if|as)\b)[a-z]+)?"
+
+
+def _names_a_step(obj: str | None, profile: DomainProfile) -> bool:
+    """Whether a stop's object is the action it ends: none, an -ing form of an action verb
+    ("lifting"), or an activity noun ("the lift", "the retraction"), not "the procedure"."""
+    if obj is None:
+        return True
+    word = obj.split()[-1].lower()
+    return _gerund_base(word, profile) is not None or _nominal_action(word, profile, bare=True) is not None
+
 
 # "..., and stops when", "; it stops as soon as", ", stopping (lifting) when": the end of the
 # action before, read as "until"; "halt" and "cease" too
 _STOPPING = re.compile(
     r"(?:,? and(?: then)?|,? but(?: it)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing))?|,)(?: then)? "
     rf"(?P<stop>(?:{_STOP_STEMS})(?:e|s|es|p?ing)?\b)"
-    r"(?: [a-z]+ing\b)?(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
+    rf"{_STOP_OBJECT}(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
     re.IGNORECASE,
 )
 
 
-def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+def _stopping_when(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
     """ "The arm lifts the flap and stops when the ROI is visible" read as "... lifts the flap until
     the ROI is visible": the stop ends the action before it. The parser made "stops" a noun and the
     lift conditional (lift ← visible(roi)), "; it stops as soon as" (or "; raising stops once", the
@@ -296,18 +317,17 @@ def _stopping_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int,
     here (``_stop_sentence`` reads a stop that is a sentence of its own)."""
     found: list[tuple[int, int, str]] = []
     for m in _STOPPING.finditer(norm):
+        if not _names_a_step(m.group("obj"), profile):
+            continue  # "... and ends the session when": not a step's end
         if norm[: m.start()].strip().lower() in _LEAD_ADVERBS:
             continue  # "Then, it stops when ...": no action before it (a stop sentence, _stop_sentence)
         if m.start() > 0 and _UNTIL_BEFORE.search(norm, 0, m.start()):
             # "lifts it until the ROI is visible, but stops if the force is too high": either ends
             # the lift ("until A or until B", _or_until); it had been a wait after the lift
-            found += [(m.start(), m.end(), " or until")]
-            found += [(k.start(), k.end(), "or") for k in _OR_ONCE.finditer(norm, m.end())]
+            found += [(m.start(), m.end(), " or until"), *_more_whens(norm, m.end())]
         elif m.start() > 0:  # the separator goes; "until" stands where the stop was written
             found += [(m.start(), m.start("stop"), " "), (m.start("stop"), m.end(), "until")]
-            # "... stops once the ROI is seen, or once the height limit is reached": the second
-            # "once" is the same until's ("or" alone), not a step after it
-            found += [(k.start(), k.end(), "or") for k in _OR_ONCE.finditer(norm, m.end())]
+            found += _more_whens(norm, m.end())
     return _rewritten(norm, offsets, found)
 
 
@@ -316,23 +336,24 @@ _LEAD_ADVERBS = ("then", "finally", "next", "afterwards", "after that")
 # "Stop when ...", "It stops once ...", "Then the gripper halts as soon as ...": a sentence that is a stop
 _STOP_SENTENCE = re.compile(
     rf"^(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?:(?:it|they|the(?: [\w-]+){{1,3}}|[A-Z][\w-]*) )?"
-    rf"(?P<stop>{'|'.join(STOP_VERBS)})(?P<s>s?) (?P<when>when|once|as soon as)\b",
+    rf"(?P<stop>{'|'.join(STOP_VERBS)})(?P<s>(?:e?s)?){_STOP_OBJECT} (?P<when>when|once|as soon as)\b",
     re.IGNORECASE,
 )
 
 
-def _stop_sentence(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+def _stop_sentence(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
     """ "Stop when the ROI is visible, or the force limit is reached." read as "Wait until ...":
     parsed as written, "when" took the first condition alone and the parser hung the others on it
     (a reach of the force limit). The pipeline then reads the wait as the end of the step before
     (``pipeline._stops_end_the_step_before``): "Pull the flap upward. Stop when ..." is the lift
     until then, as "...; stop when" is in one sentence."""
     m = _STOP_SENTENCE.match(norm)
-    if m is None:
+    if m is None or not _names_a_step(m.group("obj"), profile):
         return norm, offsets
-    wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + m.group("s")
-    stop, when = (m.start("stop"), m.end("s")), (m.start("when"), m.end("when"))
-    return _rewritten(norm, offsets, [(*stop, wait), (*when, "until")])
+    wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + ("s" if m.group("s") else "")
+    # ("It ends the lift when ...", "It finishes lifting once ...": the step named is the one before)
+    stop, when = (m.start("stop"), m.end("obj") if m.group("obj") else m.end("s")), (m.start("when"), m.end("when"))
+    return _rewritten(norm, offsets, [(*stop, wait), (*when, "until"), *_more_whens(norm, m.end())])
 
 
 # "We are done when ...", "The task is complete once ...", "The procedure ends when ...": its goal
@@ -402,6 +423,15 @@ def rewritten_connectors(text: str) -> list[tuple[int, int]]:
     "provided that", ``_in_case``; "otherwise" for "in any other case", ``_other_case``), other
     than "in case" itself: the checker flags these on a parse of the text as written."""
     return [m.span() for m in (*_IF_LIKE.finditer(text), *_OTHER_CASE.finditer(text))]
+
+
+def rewritten_stops(text: str) -> list[tuple[int, int]]:
+    """Where ``text`` has a stop of an -ing form ("It stops lifting once ...", "..., and stops
+    lifting when ...") that the parse reads as "until" (``_stop_sentence``, ``_stopping_when``):
+    the checker flags the -ing form on a parse of the text as written."""
+    first = _STOP_SENTENCE.match(text)
+    found = [*([first] if first else []), *_STOPPING.finditer(text)]
+    return [(m.start("stop"), m.end("obj")) for m in found if (m.group("obj") or "").lower().endswith("ing")]
 
 
 def _other_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -603,6 +633,19 @@ def _numbered_steps(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int
 
 
 _OR_ONCE = re.compile(r"\bor (?:once|when|as soon as|if)\b", re.IGNORECASE)
+# "stops when A, when B or when C": a when of the list before its "or when"
+_LISTED_ONCE = re.compile(
+    r"(?<=,) (?:once|when|as soon as)\b(?=[^.;]*\bor (?:once|when|as soon as|if)\b)", re.IGNORECASE
+)
+
+
+def _more_whens(norm: str, start: int) -> list[tuple[int, int, str]]:
+    """ "... stops once the ROI is seen, or once the height limit is reached", "stops when A, when
+    B or when C": each later "once" is the same until's ("or" alone, or nothing after a comma of
+    the list), not a step after it; parsed as written, the parser had dropped the first condition."""
+    found = [(k.start(), k.end(), "or") for k in _OR_ONCE.finditer(norm, start)]
+    found += [(k.start(), k.end(), "") for k in _LISTED_ONCE.finditer(norm, start)]
+    return sorted(found)
 
 
 _FOR_EACH = re.compile(r"(for)(?= (?:each|every|all|the remaining) [\w -]+:\s*$)", re.IGNORECASE)

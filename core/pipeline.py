@@ -25,7 +25,6 @@ from typing import Any
 
 from core import ltl, nlp
 from core.actions import (
-    STOP_VERBS,
     ArmNames,
     LocalAction,
     ParsedSentence,
@@ -34,6 +33,7 @@ from core.actions import (
     names_pattern,
     normalise_whitespace,
     parse_text,
+    stop_lemma,
 )
 from core.agents import carries, resolve_agent, resolve_ref
 from core.conditions import LocalCondition
@@ -1067,8 +1067,8 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
 def _stop_verb(a: Action) -> str | None:
     """The verb of a stop with no object ("stops", "halts"), which the parser read as a wait; None
     for any other action."""
-    verb = a.verb_span.text.lower().removesuffix("s")
-    return verb if a.action == "wait" and a.object is None and verb in STOP_VERBS else None
+    verb = stop_lemma(a.verb_span.text)
+    return verb if a.action == "wait" and a.object is None else None
 
 
 def _no_stop_beside_a_repeat(sentences: list[Sentence]) -> list[Sentence]:

@@ -559,6 +559,15 @@ def test_stopping_an_action_is_an_iteration_to_rewrite(analyzer) -> None:  # typ
     assert "until" in d.message
 
 
+def test_a_stop_of_an_ing_form_read_as_until_is_still_flagged(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # the extract reads it as the lift until the ROI is visible; the checker still flags the -ing
+    # form as written (the parse it reads has "until" in its place)
+    text = SETUP + "The first arm lifts the flap and stops lifting once the ROI is visible."
+    doc = run(analyzer, text)
+    assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == ["lift(first_arm, flap) U visible(roi)"]
+    assert flagged(doc, "loop-connector") == ["stops lifting"]
+
+
 def test_doing_two_things_at_the_same_time_is_flagged_and_keeps_the_step(analyzer) -> None:  # type: ignore[no-untyped-def]
     # "At the same time," / "Simultaneously," / "In parallel," said nothing: the templates are steps
     # one after the other, so the plan did them in turn, with no word said

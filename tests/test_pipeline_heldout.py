@@ -3358,3 +3358,42 @@ def test_a_bare_verb_after_a_comma_or_a_label_before_a_bare_noun_is_a_step(analy
             "Grasp phase:": [],
         },
     )
+
+
+def test_a_stop_that_names_the_step_it_ends(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # "ends the lift", "terminates the lift": a wait of the lift (wait(first_arm, lift) ← ...),
+            # which no planner knows; "finishes lifting when" was a second lift that the force started
+            "The first arm lifts the flap. It ends the lift when the force is too high.": (
+                "lift(first_arm, flap) U reached(max_force)"
+            ),
+            "The first arm lifts the flap. It terminates the lift once the force is too high.": (
+                "lift(first_arm, flap) U reached(max_force)"
+            ),
+            "The first arm lifts the flap. It finishes lifting when the force is too high.": (
+                "lift(first_arm, flap) U reached(max_force)"
+            ),
+            "The first arm lifts the flap. The lift ends when the force is too high.": (
+                "lift(first_arm, flap) U reached(max_force)"
+            ),
+            "The first arm lifts the flap and ends the lift when the force is too high.": (
+                "lift(first_arm, flap) U reached(max_force)"
+            ),
+            # "when A, when B or when C": the first condition had been lost
+            "The first arm lifts the flap. It stops when the maximum height is reached, when the maximum force is"
+            " reached or when the ROI is visible.": (
+                "lift(first_arm, flap) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))"
+            ),
+            "The first arm lifts the flap, and halts as soon as the maximum height is reached, when the maximum"
+            " force is reached or when the ROI is visible.": (
+                "lift(first_arm, flap) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))"
+            ),
+            # what names no step is left as written, and so is the procedure's end (its goal)
+            "The first arm grasps the ring. It ends the session when the ring is lifted.": (
+                "wait(first_arm, session) ← lifted(ring)"
+            ),
+            "The procedure ends when the ROI is visible.": "repeat(procedure) U visible(roi)",
+        },
+    )

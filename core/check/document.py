@@ -17,9 +17,10 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from core import ltl
-from core.actions import in_that_case, rewritten_connectors
+from core.actions import in_that_case, rewritten_connectors, rewritten_stops
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.connectors import connector_findings
+from core.check.grammar import verb_findings
 from core.check.rules import CATALOGUE
 from core.check.sentence import Mention, SentenceFacts, remap, remap_findings, sentence_facts
 from core.document import item_value
@@ -145,7 +146,8 @@ class Checker:
         ``core.actions.rewritten_connectors``), flagged on a parse of the text as written; the parse
         the other rules see has the method's words in their place."""
         spans = rewritten_connectors(text)
-        if not spans or not hasattr(self.analyzer, "parse_as_written"):
+        stops = rewritten_stops(text)
+        if not (spans or stops) or not hasattr(self.analyzer, "parse_as_written"):
             return facts
         doc, offsets = self.analyzer.parse_as_written(text)
         starts = {a for a, _ in spans}
@@ -153,6 +155,12 @@ class Checker:
             f
             for f in remap_findings(connector_findings(doc, self.vocab), offsets)
             if f.rule == "condition-connector" and f.start in starts
+        ]
+        # "stops lifting once ...", read as "lifts until ...": its -ing form, as written
+        found += [
+            f
+            for f in remap_findings(verb_findings(doc, self.vocab, False), offsets)
+            if f.rule in ("loop-connector", "verb-form") and any(a <= f.start < b for a, b in stops)
         ]
         if not found:
             return facts
