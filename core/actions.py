@@ -187,6 +187,7 @@ def parser_input(
     norm, offsets = _in_that_case(norm, offsets)
     norm, offsets = _late_otherwise(norm, offsets)
     norm, offsets = _unless_first(norm, offsets)
+    norm, offsets = _never_past(norm, offsets)
     norm, offsets = _or_until(norm, offsets)
     norm, offsets = _of_the_two(norm, offsets)
     norm, offsets = _numbered_steps(norm, offsets)
@@ -587,6 +588,55 @@ def _unless_first(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     if m is None:
         return norm, offsets
     return _rewritten(norm, offsets, [(*m.span("unless"), " or"), (*m.span("first"), "")])
+
+
+# "..., but never past the height limit", "without exceeding the force limit", "not beyond the
+# maximum height": a limit that the action must not pass (a noun phrase that names a limit)
+_NEVER_PAST = re.compile(
+    r"(?P<sep>,? )(?P<lead>(?:(?:but|and) )?(?:never|not|without) (?:ever )?"
+    r"(?:(?:going|moving|lifting|pulling|raising|rising|getting|pushing) )?"
+    r"(?:past|beyond|above|exceeding|surpassing|passing|more than)) "
+    r"(?P<np>(?:the|its|their|any) [^.;,]*?\b(?:limits?|maximum|max|thresholds?|allowed|permitted)\b[^.;,]*?)"
+    r"(?=[.;,!]|$)",
+    re.IGNORECASE,
+)
+
+
+# "as long as the ROI is hidden", "while it is hidden": a loop before the limit, read as "until not"
+_LOOP_BEFORE = re.compile(r"\b(?:as long as|while|whilst)\b[^.;]*$", re.IGNORECASE)
+
+
+def never_past(text: str) -> list[tuple[int, int, str]]:
+    """Where ``text`` gives a limit not to pass ("but never past the height limit"), and what it is
+    read as, in the method's words ("or until the height limit is reached"; "and" between limits
+    is "or": either one ends the action); for the checker's finding and the parser's rewrite."""
+    out = []
+    for m in _NEVER_PAST.finditer(text):
+        np = re.sub(r" and ", " or ", m.group("np"), flags=re.IGNORECASE)
+        if " or " in np:  # "the height and force limits": "the height or force limit" (shared words)
+            np = re.sub(r"\b(limit|threshold)s$", r"\1", np, flags=re.IGNORECASE)
+        verb = "are" if re.search(r"(?:limits|thresholds)$", np, re.IGNORECASE) else "is"
+        before = _UNTIL_BEFORE.search(text, 0, m.start()) or _LOOP_BEFORE.search(text, 0, m.start())
+        lead = "or until" if before else "until"
+        out.append((m.start("lead"), m.end("np"), f"{lead} {np} {verb} reached"))
+    return out
+
+
+def _never_past(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The PSM lifts the flap until the ROI is visible, but never past the height limit" read as
+    "... until the ROI is visible or until the height limit is reached" (one until, ``_or_until``);
+    "lifts the flap without exceeding the force limit" as "... until the force limit is reached";
+    after "as long as the ROI is hidden", ", until ..." (a clause of its own). The limit had
+    been lost (``lift U visible(roi)``, or no until at all), or read as a second argument of the
+    state (``U ¬visible(roi, max_height)``)."""
+    found = []
+    for m, (_a, end, phrase) in zip(_NEVER_PAST.finditer(norm), never_past(norm), strict=True):
+        if _LOOP_BEFORE.search(norm, 0, m.start()) and not _UNTIL_BEFORE.search(norm, 0, m.start()):
+            # an until of its own, which the loop's clause does not take in (the checker's "as long
+            # as" rewrite stays "until the ROI is visible")
+            phrase = ", " + phrase.removeprefix("or ")
+        found.append((m.start("sep"), end, phrase if phrase.startswith(",") else " " + phrase))
+    return _rewritten(norm, offsets, found)
 
 
 _OR_UNTIL = re.compile(r"\bor (?P<until>until )", re.IGNORECASE)
@@ -1945,11 +1995,12 @@ def _participle_with_pronoun(doc: Any, root: Any, subj: Any) -> _Tree | None:
 
 def _joined_subject(doc: Any, profile: DomainProfile) -> _Tree | None:
     """A second clause whose subject the parser joined to the first clause's object: "the PSM opens
-    its jaws and/cc the ECM/conj-of-jaws picks/ccomp a new point". The verb had no subject, so the
-    ECM's step was lost. The arm becomes the subject of its verb, a conjunct of the first verb."""
+    its jaws and/cc the ECM/conj-of-jaws picks/ccomp a new point" (or picks/conj of "opens", after
+    an if-clause). The verb had no subject, so the ECM's step was lost, or its agent. The arm becomes
+    the subject of its verb, a conjunct of the first verb."""
     for v in doc:
         if (
-            v.dep_ not in ("ccomp", "dep")
+            v.dep_ not in ("ccomp", "dep", "conj")
             or v.tag_ not in ("VBZ", "VBP")
             or any(c.dep_ in _SUBJECTS for c in v.children)
         ):

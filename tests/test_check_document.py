@@ -50,6 +50,17 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # a limit not to pass, in the method's words (the extract reads it so; it had lost the limit)
+    (
+        "The first arm lifts the flap until the ROI is visible, but never past the height limit.",
+        "loop-connector",
+        "The first arm lifts the flap until the ROI is visible, or until the height limit is reached.",
+    ),
+    (
+        "The first arm lifts the flap without exceeding the force limit.",
+        "loop-connector",
+        "The first arm lifts the flap until the force limit is reached.",
+    ),
     # a state with no verb had been read as a thing ("until roi"), and no rule named it
     (
         "The first arm lifts the tissue until the ROI visible.",

@@ -3397,3 +3397,40 @@ def test_a_stop_that_names_the_step_it_ends(analyzer: Analyzer) -> None:
             "The procedure ends when the ROI is visible.": "repeat(procedure) U visible(roi)",
         },
     )
+
+
+def test_a_limit_not_to_pass_ends_the_action(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the limit had been lost, or read as a second argument of the state
+            "The first arm lifts the flap, never past the maximum height.": "lift(first_arm, flap) U reached(max_height)",
+            "The first arm lifts the flap without exceeding the force limit.": (
+                "lift(first_arm, flap) U reached(max_force)"
+            ),
+            "The first arm lifts the flap until the ROI is visible, but not beyond the height limit.": (
+                "lift(first_arm, flap) U (visible(roi) ∨ reached(max_height))"
+            ),
+            "The first arm keeps lifting the flap as long as the ROI is hidden, but never past the height limit or"
+            " the force limit.": "lift(first_arm, flap) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))",
+            # either limit ends it
+            "The first arm lifts the flap until the ROI is visible, without exceeding the height and force limits.": (
+                "lift(first_arm, flap) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))"
+            ),
+            # what is no limit is left as written
+            "The first arm moves the ring over the peg, not above the peg.": "move(first_arm, peg)",
+        },
+    )
+
+
+def test_an_arm_joined_to_the_object_before_its_verb_is_its_subject(analyzer: Analyzer) -> None:
+    # after an if-clause, "the camera" had been joined to "its jaws" and the select had no agent
+    assert_templates(
+        analyzer,
+        {
+            "If that does not reveal the ROI either, the first arm opens its jaws and the camera picks a new point.": [
+                "open(first_arm, gripper) ← ¬visible(roi)",
+                "select(third_arm, point) ← ¬visible(roi)",
+            ],
+        },
+    )

@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from core import ltl
-from core.actions import in_that_case, rewritten_connectors, rewritten_stops
+from core.actions import in_that_case, never_past, rewritten_connectors, rewritten_stops
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.connectors import connector_findings
 from core.check.grammar import verb_findings
@@ -147,6 +147,15 @@ class Checker:
         the other rules see has the method's words in their place."""
         spans = rewritten_connectors(text)
         stops = rewritten_stops(text)
+        # "but never past the height limit", read as "or until the height limit is reached"
+        limits = [
+            finding("loop-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"')
+            for a, b, fix in never_past(text)
+        ]
+        if limits:
+            facts = replace(
+                facts, findings=tuple(sorted((*facts.findings, *limits), key=lambda f: (f.start, f.end, f.rule)))
+            )
         if not (spans or stops) or not hasattr(self.analyzer, "parse_as_written"):
             return facts
         doc, offsets = self.analyzer.parse_as_written(text)
