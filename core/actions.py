@@ -351,6 +351,11 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
     m = _STOP_SENTENCE.match(norm)
     if m is None or not _names_a_step(m.group("obj"), profile):
         return norm, offsets
+    if m.group("obj") is None and re.match(r" (?:all|every|each)\b", norm[m.end("when") :], re.IGNORECASE):
+        # "Stop once every ring is on its goal peg": the procedure's end, read as "We are done when
+        # ..." is (_done_when); it had been the until of the step before (the move home)
+        repeated = ("T" if norm[0].isupper() else "t") + "he procedure is repeated until"
+        return _rewritten(norm, offsets, [(0, m.end("when"), repeated)])
     wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + ("s" if m.group("s") else "")
     # ("It ends the lift when ...", "It finishes lifting once ...": the step named is the one before)
     stop, when = (m.start("stop"), m.end("obj") if m.group("obj") else m.end("s")), (m.start("when"), m.end("when"))
@@ -1522,6 +1527,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
     # the relative clause before the opening clause: under one ("If the ring is visible, the arm
     # that holds the ring moves ..."), its main verb is then the one _subordinate_root roots on
     for surgery in (
+        _inverted_verb,
         _instrument_name,
         _adjective_subject,
         _relative_subject,
@@ -1990,6 +1996,44 @@ def _participle_with_pronoun(doc: Any, root: Any, subj: Any) -> _Tree | None:
             heads[c.i] = verb.i
     heads[root.i], deps[root.i] = subj.i, "acl"
     heads[pron.i], deps[pron.i] = root.i, "dobj"
+    return heads, deps, pos, tags, lemmas
+
+
+def _inverted_verb(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "Should the ring fall, ...", "Should the goal peg lie outside its reach, ...", "Should the
+    flap tear, ...": the tagger read the verb of an inverted condition as a noun (fall/NN, the ring
+    its compound), so the condition was lost and the step was done whatever happened, or the
+    sentence was a scene. With no verb before the comma, the last of the words after the opening
+    auxiliary (and its article) that the tagger calls nouns or adjectives is the verb, the word
+    before it its subject, and the clause is the condition of the verb after the comma."""
+    first = next((t for t in doc if not (t.is_punct or t.pos_ in ("ADV", "CCONJ"))), None)
+    comma = next((t for t in doc if t.text == ","), None)
+    if first is None or comma is None or first.lower_ not in profile.inversion_markers or first.tag_ != "MD":
+        return None
+    if any(w.pos_ in ("VERB", "AUX") for w in doc[first.i + 1 : comma.i]):
+        return None
+    k = first.i + 1 + (doc[first.i + 1].dep_ == "det")
+    run = k
+    while run < comma.i and doc[run].pos_ in ("NOUN", "PROPN", "ADJ"):
+        run += 1
+    main = next((w for w in doc[comma.i + 1 :] if w.pos_ == "VERB" and w.dep_ == "ROOT"), None)
+    if run - k < 2 or main is None:
+        return None
+    verb, subj = doc[run - 1], doc[run - 2]
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    pos[verb.i], tags[verb.i], lemmas[verb.i] = "VERB", "VB", verb.lower_
+    heads[verb.i], deps[verb.i] = main.i, "advcl"
+    heads[first.i], deps[first.i] = verb.i, "aux"
+    heads[subj.i], deps[subj.i] = verb.i, "nsubj"
+    if subj.pos_ == "ADJ":  # "the flap/JJ tear"
+        pos[subj.i], tags[subj.i], lemmas[subj.i] = "NOUN", "NN", subj.lower_
+    for w in doc[first.i + 1 : subj.i]:  # "the goal peg": its words the subject's
+        heads[w.i] = subj.i
+        deps[w.i] = "det" if w.dep_ == "det" else "compound" if w.pos_ in ("NOUN", "PROPN") else "amod"
+    for w in doc[run : comma.i]:  # what follows the verb ("outside the reach of that arm")
+        if heads[w.i] not in range(run, comma.i):
+            heads[w.i] = verb.i
+    heads[comma.i] = main.i
     return heads, deps, pos, tags, lemmas
 
 
@@ -2828,10 +2872,42 @@ class SentenceAnalyser:
             off_phrasal = any(c.dep_ in ("prep", "conj") and c.lower_ == "off" for c in offs) and (
                 f"{lemma} off" in p.phrasal_actions
             )
+            # "lifts the ring clear of the peg", "pulls it out of the peg", "slides it away from its
+            # peg": away from a place that taking a thing from is an extract ("take from peg" in the
+            # profile), after a verb that moves it; it had been the lift or the pull alone, and the
+            # ring stayed on its peg ("lifts the flap clear of the ROI" stays a lift)
+            clear_of = next(
+                (
+                    c
+                    for c in v.subtree
+                    if c.lower_ in ("clear", "out", "away")
+                    and v.i < c.i <= v.i + 4
+                    and p.verb_to_action.get(lemma) in ("lift", "pull", "move", "retract")
+                    and any(
+                        q.dep_ == "prep"
+                        and q.lower_ in ("of", "from")
+                        and any(
+                            g.dep_ == "pobj" and p.phrasal_actions.get(f"take from {g.lemma_.lower()}") == "extract"
+                            for g in q.children
+                        )
+                        for q in c.children
+                    )
+                ),
+                None,
+            )
+            if clear_of is not None and prt is None:
+                away = next(q.lower_ for q in clear_of.children if q.dep_ == "prep" and q.lower_ in ("of", "from"))
+                verb, action = f"{lemma} {clear_of.lower_} {away}", "extract"
+                small = next((c for c in clear_of.children if c.dep_ == "nsubj"), None)
+                if arg1 is None and small is not None:  # "lifts the ring/nsubj clear/ccomp of ..."
+                    arg1 = ref(small.i)
+                    spans["ARG1"] = (small.left_edge.i, small.right_edge.i + 1)
             # "pulls it up from the peg", "lifts it up off the peg": up and away from a place is
             # that phrasal verb's action (extract), not the particle's (lift)
             up_from = prt == "up" and (off_phrasal or framed is not None)
-            if prt and f"{lemma} {prt}" in p.phrasal_actions and not up_from:
+            if action is not None:
+                pass  # away from the place, above
+            elif prt and f"{lemma} {prt}" in p.phrasal_actions and not up_from:
                 verb = f"{lemma} {prt}"
                 action = p.phrasal_actions[verb]
             elif framed is not None:

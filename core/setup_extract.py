@@ -116,6 +116,37 @@ def _kind_of_arm(t: Any, profile: DomainProfile) -> str | None:
     return kind
 
 
+def _ordinals_in_apposition(t: Any, profile: DomainProfile) -> list[int]:
+    """The numbers an arm noun is given in brackets after it: "two gripper arms (the first and the
+    second)" 1, 2; "a camera arm (the third)" 3; "two gripper arms (PSM1 and PSM2)" 1, 2."""
+
+    def number(w: Any) -> int | None:
+        return profile.ordinals.get(w.lower_) or profile.numbered_arm(w.text)
+
+    first = next((c for c in t.children if c.dep_ == "appos" and number(c) is not None), None)
+    if first is None:
+        return []
+    return [n for w in (first, *first.conjuncts) if (n := number(w)) is not None]
+
+
+def _kinds_numbered_in_brackets(chunk: list[Any], profile: DomainProfile) -> list[tuple[int, str]]:
+    """ "two gripper arms (the first and the second) and a camera arm (the third)", "two gripper
+    arms (PSM1 and PSM2) and a camera arm (ECM)": each arm by the number in its brackets, with the
+    instrument its noun names; empty unless every arm noun of the clause that names an instrument
+    is numbered so, or named in brackets (the ECM, numbered after the others). The gripper had been
+    every arm's, or the second arm had the camera."""
+    out: list[tuple[int, str]] = []
+    for w in chunk:
+        kind = _kind_of_arm(w, profile) if w.lemma_.lower() in profile.arm_nouns else None
+        if kind is None:
+            continue
+        numbers = _ordinals_in_apposition(w, profile)
+        if not numbers and not any(c.dep_ == "appos" and c.pos_ == "PROPN" for c in w.children):
+            return []
+        out += [(n, kind) for n in numbers]
+    return out
+
+
 _NAMING_VERBS = frozenset({"call", "name", "label", "designate", "denote", "refer"})
 
 
@@ -546,7 +577,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                     taken = set(ordinals) | (named if beside_names else set())
                     if introduced:
                         taken |= {profile.ordinals[w.lower_] for w in doc if w.lower_ in profile.ordinals}
-                    number = next(k for k in range(1, len(taken) + 2) if k not in taken)
+                    # "a camera arm (the third)": the number it is given (it had been the next one)
+                    given = _ordinals_in_apposition(t, profile)
+                    number = (
+                        given[0] if len(given) == 1 else next(k for k in range(1, len(taken) + 2) if k not in taken)
+                    )
                     by_kind[kind] = number
                     first = next((c for c in t.lefts if c.dep_ in ("compound", "amod")), t)
                     s, e = off[first.idx], off[t.idx + len(t.text) - 1] + 1
@@ -733,6 +768,11 @@ def extract_setup(parsed: list[ParsedSentence], starts: list[int], paragraph: in
                             if ci and ci not in instruments:
                                 instruments.append(ci)
                                 docking = True  # "the camera arm"
+            bracketed_kinds = _kinds_numbered_in_brackets(chunk, profile)
+            if bracketed_kinds and not arms:
+                for o, instr in bracketed_kinds:
+                    add_link(o, instr)
+                continue
             # (not for "the first and second arms"; for "the other one a camera", yes)
             counted = (
                 _counted_instruments(chunk, profile, count) if not arms and (not plural_named or other_arms) else []

@@ -3434,3 +3434,47 @@ def test_an_arm_joined_to_the_object_before_its_verb_is_its_subject(analyzer: An
             ],
         },
     )
+
+
+def test_an_inverted_condition_whose_verb_the_tagger_read_as_a_noun(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the condition had been lost: the grasp was done whatever happened
+            "Should the ring fall, the first arm grasps it.": "grasp(first_arm, ring) ← fall(ring)",
+            "Should the goal peg lie outside the reach of the first arm, it passes the ring to the second arm.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, first_arm)"
+            ),
+            # a scene
+            "Should the flap tear, the first arm releases it.": "release(first_arm, flap) ← tear(flap)",
+            # a verb the tagger knows is read as before
+            "Should the first arm lose the ring, it grasps it again.": "grasp(first_arm, ring) ← lose(first_arm, ring)",
+        },
+    )
+
+
+def test_moving_a_ring_away_from_its_peg_takes_it_off(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # a lift, a pull or a move: the ring stayed on its peg
+            "The first arm lifts the ring clear of the peg.": "extract(first_arm, ring)",
+            "The first arm lifts the ring out of the peg.": "extract(first_arm, ring)",
+            "The first arm raises the ring off its peg.": "extract(first_arm, ring)",
+            "The first arm slides the ring away from its peg.": "extract(first_arm, ring)",
+            # away from what is no peg stays as written
+            "The first arm pulls the needle out of the tissue.": "pull(first_arm, needle)",
+        },
+    )
+
+
+def test_a_stop_once_every_thing_is_done_is_the_procedures_end(analyzer: Analyzer) -> None:
+    # it had been the until of the step before: the move home went on until every ring was placed
+    assert_templates(
+        analyzer,
+        {
+            "The first arm moves home. Stop once every ring is on its goal peg.": "repeat(procedure) U on(ring, peg)",
+            "The first arm moves home. Stop when all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+            "The first arm lifts the flap. Stop when the ROI is visible.": "lift(first_arm, flap) U visible(roi)",
+        },
+    )

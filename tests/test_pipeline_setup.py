@@ -12,6 +12,20 @@ G, C, N = ("gripper",), ("camera",), ("needle driver",)
 F = ("forceps",)
 
 CASES = [
+    # arms numbered in brackets after their kind: the gripper had been every arm's, with a fourth
+    # arm for the camera; or the second arm had the camera
+    (
+        "The robot has three arms: two gripper arms (the first and the second) and a camera arm (the third).",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
+    (
+        "The robot has three arms: a camera arm (the first) and two gripper arms (the second and the third).",
+        {"first_arm": C, "second_arm": G, "third_arm": G},
+    ),
+    (
+        "The robot has three arms: two gripper arms (PSM1 and PSM2) and a camera arm (ECM).",
+        {"first_arm": G, "second_arm": G, "third_arm": ("endoscope",)},
+    ),
     # "end in" docked nothing ("arms end" read as a noun), and every arm had an undocked-arm warning
     (
         "The robot has three arms. Its first two arms end in grippers, and the third arm ends in a camera.",

@@ -905,3 +905,22 @@ def test_peg_notes_without_articles_or_verbs_of_state_plan_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_numbered_list_with_bracketed_arm_numbers_plans_as_shipped() -> None:
+    # the setup had four arms (the gripper every arm's, and a fourth for the camera), "lifts it clear
+    # of the peg" left the ring on its peg, and "Should the goal peg lie ..." lost its condition
+    text = (
+        "The robot has three arms: two gripper arms (the first and the second) and a camera arm (the third).\n\n"
+        "There are four rings on the board, each with a peg of its own colour as its goal.\n\n"
+        "For each ring:\n"
+        "1. The camera arm spots the ring and its goal peg.\n"
+        "2. The gripper arm nearest to the ring approaches it and takes hold of it.\n"
+        "3. In case the ring rests on a peg, the gripper arm lifts it clear of the peg.\n"
+        "4. Should the goal peg lie outside the reach of that arm, it passes the ring to the other gripper arm.\n"
+        "5. The arm now holding the ring goes to the goal peg and puts the ring onto it.\n"
+        "6. That arm lets go of the ring and returns to its home position.\n"
+        "Stop once every ring is on its goal peg.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
