@@ -189,6 +189,7 @@ def parser_input(
     norm, offsets = _unless_first(norm, offsets)
     norm, offsets = _never_past(norm, offsets)
     norm, offsets = _or_until(norm, offsets)
+    norm, offsets = _seen_or(norm, offsets)
     norm, offsets = _of_the_two(norm, offsets)
     norm, offsets = _numbered_steps(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
@@ -654,6 +655,23 @@ def _or_until(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]
     ending it. The last until had taken the others' place, so the lift went on past the ROI."""
     found = [m.span("until") for m in _OR_UNTIL.finditer(norm) if _UNTIL_BEFORE.search(norm, 0, m.start()) is not None]
     return _rewritten(norm, offsets, [(a, b, "") for a, b in found])
+
+
+# "until you can see the region of interest or the force limit is hit": "or" before a state of its own
+_SEEN_OR = re.compile(
+    r"\b(?:see|sees|view|views|spot|spots)\s+(?P<np>(?:the|a|an|its) (?:(?!\b(?:is|are)\b)[^,.;])*?)"
+    r"(?P<or> or )(?=(?:the|its|a|an) [^,.;]*?\b(?:is|are)\b)",
+    re.IGNORECASE,
+)
+
+
+def _seen_or(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "... until you can see the region of interest or the force or height limit is hit" read with
+    a comma before the "or" (as "..., or the force ... is hit"): the parser made the ROI and the
+    limits one clause that is seen ("the ROI or the force limit is hit"), and the lift went on
+    until ``visible(max_height) ∨ reached(interest) ∧ ...``."""
+    found = [(*m.span("or"), ", or ") for m in _SEEN_OR.finditer(norm)]
+    return _rewritten(norm, offsets, found)
 
 
 _OF_THE_TWO = re.compile(
@@ -1540,6 +1558,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _noun_read_as_clause,
         _one_of_them,
         _gerund_kept_on,
+        _gerund_gone_on,
         _object_conjunct,
         _then_step,
         _loose_object,
@@ -1616,6 +1635,20 @@ def _gerund_kept_on(doc: Any, profile: DomainProfile) -> _Tree | None:
         ):
             heads, deps, pos, tags, lemmas = _tree(doc)
             deps[t.i], pos[t.i], tags[t.i], lemmas[t.i] = "xcomp", "VERB", "VBG", base
+            return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _gerund_gone_on(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "it carries (goes, keeps) on lifting until ...": with no object after it, the tagger read
+    the -ing form as a noun, the object of "on", so the step was a move of "lifting". It is the
+    action that goes on (``_begun_by``), as in "carries on lifting the flap"."""
+    for t in doc:
+        base = _gerund_base(t.text, profile) if t.dep_ == "pobj" and t.tag_ == "NN" else None
+        on = t.head
+        if base is not None and on.lower_ == "on" and on.head.lemma_.lower() in _GOING_ON and on.head.i < on.i:
+            heads, deps, pos, tags, lemmas = _tree(doc)
+            deps[t.i], pos[t.i], tags[t.i], lemmas[t.i] = "pcomp", "VERB", "VBG", base
             return heads, deps, pos, tags, lemmas
     return None
 
@@ -2340,6 +2373,15 @@ def _begun_by(t: Any, profile: DomainProfile) -> bool:
 
 
 _GOING_ON = frozenset({"go", "carry", "keep"})  # "goes on lifting", "carries on", "keeps on"
+
+
+def _like_this(t: Any) -> bool:
+    """ "like this", "like that", "as before": how a thing goes on, which names no place or object."""
+    return (
+        t.dep_ == "prep"
+        and t.lower_ in ("like", "as")
+        and any(g.dep_ == "pobj" and g.lower_ in ("this", "that", "so", "before") for g in t.children)
+    )
 
 
 def _sent_whichever(t: Any, profile: DomainProfile) -> bool:
@@ -3175,12 +3217,16 @@ class SentenceAnalyser:
             if (
                 lemma in ("go", "carry")
                 and (
-                    (prt == "on" and going_on is not None)
+                    # ("Carry on until ...", "Go on like this until ...": an imperative too)
+                    prt == "on"
                     # "Keep going until the target structure can be seen": no one goes anywhere
                     or (lemma == "go" and v.dep_ == "xcomp" and v.head.lemma_.lower() in ("keep", "continue"))
                 )
                 and (going_on is None or going_on.head in p.repeat_objects or going_on.head in _DONE_AGAIN)
-                and not any(c.dep_ in ("xcomp", "prep", "dobj", "advmod") and c.i > v.i for c in v.children)
+                and not any(
+                    c.dep_ in ("xcomp", "prep", "dobj", "advmod") and c.i > v.i and not _like_this(c)
+                    for c in v.children
+                )
             ):
                 # "The task goes on until every ring is on its peg", "This carries on until ...": the
                 # procedure repeats (it was a move to nowhere, or a scene); not "goes on to the peg"

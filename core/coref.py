@@ -32,7 +32,8 @@ class Mention:
     agentive: bool
     sentence: int
     plural: bool = False
-    verb: str = ""  # the action of an if-branch that named it ("reach"), for an otherwise's pronoun
+    verb: str = ""  # the action of an if-branch that named it ("reach"), for an otherwise's pronoun;
+    # of a COND, its predicate ("visible")
 
 
 @dataclass
@@ -58,6 +59,13 @@ class CorefHistory:
             if m.role == "ARG1" and m.verb == verb:
                 return m.norm
         return None
+
+    def resolve_state(self, predicate: str) -> str | None:
+        """What a pronoun in a perceptual or threshold condition names: the nearest ``COND`` mention
+        with the same predicate ("if it is still hidden": the thing seen before, not the limit
+        reached after it), else the nearest ``COND`` mention."""
+        conds = [m for m in reversed(self.mentions) if m.role == "COND"]
+        return next((m.norm for m in conds if m.verb == predicate), None) or next((m.norm for m in conds), None)
 
     def place(self, arriving: frozenset[str]) -> str | None:
         """What a "there" names: the nearest place moved to (an ARG2, or the object of an action in

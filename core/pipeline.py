@@ -486,6 +486,11 @@ class Analyzer:
             seen_subjects = {
                 a.args[0] for a in ltl.atoms(cond.formula) if a.args and a.name in self.profile.perceptual_predicates
             }
+            seen_as = {
+                a.args[0]: a.name
+                for a in ltl.atoms(cond.formula)
+                if a.args and a.name in self.profile.perceptual_predicates
+            }
             # "while the second arm grasps it": the second place of an action is its object, not an arm
             subjects |= {
                 a.args[1] for a in ltl.atoms(cond.formula) if len(a.args) > 1 and a.name in self.profile.actions
@@ -513,7 +518,9 @@ class Analyzer:
                     ]
                     if near:
                         return max(near, key=lambda r: r.start).norm
-                    if arg in seen_subjects and (seen := history.resolve("COND")) is not None:
+                    # ("If you cannot see it yet", after "until you can see the ROI or the force
+                    # or height limit is hit": what was seen, not the limit reached last)
+                    if arg in seen_subjects and (seen := history.resolve_state(seen_as[arg])) is not None:
                         return seen
                     return history.resolve("ARG1", sentence=s_index) or history.resolve("COND") or ref.norm
                 return ref.norm
@@ -543,7 +550,7 @@ class Analyzer:
                         r = cond.refs[int(first_arg[1:])]
                         if not r.agentive and not r.pronoun:
                             physical = atom.name not in self.profile.perceptual_predicates
-                            history.add("ARG1c" if physical else "COND", r.norm, False, s.index)
+                            history.add("ARG1c" if physical else "COND", r.norm, False, s.index, verb=atom.name)
                         elif r.agentive:
                             # "If the first arm holds the ring, it places it": the arm that the
                             # condition is about is what a later subject "it" names

@@ -126,7 +126,8 @@ def _ordinals_in_apposition(t: Any, profile: DomainProfile) -> list[int]:
     first = next((c for c in t.children if c.dep_ == "appos" and number(c) is not None), None)
     if first is None:
         return []
-    return [n for w in (first, *first.conjuncts) if (n := number(w)) is not None]
+    # ("(PSM1, PSM2)": the second hangs on the first, as its apposition or its conjunct)
+    return [n for w in first.subtree if (n := number(w)) is not None]
 
 
 def _kinds_numbered_in_brackets(chunk: list[Any], profile: DomainProfile) -> list[tuple[int, str]]:
@@ -143,6 +144,9 @@ def _kinds_numbered_in_brackets(chunk: list[Any], profile: DomainProfile) -> lis
         numbers = _ordinals_in_apposition(w, profile)
         if not numbers and not any(c.dep_ == "appos" and c.pos_ == "PROPN" for c in w.children):
             return []
+        counted = next((profile.cardinals.get(c.lower_) for c in w.lefts if c.dep_ == "nummod"), None)
+        if numbers and len(numbers) != (counted or (2 if w.tag_ == "NNS" else 1)):
+            return []  # as many numbers as arms, or the clause is read as before
         out += [(n, kind) for n in numbers]
     return out
 

@@ -3021,8 +3021,8 @@ def test_markdown_list_conditions_jumps_and_homing(analyzer: Analyzer) -> None:
             "The first arm releases the tissue. Then, go back to 1.": "○ (repeat(procedure) U goal)",
             # retract(Agent, home), which no planner knows
             "The arm then retracts to its home position.": "○ move(Agent, home)",
-            # lift(first_arm), with no object
-            "The first arm reaches the ring. The first arm lifts it clear of the peg.": "lift(first_arm, ring)",
+            # lift(first_arm), with no object; lifted clear of its peg, the ring is taken off it
+            "The first arm reaches the ring. The first arm lifts it clear of the peg.": "extract(first_arm, ring)",
         },
     )
 
@@ -3476,5 +3476,25 @@ def test_a_stop_once_every_thing_is_done_is_the_procedures_end(analyzer: Analyze
             "The first arm moves home. Stop once every ring is on its goal peg.": "repeat(procedure) U on(ring, peg)",
             "The first arm moves home. Stop when all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
             "The first arm lifts the flap. Stop when the ROI is visible.": "lift(first_arm, flap) U visible(roi)",
+        },
+    )
+
+
+def test_seeing_going_on_and_what_a_seen_pronoun_names(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the parser made the ROI and the limit one clause that is seen: U (visible(max_height) ∨ ...)
+            "The first arm raises the tissue until you can see the region of interest or until the force or height"
+            " limit is hit.": "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force) ∨ reached(max_height))",
+            # a pronoun in a perceptual condition is what was seen, not the limit reached last (¬visible(max_height))
+            "The first arm raises the tissue until you can see the ROI or the force limit is hit. If you cannot see"
+            " it yet, the first arm pulls the tissue.": "pull(first_arm, tissue) ← ¬visible(roi)",
+            # a move to nowhere
+            "Carry on like this until the region of interest is in view.": "repeat(procedure) U visible(roi)",
+            "Go on like this until the ROI is visible.": "repeat(procedure) U visible(roi)",
+            "The first arm goes on to the peg.": "move(first_arm, peg)",
+            # move(first_arm, lifting)
+            "The first arm goes on lifting until the ROI is visible.": "lift(first_arm) U visible(roi)",
         },
     )

@@ -26,6 +26,10 @@ CASES = [
         "The robot has three arms: two gripper arms (PSM1 and PSM2) and a camera arm (ECM).",
         {"first_arm": G, "second_arm": G, "third_arm": ("endoscope",)},
     ),
+    (
+        "The robot has two gripper arms (PSM1, PSM2) and a camera arm (ECM).",
+        {"first_arm": G, "second_arm": G, "third_arm": C},
+    ),
     # "end in" docked nothing ("arms end" read as a noun), and every arm had an undocked-arm warning
     (
         "The robot has three arms. Its first two arms end in grippers, and the third arm ends in a camera.",
