@@ -302,7 +302,8 @@ def _names_a_step(obj: str | None, profile: DomainProfile) -> bool:
 # "..., and stops when", "; it stops as soon as", ", stopping (lifting) when": the end of the
 # action before, read as "until"; "halt" and "cease" too
 _STOPPING = re.compile(
-    r"(?:,? and(?: then)?|,? but(?: it)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing))?|,)(?: then)? "
+    r"(?:,? and(?: then)?|,? but(?: it)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing|(?P<named>(?:the|its) [a-z]+)))?|,)"
+    r"(?: then)? "
     rf"(?P<stop>(?:{_STOP_STEMS})(?:e|s|es|p?ing)?\b)"
     rf"{_STOP_OBJECT}(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
     re.IGNORECASE,
@@ -319,8 +320,8 @@ def _stopping_when(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
     here (``_stop_sentence`` reads a stop that is a sentence of its own)."""
     found: list[tuple[int, int, str]] = []
     for m in _STOPPING.finditer(norm):
-        if not _names_a_step(m.group("obj"), profile):
-            continue  # "... and ends the session when": not a step's end
+        if not (_names_a_step(m.group("obj"), profile) and _names_a_step(m.group("named"), profile)):
+            continue  # "... and ends the session when", "; the session ends when": not a step's end
         if norm[: m.start()].strip().lower() in _LEAD_ADVERBS:
             continue  # "Then, it stops when ...": no action before it (a stop sentence, _stop_sentence)
         if m.start() > 0 and _UNTIL_BEFORE.search(norm, 0, m.start()):
@@ -365,7 +366,7 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
 
 # "We are done when ...", "The task is complete once ...", "The procedure ends when ...": its goal
 _DONE_WHEN = re.compile(
-    rf"^(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?P<done>(?:the (?:whole |entire )?(?:procedure|task|process|operation)"
+    rf"(?:^|(?<=; ))(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?P<done>(?:the (?:whole |entire )?(?:procedure|task|process|operation)"
     r"|we|you) (?:(?:is|are) (?:done|finished|complete|completed|over)|ends|finishes)) (?P<when>when|once|as soon as|if)\b",
     re.IGNORECASE,
 )
@@ -376,7 +377,7 @@ def _done_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...
     pegs" read as "The procedure is repeated until ...": the procedure goes on until then. It had
     been an action ``do(Agent, we) ← visible(roi)`` that no planner knows, or a scene. ("If", the
     checker's rewrite of "when", reads the same.)"""
-    m = _DONE_WHEN.match(norm)
+    m = _DONE_WHEN.search(norm)  # (at the start, or after "; ": "... lifts it; the task ends when ...")
     if m is None:
         return norm, offsets
     repeated = ("T" if m.group("done")[0].isupper() else "t") + "he procedure is repeated"
@@ -950,6 +951,12 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and _arm_or_instrument(t.head.head, profile)
                     and nxt is not None
                     and (nxt.pos_ in ("ADP", "ADV") or nxt.text in (".", ";", "!"))
+                )
+                # "The first arm moves/NNS there, then it grips the tissue": a noun has no subject;
+                # the parser gave this one the arm as its subject, so it is the arm's verb
+                or (
+                    t.dep_ in ("ccomp", "ROOT", "conj")
+                    and any(c.dep_ == "nsubj" and _arm_or_instrument(c, profile) for c in t.children)
                 )
                 # "The camera identifies/NNS where the ring is": a wh-clause as its object
                 or (
@@ -1561,6 +1568,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_gone_on,
         _object_conjunct,
         _then_step,
+        _then_after_a_clause,
         _loose_object,
         _second_destination,
     ):
@@ -1747,6 +1755,32 @@ def _then_step(doc: Any, profile: DomainProfile) -> _Tree | None:
         heads[then.i], deps[t.i] = t.i, "conj"
         return heads, deps, pos, tags, lemmas
     return None
+
+
+def _then_after_a_clause(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "Once the point is marked, the PSM closest to it moves there, then grips the tissue": the
+    parser rooted the sentence on the step after ", then" and made the first step its clause
+    (moves/ccomp), which took the once-clause with it, so the move was lost. The first step is the
+    root, and the step after ", then" its conjunct, as in "moves there and then grips it"."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.pos_ != "VERB" or root.i < 2 or doc[root.i - 1].lower_ != "then":
+        return None
+    first = next((c for c in root.children if c.dep_ == "ccomp" and c.i < root.i and c.pos_ == "VERB"), None)
+    if (
+        first is None
+        or doc[root.i - 2].text != ","
+        or first.right_edge.i != root.i - 3
+        or not any(c.dep_ == "advcl" for c in first.children)
+        or any(c.dep_ in ("nsubj", "nsubjpass") for c in root.children)
+    ):
+        return None
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    heads[first.i], deps[first.i] = first.i, "ROOT"
+    heads[root.i], deps[root.i] = first.i, "conj"
+    for c in root.children:
+        if c.dep_ == "punct" and c.i > root.i:
+            heads[c.i] = first.i  # the full stop
+    return heads, deps, pos, tags, lemmas
 
 
 def _instrument_name(doc: Any, profile: DomainProfile) -> _Tree | None:

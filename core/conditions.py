@@ -482,6 +482,19 @@ class _Builder:
                 if seen is not None and seen[1] is None and seen[0] in p.view_nouns.values():
                     # "if the camera has (keeps) the ring in view", "out of sight": visible(ring)
                     name, args, negated = seen[0], args[-1:], negated != seen[2]
+                into_view = next(
+                    (
+                        p.view_nouns[g.lemma_.lower()]
+                        for c in v.children
+                        if c.dep_ == "prep" and c.lower_ == "into"
+                        for g in c.children
+                        if g.dep_ == "pobj" and g.lemma_.lower() in p.view_nouns
+                    ),
+                    None,
+                )
+                if lemma in ("come", "get", "move", "swing") and into_view is not None and subj is not None:
+                    # "until the ROI comes into view (sight)": visible(roi); it had been move(roi, view)
+                    name, args = into_view, args[:1]
                 if lemma in p.sight_verbs and obj is not None:
                     # "if the camera sees the region of interest": a state of what is seen, not the
                     # camera's identify (which "if the camera identifies it" stays)

@@ -3498,3 +3498,33 @@ def test_seeing_going_on_and_what_a_seen_pronoun_names(analyzer: Analyzer) -> No
             "The first arm goes on lifting until the ROI is visible.": "lift(first_arm) U visible(roi)",
         },
     )
+
+
+def test_a_step_before_then_a_view_to_come_and_an_end_named_by_its_action(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the move was lost: "moves" read as a noun with the arm as its subject, or rooted under
+            # the grip with the once-clause
+            "The camera selects a point. The first arm moves there, then it grips the tissue.": [
+                "move(first_arm, point)",
+                "○ grasp(first_arm, tissue)",
+            ],
+            "The camera selects a point. Once the point is selected, the arm closest to it moves there, then grips"
+            " the tissue.": ["○ move(Agent, point)", "○ grasp(Agent, tissue)"],
+            # move(roi, view)
+            "The first arm lifts the tissue until the ROI comes into view.": "lift(first_arm, tissue) U visible(roi)",
+            # "; the lift ends as soon as" was a wait, and the height limit a reach of its own
+            "The tissue is raised by the first arm; the lift ends as soon as the ROI comes into view, the force gets"
+            " too high, or the height limit is reached.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force) ∨ reached(max_height))"
+            ),
+            # the procedure's end after "; " was lost
+            "The first arm lifts the tissue; the procedure ends when the ROI is visible.": [
+                "lift(first_arm, tissue)",
+                "repeat(procedure) U visible(roi)",
+            ],
+            # mark(third_arm, point), which no planner knows
+            "The camera marks a grasping point.": "select(third_arm, point)",
+        },
+    )
