@@ -924,3 +924,21 @@ def test_a_numbered_list_with_bracketed_arm_numbers_plans_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_teleoperation_style_tissue_text_plans_as_shipped() -> None:
+    # "until you can see the ROI or until the force or height limit is hit" had been
+    # U (visible(max_height) ∨ ...), "If you cannot see it yet" was ¬visible(max_height), and
+    # "Carry on like this until ..." a move to nowhere
+    text = (
+        "Setup: the patient-side cart has three manipulators. Manipulators one and two carry graspers, and "
+        "manipulator three carries the endoscope.\n\n"
+        "The region of interest lies under a flap of fat that is attached at a few places.\n\n"
+        "Using the endoscope, choose a point on the flap to grasp, far from the attachments. Bring the nearer "
+        "grasper to the point. Close the grasper on the tissue. Raise the tissue until you can see the region of "
+        "interest or until the force or height limit is hit. If you cannot see it yet, pull the tissue towards the "
+        "middle of the flap. If it is still not in view, open the grasper and choose another point with the "
+        "endoscope. Carry on like this until the region of interest is in view.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
