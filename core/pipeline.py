@@ -998,9 +998,16 @@ class Analyzer:
             if la.arg1 is None and obj_ref is la.arg2 and obj is not None and not la.loop:
                 # "moves to the ring": the place moved to, a later "grasps it" takes (coref.py)
                 history.add("DEST", obj, False, s.index)
-        if arg0 is not None and arg0.agentive and not arg0.pronoun and not la.passive and not la.loop:
+        if (
+            arg0 is not None
+            and (arg0.agentive or arg0.relative)
+            and not arg0.pronoun
+            and not la.passive
+            and not la.loop
+        ):
             # the nearest earlier subject is what a later "it" names: when it is an ambiguous alias
-            # ("The gripper seizes the layer. Then, it lifts ..."), so is the pronoun
+            # ("The gripper seizes the layer. Then, it lifts ..."), so is the pronoun; so is "that
+            # arm" after "Whichever of the two arms is closer ..." (it had been the camera arm before)
             return act, last_condition, agent
         return act, last_condition, agent or last_agent
 

@@ -3528,3 +3528,14 @@ def test_a_step_before_then_a_view_to_come_and_an_end_named_by_its_action(analyz
             "The camera marks a grasping point.": "select(third_arm, point)",
         },
     )
+
+
+def test_that_arm_after_whichever_arm_is_that_one(analyzer: Analyzer) -> None:
+    # "that arm" had been the camera arm named before the whichever (no camera takes a ring off)
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. Whichever of the first and second arms is closer to the ring goes to it. If"
+            " the ring is on a peg, that arm lifts it off the peg.": "extract(Agent, ring) ← on(ring, peg)",
+        },
+    )
