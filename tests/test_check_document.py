@@ -50,6 +50,12 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # a connector that the parse as written reads as a verb ("the ring provided"): no finding
+    (
+        "Provided the ring sits on a peg, the first arm extracts it.",
+        "condition-connector",
+        "If the ring sits on a peg, the first arm extracts it.",
+    ),
     # a limit not to pass, in the method's words (the extract reads it so; it had lost the limit)
     (
         "The first arm lifts the flap until the ROI is visible, but never past the height limit.",

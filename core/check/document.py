@@ -18,6 +18,7 @@ from typing import Any
 
 from core import ltl
 from core.actions import in_that_case, never_past, rewritten_connectors, rewritten_stops
+from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.connectors import connector_findings
 from core.check.grammar import verb_findings
@@ -171,6 +172,16 @@ class Checker:
             for f in remap_findings(verb_findings(doc, self.vocab, False), offsets)
             if f.rule in ("loop-connector", "verb-form") and any(a <= f.start < b for a, b in stops)
         ]
+        # "Provided the ring sits on a peg, ...": a connector the parse as written reads as a verb
+        # ("provided" of the ring) is still one
+        flagged = {f.start for f in found}
+        for a, b in spans:
+            if a in flagged:
+                continue
+            other = "other" in text[a:b].lower()
+            fix = inflect.match_case("otherwise" if other else "if", text[a:b])
+            what = "the alternative of a condition" if other else "a condition"
+            found.append(finding("condition-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"', what=what))
         if not found:
             return facts
         return replace(facts, findings=tuple(sorted((*facts.findings, *found), key=lambda f: (f.start, f.end, f.rule))))
