@@ -1564,6 +1564,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _comma_clause,
         _noun_read_as_clause,
         _one_of_them,
+        _together_with,
         _gerund_kept_on,
         _gerund_gone_on,
         _object_conjunct,
@@ -1592,6 +1593,31 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _together_with(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "The camera identifies a ring, together with (along with) its target peg": a second object,
+    joined to the first as by "and" (the peg was not identified; "with" had been a manner)."""
+    for w in doc:
+        lead = doc[w.i - 1] if w.i > 0 else None
+        if w.dep_ != "prep" or w.lower_ != "with" or lead is None or lead.lower_ not in ("together", "along"):
+            continue
+        if lead.dep_ == "advmod" and lead.head.i == w.i:
+            attach = w.head  # together/advmod of with/prep of the verb (or of its object)
+        elif lead.dep_ == "prep" and w.head.i == lead.i:
+            attach = lead.head  # with/prep of along/prep of the object
+        else:
+            continue
+        obj = attach if attach.dep_ == "dobj" else next((c for c in attach.children if c.dep_ == "dobj"), None)
+        noun = next((c for c in w.children if c.dep_ == "pobj" and c.pos_ in ("NOUN", "PROPN")), None)
+        if obj is None or noun is None or obj.head.pos_ != "VERB" or obj.i > lead.i:
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[noun.i], deps[noun.i] = obj.i, "conj"
+        heads[lead.i], deps[lead.i] = noun.i, "cc"
+        heads[w.i], deps[w.i] = noun.i, "cc"
         return heads, deps, pos, tags, lemmas
     return None
 

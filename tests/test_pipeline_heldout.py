@@ -3539,3 +3539,19 @@ def test_that_arm_after_whichever_arm_is_that_one(analyzer: Analyzer) -> None:
             " the ring is on a peg, that arm lifts it off the peg.": "extract(Agent, ring) ← on(ring, peg)",
         },
     )
+
+
+def test_a_second_object_together_with_the_first(analyzer: Analyzer) -> None:
+    # the peg was not identified
+    assert_templates(
+        analyzer,
+        {
+            "The camera identifies a ring that is not yet on its target peg, together with that target peg.": (
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+            ),
+            "The camera identifies a ring together with its target peg.": (
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+            ),
+            "The first arm moves together with the second arm.": "move(first_arm)",
+        },
+    )
