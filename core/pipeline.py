@@ -483,14 +483,13 @@ class Analyzer:
             subjects = {a.args[0] for a in ltl.atoms(cond.formula) if a.args}
             # "if it remains hidden": what can be hidden is what an earlier condition saw, not the
             # object just acted on ("... pulls the flap; if it remains hidden" is the ROI)
-            seen_subjects = {
-                a.args[0] for a in ltl.atoms(cond.formula) if a.args and a.name in self.profile.perceptual_predicates
-            }
+            # (each with its predicate: "visible")
             seen_as = {
                 a.args[0]: a.name
                 for a in ltl.atoms(cond.formula)
                 if a.args and a.name in self.profile.perceptual_predicates
             }
+            seen_subjects = set(seen_as)
             # "while the second arm grasps it": the second place of an action is its object, not an arm
             subjects |= {
                 a.args[1] for a in ltl.atoms(cond.formula) if len(a.args) > 1 and a.name in self.profile.actions

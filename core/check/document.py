@@ -130,9 +130,7 @@ class Checker:
                 finding("missing-verb", a, b, fix, found=sentence.text[a:b], fix=fix)
                 for a, b, fix in getattr(ps, "copulas", ())
             ]
-            if missing:
-                findings = sorted((*facts.findings, *missing), key=lambda f: (f.start, f.end, f.rule))
-                facts = replace(facts, findings=tuple(findings))
+            facts = _with_findings(facts, missing)
         else:
             facts = sentence_facts(self.analyzer.parse(sentence.text), self.vocab)
         with self._lock:
@@ -145,7 +143,8 @@ class Checker:
         """``facts`` with the condition connectors that the parse reads in the method's words
         ("Provided that", "assuming", "given that" as "if", "in any other case" as "otherwise":
         ``core.actions.rewritten_connectors``), flagged on a parse of the text as written; the parse
-        the other rules see has the method's words in their place."""
+        the other rules see has the method's words in their place. So are a stop of an -ing form
+        read as "until" (``rewritten_stops``) and a limit not to pass (``never_past``)."""
         spans = rewritten_connectors(text)
         stops = rewritten_stops(text)
         # "but never past the height limit", read as "or until the height limit is reached"
@@ -153,10 +152,7 @@ class Checker:
             finding("loop-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"')
             for a, b, fix in never_past(text)
         ]
-        if limits:
-            facts = replace(
-                facts, findings=tuple(sorted((*facts.findings, *limits), key=lambda f: (f.start, f.end, f.rule)))
-            )
+        facts = _with_findings(facts, limits)
         if not (spans or stops) or not hasattr(self.analyzer, "parse_as_written"):
             return facts
         doc, offsets = self.analyzer.parse_as_written(text)
@@ -182,9 +178,7 @@ class Checker:
             fix = inflect.match_case("otherwise" if other else "if", text[a:b])
             what = "the alternative of a condition" if other else "a condition"
             found.append(finding("condition-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"', what=what))
-        if not found:
-            return facts
-        return replace(facts, findings=tuple(sorted((*facts.findings, *found), key=lambda f: (f.start, f.end, f.rule))))
+        return _with_findings(facts, found)
 
     # -- document -------------------------------------------------------------------------
     def check(self, doc: DocumentResult, problems: Iterable[Any] | None = None) -> DocumentResult:
@@ -343,6 +337,13 @@ def _all_steps_before(text: str, start: int, found: str) -> bool:
     item = item_value(text, start)
     span = _FROM_ONE.fullmatch(found)
     return item is not None and item.isdigit() and span is not None and int(span.group(1)) == int(item) - 1
+
+
+def _with_findings(facts: SentenceFacts, more: list[Finding]) -> SentenceFacts:
+    """``facts`` with ``more`` findings, all in text order."""
+    if not more:
+        return facts
+    return replace(facts, findings=tuple(sorted((*facts.findings, *more), key=lambda f: (f.start, f.end, f.rule))))
 
 
 def _dedupe(found: list[Finding]) -> list[Finding]:
