@@ -654,8 +654,15 @@ def _or_until(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]
     """ "lifts the tissue until the ROI is visible, or until the force reaches its limit" read as
     "... until the ROI is visible, or the force reaches its limit": one until, any of the states
     ending it. The last until had taken the others' place, so the lift went on past the ROI."""
-    found = [m.span("until") for m in _OR_UNTIL.finditer(norm) if _UNTIL_BEFORE.search(norm, 0, m.start()) is not None]
-    return _rewritten(norm, offsets, [(a, b, "") for a, b in found])
+    found = [
+        (*m.span("until"), "") for m in _OR_UNTIL.finditer(norm) if _UNTIL_BEFORE.search(norm, 0, m.start()) is not None
+    ]
+    until = re.search(r"\buntil\b", norm, re.IGNORECASE)
+    if until is not None:
+        # "lifts it until A, when B or when C": the same until's list (the whens had been conditions
+        # of the lift); not "or if", which may open a step of its own
+        found += [f for f in _more_whens(norm, until.end()) if not norm[f[0] : f[1]].lower().endswith(" if")]
+    return _rewritten(norm, offsets, sorted(found))
 
 
 # "until you can see the region of interest or the force limit is hit": "or" before a state of its own

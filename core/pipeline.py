@@ -18,6 +18,7 @@ lock and every call into spaCy by another.
 
 from __future__ import annotations
 
+import functools
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -442,6 +443,7 @@ class Analyzer:
             last_condition, last_agent = cond_out, agent_out
             out.append(sentence)
         out = _no_stop_beside_a_repeat(_stops_end_the_step_before(out))
+        out = _goes_on_with_its_object(out)
         return DocumentResult(
             text=text,
             paragraphs=tuple(Paragraph(p.index, p.start, p.end) for p in paras),
@@ -1082,6 +1084,35 @@ def _stop_verb(a: Action) -> str | None:
     for any other action."""
     verb = stop_lemma(a.verb_span.text)
     return verb if a.action == "wait" and a.object is None else None
+
+
+def _goes_on_with_its_object(sentences: list[Sentence]) -> list[Sentence]:
+    """ "The first arm lifts the flap. It keeps lifting until the ROI is visible.": a step with no
+    object right after the same action of the same arm (or of no arm named) goes on with that
+    action's object (it had been ``lift(first_arm) U visible(roi)``, a lift of nothing)."""
+    out = list(sentences)
+    for k in range(1, len(out)):
+        s, before = out[k], out[k - 1]
+        if s.kind != "procedural" or len(s.actions) != 1 or before.kind != "procedural" or not before.actions:
+            continue
+        a, step = s.actions[0], before.actions[-1]
+        if (
+            a.object is not None
+            or "ARG1" in a.roles
+            or step.object is None
+            or a.action != step.action
+            or a.agent not in (None, step.agent)
+        ):
+            continue
+        template = ltl.map_atoms(a.template, functools.partial(_with_object, a.action, a.agent, step.object))
+        carried = _with(a, object=step.object, template=template)
+        out[k] = _with(s, actions=(carried,), templates=(template,))
+    return out
+
+
+def _with_object(action: str, agent: str | None, obj: str, atom: ltl.Atom) -> ltl.Formula:
+    """``atom`` with ``obj`` as its object when it is ``action`` of no object."""
+    return action_atom(action, agent, obj) if atom.name == action and len(atom.args) == 1 else atom
 
 
 def _no_stop_beside_a_repeat(sentences: list[Sentence]) -> list[Sentence]:

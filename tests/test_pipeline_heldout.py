@@ -3555,3 +3555,23 @@ def test_a_second_object_together_with_the_first(analyzer: Analyzer) -> None:
             "The first arm moves together with the second arm.": "move(first_arm)",
         },
     )
+
+
+def test_an_until_lists_its_whens_and_a_step_going_on_keeps_its_object(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the whens after the first were conditions of the lift, and the lift was of nothing
+            "The first arm lifts the flap. It keeps lifting until the maximum height is reached, when the maximum"
+            " force is reached or when the ROI is visible.": (
+                "lift(first_arm, flap) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))"
+            ),
+            "The first arm lifts the flap until the ROI is visible or when the force is too high.": (
+                "lift(first_arm, flap) U (visible(roi) ∨ reached(max_force))"
+            ),
+            # another arm's step does not take the object of the one before
+            "The first arm lifts the flap. The second arm keeps lifting until the ROI is visible.": (
+                "lift(second_arm) U visible(roi)"
+            ),
+        },
+    )
