@@ -613,10 +613,10 @@ _NEVER_PAST = re.compile(
 _LOOP_BEFORE = re.compile(r"\b(?:as long as|while|whilst)\b[^.;]*$", re.IGNORECASE)
 
 
-def never_past(text: str) -> list[tuple[int, int, str]]:
-    """Where ``text`` gives a limit not to pass ("but never past the height limit"), and what it is
-    read as, in the method's words ("or until the height limit is reached"; "and" between limits
-    is "or": either one ends the action); for the checker's finding and the parser's rewrite."""
+def _limits(text: str) -> list[tuple[re.Match[str], str]]:
+    """Each limit not to pass in ``text`` ("but never past the height limit"), and what it is read
+    as, in the method's words ("or until the height limit is reached"; "and" between limits is
+    "or": either one ends the action)."""
     out = []
     for m in _NEVER_PAST.finditer(text):
         np = re.sub(r" and ", " or ", m.group("np"), flags=re.IGNORECASE)
@@ -624,9 +624,13 @@ def never_past(text: str) -> list[tuple[int, int, str]]:
             np = re.sub(r"\b(limit|threshold)s$", r"\1", np, flags=re.IGNORECASE)
         verb = "are" if re.search(r"(?:limits|thresholds)$", np, re.IGNORECASE) else "is"
         before = _UNTIL_BEFORE.search(text, 0, m.start()) or _LOOP_BEFORE.search(text, 0, m.start())
-        lead = "or until" if before else "until"
-        out.append((m.start("lead"), m.end("np"), f"{lead} {np} {verb} reached"))
+        out.append((m, f"{'or until' if before else 'until'} {np} {verb} reached"))
     return out
+
+
+def never_past(text: str) -> list[tuple[int, int, str]]:
+    """Where ``text`` gives a limit not to pass, and its rewrite (``_limits``): the checker's finding."""
+    return [(m.start("lead"), m.end("np"), phrase) for m, phrase in _limits(text)]
 
 
 def _never_past(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -637,12 +641,13 @@ def _never_past(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ..
     been lost (``lift U visible(roi)``, or no until at all), or read as a second argument of the
     state (``U ¬visible(roi, max_height)``)."""
     found = []
-    for m, (_a, end, phrase) in zip(_NEVER_PAST.finditer(norm), never_past(norm), strict=True):
+    for m, phrase in _limits(norm):
         if _LOOP_BEFORE.search(norm, 0, m.start()) and not _UNTIL_BEFORE.search(norm, 0, m.start()):
             # an until of its own, which the loop's clause does not take in (the checker's "as long
             # as" rewrite stays "until the ROI is visible")
-            phrase = ", " + phrase.removeprefix("or ")
-        found.append((m.start("sep"), end, phrase if phrase.startswith(",") else " " + phrase))
+            found.append((m.start("sep"), m.end("np"), ", " + phrase.removeprefix("or ")))
+        else:
+            found.append((m.start("sep"), m.end("np"), " " + phrase))
     return _rewritten(norm, offsets, found)
 
 
@@ -2350,6 +2355,25 @@ def _names_arms(v: Any, profile: DomainProfile) -> bool:
     return False
 
 
+def _prep_off_a_place(t: Any, preps: tuple[str, ...], profile: DomainProfile) -> Any:
+    """The preposition among ``t``'s children, one of ``preps``, whose object is a place that
+    taking a thing from is an extract (the profile's "take from peg"): "from"/"off the peg",
+    "clear of the peg"; None if there is none."""
+    return next(
+        (
+            q
+            for q in t.children
+            if q.dep_ == "prep"
+            and q.lower_ in preps
+            and any(
+                g.dep_ == "pobj" and profile.phrasal_actions.get(f"take from {g.lemma_.lower()}") == "extract"
+                for g in q.children
+            )
+        ),
+        None,
+    )
+
+
 def _nominal_action(word: str, profile: DomainProfile, bare: bool = False) -> str | None:
     """The canonical action an activity noun names ("retraction" → retract, "suturing" → insert;
     with ``bare``, also a verb used as a noun: "repeats the grasp" → grasp); None for what the
@@ -2985,28 +3009,19 @@ class SentenceAnalyser:
             # peg": away from a place that taking a thing from is an extract ("take from peg" in the
             # profile), after a verb that moves it; it had been the lift or the pull alone, and the
             # ring stayed on its peg ("lifts the flap clear of the ROI" stays a lift)
-            clear_of = next(
+            moving = p.verb_to_action.get(lemma) in ("lift", "pull", "move", "retract")
+            clear_of, away = next(
                 (
-                    c
-                    for c in v.subtree
-                    if c.lower_ in ("clear", "out", "away")
-                    and v.i < c.i <= v.i + 4
-                    and p.verb_to_action.get(lemma) in ("lift", "pull", "move", "retract")
-                    and any(
-                        q.dep_ == "prep"
-                        and q.lower_ in ("of", "from")
-                        and any(
-                            g.dep_ == "pobj" and p.phrasal_actions.get(f"take from {g.lemma_.lower()}") == "extract"
-                            for g in q.children
-                        )
-                        for q in c.children
-                    )
+                    (c, q)
+                    for c in (v.subtree if moving and prt is None else ())
+                    if c.lower_ in ("clear", "out", "away") and v.i < c.i <= v.i + 4
+                    for q in [_prep_off_a_place(c, ("of", "from"), p)]
+                    if q is not None
                 ),
-                None,
+                (None, None),
             )
-            if clear_of is not None and prt is None:
-                away = next(q.lower_ for q in clear_of.children if q.dep_ == "prep" and q.lower_ in ("of", "from"))
-                verb, action = f"{lemma} {clear_of.lower_} {away}", "extract"
+            if clear_of is not None and away is not None:
+                verb, action = f"{lemma} {clear_of.lower_} {away.lower_}", "extract"
                 small = next((c for c in clear_of.children if c.dep_ == "nsubj"), None)
                 if arg1 is None and small is not None:  # "lifts the ring/nsubj clear/ccomp of ..."
                     arg1 = ref(small.i)
@@ -3172,15 +3187,7 @@ class SentenceAnalyser:
             # "picks up the ring from its peg", "grasps it off the peg": taken, then off the peg (two
             # actions; it had been the grasp alone, and the ring stayed on its peg). The profile's
             # "take from <place>" says which places taking a thing from is an extract
-            taken_off = action in p.taking_actions and any(
-                c.dep_ == "prep"
-                and c.lower_ in ("from", "off")
-                and any(
-                    g.dep_ == "pobj" and p.phrasal_actions.get(f"take from {g.lemma_.lower()}") == "extract"
-                    for g in c.children
-                )
-                for c in v.children
-            )
+            taken_off = action in p.taking_actions and _prep_off_a_place(v, ("from", "off"), p) is not None
             closed = arg1 if arg1 is not None else arg0  # "closes the gripper on", "the gripper closes on"
             shared = None
             if closed is None and v.dep_ == "conj":
