@@ -176,6 +176,8 @@ def parser_input(
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _acronym_arms(norm, offsets, profile)
+    norm, offsets = _all_limits(norm, offsets, profile)
+    norm, offsets = _up_to_limit(norm, offsets)
     norm, offsets = _stopping_when(norm, offsets, profile)
     norm, offsets = _done_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets, profile)
@@ -287,7 +289,9 @@ def stop_lemma(text: str) -> str | None:
 
 
 # "ends the lift", "stops the lifting", "finishes lifting": what a stop may name, the step it ends
-_STOP_OBJECT = r"(?P<obj> (?:(?:the|its|this|that) )?(?!(?:it|there|then|when|once|if|as)\b)[a-z]+)?"
+# "stopping early if", "stops at once when": when the stop comes, not what it ends
+_STOP_ADVERBS = r"early|earlier|immediately|at once|right away|straight away"
+_STOP_OBJECT = rf"(?P<obj> (?:(?:the|its|this|that) )?(?!(?:it|there|then|when|once|if|as|{_STOP_ADVERBS})\b)[a-z]+)?"
 
 
 def _names_a_step(obj: str | None, profile: DomainProfile) -> bool:
@@ -305,7 +309,7 @@ _STOPPING = re.compile(
     r"(?:,? and(?: then)?|,? but(?: it)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing|(?P<named>(?:the|its) [a-z]+)))?|,)"
     r"(?: then)? "
     rf"(?P<stop>(?:{_STOP_STEMS})(?:e|s|es|p?ing)?\b)"
-    rf"{_STOP_OBJECT}(?: (?:it|there|then))? (?:when|as soon as|once|if)\b",
+    rf"{_STOP_OBJECT}(?: (?:it|there|then))?(?: (?:{_STOP_ADVERBS}))? (?:when|as soon as|once|if)\b",
     re.IGNORECASE,
 )
 
@@ -339,7 +343,7 @@ _LEAD_ADVERBS = ("then", "finally", "next", "afterwards", "after that")
 # "Stop when ...", "It stops once ...", "Then the gripper halts as soon as ...": a sentence that is a stop
 _STOP_SENTENCE = re.compile(
     rf"^(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?:(?:it|they|the(?: [\w-]+){{1,3}}|[A-Z][\w-]*) )?"
-    rf"(?P<stop>{'|'.join(STOP_VERBS)})(?P<s>(?:e?s)?){_STOP_OBJECT} (?P<when>when|once|as soon as)\b",
+    rf"(?P<stop>{'|'.join(STOP_VERBS)})(?P<s>(?:e?s)?){_STOP_OBJECT}(?P<adv> (?:{_STOP_ADVERBS}))? (?P<when>when|once|as soon as)\b",
     re.IGNORECASE,
 )
 
@@ -360,7 +364,8 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
         return _rewritten(norm, offsets, [(0, m.end("when"), repeated)])
     wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + ("s" if m.group("s") else "")
     # ("It ends the lift when ...", "It finishes lifting once ...": the step named is the one before)
-    stop, when = (m.start("stop"), m.end("obj") if m.group("obj") else m.end("s")), (m.start("when"), m.end("when"))
+    stop = (m.start("stop"), m.end("obj") if m.group("obj") else m.end("s"))
+    when = (m.start("adv") + 1 if m.group("adv") else m.start("when"), m.end("when"))  # "stops at once when"
     return _rewritten(norm, offsets, [(*stop, wait), (*when, "until"), *_more_whens(norm, m.end())])
 
 
@@ -487,8 +492,21 @@ _MAY_BE = re.compile(
     re.IGNORECASE,
 )
 _IN_THAT_CASE = re.compile(r"(?:^|(?<=[;,] ))(?P<marker>in that case,? )", re.IGNORECASE)
-# "Arm one grasps the ring unless it is closer to arm two, in which case arm two grasps it"
-_UNLESS_IN_WHICH = re.compile(r"\b(?:unless|if)\b[^;.]*?(?P<marker>, in which case,?)(?= )", re.IGNORECASE)
+# "Arm one grasps the ring unless it is closer to arm two, in which case arm two grasps it",
+# "Unless the ring is closer to arm two, arm one reaches it; in that case arm two reaches it"
+_UNLESS_IN_WHICH = re.compile(
+    r"\b(?P<conn>unless|if)\b(?P<cond>[^;.]*?)(?P<marker>, in which case,?|; in that case,?)(?= )", re.IGNORECASE
+)
+
+
+def _case_rewrite(w: re.Match[str], comma: str) -> str:
+    """What the "in which case" (or "in that case") after a condition says, in the method's words:
+    after "unless", the exception is the case (an otherwise); after "if", it is the same case, so
+    the condition is said again ("... if it is closer to arm one; if it is closer to arm one, ...";
+    it had been read as an otherwise, the opposite)."""
+    if w.group("conn").lower() == "unless":
+        return f"; otherwise{comma}"
+    return f"; if{w.group('cond').split(',')[0]}{comma}"
 
 
 def _in_that_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -501,7 +519,7 @@ def _in_that_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     if w is not None:
         # the exception "unless" makes is the case the clause after it is for: its otherwise (it
         # had been a condition in(ring, case), and the second step was done always)
-        norm, offsets = _rewritten(norm, offsets, [(*w.span("marker"), "; otherwise,")])
+        norm, offsets = _rewritten(norm, offsets, [(*w.span("marker"), _case_rewrite(w, ","))])
     m = _MAY_BE.match(norm)
     if m is not None:
         return _rewritten(
@@ -533,7 +551,7 @@ def in_that_case(text: str) -> list[tuple[int, int, str, str | None]]:
     a state that may hold ("The peg may be out of reach; in that case ..."), the span runs from the
     sentence start and the rewrite is the condition that says it ("If the peg is out of reach,");
     after a condition ("... unless it is closer to arm two, in which case ..."), the rewrite is
-    "; otherwise,"."""
+    :func:`_case_rewrite`'s."""
     norm, offsets = normalise_whitespace(text)
     m = _MAY_BE.match(norm)
     w = _UNLESS_IN_WHICH.search(norm)
@@ -547,7 +565,7 @@ def in_that_case(text: str) -> list[tuple[int, int, str, str | None]]:
             out.append((offsets[0], end, words, f"If {state} {_be_for(state)} {m.group('rest')}{comma}"))
         elif w is not None and w.start("marker") + 2 == k.start():
             comma = "" if norm[k.end() : k.end() + 1] == "," else ","
-            out.append((offsets[w.start("marker")], end, words, f"; otherwise{comma}"))
+            out.append((offsets[w.start("marker")], end, words, _case_rewrite(w, comma)))
         else:
             out.append((start, end, words, None))
     return out
@@ -609,6 +627,15 @@ _NEVER_PAST = re.compile(
 )
 
 
+# "lifts the flap up to the height limit", "as far as the maximum height": a limit that ends the action
+_UP_TO_LIMIT = re.compile(
+    r"(?<= )(?P<lead>(?:all the way )?up to|as far as|as high as) "
+    r"(?P<np>(?:the|its|their) (?:[\w-]+ ){0,3}?(?:limits?|thresholds?|max(?:imum)?)(?: (?:height|force|value))?)"
+    r"(?=[.;,!]| (?:and|or|until|while|but|then|unless)\b|$)",
+    re.IGNORECASE,
+)
+
+
 # "as long as the ROI is hidden", "while it is hidden": a loop before the limit, read as "until not"
 _LOOP_BEFORE = re.compile(r"\b(?:as long as|while|whilst)\b[^.;]*$", re.IGNORECASE)
 
@@ -618,7 +645,7 @@ def _limits(text: str) -> list[tuple[re.Match[str], str]]:
     as, in the method's words ("or until the height limit is reached"; "and" between limits is
     "or": either one ends the action)."""
     out = []
-    for m in _NEVER_PAST.finditer(text):
+    for m in sorted((*_UP_TO_LIMIT.finditer(text), *_NEVER_PAST.finditer(text)), key=lambda m: m.start()):
         np = re.sub(r" and ", " or ", m.group("np"), flags=re.IGNORECASE)
         if " or " in np:  # "the height and force limits": "the height or force limit" (shared words)
             np = re.sub(r"\b(limit|threshold)s$", r"\1", np, flags=re.IGNORECASE)
@@ -642,12 +669,63 @@ def _never_past(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ..
     state (``U ¬visible(roi, max_height)``)."""
     found = []
     for m, phrase in _limits(norm):
+        if m.re is _UP_TO_LIMIT:
+            continue  # (read before the stops, _up_to_limit)
         if _LOOP_BEFORE.search(norm, 0, m.start()) and not _UNTIL_BEFORE.search(norm, 0, m.start()):
             # an until of its own, which the loop's clause does not take in (the checker's "as long
             # as" rewrite stays "until the ROI is visible")
             found.append((m.start("sep"), m.end("np"), ", " + phrase.removeprefix("or ")))
         else:
             found.append((m.start("sep"), m.end("np"), " " + phrase))
+    return _rewritten(norm, offsets, found)
+
+
+# "neither limit", "none of the limits", "either limit", "one of the two limits", "the safety limits":
+# the limits the domain names, all of them
+_ALL_LIMITS = re.compile(
+    r"\b(?P<q>neither|no|none of the|either|any|any of the|one of the|a|the)"
+    r"(?: (?:two|safety|set|given|allowed))? (?:limits?|thresholds?)\b(?! of\b)",
+    re.IGNORECASE,
+)
+
+
+def _domain_limits(profile: DomainProfile) -> list[str]:
+    """The limits the profile names, one phrase each ("height limit", "force limit")."""
+    seen: dict[str, str] = {}
+    for phrase, norm in profile.noun_phrases.items():
+        if phrase.endswith(" limit"):
+            seen.setdefault(norm, phrase)
+    return list(seen.values())
+
+
+def _all_limits(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
+    """ "If neither limit has been reached" read as "If neither the height limit nor the force limit
+    has been reached", "until either limit is hit" as "until the height limit or the force limit is
+    hit": a limit named by no kind is each of the domain's (it had been ``reached(limit)``, which no
+    planner knows). "A limit" and "the limits" are either one, as in an until."""
+    names = _domain_limits(profile)
+    if len(names) < 2:
+        return norm, offsets
+    found = []
+    for m in _ALL_LIMITS.finditer(norm):
+        q = m.group("q").lower()
+        plural = m.group(0).lower().endswith("s")
+        if (q == "the" and not plural) or (q in ("neither", "either", "no", "a") and plural):
+            continue  # "the limit" (of what was said before), "no limits" (a remark)
+        if q in ("neither", "no", "none of the"):
+            words = "neither " + " nor ".join(f"the {n}" for n in names)
+        else:
+            words = " or ".join(f"the {n}" for n in names)
+        found.append((m.start(), m.end(), words if m.group(0)[0].islower() else words.capitalize()))
+    return _rewritten(norm, offsets, found)
+
+
+def _up_to_limit(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The tissue is lifted up to the height limit" (as far as the maximum height) read as "... lifted
+    until the height limit is reached": the limit ends the lift (it had been lost, and the lift had
+    no end). Before the stops, so that ", stopping early if ..." after it is another state that ends
+    it ("or until", ``_stopping_when``)."""
+    found = [(m.start("lead"), m.end("np"), phrase) for m, phrase in _limits(norm) if m.re is _UP_TO_LIMIT]
     return _rewritten(norm, offsets, found)
 
 
@@ -1580,6 +1658,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_kept_on,
         _gerund_gone_on,
         _object_conjunct,
+        _relative_conjunct,
         _then_step,
         _then_after_a_clause,
         _loose_object,
@@ -1605,6 +1684,37 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _relative_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "The second arm reaches the ring that lies on the peg and grasps/conj-of-lies it", "Move
+    the ring over the peg with the arm that holds it and place/conj-of-holds it on the peg": the
+    parser joined the next step to the verb of a relative clause on an object, and the step was
+    lost (relative verbs describe their noun). A step joined so is the main verb's when the noun
+    cannot do it (no arm or instrument), when its form agrees with the main verb and not with the
+    relative verb, or when the noun is what the main verb is done with ("with the gripper that
+    ...")."""
+    for t in doc:
+        rel = t.head
+        if t.dep_ != "conj" or t.pos_ != "VERB" or rel.dep_ != "relcl" or rel.i > t.i:
+            continue
+        if profile.canonical_verb(t.lemma_.lower()) is None or any(c.dep_.startswith("nsubj") for c in t.children):
+            continue
+        noun = rel.head
+        main = next((a for a in noun.ancestors if a.pos_ in ("VERB", "AUX")), None)
+        if main is None or noun.dep_.startswith("nsubj") or main.i > noun.i:
+            continue
+        agrees = t.tag_ != rel.tag_ and (t.tag_ == main.tag_ or {t.tag_, main.tag_} == {"VB", "VBP"})
+        tool = noun.dep_ == "pobj" and noun.head.lower_ in ("with", "using")
+        if _arm_or_instrument(noun, profile) and not agrees and not tool:
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i] = main.i
+        for c in rel.children:
+            if c.dep_ == "cc" and rel.i < c.i < t.i:
+                heads[c.i] = main.i
         return heads, deps, pos, tags, lemmas
     return None
 

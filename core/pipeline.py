@@ -531,6 +531,11 @@ class Analyzer:
         events: list[tuple[int, int, Any]] = [(c.start, 0, c) for c in local.conditions]
         if kind == "procedural":
             events += [(a.verb_span[0], 1, a) for a in acting]
+            for goal in _purpose_objects(local.doc):
+                # "To move a ring, the camera first locates *it* and its target peg": the ring
+                purpose = noun_ref(local.doc, goal, self.profile, list(local.parsed.offsets), s.text)
+                if not purpose.agentive and not purpose.pronoun:
+                    history.add("ARG1", purpose.norm, False, s.index)
         elif not in_setup:
             for a in local.actions:
                 for r in (a.arg0, a.arg1):
@@ -1163,6 +1168,18 @@ def _relative_to(f: ltl.Formula, arm: ltl.Term, setup: Setup, profile: DomainPro
         return a
 
     return ltl.map_atoms(f, fill)
+
+
+def _purpose_objects(doc: Any) -> list[Any]:
+    """The objects of a purpose that opens the sentence ("To move a ring, ..."): no step of its own,
+    but what a pronoun after it names."""
+    return [
+        c
+        for t in doc
+        if t.dep_ == "advcl" and t.tag_ == "VB" and t.left_edge.i == 0 and doc[0].lower_ == "to"
+        for c in t.children
+        if c.dep_ == "dobj" and c.pos_ in ("NOUN", "PROPN")
+    ]
 
 
 def _has_if_branch(local: SentenceLocal) -> bool:

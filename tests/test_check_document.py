@@ -50,6 +50,13 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # "in which case" after "if" is the same case (its rewrite had been "; otherwise,", the opposite)
+    (
+        "The first arm reaches the ring if it is close to the first arm, in which case the second arm waits.",
+        "condition-connector",
+        "The first arm reaches the ring if it is close to the first arm; if it is close to the first arm, the second"
+        " arm waits.",
+    ),
     # a connector that the parse as written reads as a verb ("the ring provided"): no finding
     (
         "Provided the ring sits on a peg, the first arm extracts it.",

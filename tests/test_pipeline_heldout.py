@@ -3575,3 +3575,99 @@ def test_an_until_lists_its_whens_and_a_step_going_on_keeps_its_object(analyzer:
             ),
         },
     )
+
+
+def test_a_step_joined_to_a_relative_clause_on_an_object_is_the_main_verbs(analyzer: Analyzer) -> None:
+    # the grasp and the place had been lost, joined to "lies" and "holds"
+    assert_templates(
+        analyzer,
+        {
+            "The second arm reaches the ring that lies on the peg and grasps it.": [
+                "reach(second_arm, ring)",
+                "grasp(second_arm, ring)",
+            ],
+            "You move the ring over the target peg with the arm that holds it and place it on the peg.": [
+                "move(Agent, peg)",
+                "place(Agent, ring)",
+            ],
+            # a relative clause of its own stays one
+            "The second arm reaches the ring that lies on the peg and has the same colour.": "reach(second_arm, ring)",
+        },
+    )
+
+
+def test_a_purpose_names_what_a_pronoun_after_it_is(analyzer: Analyzer) -> None:
+    # "it" had named nothing (identify(third_arm, it))
+    assert_templates(
+        analyzer,
+        {
+            "To move a ring, the camera first locates it and its target peg.": (
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+            )
+        },
+    )
+
+
+def test_in_that_case_after_unless_is_the_exception_and_after_if_the_same_case(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the second reach had been done always
+            "Unless the ring is closer to the second arm, the first arm reaches it; in that case the second arm "
+            "reaches it instead.": [
+                "reach(first_arm, ring) ← ¬close_to(ring, second_arm)",
+                "reach(second_arm, ring) ← close_to(ring, second_arm)",
+            ],
+            # the wait had been the otherwise, the opposite case
+            "The first arm reaches the ring if it is closer to the first arm, in which case the second arm waits.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "wait(second_arm) ← close_to(ring, first_arm)",
+            ],
+            "If the ring is on a peg, the first arm grasps it; in that case the second arm waits.": [
+                "grasp(first_arm, ring) ← on(ring, peg)",
+                "wait(second_arm) ← on(ring, peg)",
+            ],
+        },
+    )
+
+
+def test_a_limit_to_lift_up_to_and_a_stop_said_early(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # the limit had been lost, and "stopping early if" a condition of the lift
+            "Once grasped, the tissue is lifted up to the height limit, stopping early if the region of interest "
+            "becomes visible or the force limit is hit.": (
+                "○ (lift(Agent, tissue) U (reached(max_height) ∨ visible(roi) ∨ reached(max_force)))"
+            ),
+            "The gripper lifts the tissue as far as the maximum height.": "lift(Agent, tissue) U reached(max_height)",
+            "The gripper lifts the tissue and stops immediately when the force limit is hit.": (
+                "lift(Agent, tissue) U reached(max_force)"
+            ),
+            "The gripper lifts the tissue. It stops at once when the force limit is hit.": (
+                "lift(Agent, tissue) U reached(max_force)"
+            ),
+        },
+    )
+
+
+def test_a_limit_of_no_kind_is_each_of_the_domains(analyzer: Analyzer) -> None:
+    # each had been reached(limit), which the planner does not know
+    assert_templates(
+        analyzer,
+        {
+            "If neither limit has been reached and the region of interest is still covered, the gripper moves the "
+            "tissue toward the centre.": "move(Agent, tissue) ← ¬reached(max_height) ∧ ¬reached(max_force) ∧ ¬visible(roi)",
+            "The gripper lifts the tissue until the region of interest is visible or either limit is hit.": (
+                "lift(Agent, tissue) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))"
+            ),
+            "The gripper lifts the tissue until one of the limits is reached.": (
+                "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force))"
+            ),
+            "The gripper lifts the flap, never exceeding the safety limits.": (
+                "lift(Agent, flap) U (reached(max_height) ∨ reached(max_force))"
+            ),
+            # a limit named before stays as written
+            "The gripper lifts the tissue until the limit is reached.": "lift(Agent, tissue) U reached(limit)",
+        },
+    )

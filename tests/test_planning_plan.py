@@ -942,3 +942,35 @@ def test_a_teleoperation_style_tissue_text_plans_as_shipped() -> None:
     )
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_tissue_text_lifted_up_to_a_limit_with_neither_limit_plans_as_shipped() -> None:
+    # "lifted up to the height limit, stopping early if ..." had been a lift with no end, conditional
+    # on the states; "If neither limit has been reached" was reached(limit), which no planner knows
+    text = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers. The third arm "
+        "holds a camera.\n\nA flap of fat tissue covers a region of interest.\n\n"
+        "The camera selects a grasping point on the flap. The gripper closer to the point reaches it and grasps "
+        "the tissue there. Once grasped, the tissue is lifted up to the height limit, stopping early if the region "
+        "of interest becomes visible or the force limit is hit. If neither limit has been reached and the region of "
+        "interest is still covered, the gripper pulls the tissue toward the centre of the flap. If it is still not "
+        "visible after that, the gripper releases the tissue and the camera selects a new point. These steps are "
+        "repeated until the region of interest is visible.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_peg_text_in_the_second_person_with_a_relative_clause_plans_as_shipped() -> None:
+    # "... with the arm that holds it and place it on the peg" had lost the place
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "Rings lie on the board and on grey pegs.\n\n"
+        "You use the camera to find a ring and its target peg. You then reach the ring with the gripper arm closer "
+        "to it and grasp it. If the ring is on a peg, you extract it. If the target peg is far from that arm, you "
+        "pass the ring to the other arm. You move the ring over the target peg with the arm that holds it and place "
+        "it on the peg. You open the gripper and send the arm home. You repeat these steps until all rings are on "
+        "their target pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
