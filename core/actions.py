@@ -1090,19 +1090,23 @@ _DONE_AGAIN = frozenset(
 )
 
 
-def _done_again(v: Any, arg1: NounRef | None, arm_acts: bool, until: bool, p: DomainProfile) -> bool:
+def _done_again(v: Any, arg1: NounRef | None, arm_acts: bool, until: str | None, p: DomainProfile) -> bool:
     """Doing (performing, carrying out) ``arg1`` again is a repeat of the procedure: for every thing
     ("Do this for all rings"), again ("This is done again until the ROI can be seen", "Perform these
-    steps again"), or until a condition when what is done is the steps or the same ("These steps are
-    done until ...", "The same is done until every ring is placed"). "Do this until the ROI is
-    visible" alone may mean the action before, so it stays what it says."""
+    steps again"), or until a condition (``until``, as written) when what is done is the steps or
+    the same ("These steps are done until ...", "The same is done until every ring is placed"), or
+    this until every thing is done ("Do this until all rings are on their pegs": it had been
+    ``do(Agent, ring)``). "Do this until the ROI is visible" alone may mean the action before, so it
+    stays what it says."""
     if arg1 is not None and arg1.head not in _DONE_AGAIN and arg1.head not in p.repeat_objects:
         return False
     if _for_each_thing(v):
         return True
     if arg1 is None or (arm_acts and arg1.head not in p.repeat_objects):
         return False  # "The first arm does it again": its own action before (a proverb, below)
-    return _again(v) or (until and (arg1.head == "same" or arg1.head in p.repeat_objects))
+    if until is not None and arg1.head in ("this", "that") and re.search(r"\b(?:all|every|each)\b", until, re.I):
+        return True
+    return _again(v) or (until is not None and (arg1.head == "same" or arg1.head in p.repeat_objects))
 
 
 def _again(v: Any) -> bool:
@@ -3389,7 +3393,7 @@ class SentenceAnalyser:
                 # "takes it (over) to the matching peg": carried there, a move (it was grasp)
                 action = "move"
             if (lemma in ("do", "perform") or (lemma == "carry" and prt == "out")) and _done_again(
-                v, arg1, arg0 is not None and arg0.is_arm, until is not None, p
+                v, arg1, arg0 is not None and arg0.is_arm, None if until is None else text[until.start : until.end], p
             ):
                 # "Do the same for the remaining rings", "Do this for all rings", "These steps are
                 # carried out for the remaining rings", "This is done again until the ROI can be

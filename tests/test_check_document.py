@@ -50,6 +50,12 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # "in that case" after "unless" is the exception: the fix of the "unless" takes it in
+    (
+        "Unless the ring is closer to the second arm, the first arm reaches it; in that case the second arm reaches it.",
+        "condition-connector",
+        "If the ring is not closer to the second arm, the first arm reaches it; otherwise, the second arm reaches it.",
+    ),
     # "in which case" after "if" is the same case (its rewrite had been "; otherwise,", the opposite)
     (
         "The first arm reaches the ring if it is close to the first arm, in which case the second arm waits.",
@@ -683,14 +689,21 @@ def test_unless_then_in_which_case_is_fixed_into_if_not_and_otherwise(analyzer) 
         + LEAD
         + "The first arm grasps the ring unless it is closer to the second arm, in which case the second arm grasps it."
     )
-    for _ in range(2):
-        doc = run(analyzer, text)
-        d = next(d for d in in_last_sentence(doc) if d.rule == "condition-connector")
-        assert d.suggestion is not None
-        text = text[: d.start] + d.suggestion + text[d.end :]
-    assert text.endswith(
-        "The first arm grasps the ring if it is not closer to the second arm; otherwise, the second arm grasps it."
-    )
+    for which in (0, -1):
+        # the "unless" fix takes in its case ("if not A, in which case" would be the negated case);
+        # so does fixing the case first
+        fixed = text
+        for _ in range(2):
+            hits = [d for d in in_last_sentence(run(analyzer, fixed)) if d.rule == "condition-connector"]
+            if not hits:
+                break
+            d = hits[which]
+            assert d.suggestion is not None
+            fixed = fixed[: d.start] + d.suggestion + fixed[d.end :]
+        assert fixed.endswith(
+            "The first arm grasps the ring if it is not closer to the second arm; otherwise, the second arm grasps it."
+        )
+    text = fixed
     doc = run(analyzer, text)
     assert [d for d in in_last_sentence(doc) if d.rule == "condition-connector"] == []
     assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == [

@@ -3671,3 +3671,18 @@ def test_a_limit_of_no_kind_is_each_of_the_domains(analyzer: Analyzer) -> None:
             "The gripper lifts the tissue until the limit is reached.": "lift(Agent, tissue) U reached(limit)",
         },
     )
+
+
+def test_doing_this_until_every_thing_is_done_is_a_repeat(analyzer: Analyzer) -> None:
+    # it had been do(Agent, ring), which no planner knows
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. Do this until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+            "The camera finds a ring. Keep doing this until every ring is on its peg.": (
+                "repeat(procedure) U on(ring, peg)"
+            ),
+            # (the action before, maybe: as written)
+            "The first arm lifts the flap. Do this until the ROI is visible.": "do(Agent, flap) U visible(roi)",
+        },
+    )

@@ -274,6 +274,8 @@ class Checker:
             advice = f'write "{rewrite}"' if rewrite else 'write "if" or "in case"'
             what = "the alternative of a condition" if rewrite and rewrite.startswith("; otherwise") else "a condition"
             local = (*local, finding("condition-connector", cs, ce, rewrite, found=words, advice=advice, what=what))
+            if what != "a condition":
+                local = _unless_with_its_case(local, s.text, cs, ce, rewrite)
         if s.kind != "procedural":
             # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops them
             local = tuple(x for x in local if x.rule != "quantity")
@@ -337,6 +339,34 @@ def _all_steps_before(text: str, start: int, found: str) -> bool:
     item = item_value(text, start)
     span = _FROM_ONE.fullmatch(found)
     return item is not None and item.isdigit() and span is not None and int(span.group(1)) == int(item) - 1
+
+
+def _unless_with_its_case(
+    found: tuple[Finding, ...], text: str, cs: int, ce: int, otherwise: str | None
+) -> tuple[Finding, ...]:
+    """ "Unless A, X; in that case Y" ("X unless A, in which case Y"): the "unless" finding's fix takes
+    in the case's too ("If not A, X; otherwise, Y"). Fixed alone, "if not A, ..., in which case Y"
+    would make the case the negated one, and Y's condition the opposite of what was written."""
+    out = []
+    for x in found:
+        if (
+            x.rule == "condition-connector"
+            and x.suggestion is not None
+            and x.end <= cs
+            and text[x.start : x.start + 7].lower() == "unless "
+        ):
+            fix = x.suggestion + text[x.end : cs] + (otherwise or "")
+            x = finding(
+                "condition-connector",
+                x.start,
+                ce,
+                fix,
+                found=text[x.start : x.start + 6],
+                advice=f'write "{fix}"',
+                what="a condition",
+            )
+        out.append(x)
+    return tuple(out)
 
 
 def _with_findings(facts: SentenceFacts, more: list[Finding]) -> SentenceFacts:
