@@ -377,6 +377,13 @@ _DONE_WHEN = re.compile(
 )
 
 
+_DONE_AFTER = re.compile(
+    r"^(?P<when>once|when|as soon as) [^,;]+?(?P<done>, (?:the (?:whole |entire )?(?:procedure|task|process|operation)"
+    r"|we|you) (?:is|are) (?:done|finished|complete|completed|over))(?=[.!]?$)",
+    re.IGNORECASE,
+)
+
+
 def _done_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "We are done when the ROI can be seen", "The task is complete once all rings are on their
     pegs" read as "The procedure is repeated until ...": the procedure goes on until then. It had
@@ -384,7 +391,12 @@ def _done_when(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...
     checker's rewrite of "when", reads the same.)"""
     m = _DONE_WHEN.search(norm)  # (at the start, or after "; ": "... lifts it; the task ends when ...")
     if m is None:
-        return norm, offsets
+        first = _DONE_AFTER.match(norm)
+        if first is None:
+            return norm, offsets
+        # "Once all rings are on their pegs, the task is complete": the same, its state written first
+        repeated = ("T" if norm[0].isupper() else "t") + "he procedure is repeated until"
+        return _rewritten(norm, offsets, [(*first.span("when"), repeated), (*first.span("done"), "")])
     repeated = ("T" if m.group("done")[0].isupper() else "t") + "he procedure is repeated"
     return _rewritten(norm, offsets, [(*m.span("done"), repeated), (*m.span("when"), "until")])
 
@@ -813,15 +825,30 @@ def _more_whens(norm: str, start: int) -> list[tuple[int, int, str]]:
 
 
 _FOR_EACH = re.compile(r"(for)(?= (?:each|every|all|the remaining) [\w -]+:\s*$)", re.IGNORECASE)
+# "Each ring is transferred as follows.", "Every ring is moved in the following way:"
+_EACH_AS_FOLLOWS = re.compile(
+    r"^(?P<each>each|every) (?P<thing>[\w -]+?) (?P<how>is [a-z]+(?:ed|en|t) (?:as follows|in the following way))"
+    r"(?P<end>\s*[.:]?\s*)$",
+    re.IGNORECASE,
+)
 
 
 def _for_each_heading(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """A heading "For each ring:" over the steps that follow reads as "Repeat for each ring:": the
     steps are done again for every ring, a repeat of the procedure to its goal (as "Do this for all
-    rings"). It had been a heading with no step, so the plan ended after the first ring."""
+    rings"). It had been a heading with no step, so the plan ended after the first ring. So does
+    "Each ring is transferred as follows." (``_EACH_AS_FOLLOWS``)."""
     m = _FOR_EACH.match(norm)
     if m is None:
-        return norm, offsets
+        e = _EACH_AS_FOLLOWS.match(norm)
+        if e is None:
+            return norm, offsets
+        # "Each ring is transferred as follows." as "Repeat for each ring:": the steps after it (it
+        # had been a transfer of its own, before the ring was found)
+        verb = "Repeat for " + e.group("each").lower()
+        return _rewritten(
+            norm, offsets, [(0, e.end("each"), verb), (e.start("how") - 1, e.end("how"), ""), (*e.span("end"), ":")]
+        )
     verb = "Repeat" if m.group(1)[0].isupper() else "repeat"
     return _rewritten(norm, offsets, [(0, m.end(1), verb), (m.end(1), m.end(1) + 1, " for ")])  # "For" is the verb
 
@@ -1551,8 +1578,16 @@ def _heading_over_step(doc: Any, profile: DomainProfile) -> int:
         return 0
     label = doc[:mark]
     words = " ".join(t.lower_ for t in label)
+    # "Adjust: if the ROI is not visible, the gripper moves ...": a one-word phase name over a step
+    # that says who acts (it had been a step of its own, ``place(Agent)``); not "Repeat:"
+    verb_label = (
+        len(label) == 1
+        and label[0].pos_ == "VERB"
+        and profile.canonical_verb(label[0].lemma_) != "repeat"
+        and any(t.dep_ in ("nsubj", "nsubjpass") and names_agent(t, profile) for t in doc[mark + 1 :])
+    )
     if (
-        not any(t.pos_ in ("NOUN", "PROPN", "NUM") for t in label)
+        not (verb_label or any(t.pos_ in ("NOUN", "PROPN", "NUM") for t in label))
         or words in profile.scene_labels
         or any(
             names_agent(t, profile) or t.lemma_.lower() in profile.robot_nouns or t.lower_ in profile.temporal_advmods

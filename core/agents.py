@@ -15,6 +15,7 @@ arm), and the action's ``agent`` stays None with the arms in ``extra["agents"]``
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, replace
 
 from core.profile import DomainProfile
@@ -54,6 +55,23 @@ def _the_pair(setup: Setup, profile: DomainProfile) -> tuple[str, ...]:
             by_kind.setdefault(kind, []).append(a.id)
     pairs = [ids for ids in by_kind.values() if len(ids) == 2]
     return tuple(pairs[0]) if len(pairs) == 1 else ()
+
+
+def _arms_of_kind(ref: NounRef, setup: Setup) -> tuple[str, ...]:
+    """The arms that ``ref``'s acronym names with a number ("that PSM" of PSM1 and PSM2, not of the
+    ECM), when that is some of the arms but not all. (The parse reads the acronym as "arm", so the
+    phrase's words as written say which.)"""
+    words = {w.lower().removesuffix("s") for w in re.findall(r"[A-Za-z]+", ref.text)}
+    kinds: dict[str, list[str]] = {}
+    for a in setup.arms:
+        for n in a.names:
+            m = re.fullmatch(r"([A-Z]{2,})\s*-?\s*\d+", n)
+            if m is not None and a.id not in kinds.setdefault(m.group(1).lower(), []):
+                kinds[m.group(1).lower()].append(a.id)
+    return next(
+        (tuple(ids) for kind, ids in kinds.items() if kind in words and len(ids) < len(setup.arms)),
+        (),
+    )
 
 
 def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentResolution:
@@ -108,6 +126,14 @@ def resolve_ref(ref: NounRef, setup: Setup, profile: DomainProfile) -> AgentReso
         if ref.every and not ref.other and (len(setup.arms) == 2 or (ref.each and setup.arms)):
             # "both arms", "the arms" when the robot has two, and "each arm", "all arms": each of them
             return AgentResolution(None, ref, candidates=tuple(a.id for a in setup.arms), collective=True)
+        kind = _arms_of_kind(ref, setup)
+        if kind and not ref.other:
+            # "the PSM", "both PSMs" of PSM1, PSM2 and the ECM: the arms the setup names so
+            if len(kind) == 1:
+                return AgentResolution(kind[0], ref)
+            if ref.every:
+                return AgentResolution(None, ref, candidates=kind, collective=True)
+            return AgentResolution(None, ref, ambiguous=True, candidates=kind)
         pair = _the_pair(setup, profile) if ref.both and not ref.other else ()
         if pair:
             # "both arms" of two gripper arms and a camera arm: the two that carry the same kind

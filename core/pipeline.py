@@ -1022,9 +1022,13 @@ _UNCHANGED: Any = object()
 
 
 def _could_be(ref: NounRef, arm_id: str | None, setup: Setup, profile: DomainProfile) -> bool:
-    """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm)."""
+    """Whether the arm ``arm_id`` fits ``ref`` ("the same gripper" is no camera arm, "that PSM" no ECM)."""
     arm = next((a for a in setup.arms if a.id == arm_id), None)
-    return arm is not None and (ref.instrument is None or carries(arm.instruments, ref.instrument, profile))
+    if arm is None or (ref.instrument is not None and not carries(arm.instruments, ref.instrument, profile)):
+        return False
+    named = resolve_ref(ref, setup, profile)
+    fits = (named.agent,) if named.agent is not None else named.candidates
+    return not fits or arm.id in fits
 
 
 def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:

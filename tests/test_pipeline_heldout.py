@@ -3686,3 +3686,60 @@ def test_doing_this_until_every_thing_is_done_is_a_repeat(analyzer: Analyzer) ->
             "The first arm lifts the flap. Do this until the ROI is visible.": "do(Agent, flap) U visible(roi)",
         },
     )
+
+
+def test_repeating_the_following_is_a_repeat(analyzer: Analyzer) -> None:
+    # the heading had been a scene, and the procedure ended after one ring
+    assert_templates(
+        analyzer,
+        {
+            "Repeat the following until all rings are on their target pegs:": "repeat(procedure) U on(ring, peg)",
+            "Until all rings are on their target pegs, repeat the following:": "repeat(procedure) U on(ring, peg)",
+            "Do the following until all rings are on their target pegs:": "repeat(procedure) U on(ring, peg)",
+        },
+    )
+
+
+def test_an_acronym_names_the_arms_numbered_by_it(analyzer: Analyzer) -> None:
+    # "that PSM" had been the ECM named before, and "the PSMs" any one arm
+    dvrk = "The robot has three arms: PSM1 and PSM2 hold graspers and the ECM holds the endoscope.\n\n"
+    assert_templates(
+        analyzer,
+        {
+            "The ECM picks a grasping point. Whichever PSM is closer to it approaches the point. That PSM lifts the"
+            " flap.": "lift(Agent, flap)",
+            "The PSMs move home.": "move(first_arm, home) ∧ move(second_arm, home)",
+            "PSM2 grasps the ring.": "grasp(second_arm, ring)",
+            "The ECM finds a ring.": "identify(third_arm, ring)",
+        },
+        setup=dvrk,
+    )
+    doc = analyzer.analyze(dvrk + "The ECM finds a ring. The PSM grasps it.")
+    assert doc.sentences[-1].actions[0].extra["agent_candidates"] == ["first_arm", "second_arm"]
+
+
+def test_a_phase_name_over_a_step_is_a_heading(analyzer: Analyzer) -> None:
+    # "Adjust:" had been a step of its own, place(Agent), which the tissue planner does not know
+    assert_templates(
+        analyzer,
+        {
+            "Adjust: if the region of interest is not visible, the gripper moves the tissue toward the centre of the"
+            " flap.": "move(Agent, tissue) ← ¬visible(roi)",
+            # a loop's name is kept
+            "Repeat: the camera finds a ring.": "identify(third_arm, ring)",
+        },
+    )
+
+
+def test_each_thing_done_as_follows_and_a_goal_written_first(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # a transfer of its own, before the ring was found
+            "Each ring is transferred as follows.": "repeat(procedure) U goal",
+            "Every ring is moved in the following way:": "repeat(procedure) U goal",
+            # a scene, so the procedure ended after one ring
+            "Once all rings are on their target pegs, the task is complete.": "repeat(procedure) U on(ring, peg)",
+            "When the region of interest is visible, we are done.": "repeat(procedure) U visible(roi)",
+        },
+    )

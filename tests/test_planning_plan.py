@@ -974,3 +974,36 @@ def test_a_peg_text_in_the_second_person_with_a_relative_clause_plans_as_shipped
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_dvrk_tissue_text_with_that_psm_plans_as_shipped() -> None:
+    # "That PSM then retracts the flap" had been the ECM named two sentences before
+    text = (
+        "The robot has three arms: PSM1 and PSM2 hold graspers and the ECM holds the endoscope.\n\n"
+        "A flap of fat hides the region of interest.\n\n"
+        "The ECM picks a grasping point on the flap. Whichever PSM is closer to it approaches the point and grasps "
+        "the flap. That PSM then retracts the flap upward until the region of interest is exposed, the force limit "
+        "is reached or the height limit is reached. If the region of interest is still covered, the PSM pulls the "
+        "flap toward its centre. If it is still covered after that, the PSM lets go and the ECM picks another point. "
+        "The ECM and the PSMs continue in this way until the region of interest is exposed.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_peg_text_transferring_each_ring_as_follows_plans_as_shipped() -> None:
+    # "Each ring is transferred as follows." had been a transfer before the ring was found
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "Four rings are placed on the board.\n\n"
+        "Each ring is transferred as follows.\n"
+        "1. The camera identifies the ring and its target peg.\n"
+        "2. The first arm reaches the ring if it is closer to the first arm; otherwise the second arm reaches it.\n"
+        "3. The arm grasps the ring and, if the ring is on a peg, extracts it.\n"
+        "4. If the target peg is closer to the other arm, the ring is transferred to that arm.\n"
+        "5. The arm holding the ring reaches the target peg, places the ring on it and opens its gripper.\n"
+        "6. The arm moves to its home position.\n"
+        "Once all rings are on their target pegs, the task is complete.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
