@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from core.conditions import LocalCondition, build_condition
+from core.document import QUESTION_CONDITION
 from core.profile import DomainProfile
 from core.roles import (
     ClauseRegion,
@@ -176,6 +177,7 @@ def parser_input(
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _acronym_arms(norm, offsets, profile)
+    norm, offsets = _question_conditions(norm, offsets)
     norm, offsets = _all_limits(norm, offsets, profile)
     norm, offsets = _up_to_limit(norm, offsets)
     norm, offsets = _stopping_when(norm, offsets, profile)
@@ -441,6 +443,38 @@ _IF_LIKE = re.compile(
 # "in any other case, the second arm does": an otherwise in other words (the parser made "case"
 # the object of the left-out verb: reach(second_arm, case))
 _OTHER_CASE = re.compile(r"\bin (?:(?:any|every|the) other case|(?:all )?other cases)\b", re.IGNORECASE)
+
+
+def _lowered(word: str) -> str:
+    """A sentence's first letter in the middle of one ("Ring" -> "ring"; not "ROI" or "PSM1")."""
+    return word[:1].lower() if word[1:2].islower() or len(word) == 1 else word[:1]
+
+
+def question_condition(text: str) -> tuple[int, int, str] | None:
+    """Where a checklist's question opens ``text`` ("Ring on a peg? Extract it."), up to the step's
+    first word, and its rewrite in the method's words ("If ring on a peg, extract"), or None."""
+    m = QUESTION_CONDITION.match(text)
+    if m is None:
+        return None
+    q = m.group("q")
+    word = re.match(r"[\w-]+", text[m.start("next") :])
+    nxt = word.group(0) if word is not None else m.group("next")
+    return 0, m.start("next") + len(nxt), f"If {_lowered(q)}{q[1:]}, {_lowered(nxt)}{nxt[1:]}"
+
+
+def _question_conditions(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Ring on a peg? Extract it." read as "If ring on a peg, extract it.": the question is the
+    step's condition (the copula it leaves out is written in after, ``_copula_gaps``). It had been a
+    scene of its own ("ring(Agent, peg)"), and the step after it was done always."""
+    m = QUESTION_CONDITION.match(norm)
+    if m is None:
+        return norm, offsets
+    q, nxt = m.group("q"), norm[m.start("next") :].split(" ", 1)[0]
+    return _rewritten(
+        norm,
+        offsets,
+        [(0, 1, f"If {_lowered(q)}"), (*m.span("mark"), ","), (m.start("next"), m.end("next"), _lowered(nxt))],
+    )
 
 
 def rewritten_connectors(text: str) -> list[tuple[int, int]]:
@@ -1109,6 +1143,16 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             and _verbless_clause(doc, t, profile, after_plural=True)
         ):
             out[t.i] = low  # "Both gripper arms return/NN to their home positions": the plural's verb
+        elif (
+            t.pos_ == "ADJ"
+            and low in profile.verb_to_action
+            and t.i > 0
+            and doc[t.i - 1].lower_ in (",", "and", "then")
+            and nxt is not None
+            and (nxt.text in (",", ".", ";") or nxt.lower_ in ("and", "then"))
+            and any(v.tag_ == "VB" and v.dep_ in ("ROOT", "conj") for v in doc[: t.i])
+        ):
+            out[t.i] = low  # "reach the peg, place the ring, open/JJ, go home": a step of a list of imperatives
     return out
 
 
@@ -1474,6 +1518,15 @@ def _copula_gap(span: Any) -> tuple[int, int, int, str] | None:
         # "if ring close to arm 1": "ring" read as the -ing form of "re"; a true one ("until
         # reaching the peg") has no state word after it
         nxt = w.doc[w.i + 1] if w.i + 1 < len(w.doc) else None
+        prev = w.doc[w.i - 1] if w.i > 0 else None
+        if (
+            w.tag_ == "VBP"
+            and prev is not None
+            and prev.tag_ == "NN"
+            and nxt is not None
+            and nxt.lower_ in _STATE_WORDS
+        ):
+            return True  # "if the target peg/VBP out of reach": a compound's head read as a verb of a singular
         return w.tag_ == "VBG" and nxt is not None and (nxt.tag_ in ("JJ", "VBN") or nxt.lower_ in _STATE_WORDS)
 
     if len(span) < 2 or any(

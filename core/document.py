@@ -26,6 +26,15 @@ from dataclasses import dataclass
 from core.profile import default_profile
 
 _BLANK_LINE = re.compile(r"\r?\n[ \t\f\v\r]*\n(?:[ \t\f\v\r]*\n)*")
+# "Ring on a peg? Extract it.", "ROI still hidden? Move the tissue ...": a checklist's question, the
+# condition of the step after it on its line (not a question that asks for something: "which", "is")
+QUESTION_CONDITION = re.compile(
+    r"^(?P<q>(?!(?:what|which|who|whom|whose|why|how|when|where|whether|is|are|was|were|do|does|did|can|could"
+    r"|has|have|had|should|shall|will|would|may|might|must)\b)[^?.;:!]{2,80}?)(?P<mark>\?)(?P<gap> +)(?P<next>\S)",
+    re.IGNORECASE,
+)
+
+
 _END = re.compile(r"[.!?]+[\"')\]»”’]*(?=\s|$)")
 # a list item's marker: a number, a letter or a roman numeral with "." or ")" (or in brackets), or
 # a bullet; then blanks. _ITEM: such a marker opening a line (group "n": the number, letter or numeral).
@@ -254,6 +263,8 @@ def _sentences_in(text: str, para: ParagraphSpan, first_index: int = 0) -> list[
                 and _is_abbreviation(text, pos, dot, abbreviations, final)
             ):
                 continue  # "e.g. the red one": an abbreviation, unless it ends the paragraph or item
+            if text[dot] == "?" and end < item_end and QUESTION_CONDITION.match(text[pos:item_end].lstrip()):
+                continue  # "Ring on a peg? Extract it.": the question is the condition of its line's step
             s, e = _strip(text, pos, end)
             if e > s:
                 out.append(SentenceSpan(first_index + len(out), s, e, para.index, text[s:e]))

@@ -50,6 +50,8 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # a checklist's question, read as the condition of its line's step
+    ("Ring on a peg? Extract it.", "condition-connector", "If ring on a peg, extract it."),
     # "in that case" after "unless" is the exception: the fix of the "unless" takes it in
     (
         "Unless the ring is closer to the second arm, the first arm reaches it; in that case the second arm reaches it.",

@@ -3743,3 +3743,49 @@ def test_each_thing_done_as_follows_and_a_goal_written_first(analyzer: Analyzer)
             "When the region of interest is visible, we are done.": "repeat(procedure) U visible(roi)",
         },
     )
+
+
+def test_a_checklist_question_is_the_condition_of_its_lines_step(analyzer: Analyzer) -> None:
+    # the question had been a scene of its own (ring(Agent, peg)), and the step done always
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring.\nRing on a peg? Extract it.": "extract(Agent, ring) ← on(ring, peg)",
+            "The camera finds a ring.\nTarget peg out of reach? Hand the ring over to the other gripper.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+            "The gripper lifts the tissue.\nROI still hidden? Move the tissue toward the flap centre.": (
+                "move(Agent, tissue) ← ¬visible(roi)"
+            ),
+            # "if the target peg/VBP out of reach": the copula is still written in
+            "The camera finds a ring. If the target peg out of reach, hand the ring over to the other gripper.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+        },
+    )
+    # a question that asks, and one at the end of its line, stay sentences of their own
+    for text in ("Is the ring on a peg? Extract it.", "Ring on a peg?\nExtract it."):
+        doc = analyzer.analyze(THREE_ARMS + "The camera finds a ring. " + text)
+        assert doc.sentences[-1].text == "Extract it.", text
+        assert [ltl.unicode(a.template) for a in doc.sentences[-1].actions] == ["extract(Agent, ring)"], text
+
+
+def test_a_bare_open_in_a_list_of_imperatives_is_a_step(analyzer: Analyzer) -> None:
+    # "open" had been an adjective of the ring, and the gripper never opened
+    assert_templates(
+        analyzer,
+        {
+            "Reach the target peg, place the ring, open, go home.": [
+                "reach(Agent, peg)",
+                "place(Agent, ring)",
+                "open(Agent)",
+                "move(Agent, home)",
+            ],
+            "Reach the target peg, place the ring, open and go home.": [
+                "reach(Agent, peg)",
+                "place(Agent, ring)",
+                "open(Agent)",
+                "move(Agent, home)",
+            ],
+        },
+    )

@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from core import ltl
-from core.actions import in_that_case, never_past, rewritten_connectors, rewritten_stops
+from core.actions import in_that_case, never_past, question_condition, rewritten_connectors, rewritten_stops
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.connectors import connector_findings
@@ -152,6 +152,14 @@ class Checker:
             finding("loop-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"')
             for a, b, fix in never_past(text)
         ]
+        asked = question_condition(text)
+        if asked is not None:
+            # "Ring on a peg? Extract it.", read as "If ring on a peg, extract it."
+            a, b, fix = asked
+            q = text[: text.index("?") + 1]
+            limits.append(
+                finding("condition-connector", a, b, fix, found=q, advice=f'write "{fix}"', what="a condition")
+            )
         facts = _with_findings(facts, limits)
         if not (spans or stops) or not hasattr(self.analyzer, "parse_as_written"):
             return facts
