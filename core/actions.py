@@ -178,6 +178,7 @@ def parser_input(
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _question_conditions(norm, offsets)
+    norm, offsets = _after_which(norm, offsets)
     norm, offsets = _all_limits(norm, offsets, profile)
     norm, offsets = _up_to_limit(norm, offsets)
     norm, offsets = _stopping_when(norm, offsets, profile)
@@ -460,6 +461,26 @@ def question_condition(text: str) -> tuple[int, int, str] | None:
     word = re.match(r"[\w-]+", text[m.start("next") :])
     nxt = word.group(0) if word is not None else m.group("next")
     return 0, m.start("next") + len(nxt), f"If {_lowered(q)}{q[1:]}, {_lowered(nxt)}{nxt[1:]}"
+
+
+# "The camera identifies a ring, after which the closer gripper reaches it": the next step
+_AFTER_WHICH = re.compile(
+    r"(?P<lead>,|;) (?P<words>after which|following which|whereupon|upon which)(?P<comma>,?)(?= )", re.I
+)
+
+
+def after_which(text: str) -> list[tuple[int, int, str]]:
+    """Where ``text`` orders the next step by a relative ("..., after which the gripper ..."), and
+    the rewrite in the method's words ("; then"): the checker's finding (``_after_which``)."""
+    return [(m.start(), m.end(), "; then") for m in _AFTER_WHICH.finditer(text)]
+
+
+def _after_which(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The camera identifies a ring and its target peg, after which the closer gripper reaches the
+    ring and grasps it" read as "...; then the closer gripper reaches ...": the parser hung the
+    clause on the peg as a relative one, so the reach and the grasp were lost (or the grasp was
+    the camera's)."""
+    return _rewritten(norm, offsets, [(a, b, "; then") for a, b, _fix in after_which(norm)])
 
 
 def _question_conditions(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -1751,6 +1772,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_gone_on,
         _object_conjunct,
         _relative_conjunct,
+        _state_joined_to_its_clause,
         _then_step,
         _then_after_a_clause,
         _loose_object,
@@ -1794,6 +1816,8 @@ def _relative_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         if profile.canonical_verb(t.lemma_.lower()) is None or any(c.dep_.startswith("nsubj") for c in t.children):
             continue
+        if any(c.dep_.startswith("nsubj") and c.tag_ not in ("WDT", "WP") for c in rel.children):
+            continue  # "..., after which the gripper reaches the ring and grasps it": the gripper's
         noun = rel.head
         main = next((a for a in noun.ancestors if a.pos_ in ("VERB", "AUX")), None)
         if main is None or noun.dep_.startswith("nsubj") or main.i > noun.i:
@@ -2021,6 +2045,47 @@ def _then_after_a_clause(doc: Any, profile: DomainProfile) -> _Tree | None:
         if c.dep_ == "punct" and c.i > root.i:
             heads[c.i] = first.i  # the full stop
     return heads, deps, pos, tags, lemmas
+
+
+def _state_joined_to_its_clause(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "It keeps lifting while the ROI is hidden and neither the maximum height nor the maximum
+    force has been reached": the parser joined the second state to the main verb, not to the
+    while-clause it follows, and it was a step of its own (``reach(Agent, max_height)``), lost to
+    the loop. A state right after a clause of a loop or a condition (after the main verb), joined by
+    "and" or "or", is that clause's conjunct."""
+    markers = {w for w in profile.connector_phrases("condition", "loop") if " " not in w}
+    for t in doc:
+        main = t.head
+        if t.dep_ not in ("conj", "ccomp") or main.pos_ != "VERB" or t.i < main.i:
+            continue
+        state = t.lemma_ == "be" or any(
+            c.dep_ in ("auxpass", "cop") or (c.dep_, c.lemma_) == ("aux", "be") for c in t.children
+        )
+        if not state:
+            continue  # (a state: "has been reached", "is visible")
+        if not any(c.dep_.startswith("nsubj") for c in t.children):
+            continue
+        clause = next(
+            (
+                c
+                for c in main.children
+                if c.dep_ == "advcl"
+                and main.i < c.i < t.i
+                and any(m.dep_ == "mark" and m.lower_ in markers for m in c.children)
+            ),
+            None,
+        )
+        if clause is None:
+            continue
+        # (the parser may hang the "and" on the clause, as if another of its states followed)
+        edge = clause.right_edge.i
+        cc = doc[edge] if doc[edge].dep_ == "cc" else doc[edge + 1] if edge + 1 < len(doc) else None
+        if cc is None or cc.lower_ not in ("and", "or") or t.left_edge.i != cc.i + 1:
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i] = heads[cc.i] = clause.i
+        return heads, deps, pos, tags, lemmas
+    return None
 
 
 def _instrument_name(doc: Any, profile: DomainProfile) -> _Tree | None:

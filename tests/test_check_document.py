@@ -50,6 +50,21 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # a relative that orders the steps; the parse reads it so (it had lost the steps after it)
+    (
+        "The camera identifies a ring, after which the first arm reaches it.",
+        "sequence-connector",
+        "The camera identifies a ring; then the first arm reaches it.",
+    ),
+    # "while ... and neither A nor B has been reached": the negation of "neither" is "or" (the
+    # rewrite had been "neither ... has not been reached")
+    (
+        "The first arm lifts the tissue while the region of interest is hidden and neither the maximum height nor"
+        " the maximum force has been reached.",
+        "loop-connector",
+        "The first arm lifts the tissue until the region of interest is visible or the maximum height or the maximum"
+        " force has been reached.",
+    ),
     # a checklist's question, read as the condition of its line's step
     ("Ring on a peg? Extract it.", "condition-connector", "If ring on a peg, extract it."),
     # "in that case" after "unless" is the exception: the fix of the "unless" takes it in

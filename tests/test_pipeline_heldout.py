@@ -3789,3 +3789,33 @@ def test_a_bare_open_in_a_list_of_imperatives_is_a_step(analyzer: Analyzer) -> N
             ],
         },
     )
+
+
+def test_after_which_is_the_next_step(analyzer: Analyzer) -> None:
+    # the reach and the grasp had been lost (a relative clause of the peg)
+    assert_templates(
+        analyzer,
+        {
+            "The camera identifies a ring and its target peg, after which the closer gripper reaches the ring and"
+            " grasps it.": [
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)",
+                "○ reach(Agent, ring)",
+                "○ grasp(Agent, ring)",
+            ],
+        },
+    )
+
+
+def test_a_state_after_a_loops_clause_is_that_clauses(analyzer: Analyzer) -> None:
+    # the second state had been a step of its own (reach(Agent, max_height)), lost to the loop
+    assert_templates(
+        analyzer,
+        {
+            "The first arm lifts the tissue. It keeps lifting while the region of interest is hidden and neither the"
+            " maximum height nor the maximum force has been reached.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))"
+            ),
+            "The first arm lifts the tissue while the region of interest is hidden and the maximum force is not"
+            " reached.": "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))",
+        },
+    )

@@ -132,6 +132,14 @@ def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None
     pieces: list[str] = []
     opposites = opposites or {}
     subject = next((c for c in head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    neither = next((c for c in subject.children if c.lower_ == "neither"), None) if subject is not None else None
+    if not negs and neither is not None:
+        # "neither the height nor the force has been reached" -> "the height or the force has been
+        # reached" (it had been "... has not been reached", a double negative)
+        for t in tokens:
+            if t.i != neither.i:
+                pieces.append(t.text_with_ws if t.lower_ != "nor" else f"or{t.whitespace_}")
+        return "".join(pieces).strip()
     if not negs and subject is not None and any(c.lower_ in _ALL_WORDS for c in subject.children):
         # "all rings are on their pegs" -> "not all rings are on their pegs" (not "all rings are not
         # on their pegs", which says that none is)

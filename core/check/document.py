@@ -17,7 +17,14 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from core import ltl
-from core.actions import in_that_case, never_past, question_condition, rewritten_connectors, rewritten_stops
+from core.actions import (
+    after_which,
+    in_that_case,
+    never_past,
+    question_condition,
+    rewritten_connectors,
+    rewritten_stops,
+)
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.connectors import connector_findings
@@ -151,6 +158,11 @@ class Checker:
         limits = [
             finding("loop-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"')
             for a, b, fix in never_past(text)
+        ]
+        # "..., after which the gripper reaches it", read as "...; then the gripper reaches it"
+        limits += [
+            finding("sequence-connector", a, b, fix, found=text[a:b].lstrip(",; "), advice=f'write "{fix}"')
+            for a, b, fix in after_which(text)
         ]
         asked = question_condition(text)
         if asked is not None:
