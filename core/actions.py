@@ -179,6 +179,7 @@ def parser_input(
     norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _question_conditions(norm, offsets)
     norm, offsets = _after_which(norm, offsets)
+    norm, offsets = _fronted_tool(norm, offsets)
     norm, offsets = _all_limits(norm, offsets, profile)
     norm, offsets = _up_to_limit(norm, offsets)
     norm, offsets = _stopping_when(norm, offsets, profile)
@@ -481,6 +482,22 @@ def _after_which(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, .
     clause on the peg as a relative one, so the reach and the grasp were lost (or the grasp was
     the camera's)."""
     return _rewritten(norm, offsets, [(a, b, "; then") for a, b, _fix in after_which(norm)])
+
+
+# "With the gripper that holds the ring we reach the peg": a fronted instrument with no comma
+_FRONTED_TOOL = re.compile(
+    r"^(?:with|using) (?:the|a|an|its|their|this|that) [^,;.:]+?(?P<at>)(?= (?:we|you) [a-z])", re.I
+)
+
+
+def _fronted_tool(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "With the gripper that holds the ring we reach the target peg and put the ring on it" read
+    with a comma after the instrument: the parser had made "we reach" a relative clause of the ring,
+    rooted the sentence on "With", and it was a scene."""
+    m = _FRONTED_TOOL.match(norm)
+    if m is None:
+        return norm, offsets
+    return _rewritten(norm, offsets, [(m.end("at"), m.end("at"), ",")])
 
 
 def _question_conditions(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -3461,7 +3478,8 @@ class SentenceAnalyser:
                 # "the grasper is brought to it and closes on the flap": the subject of the verb before
                 s0 = next((c for c in v.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
                 closed = shared = ref(s0.i) if s0 is not None else None
-            if action == "close" and closed is not None and closed.instrument is not None and not passive:
+            # ("close it on the ring": what closes on a thing is an instrument, whatever "it" names)
+            if action == "close" and closed is not None and (closed.instrument or closed.pronoun) and not passive:
                 # "closes its gripper on the tissue", "the jaws close around the needle": closing an
                 # instrument on a thing grasps it (it was close(Agent, gripper), which no planner knows)
                 on = next(

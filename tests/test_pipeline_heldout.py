@@ -3819,3 +3819,21 @@ def test_a_state_after_a_loops_clause_is_that_clauses(analyzer: Analyzer) -> Non
             " reached.": "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force))",
         },
     )
+
+
+def test_a_fronted_instrument_with_no_comma_and_closing_it_on_a_thing(analyzer: Analyzer) -> None:
+    assert_templates(
+        analyzer,
+        {
+            # a scene: "we reach" had been a relative clause of the ring
+            "With the gripper that holds the ring we reach the target peg and put the ring on it.": [
+                "reach(Agent, peg)",
+                "place(Agent, ring)",
+            ],
+            # close(Agent, gripper), which no planner knows
+            "We then move the nearer gripper to the ring and close it on the ring.": [
+                "○ move(Agent, ring)",
+                "○ grasp(Agent, ring)",
+            ],
+        },
+    )

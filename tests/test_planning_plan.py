@@ -1007,3 +1007,19 @@ def test_a_peg_text_transferring_each_ring_as_follows_plans_as_shipped() -> None
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_peg_text_in_the_first_person_plural_plans_as_shipped() -> None:
+    # "close it on the ring" had been close(Agent, gripper), and "With the gripper that holds the ring
+    # we reach the target peg and put the ring on it" a scene: no plan was found
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "Four rings are placed on the board.\n\n"
+        "We start by locating a ring and its target peg with the camera. We then move the nearer gripper to the "
+        "ring and close it on the ring. If the ring sits on a peg, we lift it off. If the target peg is too far for "
+        "this gripper, we pass the ring to the other one. With the gripper that holds the ring we reach the target "
+        "peg and put the ring on it. We then open the gripper and bring the arm back home. We continue until every "
+        "ring is on its target peg.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
