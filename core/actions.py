@@ -522,13 +522,38 @@ def rewritten_connectors(text: str) -> list[tuple[int, int]]:
     return [m.span() for m in (*_IF_LIKE.finditer(text), *_OTHER_CASE.finditer(text))]
 
 
-def rewritten_stops(text: str) -> list[tuple[int, int]]:
+def _base_of_gerund(gerund: str, profile: DomainProfile) -> str:
+    """ "lifting" lift, "raising" raise, "gripping" grip: the profile's verb that the -ing form is of."""
+    stem = gerund.lower().removesuffix("ing")
+    for base in (stem, stem + "e", stem[:-1]):
+        if base in profile.verb_to_action:
+            return base
+    return stem
+
+
+@dataclass(frozen=True)
+class RewrittenStop:
+    """A stop of an -ing form that the parse reads as "until" (``rewritten_stops``)."""
+
+    start: int  # the stop ("stops lifting when"), or the "and" before it ("and stops lifting once")
+    end: int  # the end of its "when"
+    verb: str | None  # what is said in its place ("lift": "lifts until"), or None for "until" alone
+    third_person: bool = False
+
+
+def rewritten_stops(text: str, profile: DomainProfile) -> list[RewrittenStop]:
     """Where ``text`` has a stop of an -ing form ("It stops lifting once ...", "..., and stops
-    lifting when ...") that the parse reads as "until" (``_stop_sentence``, ``_stopping_when``):
-    the checker flags the -ing form on a parse of the text as written."""
+    lifting when ...") that the parse reads as "until" (``_stop_sentence``, ``_stopping_when``).
+    The checker flags these on the text as written."""
+    out = []
     first = _STOP_SENTENCE.match(text)
-    found = [*([first] if first else []), *_STOPPING.finditer(text)]
-    return [(m.start("stop"), m.end("obj")) for m in found if (m.group("obj") or "").lower().endswith("ing")]
+    if first is not None and (first.group("obj") or "").lower().endswith("ing"):
+        verb = _base_of_gerund(first.group("obj").split()[-1], profile)
+        out.append(RewrittenStop(first.start("stop"), first.end("when"), verb, bool(first.group("s"))))
+    for m in _STOPPING.finditer(text):
+        if (m.group("obj") or "").lower().endswith("ing"):
+            out.append(RewrittenStop(m.start() + (text[m.start()] == " "), m.end(), None))  # (from the "and")
+    return out
 
 
 def _other_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:

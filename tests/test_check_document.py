@@ -50,6 +50,19 @@ def test_shipped_texts_have_no_error(analyzer, path: Path) -> None:  # type: ign
 
 
 ROUND_TRIPS = [
+    # a stop of an -ing form, in the method's words (it had gone unflagged after "when", and the
+    # rewrite had been "lifts" with "once" kept: a lift after the state)
+    ("The first arm lifts the flap. It stops lifting when the ROI is visible.", "loop-connector", None),
+    (
+        "The first arm lifts the flap and stops lifting once the ROI is visible.",
+        "loop-connector",
+        "The first arm lifts the flap until the ROI is visible.",
+    ),
+    (
+        "The first arm lifts the flap, stopping raising when the ROI is visible.",
+        "loop-connector",
+        "The first arm lifts the flap until the ROI is visible.",
+    ),
     # a relative that orders the steps; the parse reads it so (it had lost the steps after it)
     (
         "The camera identifies a ring, after which the first arm reaches it.",
@@ -602,8 +615,7 @@ def test_stopping_an_action_is_an_iteration_to_rewrite(analyzer) -> None:  # typ
     text = SETUP + LEAD + "The first arm stops lifting once the force is maximal."
     doc = run(analyzer, text)
     (d,) = [d for d in doc.all_diagnostics if d.rule == "loop-connector"]
-    assert (text[d.start : d.end], d.suggestion) == ("stops lifting", "lifts")
-    assert "until" in d.message
+    assert (text[d.start : d.end], d.suggestion) == ("stops lifting once", "lifts until")
 
 
 def test_a_stop_of_an_ing_form_read_as_until_is_still_flagged(analyzer) -> None:  # type: ignore[no-untyped-def]
@@ -612,7 +624,7 @@ def test_a_stop_of_an_ing_form_read_as_until_is_still_flagged(analyzer) -> None:
     text = SETUP + "The first arm lifts the flap and stops lifting once the ROI is visible."
     doc = run(analyzer, text)
     assert [ltl.unicode(t) for t in doc.sentences[-1].templates] == ["lift(first_arm, flap) U visible(roi)"]
-    assert flagged(doc, "loop-connector") == ["stops lifting"]
+    assert flagged(doc, "loop-connector") == ["and stops lifting once"]
 
 
 def test_doing_two_things_at_the_same_time_is_flagged_and_keeps_the_step(analyzer) -> None:  # type: ignore[no-untyped-def]

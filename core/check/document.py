@@ -18,6 +18,7 @@ from typing import Any
 
 from core import ltl
 from core.actions import (
+    RewrittenStop,
     after_which,
     in_that_case,
     never_past,
@@ -28,7 +29,6 @@ from core.actions import (
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding, vocab_of
 from core.check.connectors import connector_findings
-from core.check.grammar import verb_findings
 from core.check.rules import CATALOGUE
 from core.check.sentence import Mention, SentenceFacts, remap, remap_findings, sentence_facts
 from core.document import item_value
@@ -107,6 +107,7 @@ class Checker:
             from core.profile import default_profile
 
             profile = default_profile()
+        self.profile = profile
         self.vocab: CheckVocab = vocab_of(profile)
         self._facts: OrderedDict[str, SentenceFacts] = OrderedDict()
         self._findings: OrderedDict[tuple[Any, ...], tuple[Finding, ...]] = OrderedDict()
@@ -153,11 +154,13 @@ class Checker:
         the other rules see has the method's words in their place. So are a stop of an -ing form
         read as "until" (``rewritten_stops``) and a limit not to pass (``never_past``)."""
         spans = rewritten_connectors(text)
-        stops = rewritten_stops(text)
-        # "but never past the height limit", read as "or until the height limit is reached"
+        stops = rewritten_stops(text, self.profile)
+        # "but never past the height limit", read as "or until the height limit is reached"; "It
+        # stops lifting when ...", read as "It lifts until ...", "... and stops lifting once" as "... until"
+        rewrites = [*never_past(text), *(_stop_rewrite(text, st) for st in stops)]
         limits = [
-            finding("loop-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"')
-            for a, b, fix in never_past(text)
+            finding("loop-connector", a, b, fix, found=text[a:b].lstrip(",; "), advice=f'write "{fix.strip()}"')
+            for a, b, fix in rewrites
         ]
         # "..., after which the gripper reaches it", read as "...; then the gripper reaches it"
         limits += [
@@ -173,7 +176,7 @@ class Checker:
                 finding("condition-connector", a, b, fix, found=q, advice=f'write "{fix}"', what="a condition")
             )
         facts = _with_findings(facts, limits)
-        if not (spans or stops) or not hasattr(self.analyzer, "parse_as_written"):
+        if not spans or not hasattr(self.analyzer, "parse_as_written"):
             return facts
         doc, offsets = self.analyzer.parse_as_written(text)
         starts = {a for a, _ in spans}
@@ -181,12 +184,6 @@ class Checker:
             f
             for f in remap_findings(connector_findings(doc, self.vocab), offsets)
             if f.rule == "condition-connector" and f.start in starts
-        ]
-        # "stops lifting once ...", read as "lifts until ...": its -ing form, as written
-        found += [
-            f
-            for f in remap_findings(verb_findings(doc, self.vocab, False), offsets)
-            if f.rule in ("loop-connector", "verb-form") and any(a <= f.start < b for a, b in stops)
         ]
         # "Provided the ring sits on a peg, ...": a connector the parse as written reads as a verb
         # ("provided" of the ring) is still one
@@ -359,6 +356,15 @@ def _all_steps_before(text: str, start: int, found: str) -> bool:
     item = item_value(text, start)
     span = _FROM_ONE.fullmatch(found)
     return item is not None and item.isdigit() and span is not None and int(span.group(1)) == int(item) - 1
+
+
+def _stop_rewrite(text: str, stop: RewrittenStop) -> tuple[int, int, str]:
+    """A stop of an -ing form in the method's words: "stops lifting when" as "lifts until", "Stop
+    lifting once" as "Lift until", "and stops lifting once" (after the step it ends) as "until"."""
+    if stop.verb is None:
+        return stop.start, stop.end, " until" if text[stop.start] in ",;" else "until"
+    said = inflect.present(stop.verb, "3sg" if stop.third_person else "plural")
+    return stop.start, stop.end, inflect.match_case(f"{said} until", text[stop.start : stop.end])
 
 
 def _unless_with_its_case(
