@@ -178,6 +178,7 @@ def parser_input(
     norm, offsets = _called_arms(norm, offsets, names, profile)
     norm, offsets = _acronym_arms(norm, offsets, profile)
     norm, offsets = _question_conditions(norm, offsets)
+    norm, offsets = _yes_no_questions(norm, offsets, profile)
     norm, offsets = _after_which(norm, offsets)
     norm, offsets = _fronted_tool(norm, offsets)
     norm, offsets = _all_limits(norm, offsets, profile)
@@ -498,6 +499,36 @@ def _fronted_tool(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     if m is None:
         return norm, offsets
     return _rewritten(norm, offsets, [(m.end("at"), m.end("at"), ",")])
+
+
+_YES_NO: dict[str, re.Pattern[str]] = {}
+
+
+def yes_no_question(text: str, profile: DomainProfile) -> re.Match[str] | None:
+    """ "Is the ring closer to the first arm?" (before "If so, ..." or "If not, ..."): a question of a
+    state, whose subject is a determiner and a noun (or a phrase the profile names)."""
+    pattern = _YES_NO.get(profile.name)
+    if pattern is None:
+        phrases = "|".join(re.escape(p) for p in sorted(profile.noun_phrases, key=len, reverse=True))
+        pattern = _YES_NO[profile.name] = re.compile(
+            rf"^(?P<aux>is|are|can|does|do) (?P<np>(?:the|a|an|its|this|that|their) (?:(?:{phrases})\b|[\w-]+))"
+            r"(?P<rest> [^?]+)(?P<mark>\?)\s*$",
+            re.IGNORECASE,
+        )
+    return pattern.match(text)
+
+
+def _yes_no_questions(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
+    """ "Is the ring closer to the first arm?" read as "If the ring is closer to the first arm.": the
+    condition that a later "If so" (or "If not") restates. It had been a scene, so "If so" had been
+    a condition ``so``, which no planner knows."""
+    m = yes_no_question(norm, profile)
+    if m is None:
+        return norm, offsets
+    aux = m.group("aux").lower()
+    return _rewritten(
+        norm, offsets, [(*m.span("aux"), "If"), (m.end("np"), m.end("np"), f" {aux}"), (*m.span("mark"), ".")]
+    )
 
 
 def _question_conditions(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:

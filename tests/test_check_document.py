@@ -739,3 +739,12 @@ def test_unless_then_in_which_case_is_fixed_into_if_not_and_otherwise(analyzer) 
         "grasp(first_arm, ring) ← ¬close_to(ring, second_arm)",
         "grasp(second_arm, ring) ← close_to(ring, second_arm)",
     ]
+
+
+def test_a_yes_no_question_is_flagged_as_a_condition(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # it had been "no main action in this step", which said nothing of the condition it is
+    doc = run(analyzer, SETUP + LEAD + "Is the ring closer to the first arm? If so, the first arm reaches it.")
+    hits = [d for d in doc.all_diagnostics if d.rule in ("condition-connector", "no-action")]
+    assert [d.rule for d in hits][:1] == ["condition-connector"]
+    assert "If the ring is closer to the first arm, ..." in hits[0].message
+    assert all(d.rule != "no-action" for d in hits)

@@ -3837,3 +3837,26 @@ def test_a_fronted_instrument_with_no_comma_and_closing_it_on_a_thing(analyzer: 
             ],
         },
     )
+
+
+def test_a_yes_no_question_is_the_condition_that_if_so_restates(analyzer: Analyzer) -> None:
+    # "If so" had been a condition `so`, which no planner knows, and the question a step or a scene
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. Is the ring closer to the first arm? If so, the first arm reaches it.": (
+                "reach(first_arm, ring) ← close_to(ring, first_arm)"
+            ),
+            "The camera finds a ring. Is the ring closer to the first arm? If not, the second arm reaches it.": (
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)"
+            ),
+            "The camera finds a ring. Does the ring sit on a peg? If so, the first arm extracts it.": (
+                "extract(first_arm, ring) ← on(ring, peg)"
+            ),
+            # (a question of what the arm can do: no reach of its own)
+            "The first arm grasps the ring. Can the arm reach the target peg? If not, it transfers the ring to the"
+            " other arm.": "transfer(first_arm, ring) ← ¬close_to(peg, Agent)",
+        },
+    )
+    doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. Can the arm reach the target peg?")
+    assert doc.sentences[-1].actions == ()

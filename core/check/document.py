@@ -25,6 +25,7 @@ from core.actions import (
     question_condition,
     rewritten_connectors,
     rewritten_stops,
+    yes_no_question,
 )
 from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding, vocab_of
@@ -175,6 +176,13 @@ class Checker:
             limits.append(
                 finding("condition-connector", a, b, fix, found=q, advice=f'write "{fix}"', what="a condition")
             )
+        state = yes_no_question(text, self.profile)
+        if state is not None:
+            # "Is the ring closer to the first arm? If so, ...", read as "If the ring is closer ...."
+            said = f"If {state.group('np')} {state.group('aux').lower()}{state.group('rest')}, ..."
+            advice = f'write it as the condition of the step it is for: "{said}"'
+            q = text[: state.end("mark")]
+            limits.append(finding("condition-connector", 0, len(q), None, found=q, advice=advice, what="a condition"))
         facts = _with_findings(facts, limits)
         if not spans or not hasattr(self.analyzer, "parse_as_written"):
             return facts
