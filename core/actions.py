@@ -181,6 +181,7 @@ def parser_input(
     norm, offsets = _yes_no_questions(norm, offsets, profile)
     norm, offsets = _after_which(norm, offsets)
     norm, offsets = _fronted_tool(norm, offsets)
+    norm, offsets = _arm_which(norm, offsets)
     norm, offsets = _all_limits(norm, offsets, profile)
     norm, offsets = _up_to_limit(norm, offsets)
     norm, offsets = _stopping_when(norm, offsets, profile)
@@ -489,6 +490,21 @@ def _after_which(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, .
 _FRONTED_TOOL = re.compile(
     r"^(?:with|using) (?:the|a|an|its|their|this|that) [^,;.:]+?(?P<at>)(?= (?:we|you) [a-z])", re.I
 )
+
+
+# "... passes the ring to the second arm, which places it on the peg": a step of the arm named
+_ARM_WHICH = re.compile(
+    r"(?P<np>\bthe (?:(?:first|second|third|other|left|right|middle|camera|gripper) )+arm|\bPSM ?\d|\bECM\b)"
+    r"(?P<rel>, (?:which|who) )(?=(?:then |now )?(?!(?:holds|has|carries|keeps|is|remains|stays)\b)[a-z]+s\b)",
+)
+
+
+def _arm_which(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The first arm passes the ring to the second arm, which places it on the peg" read as "...,
+    and the second arm places it on the peg": a relative clause after a comma, on an arm, is that
+    arm's step (relative clauses describe their noun, so the place had been lost)."""
+    found = [(*m.span("rel"), f", and {m.group('np')} ") for m in _ARM_WHICH.finditer(norm)]
+    return _rewritten(norm, offsets, found)
 
 
 def _fronted_tool(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:

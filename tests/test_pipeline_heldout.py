@@ -3860,3 +3860,19 @@ def test_a_yes_no_question_is_the_condition_that_if_so_restates(analyzer: Analyz
     )
     doc = analyzer.analyze(THREE_ARMS + "The first arm grasps the ring. Can the arm reach the target peg?")
     assert doc.sentences[-1].actions == ()
+
+
+def test_a_relative_clause_after_a_comma_on_an_arm_is_its_step(analyzer: Analyzer) -> None:
+    # the place had been lost (a relative clause describes its noun)
+    assert_templates(
+        analyzer,
+        {
+            "The first arm passes the ring to the second arm, which places it on the peg.": [
+                "transfer(first_arm, ring)",
+                "place(second_arm, ring)",
+            ],
+            # a state of the arm is no step
+            "Move the ring to the second arm, which holds it.": "move(Agent, ring)",
+            "The camera arm, which is fixed, finds a ring.": "identify(third_arm, ring)",
+        },
+    )
