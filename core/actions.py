@@ -845,13 +845,20 @@ _ALL_LIMITS = re.compile(
 )
 
 
+_LIMIT_NAMES: dict[str, list[str]] = {}
+
+
 def _domain_limits(profile: DomainProfile) -> list[str]:
-    """The limits the profile names, one phrase each ("height limit", "force limit")."""
-    seen: dict[str, str] = {}
-    for phrase, norm in profile.noun_phrases.items():
-        if phrase.endswith(" limit"):
-            seen.setdefault(norm, phrase)
-    return list(seen.values())
+    """The limits the profile names, one phrase each ("height limit", "force limit"), found once a
+    profile (every sentence asks)."""
+    names = _LIMIT_NAMES.get(profile.name)
+    if names is None:
+        seen: dict[str, str] = {}
+        for phrase, norm in profile.noun_phrases.items():
+            if phrase.endswith(" limit"):
+                seen.setdefault(norm, phrase)
+        names = _LIMIT_NAMES[profile.name] = list(seen.values())
+    return names
 
 
 def _all_limits(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:

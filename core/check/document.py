@@ -148,42 +148,43 @@ class Checker:
                 self._facts.popitem(last=False)
         return facts
 
-    def _as_written(self, text: str, facts: SentenceFacts) -> SentenceFacts:
-        """``facts`` with the condition connectors that the parse reads in the method's words
-        ("Provided that", "assuming", "given that" as "if", "in any other case" as "otherwise":
-        ``core.actions.rewritten_connectors``), flagged on a parse of the text as written; the parse
-        the other rules see has the method's words in their place. So are a stop of an -ing form
-        read as "until" (``rewritten_stops``) and a limit not to pass (``never_past``)."""
-        spans = rewritten_connectors(text)
-        stops = rewritten_stops(text, self.profile)
-        # "but never past the height limit", read as "or until the height limit is reached"; "It
-        # stops lifting when ...", read as "It lifts until ...", "... and stops lifting once" as "... until"
-        rewrites = [*never_past(text), *(_stop_rewrite(text, st) for st in stops)]
-        limits = [
+    def _rewritten_findings(self, text: str) -> list[Finding]:
+        """The findings on what the parse reads in the method's words, from the text as written: a
+        limit not to pass (``never_past``: "but never past the height limit" as "or until the height
+        limit is reached"), a stop of an -ing form (``rewritten_stops``: "It stops lifting when" as
+        "It lifts until"), a relative that orders the steps (``after_which``: ", after which" as "; then"),
+        a checklist's question (``question_condition``: "Ring on a peg? Extract it." as "If ring on a
+        peg, extract it.") and a yes/no question that "If so" restates (``yes_no_question``)."""
+        rewrites = [*never_past(text), *(_stop_rewrite(text, st) for st in rewritten_stops(text, self.profile))]
+        out = [
             finding("loop-connector", a, b, fix, found=text[a:b].lstrip(",; "), advice=f'write "{fix.strip()}"')
             for a, b, fix in rewrites
         ]
-        # "..., after which the gripper reaches it", read as "...; then the gripper reaches it"
-        limits += [
+        out += [
             finding("sequence-connector", a, b, fix, found=text[a:b].lstrip(",; "), advice=f'write "{fix}"')
             for a, b, fix in after_which(text)
         ]
         asked = question_condition(text)
         if asked is not None:
-            # "Ring on a peg? Extract it.", read as "If ring on a peg, extract it."
             a, b, fix = asked
             q = text[: text.index("?") + 1]
-            limits.append(
-                finding("condition-connector", a, b, fix, found=q, advice=f'write "{fix}"', what="a condition")
-            )
+            out.append(finding("condition-connector", a, b, fix, found=q, advice=f'write "{fix}"', what="a condition"))
         state = yes_no_question(text, self.profile)
         if state is not None:
-            # "Is the ring closer to the first arm? If so, ...", read as "If the ring is closer ...."
             said = f"If {state.group('np')} {state.group('aux').lower()}{state.group('rest')}, ..."
             advice = f'write it as the condition of the step it is for: "{said}"'
             q = text[: state.end("mark")]
-            limits.append(finding("condition-connector", 0, len(q), None, found=q, advice=advice, what="a condition"))
-        facts = _with_findings(facts, limits)
+            out.append(finding("condition-connector", 0, len(q), None, found=q, advice=advice, what="a condition"))
+        return out
+
+    def _as_written(self, text: str, facts: SentenceFacts) -> SentenceFacts:
+        """``facts`` with the condition connectors that the parse reads in the method's words
+        ("Provided that", "assuming", "given that" as "if", "in any other case" as "otherwise":
+        ``core.actions.rewritten_connectors``), flagged on a parse of the text as written; the parse
+        the other rules see has the method's words in their place. So are the other words that the
+        parse reads rewritten (``_rewritten_findings``)."""
+        spans = rewritten_connectors(text)
+        facts = _with_findings(facts, self._rewritten_findings(text))
         if not spans or not hasattr(self.analyzer, "parse_as_written"):
             return facts
         doc, offsets = self.analyzer.parse_as_written(text)
