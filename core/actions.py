@@ -187,6 +187,7 @@ def parser_input(
     norm, offsets = _stopping_when(norm, offsets, profile)
     norm, offsets = _done_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets, profile)
+    norm, offsets = _step_reveals(norm, offsets)
     norm, offsets = _in_case(norm, offsets)
     norm, offsets = _repeat_steps(norm, offsets)
     norm, offsets = _other_case(norm, offsets)
@@ -202,6 +203,7 @@ def parser_input(
     norm, offsets = _numbered_steps(norm, offsets)
     norm, offsets = _for_each_heading(norm, offsets)
     norm, offsets = _where_it_started(norm, offsets)
+    norm, offsets = _state_picks(norm, offsets)
     m = pattern.match(norm) if profile.remark_labels else None
     if m is None:
         return norm, offsets, None
@@ -375,10 +377,13 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
     return _rewritten(norm, offsets, [(*stop, wait), (*when, "until"), *_more_whens(norm, m.end())])
 
 
-# "We are done when ...", "The task is complete once ...", "The procedure ends when ...": its goal
+# "We are done when ...", "The task is complete once ...", "The procedure ends when ...", "The loop
+# ends when ...", "End (exit, leave) the loop when ...": its goal
 _DONE_WHEN = re.compile(
-    rf"(?:^|(?<=; ))(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?P<done>(?:the (?:whole |entire )?(?:procedure|task|process|operation)"
-    r"|we|you) (?:(?:is|are) (?:done|finished|complete|completed|over)|ends|finishes)) (?P<when>when|once|as soon as|if)\b",
+    rf"(?:^|(?<=; ))(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?P<done>(?:(?:the (?:whole |entire )?"
+    r"(?:procedure|task|process|operation|loop|cycle|repetition)|we|you) (?:(?:is|are) (?:done|finished|complete|completed|over)"
+    r"|ends|finishes|stops)|(?:end|exit|leave|stop|finish|break out of) the (?:loop|cycle|repetition))"
+    r") (?P<when>when|once|as soon as|if)\b",
     re.IGNORECASE,
 )
 
@@ -622,6 +627,36 @@ def _repeat_steps(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     scene (or ``step(Agent, 7)``). The checker still sees the steps as written (``partial-repeat``)."""
     found = [(m.start("steps"), m.start("steps"), "the ") for m in _REPEAT_STEPS.finditer(norm)]
     return _rewritten(norm, offsets, found)
+
+
+# "If lifting does not reveal the region of interest", "If moving it does not expose it either":
+# whether the thing can be seen, after the step before
+_STEP_REVEALS = re.compile(
+    r"\b(?P<mark>if|when|once|in case) (?P<cause>[a-z]+ing(?: (?:it|them|the [a-z]+))?|this|that|doing so"
+    r"|the (?:lift|move|pull|retraction|manoeuvre|maneuver))(?: still)? (?P<verb>(?:does not|doesn't|fails to) "
+    r"(?:reveal|expose|uncover|show)|(?:reveals|exposes|uncovers|shows)) (?P<np>it|the [^,;]+?)(?P<too> either| too)?(?=,)",
+    re.IGNORECASE,
+)
+# "... until one of three things happens: A, B or C": the list is the until's
+_ONE_OF_THESE = re.compile(
+    r"\buntil (?P<words>one of (?:the following|these|the|three|two|four|several) (?:\w+ )?"
+    r"(?:things|events|conditions|criteria|situations) (?:happens|occurs|holds|is true|is met)\s*: )",
+    re.IGNORECASE,
+)
+
+
+def _step_reveals(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "If lifting does not reveal the region of interest" read as "If the region of interest is
+    not visible" ("... either": "is still not visible"), and "until one of three things happens: A,
+    B or C" as "until A, B or C". Parsed as written, "If moving it does not reveal the region" had
+    been the condition ``move(tissue)`` (and "reveal" a step), and the things that happen a step each."""
+    found: list[tuple[int, int, str]] = []
+    for m in _STEP_REVEALS.finditer(norm):
+        shown = not m.group("verb").lower().startswith(("does", "fail"))
+        state = "visible" if shown else ("still not visible" if m.group("too") else "not visible")
+        found.append((m.end("mark") + 1, m.end(), f"{m.group('np')} is {state}"))
+    found += [(m.start("words"), m.end("words"), "") for m in _ONE_OF_THESE.finditer(norm)]
+    return _rewritten(norm, offsets, sorted(found))
 
 
 def _in_case(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -976,6 +1011,14 @@ def _more_whens(norm: str, start: int) -> list[tuple[int, int, str]]:
 
 
 _FOR_EACH = re.compile(r"(for)(?= (?:each|every|all|the remaining) [\w -]+:\s*$)", re.IGNORECASE)
+# "For every ring, the camera first identifies it ..." ("Repeat for every ring: the camera ..."): the
+# first step after a "for each", which the steps after it belong to as well (not "For each ring,
+# repeat ...", a repeat already)
+_FOR_EACH_CLAUSE = re.compile(
+    r"^(?P<for>(?:repeat )?for)(?= (?:each|every|all(?: the)?|the remaining) [\w -]+?(?P<comma>, |: )"
+    r"(?!(?:repeat|do|perform|carry|the (?:same|following)|this|these)\b)[^:]*$)",
+    re.IGNORECASE,
+)
 # "Each ring is transferred as follows.", "Every ring is moved in the following way:"
 _EACH_AS_FOLLOWS = re.compile(
     r"^(?P<each>each|every) (?P<thing>[\w -]+?) (?P<how>is [a-z]+(?:ed|en|t) (?:as follows|in the following way))"
@@ -984,12 +1027,28 @@ _EACH_AS_FOLLOWS = re.compile(
 )
 
 
+# "Loop:", "Main loop:", "Repeat:" over the steps of the loop
+_LOOP_HEADING = re.compile(
+    r"^(?:(?:the |main |outer )?loop(?: body)?|repeat|repetition)(?P<end>\s*:\s*)$", re.IGNORECASE
+)
+
+
 def _for_each_heading(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """A heading "For each ring:" over the steps that follow reads as "Repeat for each ring:": the
     steps are done again for every ring, a repeat of the procedure to its goal (as "Do this for all
     rings"). It had been a heading with no step, so the plan ended after the first ring. So does
-    "Each ring is transferred as follows." (``_EACH_AS_FOLLOWS``)."""
+    "Each ring is transferred as follows." (``_EACH_AS_FOLLOWS``), "For every ring," before the
+    first step (``_FOR_EACH_CLAUSE``), and a heading "Loop:" (``_LOOP_HEADING``)."""
+    if (h := _LOOP_HEADING.match(norm)) is not None:
+        # "Loop:" over its steps as "Repeat the following:" (it had been a step with no action)
+        return _rewritten(norm, offsets, [(0, h.start("end"), "Repeat the following")])
     m = _FOR_EACH.match(norm)
+    if m is None and (c := _FOR_EACH_CLAUSE.match(norm)) is not None:
+        # "For every ring, the camera identifies it" as "Repeat for every ring; the camera identifies
+        # it": the repeat of a heading, then its step (it had been the step alone, so the plan ended
+        # after the first ring)
+        verb = "Repeat" if c.group("for")[0].isupper() else "repeat"
+        return _rewritten(norm, offsets, [(0, c.end("for"), verb + " for"), (*c.span("comma"), "; ")])
     if m is None:
         e = _EACH_AS_FOLLOWS.match(norm)
         if e is None:
@@ -1032,6 +1091,51 @@ def _table_row(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...
     found += [(k.start(), k.end(), ": ") for k in _CELL_BAR.finditer(norm, a, b)]
     found.append((b, len(norm), "."))
     return _rewritten(norm, offsets, found)
+
+
+# "A ring sitting on a peg is first extracted", "Any ring that lies on a peg is extracted", "A ring on
+# the board is grasped directly": a state that picks which things the step is done to
+_STATE_SUBJECT = re.compile(
+    r"(?:^|(?<=; ))(?P<det>an?|any|each|every) (?P<thing>[a-z]+) (?:(?:that|which) (?:is|sits|lies|rests|hangs|stands|still is) "
+    r"|(?:sitting|lying|resting|hanging|standing|still|placed|located) )?(?P<where>(?:on|in|at) (?:an?|the|its|one of the) "
+    r"[a-z ]+?) (?=(?:is|gets|must be|should be|has to be|will be|needs to be) (?:[a-z]+ )?[a-z]+(?:ed|en|t)\b)",
+    re.IGNORECASE,
+)
+# "The first arm extracts any ring that is on a peg.": the same after the verb, at the end
+_STATE_OBJECT = re.compile(
+    r"\b(?P<det>any|each|every|an?) (?P<thing>[a-z]+) (?:that|which) (?:is|sits|lies|rests|hangs|stands|is still) "
+    r"(?P<where>(?:on|in|at) (?:an?|the|its|one of the) [a-z ]+?)(?=[.!]?$)",
+    re.IGNORECASE,
+)
+
+
+def state_picks(text: str) -> list[tuple[int, int, str]]:
+    """Where ``text`` picks the things of its step by their state ("A ring sitting on a peg is
+    extracted", "... extracts any ring that is on a peg"), and the rewrite as the method's
+    condition ("If the ring is on a peg, it", "the ring if it is on a peg"): the checker's finding
+    (``_state_picks``)."""
+    found = [
+        (
+            m.start(),
+            m.end("where"),
+            ("If" if m.group(0)[0].isupper() else "if") + f" the {m.group('thing')} is {m.group('where')}, it",
+        )
+        for m in _STATE_SUBJECT.finditer(text)
+    ]
+    if found:
+        return found
+    o = _STATE_OBJECT.search(text)
+    if o is None:
+        return []
+    return [(o.start(), o.end(), f"the {o.group('thing')} if it is {o.group('where')}")]
+
+
+def _state_picks(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "A ring sitting on a peg is first extracted from it" read as "If the ring is on a peg, it is
+    first extracted from it"; "The first arm extracts any ring that is on a peg" as "... extracts
+    the ring if it is on a peg": the state says when the step is done. It had been done whatever
+    the state, so a ring on the board was extracted, which no plan can do."""
+    return _rewritten(norm, offsets, state_picks(norm))
 
 
 # "moves back to where it started", "returns to where they began": the place it started from
@@ -2582,6 +2686,25 @@ def parsed_from_doc(doc: Any) -> ParsedSentence:
 # -- main predicates --------------------------------------------------------------------------
 
 
+def _participle_step(t: Any, profile: DomainProfile) -> bool:
+    """A participle clause after the main verb's comma that names an action of the domain: "The arm
+    grasps the ring, extracting it if it is on a peg" (or "(extracting it ...)") is the grasp, then
+    the extract (which had been lost, and its condition put on the grasp). Not one with a subordinator ("while holding
+    it", "after grasping it": a time), nor a manner ("using the gripper"), nor a state verb."""
+    if t.dep_ != "advcl" or t.tag_ != "VBG" or t.i < t.head.i + 2 or t.doc[t.i - 1].text not in (",", "("):
+        return False
+    if any(c.dep_ in ("mark", "aux", "auxpass", "nsubj", "nsubjpass") for c in t.children):
+        return False
+    if t.head.pos_ != "VERB":
+        return False
+    lemma = t.lemma_.lower()
+    return (
+        profile.canonical_verb(lemma) is not None
+        and lemma not in profile.use_verbs
+        and lemma not in profile.state_verbs
+    )
+
+
 def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozenset()) -> bool:
     cur = t
     for _ in range(len(t.doc)):
@@ -2612,6 +2735,9 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             continue
         if continues_main_clause(cur, profile):
             cur = head.head  # "... if the peg is far away, and puts it on the peg": the main verb's step
+            continue
+        if _participle_step(cur, profile) and cur is t:
+            cur = head  # "grasps it, extracting it if it is on a peg": a step after the main verb's
             continue
         if d == "conj":
             cur = head
@@ -3963,6 +4089,8 @@ def _shared_subject_verb(v: Any, done: Container[int], profile: DomainProfile) -
         return h
     if v.dep_ in ("dep", "parataxis") and v.tag_ in ("VBZ", "VBP") and v.head.pos_ == "VERB" and v.head.i < v.i:
         return v.head  # "The first arm reaches the ring, then grasps it"
+    if _participle_step(v, profile):
+        return v.head  # "The first arm grasps the ring, extracting it"
     if _listed_imperative(v):
         return v.head  # "Arm 1: move it over the peg, release it"
     if _joined_by_adverbs(v):

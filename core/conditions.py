@@ -687,7 +687,7 @@ class _Builder:
 
     def _arm_second(self, f: ltl.Formula) -> ltl.Formula:
         """An arm is the second place of closeness, and a thing in a gripper is held by it: "if the
-        first arm is close to the ring" is close_to(ring, first_arm), as the planners define it;
+        first arm is close to the ring" (or *it*) is close_to(ring, first_arm), as the planners define it;
         "if the ring is in the second gripper" is held by that gripper's arm, not in(ring, gripper)."""
         if not isinstance(f, ltl.Atom) or len(f.args) != 2 or f.name not in ("close_to", "in"):
             return f
@@ -696,7 +696,9 @@ class _Builder:
             return f
         first, second = refs
         assert first is not None and second is not None
-        if f.name == "close_to" and first.agentive and not second.agentive:
+        if f.name == "close_to" and (first.agentive or first.pronoun) and not (second.agentive or second.pronoun):
+            # ("The first arm, if *it* is closer to the ring, reaches it": closeness is to an arm,
+            # so a pronoun close to a thing is the arm, the relation's second place)
             return ltl.Atom(f.name, (f.args[1], f.args[0]))
         if f.name == "in" and second.agentive and not first.agentive:
             return ltl.Atom("held", f.args)

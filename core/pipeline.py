@@ -508,7 +508,26 @@ class Analyzer:
                     return res.agent if res.agent else ltl.Var("Agent")
                 if ref.pronoun and arg not in subjects:
                     # "... if it is close to *it*": a pronoun in the relation's second place is the arm
-                    return history.resolve("ARG0", agentive=True) or ltl.Var("Agent")
+                    # that acts: the subject the condition interrupts ("The first arm, if *it* is
+                    # closer to the ring, reaches it"), else the one before; an arm the text did not
+                    # name ("the gripper") is any arm, as "close to the gripper" is
+                    embedding = next(
+                        (
+                            a.arg0
+                            for a in acting
+                            if a.arg0 is not None
+                            and a.arg0.agentive
+                            and not a.arg0.pronoun
+                            and a.arg0.start < ref.start < a.verb_span[0]
+                        ),
+                        None,
+                    )
+                    arm = (
+                        resolve_ref(embedding, setup, self.profile).agent
+                        if embedding is not None
+                        else history.resolve("ARG0", agentive=True)
+                    )
+                    return arm if arm in setup.arm_ids else ltl.Var("Agent")
                 if ref.pronoun:
                     # "if the ring is not on a peg and it is close to ...": the subject before it in
                     # the same condition is nearer than any earlier sentence's
@@ -557,10 +576,11 @@ class Analyzer:
                         if not r.agentive and not r.pronoun:
                             physical = atom.name not in self.profile.perceptual_predicates
                             history.add("ARG1c" if physical else "COND", r.norm, False, s.index, verb=atom.name)
-                        elif r.agentive:
+                        elif r.agentive or (r.pronoun and atom.name == "close_to" and atom.args[1:2] == (first_arg,)):
                             # "If the first arm holds the ring, it places it": the arm that the
-                            # condition is about is what a later subject "it" names
-                            arm = resolve_ref(r, setup, self.profile).agent
+                            # condition is about is what a later subject "it" names ("if *it* is
+                            # closer to the ring": an arm too, conditions.py, which the pronoun names)
+                            arm = resolve_ref(r, setup, self.profile).agent if r.agentive else None
                             if arm is not None:
                                 last_agent = arm
                             elif r.relative:
@@ -1176,14 +1196,18 @@ def _relative_to(f: ltl.Formula, arm: ltl.Term, setup: Setup, profile: DomainPro
 
 def _purpose_objects(doc: Any) -> list[Any]:
     """The objects of a purpose that opens the sentence ("To move a ring, ..."): no step of its own,
-    but what a pronoun after it names."""
-    return [
+    but what a pronoun after it names; so is the thing of a "for each" that opens it ("For every
+    ring, the camera identifies it", read "Repeat for every ring; ...")."""
+    found = [
         c
         for t in doc
         if t.dep_ == "advcl" and t.tag_ == "VB" and t.left_edge.i == 0 and doc[0].lower_ == "to"
         for c in t.children
         if c.dep_ == "dobj" and c.pos_ in ("NOUN", "PROPN")
     ]
+    if len(doc) > 2 and doc[0].lower_ == "repeat" and doc[1].lower_ == "for":
+        found += [c for c in doc[1].children if c.dep_ == "pobj" and c.pos_ in ("NOUN", "PROPN")]
+    return found
 
 
 def _has_if_branch(local: SentenceLocal) -> bool:

@@ -63,6 +63,18 @@ ROUND_TRIPS = [
         "loop-connector",
         "The first arm lifts the flap until the ROI is visible.",
     ),
+    # a state that picks the things of a step is its condition (it had gone unflagged, and the step
+    # was done whatever the state)
+    (
+        "A ring sitting on a peg is extracted by the first arm.",
+        "condition-connector",
+        "If the ring is on a peg, it is extracted by the first arm.",
+    ),
+    (
+        "The first arm extracts any ring that is on a peg.",
+        "condition-connector",
+        "The first arm extracts the ring if it is on a peg.",
+    ),
     # a relative that orders the steps; the parse reads it so (it had lost the steps after it)
     (
         "The camera identifies a ring, after which the first arm reaches it.",
@@ -396,6 +408,18 @@ def test_a_participle_joined_to_a_present_passive_is_no_past_tense(analyzer) -> 
     assert in_last_sentence(doc) == []
     doc = run(analyzer, SETUP + LEAD + "The first arm grasped the ring and lifted it.")
     assert [d.rule for d in in_last_sentence(doc)] == ["tense", "tense"]
+    # the tagger's past tense of a regular verb, after "and" ("write places" had been the fix)
+    doc = run(analyzer, SETUP + LEAD + "The ring is then carried to the target peg and placed on it.")
+    assert in_last_sentence(doc) == []
+    doc = run(analyzer, SETUP + LEAD + "The ring is grasped and the first arm placed it on the peg.")
+    assert [d.rule for d in in_last_sentence(doc)] == ["tense"]
+
+
+def test_a_loop_heading_is_no_step_without_an_action(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "Loop:" and "Repeat:" over the loop's steps had been "no main action in this step"
+    for heading in ("Loop:", "Main loop:", "Repeat:"):
+        doc = run(analyzer, SETUP + heading + "\nThe camera identifies a ring.\nThe first arm grasps it.\n")
+        assert [d.rule for d in doc.all_diagnostics] == [], heading
 
 
 def test_setup_rule_when_the_first_paragraph_declares_no_arms(analyzer) -> None:  # type: ignore[no-untyped-def]

@@ -2369,8 +2369,9 @@ def test_a_for_each_heading_repeats_the_procedure(analyzer: Analyzer) -> None:
         assert first.kind == "procedural", heading
         assert [ltl.unicode(a.template) for a in first.actions] == ["repeat(procedure) U goal"], heading
         assert doc.text[first.actions[0].verb_span.start : first.actions[0].verb_span.end] == "For"
-    # not a sentence that goes on after its "for each"
-    cases = {"For each ring, the camera finds the ring.": "identify(third_arm, ring)"}
+    # a sentence that goes on after its "for each" is the repeat and its first step (it had been
+    # the step alone: test_a_for_each_before_the_first_step_repeats_the_steps)
+    cases = {"For each ring, the camera finds the ring.": ["repeat(procedure) U goal", "identify(third_arm, ring)"]}
     assert_templates(analyzer, cases)
 
 
@@ -3874,5 +3875,138 @@ def test_a_relative_clause_after_a_comma_on_an_arm_is_its_step(analyzer: Analyze
             # a state of the arm is no step
             "Move the ring to the second arm, which holds it.": "move(Agent, ring)",
             "The camera arm, which is fixed, finds a ring.": "identify(third_arm, ring)",
+        },
+    )
+
+
+def test_a_pronoun_close_to_a_thing_is_the_arm(analyzer: Analyzer) -> None:
+    # "it" had been the ring: close_to(ring, ring), which no planner knows
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. The first arm, if it is closer to the ring, reaches it.": (
+                "reach(first_arm, ring) ← close_to(ring, first_arm)"
+            ),
+            "The camera finds a ring. The first arm, if it is closer to the ring, reaches it. Otherwise, the second"
+            " arm reaches it.": "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            "The first arm waits. If it is closer to the ring, it reaches it.": (
+                "reach(first_arm, ring) ← close_to(ring, first_arm)"
+            ),
+            # an arm the text did not name is any arm, as "far from the gripper" is (it had been
+            # close_to(peg, gripper))
+            "The arm closer to the ring reaches it. The gripper hands the ring over to the other arm if the target"
+            " peg is far from it.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+            # (a pronoun close to an arm is still the thing)
+            "The camera finds a ring. If it is close to the first arm, the first arm reaches it.": (
+                "reach(first_arm, ring) ← close_to(ring, first_arm)"
+            ),
+        },
+    )
+
+
+def test_a_loop_heading_and_the_end_of_the_loop_are_its_repeat(analyzer: Analyzer) -> None:
+    # "Loop:" had been a scene, "End the loop when ..." a wait of `loop`
+    assert_templates(
+        analyzer,
+        {
+            "Loop:": "repeat(procedure) U goal",
+            "Main loop:": "repeat(procedure) U goal",
+            "The camera finds a ring. End the loop when all rings are on their target pegs.": (
+                "repeat(procedure) U on(ring, peg)"
+            ),
+            "The camera finds a ring. Exit the loop as soon as every ring is on its peg.": (
+                "repeat(procedure) U on(ring, peg)"
+            ),
+            "The first arm lifts the tissue. The loop ends once the region of interest is visible.": (
+                "repeat(procedure) U visible(roi)"
+            ),
+        },
+    )
+
+
+def test_a_for_each_before_the_first_step_repeats_the_steps(analyzer: Analyzer) -> None:
+    # the step had been alone, so the plan ended after the first ring
+    assert_templates(
+        analyzer,
+        {
+            "For every ring, the camera identifies it and its target peg.": [
+                "repeat(procedure) U goal",
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)",
+            ],
+            "Repeat for every ring: the camera identifies it.": [
+                "repeat(procedure) U goal",
+                "identify(third_arm, ring)",
+            ],
+            # (a repeat already: one)
+            "For each ring, repeat steps 1 to 3.": "repeat(procedure) U goal",
+        },
+    )
+
+
+def test_a_participle_after_the_verb_is_a_step_of_its_own(analyzer: Analyzer) -> None:
+    # the extract had been lost, and its condition put on the grasp
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. The first arm grasps it, extracting it if it is on a peg.": [
+                "grasp(first_arm, ring)",
+                "extract(first_arm, ring) ← on(ring, peg)",
+            ],
+            "The camera finds a ring. The first arm grasps it (extracting it if it is on a peg).": [
+                "grasp(first_arm, ring)",
+                "extract(first_arm, ring) ← on(ring, peg)",
+            ],
+            "The first arm grasps the tissue, pulling it upward until the region of interest is visible.": [
+                "grasp(first_arm, tissue)",
+                "lift(first_arm, tissue) U visible(roi)",
+            ],
+            # (not a state, nor a manner)
+            "The first arm lifts the tissue, keeping it taut.": "lift(first_arm, tissue)",
+            "The first arm moves to the ring, using the gripper.": "move(first_arm, ring)",
+        },
+    )
+
+
+def test_a_state_that_picks_the_things_of_a_step_is_its_condition(analyzer: Analyzer) -> None:
+    # the extract had been done whatever the state, so a ring on the board was extracted
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. A ring sitting on a peg is first extracted from it.": (
+                "extract(Agent, ring) ← on(ring, peg)"
+            ),
+            "The camera finds a ring. A ring that is on a peg is extracted first.": (
+                "extract(Agent, ring) ← on(ring, peg)"
+            ),
+            "The camera finds a ring. The first arm extracts any ring that is on a peg.": (
+                "extract(first_arm, ring) ← on(ring, peg)"
+            ),
+            "A ring on the board is grasped directly.": "grasp(Agent, ring) ← on(ring, board)",
+        },
+    )
+    doc = analyzer.analyze(THREE_ARMS + "A ring lying on a peg is red.")
+    assert doc.sentences[-1].actions == ()
+
+
+def test_what_a_step_reveals_is_whether_it_is_visible(analyzer: Analyzer) -> None:
+    # "If moving it does not reveal the region" had been the condition move(tissue), and the three
+    # things that happen a step each
+    lifted = "The first arm grasps the tissue and lifts it until the region of interest is visible. "
+    assert_templates(
+        analyzer,
+        {
+            lifted + "If moving it does not reveal the region either, the gripper releases the tissue.": (
+                "release(Agent, tissue) ← ¬visible(roi)"
+            ),
+            lifted + "If lifting does not reveal it, the gripper releases the tissue.": (
+                "release(Agent, tissue) ← ¬visible(roi)"
+            ),
+            lifted + "If lifting reveals the region of interest, the camera selects the point.": (
+                "select(third_arm, point) ← visible(roi)"
+            ),
+            "The gripper lifts the tissue until one of three things happens: the region of interest becomes visible,"
+            " the maximum force is reached, or the maximum height is reached.": (
+                "lift(Agent, tissue) U (visible(roi) ∨ reached(max_force) ∨ reached(max_height))"
+            ),
         },
     )

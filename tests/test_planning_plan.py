@@ -1023,3 +1023,56 @@ def test_a_peg_text_in_the_first_person_plural_plans_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_peg_loop_with_a_condition_inside_its_subject_plans_as_shipped() -> None:
+    # "Loop:" had been a step with no action, "The first arm, if it is closer to the ring" the
+    # condition close_to(ring, ring) and "End the loop when ..." a wait of `loop`: no plan was found
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "Four rings are placed on the board.\n\n"
+        "Loop:\n"
+        "1) The camera identifies a ring and its target peg.\n"
+        "2) The first arm, if it is closer to the ring, reaches it. Otherwise, the second arm reaches it.\n"
+        "3) The gripper grasps the ring (and extracts it if the ring is on a peg).\n"
+        "4) If the target peg is out of reach of that arm, the ring is handed over to the other arm.\n"
+        "5) The arm with the ring reaches the target peg and places the ring there.\n"
+        "6) The gripper opens and the arm goes back home.\n"
+        "End the loop when all rings are on their target pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_peg_text_for_every_ring_with_states_and_participles_plans_as_shipped() -> None:
+    # "For every ring, ..." had been the first step alone (one ring moved), "A ring sitting on a peg is
+    # extracted" done whatever the state, and ", extracting it if ..." lost
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "Four rings are placed on the board.\n\n"
+        "For every ring, the camera first identifies the ring and its target peg. The nearest gripper arm then "
+        "reaches the ring. A ring sitting on a peg is grasped and extracted from it; a ring on the board is only "
+        "grasped. Should the target peg be too far from that arm, the arm transfers the ring to the other arm. "
+        "Thereafter, the arm holding the ring reaches the target peg, places the ring on it, opens its gripper and "
+        "moves to its home position.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_tissue_text_of_what_each_step_reveals_plans_as_shipped() -> None:
+    # "until one of three things happens: ..." had been an until of `happen(thing)` and a reach of each
+    # limit, "If moving it does not reveal the region either" the condition ¬move(tissue)
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "A flap of fat tissue covers a region of interest.\n\n"
+        "The camera chooses a grasping point that is far from the attachment points. The gripper arm nearest to "
+        "that point reaches it and grasps the tissue there. The gripper lifts the tissue until one of three things "
+        "happens: the region of interest becomes visible, the maximum force is reached, or the maximum height is "
+        "reached. If lifting does not reveal the region of interest, the gripper moves the tissue toward the centre "
+        "of the flap. If moving it does not reveal the region either, the gripper releases the tissue and the "
+        "camera chooses a different point. The whole procedure is repeated until the region of interest is "
+        "visible.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")

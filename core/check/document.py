@@ -25,6 +25,7 @@ from core.actions import (
     question_condition,
     rewritten_connectors,
     rewritten_stops,
+    state_picks,
     yes_no_question,
 )
 from core.check import inflect
@@ -154,7 +155,9 @@ class Checker:
         limit is reached"), a stop of an -ing form (``rewritten_stops``: "It stops lifting when" as
         "It lifts until"), a relative that orders the steps (``after_which``: ", after which" as "; then"),
         a checklist's question (``question_condition``: "Ring on a peg? Extract it." as "If ring on a
-        peg, extract it.") and a yes/no question that "If so" restates (``yes_no_question``)."""
+        peg, extract it."), a yes/no question that "If so" restates (``yes_no_question``) and a state
+        that picks the things of a step (``state_picks``: "A ring on a peg is extracted" as "If the
+        ring is on a peg, it is extracted")."""
         rewrites = [*never_past(text), *(_stop_rewrite(text, st) for st in rewritten_stops(text, self.profile))]
         out = [
             finding("loop-connector", a, b, fix, found=text[a:b].lstrip(",; "), advice=f'write "{fix.strip()}"')
@@ -169,6 +172,10 @@ class Checker:
             a, b, fix = asked
             q = text[: text.index("?") + 1]
             out.append(finding("condition-connector", a, b, fix, found=q, advice=f'write "{fix}"', what="a condition"))
+        out += [
+            finding("condition-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"', what="a condition")
+            for a, b, fix in state_picks(text)
+        ]
         state = yes_no_question(text, self.profile)
         if state is not None:
             said = f"If {state.group('np')} {state.group('aux').lower()}{state.group('rest')}, ..."

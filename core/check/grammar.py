@@ -154,10 +154,12 @@ def _xcomp(tok: Token, tags: tuple[str, ...], with_to: bool) -> Token | None:
 
 def _passive_conjunct(verb: Token) -> bool:
     """A participle joined to a passive verb ("is grasped, lifted and placed"): it shares the
-    auxiliary, so it is the present passive, not a past tense."""
+    auxiliary, so it is the present passive, not a past tense. So is one the tagger calls a past
+    tense, with no subject of its own ("is carried to the peg and placed/VBD on it")."""
     tok = verb
     for _ in range(50):
-        if tok.dep_ != "conj" or tok.tag_ != "VBN" or tok.head.i == tok.i:
+        past = tok is verb and tok.tag_ == "VBD" and not any(c.dep_ in ("nsubj", "nsubjpass") for c in tok.children)
+        if tok.dep_ != "conj" or (tok.tag_ != "VBN" and not past) or tok.head.i == tok.i:
             return False
         tok = tok.head
         if any(c.dep_ == "auxpass" and c.tag_ in ("VBZ", "VBP") for c in tok.children):
@@ -262,7 +264,7 @@ def _verb_group_findings(head: Token, vocab: CheckVocab, has_loop: bool) -> Iter
         not imperative
         and semi_modal is None
         and (
-            head.tag_ == "VBD"
+            (head.tag_ == "VBD" and not shared_passive)
             or any(a.tag_ == "VBD" for a in auxes)
             or (
                 head.tag_ == "VBN"
