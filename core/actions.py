@@ -645,10 +645,19 @@ _ONE_OF_THESE = re.compile(
 )
 
 
+# "is not visible to the camera", "hidden from the endoscope", "visible in the camera view": who sees
+_SEEN_BY = re.compile(
+    r"\b(?:visible|invisible|hidden|seen|exposed|uncovered|covered|in view|out of view|in sight|out of sight)"
+    r"(?P<by> (?:to|for|from|through|by|in|on) (?:the |its )?(?:endoscopic )?(?:camera|endoscope|scope|ECM)"
+    r"(?: arm| view| image| feed)?)(?=[\s,;.]|$)",
+    re.IGNORECASE,
+)
+
+
 def _step_reveals(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "If lifting does not reveal the region of interest" read as "If the region of interest is
-    not visible" ("... either": "is still not visible"), and "until one of three things happens: A,
-    B or C" as "until A, B or C". Parsed as written, "If moving it does not reveal the region" had
+    not visible" ("... either": "is still not visible"), "until one of three things happens: A,
+    B or C" as "until A, B or C", and "visible to the camera" as "visible". Parsed as written, "If moving it does not reveal the region" had
     been the condition ``move(tissue)`` (and "reveal" a step), and the things that happen a step each."""
     found: list[tuple[int, int, str]] = []
     for m in _STEP_REVEALS.finditer(norm):
@@ -656,6 +665,9 @@ def _step_reveals(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
         state = "visible" if shown else ("still not visible" if m.group("too") else "not visible")
         found.append((m.end("mark") + 1, m.end(), f"{m.group('np')} is {state}"))
     found += [(m.start("words"), m.end("words"), "") for m in _ONE_OF_THESE.finditer(norm)]
+    # (who sees it is the camera: "visible to the camera and neither limit reached" had hung the
+    # limits on the camera, and lost them)
+    found += [(*m.span("by"), "") for m in _SEEN_BY.finditer(norm)]
     return _rewritten(norm, offsets, sorted(found))
 
 

@@ -660,7 +660,7 @@ class _Builder:
                 f = ltl.Atom(toks[-1].lemma_.lower())
             else:
                 f = ltl.Atom("true")
-        f = self._arm_second(f)
+        f = self._arm_second(self._seen_alone(f))
         if negated:
             return f.operand if isinstance(f, ltl.Not) else ltl.Not(f)
         return f
@@ -684,6 +684,15 @@ class _Builder:
             return False
         r = self.refs[int(arg[1:])]
         return r.agentive or r.pronoun
+
+    def _seen_alone(self, f: ltl.Formula) -> ltl.Formula:
+        """Seeing has one place, the thing seen: "visible to the camera", "visible through the
+        endoscope", "hidden by the flap", "visible in the endoscope view" are visible(roi), as the
+        planners define it (they had been visible(roi, third_arm), visible(roi, flap), ...)."""
+        seeing = set(self.profile.view_nouns.values())
+        if isinstance(f, ltl.Atom) and f.name in seeing and len(f.args) > 1:
+            return ltl.Atom(f.name, f.args[:1])
+        return f
 
     def _arm_second(self, f: ltl.Formula) -> ltl.Formula:
         """An arm is the second place of closeness, and a thing in a gripper is held by it: "if the

@@ -4010,3 +4010,26 @@ def test_what_a_step_reveals_is_whether_it_is_visible(analyzer: Analyzer) -> Non
             ),
         },
     )
+
+
+def test_seeing_has_one_place_whoever_sees(analyzer: Analyzer) -> None:
+    # these had been visible(roi, third_arm), visible(roi, flap), visible(roi, view), which no planner
+    # knows, and the limits after "visible to the camera and" had hung on the camera, and were lost
+    grasped = "The first arm grasps the tissue. "
+    assert_templates(
+        analyzer,
+        {
+            grasped + "If the region of interest is not visible to the camera, the first arm lifts the tissue.": (
+                "lift(first_arm, tissue) ← ¬visible(roi)"
+            ),
+            grasped + "If the region of interest is hidden by the flap, the first arm lifts the tissue.": (
+                "lift(first_arm, tissue) ← ¬visible(roi)"
+            ),
+            grasped
+            + "If the region of interest is visible in the endoscope view, the first arm releases the tissue.": (
+                "release(first_arm, tissue) ← visible(roi)"
+            ),
+            "The gripper lifts the tissue as long as the region of interest is not visible to the camera and neither"
+            " limit has been reached.": "lift(Agent, tissue) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))",
+        },
+    )
