@@ -188,6 +188,9 @@ def parser_input(
     norm, offsets = _done_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets, profile)
     norm, offsets = _step_reveals(norm, offsets)
+    norm, offsets = _if_not_again(norm, offsets)
+    norm, offsets = _elided_state(norm, offsets, profile)
+    norm, offsets = _sequence_colon(norm, offsets)
     norm, offsets = _in_case(norm, offsets)
     norm, offsets = _repeat_steps(norm, offsets)
     norm, offsets = _other_case(norm, offsets)
@@ -652,6 +655,64 @@ _SEEN_BY = re.compile(
     r"(?: arm| view| image| feed)?)(?=[\s,;.]|$)",
     re.IGNORECASE,
 )
+
+
+# "... if it is close enough; if not close enough, ...": the condition before, negated, as "if not,"
+_IF_NOT_AGAIN = re.compile(r"(?<=; )(?P<not>if not) (?P<word>[a-z]+)(?: enough)?(?=, )", re.IGNORECASE)
+
+
+# "Then: the first arm grasps the ring", "Finally: back home.": a sequence word before a colon
+_SEQUENCE_COLON = re.compile(r"^(?:then|next|afterwards|after that|finally|lastly)(?P<colon>\s*:)(?= )", re.IGNORECASE)
+# "..., then back home.", "Then, back to the home position.": the move home with its verb left out
+_BACK_HOME = re.compile(
+    r"(?:^|(?<=, )|(?<=: )|(?<=\bthen ))(?P<at>)back (?:to )?(?:the |its )?home(?: position)?(?=\s*[.!;]?\s*$)",
+    re.IGNORECASE,
+)
+
+
+def _sequence_colon(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Then: the first arm grasps the ring" read as "Then, the first arm grasps the ring" (it had
+    lost its ○), and a verbless "back home" at the end of a step as "move back home" (it had been a
+    step with no action)."""
+    found = [(*m.span("colon"), ",") for m in _SEQUENCE_COLON.finditer(norm)]
+    found += [(m.start("at"), m.start("at"), "move ") for m in _BACK_HOME.finditer(norm)]
+    return _rewritten(norm, offsets, found)
+
+
+_ELIDED_STATE: dict[str, re.Pattern[str]] = {}
+
+
+def _elided_state(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
+    """ "If not visible, the camera finds it again", "If still hidden, ...", "If close enough, ..." read
+    with the subject and copula they leave out ("If it is not visible"): the condition had been lost,
+    or the bare atoms ``visible`` and ``enough``, which no planner knows."""
+    pattern = _ELIDED_STATE.get(profile.name)
+    if pattern is None:
+        words = sorted(
+            (w for w in {*profile.condition_predicates, *profile.negated_predicates} if w.isalpha()),
+            key=len,
+            reverse=True,
+        )
+        pattern = _ELIDED_STATE.setdefault(
+            profile.name,
+            re.compile(
+                rf"(?:^|(?<=; )|(?<=, ))(?P<mark>if|unless|while) (?P<at>)(?:still )?(?:not )?(?:{'|'.join(words)})"
+                r"(?: enough)?(?=, )",
+                re.IGNORECASE,
+            ),
+        )
+    return _rewritten(norm, offsets, [(m.start("at"), m.start("at"), "it is ") for m in pattern.finditer(norm)])
+
+
+def _if_not_again(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The first arm reaches it if it is close enough; if not close enough, ..." read as "...; if
+    not, ...": the predicate of the condition before, said again (the branch had been lost)."""
+    found = [
+        (m.end("not"), m.end(), "")
+        for m in _IF_NOT_AGAIN.finditer(norm)
+        if re.search(rf"\b(?:if|when|in case)\b[^;]*\b{re.escape(m.group('word'))}\b", norm[: m.start()], re.IGNORECASE)
+    ]
+    return _rewritten(norm, offsets, found)
 
 
 def _step_reveals(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -4006,7 +4067,12 @@ def _gapped_otherwise(
             continue
         # the arm named ("otherwise, the surgeon uses the second arm": not the surgeon)
         named = [
-            (w, r) for w in tail if w.pos_ in ("NOUN", "PROPN") for r in [ref(w.i)] if r and (r.is_arm or r.instrument)
+            (w, r)
+            for w in tail
+            if w.pos_ in ("NOUN", "PROPN") or w.lower_ == "one"
+            for r in [ref(w.i)]
+            # ("otherwise, use the other one": the arm of the same kind, which the pipeline names)
+            if r and (r.is_arm or r.instrument or (r.other and r.head == "one"))
         ]
         before = [a for a in out if a.token < t.i and not a.otherwise]
         if not named or not before:

@@ -700,6 +700,10 @@ class Analyzer:
             and _could_be(arg0, last_agent, setup, p)
         ):
             agent, agent_ref = last_agent, arg0  # "the same arm lifts it", "this gripper opens"
+        elif (other := _the_other(arg0, last_agent, setup)) is not None and not la.passive:
+            # "If ..., the first arm reaches it; otherwise, the other arm (the other one) reaches it":
+            # the arm of the same kind as the one just named, when there is one (it had been any)
+            agent, agent_ref = other, arg0
         else:
             res = resolve_agent(arg0, la.arg1, la.manner, setup, p)
             agent, agent_ref = res.agent, res.ref
@@ -1170,6 +1174,23 @@ def _handles(agent: str | None, arg0: NounRef | None, setup: Setup, profile: Dom
     arm = next((a for a in setup.arms if a.id == agent), None)
     kinds = arm.instruments if arm is not None else (arg0.instrument,) if arg0 is not None and arg0.instrument else ()
     return bool(kinds) and not any(carries(kinds, k, profile) for k in profile.sensing_instruments)
+
+
+def _the_other(ref: NounRef | None, named: str | None, setup: Setup) -> str | None:
+    """The arm "the other arm" ("the other one", "the other gripper") names after ``named``: the one
+    other arm with the same instruments, or None (no arm named before, or several others)."""
+    if ref is None or not ref.other or ref.pronoun or not (ref.agentive or ref.head == "one") or ref.every:
+        return None
+    before = setup.arm(named) if named is not None else None
+    if before is None:
+        return None
+    kind = ref.instrument
+    others = [
+        a.id
+        for a in setup.arms
+        if a.id != before.id and a.instruments == before.instruments and (kind is None or kind in a.instruments)
+    ]
+    return others[0] if len(others) == 1 else None
 
 
 # the arm other than the step's, in a condition ("closer to the other arm"), until _relative_to reads it

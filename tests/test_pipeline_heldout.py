@@ -4033,3 +4033,53 @@ def test_seeing_has_one_place_whoever_sees(analyzer: Analyzer) -> None:
             " limit has been reached.": "lift(Agent, tissue) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))",
         },
     )
+
+
+def test_the_other_arm_after_an_arm_is_the_one_of_its_kind(analyzer: Analyzer) -> None:
+    # "the other arm" and "the other one" had been any arm (Agent), and "use the other one" no step
+    close = "The camera finds a ring. If the ring is close to the first arm, the first arm reaches it"
+    other = "reach(second_arm, ring) ← ¬close_to(ring, first_arm)"
+    assert_templates(
+        analyzer,
+        {
+            close + "; otherwise, the other arm reaches it.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                other,
+            ],
+            close + "; otherwise, the other one does.": ["reach(first_arm, ring) ← close_to(ring, first_arm)", other],
+            close + "; otherwise, use the other one.": ["reach(first_arm, ring) ← close_to(ring, first_arm)", other],
+            "The first arm grasps the ring. The other arm then reaches the peg.": "○ reach(second_arm, peg)",
+            # (no arm of the camera's kind but the camera's)
+            "The camera finds a ring. The other arm reaches it.": "reach(Agent, ring)",
+        },
+    )
+
+
+def test_a_condition_that_leaves_out_its_subject(analyzer: Analyzer) -> None:
+    # "if not close enough" had lost the branch; "If not visible" the condition; "If visible" and
+    # "If close enough" had been the atoms `visible` and `enough`
+    found = "The camera finds a ring. "
+    assert_templates(
+        analyzer,
+        {
+            found + "The first arm reaches it if it is close enough; if not close enough, use the second arm.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+            found + "If not visible, the camera finds it again.": "identify(third_arm, ring) ← ¬visible(ring)",
+            found + "If visible, the first arm reaches it.": "reach(first_arm, ring) ← visible(ring)",
+            found + "If close enough, the first arm reaches it.": "reach(first_arm, ring) ← close_to(ring, first_arm)",
+        },
+    )
+
+
+def test_a_sequence_word_before_a_colon_and_a_verbless_way_home(analyzer: Analyzer) -> None:
+    # "Then:" had no ○, and "Then: back home." was a step with no action
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. Then: the first arm grasps the ring.": "○ grasp(first_arm, ring)",
+            "The first arm grasps the ring. Then: back home.": "○ move(Agent, home)",
+            "The first arm opens the gripper, then back home.": ["open(first_arm, gripper)", "○ move(first_arm, home)"],
+        },
+    )
