@@ -640,6 +640,8 @@ _STEP_REVEALS = re.compile(
     r"(?:reveal|expose|uncover|show)|(?:reveals|exposes|uncovers|shows)) (?P<np>it|the [^,;]+?)(?P<too> either| too)?(?=,)",
     re.IGNORECASE,
 )
+# "until the region of interest shows": the tagger's plural noun "interest shows"
+_ROI_SHOWS = re.compile(r"\b(?:region|area) of interest (?P<v>shows)(?=[\s,;.]|$)", re.IGNORECASE)
 # "... until one of three things happens: A, B or C": the list is the until's
 _ONE_OF_THESE = re.compile(
     r"\buntil (?P<words>one of (?:the following|these|the|three|two|four|several) (?:\w+ )?"
@@ -718,7 +720,8 @@ def _if_not_again(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
 def _step_reveals(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "If lifting does not reveal the region of interest" read as "If the region of interest is
     not visible" ("... either": "is still not visible"), "until one of three things happens: A,
-    B or C" as "until A, B or C", and "visible to the camera" as "visible". Parsed as written, "If moving it does not reveal the region" had
+    B or C" as "until A, B or C", "visible to the camera" as "visible", and "the region of interest
+    shows" as "... is visible". Parsed as written, "If moving it does not reveal the region" had
     been the condition ``move(tissue)`` (and "reveal" a step), and the things that happen a step each."""
     found: list[tuple[int, int, str]] = []
     for m in _STEP_REVEALS.finditer(norm):
@@ -729,6 +732,7 @@ def _step_reveals(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, 
     # (who sees it is the camera: "visible to the camera and neither limit reached" had hung the
     # limits on the camera, and lost them)
     found += [(*m.span("by"), "") for m in _SEEN_BY.finditer(norm)]
+    found += [(*m.span("v"), "is visible") for m in _ROI_SHOWS.finditer(norm)]
     return _rewritten(norm, offsets, sorted(found))
 
 
@@ -3883,6 +3887,19 @@ class SentenceAnalyser:
                 # at step 1", "Start over": a repeat (it was a scene, nothing, or start(Agent))
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
+            if (
+                action in ("move", "transfer")
+                and arg0 is not None
+                and not (arg0.agentive or arg0.is_person or arg0.is_robot or arg0.pronoun)
+                and arg1 is None
+                and arg2 is not None
+                and arg2.agentive
+                and not passive
+            ):
+                # "the ring goes (passes) to the other arm": the thing handed over, a transfer (it had
+                # been move(Agent, arm), which no planner knows)
+                action, arg1, arg0 = "transfer", arg0, None
+                spans["ARG1"] = spans.pop("ARG0")
             loop = action == "repeat"
             if loop and (arg1 is None or arg1.head in p.repeat_objects or passive):
                 subj = arg1 if passive else (arg1 or arg0)

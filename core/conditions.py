@@ -456,6 +456,8 @@ class _Builder:
                     return ltl.Atom("so") if failed else ltl.Not(ltl.Atom("so"))
                 if obj is None:
                     _prep, obj = self._object_after(toks, v.i)
+                if obj is None and p.canonical_verb(lemma) is None and lemma in p.condition_predicates:
+                    name = p.condition_predicates[lemma]  # "if the region of interest does not show": visible
                 if obj is not None:
                     args.append(self.ref(obj))
                 if subj is not None and self._armlike(args[0]):

@@ -4083,3 +4083,28 @@ def test_a_sequence_word_before_a_colon_and_a_verbless_way_home(analyzer: Analyz
             "The first arm opens the gripper, then back home.": ["open(first_arm, gripper)", "○ move(first_arm, home)"],
         },
     )
+
+
+def test_the_region_of_interest_shows_and_a_thing_goes_to_an_arm(analyzer: Analyzer) -> None:
+    # "shows" had been lost (the tagger's noun "interest shows") or the condition show(roi), and "the
+    # ring goes to the other arm" move(Agent, arm); "This goes on until ... shows" a move of the arm
+    grasped = "The first arm grasps the tissue. "
+    assert_templates(
+        analyzer,
+        {
+            grasped + "It raises the tissue and stops when the region of interest shows, when the force reaches its"
+            " limit or when the height reaches its limit.": (
+                "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_force) ∨ reached(max_height))"
+            ),
+            grasped + "When the region of interest still does not show, the arm pulls the tissue toward the middle.": (
+                "pull(Agent, tissue) ← ¬visible(roi)"
+            ),
+            grasped + "This goes on until the region of interest shows.": "repeat(procedure) U visible(roi)",
+            "The first arm grasps the ring. If the target peg is far from this arm, the ring goes to the other arm.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+            "The first arm grasps the ring. The ring then passes to the second arm.": "○ transfer(Agent, ring)",
+            # (an arm that goes to an arm moves)
+            "The first arm goes to the second arm.": "move(first_arm, second_arm)",
+        },
+    )
