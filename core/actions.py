@@ -1104,6 +1104,8 @@ _EACH_AS_FOLLOWS = re.compile(
 )
 
 
+# "While some ring is not on its target peg:", "Until the ROI is visible:" over the steps of the loop
+_LOOP_CONDITION_HEADING = re.compile(r"^(?P<mark>while|as long as|until)\b[^:;,]+?(?P<end>\s*:\s*)$", re.IGNORECASE)
 # "Loop:", "Main loop:", "Repeat:" over the steps of the loop
 _LOOP_HEADING = re.compile(
     r"^(?:(?:the |main |outer )?loop(?: body)?|repeat|repetition)(?P<end>\s*:\s*)$", re.IGNORECASE
@@ -1115,10 +1117,16 @@ def _for_each_heading(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[i
     steps are done again for every ring, a repeat of the procedure to its goal (as "Do this for all
     rings"). It had been a heading with no step, so the plan ended after the first ring. So does
     "Each ring is transferred as follows." (``_EACH_AS_FOLLOWS``), "For every ring," before the
-    first step (``_FOR_EACH_CLAUSE``), and a heading "Loop:" (``_LOOP_HEADING``)."""
+    first step (``_FOR_EACH_CLAUSE``), and a heading "Loop:" (``_LOOP_HEADING``) or "While ...:"
+    (``_LOOP_CONDITION_HEADING``)."""
     if (h := _LOOP_HEADING.match(norm)) is not None:
         # "Loop:" over its steps as "Repeat the following:" (it had been a step with no action)
         return _rewritten(norm, offsets, [(0, h.start("end"), "Repeat the following")])
+    if (w := _LOOP_CONDITION_HEADING.match(norm)) is not None:
+        # "While some ring is not on its peg:" as "Repeat the following while ...:" (it had been a
+        # scene, and the loop lost)
+        mark = w.group("mark")
+        return _rewritten(norm, offsets, [(0, w.end("mark"), f"Repeat the following {mark.lower()}")])
     m = _FOR_EACH.match(norm)
     if m is None and (c := _FOR_EACH_CLAUSE.match(norm)) is not None:
         # "For every ring, the camera identifies it" as "Repeat for every ring; the camera identifies
@@ -1388,6 +1396,21 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
                     and nxt is not None
                     and (nxt.pos_ in ("ADP", "ADV") or nxt.text in (".", ";", "!"))
                     and (_modifies_arm(t, profile) or _in_free_relative(t))
+                )
+                # "Whichever gripper arm is closer reaches/NNS that point": the comparative took the
+                # main verb for the noun it qualifies, the free relative's attribute
+                or (
+                    t.dep_ == "attr"
+                    and prev.tag_ in ("JJR", "JJS", "RBR", "RBS")
+                    and prev.head.i == t.i
+                    and t.head.pos_ in ("VERB", "AUX")
+                    and t.head.lemma_ == "be"
+                    and any(
+                        c.dep_ == "nsubj" and any(g.lower_ in ("whichever", "whatever") for g in c.children)
+                        for c in (*t.head.children, t.head.head)
+                    )
+                    and nxt is not None
+                    and (nxt.pos_ in ("DET", "PRON", "ADP", "ADV") or nxt.text in (".", ";", "!"))
                 )
                 # "The arm holding the ring moves/NNS over the peg and lowers it": the participle
                 # took the main verb for a second object
@@ -3033,11 +3056,23 @@ _GOING_ON = frozenset({"go", "carry", "keep"})  # "goes on lifting", "carries on
 
 
 def _like_this(t: Any) -> bool:
-    """ "like this", "like that", "as before": how a thing goes on, which names no place or object."""
-    return (
-        t.dep_ == "prep"
-        and t.lower_ in ("like", "as")
-        and any(g.dep_ == "pobj" and g.lower_ in ("this", "that", "so", "before") for g in t.children)
+    """ "like this", "like that", "as before", "in this way": how a thing goes on, which names no place
+    or object."""
+    return t.dep_ == "prep" and (
+        (
+            t.lower_ in ("like", "as")
+            and any(g.dep_ == "pobj" and g.lower_ in ("this", "that", "so", "before") for g in t.children)
+        )
+        # "in this way", "in the same manner"
+        or (
+            t.lower_ == "in"
+            and any(
+                g.dep_ == "pobj"
+                and g.lemma_.lower() in ("way", "manner", "fashion")
+                and any(d.lower_ in ("this", "that", "same") for d in g.children)
+                for g in t.children
+            )
+        )
     )
 
 
@@ -3863,7 +3898,16 @@ class SentenceAnalyser:
                     # "Keep going until the target structure can be seen": no one goes anywhere
                     or (lemma == "go" and v.dep_ == "xcomp" and v.head.lemma_.lower() in ("keep", "continue"))
                 )
-                and (going_on is None or going_on.head in p.repeat_objects or going_on.head in _DONE_AGAIN)
+                and (
+                    going_on is None
+                    or going_on.head in p.repeat_objects
+                    or going_on.head in _DONE_AGAIN
+                    # "The camera arm and the gripper arms go on like this until ...": the robot
+                    or (
+                        (going_on.agentive or going_on.is_person or going_on.head in ("we", "you"))
+                        and any(_like_this(c) for c in v.children)
+                    )
+                )
                 and not any(
                     c.dep_ in ("xcomp", "prep", "dobj", "advmod") and c.i > v.i and not _like_this(c)
                     for c in v.children

@@ -75,6 +75,12 @@ ROUND_TRIPS = [
         "condition-connector",
         "The first arm extracts the ring if it is on a peg.",
     ),
+    # the negation of "some ring is not" is "every ring is" (it had been "until some ring is on ...")
+    (
+        "The procedure is repeated while some ring is not on its target peg.",
+        "loop-connector",
+        "The procedure is repeated until every ring is on its target peg.",
+    ),
     # a relative that orders the steps; the parse reads it so (it had lost the steps after it)
     (
         "The camera identifies a ring, after which the first arm reaches it.",

@@ -4108,3 +4108,32 @@ def test_the_region_of_interest_shows_and_a_thing_goes_to_an_arm(analyzer: Analy
             "The first arm goes to the second arm.": "move(first_arm, second_arm)",
         },
     )
+
+
+def test_a_heading_of_a_loops_state_and_the_robot_going_on_like_this(analyzer: Analyzer) -> None:
+    # "While ...:" over the steps had been a scene, "The arms go on like this until ..." a move, and
+    # "Whichever gripper arm is closer reaches that point" had lost its reach (the tagger's noun)
+    found = "The camera finds a ring. "
+    assert_templates(
+        analyzer,
+        {
+            "While some ring is not on its target peg:": "repeat(procedure) U on(ring, peg)",
+            "As long as the region of interest is hidden:": "repeat(procedure) U visible(roi)",
+            "Until all rings are on their target pegs:": "repeat(procedure) U on(ring, peg)",
+            found + "The camera arm and the gripper arms go on like this until the region of interest can be seen.": (
+                "repeat(procedure) U visible(roi)"
+            ),
+            found + "We go on in this way until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+            # (not an arm going on to a place)
+            found + "The first arm goes on to the peg.": "move(first_arm, peg)",
+            "The camera selects a point. Whichever gripper arm is closer reaches that point and grasps the flap.": [
+                "reach(Agent, point)",
+                "grasp(Agent, flap)",
+            ],
+        },
+    )
+    # (a state joined to a step stays the step's: two steps at once)
+    assert_templates(
+        analyzer,
+        {"While the first arm holds the ring, the second arm waits.": "wait(second_arm) U ¬held(ring, first_arm)"},
+    )

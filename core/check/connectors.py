@@ -161,8 +161,17 @@ def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None
                 pieces.append(t.text_with_ws)
         return "".join(pieces).strip()
     if negs:
+        # "some ring is not on its peg" -> "every ring is on its peg" (not "some ring is on its peg")
+        some = (
+            next((c for c in subject.children if c.dep_ == "det" and c.lower_ in ("some", "any", "a", "an")), None)
+            if subject is not None
+            else None
+        )
         for t in tokens:
-            if t.i not in {n.i for n in negs}:
+            if some is not None and t.i == some.i:
+                every = "all" if subject is not None and subject.tag_ in ("NNS", "NNPS") else "every"
+                pieces.append(f"{inflect.match_case(every, t.text)}{t.whitespace_}")
+            elif t.i not in {n.i for n in negs}:
                 pieces.append(t.text_with_ws)
         return "".join(pieces).strip()
     aux = [t for t in head.children if t.dep_ in ("aux", "auxpass") and t.i < head.i]
