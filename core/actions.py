@@ -2789,8 +2789,9 @@ def parsed_from_doc(doc: Any) -> ParsedSentence:
 def _participle_step(t: Any, profile: DomainProfile) -> bool:
     """A participle clause after the main verb's comma that names an action of the domain: "The arm
     grasps the ring, extracting it if it is on a peg" (or "(extracting it ...)") is the grasp, then
-    the extract (which had been lost, and its condition put on the grasp). Not one with a subordinator ("while holding
-    it", "after grasping it": a time), nor a manner ("using the gripper"), nor a state verb."""
+    the extract (which had been lost, and its condition put on the grasp). Not one with a
+    subordinator ("while holding it", "after grasping it": a time), nor a manner ("using the
+    gripper"), nor a state verb."""
     if t.dep_ != "advcl" or t.tag_ != "VBG" or t.i < t.head.i + 2 or t.doc[t.i - 1].text not in (",", "("):
         return False
     if any(c.dep_ in ("mark", "aux", "auxpass", "nsubj", "nsubjpass") for c in t.children):
