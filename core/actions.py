@@ -189,6 +189,7 @@ def parser_input(
     norm, offsets = _stop_sentence(norm, offsets, profile)
     norm, offsets = _step_reveals(norm, offsets)
     norm, offsets = _if_not_again(norm, offsets)
+    norm, offsets = _failing_that(norm, offsets)
     norm, offsets = _elided_state(norm, offsets, profile)
     norm, offsets = _sequence_colon(norm, offsets)
     norm, offsets = _in_case(norm, offsets)
@@ -704,6 +705,19 @@ def _elided_state(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -
             ),
         )
     return _rewritten(norm, offsets, [(m.start("at"), m.start("at"), "it is ") for m in pattern.finditer(norm)])
+
+
+# "Failing that, the gripper drags the flap ...", "Failing this too, ...": the step before did not work
+_FAILING_THAT = re.compile(r"^(?P<failing>failing (?:that|this))(?= (?:too|as well|again),|,)", re.IGNORECASE)
+
+
+def _failing_that(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Failing that, ..." read as "If that fails, ...", the outcome of the step before (it had been a
+    step of no action, and the branch was done always)."""
+    m = _FAILING_THAT.match(norm)
+    if m is None:
+        return norm, offsets
+    return _rewritten(norm, offsets, [(*m.span("failing"), ("If" if norm[0].isupper() else "if") + " that fails")])
 
 
 def _if_not_again(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:

@@ -19,6 +19,7 @@ lock and every call into spaCy by another.
 from __future__ import annotations
 
 import functools
+import re
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -943,14 +944,22 @@ class Analyzer:
             # "If so, the first arm waits", "...; if it is not (if this is not the case), the
             # second arm reaches it": the condition before, again or negated
             prev = before()
+            negate = restated is not condition
+            if prev is None and (seen_goal := _seen_before(history, p)) is not None:
+                # "The flap is lifted until the ROI can be seen. Failing that (If not), ...": with no
+                # condition before, what the step before was for, the thing seen; its failing is
+                # the thing not seen (after an if, it is the if's state still holding)
+                outcome = la.condition is not None and _says_outcome(s.text[la.condition.start : la.condition.end], p)
+                prev, negate = seen_goal, negate != outcome
             if prev is not None:
-                negate = restated is not condition
                 condition = (prev.operand if isinstance(prev, ltl.Not) else ltl.Not(prev)) if negate else prev
                 if la.condition is not None:
                     # what a later "if so" ("if that fails too") restates: this, not the word "so"
                     resolved_conds[id(la.condition)] = condition
         if la.otherwise:
-            prev = before()
+            # ("lifted until the ROI can be seen; otherwise, ...": with no condition before, the
+            # thing seen, as for "if not")
+            prev = before() or _seen_before(history, p)
             if prev is not None:
                 neg = ltl.Not(prev)
                 condition = neg if condition is None else ltl.And((neg, condition))
@@ -1174,6 +1183,24 @@ def _handles(agent: str | None, arg0: NounRef | None, setup: Setup, profile: Dom
     arm = next((a for a in setup.arms if a.id == agent), None)
     kinds = arm.instruments if arm is not None else (arg0.instrument,) if arg0 is not None and arg0.instrument else ()
     return bool(kinds) and not any(carries(kinds, k, profile) for k in profile.sensing_instruments)
+
+
+def _seen_before(history: CorefHistory, p: DomainProfile) -> ltl.Formula | None:
+    """The nearest state of a thing seen that a condition or an until named before
+    ("visible(roi)" of "... until the region of interest can be seen"), or None."""
+    seeing = set(p.view_nouns.values())
+    m = next((m for m in reversed(history.mentions) if m.role == "COND" and m.verb in seeing), None)
+    return ltl.Atom(m.verb, (m.norm,)) if m is not None else None
+
+
+def _says_outcome(text: str, p: DomainProfile) -> bool:
+    """Whether a condition says how the step before turned out ("if that fails", "if this does not
+    work"), rather than restating a state ("if so", "if not")."""
+    # ("fails", "failing" of "Failing that", which the parse reads "If that fails")
+    return any(
+        any(w.removesuffix(end) in p.outcome_verbs for end in ("", "s", "ing", "ed"))
+        for w in re.findall(r"[a-z]+", text.lower())
+    )
 
 
 def _the_other(ref: NounRef | None, named: str | None, setup: Setup) -> str | None:

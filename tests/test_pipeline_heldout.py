@@ -4137,3 +4137,30 @@ def test_a_heading_of_a_loops_state_and_the_robot_going_on_like_this(analyzer: A
         analyzer,
         {"While the first arm holds the ring, the second arm waits.": "wait(second_arm) U ¬held(ring, first_arm)"},
     )
+
+
+def test_failing_that_after_an_until_is_the_thing_not_seen(analyzer: Analyzer) -> None:
+    # "Failing that" had been no condition (the drag done always), and "If that fails" after an
+    # until the condition `so`, which no planner knows
+    lifted = (
+        "The camera selects a point. The first arm grasps the tissue at the point. The flap is then lifted until"
+        " the region of interest can be seen. "
+    )
+    assert_templates(
+        analyzer,
+        {
+            lifted + "Failing that, the gripper drags the flap toward its centre.": "move(Agent, flap) ← ¬visible(roi)",
+            lifted + "If that fails, the gripper drags the flap toward its centre.": (
+                "move(Agent, flap) ← ¬visible(roi)"
+            ),
+            lifted + "If not, the gripper drags the flap toward its centre.": "move(Agent, flap) ← ¬visible(roi)",
+            lifted + "If so, the gripper holds the flap.": "grasp(Agent, flap) ← visible(roi)",
+            lifted + "Failing that, the gripper drags the flap. Failing that too, the gripper lets go of the flap.": (
+                "release(Agent, flap) ← ¬visible(roi)"
+            ),
+            # (after an if, the if's state still holding)
+            "If the region of interest is hidden, the first arm lifts the tissue. If that fails, it releases it.": (
+                "release(first_arm, tissue) ← ¬visible(roi)"
+            ),
+        },
+    )
