@@ -1076,3 +1076,20 @@ def test_a_tissue_text_of_what_each_step_reveals_plans_as_shipped() -> None:
     )
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_tissue_text_failing_that_plans_as_shipped() -> None:
+    # "Failing that" had been no condition (the drag and the release done always), and "Whichever
+    # gripper arm is closer reaches that point" had lost its reach: no plan was found
+    text = (
+        "The robot has three arms. The first and second arms have grippers, and the third arm has a camera.\n\n"
+        "A flap of fat tissue covers a region of interest.\n\n"
+        "The camera arm selects a grasping point on the flap, far from where it is attached. Whichever gripper arm "
+        "is closer reaches that point and grasps the flap. The flap is then lifted, at most up to the maximum height "
+        "and without exceeding the maximum force, until the region of interest can be seen. Failing that, the "
+        "gripper drags the flap toward its centre. Failing that too, the gripper lets go of the flap and the camera "
+        "arm selects another grasping point. The camera arm and the gripper arms go on like this until the region "
+        "of interest can be seen.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
