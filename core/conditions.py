@@ -58,6 +58,8 @@ class LocalCondition:
     marker: str
     start: int  # char offsets of the whole clause in the sentence
     end: int
+    # "if that fails" ("works"): how the step before turned out, read as "so", not a state restated
+    outcome: bool = False
 
 
 def _has_predicate(toks: list[Any]) -> bool:
@@ -153,6 +155,7 @@ class _Builder:
         # the arm or instrument subject of the sub-clause before, which a sub-clause with no subject
         # of its own shares ("if PSM1 holds the ring and cannot reach the target peg")
         self.last_agent_arg: str | None = None
+        self.outcome = False  # the clause says how the step before turned out ("if that fails")
 
     def _one_of_kind(self, tok: Any) -> Any | None:
         """ "pulls it off the peg if it is on *one*": a "one" after a preposition is one of the things
@@ -453,6 +456,7 @@ class _Builder:
                     # not change what the condition before is about, so it still holds (it had been
                     # fail(that)); "if that works" is its negation. The pipeline fills it in as for "if so"
                     failed = (p.outcome_verbs[lemma] == "fail") != negated
+                    self.outcome = True
                     return ltl.Atom("so") if failed else ltl.Not(ltl.Atom("so"))
                 if obj is None:
                     _prep, obj = self._object_after(toks, v.i)
@@ -742,4 +746,4 @@ def build_condition(
     s = offsets[doc[start].idx]
     last = doc[end - 1]
     e = offsets[last.idx + len(last.text) - 1] + 1
-    return LocalCondition(formula, tuple(b.refs), marker, s, e)
+    return LocalCondition(formula, tuple(b.refs), marker, s, e, b.outcome)

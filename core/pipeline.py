@@ -19,7 +19,6 @@ lock and every call into spaCy by another.
 from __future__ import annotations
 
 import functools
-import re
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -949,7 +948,7 @@ class Analyzer:
                 # "The flap is lifted until the ROI can be seen. Failing that (If not), ...": with no
                 # condition before, what the step before was for, the thing seen; its failing is
                 # the thing not seen (after an if, it is the if's state still holding)
-                outcome = la.condition is not None and _says_outcome(s.text[la.condition.start : la.condition.end], p)
+                outcome = la.condition is not None and la.condition.outcome
                 prev, negate = seen_goal, negate != outcome
             if prev is not None:
                 condition = (prev.operand if isinstance(prev, ltl.Not) else ltl.Not(prev)) if negate else prev
@@ -1191,16 +1190,6 @@ def _seen_before(history: CorefHistory, p: DomainProfile) -> ltl.Formula | None:
     seeing = set(p.view_nouns.values())
     m = next((m for m in reversed(history.mentions) if m.role == "COND" and m.verb in seeing), None)
     return ltl.Atom(m.verb, (m.norm,)) if m is not None else None
-
-
-def _says_outcome(text: str, p: DomainProfile) -> bool:
-    """Whether a condition says how the step before turned out ("if that fails", "if this does not
-    work"), rather than restating a state ("if so", "if not")."""
-    # ("fails", "failing" of "Failing that", which the parse reads "If that fails")
-    return any(
-        any(w.removesuffix(end) in p.outcome_verbs for end in ("", "s", "ing", "ed"))
-        for w in re.findall(r"[a-z]+", text.lower())
-    )
 
 
 def _the_other(ref: NounRef | None, named: str | None, setup: Setup) -> str | None:
