@@ -173,6 +173,7 @@ def parser_input(
             re.compile(rf"(?:please )?(?:(?:[a-z]+ )?(?:{labels})s? ?:|note that\b) ?", re.IGNORECASE),
         )
     norm, offsets = _table_row(norm, offsets)
+    norm, offsets = _contracted_be(norm, offsets)
     norm, offsets = _handed(norm, offsets)
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
@@ -481,10 +482,38 @@ _AFTER_WHICH = re.compile(
 )
 
 
+# a condition before the relative: "If the peg is far, the gripper hands the ring over, after
+# which the other arm reaches the peg" (the reach is the branch's too)
+_CONDITIONED = re.compile(r"\b(?:if|in case)\b", re.I)
+
+
 def after_which(text: str) -> list[tuple[int, int, str]]:
     """Where ``text`` orders the next step by a relative ("..., after which the gripper ..."), and
-    the rewrite in the method's words ("; then"): the checker's finding (``_after_which``)."""
-    return [(m.start(), m.end(), "; then") for m in _AFTER_WHICH.finditer(text)]
+    the rewrite in the method's words: "; then", or ", and then" after a condition, whose branch the
+    next step stays in ("If C, A, after which B" is B under C too; "If C, A; then B" is B always):
+    the checker's finding (``_after_which``)."""
+    return [
+        (m.start(), m.end(), ", and then" if _CONDITIONED.search(text, 0, m.start()) else "; then")
+        for m in _AFTER_WHICH.finditer(text)
+    ]
+
+
+# "until the ROI's exposed", "if the ring's on a peg", "they're free": a contracted "is" ("are")
+# before a state (a participle, a state word, a place); the parser had read "the ROI's" as a
+# possessive and lost the state ("visible" with no argument). "the flap's centre" stays
+_STATE_AFTER = (
+    r"(?:(?:not|still|now|already|also|fully|yet|then|no longer|completely|partly|partially) )*"
+    r"(?:[a-z]+(?:ed|en)|seen|held|done|shut|visible|invisible|hidden|exposed|close|closer|near|nearer|far|"
+    r"farther|further|out|on|in|at|within|inside|outside|over|above|off|free|empty|open|available|reachable|"
+    r"unreachable|there|here|complete|finished|over)\b"
+)
+_CONTRACTED_BE = re.compile(rf"(?<=[A-Za-z0-9])(?:(?P<is>['’]s)|(?P<are>['’]re))(?= {_STATE_AFTER})", re.I)
+
+
+def _contracted_be(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The gripper lifts the flap until the ROI's exposed" read as "... until the ROI is exposed"."""
+    found = [(m.start(), m.end(), " is" if m.group("is") else " are") for m in _CONTRACTED_BE.finditer(norm)]
+    return _rewritten(norm, offsets, found)
 
 
 def _after_which(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -492,7 +521,7 @@ def _after_which(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, .
     ring and grasps it" read as "...; then the closer gripper reaches ...": the parser hung the
     clause on the peg as a relative one, so the reach and the grasp were lost (or the grasp was
     the camera's)."""
-    return _rewritten(norm, offsets, [(a, b, "; then") for a, b, _fix in after_which(norm)])
+    return _rewritten(norm, offsets, after_which(norm))
 
 
 # "With the gripper that holds the ring we reach the peg": a fronted instrument with no comma
@@ -3260,7 +3289,7 @@ def facts(v: Any) -> tuple[str, str | None, str, bool, bool]:
     has_subject = any(c.dep_ in ("nsubj", "nsubjpass", "expl", "csubj") for c in v.children) or (
         src is not v and any(c.dep_ in ("nsubj", "nsubjpass") for c in src.children)
     )
-    if modal in ("will", "shall", "'ll", "wo"):
+    if modal in ("will", "'ll", "wo"):  # "shall" is a modal of obligation (core.check.grammar.MODALS)
         tense = "future"
     elif any(c.lemma_.lower() == "have" for c in auxes) and v.tag_ == "VBN":
         tense = "perfect"

@@ -588,6 +588,16 @@ class _Builder:
                             ),
                             None,
                         )
+                        if (
+                            args
+                            and obj is not None
+                            and p.location_predicates[t.lower_] == "on"
+                            and self._own_place(obj)
+                        ):
+                            # "if the ring is not on its target peg": placed(ring), where it is to
+                            # end (it had been ¬on(ring, peg), on no peg at all)
+                            places.append(ltl.Atom("placed", tuple(args)))
+                            continue
                         place_args = [*args, self.ref(obj)] if obj is not None else list(args)
                         places.append(ltl.Atom(p.location_predicates[t.lower_], tuple(place_args)))
                 if len(places) == 1:
@@ -630,7 +640,12 @@ class _Builder:
                     )
                     if word in p.negated_predicates:  # "is far from" -> ¬close_to
                         name, negated = p.negated_predicates[word], not negated
-                    _prep, obj = self._object_after(toks, adj.i)
+                    prep, obj = self._object_after(toks, adj.i)
+                    if word in p.remaining_predicates and (obj is None or prep not in p.location_predicates):
+                        # "until there are no rings left (to move)": left with no place is what
+                        # remains, ¬left(ring), the end of the work (it had been ¬on(ring)); "no
+                        # ring left on the board" stays ¬on(ring, board)
+                        name, obj = word, None
                     if obj is not None:
                         args.append(self.ref(obj))
                     f = ltl.Atom(name, tuple(args))
@@ -670,6 +685,17 @@ class _Builder:
         if negated:
             return f.operand if isinstance(f, ltl.Not) else ltl.Not(f)
         return f
+
+    def _own_place(self, obj: Any) -> bool:
+        """``obj`` is the place its thing is to end on: "its target (own, destination) peg", "the
+        matching peg", "the peg of its (the same) colour"."""
+        words = self.profile.own_place_words
+        if any(c.dep_ in ("compound", "amod") and c.lower_ in words for c in obj.children):
+            return True
+        return any(
+            c.dep_ == "prep" and c.lower_ == "of" and any(g.lemma_.lower() in ("colour", "color") for g in c.children)
+            for c in obj.children
+        )
 
     def _ability(self, toks: list[Any], v: Any) -> bool | None:
         """Whether ``v`` is said of an ability, and its polarity: "can / could reach", "is able to

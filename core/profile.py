@@ -156,6 +156,9 @@ class DomainProfile:
     remaining_predicates: frozenset[str] = frozenset()
     # "If so, ...": the condition of the sentence before, again
     same_condition_words: frozenset[str] = frozenset()
+    # "on its target (own, destination) peg": the place the thing is to end on, which the atom
+    # placed(thing) names (on(thing, peg) is on any peg)
+    own_place_words: frozenset[str] = frozenset()
 
     # -- look-ups ---------------------------------------------------------------------------
     def canonical_verb(self, lemma: str) -> str | None:
@@ -302,6 +305,7 @@ def _from_json(data: dict[str, Any]) -> DomainProfile:
         completion_predicates=frozenset(data.get("completion_predicates", ())),
         remaining_predicates=frozenset(data.get("remaining_predicates", ())),
         same_condition_words=frozenset(data.get("same_condition_words", ())),
+        own_place_words=frozenset(data.get("own_place_words", ())),
     )
 
 

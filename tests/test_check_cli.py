@@ -140,6 +140,31 @@ def test_an_inverted_condition_is_a_connector_with_an_if_rewrite(
 
 
 @pytest.mark.model
+def test_requirements_shall_is_a_modal_and_a_relative_step_keeps_its_branch(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # "shall" had been called the future tense; ", after which" in an if-sentence had been
+    # rewritten "; then", which took the step out of the branch the author wrote it in
+    f = tmp_path / "requirements.txt"
+    text = (
+        SETUP + "If the ring is close to the first arm, then the first arm shall reach the ring. "
+        "If the target peg is far from the gripper, the gripper hands the ring over, after which the other arm "
+        "reaches the target peg. The camera identifies a ring, after which the first arm reaches it.\n"
+    )
+    f.write_text(text, encoding="utf-8")
+    _status, out, _ = run(capsys, str(f), "--format", "json")
+    got = [
+        (d["rule"], text[d["start"] : d["end"]], d["suggestion"], d["message"])
+        for d in json.loads(out)["documents"][0]["diagnostics"]
+    ]
+    assert got == [
+        ("modal", "shall reach", "reaches", '"shall reach" carries the modal "shall"; write "reaches"'),
+        ("sequence-connector", ", after which", ", and then", '"after which" orders the steps; write ", and then"'),
+        ("sequence-connector", ", after which", "; then", '"after which" orders the steps; write "; then"'),
+    ]
+
+
+@pytest.mark.model
 def test_json_output_is_exactly_the_documented_shape(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     bad, good = tmp_path / "bad.txt", tmp_path / "good.txt"
     bad.write_text(BAD, encoding="utf-8")

@@ -47,6 +47,8 @@ INVALID = [
     ("The gripper may release the tissue.", "modal"),
     ("The second arm might transfer the ring to the first arm.", "modal"),
     ("The gripper would place the ring on the peg.", "modal"),
+    # requirements English: "shall" is an obligation, a modal (it had been called the future tense)
+    ("The camera shall identify a ring and its target peg.", "modal"),
     ("Then, the surgeon should open the gripper.", "modal"),
     ("The camera is identifying a ring.", "verb-form"),
     ("The gripper is lifting the tissue until the region of interest is visible.", "verb-form"),

@@ -287,7 +287,7 @@ EXPECTED = {
                 ("move", "second_arm", "home", (), "move(second_arm, home)"),
             ],
         ),
-        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U on(ring, peg)")]),
+        ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U placed(ring)")]),
     ],
     "H3": [
         ("setup", []),
@@ -1952,7 +1952,7 @@ def test_there_is_a_thing_somewhere_is_the_thing_there(analyzer: Analyzer) -> No
     # extract(first_arm, there)
     cases = {
         "If there is a ring on the peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
-        "If there is no ring on the target peg, the first arm places it.": "place(first_arm, ring) ← ¬on(ring, peg)",
+        "If there is no ring on the target peg, the first arm places it.": "place(first_arm, ring) ← ¬placed(ring)",
         "If there is still a ring on a grey peg, the camera identifies it.": "identify(third_arm, ring) ← on(ring, peg)",
         "If there is a ring close to the first arm, the first arm reaches it.": "reach(first_arm, ring) ← close_to(ring, first_arm)",
         "If there is a collision, the first arm stops.": "wait(first_arm) ← be(collision)",
@@ -2454,8 +2454,8 @@ def test_going_back_to_a_lettered_step_repeats(analyzer: Analyzer) -> None:
     assert_templates(
         analyzer,
         {
-            "Go back to a) until every ring is on its target peg.": "repeat(procedure) U on(ring, peg)",
-            "Go back to step a until every ring is on its target peg.": "repeat(procedure) U on(ring, peg)",
+            "Go back to a) until every ring is on its target peg.": "repeat(procedure) U placed(ring)",
+            "Go back to step a until every ring is on its target peg.": "repeat(procedure) U placed(ring)",
             "Return to step (a) until every ring is on its peg.": "repeat(procedure) U on(ring, peg)",
         },
     )
@@ -3474,7 +3474,7 @@ def test_a_stop_once_every_thing_is_done_is_the_procedures_end(analyzer: Analyze
     assert_templates(
         analyzer,
         {
-            "The first arm moves home. Stop once every ring is on its goal peg.": "repeat(procedure) U on(ring, peg)",
+            "The first arm moves home. Stop once every ring is on its goal peg.": "repeat(procedure) U placed(ring)",
             "The first arm moves home. Stop when all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
             "The first arm lifts the flap. Stop when the ROI is visible.": "lift(first_arm, flap) U visible(roi)",
         },
@@ -3694,9 +3694,9 @@ def test_repeating_the_following_is_a_repeat(analyzer: Analyzer) -> None:
     assert_templates(
         analyzer,
         {
-            "Repeat the following until all rings are on their target pegs:": "repeat(procedure) U on(ring, peg)",
-            "Until all rings are on their target pegs, repeat the following:": "repeat(procedure) U on(ring, peg)",
-            "Do the following until all rings are on their target pegs:": "repeat(procedure) U on(ring, peg)",
+            "Repeat the following until all rings are on their target pegs:": "repeat(procedure) U placed(ring)",
+            "Until all rings are on their target pegs, repeat the following:": "repeat(procedure) U placed(ring)",
+            "Do the following until all rings are on their target pegs:": "repeat(procedure) U placed(ring)",
         },
     )
 
@@ -3740,7 +3740,7 @@ def test_each_thing_done_as_follows_and_a_goal_written_first(analyzer: Analyzer)
             "Each ring is transferred as follows.": "repeat(procedure) U goal",
             "Every ring is moved in the following way:": "repeat(procedure) U goal",
             # a scene, so the procedure ended after one ring
-            "Once all rings are on their target pegs, the task is complete.": "repeat(procedure) U on(ring, peg)",
+            "Once all rings are on their target pegs, the task is complete.": "repeat(procedure) U placed(ring)",
             "When the region of interest is visible, we are done.": "repeat(procedure) U visible(roi)",
         },
     )
@@ -3912,7 +3912,7 @@ def test_a_loop_heading_and_the_end_of_the_loop_are_its_repeat(analyzer: Analyze
             "Loop:": "repeat(procedure) U goal",
             "Main loop:": "repeat(procedure) U goal",
             "The camera finds a ring. End the loop when all rings are on their target pegs.": (
-                "repeat(procedure) U on(ring, peg)"
+                "repeat(procedure) U placed(ring)"
             ),
             "The camera finds a ring. Exit the loop as soon as every ring is on its peg.": (
                 "repeat(procedure) U on(ring, peg)"
@@ -4117,9 +4117,9 @@ def test_a_heading_of_a_loops_state_and_the_robot_going_on_like_this(analyzer: A
     assert_templates(
         analyzer,
         {
-            "While some ring is not on its target peg:": "repeat(procedure) U on(ring, peg)",
+            "While some ring is not on its target peg:": "repeat(procedure) U placed(ring)",
             "As long as the region of interest is hidden:": "repeat(procedure) U visible(roi)",
-            "Until all rings are on their target pegs:": "repeat(procedure) U on(ring, peg)",
+            "Until all rings are on their target pegs:": "repeat(procedure) U placed(ring)",
             found + "The camera arm and the gripper arms go on like this until the region of interest can be seen.": (
                 "repeat(procedure) U visible(roi)"
             ),
@@ -4162,5 +4162,77 @@ def test_failing_that_after_an_until_is_the_thing_not_seen(analyzer: Analyzer) -
             "If the region of interest is hidden, the first arm lifts the tissue. If that fails, it releases it.": (
                 "release(first_arm, tissue) ← ¬visible(roi)"
             ),
+        },
+    )
+
+
+def test_a_thing_on_its_target_peg_is_placed(analyzer: Analyzer) -> None:
+    # "on its target peg" had been on(ring, peg), on any peg: "When a ring is not on its target
+    # peg, the camera identifies it" left out every ring on a grey peg
+    assert_templates(
+        analyzer,
+        {
+            "If the ring is not on its target peg, the first arm grasps it.": "grasp(first_arm, ring) ← ¬placed(ring)",
+            "If the ring is already on its own peg, the first arm waits.": "wait(first_arm) ← placed(ring)",
+            "If the ring is on the peg of its colour, the first arm waits.": "wait(first_arm) ← placed(ring)",
+            "If the ring is on the destination peg or on the board, the first arm waits.": (
+                "wait(first_arm) ← placed(ring) ∨ on(ring, board)"
+            ),
+            # any peg, and the shipped text's "on their pegs", stay as they were
+            "If the ring is on a grey peg, the first arm extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+            "The procedure is repeated until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+        },
+    )
+
+
+def test_no_things_left_is_the_end_of_the_work(analyzer: Analyzer) -> None:
+    # "there are no rings left" had been ¬on(ring), which no planner knows
+    assert_templates(
+        analyzer,
+        {
+            "These steps are repeated until there are no rings left.": "repeat(procedure) U goal",
+            "These steps are repeated until there are no rings left to move.": "repeat(procedure) U goal",
+            "These steps are repeated until there is no ring left to place.": "repeat(procedure) U goal",
+            # a place named: where it is left
+            "These steps are repeated until no ring is left on the board.": "repeat(procedure) U ¬on(ring, board)",
+        },
+    )
+
+
+def test_a_step_ordered_by_a_relative_stays_in_its_branch(analyzer: Analyzer) -> None:
+    # "If C, A, after which B": B had been done whatever C ("; then"), and an otherwise after it
+    # sent the arm to the peg twice
+    assert_templates(
+        analyzer,
+        {
+            "If the target peg is far from the gripper, the gripper hands the ring over to the other arm, after which"
+            " the other arm reaches the target peg.": [
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+                "○ (reach(Agent, peg) ← ¬close_to(peg, Agent))",
+            ],
+            "The camera identifies a ring, after which the first arm reaches it.": [
+                "identify(third_arm, ring)",
+                "○ reach(first_arm, ring)",
+            ],
+        },
+    )
+
+
+def test_a_contracted_is_before_a_state(analyzer: Analyzer) -> None:
+    # "the ROI's exposed" had been read as a possessive: visible with no argument
+    assert_templates(
+        analyzer,
+        {
+            "The first arm lifts the flap until the ROI's exposed or the height limit's reached.": (
+                "lift(first_arm, flap) U (visible(roi) ∨ reached(max_height))"
+            ),
+            "If the ROI's still hidden, the first arm pulls the flap towards the flap's centre.": (
+                "pull(first_arm, flap) ← ¬visible(roi)"
+            ),
+            "If the point's close to the first arm, the first arm reaches it.": (
+                "reach(first_arm, point) ← close_to(point, first_arm)"
+            ),
+            # a possessive stays one
+            "The first arm moves to the flap's centre.": "move(first_arm, centre)",
         },
     )

@@ -1093,3 +1093,35 @@ def test_a_tissue_text_failing_that_plans_as_shipped() -> None:
     )
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_requirements_style_text_plans_as_shipped() -> None:
+    # "When a ring is not on its target peg, the camera shall identify ..." had been ¬on(ring, peg),
+    # asked of the ring just placed: no ring after the first was identified, and no plan was found
+    # with two rings or more; ", after which" in an if-sentence had sent the arm to the peg twice
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, and a camera is "
+        "mounted on the third arm.\n\n"
+    )
+    requirements = setup + (
+        "When a ring is not on its target peg, the camera shall identify the ring and its target peg.\n"
+        "If the ring is close to the first arm, then the first arm shall reach the ring.\n"
+        "If the ring is not close to the first arm, then the second arm shall reach the ring.\n"
+        "When the ring is reached, the gripper shall grasp the ring.\n"
+        "If the ring is on a peg, then the gripper shall extract the ring.\n"
+        "If the target peg is not close to the gripper, then the gripper shall transfer the ring to the other arm.\n"
+        "When the ring is held, the arm that holds the ring shall reach the target peg.\n"
+        "When the target peg is reached, the gripper shall place the ring on the peg.\n"
+        "The arm shall then open the gripper and move to the home position.\n"
+        "These steps shall be repeated until all rings are on their target pegs.\n"
+    )
+    relative = setup + (
+        "The camera identifies a ring and its target peg. Once the ring is identified, the arm closer to it reaches "
+        "it. Having reached the ring, the gripper grasps it. If the ring is on a peg, the gripper extracts it. If the "
+        "target peg can't be reached by the gripper, the gripper hands the ring over to the other arm, after which "
+        "the other arm reaches the target peg. Otherwise, the gripper reaches the target peg itself. Once there, the "
+        "gripper places the ring on the peg, opens and returns to its home position. Repeat for each ring.\n"
+    )
+    for text in (requirements, relative):
+        for name in ("peg-000", "peg-004"):
+            assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")

@@ -19,8 +19,10 @@ from core.check.base import CheckVocab, Finding, finding
 from core.check.connectors import continued_clause
 from core.roles import inverted_condition, negation
 
-MODALS = {"should", "must", "can", "ca", "could", "may", "might", "would", "ought"}
-FUTURE = {"will", "shall", "'ll", "wo", "sha"}
+# "shall" is the obligation of requirements English ("the camera shall identify the ring"), a
+# modal like "must"; a finding that called it the future tense misnamed what the author wrote
+MODALS = {"should", "must", "shall", "sha", "can", "ca", "could", "may", "might", "would", "ought"}
+FUTURE = {"will", "'ll", "wo"}
 SEMI_MODALS = {"have", "need"}  # "has to grasp", "needs to grasp"
 # "is required (supposed, expected) to grasp"; "is to grasp" with a doer for its subject
 PASSIVE_MODALS = {"require", "suppose", "expect", "oblige"}

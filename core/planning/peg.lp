@@ -20,7 +20,7 @@ knows(identify,ring). knows(reach,ring). knows(reach,peg). knows(grasp,ring). kn
 knows(transfer,ring). knows(place,ring). knows(open,gripper). knows(move,home). knows(release,ring).
 knows(wait,none). knows(close,gripper).
 defines(close_to(ring,arm)). defines(close_to(peg,arm)). defines(on(ring,peg)). defines(on(ring,board)).
-defines(held(ring)). defines(held(ring,arm)). defines(reached(peg)). defines(reached(ring)).
+defines(held(ring)). defines(held(ring,arm)). defines(placed(ring)). defines(reached(peg)). defines(reached(ring)).
 defines(reached(home)). defines(visible(ring)). defines(visible(peg)). defines(open(gripper)).
 defines(open(arm)).  % "if the gripper is open": the condition names the gripper's arm
 defines(identified(ring)). defines(identified(peg)).  % "as soon as the ring is found (identified)"
@@ -63,15 +63,22 @@ later(I+1,t) :- waiting(R,t), order(R,I).
 later(I+1,t) :- later(I,t), order(_,I).
 next_ring(R,t) :- waiting(R,t), order(R,I), not later(I,t).
 
-% -- condition atoms, about the ring in hand (cond/2) or about every ring (cond_all/2, loops)
-cond(close_to(ring,A),t) :- denotes(ring,R,t), rreach(R,A).
-cond(close_to(peg,A),t)  :- denotes(peg,P,t), preach(P,A).
-cond(on(ring,peg),t)     :- denotes(ring,R,t), onpeg(R,t).
-cond(on(ring,board),t)   :- denotes(ring,R,t), holds(board(R),t).
-cond(held(ring),t)       :- denotes(ring,R,t), held(R,t).
-cond(held(ring,A),t)     :- denotes(ring,R,t), holds(hold(A,R),t).
-cond(reached(peg),t)     :- denotes(peg,P,t), holds(at(_,P),t).
-cond(reached(ring),t)    :- denotes(ring,R,t), holds(at(_,R),t).
+% -- condition atoms, about the ring in hand (cond/2) or about every ring (cond_all/2, loops).
+%    Once the ring in hand is on its target peg and let go, "the ring" of a condition is the ring
+%    to work on next: "When a ring is not on its target peg, the camera identifies it" asks it of
+%    that ring (of the ring just placed, it had stopped the flow after the first ring)
+cdenotes(ring,R,t) :- denotes(ring,R,t), not placed(R,t).
+cdenotes(ring,R,t) :- holds(current(C),t), placed(C,t), next_ring(R,t).
+cdenotes(peg,P,t)  :- cdenotes(ring,R,t), target(R,P).
+cond(close_to(ring,A),t) :- cdenotes(ring,R,t), rreach(R,A).
+cond(close_to(peg,A),t)  :- cdenotes(peg,P,t), preach(P,A).
+cond(on(ring,peg),t)     :- cdenotes(ring,R,t), onpeg(R,t).
+cond(on(ring,board),t)   :- cdenotes(ring,R,t), holds(board(R),t).
+cond(placed(ring),t)     :- cdenotes(ring,R,t), target(R,P), holds(on(R,P),t).  % on its target peg, held or not
+cond(held(ring),t)       :- cdenotes(ring,R,t), held(R,t).
+cond(held(ring,A),t)     :- cdenotes(ring,R,t), holds(hold(A,R),t).
+cond(reached(peg),t)     :- cdenotes(peg,P,t), holds(at(_,P),t).
+cond(reached(ring),t)    :- cdenotes(ring,R,t), holds(at(_,R),t).
 cond(reached(home),t)    :- arm(A), holds(at(A,home),t).
 cond(visible(ring),t)    :- denotes(ring,_,t).
 cond(visible(peg),t)     :- denotes(peg,_,t).
