@@ -174,6 +174,7 @@ def parser_input(
         )
     norm, offsets = _table_row(norm, offsets)
     norm, offsets = _contracted_be(norm, offsets)
+    norm, offsets = _step_opening(norm, offsets, profile)
     norm, offsets = _handed(norm, offsets)
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
@@ -693,6 +694,46 @@ _SEEN_BY = re.compile(
 _IF_NOT_AGAIN = re.compile(r"(?<=; )(?P<not>if not) (?P<word>[a-z]+)(?: enough)?(?=, )", re.IGNORECASE)
 
 
+# "Each cycle starts with the camera identifying a ring", "The procedure begins with the first arm
+# reaching the ring": the step, with its verb as an -ing form
+_STEP_OPENING = re.compile(
+    r"^(?:each|every|the|a|one|this) (?:cycle|iteration|round|pass|procedure|task|loop|transfer|run|repetition)"
+    r" (?:starts|begins|opens|commences) with (?P<np>(?:the|a|an|one|its) [a-z0-9 -]+?) (?P<ing>[a-z]+ing)\b",
+    re.IGNORECASE,
+)
+
+
+def step_opening(text: str, profile: DomainProfile) -> tuple[int, int, str, re.Match[str]] | None:
+    """Where ``text`` gives its step as what the cycle starts with ("Each cycle starts with the
+    camera identifying a ring"), and the rewrite of that opening as the step ("The camera
+    identifies"): the checker's finding (``verb-form``), and the parse's reading. None when the
+    -ing word is no action of the profile."""
+    from core.check import inflect  # (the inflection of the checker's suggestions; no parse needed)
+
+    m = _STEP_OPENING.match(text)
+    if m is None:
+        return None
+    lemma = inflect.lemma_of(m.group("ing"))
+    if profile.canonical_verb(lemma) is None:
+        lemma += "e"  # "locating": locate
+        if profile.canonical_verb(lemma) is None:
+            return None
+    np = m.group("np")
+    return 0, m.end("ing"), f"{np[0].upper()}{np[1:]} {inflect.present(lemma, '3sg')}", m
+
+
+def _step_opening(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
+    """ "Each cycle starts with the camera identifying a ring and its target peg" read as "The camera
+    identifies a ring and its target peg" (the identify had been lost: no finite verb but "starts")."""
+    found = step_opening(norm, profile)
+    if found is None:
+        return norm, offsets
+    m = found[3]
+    verb = found[2].rsplit(" ", 1)[1]
+    a = m.start("np")
+    return _rewritten(norm, offsets, [(0, a, ""), (a, a + 1, norm[a].upper()), (m.start("ing"), m.end("ing"), verb)])
+
+
 # "Then: the first arm grasps the ring", "Finally: back home.": a sequence word before a colon
 _SEQUENCE_COLON = re.compile(r"^(?:then|next|afterwards|after that|finally|lastly)(?P<colon>\s*:)(?= )", re.IGNORECASE)
 # "..., then back home.", "Then, back to the home position.": the move home with its verb left out
@@ -1196,10 +1237,17 @@ _HANDED = re.compile(
 )
 
 
+# "do a hand-off to the other arm": the noun of a transfer, which the tokenizer splits in three
+_HAND_OFF = re.compile(r"\b(hand)-(off|over)\b", re.IGNORECASE)
+
+
 def _handed(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "the left-hand arm" reads as "the left arm": the tokenizer splits "left-hand" in three, so
-    "a left-hand arm and a right-hand arm, both fitted with grippers" had docked no gripper."""
-    return _rewritten(norm, offsets, [(m.start(), m.end(), m.group(1)) for m in _HANDED.finditer(norm)])
+    "a left-hand arm and a right-hand arm, both fitted with grippers" had docked no gripper; "a
+    hand-off" reads as "a handoff" (it had been "do(off)")."""
+    found = [(m.start(), m.end(), m.group(1)) for m in _HANDED.finditer(norm)]
+    found += [(m.start(), m.end(), m.group(1) + m.group(2)) for m in _HAND_OFF.finditer(norm)]
+    return _rewritten(norm, offsets, sorted(found))
 
 
 _TABLE_ROW = re.compile(r"^\|\s*(?P<cells>.*?\S)\s*\|$")
@@ -1215,10 +1263,36 @@ def _table_row(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...
     if m is None or "|" not in m.group("cells"):
         return norm, offsets
     a, b = m.start("cells"), m.end("cells")
+    bars = list(_CELL_BAR.finditer(norm, a, b))
+    step = _step_row(norm, a, b, bars)
+    if step is not None:
+        return _rewritten(norm, offsets, step)
     found = [(0, a + 1, norm[a])]
-    found += [(k.start(), k.end(), ": ") for k in _CELL_BAR.finditer(norm, a, b)]
+    found += [(k.start(), k.end(), ": ") for k in bars]
     found.append((b, len(norm), "."))
     return _rewritten(norm, offsets, found)
+
+
+# a step table's row: "| 2 | closer gripper | reaches the ring and grasps it |" (number, who, what)
+_ROW_NUMBER = re.compile(r"(?:step )?(?:\d+|[a-z])[.)]?", re.IGNORECASE)
+_ROW_DOER = re.compile(r"(?:(?P<det>the|a|an|this|that|its|each|both) )?[a-z0-9][\w -]*", re.IGNORECASE)
+_ROW_DEED = re.compile(r"[a-z]+s [a-z]")  # a verb and what it takes ("| 1 | first arm | grippers |" is no step)
+
+
+def _step_row(norm: str, a: int, b: int, bars: list[re.Match[str]]) -> list[tuple[int, int, str]] | None:
+    """The rewrite of a step table's row, number | doer | deed, as the sentence "The doer deed."
+    (the number is the step's label, left out), or None for any other row. Read as "2: closer
+    gripper: reaches the ring", the doer had been lost and a row with an if a scene."""
+    if len(bars) != 2:
+        return None
+    number, doer, deed = norm[a : bars[0].start()], norm[bars[0].end() : bars[1].start()], norm[bars[1].end() : b]
+    doer_m = _ROW_DOER.fullmatch(doer)
+    if not _ROW_NUMBER.fullmatch(number) or doer_m is None or not _ROW_DEED.match(deed):
+        return None
+    first = bars[0].end()
+    # the number and its bars become "The " (or go, and the doer's determiner gets the capital)
+    lead = [(0, first, "")] + [(first, first + 1, norm[first].upper())] if doer_m.group("det") else [(0, first, "The ")]
+    return [*lead, (bars[1].start(), bars[1].end(), " "), (b, len(norm), ".")]
 
 
 # "A ring sitting on a peg is first extracted", "Any ring that lies on a peg is extracted", "A ring on
@@ -1237,6 +1311,14 @@ _STATE_OBJECT = re.compile(
 )
 
 
+# "A ring whose target peg is out of reach is handed to the other arm": the state of a thing of it
+_WHOSE_SUBJECT = re.compile(
+    r"(?:^|(?<=; ))(?P<det>an?|any|each|every) (?P<thing>[a-z]+) whose (?P<part>[a-z ]+?) "
+    r"(?P<state>(?:is|lies|sits|stands) [a-z ]+?) (?=(?:is|gets) (?:[a-z]+ )?[a-z]+(?:ed|en|t)\b)",
+    re.IGNORECASE,
+)
+
+
 def state_picks(text: str) -> list[tuple[int, int, str]]:
     """Where ``text`` picks the things of its step by their state ("A ring sitting on a peg is
     extracted", "... extracts any ring that is on a peg"), and the rewrite as the method's
@@ -1250,8 +1332,17 @@ def state_picks(text: str) -> list[tuple[int, int, str]]:
         )
         for m in _STATE_SUBJECT.finditer(text)
     ]
+    found += [
+        (
+            m.start(),
+            m.end("state"),
+            ("If" if m.group(0)[0].isupper() else "if")
+            + f" the {m.group('part')} of the {m.group('thing')} {m.group('state')}, the {m.group('thing')}",
+        )
+        for m in _WHOSE_SUBJECT.finditer(text)
+    ]
     if found:
-        return found
+        return sorted(found)
     o = _STATE_OBJECT.search(text)
     if o is None:
         return []

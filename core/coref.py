@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 @dataclass
 class Mention:
     # "ARG0", "ARG1", "ARG2", "ARG1c", "COND", "DEST"; "ACT": an action done (``verb``) on ``norm``
-    # (or "" for none), for a later "does the same"
+    # (or "" for none), for a later "does the same"; "TOPIC": what a "Depending on ..." heading is
+    # about ("" where its items end)
     role: str
     norm: str
     agentive: bool
@@ -59,6 +60,12 @@ class CorefHistory:
             if m.role == "ARG1" and m.verb == verb:
                 return m.norm
         return None
+
+    def topic(self) -> str | None:
+        """The thing of an open "Depending on the target peg:" heading (a ``TOPIC`` mention), which
+        the "it" of its items' conditions names; None once a sentence that is no such item closed
+        it (an empty ``TOPIC``)."""
+        return next((m.norm or None for m in reversed(self.mentions) if m.role == "TOPIC"), None)
 
     def resolve_state(self, predicate: str) -> str | None:
         """What a pronoun in a perceptual or threshold condition names: the nearest ``COND`` mention

@@ -538,6 +538,8 @@ class Analyzer:
                     ]
                     if near:
                         return max(near, key=lambda r: r.start).norm
+                    if arg in subjects and (topic := history.topic()) is not None:
+                        return topic  # an item under "Depending on the target peg:"
                     # ("If you cannot see it yet", after "until you can see the ROI or the force
                     # or height limit is hit": what was seen, not the limit reached last)
                     if arg in seen_subjects and (seen := history.resolve_state(seen_as[arg])) is not None:
@@ -547,6 +549,16 @@ class Analyzer:
 
             return resolve
 
+        # "Depending on the target peg:" over "- if it is close to the gripper, ...": the peg, in
+        # the items' conditions (each an if), until a sentence that is none ends them
+        topics = [] if in_setup else _depending_on(local.doc)
+        for topic in topics:
+            ref = noun_ref(local.doc, topic, self.profile, list(local.parsed.offsets), s.text)
+            history.add("TOPIC", "" if ref.agentive or ref.pronoun else ref.norm, False, s.index)
+        if not topics and not _opens_with_condition(local.doc, self.profile):
+            # (whether a topic is open or not: a sentence replayed from the cache adds what it
+            # added the first time, which must not depend on the sentences before it)
+            history.add("TOPIC", "", False, s.index)
         events: list[tuple[int, int, Any]] = [(c.start, 0, c) for c in local.conditions]
         if kind == "procedural":
             events += [(a.verb_span[0], 1, a) for a in acting]
@@ -558,7 +570,14 @@ class Analyzer:
         elif not in_setup:
             for a in local.actions:
                 for r in (a.arg0, a.arg1):
-                    if r is not None and not r.agentive and not r.pronoun and not r.is_person:
+                    # ("nothing else is needed" names no thing an "it" after it can be)
+                    if (
+                        r is not None
+                        and not r.agentive
+                        and not r.pronoun
+                        and not r.is_person
+                        and r.head not in _NO_THING
+                    ):
                         history.add("ARG1", r.norm, False, s.index)
         for _pos, kind_of, item in sorted(events, key=lambda e: (e[0], e[1])):
             if kind_of == 0:
@@ -828,7 +847,9 @@ class Analyzer:
             # "Then, the first arm opens": an arm with a gripper opens its gripper (it was open(first_arm),
             # which no planner knows)
             obj = "gripper"
-        elif obj_ref is None:
+        elif obj_ref is None and not (action == "transfer" and la.arg2 is not None and la.arg2.agentive):
+            # (an arm a thing goes to is who gets it: "perform a handover to the other arm" hands
+            # over the domain's thing, below; it had been transfer(Agent, arm))
             obj_ref = la.arg2
         if la.loop:
             obj = "procedure"
@@ -1245,6 +1266,27 @@ def _purpose_objects(doc: Any) -> list[Any]:
     if len(doc) > 2 and doc[0].lower_ == "repeat" and doc[1].lower_ == "for":
         found += [c for c in doc[1].children if c.dep_ == "pobj" and c.pos_ in ("NOUN", "PROPN")]
     return found
+
+
+_NO_THING = frozenset({"nothing", "none", "anything", "something", "everything"})
+
+
+def _depending_on(doc: Any) -> list[Any]:
+    """The thing a heading "Depending on the target peg:" ("Depending on where the ring is:",
+    "Depending on whether the ring is on a peg:") is about: what the "it" of the items under it
+    names, as in "if it is close to the gripper"."""
+    if len(doc) < 3 or doc[0].lower_ != "depending" or doc[1].lower_ != "on":
+        return []
+    noun = next((t for t in doc[2:] if t.pos_ in ("NOUN", "PROPN") and t.dep_ != "compound"), None)
+    return [noun] if noun is not None else []
+
+
+def _opens_with_condition(doc: Any, p: DomainProfile) -> bool:
+    """The sentence opens with a condition's connector ("if", "in case", "otherwise", "when")."""
+    words = " ".join(t.lower_ for t in doc[:3])
+    return any(words == c or words.startswith(c + " ") for c in p.connector_phrases("condition")) or (
+        len(doc) > 0 and doc[0].lower_ in ("otherwise", "else")
+    )
 
 
 def _has_if_branch(local: SentenceLocal) -> bool:

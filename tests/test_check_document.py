@@ -81,6 +81,26 @@ ROUND_TRIPS = [
         "loop-connector",
         "The procedure is repeated until every ring is on its target peg.",
     ),
+    # the state of a thing's part picks the things of a step (it had been a scene: no step)
+    (
+        "A ring whose target peg is out of reach is handed to the other arm.",
+        "condition-connector",
+        "If the target peg of the ring is out of reach, the ring is handed to the other arm.",
+    ),
+    # a step given as what the cycle starts with (the step had been lost, and nothing was flagged)
+    (
+        "Each cycle starts with the camera identifying a ring and its target peg.",
+        "verb-form",
+        "The camera identifies a ring and its target peg.",
+    ),
+    # after a condition, the step a relative orders stays in its branch (", and then")
+    (
+        "If the target peg is far from the gripper, the gripper hands the ring over, after which the other arm"
+        " reaches the target peg.",
+        "sequence-connector",
+        "If the target peg is far from the gripper, the gripper hands the ring over, and then the other arm"
+        " reaches the target peg.",
+    ),
     # a relative that orders the steps; the parse reads it so (it had lost the steps after it)
     (
         "The camera identifies a ring, after which the first arm reaches it.",

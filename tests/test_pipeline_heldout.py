@@ -4236,3 +4236,79 @@ def test_a_contracted_is_before_a_state(analyzer: Analyzer) -> None:
             "The first arm moves to the flap's centre.": "move(first_arm, centre)",
         },
     )
+
+
+def test_a_handoff_to_the_other_arm_is_a_transfer_of_the_thing(analyzer: Analyzer) -> None:
+    # "do a handoff" had been do(handoff), "a hand-off" do(off), and the arm handed to the object
+    # of the transfer (transfer(Agent, arm))
+    assert_templates(
+        analyzer,
+        {
+            "If the target peg is out of reach, do a handoff to the other arm.": "transfer(Agent) ← ¬close_to(peg, Agent)",
+            "If the target peg is out of reach, do a hand-off to the other arm.": (
+                "transfer(Agent) ← ¬close_to(peg, Agent)"
+            ),
+            "If the target peg is out of reach, perform a handover to the other arm.": (
+                "transfer(Agent) ← ¬close_to(peg, Agent)"
+            ),
+            "The first arm does a hand-over of the ring to the second arm.": "transfer(first_arm, ring)",
+            # a move to an arm is still one
+            "The first arm moves to the second arm.": "move(first_arm, second_arm)",
+        },
+    )
+
+
+def test_a_step_tables_row_is_its_doer_and_its_deed(analyzer: Analyzer) -> None:
+    # "| 2 | closer gripper | reaches the ring |" had been read "2: closer gripper: reaches the
+    # ring" (the doer lost), and a row with an if a scene (no step)
+    assert_templates(
+        analyzer,
+        {
+            "| 1 | camera | identifies a ring and its target peg |": (
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+            ),
+            "| 4 | same gripper | transfers the ring to the other arm if the target peg is far from it |": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+            "| 6 | the first arm | opens the gripper |": "open(first_arm, gripper)",
+        },
+    )
+
+
+def test_a_depending_on_heading_is_what_its_items_it_names(analyzer: Analyzer) -> None:
+    # the "it" of the items had been "nothing" (of "nothing else is needed") and the ring
+    text = (
+        "The camera identifies a ring. The gripper grasps the ring.\n"
+        "Depending on where the ring is:\n- if it is on a peg, the gripper extracts it;\n"
+        "- if it is on the board, nothing else is needed.\nDepending on the target peg:\n"
+        "- if it is close to the gripper, the gripper keeps the ring;\n"
+    )
+    assert_templates(
+        analyzer,
+        {
+            text + "- if it is far from the gripper, the gripper transfers the ring to the other arm.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+            # after the items, "it" is the nearest object again
+            text + "- if it is far from the gripper, the gripper transfers the ring to the other arm.\n"
+            "The gripper reaches the target peg. If it is on the board, the gripper waits.": (
+                "wait(Agent) ← on(peg, board)"
+            ),
+        },
+    )
+
+
+def test_a_step_given_as_what_the_cycle_starts_with(analyzer: Analyzer) -> None:
+    # the identify had been lost ("starts" the only finite verb)
+    assert_templates(
+        analyzer,
+        {
+            "Each cycle starts with the camera identifying a ring and its target peg.": (
+                "identify(third_arm, ring) ∧ identify(third_arm, peg)"
+            ),
+            "The procedure begins with the camera locating a ring.": "identify(third_arm, ring)",
+            "A ring whose target peg is out of reach is handed to the other arm.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+        },
+    )

@@ -1125,3 +1125,33 @@ def test_a_requirements_style_text_plans_as_shipped() -> None:
     for text in (requirements, relative):
         for name in ("peg-000", "peg-004"):
             assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_step_table_and_a_cycle_text_plan_as_shipped() -> None:
+    # the table's rows had lost their doers, and its transfer row was a scene; the cycle text had
+    # lost its identify ("Each cycle starts with the camera identifying ...") and its transfer ("A
+    # ring whose target peg is out of reach is handed ..."): no plan with two rings or more
+    setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, and a camera is "
+        "mounted on the third arm.\n\n"
+    )
+    table = setup + (
+        "| Step | Arm | Action |\n|---|---|---|\n"
+        "| 1 | camera | identifies a ring and its target peg |\n"
+        "| 2 | closer gripper | reaches the ring and grasps it |\n"
+        "| 3 | same gripper | extracts the ring if it is on a peg |\n"
+        "| 4 | same gripper | transfers the ring to the other arm if the target peg is far from it |\n"
+        "| 5 | arm holding the ring | reaches the target peg and places the ring on it |\n"
+        "| 6 | that arm | opens the gripper and moves to the home position |\n\n"
+        "Steps 1 to 6 are repeated until all rings are on their pegs.\n"
+    )
+    cycle = setup + (
+        "Each cycle starts with the camera identifying a ring and its target peg. The gripper that is closer to the "
+        "ring then reaches the ring and grasps it. A ring that sits on a peg is extracted from it. A ring whose "
+        "target peg is out of reach is handed to the other arm. The arm that now holds the ring reaches the target "
+        "peg and places the ring on it. The gripper then opens, and the arm returns home. The cycle is repeated "
+        "until all rings are on their target pegs.\n"
+    )
+    for text in (table, cycle):
+        for name in ("peg-000", "peg-004"):
+            assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")

@@ -26,6 +26,7 @@ from core.actions import (
     rewritten_connectors,
     rewritten_stops,
     state_picks,
+    step_opening,
     yes_no_question,
 )
 from core.check import inflect
@@ -157,7 +158,8 @@ class Checker:
         a checklist's question (``question_condition``: "Ring on a peg? Extract it." as "If ring on a
         peg, extract it."), a yes/no question that "If so" restates (``yes_no_question``) and a state
         that picks the things of a step (``state_picks``: "A ring on a peg is extracted" as "If the
-        ring is on a peg, it is extracted")."""
+        ring is on a peg, it is extracted") and a step given as what the cycle starts with
+        (``step_opening``: "Each cycle starts with the camera identifying" as "The camera identifies")."""
         rewrites = [*never_past(text), *(_stop_rewrite(text, st) for st in rewritten_stops(text, self.profile))]
         out = [
             finding("loop-connector", a, b, fix, found=text[a:b].lstrip(",; "), advice=f'write "{fix.strip()}"')
@@ -176,6 +178,10 @@ class Checker:
             finding("condition-connector", a, b, fix, found=text[a:b], advice=f'write "{fix}"', what="a condition")
             for a, b, fix in state_picks(text)
         ]
+        opening = step_opening(text, self.profile)
+        if opening is not None:
+            a, b, fix, _m = opening
+            out.append(finding("verb-form", a, b, fix, found=text[a:b], fix=fix))
         state = yes_no_question(text, self.profile)
         if state is not None:
             said = f"If {state.group('np')} {state.group('aux').lower()}{state.group('rest')}, ..."
