@@ -175,6 +175,7 @@ def parser_input(
     norm, offsets = _table_row(norm, offsets)
     norm, offsets = _contracted_be(norm, offsets)
     norm, offsets = _step_opening(norm, offsets, profile)
+    norm, offsets = _bracketed_condition(norm, offsets)
     norm, offsets = _handed(norm, offsets)
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
@@ -734,6 +735,23 @@ def _step_opening(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -
     return _rewritten(norm, offsets, [(0, a, ""), (a, a + 1, norm[a].upper()), (m.start("ing"), m.end("ing"), verb)])
 
 
+# "The gripper grasps the ring (if the ring is on a peg, the gripper first extracts it).": a
+# condition and its step in brackets, after the step they follow
+_BRACKETED_CONDITION = re.compile(
+    r"(?P<open> \()(?P<body>(?:if|in case|when|unless|should) [^()]+?, [^()]+?)(?P<close>\))(?=[.;!]?$)",
+    re.IGNORECASE,
+)
+
+
+def _bracketed_condition(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "X (if C, Y)." read as "X; if C, Y.": the bracketed step is a step of its own under its
+    condition (the parser had put the condition on X, and Y was done whatever C)."""
+    m = _BRACKETED_CONDITION.search(norm)
+    if m is None:
+        return norm, offsets
+    return _rewritten(norm, offsets, [(m.start("open"), m.end("open"), "; "), (m.start("close"), m.end("close"), "")])
+
+
 # "Then: the first arm grasps the ring", "Finally: back home.": a sequence word before a colon
 _SEQUENCE_COLON = re.compile(r"^(?:then|next|afterwards|after that|finally|lastly)(?P<colon>\s*:)(?= )", re.IGNORECASE)
 # "..., then back home.", "Then, back to the home position.": the move home with its verb left out
@@ -988,6 +1006,20 @@ _UP_TO_LIMIT = re.compile(
 )
 
 
+# "lifts the flap by up to 3 cm", "at most 2 N": a limit given as an amount, of height or of force
+_UP_TO_AMOUNT = re.compile(
+    r"(?<= )(?P<lead>(?:by )?(?:up to|at most|no more than|as far as|as high as)) "
+    r"(?P<np>\d+(?:[.,]\d+)? ?(?P<unit>mm|cm|m|millimet(?:re|er)s?|centimet(?:re|er)s?|inch(?:es)?|n|newtons?))"
+    r"(?=[.;,!]| (?:and|or|until|while|but|then|unless)\b|$)",
+    re.IGNORECASE,
+)
+
+
+def _amount_limit(unit: str) -> str:
+    """The limit an amount's unit measures: "the force limit" for newtons, else "the height limit"."""
+    return "the force limit" if unit.lower().startswith("n") else "the height limit"
+
+
 # "as long as the ROI is hidden", "while it is hidden": a loop before the limit, read as "until not"
 _LOOP_BEFORE = re.compile(r"\b(?:as long as|while|whilst)\b[^.;]*$", re.IGNORECASE)
 
@@ -997,8 +1029,10 @@ def _limits(text: str) -> list[tuple[re.Match[str], str]]:
     as, in the method's words ("or until the height limit is reached"; "and" between limits is
     "or": either one ends the action)."""
     out = []
-    for m in sorted((*_UP_TO_LIMIT.finditer(text), *_NEVER_PAST.finditer(text)), key=lambda m: m.start()):
-        np = re.sub(r" and ", " or ", m.group("np"), flags=re.IGNORECASE)
+    found = (*_UP_TO_LIMIT.finditer(text), *_UP_TO_AMOUNT.finditer(text), *_NEVER_PAST.finditer(text))
+    for m in sorted(found, key=lambda m: m.start()):
+        amount = m.re is _UP_TO_AMOUNT
+        np = _amount_limit(m.group("unit")) if amount else re.sub(r" and ", " or ", m.group("np"), flags=re.IGNORECASE)
         if " or " in np:  # "the height and force limits": "the height or force limit" (shared words)
             np = re.sub(r"\b(limit|threshold)s$", r"\1", np, flags=re.IGNORECASE)
         verb = "are" if re.search(r"(?:limits|thresholds)$", np, re.IGNORECASE) else "is"
@@ -1021,7 +1055,7 @@ def _never_past(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ..
     state (``U ¬visible(roi, max_height)``)."""
     found = []
     for m, phrase in _limits(norm):
-        if m.re is _UP_TO_LIMIT:
+        if m.re is not _NEVER_PAST:
             continue  # (read before the stops, _up_to_limit)
         if _LOOP_BEFORE.search(norm, 0, m.start()) and not _UNTIL_BEFORE.search(norm, 0, m.start()):
             # an until of its own, which the loop's clause does not take in (the checker's "as long
@@ -1084,7 +1118,7 @@ def _up_to_limit(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, .
     until the height limit is reached": the limit ends the lift (it had been lost, and the lift had
     no end). Before the stops, so that ", stopping early if ..." after it is another state that ends
     it ("or until", ``_stopping_when``)."""
-    found = [(m.start("lead"), m.end("np"), phrase) for m, phrase in _limits(norm) if m.re is _UP_TO_LIMIT]
+    found = [(m.start("lead"), m.end("np"), phrase) for m, phrase in _limits(norm) if m.re is not _NEVER_PAST]
     return _rewritten(norm, offsets, found)
 
 
@@ -4024,6 +4058,10 @@ class SentenceAnalyser:
                 # procedure's goal (or the until) says when it ends
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
+            if lemma in ("try", "retry", "start") and arg1 is None and (_again(v) or lemma == "retry" or prt == "over"):
+                # "we try again with another point", "start over": the procedure again (it had been
+                # try(Agent), which no planner knows)
+                action, arg2 = "repeat", None
             going_on = arg0 or arg1
             if (
                 lemma in ("go", "carry")

@@ -67,6 +67,11 @@ def _has_predicate(toks: list[Any]) -> bool:
 
 
 _JOINERS = ("and", "or", "nor", ",")
+# "Still nothing?", "If no luck, ...", "No change?": the step before did not help
+_NO_CHANGE_HEADS = frozenset({"nothing", "luck", "success", "change", "progress", "improvement"})
+_NO_CHANGE = _NO_CHANGE_HEADS | {"no", "still", "yet", "again", "then"}
+# a measure past a limit: "until the force exceeds 2 N (the limit)" is its limit reached
+_PASSING_VERBS = frozenset({"exceed", "surpass", "pass", "hit", "top", "overshoot", "cross"})
 _FILLERS = frozenset({"not", "n't", "neither", "nor", "still", "also", "yet", "already"})
 
 
@@ -451,6 +456,14 @@ class _Builder:
                 name = p.canonical_verb(lemma) or lemma
                 args = [self.ref(subj)] if subj is not None else []
                 obj = next((t for t in toks if t.dep_ in ("dobj", "attr") and t.head.i == v.i), None)
+                if (
+                    lemma in _PASSING_VERBS
+                    and obj is not None
+                    and (self._quantity(obj) or obj.lemma_.lower() == "limit")
+                ):
+                    # "until the force exceeds 2 N (the limit)": its limit is reached, as "until the
+                    # force reaches its maximum" (it had been exceed(force, n))
+                    name = "reach"
                 if lemma in p.outcome_verbs and subj is not None and subj.lower_ in ("that", "this") and obj is None:
                     # "if (even) that fails", "if this does not work (help)": the step before did
                     # not change what the condition before is about, so it still holds (it had been
@@ -523,7 +536,9 @@ class _Builder:
                     # "until it reaches the maximum height" = "until the maximum height is reached"
                     args = [args[-1]]
                     name = "reached"
-                    limit = p.threshold_adjectives.get(obj.lower_, "max" if obj.lemma_.lower() == "limit" else None)
+                    limit = p.threshold_adjectives.get(
+                        obj.lower_, "max" if obj.lemma_.lower() == "limit" or self._quantity(obj) else None
+                    )
                     measured = self.refs[int(self.ref(subj)[1:])] if subj is not None else None
                     if limit is not None and measured is not None and not (measured.pronoun or measured.agentive):
                         # "until the force reaches its maximum (the limit)": the force's maximum
@@ -560,6 +575,9 @@ class _Builder:
             if existential:
                 # "if there is a ring on the peg" = "if a ring is on the peg": on(ring, peg), not be(there, ring)
                 real = next((t for t in toks if t.i > c.i and t.dep_ in ("attr", "nsubj") and self._noun(t)), None)
+                if real is not None and negated and real.lower_ in _NO_CHANGE_HEADS:
+                    self.outcome = True  # "if there is no change (no progress)": as "Still nothing?"
+                    return ltl.Atom("so")
                 if real is not None:
                     subj, pivot = real, real.i
             args = [self.ref(subj)] if subj is not None else []
@@ -673,6 +691,12 @@ class _Builder:
                     if obj is not None:
                         args.append(self.ref(obj))
                     f = ltl.Atom(name, tuple(args))
+        elif {t.lower_ for t in toks} & _NO_CHANGE_HEADS and {t.lower_ for t in toks} <= _NO_CHANGE:
+            # "Still nothing? ...", "If no luck, ...": the step before changed nothing, so the
+            # condition before still holds, as after "if that fails" (it had been nothing(), which no
+            # planner knows)
+            self.outcome = True
+            return ltl.Atom("so")
         else:
             nouns = self._nouns(toks)
             if nouns:
@@ -685,6 +709,10 @@ class _Builder:
         if negated:
             return f.operand if isinstance(f, ltl.Not) else ltl.Not(f)
         return f
+
+    def _quantity(self, t: Any) -> bool:
+        """``t`` is a unit with its number ("2 N", "3 cm"), a limit written as a quantity."""
+        return t.lower_ in self.profile.units and any(c.dep_ == "nummod" or c.like_num for c in t.children)
 
     def _own_place(self, obj: Any) -> bool:
         """``obj`` is the place its thing is to end on: "its target (own, destination) peg", "the

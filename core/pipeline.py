@@ -19,6 +19,7 @@ lock and every call into spaCy by another.
 from __future__ import annotations
 
 import functools
+import re
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -404,7 +405,7 @@ class Analyzer:
             # no offset in the key: an edit earlier in the document shifts every later sentence,
             # whose cached result is then moved by the difference instead of recomputed
             # "2. Reach the ring:" over its sub-steps "2a. ...", "2b. ...": their title, no step of its own
-            title = s.text.rstrip().endswith(":") and opens_items(text, s.end)
+            title = (s.text.rstrip().endswith(":") and opens_items(text, s.end)) or bool(_ANNOUNCES.search(s.text))
             # "Go to state 2." right before "State 2 (REACH): ...": the flow goes on there anyway
             onward = goes_on_to_next(text, s.start, s.end)
             key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score, scene, title, onward)
@@ -1268,6 +1269,9 @@ def _purpose_objects(doc: Any) -> list[Any]:
     return found
 
 
+# "Try to expose the region of interest as follows.", "Proceed as follows:": the title of the steps
+# that follow, no step of its own (it had been retract(roi), move(Agent))
+_ANNOUNCES = re.compile(r"\b(?:as follows|in the following (?:way|manner|steps|order))\s*[.:]?\s*$", re.IGNORECASE)
 _NO_THING = frozenset({"nothing", "none", "anything", "something", "everything"})
 
 

@@ -56,7 +56,43 @@ def canonical_action(lemma: str, profile: DomainProfile, use_wordnet: bool = Tru
         hit = wordnet_action(lemma, profile)
         if hit is not None:
             return hit
+        meant = misspelt_verb(lemma, profile.all_action_verbs)
+        if meant is not None:
+            return profile.canonical_verb(meant) or meant  # "identifes" (lemma "identife"): identify
     return lemma
+
+
+_misspelt: dict[tuple[str, frozenset[str]], str | None] = {}
+
+
+def misspelt_verb(word: str, verbs: frozenset[str]) -> str | None:
+    """The verb of ``verbs`` that ``word`` is a typo of ("identife", "grapss", "extrat"), or None.
+
+    A word WordNet knows in any part of speech is a word, never a typo. Otherwise the closest verb
+    (difflib's ratio of at least 0.8, about one letter wrong, added, lost or swapped in a short
+    word) is what was meant. The profile's typo list names common slips by hand; this finds the
+    slips in its action verbs that no list could foresee.
+    """
+    import difflib
+
+    word = word.lower()
+    key = (word, verbs)
+    with _lock:
+        if key in _misspelt:
+            return _misspelt[key]
+    found: str | None = None
+    if len(word) > 3 and word.isalpha() and word not in verbs:
+        close = difflib.get_close_matches(word, sorted(verbs), n=1, cutoff=0.8)
+        # (WordNet, slow to load, only once a verb is that close: "teach" is a word, not "reach")
+        if close:
+            try:
+                known = bool(nlp.wordnet().synsets(word))
+            except Exception:  # no WordNet: no guess
+                known = True
+            found = None if known else close[0]
+    with _lock:
+        _misspelt[key] = found
+    return found
 
 
 def wordnet_synonyms(lemma: str) -> frozenset[str]:

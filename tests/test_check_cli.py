@@ -165,6 +165,21 @@ def test_requirements_shall_is_a_modal_and_a_relative_step_keeps_its_branch(
 
 
 @pytest.mark.model
+def test_a_misspelt_action_verb_gets_its_spelling(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # "identifes" had gone unflagged (the plan then said it knew no action `identife`), and
+    # "grapss" had been a past tense with the fix "grapses"
+    f = tmp_path / "typos.txt"
+    text = SETUP + "The camera identifes a ring. The gripper grapss the ring. The first arm teaches the ring.\n"
+    f.write_text(text, encoding="utf-8")
+    _status, out, _ = run(capsys, str(f), "--format", "json")
+    got = [
+        (d["rule"], text[d["start"] : d["end"]], d["suggestion"])
+        for d in json.loads(out)["documents"][0]["diagnostics"]
+    ]
+    assert got == [("spelling", "identifes", "identifies"), ("spelling", "grapss", "grasps")]
+
+
+@pytest.mark.model
 def test_json_output_is_exactly_the_documented_shape(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     bad, good = tmp_path / "bad.txt", tmp_path / "good.txt"
     bad.write_text(BAD, encoding="utf-8")

@@ -4312,3 +4312,84 @@ def test_a_step_given_as_what_the_cycle_starts_with(analyzer: Analyzer) -> None:
             ),
         },
     )
+
+
+def test_a_misspelt_action_verb_is_read_as_meant(analyzer: Analyzer) -> None:
+    # "identifes" had been the action identife, which no planner knows; a real word stays itself
+    assert_templates(
+        analyzer,
+        {
+            "The camera identifes a ring.": "identify(third_arm, ring)",
+            "The gripper grapss the ring.": "grasp(Agent, ring)",
+            "The first arm extrats the ring.": "extract(first_arm, ring)",
+            "If the target peg is far, the ring is transfered to the other arm.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+            "The first arm teaches the ring.": "teach(first_arm, ring)",
+        },
+    )
+
+
+def test_a_bracketed_condition_and_step_after_a_step(analyzer: Analyzer) -> None:
+    # the condition had gone to the grasp, and the extract was done whatever it
+    assert_templates(
+        analyzer,
+        {
+            "The gripper grasps the ring (if the ring is on a peg, the gripper first extracts it).": [
+                "grasp(Agent, ring)",
+                "extract(Agent, ring) ← on(ring, peg)",
+            ],
+        },
+    )
+
+
+def test_a_limit_given_as_an_amount_or_passed(analyzer: Analyzer) -> None:
+    # "exceeds 2 N" had been exceed(force, n), "by up to 3 cm" lost, "reaches 3 cm" reached(cm)
+    assert_templates(
+        analyzer,
+        {
+            "The first arm lifts the flap by up to 3 cm, stopping when the force exceeds 2 N or the ROI is visible.": (
+                "lift(first_arm, flap) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))"
+            ),
+            "The first arm lifts the flap until the force exceeds the limit.": "lift(first_arm, flap) U reached(max_force)",
+            "The first arm lifts the flap until the height reaches 3 cm.": "lift(first_arm, flap) U reached(max_height)",
+            "The first arm lifts the flap by at most 30 mm.": "lift(first_arm, flap) U reached(max_height)",
+            # passing a thing to an arm is still a transfer
+            "If the first arm passes the ring to the second arm, the second arm grasps it.": (
+                "grasp(second_arm, ring) ← transfer(first_arm, ring)"
+            ),
+        },
+    )
+
+
+def test_trying_again_and_still_nothing(analyzer: Analyzer) -> None:
+    # "we try again" had been try(Agent), "Still nothing?" the condition nothing
+    lifted = (
+        "The camera selects a point. The first arm grasps the tissue at the point. The first arm lifts the tissue"
+        " until the region of interest is visible. "
+    )
+    assert_templates(
+        analyzer,
+        {
+            lifted + "Still nothing? The gripper lets go, and we try again with another point.": [
+                "release(Agent) ← ¬visible(roi)",
+                "repeat(procedure) U goal ← ¬visible(roi)",
+            ],
+            lifted + "If there is no change, start over.": "repeat(procedure) U goal ← ¬visible(roi)",
+        },
+    )
+
+
+def test_a_sentence_that_announces_the_steps_is_no_step(analyzer: Analyzer) -> None:
+    # "Try to expose the region of interest as follows." had been retract(roi), "Proceed as
+    # follows" move(Agent)
+    assert_templates(
+        analyzer,
+        {
+            "Try to expose the region of interest as follows.": [],
+            "To expose the region of interest, proceed as follows:": [],
+            "The flap is retracted in the following way.": [],
+            # (for each thing, still the repeat)
+            "Each ring is transferred as follows.": "repeat(procedure) U goal",
+        },
+    )

@@ -1155,3 +1155,44 @@ def test_a_step_table_and_a_cycle_text_plan_as_shipped() -> None:
     for text in (table, cycle):
         for name in ("peg-000", "peg-004"):
             assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_texts_with_typos_amounts_and_questions_plan_as_shipped() -> None:
+    # a Markdown setup list and procedure with "identifes", "transfered" and a bracketed
+    # condition (an unknown action; a scene; the extract done whatever the ring's place); a tissue
+    # list with "by up to 3 cm" and "the force exceeds 2 N" (exceed(force, n)); a tissue text
+    # with "as follows", "Still nothing?" and "we try again" (retract(roi), nothing, try)
+    peg = (
+        "## Setup\n\n- Arm 1: gripper\n- Arm 2: gripper\n- Arm 3: camera\n\n## Procedure\n\n"
+        "1. The camera identifes a ring and its target peg.\n"
+        "2. If the ring is closer to arm 1, arm 1 reaches it; otherwise arm 2 reaches it.\n"
+        "3. The gripper grasps the ring (if the ring is on a peg, the gripper first extracts it).\n"
+        "4. If the target peg is not reachable by this arm, the ring is transfered to the other arm.\n"
+        "5. The arm now holding the ring reaches the target peg and places the ring on it.\n"
+        "6. The gripper opens, and the arm goes back home.\n"
+        "7. Go back to step 1 until all rings are on their pegs.\n"
+    )
+    tissue_setup = (
+        "The robot has three arms. The first arm and the second arm are equipped with grippers, and a camera is "
+        "mounted on the third arm.\n\nA flap of fat tissue covers the region of interest (ROI).\n\n"
+    )
+    amounts = tissue_setup + (
+        "1. The camera selects a grasping point on the flap, far from the attachment points.\n"
+        "2. The gripper closer to the point reaches it and grasps the tissue.\n"
+        "3. The gripper lifts the flap by up to 3 cm, stopping when the force exceeds 2 N or the ROI is visible.\n"
+        "4. If the ROI is still covered, the gripper moves the flap toward its centre.\n"
+        "5. If it is still covered, the gripper releases the flap.\n"
+        "6. Repeat steps 1-5 with a new grasping point until the ROI is visible.\n"
+    )
+    questions = tissue_setup + (
+        "Try to expose the region of interest as follows. The camera picks a grasping point far from the "
+        "attachment points. The nearest gripper goes to that point and grasps the flap. It then raises the flap "
+        "until the region of interest becomes visible, or until it hits the height or force limit. Still not "
+        "visible? Then the gripper pulls the flap toward the centre. Still nothing? The gripper lets go, and we try "
+        "again with another point.\n"
+    )
+    for name in ("peg-000", "peg-004"):
+        assert_text_plans_as_shipped(peg, "peg", f"peg/{name}.json")
+    for text in (amounts, questions):
+        for name in ("tissue-n5-000", "tissue-n5-001"):
+            assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")

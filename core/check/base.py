@@ -66,6 +66,7 @@ class CheckVocab:
     typos: Mapping[str, str] = field(default_factory=dict)  # "teh" -> "the"
     # third-person forms of the profile's action verbs ("moves"): a verb the tagger took for a noun
     action_forms: frozenset[str] = frozenset()
+    action_verbs: frozenset[str] = frozenset()  # their base forms: what a misspelt verb is read as
     units: frozenset[str] = frozenset()  # "cm", "degree", "second"
     inversion_markers: frozenset[str] = frozenset()  # "Should the ROI be covered, ...": an inverted "if"
     # states with a word for their negation, for the rewrite of "while it stays hidden" ("hidden" ->
@@ -137,6 +138,7 @@ def vocab_of(profile: Any) -> CheckVocab:
         },
         typos={str(k).lower(): str(v) for k, v in (getattr(profile, "typos", {}) or {}).items()},
         action_forms=_third_person(getattr(profile, "all_action_verbs", ()) or ()),
+        action_verbs=_words(getattr(profile, "all_action_verbs", ()) or ()),
         units=_words(getattr(profile, "units", ()) or ()),
         inversion_markers=_words(getattr(profile, "inversion_markers", ()) or ()),
         verification_verbs=_words(getattr(profile, "verification_verbs", ()) or ()),

@@ -16,6 +16,7 @@ from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
 from core.check.connectors import connector_findings, inverted_findings, phrase_pattern
 from core.check.grammar import is_verb, main_verbs, verb_findings
+from core.synonyms import misspelt_verb
 
 # Beyond this many words a sentence gets a long-sentence warning; the rules still run on it.
 LONG_SENTENCE_WORDS = 120
@@ -183,8 +184,17 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
     findings.extend(inverted_findings(doc, vocab))
     findings.extend(_quantity_findings(doc, vocab))
     findings.extend(_verification_findings(doc, vocab))
+    misspelt: set[tuple[int, int]] = set()
     for t in doc:
         fix = vocab.typos.get(t.lower_)
+        if fix is None and t.tag_.startswith("VB") and t.lemma_.lower() not in vocab.action_verbs:
+            # "The camera identifes a ring": an action verb spelt wrong, which the analysis reads
+            # as meant (``core.synonyms.misspelt_verb``)
+            meant = misspelt_verb(t.lemma_.lower(), vocab.action_verbs) or misspelt_verb(t.lower_, vocab.action_verbs)
+            if meant is not None:
+                fix = inflect.present(meant, "3sg") if t.tag_ == "VBZ" or t.lower_.endswith("s") else meant
+                # (the tagger's tense of a word it does not know is a guess: "grapss" is no past)
+                misspelt.add((t.idx, t.idx + len(t.text)))
         if fix is not None:
             fix = inflect.match_case(fix, t.text)
             findings.append(finding("spelling", t.idx, t.idx + len(t.text), fix, found=t.text, fix=fix))
@@ -193,6 +203,7 @@ def sentence_facts(doc: Doc, vocab: CheckVocab, procedural_hint: bool = False) -
         if truncated:
             what += f" (only its first {MAX_CHECKED_TOKENS} tokens were checked)"
         findings.append(finding("long-sentence", 0, full_length, None, words=words, what=what))
+    findings = [f for f in findings if not (f.rule == "tense" and (f.start, f.end) in misspelt)]
     findings.sort(key=lambda f: (f.start, f.end, f.rule))
 
     cond = phrase_pattern([*vocab.condition.allowed, *vocab.condition.forbidden])
