@@ -1669,6 +1669,26 @@ def _done_again(v: Any, arg1: NounRef | None, arm_acts: bool, until: str | None,
     return _again(v) or (until is not None and (arg1.head == "same" or arg1.head in p.repeat_objects))
 
 
+def _verifies(v: Any, p: DomainProfile) -> bool:
+    """``v`` asks for a state to hold, no step: "Check whether the ring is on a peg", "Make sure that
+    the gripper is open", "Verify that the ring is held" (a verb of checking with a clause, said to
+    the reader, as the checker's ``verification`` finding reads it). It had been identify(Agent) ←
+    on(ring, peg), make(Agent), verify(Agent). "The camera checks the ring" is the camera's step."""
+    sure = next((c for c in v.children if c.lower_ in ("sure", "certain") and c.dep_ in _SURE_DEPS), None)
+    name = f"{v.lemma_.lower()} {sure.lower_}" if sure is not None else v.lemma_.lower()
+    if name not in p.verification_verbs:
+        return False
+    clause = any(
+        c.dep_ in ("ccomp", "advcl") and (c.pos_ in ("VERB", "AUX") or c.tag_.startswith("VB"))
+        for c in (*v.children, *(sure.children if sure is not None else ()))
+    )
+    subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
+    return clause and (subj is None or subj.lemma_.lower() in p.person_nouns | {"you", "we", "i"})
+
+
+_SURE_DEPS = ("acomp", "oprd", "ccomp", "amod", "xcomp")
+
+
 def _again(v: Any) -> bool:
     return any(c.dep_ == "advmod" and c.lower_ in ("again", "repeatedly") for c in v.children)
 
@@ -1758,6 +1778,8 @@ def _instruments_read_as_adjectives(doc: Any, profile: DomainProfile) -> list[in
             (t.tag_ in ("VBN", "VBD") or (t.tag_ == "JJ" and t.i == 0))
             and _arm_or_instrument(t, profile)
             and not (t.i > 0 and doc[t.i - 1].pos_ in ("DET", "NUM"))
+            # ("Gripper arm nearest to the point: go ...": the instrument names the arm after it)
+            and not (t.i + 1 < len(doc) and doc[t.i + 1].lower_ in profile.arm_nouns and doc[t.i + 1].pos_ == "NOUN")
         )
         # "Left arm: Cadiere forceps": a plural-only instrument read as a verb ("forceps/VBZ")
         or (t.tag_.startswith("VB") and t.lower_ in profile.pair_nouns and _arm_or_instrument(t, profile))
@@ -4132,7 +4154,7 @@ class SentenceAnalyser:
                 or use_verb is not None
             )
             has_connector = bool(connectors)
-            state = lemma in p.state_verbs
+            state = lemma in p.state_verbs or _verifies(v, p)
             # "The ring is carried to the target peg": a thing moved to a place, not one that carries
             moved = action == "move" and any(c.dep_ == "prep" and c.lower_ in p.goal_preps for c in v.children)
             if (

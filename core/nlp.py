@@ -39,6 +39,20 @@ def load() -> Any:
                 for form in (wrong, wrong.capitalize()):
                     tokenizer: Any = nlp.tokenizer
                     tokenizer.add_special_case(form, [{ORTH: form, NORM: right}])
+            # "Gripper arm nearest to the point: go to the point": the tagger made "arm" the verb
+            # (to arm), and the step lost its doer and its move; an arm after an instrument's
+            # name is the noun (the attribute ruler runs after the parser, which reads no tags)
+            instruments = sorted({w.lower() for w in profile.instrument_nouns if " " not in w})
+            nlp.get_pipe("attribute_ruler").add(
+                [
+                    [
+                        {"LOWER": {"IN": instruments}},
+                        {"LOWER": {"IN": sorted(profile.arm_nouns)}, "TAG": {"REGEX": "^VB"}},
+                    ]
+                ],
+                {"TAG": "NN", "POS": "NOUN"},
+                index=1,
+            )
             _nlp = nlp
     return _nlp
 

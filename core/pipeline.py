@@ -1114,7 +1114,26 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             continue
         before = out[k - 1] if k > 0 else None
         step = before.actions[-1] if before is not None and before.kind == "procedural" and before.actions else None
+        ongoing = _until_of(step.template) if step is not None and "until" in step.operators else None
         if (
+            ongoing is not None
+            and step is not None
+            and step.action not in ("wait", "repeat")
+            and stop.agent in (None, step.agent)
+        ):
+            # "It lifts the flap until A or B. Stop as soon as A.": the stop says again when the
+            # lift ends (its states joined to the until's; it had been a wait of its own, one more
+            # step in the plan)
+            said = ongoing.operands if isinstance(ongoing, ltl.Or) else (ongoing,)
+            more = until.operands if isinstance(until, ltl.Or) else (until,)
+            joined = (*said, *(f for f in more if f not in said))
+            until = joined[0] if len(joined) == 1 else ltl.Or(joined)
+            if until != ongoing:  # a state of its own ends the step before too
+                assert before is not None
+                ended_before = _with(step, template=_with_until(step.template, until))
+                acts = (*before.actions[:-1], ended_before)
+                out[k - 1] = _with(before, actions=acts, templates=tuple(a.template for a in acts))
+        elif (
             before is None
             or step is None
             or step.action in ("wait", "repeat")
@@ -1140,6 +1159,28 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
         )
         out[k] = _with(s, actions=(ended,), templates=(template,))
     return out
+
+
+def _with_until(f: ltl.Formula, until: ltl.Formula) -> ltl.Formula:
+    """The until template ``f`` (under a next or a condition, too) ending at ``until`` instead."""
+    match f:
+        case ltl.Next(o):
+            return ltl.Next(_with_until(o, until))
+        case ltl.Implies(a, c):
+            return ltl.Implies(a, _with_until(c, until))
+        case ltl.Until(left, _):
+            return ltl.Until(left, until)
+    return f
+
+
+def _until_of(f: ltl.Formula) -> ltl.Formula | None:
+    """The state that ends an until template (under a next or a condition, too), or None."""
+    match f:
+        case ltl.Next(o) | ltl.Implies(_, o):
+            return _until_of(o)
+        case ltl.Until(_, right):
+            return right
+    return None
 
 
 def _stop_verb(a: Action) -> str | None:

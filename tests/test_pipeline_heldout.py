@@ -1201,7 +1201,7 @@ def test_a_when_clause_after_its_verb_is_a_condition(analyzer: Analyzer) -> None
     # "when" is the parser's adverb there, not a mark: the condition was dropped
     cases = {
         "The first arm releases the tissue when the force exceeds the limit.": (
-            "release(first_arm, tissue) ← exceed(force, limit)"
+            "release(first_arm, tissue) ← reached(max_force)"
         ),
         "The first arm releases the ring when it is on the peg; otherwise, it keeps it.": [
             "release(first_arm, ring) ← on(ring, peg)",
@@ -1352,7 +1352,7 @@ def test_a_force_over_its_limit_supplies_no_object(analyzer: Analyzer) -> None:
     # "releases it" released the force: a threshold's subject was taken for a physical object
     cases = {
         "The first arm grasps the tissue. If the force on the tissue exceeds the limit, the gripper releases it.": (
-            "release(Agent, tissue) ← exceed(force, limit)"
+            "release(Agent, tissue) ← reached(max_force)"
         ),
     }
     assert_templates(analyzer, cases)
@@ -4391,5 +4391,47 @@ def test_a_sentence_that_announces_the_steps_is_no_step(analyzer: Analyzer) -> N
             "The flap is retracted in the following way.": [],
             # (for each thing, still the repeat)
             "Each ring is transferred as follows.": "repeat(procedure) U goal",
+        },
+    )
+
+
+def test_a_check_of_a_state_is_no_step(analyzer: Analyzer) -> None:
+    # "Check whether ..." had been identify(Agent) ← on(ring, peg) (a plan step of no camera),
+    # "Make sure that ..." make(Agent), "Verify that ..." verify(Agent)
+    assert_templates(
+        analyzer,
+        {
+            "Check whether the ring is on a peg; if so, extract it.": "extract(Agent, ring) ← on(ring, peg)",
+            "Make sure that the ring is on the peg.": [],
+            "Verify that the gripper is open.": [],
+            # the camera's own step stays
+            "The camera checks the ring.": "identify(third_arm, ring)",
+        },
+    )
+
+
+def test_a_stop_after_an_until_says_when_it_ends(analyzer: Analyzer) -> None:
+    # "Stop as soon as the ROI is exposed" after a lift until it had been a wait of its own (one
+    # more step in every plan); a state of its own had not ended the lift before it
+    lifted = (
+        "The camera selects a point. The first arm grasps the tissue at the point. The first arm lifts the tissue"
+        " until the ROI is visible or the maximum height is reached. "
+    )
+    both = "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_height))"
+    three = "lift(first_arm, tissue) U (visible(roi) ∨ reached(max_height) ∨ reached(max_force))"
+    for stop, want in (("Stop as soon as the ROI is exposed.", both), ("Stop when the force is too high.", three)):
+        doc = analyzer.analyze(THREE_ARMS + lifted + stop)
+        assert [ltl.unicode(a.template) for s in doc.sentences[-2:] for a in s.actions] == [want, want], stop
+
+
+def test_an_instrument_arm_label_over_its_steps(analyzer: Analyzer) -> None:
+    # "Gripper arm nearest to the point: go to the point" had lost its move: "arm" read as a verb
+    assert_templates(
+        analyzer,
+        {
+            "The camera selects a point. Gripper arm nearest to the point: go to the point; grasp the flap.": [
+                "move(Agent, point)",
+                "grasp(Agent, flap)",
+            ],
         },
     )

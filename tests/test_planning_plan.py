@@ -1196,3 +1196,30 @@ def test_texts_with_typos_amounts_and_questions_plan_as_shipped() -> None:
     for text in (amounts, questions):
         for name in ("tissue-n5-000", "tissue-n5-001"):
             assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_first_person_text_and_a_stop_after_a_lift_plan_as_shipped() -> None:
+    # "Check whether the ring is on a peg; if so, extract it" had been an identify by an arm (no
+    # plan for most scenarios); "Stop as soon as the ROI is exposed" after the lift had been a wait,
+    # one more step in every plan
+    peg = (
+        "The robot has a left arm and a right arm, both with grippers, and a middle arm that holds the camera.\n\n"
+        "I use the camera to find a ring and its target peg. If the ring is closer to the left arm, I reach it with "
+        "the left arm; otherwise I use the right arm. I grasp the ring. Check whether the ring is on a peg; if so, "
+        "extract it. If the target peg cannot be reached by the arm holding the ring, I pass the ring to the other "
+        "arm. Then I move the ring to the target peg and place it there. I open the gripper and send the arm back "
+        "home. I repeat this until all rings are on their pegs.\n"
+    )
+    tissue = (
+        "The dVRK has three arms: PSM1 and PSM2 hold large needle drivers, and the ECM holds the endoscope.\n\n"
+        "A flap of fat covers the target anatomy (the ROI). The flap is attached at several points.\n\n"
+        "The ECM selects a grasping point on the flap, away from the attachment points. The PSM in whose workspace "
+        "the point lies reaches it and closes its jaws on the flap. It retracts the flap upward until the ROI is "
+        "exposed or the maximum height or force is reached. Stop as soon as the ROI is exposed. If the ROI is still "
+        "covered, the PSM drags the flap toward its centre. If the ROI remains covered, the PSM opens its jaws, and "
+        "the ECM selects a different grasping point. Repeat until the ROI is exposed.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(peg, "peg", f"peg/{name}.json")
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(tissue, "tissue", f"tissue-n5/{name}.json")
