@@ -43,7 +43,8 @@ def load() -> Any:
             # (to arm), and the step lost its doer and its move; an arm after an instrument's
             # name is the noun (the attribute ruler runs after the parser, which reads no tags)
             instruments = sorted({w.lower() for w in profile.instrument_nouns if " " not in w})
-            nlp.get_pipe("attribute_ruler").add(
+            ruler: Any = nlp.get_pipe("attribute_ruler")
+            ruler.add(
                 [
                     [
                         {"LOWER": {"IN": instruments}},

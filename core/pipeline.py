@@ -1147,6 +1147,7 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             out[k] = _with(s, actions=(waits,), templates=(template,))
             continue
         template = build_template(action_atom(step.action, step.agent, step.object), until=until, next_=nxt)
+        assert before is not None and step is not None  # (both branches above saw them)
         ended = _with(
             stop,
             verb=verb,
