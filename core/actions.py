@@ -176,6 +176,8 @@ def parser_input(
     norm, offsets = _contracted_be(norm, offsets)
     norm, offsets = _step_opening(norm, offsets, profile)
     norm, offsets = _bracketed_condition(norm, offsets)
+    norm, offsets = _use_whichever(norm, offsets)
+    norm, offsets = _by_degrees(norm, offsets)
     norm, offsets = _handed(norm, offsets)
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
@@ -321,7 +323,9 @@ def _names_a_step(obj: str | None, profile: DomainProfile) -> bool:
 # "..., and stops when", "; it stops as soon as", ", stopping (lifting) when": the end of the
 # action before, read as "until"; "halt" and "cease" too
 _STOPPING = re.compile(
-    r"(?:,? and(?: then)?|,? but(?: it)?|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing|(?P<named>(?:the|its) [a-z]+)))?|,)"
+    # (", and it stops when", ", and the lift stops when": the step's own stop, named or not)
+    r"(?:,? and(?: then)?(?: (?:it|(?P<named2>(?:the|its) [a-z]+)))?|,? but(?: it)?"
+    r"|[;,](?: (?:it|then|and then|(?:the )?[a-z]+ing|(?P<named>(?:the|its) [a-z]+)))?|,)"
     r"(?: then)? "
     rf"(?P<stop>(?:{_STOP_STEMS})(?:e|s|es|p?ing)?\b)"
     rf"{_STOP_OBJECT}(?: (?:it|there|then))?(?: (?:{_STOP_ADVERBS}))? (?:when|as soon as|once|if)\b",
@@ -339,7 +343,9 @@ def _stopping_when(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
     here (``_stop_sentence`` reads a stop that is a sentence of its own)."""
     found: list[tuple[int, int, str]] = []
     for m in _STOPPING.finditer(norm):
-        if not (_names_a_step(m.group("obj"), profile) and _names_a_step(m.group("named"), profile)):
+        if not (
+            _names_a_step(m.group("obj"), profile) and _names_a_step(m.group("named") or m.group("named2"), profile)
+        ):
             continue  # "... and ends the session when", "; the session ends when": not a step's end
         if norm[: m.start()].strip().lower() in _LEAD_ADVERBS:
             continue  # "Then, it stops when ...": no action before it (a stop sentence, _stop_sentence)
@@ -750,6 +756,33 @@ def _bracketed_condition(norm: str, offsets: tuple[int, ...]) -> tuple[str, tupl
     if m is None:
         return norm, offsets
     return _rewritten(norm, offsets, [(m.start("open"), m.end("open"), "; "), (m.start("close"), m.end("close"), "")])
+
+
+# "lifts the tissue step by step (little by little) until ...": how, which no template holds (the
+# parser had made "step" the object of the lift)
+_BY_DEGREES = re.compile(r",? (?:step by step|little by little|bit by bit|inch by inch)\b", re.IGNORECASE)
+
+
+def _by_degrees(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "The first arm lifts the tissue step by step" read without "step by step" (it had been
+    lift(first_arm, step))."""
+    return _rewritten(norm, offsets, [(*m.span(), "") for m in _BY_DEGREES.finditer(norm)])
+
+
+# "Use whichever arm is free to grasp the ring", "use the arm that is closer to reach it": the
+# state of the arm used, then the step it is used for
+_USE_WHICHEVER = re.compile(
+    r"\b(?P<use>use|uses|employ|employs)(?P<np> (?:whichever|the) (?P<noun>[a-z]+(?: [a-z]+)?) (?:that |which )?is "
+    r"(?P<adj>free|empty|available|idle|closer|nearer|closest|nearest))(?= to (?!the\b|a\b|it\b|its\b)[a-z]+ )",
+    re.IGNORECASE,
+)
+
+
+def _use_whichever(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "Use whichever arm is free to grasp the ring" read as "Use the free arm to grasp the ring":
+    the parser hung the step on the adjective ("free to grasp"), and the sentence had no step."""
+    found = [(*m.span("np"), f" the {m.group('adj').lower()} {m.group('noun')}") for m in _USE_WHICHEVER.finditer(norm)]
+    return _rewritten(norm, offsets, found)
 
 
 # "Then: the first arm grasps the ring", "Finally: back home.": a sequence word before a colon

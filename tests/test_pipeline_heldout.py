@@ -4435,3 +4435,31 @@ def test_an_instrument_arm_label_over_its_steps(analyzer: Analyzer) -> None:
             ],
         },
     )
+
+
+def test_the_state_of_the_arm_used_and_the_way_it_goes(analyzer: Analyzer) -> None:
+    # "Use whichever arm is free to grasp the ring" had no step ("free to grasp"), "step by step"
+    # had been the object of the lift, and ", and it stops when" a wait after a lift done once
+    grasped = "The camera selects a point. The first arm grasps the tissue at the point. "
+    assert_templates(
+        analyzer,
+        {
+            "Use whichever arm is free to grasp the ring.": "grasp(Agent, ring)",
+            "The surgeon uses whichever arm is nearer to reach the ring.": "reach(Agent, ring)",
+            "Use the arm that is free to grasp the ring.": "grasp(Agent, ring)",
+            grasped + "The first arm lifts the tissue step by step until the ROI is visible.": (
+                "lift(first_arm, tissue) U visible(roi)"
+            ),
+            grasped + "The first arm lifts the tissue, and it stops when the ROI is visible.": (
+                "lift(first_arm, tissue) U visible(roi)"
+            ),
+            grasped + "The tissue is lifted gradually, and the lift stops when the ROI is visible.": (
+                "lift(Agent, tissue) U visible(roi)"
+            ),
+            # another arm's stop is its own
+            grasped + "The first arm lifts the tissue and the second arm stops when the ROI is visible.": [
+                "lift(first_arm, tissue)",
+                "wait(second_arm) ← visible(roi)",
+            ],
+        },
+    )
