@@ -337,7 +337,8 @@ _RULES = (
         severity="info",
         message='"{found}" looks like a typo; write "{fix}"',
         explanation=(
-            'A misspelt word the domain profile knows ("teh", "fisrt", "gripepr"). The '
+            'A misspelt word the domain profile knows ("teh", "fisrt", "gripepr"), or an action verb '
+            'spelt wrong ("identifes": no word WordNet knows, one letter from a verb of the profile). The '
             "analysis reads it as meant, but the text is clearer spelt right."
         ),
         example="The fisrt arm grasps teh ring.",
