@@ -178,6 +178,7 @@ def parser_input(
     norm, offsets = _bracketed_condition(norm, offsets)
     norm, offsets = _use_whichever(norm, offsets)
     norm, offsets = _by_degrees(norm, offsets)
+    norm, offsets = _condition_comma(norm, offsets, profile)
     norm, offsets = _handed(norm, offsets)
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
@@ -756,6 +757,39 @@ def _bracketed_condition(norm: str, offsets: tuple[int, ...]) -> tuple[str, tupl
     if m is None:
         return norm, offsets
     return _rewritten(norm, offsets, [(m.start("open"), m.end("open"), "; "), (m.start("close"), m.end("close"), "")])
+
+
+# "If the ring is on a peg it extracts it": an opening condition with no comma before its step
+_OPENING_CONDITION = re.compile(
+    r"(?:^|(?<=; )|(?<=, and ))(?:then,? )?(?:if|in case|once|when|whenever|as soon as) ", re.I
+)
+_STEP_SUBJECT = re.compile(
+    r"(?P<sep> (?:then )?)(?P<subj>it|they|we|you|(?:the|its|this|each|both) (?:(?!the\b|a\b)[a-z]+ ){0,2}?"
+    r"(?:arm|gripper|grasper|camera|psm|ecm|manipulator|endoscope|robot|surgeon)s?|psm ?\d|arm \d) (?P<verb>[a-z]+)\b",
+    re.IGNORECASE,
+)
+
+
+def _condition_comma(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
+    """ "If the ring is on a peg it extracts it" read as "If the ring is on a peg, it extracts it":
+    with no comma, the parser took the step into the condition, and the sentence had none. Only in
+    the condition's words before its first comma, at the first doer after the condition's own
+    subject (and not joined to it: "if ... and the gripper holds it, ...") whose verb is one of the
+    profile's actions."""
+    found = []
+    for c in _OPENING_CONDITION.finditer(norm):
+        clause = re.split(r"[,;]", norm[c.end() :], maxsplit=1)[0]
+        for m in _STEP_SUBJECT.finditer(clause):
+            if m.start() == 0:
+                continue  # the condition's own subject ("if the arm reaches the ring")
+            if re.search(r"\b(?:and|or|but|nor|while|that|whether|which|who)$", clause[: m.start()], re.IGNORECASE):
+                continue  # a second subject of the condition ("if ... and the gripper holds it, ...")
+            verb = m.group("verb").lower()
+            if any(profile.canonical_verb(w) for w in (verb, verb.removesuffix("s"), verb.removesuffix("es"))):
+                at = c.end() + m.start("sep")
+                found.append((at, at, ","))
+                break
+    return _rewritten(norm, offsets, found)
 
 
 # "lifts the tissue step by step (little by little) until ...": how, which no template holds (the

@@ -4463,3 +4463,25 @@ def test_the_state_of_the_arm_used_and_the_way_it_goes(analyzer: Analyzer) -> No
             ],
         },
     )
+
+
+def test_an_opening_condition_with_no_comma(analyzer: Analyzer) -> None:
+    # "If the ring is on a peg it extracts it" had been no step at all (the parser took the step
+    # into the condition)
+    grasped = "The camera identifies a ring. The first arm grasps it. "
+    assert_templates(
+        analyzer,
+        {
+            grasped + "If the ring is on a peg it extracts it.": "extract(first_arm, ring) ← on(ring, peg)",
+            grasped + "The gripper grasps the ring, and if the ring is on a peg it extracts it.": [
+                "grasp(Agent, ring)",
+                "extract(Agent, ring) ← on(ring, peg)",
+            ],
+            "The camera selects a point. The first arm grasps the tissue at the point. If the ROI is still hidden the"
+            " gripper moves the tissue toward the centre.": "move(Agent, tissue) ← ¬visible(roi)",
+            # a doer inside the condition is not its step
+            grasped + "If the camera sees that the first arm holds it, the second arm waits.": (
+                "wait(second_arm) ← identify(third_arm)"
+            ),
+        },
+    )
