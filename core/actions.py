@@ -512,9 +512,10 @@ def after_which(text: str) -> list[tuple[int, int, str]]:
 # possessive and lost the state ("visible" with no argument). "the flap's centre" stays
 _STATE_AFTER = (
     r"(?:(?:not|still|now|already|also|fully|yet|then|no longer|completely|partly|partially) )*"
-    r"(?:[a-z]+(?:ed|en)|seen|held|done|shut|visible|invisible|hidden|exposed|close|closer|near|nearer|far|"
-    r"farther|further|out|on|in|at|within|inside|outside|over|above|off|free|empty|open|available|reachable|"
-    r"unreachable|there|here|complete|finished|over)\b"
+    # (a participle of three letters or more before its ending: not "red", "seed"; nor a colour)
+    r"(?:(?!green\b|golden\b|wooden\b)[a-z]{3,}(?:ed|en)|seen|held|done|shut|visible|invisible|hidden|close|"
+    r"closer|near|nearer|far|farther|further|out|on|in|at|within|inside|outside|over|above|off|free|empty|open|"
+    r"available|reachable|unreachable|there|here|complete)\b"
 )
 _CONTRACTED_BE = re.compile(rf"(?<=[A-Za-z0-9])(?:(?P<is>['’]s)|(?P<are>['’]re))(?= {_STATE_AFTER})", re.I)
 
@@ -716,7 +717,8 @@ def step_opening(text: str, profile: DomainProfile) -> tuple[int, int, str, re.M
     camera identifying a ring"), and the rewrite of that opening as the step ("The camera
     identifies"): the checker's finding (``verb-form``), and the parse's reading. None when the
     -ing word is no action of the profile."""
-    from core.check import inflect  # (the inflection of the checker's suggestions; no parse needed)
+    # (imported here: core.check imports this module; the inflection of its suggestions needs no parse)
+    from core.check import inflect
 
     m = _STEP_OPENING.match(text)
     if m is None:
