@@ -772,6 +772,11 @@ _STEP_SUBJECT = re.compile(
 )
 
 
+_NOT_A_STEP_BEFORE = (
+    r"\b(?:and|or|but|nor|while|that|whether|which|who|in|on|at|to|from|of|with|by|into|onto|toward|towards|near)$"
+)
+
+
 def _condition_comma(norm: str, offsets: tuple[int, ...], profile: DomainProfile) -> tuple[str, tuple[int, ...]]:
     """ "If the ring is on a peg it extracts it" read as "If the ring is on a peg, it extracts it":
     with no comma, the parser took the step into the condition, and the sentence had none. Only in
@@ -780,13 +785,16 @@ def _condition_comma(norm: str, offsets: tuple[int, ...], profile: DomainProfile
     profile's actions."""
     found = []
     for c in _OPENING_CONDITION.finditer(norm):
-        clause = re.split(r"[,;]", norm[c.end() :], maxsplit=1)[0]
+        clause = re.split(r"[,;:]", norm[c.end() :], maxsplit=1)[0]
         for m in _STEP_SUBJECT.finditer(clause):
             if m.start() == 0:
                 continue  # the condition's own subject ("if the arm reaches the ring")
-            if re.search(r"\b(?:and|or|but|nor|while|that|whether|which|who)$", clause[: m.start()], re.IGNORECASE):
-                continue  # a second subject of the condition ("if ... and the gripper holds it, ...")
+            if re.search(_NOT_A_STEP_BEFORE, clause[: m.start()], re.IGNORECASE):
+                continue  # a second subject of the condition ("if ... and the gripper holds it, ..."), a place
             verb = m.group("verb").lower()
+            subj = m.group("subj").lower()
+            if not (verb.endswith("s") or subj in ("they", "we", "you") or subj.endswith("s")):
+                continue  # a verb that agrees with its doer ("in the endoscope view" is no step)
             if any(profile.canonical_verb(w) for w in (verb, verb.removesuffix("s"), verb.removesuffix("es"))):
                 at = c.end() + m.start("sep")
                 found.append((at, at, ","))
