@@ -179,6 +179,7 @@ def parser_input(
     norm, offsets = _use_whichever(norm, offsets)
     norm, offsets = _by_degrees(norm, offsets)
     norm, offsets = _condition_comma(norm, offsets, profile)
+    norm, offsets = _and_if(norm, offsets)
     norm, offsets = _handed(norm, offsets)
     norm, offsets = _arm_numbers(norm, offsets, profile)
     norm, offsets = _called_arms(norm, offsets, names, profile)
@@ -799,6 +800,23 @@ def _condition_comma(norm: str, offsets: tuple[int, ...], profile: DomainProfile
                 at = c.end() + m.start("sep")
                 found.append((at, at, ","))
                 break
+    return _rewritten(norm, offsets, found)
+
+
+# "If the ring is on a peg, it extracts it, and (then,) if the target peg is far, it transfers it":
+# a second condition with its own step, after a first one
+_AND_IF = re.compile(r", and (?P<then>then,? )?(?=(?:if|in case) )", re.IGNORECASE)
+
+
+def _and_if(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "If C1, A, and then, if C2, B" read as "If C1, A; then, if C2, B": B had taken C1 for its
+    condition, and C2 was lost. Only after a condition ("The gripper grasps the ring, and if it is on
+    a peg, it extracts it" already reads so)."""
+    found = [
+        (m.start(), m.start("then") if m.group("then") else m.end(), "; ")
+        for m in _AND_IF.finditer(norm)
+        if _CONDITIONED.search(norm, 0, m.start())
+    ]
     return _rewritten(norm, offsets, found)
 
 

@@ -4485,3 +4485,29 @@ def test_an_opening_condition_with_no_comma(analyzer: Analyzer) -> None:
             ),
         },
     )
+
+
+def test_a_second_condition_joined_by_and(analyzer: Analyzer) -> None:
+    # "..., and (then,) if C2, B" after "If C1, A" had given B the condition C1 (C2 lost), and
+    # ", and if not, B" had been B under C1 itself
+    found = "The camera identifies a ring. The gripper grasps the ring. "
+    assert_templates(
+        analyzer,
+        {
+            found + "If the ring is on a peg, it extracts it, and then, if the target peg is far from it, it transfers"
+            " the ring to the other arm.": [
+                "extract(Agent, ring) ← on(ring, peg)",
+                "○ (transfer(Agent, ring) ← ¬close_to(peg, Agent))",
+            ],
+            "The camera identifies a ring. If the ring is close to the first arm, the first arm reaches it, and if"
+            " not, the second arm reaches it.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+            # with no condition before, the and-if was read so already
+            found + "The gripper grasps the ring, and if the ring is on a peg, it extracts it.": [
+                "grasp(Agent, ring)",
+                "extract(Agent, ring) ← on(ring, peg)",
+            ],
+        },
+    )
