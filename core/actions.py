@@ -56,6 +56,7 @@ from core.roles import (
     noun_head,
     noun_ref,
     step_label_mark,
+    verification,
 )
 from core.synonyms import canonical_action
 
@@ -1765,23 +1766,10 @@ def _done_again(v: Any, arg1: NounRef | None, arm_acts: bool, until: str | None,
 
 
 def _verifies(v: Any, p: DomainProfile) -> bool:
-    """``v`` asks for a state to hold, no step: "Check whether the ring is on a peg", "Make sure that
-    the gripper is open", "Verify that the ring is held" (a verb of checking with a clause, said to
-    the reader, as the checker's ``verification`` finding reads it). It had been identify(Agent) ←
-    on(ring, peg), make(Agent), verify(Agent). "The camera checks the ring" is the camera's step."""
-    sure = next((c for c in v.children if c.lower_ in ("sure", "certain") and c.dep_ in _SURE_DEPS), None)
-    name = f"{v.lemma_.lower()} {sure.lower_}" if sure is not None else v.lemma_.lower()
-    if name not in p.verification_verbs:
-        return False
-    clause = any(
-        c.dep_ in ("ccomp", "advcl") and (c.pos_ in ("VERB", "AUX") or c.tag_.startswith("VB"))
-        for c in (*v.children, *(sure.children if sure is not None else ()))
-    )
-    subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
-    return clause and (subj is None or subj.lemma_.lower() in p.person_nouns | {"you", "we", "i"})
-
-
-_SURE_DEPS = ("acomp", "oprd", "ccomp", "amod", "xcomp")
+    """``v`` asks for a state to hold, no step ("Check whether the ring is on a peg", "Make sure that
+    the gripper is open"), as the checker's ``verification`` finding reads it. It had been
+    identify(Agent) ← on(ring, peg), make(Agent), verify(Agent)."""
+    return verification(v, p.verification_verbs, p.person_nouns | {"you", "we", "i"}) is not None
 
 
 def _again(v: Any) -> bool:

@@ -30,6 +30,17 @@ def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
     return status, out.out, out.err
 
 
+def json_findings(capsys: pytest.CaptureFixture[str], f: Path, text: str, *fields: str) -> list[tuple[str, ...]]:
+    """``text`` written to ``f`` and checked with ``--format json``: each diagnostic as its rule, the
+    text it covers, its suggestion and the other ``fields`` asked for ("message")."""
+    f.write_text(text, encoding="utf-8")
+    _status, out, _ = run(capsys, str(f), "--format", "json")
+    return [
+        (d["rule"], text[d["start"] : d["end"]], d["suggestion"], *(d[k] for k in fields))
+        for d in json.loads(out)["documents"][0]["diagnostics"]
+    ]
+
+
 # -- bad input: no model needed, never a traceback -------------------------------------------
 @pytest.mark.parametrize(
     ("content", "expect"),
@@ -116,13 +127,7 @@ def test_an_inverted_condition_is_a_connector_with_an_if_rewrite(
         SETUP + "The first arm lifts the tissue. Should the region of interest still be covered, pull the flap. "
         "Should it remain covered, let go of the flap. The camera should identify a ring.\n"
     )
-    f.write_text(text, encoding="utf-8")
-    _status, out, _ = run(capsys, str(f), "--format", "json")
-    got = [
-        (d["rule"], text[d["start"] : d["end"]], d["suggestion"])
-        for d in json.loads(out)["documents"][0]["diagnostics"]
-    ]
-    assert got == [
+    assert json_findings(capsys, f, text) == [
         (
             "condition-connector",
             "Should the region of interest still be covered",
@@ -151,13 +156,7 @@ def test_requirements_shall_is_a_modal_and_a_relative_step_keeps_its_branch(
         "If the target peg is far from the gripper, the gripper hands the ring over, after which the other arm "
         "reaches the target peg. The camera identifies a ring, after which the first arm reaches it.\n"
     )
-    f.write_text(text, encoding="utf-8")
-    _status, out, _ = run(capsys, str(f), "--format", "json")
-    got = [
-        (d["rule"], text[d["start"] : d["end"]], d["suggestion"], d["message"])
-        for d in json.loads(out)["documents"][0]["diagnostics"]
-    ]
-    assert got == [
+    assert json_findings(capsys, f, text, "message") == [
         ("modal", "shall reach", "reaches", '"shall reach" carries the modal "shall"; write "reaches"'),
         ("sequence-connector", ", after which", ", and then", '"after which" orders the steps; write ", and then"'),
         ("sequence-connector", ", after which", "; then", '"after which" orders the steps; write "; then"'),
@@ -170,13 +169,7 @@ def test_a_misspelt_action_verb_gets_its_spelling(tmp_path: Path, capsys: pytest
     # "grapss" had been a past tense with the fix "grapses"
     f = tmp_path / "typos.txt"
     text = SETUP + "The camera identifes a ring. The gripper grapss the ring. The first arm teaches the ring.\n"
-    f.write_text(text, encoding="utf-8")
-    _status, out, _ = run(capsys, str(f), "--format", "json")
-    got = [
-        (d["rule"], text[d["start"] : d["end"]], d["suggestion"])
-        for d in json.loads(out)["documents"][0]["diagnostics"]
-    ]
-    assert got == [("spelling", "identifes", "identifies"), ("spelling", "grapss", "grasps")]
+    assert json_findings(capsys, f, text) == [("spelling", "identifes", "identifies"), ("spelling", "grapss", "grasps")]
 
 
 @pytest.mark.model

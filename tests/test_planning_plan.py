@@ -1095,15 +1095,18 @@ def test_a_tissue_text_failing_that_plans_as_shipped() -> None:
         assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
 
 
+# the shipped peg text's setup paragraph, for texts that keep it and say the rest in their own words
+EQUIPPED = (
+    "The robot has three arms. The first arm and the second arm are equipped with grippers, and a camera is mounted "
+    "on the third arm.\n\n"
+)
+
+
 def test_a_requirements_style_text_plans_as_shipped() -> None:
     # "When a ring is not on its target peg, the camera shall identify ..." had been ¬on(ring, peg),
     # asked of the ring just placed: no ring after the first was identified, and no plan was found
     # with two rings or more; ", after which" in an if-sentence had sent the arm to the peg twice
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, and a camera is "
-        "mounted on the third arm.\n\n"
-    )
-    requirements = setup + (
+    requirements = EQUIPPED + (
         "When a ring is not on its target peg, the camera shall identify the ring and its target peg.\n"
         "If the ring is close to the first arm, then the first arm shall reach the ring.\n"
         "If the ring is not close to the first arm, then the second arm shall reach the ring.\n"
@@ -1115,7 +1118,7 @@ def test_a_requirements_style_text_plans_as_shipped() -> None:
         "The arm shall then open the gripper and move to the home position.\n"
         "These steps shall be repeated until all rings are on their target pegs.\n"
     )
-    relative = setup + (
+    relative = EQUIPPED + (
         "The camera identifies a ring and its target peg. Once the ring is identified, the arm closer to it reaches "
         "it. Having reached the ring, the gripper grasps it. If the ring is on a peg, the gripper extracts it. If the "
         "target peg can't be reached by the gripper, the gripper hands the ring over to the other arm, after which "
@@ -1131,11 +1134,7 @@ def test_a_step_table_and_a_cycle_text_plan_as_shipped() -> None:
     # the table's rows had lost their doers, and its transfer row was a scene; the cycle text had
     # lost its identify ("Each cycle starts with the camera identifying ...") and its transfer ("A
     # ring whose target peg is out of reach is handed ..."): no plan with two rings or more
-    setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, and a camera is "
-        "mounted on the third arm.\n\n"
-    )
-    table = setup + (
+    table = EQUIPPED + (
         "| Step | Arm | Action |\n|---|---|---|\n"
         "| 1 | camera | identifies a ring and its target peg |\n"
         "| 2 | closer gripper | reaches the ring and grasps it |\n"
@@ -1145,7 +1144,7 @@ def test_a_step_table_and_a_cycle_text_plan_as_shipped() -> None:
         "| 6 | that arm | opens the gripper and moves to the home position |\n\n"
         "Steps 1 to 6 are repeated until all rings are on their pegs.\n"
     )
-    cycle = setup + (
+    cycle = EQUIPPED + (
         "Each cycle starts with the camera identifying a ring and its target peg. The gripper that is closer to the "
         "ring then reaches the ring and grasps it. A ring that sits on a peg is extracted from it. A ring whose "
         "target peg is out of reach is handed to the other arm. The arm that now holds the ring reaches the target "
@@ -1172,10 +1171,7 @@ def test_texts_with_typos_amounts_and_questions_plan_as_shipped() -> None:
         "6. The gripper opens, and the arm goes back home.\n"
         "7. Go back to step 1 until all rings are on their pegs.\n"
     )
-    tissue_setup = (
-        "The robot has three arms. The first arm and the second arm are equipped with grippers, and a camera is "
-        "mounted on the third arm.\n\nA flap of fat tissue covers the region of interest (ROI).\n\n"
-    )
+    tissue_setup = EQUIPPED + "A flap of fat tissue covers the region of interest (ROI).\n\n"
     amounts = tissue_setup + (
         "1. The camera selects a grasping point on the flap, far from the attachment points.\n"
         "2. The gripper closer to the point reaches it and grasps the tissue.\n"

@@ -16,6 +16,7 @@ from core.check import inflect
 from core.check.base import CheckVocab, Finding, finding
 from core.check.connectors import connector_findings, inverted_findings, phrase_pattern
 from core.check.grammar import is_verb, main_verbs, verb_findings
+from core.roles import verification
 from core.synonyms import misspelt_verb
 
 # Beyond this many words a sentence gets a long-sentence warning; the rules still run on it.
@@ -133,27 +134,11 @@ def _verification_findings(doc: Doc, vocab: CheckVocab) -> list[Finding]:
     ring is on a peg": a main verb of checking with a clause, a state to hold and no step ("The
     camera checks the ring", with an object, is the camera's step)."""
     out: list[Finding] = []
+    speakers = vocab.surgeon_nouns | {"you", "we"}
     for v in main_verbs(doc):
-        lemma = v.lemma_.lower()
-        sure = next(
-            (
-                c
-                for c in v.children
-                if c.lower_ in ("sure", "certain") and c.dep_ in ("acomp", "oprd", "ccomp", "amod", "xcomp")
-            ),
-            None,
-        )
-        name = f"{lemma} {sure.lower_}" if sure is not None else lemma
-        if name not in vocab.verification_verbs:
-            continue
-        clause = any(
-            c.dep_ in ("ccomp", "advcl") and is_verb(c)
-            for c in (*v.children, *(sure.children if sure is not None else ()))
-        )
-        subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
-        if not clause or (subj is not None and subj.lemma_.lower() not in vocab.surgeon_nouns | {"you", "we"}):
+        last = verification(v, vocab.verification_verbs, speakers)
+        if last is None:
             continue  # "The camera checks whether the ring is on the peg": the camera's step
-        last = sure if sure is not None and sure.i > v.i else v
         out.append(
             finding(
                 "verification",
