@@ -1742,7 +1742,7 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
 
 
 _DONE_AGAIN = frozenset(
-    {"same", "this", "that", "these", "those", "it", "step", "procedure", "task", "all", "everything"}
+    {"same", "this", "that", "these", "those", "it", "step", "procedure", "task", "all", "everything", "following"}
 )
 
 
@@ -1777,8 +1777,10 @@ def _again(v: Any) -> bool:
 
 
 def _for_each_thing(v: Any) -> bool:
-    """``v`` is done "for all rings", "for each ring", "for the remaining rings", "for the rest"."""
-    for c in v.children:
+    """``v`` is done "for all rings", "for each ring", "for the remaining rings", "for the rest" (also
+    when the parse hangs the phrase on what is done: "does the following for each ring")."""
+    done = [g for c in v.children if c.dep_ == "dobj" and c.lower_ in _DONE_AGAIN for g in c.children]
+    for c in [*v.children, *done]:
         if c.dep_ == "prep" and c.lower_ == "for":
             obj = next((g for g in c.children if g.dep_ == "pobj"), None)
             words = {w.lower_ for w in obj.children if w.i < obj.i} if obj is not None else set()
@@ -1787,6 +1789,30 @@ def _for_each_thing(v: Any) -> bool:
                 or words & {"all", "each", "every"}
                 # "the remaining rings", not "the other ring" (does the same to one more thing)
                 or (words & {"remaining", "other", "next"} and obj.tag_ in ("NNS", "NNPS"))
+            ):
+                return True
+    return False
+
+
+_ON_TO = frozenset({"proceed", "pass", "turn", "switch", "advance", "skip"})
+
+
+def _on_to_the_next(v: Any, lemma: str, prt: str | None, arg0: NounRef | None, p: DomainProfile) -> bool:
+    """``v`` turns to the next thing to work on, not to a place: "moves (goes) on to the next ring",
+    "proceeds to the next point", "skip to the next one". Without "on", only a verb no arm does
+    with its body ("proceed", "switch", ...) and no arm as its doer: "the arm moves to the next peg"
+    stays a move."""
+    if lemma not in p.actions.get("move", ()) and lemma not in _ON_TO:
+        return False
+    if prt != "on" and (lemma not in _ON_TO or (arg0 is not None and arg0.is_arm)):
+        return False
+    for c in v.children:
+        if c.dep_ == "prep" and c.lower_ in ("to", "onto", "with"):
+            obj = next((g for g in c.children if g.dep_ == "pobj"), None)
+            if (
+                obj is not None
+                and obj.lemma_.lower() not in p.arm_nouns
+                and any(g.dep_ == "amod" and g.lower_ in ("next", "following") for g in obj.children)
             ):
                 return True
     return False
@@ -4195,6 +4221,12 @@ class SentenceAnalyser:
                 # procedure repeats (it was a move to nowhere, or a scene); not "goes on to the peg"
                 action, arg1, arg2 = "repeat", None, None
                 spans.pop("ARG1", None)
+            if _on_to_the_next(v, lemma, prt, arg0, p):
+                # "Move on to the next ring", "Then the robot goes on to the next one", "Proceed to
+                # the next point": the procedure again, for one more thing (it was move(Agent, ring))
+                action, arg1, arg2 = "repeat", None, None
+                spans.pop("ARG1", None)
+                spans.pop("ARG2", None)
             if (
                 lemma in ("start", "begin")
                 and (

@@ -1311,9 +1311,16 @@ def _purpose_objects(doc: Any) -> list[Any]:
     return found
 
 
-# "Try to expose the region of interest as follows.", "Proceed as follows:": the title of the steps
-# that follow, no step of its own (it had been retract(roi), move(Agent))
-_ANNOUNCES = re.compile(r"\b(?:as follows|in the following (?:way|manner|steps|order))\s*[.:]?\s*$", re.IGNORECASE)
+# "Try to expose the region of interest as follows.", "Proceed as follows:", "For each ring, the robot
+# does the following.", "The following steps are carried out:": the title of the steps that follow,
+# no step of its own (it had been retract(roi), move(Agent), do(Agent, following))
+_ANNOUNCES = re.compile(
+    r"\b(?:as follows|in the following (?:way|manner|steps|order)"
+    r"|(?:do|does|perform|performs|carry out|carries out|execute|executes) the following(?: steps| actions)?"
+    r"|the following (?:steps|actions) are (?:done|performed|carried out|executed|taken))"
+    r"(?:,? for (?:each|every|all)\b[^.:;]*)?\s*[.:]?\s*$",
+    re.IGNORECASE,
+)
 _NO_THING = frozenset({"nothing", "none", "anything", "something", "everything"})
 
 

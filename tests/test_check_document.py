@@ -236,6 +236,10 @@ ROUND_TRIPS = [
         "condition-connector",
         "If the ring is not reachable, the second arm reaches it.",
     ),
+    # ordinals past "third" had gone unflagged ("Second," and "Third," were)
+    ("Fourth, the gripper lifts the ring.", "sequence-connector", "Then, the gripper lifts the ring."),
+    ("Fifth, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),
+    ("Last, the arm moves to the home position.", "sequence-connector", "Then, the arm moves to the home position."),
 ]
 
 

@@ -4511,3 +4511,22 @@ def test_a_second_condition_joined_by_and(analyzer: Analyzer) -> None:
             ],
         },
     )
+
+
+def test_announcing_the_steps_and_moving_on_to_the_next_thing(analyzer: Analyzer) -> None:
+    # "does the following" had been do(Agent, following); "move on to the next ring" a move to the ring
+    assert_templates(
+        analyzer,
+        {
+            "For each ring, the robot does the following.": "repeat(procedure) U goal",
+            "The camera does the following for each ring.": "repeat(procedure) U goal",
+            "The following steps are carried out for each ring:": "repeat(procedure) U goal",
+            "Do the following:": [],
+            "Move on to the next ring until all rings are on their pegs.": "repeat(procedure) U on(ring, peg)",
+            "Then, the robot moves on to the next ring.": "○ (repeat(procedure) U goal)",
+            "Proceed to the next ring.": "repeat(procedure) U goal",
+            # an arm that goes somewhere still moves
+            "The arm moves to the next peg.": "move(Agent, peg)",
+            "The first arm proceeds to the next ring.": "move(first_arm, ring)",
+        },
+    )

@@ -1219,3 +1219,40 @@ def test_a_first_person_text_and_a_stop_after_a_lift_plan_as_shipped() -> None:
         assert_text_plans_as_shipped(peg, "peg", f"peg/{name}.json")
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(tissue, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_case_split_with_no_otherwise_sends_one_arm() -> None:
+    # "If the ring is close to the first arm, the first arm reaches it; if it is close to the second
+    # arm, the second arm reaches it": when both held, both arms had reached the ring (peg-000)
+    rest = (
+        " Then, the gripper grasps the ring. If the ring is on a peg, the gripper extracts it. If the target peg is"
+        " not close to the gripper, the gripper transfers the ring to the other arm. Then, the arm that holds the"
+        " ring reaches the target peg. Once the peg is reached, the gripper places the ring on it. Then, the arm"
+        " opens the gripper and moves to the home position. The procedure is repeated until all rings are on their"
+        " pegs.\n"
+    )
+    one = (
+        "If the ring is close to the first arm, the first arm reaches it; if it is close to the second arm, the"
+        " second arm reaches it."
+    )
+    two = (
+        "When the ring is closer to the first arm, the first arm reaches it. When the ring is closer to the second"
+        " arm, the second arm reaches it."
+    )
+    for split in (one, two):
+        text = EQUIPPED + "The camera identifies a ring and its target peg. " + split + rest
+        for name in ("peg-000", "peg-001"):
+            assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_ordinal_steps_and_moving_on_to_the_next_ring_plan_as_shipped() -> None:
+    # "Move on to the next ring until all rings are on their pegs" had been a move to the ring (no plan)
+    text = EQUIPPED + (
+        "First, the camera identifies a ring and its target peg. Second, the arm closer to the ring reaches it."
+        " Third, the gripper grasps the ring, and if the ring is on a peg, it extracts it. Fourth, if the target peg"
+        " is far from the gripper, the gripper transfers the ring to the other arm. Fifth, the arm holding the ring"
+        " reaches the target peg and places the ring on it. Last, the arm opens the gripper and returns home. Move"
+        " on to the next ring until all rings are on their pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")

@@ -374,7 +374,7 @@ class _Builder:
         step: list[str] = []
         tables: list[str] = []
         features: set[str] = set()
-        self._past_otherwise = self._otherwise_skips()
+        self._past_otherwise = {**self._case_skips(), **self._otherwise_skips()}
         for ft in self.flow:
             ag = ft.agent if ft.agent is not None else "any"
             sent = ft.sentence if ft.sentence is not None else "none"
@@ -446,6 +446,40 @@ class _Builder:
             while end < len(flow) and flow[end].sentence == ft.sentence and flow[end].guard == nxt.guard:
                 end += 1
             out[k] = end
+        return out
+
+    def _case_skips(self) -> dict[int, int]:
+        """Where the flow goes after a branch of a case split with no otherwise: the same action on
+        the same thing, each by an arm of its own under a condition of its own ("If the ring is close
+        to the first arm, the first arm reaches it; if it is close to the second arm, the second arm
+        reaches it"). The step is done by one arm, so once a branch is done the others are passed
+        over, in the order written: when both conditions held, both arms had reached the ring, and
+        the grasp after it had no one arm to go with."""
+        out: dict[int, int] = {}
+        flow = self.flow
+
+        def alike(a: FlowTemplate, b: FlowTemplate) -> bool:
+            return (
+                a.guard is not None
+                and b.guard is not None
+                and a.until is None
+                and b.until is None
+                and a.agent is not None
+                and b.agent is not None
+                and a.agent != b.agent
+                and (a.action, a.word) == (b.action, b.word)
+                and b.guard not in (ltl.Not(a.guard), a.guard)
+                and a.guard != ltl.Not(b.guard)
+            )
+
+        k = 0
+        while k < len(flow):
+            end = k + 1
+            while end < len(flow) and all(alike(flow[j], flow[end]) for j in range(k, end)):
+                end += 1
+            for j in range(k, end - 1):
+                out[j] = end
+            k = end
         return out
 
     def _tables(self, ft: FlowTemplate, lifted: bool) -> list[str]:
