@@ -366,7 +366,7 @@ _LEAD_ADVERBS = ("then", "finally", "next", "afterwards", "after that")
 
 # "Stop when ...", "It stops once ...", "Then the gripper halts as soon as ...": a sentence that is a stop
 _STOP_SENTENCE = re.compile(
-    rf"^(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?:(?:it|they|the(?: [\w-]+){{1,3}}|[A-Z][\w-]*) )?"
+    rf"^(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?:(?P<subj>it|they|the(?: [\w-]+){{1,3}}|[A-Z][\w-]*) )?"
     rf"(?P<stop>{'|'.join(STOP_VERBS)})(?P<s>(?:e?s)?){_STOP_OBJECT}(?P<adv> (?:{_STOP_ADVERBS}))? (?P<when>when|once|as soon as)\b",
     re.IGNORECASE,
 )
@@ -389,8 +389,14 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
     wait = ("W" if m.group("stop")[0].isupper() else "w") + "ait" + ("s" if m.group("s") else "")
     # ("It ends the lift when ...", "It finishes lifting once ...": the step named is the one before)
     stop = (m.start("stop"), m.end("obj") if m.group("obj") else m.end("s"))
+    subj = m.group("subj")
+    named: list[tuple[int, int, str]] = []
+    if subj is not None and subj.lower() not in ("it", "they") and _names_a_step(subj, profile):
+        # "Lifting stops when ...", "The lifting stops once ...": the step is the subject, read as
+        # "It stops when ...", the stop of the step before (it had been a scene: a gerund is no doer)
+        named = [(m.start("subj"), m.end("subj"), "It" if subj[0].isupper() else "it")]
     when = (m.start("adv") + 1 if m.group("adv") else m.start("when"), m.end("when"))  # "stops at once when"
-    return _rewritten(norm, offsets, [(*stop, wait), (*when, "until"), *_more_whens(norm, m.end())])
+    return _rewritten(norm, offsets, [*named, (*stop, wait), (*when, "until"), *_more_whens(norm, m.end())])
 
 
 # "We are done when ...", "The task is complete once ...", "The procedure ends when ...", "The loop
@@ -436,11 +442,24 @@ _LATE_OTHERWISE = re.compile(
 )
 
 
+# "... by the first arm if it is close to it, or by the second arm if it is not": an otherwise too
+_OR_IF_NOT = re.compile(
+    r"\b(?:if|when|in case|provided)\b[^;]*?(?P<or>,? or) (?P<clause>(?!otherwise\b)[^;,]*?)"
+    r"(?P<late> if (?:it is |it's |they are |that is |this is |so )?not)(?=[.;!]|$)",
+    re.IGNORECASE,
+)
+
+
 def _late_otherwise(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "Alpha reaches the point if it is closer to Alpha; Beta reaches it otherwise." read with the
     otherwise where the method writes it, before its clause ("; otherwise, Beta reaches it"): the
     otherwise at the end had opened a part of its own with nothing in it, and Beta's reach was
-    done whatever the condition (``reach(second_arm, point)``, no ``¬close_to``)."""
+    done whatever the condition (``reach(second_arm, point)``, no ``¬close_to``). So is ", or (by)
+    Beta if it is not" ("; otherwise, (by) Beta", the verb left out as ``_gapped_otherwise`` reads
+    it): it had been lost, or joined to the condition (``close_to(...) ∨ ¬...``)."""
+    m = _OR_IF_NOT.search(norm)
+    if m is not None:
+        return _rewritten(norm, offsets, [(*m.span("or"), "; otherwise,"), (*m.span("late"), "")])
     m = _LATE_OTHERWISE.search(norm)
     if m is None:
         return norm, offsets

@@ -580,6 +580,20 @@ class _Builder:
                     return ltl.Atom("so")
                 if real is not None:
                     subj, pivot = real, real.i
+                    # "there are rings that are not on their pegs": what holds of them is said by
+                    # the relative clause (it had been be(ring, that))
+                    rel = next(
+                        (
+                            r
+                            for r in real.children
+                            if r.dep_ == "relcl"
+                            and r.lemma_ == "be"
+                            and any(w.dep_ == "nsubj" and w.tag_ == "WDT" for w in r.children)
+                        ),
+                        None,
+                    )
+                    if rel is not None and rel in toks:
+                        pivot = rel.i
             args = [self.ref(subj)] if subj is not None else []
             after = [t for t in toks if t.i > pivot and t.dep_ != "neg" and t.lower_ not in p.negations]
             first = after[0] if after else None

@@ -885,9 +885,10 @@ class DependencyRoleLabeller:
             elif d == "nsubjpass" or (d == "nsubj" and passive):
                 put("ARG1", c)
             elif d == "agent":
-                obj = noun_head(c)
-                put("ARG0", obj, _subtree_range(c, stop))
-                heads["ARG0"] = obj.i
+                if "ARG0" not in spans:  # "... by the first arm if C; otherwise, by the second arm": the first
+                    obj = noun_head(c)
+                    put("ARG0", obj, _subtree_range(c, stop))
+                    heads["ARG0"] = obj.i
             elif d in ("dobj", "attr") and self._measure(c):
                 # "lifts the ring 2 cm": the parser made the measure the object, the ring its noun
                 # modifier; "waits 2 s": no object at all (the checker warns about the quantity)

@@ -240,6 +240,22 @@ ROUND_TRIPS = [
     ("Fourth, the gripper lifts the ring.", "sequence-connector", "Then, the gripper lifts the ring."),
     ("Fifth, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),
     ("Last, the arm moves to the home position.", "sequence-connector", "Then, the arm moves to the home position."),
+    # "there are" negated: it had been "until there are not rings that are not on their pegs"
+    (
+        "The procedure is repeated as long as there are rings that are not on their pegs.",
+        "loop-connector",
+        "The procedure is repeated until all rings are on their pegs.",
+    ),
+    (
+        "The procedure is repeated while there is a ring which is not on its peg.",
+        "loop-connector",
+        "The procedure is repeated until every ring is on its peg.",
+    ),
+    (
+        "The procedure is repeated while there is a ring on the board.",
+        "loop-connector",
+        "The procedure is repeated until there is no ring on the board.",
+    ),
 ]
 
 

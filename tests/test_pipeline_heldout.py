@@ -4530,3 +4530,45 @@ def test_announcing_the_steps_and_moving_on_to_the_next_thing(analyzer: Analyzer
             "The first arm proceeds to the next ring.": "move(first_arm, ring)",
         },
     )
+
+
+def test_there_are_things_that_and_a_second_by_phrase(analyzer: Analyzer) -> None:
+    # "there are rings that are not on their pegs" had been be(ring, that); a second by-phrase (the
+    # otherwise's arm) had become the doer of the first branch; ", or by the second arm if it is
+    # not" had been lost or joined to the condition
+    found = "The camera identifies a ring. "
+    reach = [
+        "reach(first_arm, ring) ← close_to(ring, first_arm)",
+        "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+    ]
+    assert_templates(
+        analyzer,
+        {
+            "The whole sequence is repeated as long as there are rings that are not on their pegs.": (
+                "repeat(procedure) U on(ring, peg)"
+            ),
+            "If there is a ring that is on a peg, the gripper extracts it.": "extract(Agent, ring) ← on(ring, peg)",
+            found + "The ring is reached by the first arm if it is close to the first arm; otherwise, by the second"
+            " arm.": reach,
+            found + "The ring is reached by the first arm if it is close to the first arm, or by the second arm if it"
+            " is not.": reach,
+            found + "The first arm reaches the ring if it is close to it, or the second arm if not.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+        },
+    )
+
+
+def test_a_stop_whose_subject_is_the_step(analyzer: Analyzer) -> None:
+    # "Lifting stops when ..." had been a scene (no doer), and the lift was done once
+    lifts = "The camera selects a point. The first arm lifts the tissue. "
+    assert_templates(
+        analyzer,
+        {
+            lifts + "Lifting stops when the maximum height is reached, the maximum force is reached or the region of"
+            " interest is visible.": "lift(first_arm, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))",
+            lifts + "The lifting stops once the ROI is visible.": "lift(first_arm, tissue) U visible(roi)",
+            lifts + "The lift stops when the force is too high.": "lift(first_arm, tissue) U reached(max_force)",
+        },
+    )

@@ -1256,3 +1256,38 @@ def test_ordinal_steps_and_moving_on_to_the_next_ring_plan_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_drops_there_is_and_or_if_not_texts_plan_as_shipped() -> None:
+    # "drops the ring onto it. It then opens" had planned a second open (the drop let go already);
+    # "as long as there are rings that are not on their pegs" had been be(ring, that); ", or by the
+    # second arm if it is not" had been lost; "Lifting stops when ..." had been a scene
+    drops = EQUIPPED + (
+        "The camera identifies a ring and its target peg, and the arm nearest to the ring reaches it and grasps it. If"
+        " the ring is on a peg, the gripper lifts it off the peg. If the target peg is beyond the reach of the"
+        " gripper, the ring is handed over to the other gripper. The gripper that now holds the ring goes to the"
+        " target peg and drops the ring onto it. It then opens and the arm goes back to the home position. The"
+        " whole sequence is repeated as long as there are rings that are not on their pegs.\n"
+    )
+    passive = EQUIPPED + (
+        "The camera identifies a ring and its target peg. The ring is reached by the first arm if it is close to the"
+        " first arm, or by the second arm if it is not. The ring is then grasped by the gripper that reached it. The"
+        " ring is extracted from its peg in case it sits on one. If the target peg is out of the gripper's reach,"
+        " the ring is transferred to the other arm. The target peg is reached by the arm that holds the ring, and"
+        " the ring is placed on it. The gripper is then opened and the arm is moved to its home position. These"
+        " steps are repeated until all rings are on their pegs.\n"
+    )
+    lifting = EQUIPPED + (
+        "The camera selects a grasping point far from the attachment points. If the point is close to the first"
+        " arm, the first arm reaches it; otherwise, the second arm reaches it. The gripper grasps the tissue at the"
+        " point and lifts it. Lifting stops when the maximum height is reached, the maximum force is reached or the"
+        " region of interest is visible. If the region of interest is not visible, the gripper moves the tissue"
+        " toward the centre of the flap. If the region of interest is still not visible, the gripper releases the"
+        " tissue and the camera selects another point. The procedure is repeated until the region of interest is"
+        " visible.\n"
+    )
+    for text in (drops, passive):
+        for name in ("peg-000", "peg-001"):
+            assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(lifting, "tissue", f"tissue-n5/{name}.json")

@@ -140,6 +140,9 @@ def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None
             if t.i != neither.i:
                 pieces.append(t.text_with_ws if t.lower_ != "nor" else f"or{t.whitespace_}")
         return "".join(pieces).strip()
+    there = _negated_existential(tokens, head) if not negs else None
+    if there is not None:
+        return there
     if not negs and subject is not None and any(c.lower_ in _ALL_WORDS for c in subject.children):
         # "all rings are on their pegs" -> "not all rings are on their pegs" (not "all rings are not
         # on their pegs", which says that none is)
@@ -187,6 +190,31 @@ def negate(tokens: list[Token], head: Token, opposites: Mapping[str, str] | None
             pieces.append(t.text_with_ws if t.i != head.i else f"{inflect.do(person)} not {lemma}{t.whitespace_}")
         return "".join(pieces).strip()
     return None
+
+
+def _negated_existential(tokens: list[Token], head: Token) -> str | None:
+    """ "there are rings that are not on their pegs" -> "all rings are on their pegs", "there is a
+    ring on the board" -> "there is no ring on the board" (it had been "there are not rings that are
+    not on their pegs"); None when ``head`` is no "there is"."""
+    if head.lemma_ != "be" or not any(c.dep_ == "expl" for c in head.children):
+        return None
+    thing = next((c for c in head.children if c.dep_ == "attr"), None)
+    if thing is None:
+        return None
+    inside = {t.i for t in tokens}
+    lead = {c.i for c in thing.children if c.dep_ == "det" and c.lower_ in ("a", "an", "any", "some")}
+    rel = next((c for c in thing.children if c.dep_ == "relcl" and c.lemma_ == "be"), None)
+    rel_negs = {c.i for c in rel.children if c.dep_ == "neg"} if rel is not None else set()
+    which = {c.i for c in rel.children if c.dep_ == "nsubj" and c.tag_ == "WDT"} if rel is not None else set()
+    if rel is not None and rel_negs and which and all(t.i in inside for t in rel.subtree):
+        # a thing that does not hold of some: it holds of all
+        every = "all" if thing.tag_ in ("NNS", "NNPS") else "every"
+        noun = [t for t in thing.subtree if t.i < rel.left_edge.i and t.i not in lead and t.i >= thing.left_edge.i]
+        said = [t for t in rel.subtree if t.i not in rel_negs and t.i not in which]
+        return f"{every} " + "".join(t.text_with_ws for t in [*noun, *said]).strip()
+    start = min(t.i for t in thing.subtree if t.i not in lead)
+    pieces = [("no " if t.i == start else "") + t.text_with_ws for t in tokens if t.i not in lead]
+    return "".join(pieces).strip()
 
 
 def _concurrent(tokens: list[Token], vocab: CheckVocab) -> bool:

@@ -32,6 +32,7 @@
 
 #program base.
 #defined approach/1.
+#defined noop/3.
 agent(A) :- arm(A).      %only agent_guard
 agent(A) :- camera(A).   %only agent_guard
 % who wins a tie between arms that can both do a lifted action (the lower rank)
@@ -74,7 +75,13 @@ pos(J,t)   :- fire(K,_,t), after(K,J), not approach(t).    %only approach
 pos(K,t)   :- fire(K,_,t), approach(t).                    %only approach
 pos(K+1,t) :- pos(K,t), tk(K), not want(K,t).
 pos(0,t)   :- pos(M,t), ntpl(M), loop, not loop_cond(t).   %only loop
-at(K,t)    :- pos(K,t), want(K,t).
+% a wanted action that would change nothing (noop/3 from the domain: opening when every gripper
+% is open) is passed over as if done: "drops the ring onto the peg. Then, the arm opens the
+% gripper" (the drop let go already) had planned a second open
+skip(K,t)  :- pos(K,t), want(K,t), tact(K,N,O), noop(N,O,t).
+pos(J,t)   :- skip(K,t), after(K,J), J != K.
+pos(K+1,t) :- skip(K,t), after(K,K).
+at(K,t)    :- pos(K,t), want(K,t), not skip(K,t).
 ended(t)   :- pos(M,t), ntpl(M), loop_cond(t).             %only loop
 ended(t)   :- pos(M,t), ntpl(M), not loop.                 %only noloop
 

@@ -119,6 +119,8 @@ poss(open,A,gripper,t)  :- arm(A), holds(closed(A),t).
 % "drops the ring onto the peg. Then, the arm opens the gripper" (the drop already let go)
 poss(open,A,gripper,t)  :- arm(A), not closed_any(t).
 closed_any(t) :- holds(closed(_),t).
+% ... and the flow passes over it (flow.lp, skip/2): no step in the plan
+noop(open,gripper,t) :- not closed_any(t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 poss(move,A,ring,t)     :- to_ring(A,t).
 poss(move,A,ring,t)     :- to_peg(A,t).
