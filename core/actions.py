@@ -174,6 +174,7 @@ def parser_input(
             re.compile(rf"(?:please )?(?:(?:[a-z]+ )?(?:{labels})s? ?:|note that\b) ?", re.IGNORECASE),
         )
     norm, offsets = _table_row(norm, offsets)
+    norm, offsets = _plus_and(norm, offsets)
     norm, offsets = _contracted_be(norm, offsets)
     norm, offsets = _step_opening(norm, offsets, profile)
     norm, offsets = _bracketed_condition(norm, offsets)
@@ -221,6 +222,16 @@ def parser_input(
         return norm, offsets, None
     label = (offsets[0], offsets[len(m.group(0).rstrip())])
     return norm[m.end() :], offsets[m.end() :], label
+
+
+# "identify ring + target peg", "reach & grasp the ring": a sign between two words, for "and"
+_PLUS = re.compile(r"(?<=[A-Za-z]) (?P<sign>[+&]) (?=[A-Za-z])")
+
+
+def _plus_and(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "+" and "&" between words read as "and" (the parser had dropped what stood before "+":
+    "identify ring + target peg" was the peg's identify alone)."""
+    return _rewritten(norm, offsets, [(*m.span("sign"), "and") for m in _PLUS.finditer(norm)])
 
 
 _ARM_NUMBERS: dict[str, re.Pattern[str]] = {}
@@ -568,12 +579,26 @@ _ARM_WHICH = re.compile(
 )
 
 
+# "The gripper grasps the ring, which it extracts if ...", "..., which the closer arm then reaches":
+# the object of a step, done after the one before
+_WHICH_IT = re.compile(
+    r"(?P<rel>, which )(?=(?:it|they|the(?: [\w-]+){1,5}?)(?: then| now)? "
+    r"(?!(?:holds|has|carries|keeps|is|remains|stays|lies|sits|covers|needs|requires)\b)[a-z]+s\b)"
+    r"(?:it|they|the(?: [\w-]+){1,5}?)(?: then| now)? (?P<verb>[a-z]+s)\b(?! (?:it|them|the|a|an|its|their)\b)",
+)
+
+
 def _arm_which(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """ "The first arm passes the ring to the second arm, which places it on the peg" read as "...,
     and the second arm places it on the peg": a relative clause after a comma, on an arm, is that
-    arm's step (relative clauses describe their noun, so the place had been lost)."""
+    arm's step (relative clauses describe their noun, so the place had been lost). So is one whose
+    "which" is the object ("the ring, which it extracts if it is on a peg": ", and it extracts it
+    if ..."; the extract had been lost, and its condition given to the grasp)."""
     found = [(*m.span("rel"), f", and {m.group('np')} ") for m in _ARM_WHICH.finditer(norm)]
-    return _rewritten(norm, offsets, found)
+    for m in _WHICH_IT.finditer(norm):
+        if not any(a <= m.start() < b for a, b, _ in found):
+            found += [(*m.span("rel"), ", and "), (m.end("verb"), m.end("verb"), " it")]
+    return _rewritten(norm, offsets, sorted(found))
 
 
 def _fronted_tool(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
@@ -2389,6 +2414,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_kept_on,
         _gerund_gone_on,
         _object_conjunct,
+        _modifier_conjunct,
         _relative_conjunct,
         _state_joined_to_its_clause,
         _then_step,
@@ -2416,6 +2442,30 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _modifier_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "identify ring and target peg" (notes with no articles): the parser read "ring and target" as
+    one modifier of "peg", and the ring was not identified. Two bare nouns joined by "and" or "or"
+    before the object's noun are the first object and the modifier of the second:
+    "ring" the object, "peg" joined to it, "target" its modifier."""
+    for obj in doc:
+        if obj.dep_ != "dobj" or obj.tag_ != "NN" or any(c.dep_ in ("det", "poss") for c in obj.children):
+            continue
+        first = next((c for c in obj.children if c.dep_ in ("nmod", "compound") and c.tag_ == "NN"), None)
+        if first is None or any(c.dep_ in ("det", "poss") for c in first.children):
+            continue
+        cc = next((c for c in first.children if c.dep_ == "cc" and c.i == first.i + 1), None)
+        mod = next((c for c in first.children if c.dep_ == "conj" and c.i == first.i + 2 == obj.i - 1), None)
+        if cc is None or mod is None or mod.tag_ != "NN":
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[first.i], deps[first.i] = obj.head.i, "dobj"
+        heads[cc.i] = first.i
+        heads[obj.i], deps[obj.i] = first.i, "conj"
+        heads[mod.i], deps[mod.i] = obj.i, "compound"
         return heads, deps, pos, tags, lemmas
     return None
 

@@ -1352,7 +1352,8 @@ def _finished(f: ltl.Formula, p: DomainProfile) -> bool:
     rings are done", "until no rings remain" (are left). Read as the goal; "until all rings are on
     their pegs" keeps its own atom."""
     if isinstance(f, ltl.Atom):
-        return f.name in p.completion_predicates
+        # ("until the goal is reached (met, achieved)": the goal itself; it had been reached(goal))
+        return f.name in p.completion_predicates or f.args in (("goal",), ("objective",))
     return (
         isinstance(f, ltl.Not)
         and isinstance(f.operand, ltl.Atom)

@@ -4572,3 +4572,30 @@ def test_a_stop_whose_subject_is_the_step(analyzer: Analyzer) -> None:
             lifts + "The lift stops when the force is too high.": "lift(first_arm, tissue) U reached(max_force)",
         },
     )
+
+
+def test_notes_with_plus_signs_goals_and_which_clauses(analyzer: Analyzer) -> None:
+    # "identify ring + target peg" (and "ring and target peg") had been the peg's identify alone;
+    # "until the goal is reached" had been reached(goal); ", which it extracts if ..." had lost the
+    # extract and given its condition to the grasp
+    found = "The camera identifies a ring. "
+    assert_templates(
+        analyzer,
+        {
+            "camera: identify ring + target peg.": "identify(third_arm, ring) ∧ identify(third_arm, peg)",
+            "camera: identify ring and target peg.": "identify(third_arm, ring) ∧ identify(third_arm, peg)",
+            "The first arm reaches & grasps the ring.": ["reach(first_arm, ring)", "grasp(first_arm, ring)"],
+            "Repeat until the goal is reached.": "repeat(procedure) U goal",
+            "The procedure is repeated until the goal is met.": "repeat(procedure) U goal",
+            found + "The gripper grasps the ring, which it extracts if the ring is on a peg.": [
+                "grasp(Agent, ring)",
+                "extract(Agent, ring) ← on(ring, peg)",
+            ],
+            "The camera selects a point, which the closer arm then reaches.": [
+                "select(third_arm, point)",
+                "○ reach(Agent, point)",
+            ],
+            # a relative clause of state still describes its noun
+            found + "The gripper grasps the ring, which lies on a peg.": "grasp(Agent, ring)",
+        },
+    )

@@ -1291,3 +1291,35 @@ def test_drops_there_is_and_or_if_not_texts_plan_as_shipped() -> None:
             assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(lifting, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_bulleted_notes_and_relative_clause_texts_plan_as_shipped() -> None:
+    # "Repeat until the goal is reached" had been reached(goal) (no plan); "identify ring + target
+    # peg" had lost the ring; ", which it extracts if the ring is on a peg" had grasped only a ring
+    # on a peg
+    bullets = (
+        "# Peg transfer\n\nSetup: the robot has three arms. Arms 1 and 2 carry grippers; arm 3 carries the camera.\n\n"
+        "Goal: every ring ends on the peg of its own color.\n\n"
+        "* The camera identifies a ring and its target peg.\n"
+        "* The gripper closer to the ring reaches it and grasps it.\n"
+        "  * If the ring is on a peg, the gripper extracts it.\n"
+        "  * If the target peg is out of reach, the gripper hands the ring over to the other arm.\n"
+        "* The gripper holding the ring reaches the target peg and places the ring on it.\n"
+        "* The gripper opens and the arm returns home.\n"
+        "* Repeat until the goal is reached.\n"
+    )
+    notes = EQUIPPED + (
+        "camera: identify ring + target peg.\ncloser gripper: reach ring, grasp it.\nif ring on peg: extract it.\n"
+        "if target peg out of reach: transfer ring to other arm.\n"
+        "holding gripper: reach target peg, place ring, open gripper, go home.\nrepeat until all rings placed.\n"
+    )
+    which = EQUIPPED + (
+        "The camera identifies a ring and its target peg, which the arm closer to the ring then reaches. The gripper"
+        " grasps the ring, which it extracts if the ring is on a peg. If the target peg is far from the gripper, the"
+        " gripper transfers the ring to the other arm, which then reaches the target peg. Otherwise, the gripper"
+        " itself reaches the target peg. The ring is placed on the peg, after which the arm opens the gripper and"
+        " moves to the home position. The procedure is repeated until all rings are on their pegs.\n"
+    )
+    for text in (bullets, notes, which):
+        for name in ("peg-000", "peg-001"):
+            assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
