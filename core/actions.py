@@ -2551,6 +2551,45 @@ def _one_of_them(doc: Any, profile: DomainProfile) -> _Tree | None:
     return None
 
 
+# "After grasping the ring, ...", "Having grasped the ring, ...", "After having reached it, ...": a
+# step said as done, in a clause that opens the sentence
+_DONE_FIRST = re.compile(
+    r"^(?:(?:then|next|now),? )?(?:after(?: having)?|having) (?P<verb>[a-z]+(?:ing|ed))"
+    r" (?P<obj>it|them|(?:the|its|this|that) (?:[a-z-]+ ){0,2}?(?P<head>[a-z]+))(?=,)",
+    re.IGNORECASE,
+)
+
+
+@dataclass(frozen=True)
+class DoneFirst:
+    """The step of an opening "After grasping the ring," (``done_first``)."""
+
+    verb: str  # as written: "grasping"
+    action: str  # "grasp"
+    start: int  # the verb's span in the sentence text
+    end: int
+    head: str | None  # the object's noun ("ring"), None for a pronoun
+
+
+def done_first(text: str, profile: DomainProfile) -> DoneFirst | None:
+    """The step that an opening "After grasping the ring, ..." ("Having grasped the ring, ...") says
+    is done before the sentence's own, or None."""
+    m = _DONE_FIRST.match(text)
+    if m is None:
+        return None
+    word = m.group("verb").lower()
+    if word.endswith("ing"):
+        base = _gerund_base(word, profile)
+    else:
+        stem = word.removesuffix("ed")
+        doubled = stem[:-1] if len(stem) > 2 and stem[-1] == stem[-2] else None
+        base = next((c for c in (stem, stem + "e", doubled, word[:-1]) if c and c in profile.verb_to_action), None)
+    if base is None:
+        return None
+    head = m.group("head")
+    return DoneFirst(m.group("verb"), profile.verb_to_action[base], *m.span("verb"), head.lower() if head else None)
+
+
 def _gerund_base(word: str, profile: DomainProfile) -> str | None:
     """The action verb of an -ing form ("lifting" lift, "moving" move, "dragging" drag), if any."""
     stem = word.lower().removesuffix("ing")

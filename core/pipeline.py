@@ -32,6 +32,7 @@ from core.actions import (
     ParsedSentence,
     SentenceAnalyser,
     SentenceLocal,
+    done_first,
     names_pattern,
     normalise_whitespace,
     parse_text,
@@ -445,6 +446,7 @@ class Analyzer:
             out.append(sentence)
         out = _no_stop_beside_a_repeat(_stops_end_the_step_before(out))
         out = _goes_on_with_its_object(out)
+        out = _done_first_steps(out, self.profile)
         return DocumentResult(
             text=text,
             paragraphs=tuple(Paragraph(p.index, p.start, p.end) for p in paras),
@@ -1159,6 +1161,49 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             extra={**stop.extra, "ends_step_of": before.index},
         )
         out[k] = _with(s, actions=(ended,), templates=(template,))
+    return out
+
+
+def _done_first_steps(sentences: list[Sentence], profile: DomainProfile) -> list[Sentence]:
+    """ "After grasping the ring, the gripper extracts it" where the step before is no grasp: the
+    grasp is a step of its own, before the extract (``actions.done_first``). The clause had been
+    dropped as a time clause, so the ring was never grasped and no plan was found; when the step
+    before is that action ("The first arm reaches the point. After reaching it, ..."), the clause
+    only says when, as before. Only on the sentence's own object ("it", or the same noun), by the
+    sentence's doer."""
+    out = list(sentences)
+    last: str | None = None
+    for k, s in enumerate(out):
+        if s.kind != "procedural" or not s.actions:
+            continue
+        first = done_first(s.text, profile)
+        main = s.actions[0]
+        if (
+            first is not None
+            and first.action != last
+            and first.action != main.action
+            and main.object is not None
+            and first.head in (None, main.object)
+            and first.action not in ("wait", "repeat")
+        ):
+            template = build_template(action_atom(first.action, main.agent, main.object))
+            done = _with(
+                main,
+                verb=first.verb,
+                action=first.action,
+                template=template,
+                condition=None,
+                verb_span=Span(first.verb, s.start + first.start, s.start + first.end),
+                roles={},
+                tense="present",
+                form="finite",
+                modal=None,
+                passive=False,
+                extra={"done_first": True},
+            )
+            acts = (done, *s.actions)
+            out[k] = _with(s, actions=acts, templates=tuple(a.template for a in acts))
+        last = out[k].actions[-1].action
     return out
 
 

@@ -4599,3 +4599,26 @@ def test_notes_with_plus_signs_goals_and_which_clauses(analyzer: Analyzer) -> No
             found + "The gripper grasps the ring, which lies on a peg.": "grasp(Agent, ring)",
         },
     )
+
+
+def test_a_step_said_as_done_in_an_opening_clause(analyzer: Analyzer) -> None:
+    # "After grasping the ring, ..." with no grasp before had dropped the grasp (a time clause)
+    found = "The camera identifies a ring. "
+    assert_templates(
+        analyzer,
+        {
+            found + "After grasping the ring, the gripper extracts it if it is on a peg.": [
+                "grasp(Agent, ring)",
+                "extract(Agent, ring) ← on(ring, peg)",
+            ],
+            found + "Having grasped it, the first arm extracts it.": [
+                "grasp(first_arm, ring)",
+                "extract(first_arm, ring)",
+            ],
+            # said in the step before: the clause only says when
+            found
+            + "The first arm grasps the ring. After grasping the ring, it extracts it.": "extract(first_arm, ring)",
+            "The camera selects a point. The first arm reaches the point. After reaching the point, the gripper grasps"
+            " the tissue.": "grasp(Agent, tissue)",
+        },
+    )

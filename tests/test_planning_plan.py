@@ -1323,3 +1323,16 @@ def test_bulleted_notes_and_relative_clause_texts_plan_as_shipped() -> None:
     for text in (bullets, notes, which):
         for name in ("peg-000", "peg-001"):
             assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_while_after_and_before_clauses_plan_as_shipped() -> None:
+    # "After grasping the ring, the gripper extracts it if it is on a peg" had never grasped the ring
+    text = EQUIPPED + (
+        "While some ring is not on its peg, the robot repeats these steps. The camera identifies a ring and its"
+        " target peg. The first arm reaches the ring if it is close to it, and the second arm otherwise. After"
+        " grasping the ring, the gripper extracts it if it is on a peg. Before reaching the target peg, the gripper"
+        " hands the ring to the other arm if the target peg is not close to it. The arm that holds the ring then"
+        " reaches the target peg and places the ring on it. Then it opens the gripper and moves home.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
