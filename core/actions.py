@@ -175,6 +175,7 @@ def parser_input(
         )
     norm, offsets = _table_row(norm, offsets)
     norm, offsets = _plus_and(norm, offsets)
+    norm, offsets = _arrows(norm, offsets)
     norm, offsets = _contracted_be(norm, offsets)
     norm, offsets = _step_opening(norm, offsets, profile)
     norm, offsets = _bracketed_condition(norm, offsets)
@@ -232,6 +233,16 @@ def _plus_and(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]
     """ "+" and "&" between words read as "and" (the parser had dropped what stood before "+":
     "identify ring + target peg" was the peg's identify alone)."""
     return _rewritten(norm, offsets, [(*m.span("sign"), "and") for m in _PLUS.finditer(norm)])
+
+
+# "identifies a ring → the closer arm reaches it → grasps it": an arrow between steps
+_ARROW = re.compile(r"\s*(?:→|⟶|->|-->|=>|⇒)\s*(?=\w)")
+
+
+def _arrows(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """An arrow between two steps read as ", then" (the parser had read "→" as a word: the step after
+    it lost, or its verb taken for a noun: reach(Agent, target))."""
+    return _rewritten(norm, offsets, [(*m.span(), ", then ") for m in _ARROW.finditer(norm) if m.start() > 0])
 
 
 _ARM_NUMBERS: dict[str, re.Pattern[str]] = {}

@@ -400,6 +400,13 @@ def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer)
     )
     assert flagged(run(analyzer, numbered), "partial-repeat") == []
     assert flagged(run(analyzer, numbered.replace("1 to 2", "2 to 2")), "partial-repeat") == ["steps 2 to 2"]
+    # so are the steps of "Step 1:" ... "Step 3:" labels, repeated after the last (it had been flagged)
+    steps_labelled = (
+        SETUP + "Step 1: The camera identifies a ring.\nStep 2: The first arm grasps it.\nStep 3: The first arm opens"
+        " the gripper.\nSteps 1–3 are repeated until all rings are on their pegs.\n"
+    )
+    assert flagged(run(analyzer, steps_labelled), "partial-repeat") == []
+    assert flagged(run(analyzer, steps_labelled.replace("1–3 are", "1–2 are")), "partial-repeat") == ["Steps 1–2"]
     assert ltl.unicode(doc.sentences[-6].actions[0].template) == "repeat(procedure) U visible(kidney)"
 
 

@@ -1336,3 +1336,26 @@ def test_while_after_and_before_clauses_plan_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_arrows_and_a_camera_that_keeps_track_plan_as_shipped() -> None:
+    # "→" between steps had lost the step after it (reach(Agent, target)); "The camera keeps track of
+    # the rings. It identifies a ring ..." had identified each ring twice
+    arrows = EQUIPPED + (
+        "The camera identifies a ring and its target peg → the closer arm reaches the ring → the gripper grasps it.\n"
+        "If the ring is on a peg, the gripper extracts it.\n"
+        "If the target peg is out of reach, the gripper transfers the ring to the other arm.\n"
+        "The arm holding the ring reaches the target peg → places the ring on it → opens the gripper → moves home.\n"
+        "Repeat until all rings are on their pegs.\n"
+    )
+    tracking = EQUIPPED + (
+        "The camera keeps track of the rings. It identifies a ring and its target peg. If the ring is close to the"
+        " first arm, the first arm reaches it; otherwise, the second arm reaches it. Then, the gripper closes on the"
+        " ring. If the ring is on a peg, the gripper pulls it up off the peg. If the target peg is not close to the"
+        " gripper, the gripper passes the ring to the other arm. Then, the arm that holds the ring brings it over the"
+        " target peg and lowers it onto the peg. Then, the arm releases the ring and moves to the home position. The"
+        " procedure is repeated until all rings are on their pegs.\n"
+    )
+    for text in (arrows, tracking):
+        for name in ("peg-000", "peg-001"):
+            assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")

@@ -377,7 +377,17 @@ def _all_steps_before(text: str, start: int, found: str) -> bool:
     procedure (a range that ends earlier, or a list with no numbers, is not known to be)."""
     item = item_value(text, start)
     span = _FROM_ONE.fullmatch(found)
-    return item is not None and item.isdigit() and span is not None and int(span.group(1)) == int(item) - 1
+    if span is None:
+        return False
+    if item is not None and item.isdigit():
+        return int(span.group(1)) == int(item) - 1
+    # "Steps 1-6 are repeated ..." after the items "Step 1: ..." to "Step 6: ...", or "1." to "6."
+    labels = [int(m.group(1)) for m in _STEP_LABEL.finditer(text, 0, start)]
+    return bool(labels) and int(span.group(1)) == max(labels)
+
+
+# a step's label at the start of a line: "Step 3:", "3.", "3)"
+_STEP_LABEL = re.compile(r"^[ \t]*(?:step[ \t]+)?(\d+)[ \t]*[:.)]", re.IGNORECASE | re.MULTILINE)
 
 
 def _stop_rewrite(text: str, stop: RewrittenStop) -> tuple[int, int, str]:

@@ -121,6 +121,9 @@ poss(open,A,gripper,t)  :- arm(A), not closed_any(t).
 closed_any(t) :- holds(closed(_),t).
 % ... and the flow passes over it (flow.lp, skip/2): no step in the plan
 noop(open,gripper,t) :- not closed_any(t).
+% identifying the ring that is in focus already (the ring to work on next) changes nothing: "The
+% camera keeps track of the rings. It identifies a ring ..." had identified each ring twice
+noop(identify,ring,t) :- holds(current(R),t), next_ring(R,t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 poss(move,A,ring,t)     :- to_ring(A,t).
 poss(move,A,ring,t)     :- to_peg(A,t).
