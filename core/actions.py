@@ -2426,6 +2426,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_gone_on,
         _object_conjunct,
         _modifier_conjunct,
+        _subject_read_as_conjunct,
         _relative_conjunct,
         _state_joined_to_its_clause,
         _then_step,
@@ -2453,6 +2454,33 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _subject_read_as_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "until the ring is on the peg or the ROI is visible": the parser joined "the ROI" to "the peg"
+    (a second place, on(ring, roi)) and left "is visible" with no subject (visible(peg) too). A noun
+    joined to the object of a preposition, right before a verb with no subject of its own, is that
+    verb's subject, its clause joined to the clause of the preposition."""
+    for t in doc:
+        if t.dep_ != "conj" or t.pos_ not in ("NOUN", "PROPN") or t.head.dep_ != "pobj":
+            continue
+        end = t.right_edge.i + 1
+        if end >= len(doc):
+            continue
+        verb = doc[end]
+        if verb.pos_ not in ("AUX", "VERB") or any(c.dep_ in ("nsubj", "nsubjpass", "expl") for c in verb.children):
+            continue
+        clause = t.head.head.head  # pobj -> prep -> the verb of the first clause
+        if clause.pos_ not in ("AUX", "VERB") or clause.i > t.i:
+            continue
+        cc = next((c for c in t.head.children if c.dep_ == "cc" and c.i < t.i), None)
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i], deps[t.i] = verb.i, "nsubj"
+        heads[verb.i], deps[verb.i] = clause.i, "conj"
+        if cc is not None:
+            heads[cc.i] = clause.i
         return heads, deps, pos, tags, lemmas
     return None
 

@@ -15,6 +15,7 @@ pronouns can only be resolved at document level (setup, co-reference), see
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -321,6 +322,21 @@ class _Builder:
                 return prep, t
         return prep, None
 
+    def _at_limit(self, first: Any, args: Sequence[ltl.Term]) -> str | None:
+        """The limit of "is at its maximum (the limit)" ("max_force" of the force) or of "is at the
+        maximum height" ("max_height"), or None."""
+        if first is None or first.lower_ != "at":
+            return None
+        obj = next((c for c in first.children if c.dep_ == "pobj"), None)
+        if obj is None:
+            return None
+        norm = noun_ref(self.doc, obj, self.profile, self.offsets, self.sentence).norm
+        if norm.startswith(("max_", "min_")):
+            return norm
+        if obj.lemma_.lower() in ("maximum", "max", "limit", "top", "peak", "threshold") and args:
+            return "max_" + self.refs[int(str(args[0])[1:])].norm
+        return None
+
     def _reach(self, prep: Any) -> tuple[str, Any, bool] | None:
         """(predicate, arm, outside) of "within reach of X", "in the workspace of X", "out of reach
         of X" opened by ``prep``; (predicate, None, outside) of "in view", "out of sight" and "out of
@@ -433,6 +449,14 @@ class _Builder:
                 if word in p.negated_predicates:  # "is hidden" -> ¬visible
                     name, negated = p.negated_predicates[word], not negated
                 args = [self.ref(subj)] if subj is not None else []
+                if (
+                    v.lemma_.lower() in _PASSING_VERBS
+                    and args
+                    and self.refs[int(args[0][1:])].norm.startswith(("max_", "min_"))
+                ):
+                    # "until the force limit is exceeded (passed, hit)": the limit is reached, as the
+                    # active "exceeds the limit" (it had been exceeded(max_force))
+                    name = "reached"
                 prep, obj = self._object_after(toks, v.i)
                 if name in p.location_predicates.values() and (obj is None or prep not in p.location_predicates):
                     name = word  # "placed" without a place stays "placed"
@@ -603,6 +627,10 @@ class _Builder:
                 name, arm, outside = reach
                 f = ltl.Atom(name, (*args, self.ref(arm)) if arm is not None else tuple(args))
                 negated = negated != outside
+            elif (limit := self._at_limit(first, args)) is not None:
+                # "the force is at its maximum", "the tissue is at the maximum height": the limit is
+                # reached (it had been at(force, maximum), a place)
+                f = ltl.Atom("reached", (limit,))
             elif first is not None and first.pos_ == "ADP" and first.lower_ in p.location_predicates:
                 # "X is on a grey peg or on the board": one atom per place, joined as written
                 places: list[ltl.Formula] = []

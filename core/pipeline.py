@@ -447,6 +447,8 @@ class Analyzer:
         out = _no_stop_beside_a_repeat(_stops_end_the_step_before(out))
         out = _goes_on_with_its_object(out)
         out = _done_first_steps(out, self.profile)
+        out = _kept_on(out)
+        out = _tie_breaks(out, setup, self.profile)
         return DocumentResult(
             text=text,
             paragraphs=tuple(Paragraph(p.index, p.start, p.end) for p in paras),
@@ -1161,6 +1163,85 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
             extra={**stop.extra, "ends_step_of": before.index},
         )
         out[k] = _with(s, actions=(ended,), templates=(template,))
+    return out
+
+
+def _tie_breaks(sentences: list[Sentence], setup: Setup, profile: DomainProfile) -> list[Sentence]:
+    """ "The arm that can reach the ring picks it up; if both can, the first arm does": who does the
+    step before when both arms could. The step before (done by whichever arm can, ``grasp(Agent,
+    ring)``) becomes the named arm's when the thing is close to both, and any arm's otherwise:
+    ``grasp(Agent, ring) ← ¬(close_to(ring, first_arm) ∧ close_to(ring, second_arm))``, then
+    ``grasp(first_arm, ring) ← close_to(ring, first_arm) ∧ close_to(ring, second_arm)``. It had been
+    a second grasp, under a condition "both" that no planner knows."""
+    hands = [a.id for a in setup.arms if _handles(a.id, None, setup, profile)]
+    out = list(sentences)
+    for k, s in enumerate(out):
+        for i, tie in enumerate(s.actions):
+            if tie.agent is None or tie.object is None or tie.condition is None or len(hands) != 2:
+                continue
+            both = ltl.And(tuple(ltl.Atom("close_to", (tie.object, arm)) for arm in hands))
+            if tie.condition not in (ltl.Atom("both"), both):
+                continue
+            if i > 0:
+                where, j = k, i - 1
+            elif k > 0 and out[k - 1].actions and out[k - 1].kind == "procedural":
+                where, j = k - 1, len(out[k - 1].actions) - 1
+            else:
+                continue
+            step = out[where].actions[j]
+            if (step.action, step.object, step.agent, step.condition) != (tie.action, tie.object, None, None):
+                continue
+            nxt = isinstance(step.template, ltl.Next)
+            atom = step.template.operand if isinstance(step.template, ltl.Next) else step.template
+            if not isinstance(atom, ltl.Atom):
+                continue
+            named = _with(
+                tie,
+                template=build_template(action_atom(tie.action, tie.agent, tie.object), condition=both, next_=nxt),
+                condition=both,
+            )
+            anyone = _with(
+                step, template=build_template(atom, condition=ltl.Not(both), next_=nxt), condition=ltl.Not(both)
+            )
+            # each stays in the sentence that says it (the two conditions exclude each other)
+            before = out[where]
+            acts = (*before.actions[:j], anyone, *before.actions[j + 1 :])
+            out[where] = before = _with(before, actions=acts, templates=tuple(a.template for a in acts))
+            s = out[k]
+            acts = (*s.actions[:i], named, *s.actions[i + 1 :])
+            out[k] = _with(s, actions=acts, templates=tuple(a.template for a in acts))
+            break
+    return out
+
+
+def _kept_on(sentences: list[Sentence]) -> list[Sentence]:
+    """ "It pulls the tissue upwards, and it keeps pulling until ...": the verb said again with no
+    object, until a state, is the step before going on until then (``lift(Agent, tissue) U ...``).
+    It had been a step of its own, ``pull(Agent) U ...``, which no planner knows (the verb alone
+    is no lift)."""
+    out = list(sentences)
+    for k, s in enumerate(out):
+        acts = list(s.actions)
+        for i in range(len(acts) - 1, 0, -1):
+            a, prev = acts[i], acts[i - 1]
+            until = _until_of(a.template)
+            if (
+                until is None
+                or a.object is not None
+                or a.condition is not None
+                or "until" in prev.operators
+                or prev.object is None
+                or a.agent not in (None, prev.agent)
+                or a.verb.split()[0] != prev.verb.split()[0]
+            ):
+                continue
+            atom = action_atom(prev.action, prev.agent, prev.object)
+            template = build_template(
+                atom, condition=prev.condition, next_=isinstance(prev.template, ltl.Next), until=until
+            )
+            acts[i - 1 : i + 1] = [_with(prev, template=template, extra={**prev.extra, "kept_on": a.verb_span.start})]
+        if len(acts) != len(s.actions):
+            out[k] = _with(s, actions=tuple(acts), templates=tuple(x.template for x in acts))
     return out
 
 

@@ -4622,3 +4622,51 @@ def test_a_step_said_as_done_in_an_opening_clause(analyzer: Analyzer) -> None:
             " the tissue.": "grasp(Agent, tissue)",
         },
     )
+
+
+def test_limits_said_as_passed_or_as_a_place_and_a_verb_kept_on(analyzer: Analyzer) -> None:
+    # "the force limit is exceeded" had been exceeded(max_force); "the force is at its maximum"
+    # at(force, maximum); "... on the peg or the ROI is visible" had added on(ring, roi); "it pulls the
+    # tissue upwards, and it keeps pulling until ..." had been pull(Agent) U ..., no lift
+    grasped = "The camera selects a point. The first arm grasps the tissue. "
+    assert_templates(
+        analyzer,
+        {
+            "The first arm lifts the flap until the force limit is exceeded.": "lift(first_arm, flap) U reached(max_force)",
+            "The first arm lifts the flap until the height limit is passed.": "lift(first_arm, flap) U reached(max_height)",
+            "The first arm lifts the flap until the tissue is at the maximum height, the force is at its maximum or"
+            " the region of interest is visible.": (
+                "lift(first_arm, flap) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))"
+            ),
+            "The first arm lifts the flap until the ring is on the peg or the region of interest is visible.": (
+                "lift(first_arm, flap) U (on(ring, peg) ∨ visible(roi))"
+            ),
+            grasped
+            + "Then it pulls the tissue upwards, and it keeps pulling until the region of interest is visible.": (
+                "○ (lift(first_arm, tissue) U visible(roi))"
+            ),
+            grasped + "It lifts the tissue and keeps lifting until the ROI is visible.": (
+                "lift(first_arm, tissue) U visible(roi)"
+            ),
+            # a place is still a place
+            "If the ring is at the peg, the arm opens the gripper.": "open(Agent, gripper) ← at(ring, peg)",
+        },
+    )
+
+
+def test_who_acts_when_both_arms_can(analyzer: Analyzer) -> None:
+    # "if both can, the first arm does" had been a second grasp under the unknown condition "both"
+    both = "close_to(ring, first_arm) ∧ close_to(ring, second_arm)"
+    found = "The camera identifies a ring. "
+    assert_templates(
+        analyzer,
+        {
+            found + "The arm that can reach the ring picks it up; if both can, the first arm does.": [
+                f"grasp(Agent, ring) ← ¬({both})",
+                f"grasp(first_arm, ring) ← {both}",
+            ],
+            found + "The arm that can reach the ring picks it up. If both arms can reach it, the second arm does.": (
+                f"grasp(second_arm, ring) ← {both}"
+            ),
+        },
+    )

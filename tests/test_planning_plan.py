@@ -1359,3 +1359,36 @@ def test_arrows_and_a_camera_that_keeps_track_plan_as_shipped() -> None:
     for text in (arrows, tracking):
         for name in ("peg-000", "peg-001"):
             assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_lay_tissue_and_peg_texts_plan_as_shipped() -> None:
+    # "the site" after "a grasp site" had been the ROI (reach(roi)); "the force limit is exceeded"
+    # exceeded(max_force); "it keeps pulling until" pull(Agent); "if both can, the first arm does" a
+    # second grasp under "both"
+    sites = EQUIPPED + (
+        "The camera chooses a grasp site far from the attachment points. The arm closest to the site approaches it"
+        " and seizes the tissue there. It raises the flap until it hits the height limit, the force limit is"
+        " exceeded or the ROI becomes visible. If the ROI is still hidden, the arm shifts the flap toward its middle."
+        " If the ROI remains hidden, the arm lets the flap go and the camera chooses a new site. This goes on until"
+        " the ROI can be seen.\n"
+    )
+    pulling = EQUIPPED + (
+        "The camera picks a spot on the flap that is far from the attachment points. Whichever arm is closer to that"
+        " spot goes there and takes hold of the tissue. Then it pulls the tissue upwards, and it keeps pulling until"
+        " the tissue is at the maximum height, the force is at its maximum or the region of interest is visible. If"
+        " the region of interest is not yet visible, the arm drags the tissue toward the centre of the flap. If it is"
+        " still not visible after that, the arm lets go and the camera picks another spot. The whole thing is"
+        " repeated until the region of interest is visible.\n"
+    )
+    both = EQUIPPED + (
+        "The camera spots a ring and the peg that matches its colour. The arm that can reach the ring moves to it and"
+        " picks it up; if both can, the first arm does. If the ring sits on a peg, the arm lifts it off. When the"
+        " matching peg is out of this arm's reach, the arm hands the ring to the other arm. The arm with the ring then"
+        " moves to the matching peg and puts the ring on it. It lets go of the ring and goes back home. This goes on"
+        " until each ring is on the peg of its colour.\n"
+    )
+    for text in (sites, pulling):
+        for name in ("tissue-n5-000", "tissue-n5-001"):
+            assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(both, "peg", f"peg/{name}.json")

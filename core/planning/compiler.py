@@ -101,6 +101,9 @@ class DomainVocabulary:
     # template of that word): the domain's rules marked ``%only approach_<where>``
     approaches: frozenset[tuple[str, str, str]] = frozenset()
     arrives: frozenset[tuple[str, str]] = frozenset()
+    # (word, another word of the domain): what the word names as the object of an action the domain
+    # knows only on that other word ("reaches the site": the grasp point, not the ROI)
+    object_synonyms: frozenset[tuple[str, str]] = frozenset()
 
 
 def domain_path(task: str) -> Path:
@@ -123,6 +126,7 @@ def vocabulary(task: str) -> DomainVocabulary:
     synonyms: set[tuple[str, str]] = set()
     approaches: set[tuple[str, str, str]] = set()
     arrives: set[tuple[str, str]] = set()
+    object_synonyms: set[tuple[str, str]] = set()
     for a in ctl.symbolic_atoms:
         s = a.symbol
         if s.name == "knows" and len(s.arguments) == 2:
@@ -144,6 +148,8 @@ def vocabulary(task: str) -> DomainVocabulary:
             approaches.add((action, word, where))
         elif s.name == "arrives" and len(s.arguments) == 2:
             arrives.add((str(s.arguments[0]), str(s.arguments[1])))
+        elif s.name == "object_synonym" and len(s.arguments) == 2:
+            object_synonyms.add((str(s.arguments[0]), str(s.arguments[1])))
     return DomainVocabulary(
         frozenset(knows),
         frozenset(defines),
@@ -153,6 +159,7 @@ def vocabulary(task: str) -> DomainVocabulary:
         frozenset(synonyms),
         frozenset(approaches),
         frozenset(arrives),
+        frozenset(object_synonyms),
     )
 
 
@@ -215,7 +222,19 @@ class _Builder:
     # -- normalisation: one formula -> flow templates
     def add(self, sentence: int | None, f: ltl.Formula) -> None:
         words = dict(self.vocab.synonyms)
-        self._walk(sentence, ltl.substitute(f, lambda a: words.get(a, a)) if words else f, f, None, False)
+        objects = dict(self.vocab.object_synonyms)
+        knows = self.vocab.knows
+
+        def domain_words(a: ltl.Atom) -> ltl.Atom:
+            args = [words.get(t, t) if isinstance(t, str) else t for t in a.args]
+            last = a.args[-1] if a.args else None
+            if isinstance(last, str) and last in objects:
+                name, alt = constant(a.name), objects[last]
+                if (name, constant(str(args[-1]))) not in knows and (name, alt) in knows:
+                    args[-1] = alt  # "reaches the site": the point (a site that becomes visible is the ROI)
+            return ltl.Atom(a.name, tuple(args))
+
+        self._walk(sentence, ltl.map_atoms(f, domain_words) if words or objects else f, f, None, False)
 
     def _walk(self, s: int | None, f: ltl.Formula, source: ltl.Formula, guard: ltl.Formula | None, nxt: bool) -> None:
         match f:

@@ -48,6 +48,9 @@ entails(identify,point,tissue). entails(select,point,tissue).
 % the region the retraction exposes: "until the target area (site, region, structure) becomes visible",
 % "until the target is exposed"
 synonym(area,roi). synonym(site,roi). synonym(region,roi). synonym(structure,roi). synonym(target,roi).
+% ... but the site (spot, location) an arm reaches or grasps, or the camera selects, is a grasp point:
+% "The camera chooses a grasp site ... The arm closest to the site approaches it"
+object_synonym(site,point). object_synonym(spot,point). object_synonym(location,point).
 % what a flap of fat hides in the task is its region of interest, named by the organ: "until the
 % kidney (vessel, ureter, tumour) can be seen"
 synonym(kidney,roi). synonym(liver,roi). synonym(organ,roi). synonym(vessel,roi). synonym(artery,roi).
