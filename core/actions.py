@@ -176,6 +176,7 @@ def parser_input(
     norm, offsets = _table_row(norm, offsets)
     norm, offsets = _plus_and(norm, offsets)
     norm, offsets = _arrows(norm, offsets)
+    norm, offsets = _looking_through(norm, offsets)
     norm, offsets = _contracted_be(norm, offsets)
     norm, offsets = _step_opening(norm, offsets, profile)
     norm, offsets = _bracketed_condition(norm, offsets)
@@ -243,6 +244,28 @@ def _arrows(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """An arrow between two steps read as ", then" (the parser had read "→" as a word: the step after
     it lost, or its verb taken for a noun: reach(Agent, target))."""
     return _rewritten(norm, offsets, [(*m.span(), ", then ") for m in _ARROW.finditer(norm) if m.start() > 0])
+
+
+# "Looking through the camera, the operator identifies ...", "Watching the endoscope image, ...": the
+# instrument the step is done with, as "Through the camera, ..."
+_LOOKING = re.compile(
+    r"^(?P<look>(?:looking|watching|viewing|peering|seeing)(?: (?:through|at|on|in|via|into))? )"
+    r"(?:the|its|a) (?:[a-z]+ )?(?:camera|endoscope|scope|ECM)(?P<view> (?:image|view|feed|screen|picture|video))?(?=,)",
+    re.IGNORECASE,
+)
+
+
+def _looking_through(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """An opening "Looking through (at) the camera (image)," read as "Through the camera,": a manner
+    phrase that names the instrument, as "via the camera" does (the look had been a clause of its
+    own, and the step had no agent)."""
+    m = _LOOKING.match(norm)
+    if m is None:
+        return norm, offsets
+    found = [(*m.span("look"), "Through " if norm[0].isupper() else "through ")]
+    if m.group("view"):
+        found.append((*m.span("view"), ""))
+    return _rewritten(norm, offsets, found)
 
 
 _ARM_NUMBERS: dict[str, re.Pattern[str]] = {}
@@ -2425,6 +2448,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_kept_on,
         _gerund_gone_on,
         _object_conjunct,
+        _destination_of_the_carrier,
         _modifier_conjunct,
         _subject_read_as_conjunct,
         _relative_conjunct,
@@ -2454,6 +2478,35 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+_HOLDING = frozenset({"hold", "carry", "have", "grip", "grasp", "keep"})
+
+
+def _destination_of_the_carrier(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "guides the arm holding the ring to the target peg", "moves the arm that holds the ring to the
+    peg": the parser hung "to the target peg" on "holding" (the ring held toward the peg), and the
+    move had no place (move(Agent)). The place of a verb of holding, on the object of a verb of
+    motion that has no place of its own, is the motion's."""
+    motion = set(profile.actions.get("move", ())) | {"guide", "steer", "bring", "drive", "direct", "send"}
+    for t in doc:
+        hold = t.head
+        if t.dep_ != "prep" or t.lower_ not in profile.goal_preps or hold.dep_ not in ("acl", "relcl"):
+            continue
+        noun = hold.head
+        verb = noun.head
+        if (
+            hold.lemma_.lower() not in _HOLDING
+            or noun.dep_ != "dobj"
+            or verb.pos_ != "VERB"
+            or verb.lemma_.lower() not in motion
+            or any(c.dep_ == "prep" and c.lower_ in profile.goal_preps for c in verb.children)
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i] = verb.i
         return heads, deps, pos, tags, lemmas
     return None
 

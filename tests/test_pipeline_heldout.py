@@ -4670,3 +4670,18 @@ def test_who_acts_when_both_arms_can(analyzer: Analyzer) -> None:
             ),
         },
     )
+
+
+def test_an_operator_looking_through_the_camera_and_guiding_the_holding_arm(analyzer: Analyzer) -> None:
+    # "Looking through the camera, ..." had left the identify with no agent; "guides the arm holding the
+    # ring to the target peg" had been move(Agent) (the peg hung on "holding")
+    found = "The camera identifies a ring. "
+    assert_templates(
+        analyzer,
+        {
+            "Looking through the camera, the operator identifies a ring.": "identify(third_arm, ring)",
+            "Looking at the camera image, the surgeon identifies a ring.": "identify(third_arm, ring)",
+            found + "The operator guides the arm holding the ring to the target peg.": "move(Agent, peg)",
+            found + "The operator moves the arm that holds the ring to the target peg.": "move(Agent, peg)",
+        },
+    )

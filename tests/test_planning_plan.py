@@ -1392,3 +1392,16 @@ def test_lay_tissue_and_peg_texts_plan_as_shipped() -> None:
             assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(both, "peg", f"peg/{name}.json")
+
+
+def test_an_operators_text_plans_as_shipped() -> None:
+    text = EQUIPPED + (
+        "Looking through the camera, the operator identifies a ring and its target peg. The operator then steers the"
+        " arm nearest to the ring towards it and closes the gripper on the ring. If the ring is on a peg, the"
+        " operator pulls it off the peg with the gripper. If the target peg is beyond the reach of this arm, the"
+        " operator passes the ring over to the other arm. The operator then guides the arm holding the ring to the"
+        " target peg and lowers the ring onto it. Finally, the operator opens the gripper and brings the arm back"
+        " to its home position. The operator continues in this way until every ring is on its peg.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
