@@ -177,6 +177,7 @@ def parser_input(
     norm, offsets = _plus_and(norm, offsets)
     norm, offsets = _arrows(norm, offsets)
     norm, offsets = _looking_through(norm, offsets)
+    norm, offsets = _manner_before_object(norm, offsets)
     norm, offsets = _contracted_be(norm, offsets)
     norm, offsets = _step_opening(norm, offsets, profile)
     norm, offsets = _bracketed_condition(norm, offsets)
@@ -265,6 +266,29 @@ def _looking_through(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[in
     found = [(*m.span("look"), "Through " if norm[0].isupper() else "through ")]
     if m.group("view"):
         found.append((*m.span("view"), ""))
+    return _rewritten(norm, offsets, found)
+
+
+# "Select, with the camera, a grasping point ...", "selects, using the camera, a point": a manner
+# phrase between commas, between the verb and its object
+_MANNER_BEFORE_OBJECT = re.compile(
+    r"(?P<verb>\b[A-Za-z]+)(?P<mnr>, (?:with|using|via|through|by means of) (?:the|its|a|an)"
+    r" (?:[a-z]+ ){0,2}?(?:camera|endoscope|scope|gripper|grasper|arm|forceps|instrument)),"
+    r"(?P<rest> (?:a|an|the|its|another|one) [^,;:.]+)(?=[,;:.]|$)",
+)
+
+
+def _manner_before_object(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """A manner phrase between the verb and its object read after the object: "Select, with the
+    camera, a grasping point" as "Select a grasping point, with the camera". Parsed as written,
+    "Select" had been an adjective (a scene), and "selects, with the camera, a point" lost its
+    object."""
+    found: list[tuple[int, int, str]] = []
+    for m in _MANNER_BEFORE_OBJECT.finditer(norm):
+        clause = re.split(r"[,;:]", norm[: m.start("verb")])[-1]
+        if re.search(r"\b(?:if|when|whenever|once|until|unless|while|in case|is|are)\b", clause, re.IGNORECASE):
+            continue  # "If the ring is close, with the first arm, ...": no verb and its object
+        found += [(m.start("mnr"), m.start("rest"), ""), (m.end("rest"), m.end("rest"), m.group("mnr"))]
     return _rewritten(norm, offsets, found)
 
 
@@ -449,7 +473,9 @@ def _stop_sentence(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
 _DONE_WHEN = re.compile(
     rf"(?:^|(?<=; ))(?:(?:{'|'.join(_LEAD_ADVERBS)}),? )?(?P<done>(?:(?:the (?:whole |entire )?"
     r"(?:procedure|task|process|operation|loop|cycle|repetition)|we|you) (?:(?:is|are) (?:done|finished|complete|completed|over)"
-    r"|ends|finishes|stops)|(?:end|exit|leave|stop|finish|break out of) the (?:loop|cycle|repetition))"
+    r"|ends|finishes|stops)|(?:end|exit|leave|stop|finish|break out of) the (?:loop|cycle|repetition)"
+    # ("6. Done when the ROI is visible.": a note's end, with no subject)
+    r"|(?:all )?(?:done|finished|complete))"
     r") (?P<when>when|once|as soon as|if)\b",
     re.IGNORECASE,
 )
@@ -762,10 +788,12 @@ _STEP_REVEALS = re.compile(
 )
 # "until the region of interest shows": the tagger's plural noun "interest shows"
 _ROI_SHOWS = re.compile(r"\b(?:region|area) of interest (?P<v>shows)(?=[\s,;.]|$)", re.IGNORECASE)
-# "... until one of three things happens: A, B or C": the list is the until's
+# "... until one of three things happens: A, B or C", "... as soon as any of the following happens: A,
+# B, or C": the list is the until's (the condition's)
 _ONE_OF_THESE = re.compile(
-    r"\buntil (?P<words>one of (?:the following|these|the|three|two|four|several) (?:\w+ )?"
-    r"(?:things|events|conditions|criteria|situations) (?:happens|occurs|holds|is true|is met)\s*: )",
+    r"\b(?:until|as soon as|once|when|if) (?P<words>(?:one|any|either) of (?:the following|these|the|three|two|four"
+    r"|several)(?: (?:\w+ )?(?:things|events|conditions|criteria|situations))? (?:happens|occurs|holds|is true"
+    r"|is met|applies)\s*: )",
     re.IGNORECASE,
 )
 
@@ -2239,10 +2267,10 @@ def _copula_gap(span: Any) -> tuple[int, int, int, str] | None:
             break
     if noun is None or noun + 1 >= len(span):
         return None
-    pred = span[noun + 1]
-    after = span[noun + 2] if noun + 2 < len(span) else None
-    if pred.lower_ in ("still", "now", "not", "no", "yet") and after is not None:
-        pred = after  # "the ROI still hidden"
+    k = noun + 1
+    while k + 1 < len(span) and span[k].lower_ in ("still", "now", "not", "no", "yet"):
+        k += 1  # "the ROI still hidden", "ROI still not visible", "ROI not yet visible"
+    pred = span[k]
     if not (pred.tag_ in ("JJ", "VBN", "VBD") or pred.lower_ in _STATE_WORDS):
         return None
     head = span[noun]

@@ -2846,10 +2846,10 @@ def test_a_tissue_flap_let_go_and_a_lift_kept_on(analyzer: Analyzer) -> None:
             "The first arm lets the flap go.": "release(first_arm, flap)",
             # "keeps lifting" had been a grasp ("keep" as "hold") of nothing, or of "lifting"
             "The arm keeps lifting while the region of interest is not visible.": "lift(Agent) U visible(roi)",
-            "The arm lifts the flap, and it keeps lifting until the region of interest is visible.": [
-                "lift(Agent, flap)",
-                "lift(Agent) U visible(roi)",
-            ],
+            # (one lift of the flap until then: it had been a lift, then a lift of nothing until then)
+            "The arm lifts the flap, and it keeps lifting until the region of interest is visible.": (
+                "lift(Agent, flap) U visible(roi)"
+            ),
             "The arm keeps the ring.": "grasp(Agent, ring)",
         },
     )
@@ -4683,5 +4683,27 @@ def test_an_operator_looking_through_the_camera_and_guiding_the_holding_arm(anal
             "Looking at the camera image, the surgeon identifies a ring.": "identify(third_arm, ring)",
             found + "The operator guides the arm holding the ring to the target peg.": "move(Agent, peg)",
             found + "The operator moves the arm that holds the ring to the target peg.": "move(Agent, peg)",
+        },
+    )
+
+
+def test_terse_tissue_notes_and_a_list_of_stops(analyzer: Analyzer) -> None:
+    # "Select, with the camera, a grasping point" had been a scene ("Select" an adjective); "ROI still
+    # not visible?" ¬roi; "Done when the ROI is visible." the step before again; "stops lifting as soon
+    # as any of the following happens: A, B, or C" an until identify(any) and two reaches
+    lifts = "The camera selects a point. The first arm lifts the tissue. "
+    assert_templates(
+        analyzer,
+        {
+            "Select, with the camera, a grasping point far from the attachment points.": "select(third_arm, point)",
+            "The camera arm selects, with the camera, a grasping point.": "select(third_arm, point)",
+            lifts + "ROI still not visible? Release the tissue.": "release(Agent, tissue) ← ¬visible(roi)",
+            lifts + "If ROI not yet visible, release the tissue.": "release(Agent, tissue) ← ¬visible(roi)",
+            lifts + "Done when the ROI is visible.": "repeat(procedure) U visible(roi)",
+            "The camera selects a point. The first arm grasps the tissue. The gripper then lifts the tissue and stops"
+            " lifting as soon as any of the following happens: the maximum height is reached, the maximum force is"
+            " reached, or the region of interest becomes visible.": (
+                "○ (lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi)))"
+            ),
         },
     )

@@ -1405,3 +1405,27 @@ def test_an_operators_text_plans_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_numbered_tissue_note_and_a_list_of_stops_plan_as_shipped() -> None:
+    notes = EQUIPPED + (
+        "1. Select, with the camera, a grasping point far from the attachment points.\n"
+        "2. Reach the point with the closer arm and grasp the tissue there.\n"
+        "3. Lift the tissue gradually until the maximum height or force is reached, or until the ROI is visible.\n"
+        "4. ROI not visible? Move the tissue toward the centre of the flap.\n"
+        "5. ROI still not visible? Release the tissue and go back to step 1.\n"
+        "6. Done when the ROI is visible.\n"
+    )
+    stops = EQUIPPED + (
+        "The camera selects a grasping point far from the attachment points. If the point is close to the first arm,"
+        " the first arm reaches it; otherwise, the second arm reaches it. Once the point is reached, the gripper"
+        " grasps the tissue. The gripper then lifts the tissue and stops lifting as soon as any of the following"
+        " happens: the maximum height is reached, the maximum force is reached, or the region of interest becomes"
+        " visible. If, after the lift, the region of interest is still not visible, the gripper moves the tissue"
+        " toward the centre of the flap. If, even then, the region of interest is not visible, the gripper releases"
+        " the tissue and the camera selects another point. The procedure is repeated until the region of interest"
+        " is visible.\n"
+    )
+    for text in (notes, stops):
+        for name in ("tissue-n5-000", "tissue-n5-001"):
+            assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
