@@ -3887,6 +3887,7 @@ class SentenceAnalyser:
             manner = [r for r in (ref(i) for i in pr.manner_heads) if r is not None]
             use_verb = None
             let_fall = False  # "lets the ring fall (slip) onto the peg": letting it go
+            let_take: NounRef | None = None  # "the first arm lets the second arm take the ring": that arm
             if pr.predicate in introduced:
                 use = doc[introduced[pr.predicate]]
                 use_verb = use.lemma_.lower()
@@ -3920,6 +3921,14 @@ class SentenceAnalyser:
                         arg0 = ref(u_subj.i)
                         spans["ARG0"] = (u_subj.left_edge.i, u_subj.right_edge.i + 1)
                     tense, modal, form, passive, imperative = (*facts(use)[:3], passive, facts(use)[4])
+                if (
+                    use_verb in ("let", "allow")
+                    and manner
+                    and (manner[0].is_arm or manner[0].instrument)
+                    and arg0 is not None
+                    and (arg0.is_arm or arg0.instrument)
+                ):
+                    let_take = manner[0]
             aspect = None
             if _obliged(v, p):
                 # "the first arm needs to grasp the ring": subject and tense are the obligation's
@@ -4269,6 +4278,11 @@ class SentenceAnalyser:
                 # "Pull the flap upward": lifting it, as "pulls the flap up" is (it was pull, a move
                 # of the tissue, which the planner only does to a lifted flap)
                 verb, action = f"pull {upward.lower_}", "lift"
+            if let_take is not None and action in p.taking_actions and arg1 is not None and not arg1.agentive:
+                # "The first arm lets the second arm take the ring": the first arm hands it over (it
+                # had been the first arm's own grasp)
+                action, arg2 = "transfer", let_take
+                manner = [m for m in manner if m is not let_take]
             if let_fall and action not in p.actions:
                 # "lets the ring fall / slip": the thing does what the domain has no action for;
                 # the arm that lets it lets go of it ("lets the ring drop" is already drop, a release)

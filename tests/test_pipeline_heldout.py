@@ -4707,3 +4707,17 @@ def test_terse_tissue_notes_and_a_list_of_stops(analyzer: Analyzer) -> None:
             ),
         },
     )
+
+
+def test_an_arm_that_lets_the_other_arm_take_the_ring_hands_it_over(analyzer: Analyzer) -> None:
+    # it had been the first arm's own grasp
+    found = "The camera identifies a ring. "
+    assert_templates(
+        analyzer,
+        {
+            found + "The first arm lets the second arm take the ring.": "transfer(first_arm, ring)",
+            found + "The first arm allows the second arm to grasp the ring.": "transfer(first_arm, ring)",
+            # the surgeon lets the arm act: its grasp
+            found + "The surgeon lets the second arm take the ring.": "grasp(second_arm, ring)",
+        },
+    )

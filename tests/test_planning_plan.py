@@ -1429,3 +1429,13 @@ def test_a_numbered_tissue_note_and_a_list_of_stops_plan_as_shipped() -> None:
     for text in (notes, stops):
         for name in ("tissue-n5-000", "tissue-n5-001"):
             assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_gripper_that_lets_the_other_arm_take_the_ring_plans_as_shipped() -> None:
+    # "the gripper lets the other arm take the ring" had been a second grasp by the gripper (no plan)
+    text = shipped_text("peg").replace(
+        "the gripper transfers the ring to the other arm", "the gripper lets the other arm take the ring"
+    )
+    assert "lets the other arm take" in text
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
