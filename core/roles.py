@@ -254,6 +254,10 @@ def _cut_main_clause(doc: Any, start: int, end: int, profile: DomainProfile) -> 
         lo = j
         while lo - 1 > preds[0] and doc[lo - 1].pos_ in ("DET", "ADJ", "NUM") and doc[lo].pos_ != "DET":
             lo -= 1
+        if doc[lo - 1].lower_ in ("and", "or") and any(doc[m].text == "," for m in range(k, len(doc))):
+            # "If the ring is on a peg and the first arm holds it, ...": a second state of the
+            # condition, joined to it before its comma (it had been a grasp step)
+            continue
         return lo
     return end
 

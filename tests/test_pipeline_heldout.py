@@ -4721,3 +4721,24 @@ def test_an_arm_that_lets_the_other_arm_take_the_ring_hands_it_over(analyzer: An
             found + "The surgeon lets the second arm take the ring.": "grasp(second_arm, ring)",
         },
     )
+
+
+def test_a_second_state_of_a_condition_with_an_arm_as_its_subject(analyzer: Analyzer) -> None:
+    # "... and the first arm holds it," had been a grasp step under the first state, and "... and the
+    # gripper holds it" had been lost
+    found = "The camera identifies a ring. "
+    assert_templates(
+        analyzer,
+        {
+            found + "If the ring is on a peg and the first arm holds it, the first arm extracts it.": (
+                "extract(first_arm, ring) ← on(ring, peg) ∧ held(ring, first_arm)"
+            ),
+            found + "If the ring is on a peg and the gripper holds it, it extracts it.": (
+                "extract(Agent, ring) ← on(ring, peg) ∧ held(ring, Agent)"
+            ),
+            # with no comma, the arm still starts the main clause
+            found + "If the ring is close to the first arm the first arm grasps it.": (
+                "grasp(first_arm, ring) ← close_to(ring, first_arm)"
+            ),
+        },
+    )
