@@ -2476,6 +2476,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_kept_on,
         _gerund_gone_on,
         _object_conjunct,
+        _verb_joined_to_a_noun,
         _destination_of_the_carrier,
         _modifier_conjunct,
         _subject_read_as_conjunct,
@@ -2506,6 +2507,26 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
             continue
         heads, deps, pos, tags, lemmas = _tree(doc)
         heads[t.i] = heads[cc.i] = obj.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _verb_joined_to_a_noun(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "The closest gripper then goes to the ring and grabs it": the parser joined "grabs" to "the
+    ring", and the grasp was lost. A finite verb joined by "and" to the object of a verb (or of its
+    preposition) is joined to that verb."""
+    for t in doc:
+        noun = t.head
+        if t.dep_ != "conj" or t.tag_ not in ("VBZ", "VBP") or noun.pos_ not in ("NOUN", "PROPN", "PRON"):
+            continue
+        verb = noun.head.head if noun.dep_ == "pobj" and noun.head.dep_ == "prep" else noun.head
+        if noun.dep_ not in ("dobj", "pobj") or verb.pos_ != "VERB" or verb.i > t.i:
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i] = verb.i
+        cc = next((c for c in noun.children if c.dep_ == "cc" and c.i < t.i), None)
+        if cc is not None:
+            heads[cc.i] = verb.i
         return heads, deps, pos, tags, lemmas
     return None
 

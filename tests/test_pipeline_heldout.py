@@ -4742,3 +4742,20 @@ def test_a_second_state_of_a_condition_with_an_arm_as_its_subject(analyzer: Anal
             ),
         },
     )
+
+
+def test_a_verb_the_parser_joined_to_the_place_before_it(analyzer: Analyzer) -> None:
+    # "goes to the ring and grabs it": "grabs" had been joined to "the ring", and the grasp lost
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. The closest gripper then goes to the ring and grabs it.": [
+                "○ move(Agent, ring)",
+                "○ grasp(Agent, ring)",
+            ],
+            "The camera finds a ring. The first arm reaches the ring and grabs it.": [
+                "reach(first_arm, ring)",
+                "grasp(first_arm, ring)",
+            ],
+        },
+    )

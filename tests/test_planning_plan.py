@@ -1439,3 +1439,16 @@ def test_a_gripper_that_lets_the_other_arm_take_the_ring_plans_as_shipped() -> N
     assert "lets the other arm take" in text
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_an_american_lay_text_plans_as_shipped() -> None:
+    text = EQUIPPED + (
+        "The board has four colored pegs and four gray pegs.\n\n"
+        "First the camera finds a ring and the peg with the same color. The closest gripper then goes to the ring"
+        " and grabs it. In case the ring is sitting on a peg, the gripper takes it off. In case the colored peg is"
+        " too far away for this gripper, it hands the ring off to the other gripper. Next, the gripper with the ring"
+        " goes to the colored peg and sets the ring on it. After that, it opens up and heads back to home. Keep going"
+        " until every ring sits on the peg with its color.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
