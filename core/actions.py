@@ -642,9 +642,10 @@ _ARM_WHICH = re.compile(
 # "The gripper grasps the ring, which it extracts if ...", "..., which the closer arm then reaches":
 # the object of a step, done after the one before
 _WHICH_IT = re.compile(
-    r"(?P<rel>, which )(?=(?:it|they|the(?: [\w-]+){1,5}?)(?: then| now)? "
-    r"(?!(?:holds|has|carries|keeps|is|remains|stays|lies|sits|covers|needs|requires)\b)[a-z]+s\b)"
-    r"(?:it|they|the(?: [\w-]+){1,5}?)(?: then| now)? (?P<verb>[a-z]+s)\b(?! (?:it|them|the|a|an|its|their)\b)",
+    # (by the doer before, "it", or "then": "the ring, which the camera sees" still describes it)
+    r"(?P<rel>, which )(?:(?:it|they)(?: then| now)?|the(?: [\w-]+){1,5}? (?:then|now)) "
+    r"(?!(?:holds|has|carries|keeps|is|remains|stays|lies|sits|covers|needs|requires)\b)"
+    r"(?P<verb>[a-z]+s)\b(?! (?:it|them|the|a|an|its|their)\b)",
 )
 
 

@@ -1206,7 +1206,7 @@ def _tie_breaks(sentences: list[Sentence], setup: Setup, profile: DomainProfile)
             # each stays in the sentence that says it (the two conditions exclude each other)
             before = out[where]
             acts = (*before.actions[:j], anyone, *before.actions[j + 1 :])
-            out[where] = before = _with(before, actions=acts, templates=tuple(a.template for a in acts))
+            out[where] = _with(before, actions=acts, templates=tuple(a.template for a in acts))
             s = out[k]
             acts = (*s.actions[:i], named, *s.actions[i + 1 :])
             out[k] = _with(s, actions=acts, templates=tuple(a.template for a in acts))

@@ -4595,8 +4595,9 @@ def test_notes_with_plus_signs_goals_and_which_clauses(analyzer: Analyzer) -> No
                 "select(third_arm, point)",
                 "○ reach(Agent, point)",
             ],
-            # a relative clause of state still describes its noun
+            # a relative clause of state still describes its noun, and so does one of another doer
             found + "The gripper grasps the ring, which lies on a peg.": "grasp(Agent, ring)",
+            found + "The gripper grasps the ring, which the camera sees.": "grasp(Agent, ring)",
         },
     )
 
