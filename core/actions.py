@@ -196,6 +196,7 @@ def parser_input(
     norm, offsets = _arm_which(norm, offsets)
     norm, offsets = _all_limits(norm, offsets, profile)
     norm, offsets = _up_to_limit(norm, offsets)
+    norm, offsets = _stopping_at(norm, offsets)
     norm, offsets = _stopping_when(norm, offsets, profile)
     norm, offsets = _done_when(norm, offsets)
     norm, offsets = _stop_sentence(norm, offsets, profile)
@@ -432,6 +433,44 @@ def _stopping_when(norm: str, offsets: tuple[int, ...], profile: DomainProfile) 
 
 
 _LEAD_ADVERBS = ("then", "finally", "next", "afterwards", "after that")
+
+# "..., stopping at the height limit, at the force limit, or as soon as the ROI shows": limits the
+# step stops at, and maybe a state after them
+_STOP_AT = re.compile(r"(?P<stop>,? (?:and (?:it )?)?(?:stopping|stops) at) (?=(?:the|its|a) )", re.IGNORECASE)
+_AT_LIMIT = re.compile(
+    r"(?P<np>(?:the|its|a) (?:[a-z]+ ){0,2}?(?:limit|maximum|threshold))(?P<next>,? (?:or )?at |(?=,? or |[.;]|$))",
+    re.IGNORECASE,
+)
+_OR_STATE = re.compile(r",? or (?P<when>as soon as|when|once|if|until) ", re.IGNORECASE)
+
+
+def _stopping_at(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
+    """ "pulls the tissue up, stopping at the height limit, at the force limit, or as soon as the ROI
+    shows" read as "pulls the tissue up until the height limit is reached, the force limit is
+    reached, or the ROI shows": each limit reached ends the step, as a state after them does (it had
+    been the lift done once, then a wait for the ROI)."""
+    m = _STOP_AT.search(norm)
+    if m is None:
+        return norm, offsets
+    found: list[tuple[int, int, str]] = [(*m.span("stop"), " until")]
+    pos = m.end()
+    while (lim := _AT_LIMIT.match(norm, pos)) is not None:
+        found.append((lim.end("np"), lim.end("np"), " is reached"))
+        if lim.group("next"):
+            joint = lim.group("next").lower()  # ", at", " or at", ", or at"
+            either = " or " in f" {joint}"
+            found.append((*lim.span("next"), (", or " if joint.startswith(",") else " or ") if either else ", "))
+        pos = lim.end()
+        if not lim.group("next"):
+            break
+    if len(found) == 1:
+        return norm, offsets  # no limit after "at": "stops at the peg" is a place
+    tail = _OR_STATE.match(norm, pos)
+    if tail is not None:
+        found.append((*tail.span("when"), ""))
+        found.append((tail.end("when"), tail.end(), ""))
+    return _rewritten(norm, offsets, found)
+
 
 # "Stop when ...", "It stops once ...", "Then the gripper halts as soon as ...": a sentence that is a stop
 _STOP_SENTENCE = re.compile(

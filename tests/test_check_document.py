@@ -236,6 +236,12 @@ ROUND_TRIPS = [
         "condition-connector",
         "If the ring is not reachable, the second arm reaches it.",
     ),
+    # a negated verb other than "be": it had been "If the ring still not moves"
+    (
+        "Should the ring still not move, the first arm extracts it.",
+        "condition-connector",
+        "If the ring still does not move, the first arm extracts it.",
+    ),
     # ordinals past "third" had gone unflagged ("Second," and "Third," were)
     ("Fourth, the gripper lifts the ring.", "sequence-connector", "Then, the gripper lifts the ring."),
     ("Fifth, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),

@@ -4760,3 +4760,26 @@ def test_a_verb_the_parser_joined_to_the_place_before_it(analyzer: Analyzer) -> 
             ],
         },
     )
+
+
+def test_stopping_at_the_limits(analyzer: Analyzer) -> None:
+    # ", stopping at the height limit, at the force limit, or as soon as the ROI shows" had been the
+    # lift done once, then a wait for the ROI
+    grasped = "The camera selects a point. The first arm grasps the tissue. "
+    assert_templates(
+        analyzer,
+        {
+            grasped + "The gripper then pulls the tissue up, stopping at the height limit, at the force limit, or as"
+            " soon as the region of interest shows.": (
+                "○ (lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi)))"
+            ),
+            grasped + "It lifts the tissue and stops at the height limit or at the force limit.": (
+                "lift(first_arm, tissue) U (reached(max_height) ∨ reached(max_force))"
+            ),
+            # a place is no limit (the stop stays what it was)
+            "The camera identifies a ring. The first arm moves to the peg and stops at the peg.": [
+                "move(first_arm, peg)",
+                "wait(first_arm)",
+            ],
+        },
+    )

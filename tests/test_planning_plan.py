@@ -1452,3 +1452,15 @@ def test_an_american_lay_text_plans_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_text_that_stops_at_the_limits_plans_as_shipped() -> None:
+    text = EQUIPPED + (
+        "The camera picks a grasping point far away from the attachment points, and the nearer gripper grabs the"
+        " tissue at that point. The gripper then pulls the tissue up, stopping at the height limit, at the force"
+        " limit, or as soon as the region of interest shows. If the region of interest does not show, the gripper"
+        " pulls the tissue towards the middle of the flap. Should it still not show, the gripper lets go and the"
+        " camera picks a different point. Keep going until the region of interest shows.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")

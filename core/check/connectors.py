@@ -375,8 +375,17 @@ def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     bare = next((w for w in clause if w.tag_ == "VB" and (w.i == head.i or w.head.i == head.i)), None)
     if bare is None:
         return
-    pairs = [(inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text, w) for w in clause]
-    at = bare.i - clause.start
+    negs = [w for w in clause if w.dep_ == "neg" and w.i < bare.i] if bare.lemma_ != "be" else []
+    if negs:
+        # "Should it still not show" -> "If it still does not show" (it had been "it still not shows")
+        pairs = [
+            (f"{inflect.do(person_of(head))} not" if w.i == negs[0].i else w.text, w)
+            for w in clause
+            if w.i not in {n.i for n in negs[1:]}
+        ]
+    else:
+        pairs = [(inflect.present(w.lemma_, person_of(head)) if w.i == bare.i else w.text, w) for w in clause]
+    at = next(k for k, (_, w) in enumerate(pairs) if w.i == bare.i)
     if bare.lemma_ == "be":
         # "still be covered" -> "is still covered", "not be reachable" -> "is not reachable": a finite
         # "be" goes before the adverbs and the negation
