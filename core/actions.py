@@ -2516,6 +2516,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _gerund_kept_on,
         _gerund_gone_on,
         _object_conjunct,
+        _labelled_step_under_its_label,
         _verb_joined_to_a_noun,
         _destination_of_the_carrier,
         _modifier_conjunct,
@@ -2549,6 +2550,26 @@ def _object_conjunct(doc: Any, profile: DomainProfile) -> _Tree | None:
         heads[t.i] = heads[cc.i] = obj.i
         return heads, deps, pos, tags, lemmas
     return None
+
+
+def _labelled_step_under_its_label(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "Gripper: if the target peg is not close, transfer the ring to the other arm": the parser
+    rooted the sentence on the label, the step a clause under it (acl), and it was a scene. The verb
+    after a doer's label, under the label, is the step: the root, the label hung on it."""
+    mark = step_label_mark(doc)
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if mark is None or root is None or root.i >= mark or not names_agent(root, profile):
+        return None
+    verb = next((c for c in root.children if c.i > mark and c.tag_ == "VB" and c.dep_ in ("acl", "relcl", "dep")), None)
+    if verb is None:
+        return None
+    heads, deps, pos, tags, lemmas = _tree(doc)
+    heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+    heads[root.i], deps[root.i] = verb.i, "dep"
+    for t in doc:
+        if t.head.i == root.i and t.i > mark and t.i != verb.i and t.dep_ == "punct":
+            heads[t.i] = verb.i  # the full stop goes with the step
+    return heads, deps, pos, tags, lemmas
 
 
 def _verb_joined_to_a_noun(doc: Any, profile: DomainProfile) -> _Tree | None:

@@ -4783,3 +4783,18 @@ def test_stopping_at_the_limits(analyzer: Analyzer) -> None:
             ],
         },
     )
+
+
+def test_a_doers_label_over_a_conditioned_step(analyzer: Analyzer) -> None:
+    # "Gripper: if C, transfer ..." had been a scene (the parser rooted it on the label)
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. The first arm grasps it. Gripper: if the target peg is not close, transfer the"
+            " ring to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+            "The camera finds a ring. Gripper: grasp the ring; if it is on a peg, extract it.": [
+                "grasp(Agent, ring)",
+                "extract(Agent, ring) ← on(ring, peg)",
+            ],
+        },
+    )
