@@ -406,7 +406,9 @@ class Analyzer:
             # no offset in the key: an edit earlier in the document shifts every later sentence,
             # whose cached result is then moved by the difference instead of recomputed
             # "2. Reach the ring:" over its sub-steps "2a. ...", "2b. ...": their title, no step of its own
-            title = (s.text.rstrip().endswith(":") and opens_items(text, s.end)) or bool(_ANNOUNCES.search(s.text))
+            title = (s.text.rstrip().endswith(":") and opens_items(text, s.end)) or (
+                "follow" in s.text.lower() and bool(_ANNOUNCES.search(s.text))  # (every phrase of it has "follow")
+            )
             # "Go to state 2." right before "State 2 (REACH): ...": the flow goes on there anyway
             onward = goes_on_to_next(text, s.start, s.end)
             key: tuple[Any, ...] = (s.text, s.index, s.paragraph, id(setup), in_setup, score, scene, title, onward)
@@ -1177,7 +1179,13 @@ def _tie_breaks(sentences: list[Sentence], setup: Setup, profile: DomainProfile)
     out = list(sentences)
     for k, s in enumerate(out):
         for i, tie in enumerate(s.actions):
-            if tie.agent is None or tie.object is None or tie.condition is None or len(hands) != 2:
+            cond = tie.condition
+            if (
+                tie.agent is None
+                or tie.object is None
+                or len(hands) != 2
+                or not (cond == ltl.Atom("both") or (isinstance(cond, ltl.And) and len(cond.operands) == 2))
+            ):
                 continue
             both = ltl.And(tuple(ltl.Atom("close_to", (tie.object, arm)) for arm in hands))
             if tie.condition not in (ltl.Atom("both"), both):
