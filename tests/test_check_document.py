@@ -246,6 +246,7 @@ ROUND_TRIPS = [
     ("Fourth, the gripper lifts the ring.", "sequence-connector", "Then, the gripper lifts the ring."),
     ("Fifth, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),
     ("Last, the arm moves to the home position.", "sequence-connector", "Then, the arm moves to the home position."),
+    ("At last, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),
     # "there are" negated: it had been "until there are not rings that are not on their pegs"
     (
         "The procedure is repeated as long as there are rings that are not on their pegs.",
