@@ -1884,6 +1884,17 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
             and any(v.tag_ == "VB" and v.dep_ in ("ROOT", "conj") for v in doc[: t.i])
         ):
             out[t.i] = low  # "reach the peg, place the ring, open/JJ, go home": a step of a list of imperatives
+        elif (
+            t.tag_ == "NN"
+            and low in profile.verb_to_action
+            and t.i > 0
+            and doc[t.i - 1].lower_ in ("then", "and", ",")
+            and any(c.dep_ == "dobj" for c in t.children)
+            and any(v.tag_ == "VB" and v.dep_ in ("ROOT", "conj", "dep") for v in doc[: t.i])
+        ):
+            # "identify ring, then reach ring, then grasp/NN ring": a step of a list of imperatives,
+            # read as a noun that the parser itself gave an object
+            out[t.i] = low
     return out
 
 

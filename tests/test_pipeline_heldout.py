@@ -4798,3 +4798,22 @@ def test_a_doers_label_over_a_conditioned_step(analyzer: Analyzer) -> None:
             ],
         },
     )
+
+
+def test_a_list_of_imperatives_with_no_articles(analyzer: Analyzer) -> None:
+    # "then grasp ring" had been a noun ("grasp" with "ring" its object), and the grasp lost
+    assert_templates(
+        analyzer,
+        {
+            "identify ring, then reach ring, then grasp ring.": [
+                "identify(Agent, ring)",
+                "○ reach(Agent, ring)",
+                "○ grasp(Agent, ring)",
+            ],
+            "identify ring -> reach ring -> grasp ring.": [
+                "identify(Agent, ring)",
+                "○ reach(Agent, ring)",
+                "○ grasp(Agent, ring)",
+            ],
+        },
+    )
