@@ -242,10 +242,16 @@ def _plus_and(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]
 _ARROW = re.compile(r"\s*(?:→|⟶|->|-->|=>|⇒)\s*(?=\w)")
 
 
+def arrows(text: str) -> list[tuple[int, int]]:
+    """Where a sentence as written has an arrow between two steps, with the space around it (the
+    checker's ``sequence-connector``: the parse reads ", then" there, :func:`_arrows`)."""
+    return [m.span() for m in _ARROW.finditer(text) if m.start() > 0]
+
+
 def _arrows(norm: str, offsets: tuple[int, ...]) -> tuple[str, tuple[int, ...]]:
     """An arrow between two steps read as ", then" (the parser had read "→" as a word: the step after
     it lost, or its verb taken for a noun: reach(Agent, target))."""
-    return _rewritten(norm, offsets, [(*m.span(), ", then ") for m in _ARROW.finditer(norm) if m.start() > 0])
+    return _rewritten(norm, offsets, [(a, b, ", then ") for a, b in arrows(norm)])
 
 
 # "Looking through the camera, the operator identifies ...", "Watching the endoscope image, ...": the

@@ -247,6 +247,12 @@ ROUND_TRIPS = [
     ("Fifth, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),
     ("Last, the arm moves to the home position.", "sequence-connector", "Then, the arm moves to the home position."),
     ("At last, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),
+    # an arrow between steps (read as ", then") had gone unflagged
+    (
+        "The first arm reaches the ring → the first arm grasps it.",
+        "sequence-connector",
+        "The first arm reaches the ring, then the first arm grasps it.",
+    ),
     # "there are" negated: it had been "until there are not rings that are not on their pegs"
     (
         "The procedure is repeated as long as there are rings that are not on their pegs.",

@@ -20,6 +20,7 @@ from core import ltl
 from core.actions import (
     RewrittenStop,
     after_which,
+    arrows,
     in_that_case,
     never_past,
     question_condition,
@@ -307,6 +308,11 @@ class Checker:
             )
         for vs, ve in scene or ():
             local = (*local, finding("scene-action", vs, ve, None, label=s.extra["scene"], verb=s.text[vs:ve]))
+        for a, b in arrows(s.text):
+            # ("→" between two steps: read as ", then" by the analysis, so not in the parse the
+            # connector rule reads)
+            arrow = s.text[a:b].strip()
+            local = (*local, finding("sequence-connector", a, b, ", then ", found=arrow, advice='write ", then"'))
         for cs, ce, words, rewrite in in_that_case(s.text):
             # (read as "if" or "otherwise" by the analysis, so no longer in the parse the connector
             # rule reads)
