@@ -209,7 +209,7 @@ def _negated_existential(tokens: list[Token], head: Token) -> str | None:
     if rel is not None and rel_negs and which and all(t.i in inside for t in rel.subtree):
         # a thing that does not hold of some: it holds of all
         every = "all" if thing.tag_ in ("NNS", "NNPS") else "every"
-        noun = [t for t in thing.subtree if t.i < rel.left_edge.i and t.i not in lead and t.i >= thing.left_edge.i]
+        noun = [t for t in thing.subtree if t.i < rel.left_edge.i and t.i not in lead]
         said = [t for t in rel.subtree if t.i not in rel_negs and t.i not in which]
         return f"{every} " + "".join(t.text_with_ws for t in [*noun, *said]).strip()
     start = min(t.i for t in thing.subtree if t.i not in lead)
