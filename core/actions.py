@@ -558,9 +558,9 @@ _LATE_OTHERWISE = re.compile(
 )
 
 
-# "... by the first arm if it is close to it, or by the second arm if it is not": an otherwise too
+# "... by the first arm if it is close to it, or (and) by the second arm if it is not": an otherwise too
 _OR_IF_NOT = re.compile(
-    r"\b(?:if|when|in case|provided)\b[^;]*?(?P<or>,? or) (?P<clause>(?!otherwise\b)[^;,]*?)"
+    r"\b(?:if|when|in case|provided)\b[^;]*?(?P<or>,? (?:or|and)) (?P<clause>(?!otherwise\b)[^;,]*?)"
     r"(?P<late> if (?:it is |it's |they are |that is |this is |so )?not)(?=[.;!]|$)",
     re.IGNORECASE,
 )

@@ -708,6 +708,8 @@ class _Builder:
                         name, obj = word, None
                     if obj is not None:
                         args.append(self.ref(obj))
+                    elif name == "close_to" and len(args) == 1 and self.refs[int(args[0][1:])].agentive:
+                        args.insert(0, self._implicit_it(args[0], adj))
                     f = ltl.Atom(name, tuple(args))
                 else:
                     prep, obj = self._object_after(toks, pivot)
@@ -779,6 +781,16 @@ class _Builder:
             if t.lemma_.lower() in ("able", "unable", "incapable"):
                 return t.lemma_.lower() != "able"
         return None
+
+    def _implicit_it(self, arm: str, word: Any) -> str:
+        """ "If both arms are (equally) close, the first arm reaches it": closeness of an arm to
+        nothing named is to the thing the text is about, an "it" the pipeline resolves as any other
+        (it had been close_to(first_arm), which no planner knows). The "it" is placed at ``word``,
+        the predicate."""
+        arm_ref = self.refs[int(arm[1:])]
+        it = NounRef(arm_ref.start, arm_ref.end, word.text, "it", "it", word.i, pronoun=True)
+        self.refs.append(it)
+        return f"#{len(self.refs) - 1}"
 
     def _armlike(self, arg: Any) -> bool:
         """An argument that names an arm or an instrument, or a pronoun (resolved later)."""

@@ -512,6 +512,13 @@ class Analyzer:
                     res = resolve_ref(ref, setup, self.profile)
                     if res.agent is None and ref.other and cond.marker in if_markers:
                         return _OTHER_ARM  # "closer to the other arm": than to the step's (_relative_to)
+                    if res.agent is None and ref.anaphoric:
+                        # "with the first arm if it is close to *that arm*": the arm this sentence
+                        # has just named (it had been any arm); an arm of a sentence before stays
+                        # whichever arm does the step, as "the gripper" is
+                        arm = history.in_sentence("ARG0", s_index)
+                        if arm in setup.arm_ids:
+                            return arm
                     return res.agent if res.agent else ltl.Var("Agent")
                 if ref.pronoun and arg not in subjects:
                     # "... if it is close to *it*": a pronoun in the relation's second place is the arm
@@ -696,15 +703,7 @@ class Analyzer:
             # "If the ring is close to the first arm, it grasps the ring", "Where the peg is too far
             # for that arm, it passes the ring": the one arm the condition before it names, nearer
             # than any agent before (it had been the previous agent, or none)
-            named = {
-                res_c.agent
-                for c in local.conditions
-                if c.end <= arg0.start
-                for r in c.refs
-                if r.agentive and not r.pronoun
-                for res_c in [resolve_ref(r, setup, p)]
-                if res_c.agent is not None
-            }
+            named = _arms_named_before(arg0, local, setup, p)
             if len(named) == 1:
                 agent = next(iter(named))
             elif agent is not None and not _handles(agent, None, setup, p) and _handling(la.action, p):
@@ -718,6 +717,16 @@ class Analyzer:
                     ),
                     None,
                 )
+        elif (
+            arg0 is not None
+            and arg0.anaphoric
+            and arg0.agentive
+            and not la.passive
+            and len(named := _arms_named_before(arg0, local, setup, p)) == 1
+        ):
+            # "If the ring is close to the first arm, this arm (that arm) reaches it": the one arm the
+            # condition before it names, as for "it" above (it had been any arm)
+            agent, agent_ref = next(iter(named)), arg0
         elif (
             arg0 is not None
             and arg0.anaphoric
@@ -1140,6 +1149,20 @@ def _stops_end_the_step_before(sentences: list[Sentence]) -> list[Sentence]:
                 acts = (*before.actions[:-1], ended_before)
                 out[k - 1] = _with(before, actions=acts, templates=tuple(a.template for a in acts))
         elif (
+            step is not None
+            and step.action == "repeat"
+            and ongoing in (None, GOAL)
+            and stop.agent is None
+            and (stop.agent_span is None or stop.agent_span.text.lower() in ("we", "you"))
+        ):
+            # "... and we go back to step 1. Stop once the ROI is visible.": after a loop back, a
+            # stop with no doer is the procedure's end, read as "The procedure is repeated until the
+            # ROI is visible" (it had been a wait, one more step at the end of every plan)
+            template = build_template(action_atom("repeat", None, "procedure", with_agent=False), until=until)
+            ends = _with(stop, verb=verb, action="repeat", object="procedure", template=template, condition=None)
+            out[k] = _with(s, actions=(ends,), templates=(template,))
+            continue
+        elif (
             before is None
             or step is None
             or step.action in ("wait", "repeat")
@@ -1534,6 +1557,20 @@ def _copular(local: SentenceLocal) -> bool:
         return False
     roots = [t for t in local.doc if t.dep_ == "ROOT"]
     return bool(roots) and all(t.lemma_ == "be" for t in roots)
+
+
+def _arms_named_before(ref: NounRef, local: SentenceLocal, setup: Setup, p: DomainProfile) -> set[str]:
+    """The arms that the sentence's conditions before ``ref`` name ("If the ring is close to the
+    first arm, it ..." names the first arm)."""
+    return {
+        res.agent
+        for c in local.conditions
+        if c.end <= ref.start
+        for r in c.refs
+        if r.agentive and not r.pronoun
+        for res in [resolve_ref(r, setup, p)]
+        if res.agent is not None
+    }
 
 
 def _contextual(local: SentenceLocal) -> bool:

@@ -4817,3 +4817,81 @@ def test_a_list_of_imperatives_with_no_articles(analyzer: Analyzer) -> None:
             ],
         },
     )
+
+
+def test_an_instrument_case_split_with_and_if_it_is_not(analyzer: Analyzer) -> None:
+    # ", and with the second arm if it is not" had been joined to the condition (with(ring,
+    # second_arm)), and "that arm" had been any arm
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. We reach the ring with the first arm if it is close to that arm, and with the"
+            " second arm if it is not.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+            "The camera finds a ring. The first arm reaches it if it is close to it, and the second arm reaches it"
+            " if it is not.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+        },
+    )
+
+
+def test_this_arm_after_a_condition_that_names_one(analyzer: Analyzer) -> None:
+    # "this arm" (that arm) had been any arm; "the same arm" after a step is still that step's arm
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. If the ring is close to the first arm, this arm reaches it; otherwise, the"
+            " second arm reaches it.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+            "The camera finds a ring. If the ring is close to the second arm, that arm grasps it.": (
+                "grasp(second_arm, ring) ← close_to(ring, second_arm)"
+            ),
+            "The second arm grasps the ring. Then, the same arm lifts it.": "○ lift(second_arm, ring)",
+        },
+    )
+
+
+def test_an_arm_close_to_nothing_named_is_close_to_the_thing(analyzer: Analyzer) -> None:
+    # "If both arms are equally close" had been close_to(first_arm) ∧ close_to(second_arm), which no
+    # planner knows
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. If both arms are equally close, the first arm reaches it.": (
+                "reach(first_arm, ring) ← close_to(ring, first_arm) ∧ close_to(ring, second_arm)"
+            ),
+            "The camera finds a ring. If the first arm is close, it reaches the ring; otherwise, the second arm"
+            " reaches it.": [
+                "reach(first_arm, ring) ← close_to(ring, first_arm)",
+                "reach(second_arm, ring) ← ¬close_to(ring, first_arm)",
+            ],
+        },
+    )
+
+
+def test_a_stop_after_a_loop_back_ends_the_procedure(analyzer: Analyzer) -> None:
+    # "Stop once the ROI is visible." after "go back to step 1" had been a wait, one more step at the
+    # end of every plan; after a lift it still ends the lift
+    loop = (
+        "The camera selects a grasping point. The gripper grasps the tissue at the point and lifts it. If the region"
+        " of interest is not visible, the gripper releases the tissue and we go back to step 1. "
+    )
+    assert_templates(
+        analyzer,
+        {
+            loop + "Stop once the region of interest is visible.": "repeat(procedure) U visible(roi)",
+            loop + "We stop when the region of interest is visible.": "repeat(procedure) U visible(roi)",
+        },
+    )
+    assert_templates(
+        analyzer,
+        {
+            "The gripper lifts the tissue. Stop once the region of interest is visible.": "lift(Agent, tissue) U visible(roi)"
+        },
+    )

@@ -1464,3 +1464,58 @@ def test_a_text_that_stops_at_the_limits_plans_as_shipped() -> None:
     )
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_first_person_text_with_instrument_case_splits_plans_as_shipped() -> None:
+    # "We then reach the ring with the first arm if it is close to that arm, and with the second arm
+    # if it is not" had given the planner with(ring, second_arm), and no plan was found
+    text = (
+        "We use a robot with three arms. Two of them, the first and the second arm, have grippers; the third one has"
+        " a camera.\n\n"
+        "First we identify a ring and its target peg with the camera. We then reach the ring with the first arm if"
+        " it is close to that arm, and with the second arm if it is not. We grasp the ring with the gripper and, if"
+        " the ring is on a peg, we extract it. If the target peg is far from the gripper, we pass the ring to the"
+        " other arm. We then take the ring to the target peg with the arm holding it, and once we are there, we"
+        " place the ring on the peg. Then, we open the gripper and move the arm to its home position. We repeat all"
+        " of this until all rings are on their pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_numbered_list_with_a_tie_break_item_plans_as_shipped() -> None:
+    # "2a. If both arms are equally close, arm 1 reaches it." had been close_to(first_arm), which no
+    # planner knows
+    text = (
+        "Setup: three arms. Arms 1 and 2 have grippers; arm 3 has the camera.\n\n"
+        "1. The camera identifies a ring and its target peg.\n"
+        "2. The arm closest to the ring reaches it.\n"
+        "   2a. If both arms are equally close, arm 1 reaches it.\n"
+        "3. The gripper grasps the ring.\n"
+        "4. If the ring sits on a peg, the gripper pulls it off.\n"
+        "5. If the target peg is out of reach, the ring is handed to the other arm.\n"
+        "6. The arm with the ring reaches the target peg.\n"
+        "7. The gripper puts the ring on the peg.\n"
+        "8. The gripper opens and the arm goes home.\n"
+        "9. Steps 1 to 8 are repeated until no ring is left off its peg.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_numbered_list_that_stops_after_a_loop_back_plans_as_shipped() -> None:
+    # "7. Stop once the region of interest is visible." after "go back to step 1" had been a wait,
+    # one more step at the end of every plan
+    text = (
+        "Setup: three arms. Arms 1 and 2 have grippers; arm 3 has the camera.\n\n"
+        "1. The camera picks a grasping point far from the attachment points.\n"
+        "2. The arm nearest to that point reaches it.\n"
+        "3. The gripper grasps the tissue at the point.\n"
+        "4. The gripper lifts the tissue until the maximum height is reached, the maximum force is reached, or the"
+        " region of interest is visible.\n"
+        "5. If the region of interest is not visible, the gripper pulls the tissue towards the centre of the flap.\n"
+        "6. If the region of interest is still not visible, the gripper releases the tissue and we go back to step 1.\n"
+        "7. Stop once the region of interest is visible.\n"
+    )
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
