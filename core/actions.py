@@ -1932,7 +1932,7 @@ def _verifies(v: Any, p: DomainProfile) -> bool:
     """``v`` asks for a state to hold, no step ("Check whether the ring is on a peg", "Make sure that
     the gripper is open"), as the checker's ``verification`` finding reads it. It had been
     identify(Agent) ← on(ring, peg), make(Agent), verify(Agent)."""
-    return verification(v, p.verification_verbs, p.person_nouns | {"you", "we", "i"}) is not None
+    return verification(v, p.verification_verbs) is not None
 
 
 def _again(v: Any) -> bool:

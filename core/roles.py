@@ -265,11 +265,13 @@ def _cut_main_clause(doc: Any, start: int, end: int, profile: DomainProfile) -> 
 _SURE_DEPS = ("acomp", "oprd", "ccomp", "amod", "xcomp")
 
 
-def verification(v: Any, verbs: Container[str], speakers: Container[str]) -> Any | None:
+def verification(v: Any, verbs: Container[str]) -> Any | None:
     """The last word of ``v`` when it asks for a state to hold and is no step: a verb of checking
-    (``verbs``: "check", "verify", "make sure") with a clause, said to the reader (no subject, or
-    one of ``speakers``): "Check whether the ring is on a peg", "Make sure that the gripper is open"
-    ("sure" is the last word). None otherwise: "The camera checks the ring" is the camera's step."""
+    (``verbs``: "check", "verify", "make sure") with a clause: "Check whether the ring is on a peg",
+    "Make sure that the gripper is open" ("sure" is the last word), "The camera checks whether the
+    ring is on a peg" (whoever checks: the planners know no check, and the state is the condition
+    of the steps it decides; the camera's check had been identify(third_arm) ← on(ring, peg), and
+    no plan was found). None otherwise: "The camera checks the ring" is the camera's step."""
     sure = next((c for c in v.children if c.lower_ in ("sure", "certain") and c.dep_ in _SURE_DEPS), None)
     name = f"{v.lemma_.lower()} {sure.lower_}" if sure is not None else v.lemma_.lower()
     if name not in verbs:
@@ -278,8 +280,7 @@ def verification(v: Any, verbs: Container[str], speakers: Container[str]) -> Any
         c.dep_ in ("ccomp", "advcl") and (c.pos_ in ("VERB", "AUX") or c.tag_.startswith("VB") or c.tag_ == "MD")
         for c in (*v.children, *(sure.children if sure is not None else ()))
     )
-    subj = next((c for c in v.children if c.dep_ == "nsubj"), None)
-    if not clause or (subj is not None and subj.lemma_.lower() not in speakers):
+    if not clause:
         return None
     return sure if sure is not None and sure.i > v.i else v
 

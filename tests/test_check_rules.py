@@ -153,7 +153,11 @@ def test_a_state_to_check_is_no_step() -> None:
         ("verification", "Make sure")
     ]
     assert [(r, span) for r, span, _ in findings("Check whether the ring is on a peg.")] == [("verification", "Check")]
-    # checking a thing is the camera's step (so is "the camera checks whether ...")
+    # whoever checks: "the camera checks whether ..." had passed, and the planner knew no
+    # identify(third_arm) of no thing; checking a thing is still the camera's step
+    assert [(r, span) for r, span, _ in findings("The camera checks whether the ring is on the peg.")] == [
+        ("verification", "checks")
+    ]
     assert findings("The camera checks the ring.") == []
 
 
@@ -236,7 +240,7 @@ def test_before_has_no_rewrite_when_the_profile_gives_none() -> None:
     [
         "The camera selects the next needle.",
         "The gripper moves the ring next to the peg.",
-        "The camera checks whether the ring is on the peg.",
+        "The camera checks the ring.",
         "Grasp the ring and lift it.",
         "If the ring is close to the first arm, the first arm reaches it; otherwise, the second arm reaches it.",
         "The ring lay on the board.",

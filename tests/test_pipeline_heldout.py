@@ -4895,3 +4895,15 @@ def test_a_stop_after_a_loop_back_ends_the_procedure(analyzer: Analyzer) -> None
             "The gripper lifts the tissue. Stop once the region of interest is visible.": "lift(Agent, tissue) U visible(roi)"
         },
     )
+
+
+def test_the_cameras_check_whether_is_no_step(analyzer: Analyzer) -> None:
+    # "The camera then checks whether the ring is on a peg" had been identify(third_arm) ← on(ring,
+    # peg), which no planner knows; the state it checks is still what "If it is" asks
+    doc = analyzer.analyze(
+        THREE_ARMS + "The camera finds a ring. The first arm grasps it. The camera then checks whether the ring is on"
+        " a peg. If it is, the gripper extracts the ring."
+    )
+    check, extract = doc.sentences[-2:]
+    assert (check.kind, check.templates) == ("descriptive", ())
+    assert [ltl.unicode(t) for t in extract.templates] == ["extract(Agent, ring) ← on(ring, peg)"]

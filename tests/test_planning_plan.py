@@ -1519,3 +1519,24 @@ def test_a_numbered_list_that_stops_after_a_loop_back_plans_as_shipped() -> None
     )
     for name in ("tissue-n5-000", "tissue-n5-001"):
         assert_text_plans_as_shipped(text, "tissue", f"tissue-n5/{name}.json")
+
+
+@pytest.mark.parametrize(
+    "check",
+    [
+        # the camera's check is no step, and "If it is" asks what it checks
+        "The camera then checks whether the ring is on a peg. If it is, the gripper extracts the ring.",
+        # identifying the ring an arm holds changes nothing (it had turned the focus to the next ring)
+        "The camera then identifies the ring. If it is on a peg, the gripper extracts it.",
+    ],
+)
+def test_a_camera_that_looks_at_the_ring_in_hand_plans_as_shipped(check: str) -> None:
+    text = EQUIPPED + (
+        "The camera identifies a ring and its target peg. To pick up the ring, the arm that is closer to it reaches"
+        f" it and grasps it. {check} If the target peg is too far away from the gripper, the ring is passed to the"
+        " other arm. To place the ring, the arm holding it reaches the target peg, and the gripper puts the ring on"
+        " it. Then, the gripper opens and the arm goes back to its home position. The camera identifies the next"
+        " ring, and the robot does the same again, until all rings are on their pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")

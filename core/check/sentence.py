@@ -134,11 +134,10 @@ def _verification_findings(doc: Doc, vocab: CheckVocab) -> list[Finding]:
     ring is on a peg": a main verb of checking with a clause, a state to hold and no step ("The
     camera checks the ring", with an object, is the camera's step)."""
     out: list[Finding] = []
-    speakers = vocab.surgeon_nouns | {"you", "we"}
     for v in main_verbs(doc):
-        last = verification(v, vocab.verification_verbs, speakers)
+        last = verification(v, vocab.verification_verbs)
         if last is None:
-            continue  # "The camera checks whether the ring is on the peg": the camera's step
+            continue  # "The camera checks the ring": the camera's step
         out.append(
             finding(
                 "verification",

@@ -124,6 +124,9 @@ noop(open,gripper,t) :- not closed_any(t).
 % identifying the ring that is in focus already (the ring to work on next) changes nothing: "The
 % camera keeps track of the rings. It identifies a ring ..." had identified each ring twice
 noop(identify,ring,t) :- holds(current(R),t), next_ring(R,t).
+% ... and so does identifying it while an arm holds it: "The first arm grasps the ring. The camera
+% then identifies the ring." (it had turned the focus to the next ring, and no plan was found)
+noop(identify,ring,t) :- holds(current(R),t), inhand(R,t).
 poss(release,A,ring,t)  :- denotes(ring,R,t), holds(hold(A,R),t).
 poss(move,A,ring,t)     :- to_ring(A,t).
 poss(move,A,ring,t)     :- to_peg(A,t).
