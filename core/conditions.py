@@ -409,6 +409,9 @@ class _Builder:
             and t.i not in timed
             and t.lower_ not in ("still", "yet", "already", "also", "longer", "fully")
         ]
+        done = self._step_done(toks)
+        if done is not None:
+            return ltl.Not(done) if negated else done
         # "becomes/remains visible": a copular verb, not an event
         cops = [
             t
@@ -753,6 +756,27 @@ class _Builder:
         if negated:
             return f.operand if isinstance(f, ltl.Not) else ltl.Not(f)
         return f
+
+    def _step_done(self, toks: list[Any]) -> ltl.Formula | None:
+        """ "when that (this, this step, the lift) is done (finished, complete)": the step before is done,
+        the bare ``done`` that the pipeline reads as "When done" (a next). It had been done(that),
+        which no planner knows, and "that" became what the step after it acts on."""
+        content = [t for t in toks if t.dep_ not in ("aux", "auxpass", "neg", "advmod", "det") and t.lemma_ != "be"]
+        if len(content) != 2:
+            return None
+        subj, state = content
+        if subj.dep_ not in ("nsubj", "nsubjpass") or not (
+            # (not "it": "lifts the tissue until it is done" is the tissue's state)
+            subj.lower_ in ("this", "that", "everything")
+            or subj.lemma_.lower() in ("step", "action")
+            and any(c.lower_ in ("this", "that") for c in subj.children)
+            # "when the lift (the transfer) is complete": a step named by its noun
+            or subj.pos_ == "NOUN"
+            and self.profile.canonical_verb(subj.lemma_.lower()) is not None
+        ):
+            return None
+        word = state.lower_ if state.lower_ in self.profile.completion_predicates else state.lemma_.lower()
+        return ltl.Atom(word) if word in self.profile.completion_predicates else None
 
     def _quantity(self, t: Any) -> bool:
         """``t`` is a unit with its number ("2 N", "3 cm"), a limit written as a quantity."""

@@ -4907,3 +4907,19 @@ def test_the_cameras_check_whether_is_no_step(analyzer: Analyzer) -> None:
     check, extract = doc.sentences[-2:]
     assert (check.kind, check.templates) == ("descriptive", ())
     assert [ltl.unicode(t) for t in extract.templates] == ["extract(Agent, ring) ← on(ring, peg)"]
+
+
+def test_when_that_is_done_is_the_next_step(analyzer: Analyzer) -> None:
+    # "When that is done" had been done(that), which no planner knows, and "it" after it was "that"
+    assert_templates(
+        analyzer,
+        {
+            "The first arm reaches the ring. When that is done, the gripper grasps it.": "○ grasp(Agent, ring)",
+            "The first arm reaches the ring. When this step is complete, the gripper grasps it.": (
+                "○ grasp(Agent, ring)"
+            ),
+            "The first arm lifts the tissue. When the lift is done, the gripper releases it.": (
+                "○ release(Agent, tissue)"
+            ),
+        },
+    )

@@ -1540,3 +1540,17 @@ def test_a_camera_that_looks_at_the_ring_in_hand_plans_as_shipped(check: str) ->
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_text_of_when_clauses_plans_as_shipped() -> None:
+    # "When that is done, the arm that holds the ring reaches the target peg" had been done(that)
+    text = EQUIPPED + (
+        "The camera identifies a ring and its target peg. When the ring is nearer to the first arm than to the second"
+        " arm, then the first arm reaches it; when it is not, the second arm reaches it. When the ring has been"
+        " reached, the gripper grasps it. When the ring is on a peg, the gripper then extracts it. When the target"
+        " peg cannot be reached by the gripper, the ring is handed over to the other arm. When that is done, the arm"
+        " that holds the ring reaches the target peg and places the ring on it. The gripper then opens and the arm"
+        " moves to its home position. This continues until all rings are on their pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
