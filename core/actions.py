@@ -1864,6 +1864,20 @@ def _repairs(doc: Any, profile: DomainProfile) -> dict[int, str]:
         ):
             out[t.i] = low  # an imperative read as a noun: "Place the ring ..."
         elif (
+            t.i == 0
+            and t.pos_ == "ADJ"
+            and low in profile.verb_to_action
+            and nxt is not None
+            and nxt.pos_ == "NOUN"
+            and (t.head.i == nxt.i or nxt.head.i == t.i)
+            and t.i + 2 < len(doc)
+            and (doc[t.i + 2].text in (",", ";") or doc[t.i + 2].lower_ in ("and", "then"))
+        ):
+            # "Open gripper, move arm home.", "Release tissue, select new point.": an imperative of a
+            # note with no articles, read as an adjective (of its noun, or of the verb after it: the
+            # open was lost, and the gripper became the move's subject)
+            out[t.i] = low
+        elif (
             t.pos_ in ("ADV", "ADJ")
             and low in profile.verb_to_action
             and t.i > 0
@@ -2266,23 +2280,59 @@ def _copula_gaps(doc: Any, profile: DomainProfile) -> list[tuple[int, int, int, 
     for t in doc:
         if t.lower_ not in markers or t.pos_ not in ("SCONJ", "ADP", "ADV"):
             continue
+        until = t.lower_ in ("until", "till")
         end = t.i + 1
-        while end < len(doc) and doc[end].text not in (",", ";", ":", ".", "!", "?") and doc[end].lower_ not in markers:
+        while end < len(doc) and doc[end].lower_ not in markers:
+            if doc[end].text in (",", ";", ":", ".", "!", "?") and not (until and _list_goes_on(doc, end)):
+                break
             end += 1
         start = t.i + 1
+        # (a limit named alone only where no state of the list has its verb: "until the maximum
+        # height or force is reached" shares it)
+        limits = until and not any(w.pos_ in ("VERB", "AUX") for w in doc[start:end])
         for j in range(start, end + 1):
             joined = (
                 j < end
                 and doc[j].lower_ in ("or", "and")
                 and j + 1 < end
                 and doc[j + 1].pos_ in ("DET", "NOUN", "PROPN")
-            )
+            ) or (j < end and doc[j].text == ",")
             if j == end or joined:
-                gap = _copula_gap(doc[start:j])
+                gap = _copula_gap(doc[start:j]) or (_bare_limit(doc[start:j], profile) if limits else None)
                 if gap is not None:
                     out.append(gap)
                 start = j + 1
     return out
+
+
+def _list_goes_on(doc: Any, comma: int) -> bool:
+    """The comma at ``comma`` joins one more state of an until's list written without verbs: "until
+    max height, max force, or ROI visible" (a noun phrase, or "or" and one, follows it)."""
+    k = comma + 1
+    if k < len(doc) and doc[k].lower_ in ("or", "and"):
+        k += 1
+    return (
+        k < len(doc)
+        and doc[k].pos_ in ("DET", "NOUN", "PROPN", "ADJ")
+        and not any(w.pos_ in ("VERB", "AUX") for w in doc[comma + 1 : next_stop(doc, comma + 1)])
+    )
+
+
+def next_stop(doc: Any, start: int) -> int:
+    """The index of the first punctuation mark at or after ``start`` (or the end)."""
+    return next((w.i for w in doc[start:] if w.text in (",", ";", ":", ".", "!", "?")), len(doc))
+
+
+def _bare_limit(span: Any, profile: DomainProfile) -> tuple[int, int, int, str] | None:
+    """ "until max height", "until the maximum force", "until the height limit": a limit named with
+    no verb, read as "... is reached" (it had been roi, the last noun of the list)."""
+    words = [w for w in span if w.pos_ != "DET"]
+    if len(words) != 2 or words[1].pos_ not in ("NOUN", "PROPN"):
+        return None
+    first, head = words
+    if first.lower_ not in profile.threshold_adjectives and head.lemma_.lower() != "limit":
+        return None
+    return span[0].idx, head.idx + len(head.text), span[-1].idx + len(span[-1].text), "is reached"
 
 
 def _copula_fix(text: str, offsets: tuple[int, ...], gap: tuple[int, int, int, str]) -> tuple[int, int, str]:
@@ -2310,6 +2360,10 @@ def _copula_gap(span: Any) -> tuple[int, int, int, str] | None:
             and nxt.lower_ in _STATE_WORDS
         ):
             return True  # "if the target peg/VBP out of reach": a compound's head read as a verb of a singular
+        if w.pos_ == "X" and prev is not None and prev.tag_ == "NN":
+            # "if target peg far from gripper": the head of a compound the tagger could not place
+            # (XX), before a state word
+            return nxt is not None and (nxt.tag_ in ("JJ", "VBN") or nxt.lower_ in _STATE_WORDS)
         return w.tag_ == "VBG" and nxt is not None and (nxt.tag_ in ("JJ", "VBN") or nxt.lower_ in _STATE_WORDS)
 
     if len(span) < 2 or any(
@@ -2535,6 +2589,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _object_conjunct,
         _labelled_step_under_its_label,
         _verb_joined_to_a_noun,
+        _let_go_split,
         _destination_of_the_carrier,
         _modifier_conjunct,
         _subject_read_as_conjunct,
@@ -2605,6 +2660,27 @@ def _verb_joined_to_a_noun(doc: Any, profile: DomainProfile) -> _Tree | None:
         cc = next((c for c in noun.children if c.dep_ == "cc" and c.i < t.i), None)
         if cc is not None:
             heads[cc.i] = verb.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _let_go_split(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "the second arm takes the ring and the first arm lets go of it": the parser joined "go" to
+    the first verb, and "lets" became a verb of its own (release(first_arm) of nothing, and a move
+    of the second arm). A "go" right after "let" is that let's, as "lets go of" is parsed alone."""
+    for t in doc:
+        let = doc[t.i - 1] if t.i > 0 else None
+        if (
+            t.lower_ != "go"
+            or let is None
+            or let.lemma_.lower() != "let"
+            or t.head.i == let.i
+            or let.head.i == t.i  # ("... and lets go": "lets" hangs on "go", read right)
+            or t.dep_ not in ("conj", "dep", "ccomp", "advcl")
+        ):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[t.i], deps[t.i] = let.i, "xcomp"
         return heads, deps, pos, tags, lemmas
     return None
 
@@ -3525,6 +3601,21 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
             cur = head
             continue
         if d == "dep" and cur.tag_ in ("VBZ", "VBP"):
+            cur = head
+            continue
+        if (
+            d == "advcl"
+            and cur is t
+            and cur.tag_ in ("VB", "VBP")
+            and head.tag_ == "VB"
+            and head.i > cur.right_edge.i + 1
+            and t.doc[cur.right_edge.i + 1].text == ","
+            and (cur.left_edge.i == 0 or t.doc[cur.left_edge.i - 1].text in (",", ":", ";"))
+            and not any(c.dep_ in ("mark", "aux", "nsubj", "nsubjpass") for c in cur.children)
+            and profile.canonical_verb(cur.lemma_.lower()) is not None
+        ):
+            # "If the ROI is still not visible, release tissue, select new point.": the parser hung
+            # the first imperative of the list on the next one, as a clause of it (the release was lost)
             cur = head
             continue
         if _listed_imperative(cur):

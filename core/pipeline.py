@@ -450,6 +450,7 @@ class Analyzer:
         out = _goes_on_with_its_object(out)
         out = _done_first_steps(out, self.profile)
         out = _kept_on(out)
+        out = _handovers(out)
         out = _tie_breaks(out, setup, self.profile)
         return DocumentResult(
             text=text,
@@ -766,6 +767,19 @@ class Analyzer:
                 extra["received_by"] = res.agent if res is not None else None
                 for key in ("ambiguous_agent", "agent_candidates"):
                     extra.pop(key, None)
+        elif (
+            action == "grasp"
+            and la.source is not None
+            and la.source.pronoun
+            and last_agent in setup.arm_ids
+            and last_agent != agent
+            and agent in setup.arm_ids
+            and _handles(last_agent, None, setup, p)
+        ):
+            # "The first arm grasps the ring. ... the other arm takes the ring from it": "it" is the
+            # arm before, the giver (it had been a grasp of a ring held already)
+            action, agent, agent_ref = "transfer", last_agent, la.source
+            extra["received_by"] = res.agent if res is not None else None
         handled = p.handling_senses.get(la.verb)
         if handled is not None and _handles(agent, arg0, setup, p):
             # "PSM-1 picks the ring if it is nearer": a gripper arm picks a thing up; it was a
@@ -1271,6 +1285,56 @@ def _kept_on(sentences: list[Sentence]) -> list[Sentence]:
                 atom, condition=prev.condition, next_=isinstance(prev.template, ltl.Next), until=until
             )
             acts[i - 1 : i + 1] = [_with(prev, template=template, extra={**prev.extra, "kept_on": a.verb_span.start})]
+        if len(acts) != len(s.actions):
+            out[k] = _with(s, actions=tuple(acts), templates=tuple(x.template for x in acts))
+    return out
+
+
+def _handovers(sentences: list[Sentence]) -> list[Sentence]:
+    """ "The second arm takes the ring and the first arm lets go of it (opens its gripper)": a grasp
+    by one arm, then the release by another, is the hand-over of the thing, which the arm that lets
+    go does (``transfer(first_arm, ring)``, as "the first arm hands the ring to the second arm"). It
+    had been a grasp of a thing already held, which no planner can do, then a release."""
+    out = list(sentences)
+    for k, s in enumerate(out):
+        acts = list(s.actions)
+        for i in range(len(acts) - 2, -1, -1):
+            take, let_go = acts[i], acts[i + 1]
+            # (a receiver named, or "the other arm": the one that does not hold it)
+            other = take.agent_span is not None and re.search(r"\b(?:other|another)\b", take.agent_span.text, re.I)
+            if (
+                take.action != "grasp"
+                or let_go.action not in ("release", "open")
+                or (take.agent is None and not other)
+                or take.agent == let_go.agent
+                and take.agent is not None
+                or take.object is None
+                or let_go.object not in (take.object, None, "gripper")
+                or take.condition != let_go.condition
+            ):
+                continue
+            template = build_template(
+                action_atom("transfer", let_go.agent, take.object),
+                condition=take.condition,
+                next_=isinstance(take.template, ltl.Next),
+            )
+            # the giver's phrase is the doer's; the receiver's stays in received_by
+            extra = {k: v for k, v in take.extra.items() if k not in ("ambiguous_agent", "agent_candidates")}
+            extra.update({k: v for k, v in let_go.extra.items() if k in ("ambiguous_agent", "agent_candidates")})
+            roles = dict(take.roles)
+            if let_go.agent_span is not None:
+                roles["ARG0"] = let_go.agent_span
+            acts[i : i + 2] = [
+                _with(
+                    take,
+                    action="transfer",
+                    agent=let_go.agent,
+                    agent_span=let_go.agent_span,
+                    roles=roles,
+                    template=template,
+                    extra={**extra, "received_by": take.agent, "let_go": let_go.verb_span.start},
+                )
+            ]
         if len(acts) != len(s.actions):
             out[k] = _with(s, actions=tuple(acts), templates=tuple(x.template for x in acts))
     return out

@@ -346,6 +346,19 @@ def _opens_a_clause(doc: Any, start: int) -> bool:
 _TIME_NOUNS = frozenset({"time", "moment", "instant", "stage", "phase", "step", "day", "minute", "second"})
 
 
+def _then_after(doc: Any, start: int, end: int) -> int:
+    """Where an until's states end: before ", then" (", and then", "and then") with the next step
+    ("lifts the tissue until the ROI is visible, and then it releases the tissue"), which had been
+    one more state of the until (``visible(roi) ∧ release(roi, tissue)``); else ``end``."""
+    for k in range(start + 2, end - 1):
+        if doc[k].lower_ == "then" and doc[k - 1].text in (",", "and") and doc[k + 1].pos_ in ("VERB", "PRON", "DET"):
+            cut = k - 1
+            while cut > start + 1 and doc[cut - 1].text in (",", "and"):
+                cut -= 1
+            return cut
+    return end
+
+
 def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
     """Every marked subordinate clause (condition, temporal, loop) with the tokens it covers."""
     segs = segments(doc, profile)
@@ -425,6 +438,8 @@ def clause_regions(doc: Any, profile: DomainProfile) -> list[ClauseRegion]:
             end = verbless
         elif (marker in ("until", "till") and not opens_segment) or clause_head is None:
             end = seg_end
+            if marker in ("until", "till"):
+                end = _then_after(doc, t.i, seg_end)
         else:
             # "In case the ring's peg is too far ..., the ring is handed to the other arm": the parser
             # made the main clause (its own subject, after a comma) a conjunct of the opening one's verb

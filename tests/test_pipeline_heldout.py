@@ -4923,3 +4923,79 @@ def test_when_that_is_done_is_the_next_step(analyzer: Analyzer) -> None:
             ),
         },
     )
+
+
+def test_an_until_list_of_limits_with_no_verbs(analyzer: Analyzer) -> None:
+    # "until max height, max force, or ROI visible" had been U roi (the last noun of the list)
+    assert_templates(
+        analyzer,
+        {
+            "The gripper lifts the tissue until max height, max force, or ROI visible.": (
+                "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force) ∨ visible(roi))"
+            ),
+            "Lift tissue until the height limit or the force limit.": (
+                "lift(Agent, tissue) U (reached(max_height) ∨ reached(max_force))"
+            ),
+        },
+    )
+
+
+def test_a_step_after_an_until_and_then(analyzer: Analyzer) -> None:
+    # the step after ", (and) then" had been one more state of the until: visible(roi) ∧ release(roi)
+    assert_templates(
+        analyzer,
+        {
+            "Lift the tissue until the ROI is visible, then release it.": [
+                "lift(Agent, tissue) U visible(roi)",
+                "○ release(Agent, tissue)",
+            ],
+            "The gripper lifts the tissue until the region of interest is visible, and then it releases the tissue.": [
+                "lift(Agent, tissue) U visible(roi)",
+                "○ release(Agent, tissue)",
+            ],
+            "The gripper lifts the tissue until the ROI is visible or the force limit is reached.": (
+                "lift(Agent, tissue) U (visible(roi) ∨ reached(max_force))"
+            ),
+        },
+    )
+
+
+def test_a_note_of_imperatives_with_no_articles(analyzer: Analyzer) -> None:
+    # "Open gripper" had been an adjective (the open lost), "release tissue" a clause of the select,
+    # and "If target peg far from gripper" the condition gripper
+    assert_templates(
+        analyzer,
+        {
+            "Open gripper, move arm home.": ["open(Agent, gripper)", "move(Agent, home)"],
+            "If ROI still not visible: release tissue, select new point.": [
+                "release(Agent, tissue) ← ¬visible(roi)",
+                "select(Agent, point) ← ¬visible(roi)",
+            ],
+            "The camera finds a ring. If target peg far from gripper: transfer ring to other arm.": (
+                "transfer(Agent, ring) ← ¬close_to(peg, Agent)"
+            ),
+            "Open grippers are shown.": [],
+        },
+    )
+
+
+def test_a_hand_over_said_as_a_take_and_a_let_go(analyzer: Analyzer) -> None:
+    # a grasp of the ring another arm holds had been a grasp (which no planner can do) and a
+    # release; "lets go of it" after "and" had been release(first_arm) of nothing and a move
+    grasped = "The first arm grasps the ring. "
+    assert_templates(
+        analyzer,
+        {
+            grasped + "Then, the second arm takes the ring and the first arm lets go of it.": (
+                "○ transfer(first_arm, ring)"
+            ),
+            grasped + "If the target peg is not close to the gripper, the other arm grasps the ring and the gripper"
+            " releases it.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+            grasped + "If the target peg is not close to the gripper, the other arm takes the ring from it.": (
+                "transfer(first_arm, ring) ← ¬close_to(peg, Agent)"
+            ),
+            # one arm that grasps and lets go is no hand-over
+            "The gripper grasps the ring and releases it.": ["grasp(Agent, ring)", "release(Agent, ring)"],
+            "The camera finds a ring on a peg. The second arm takes the ring from it.": "grasp(second_arm, ring)",
+        },
+    )

@@ -81,13 +81,9 @@ EXPECTED = {
             ],
         ),
         ("procedural", [("lift", None, "needle", ("next",), "○ lift(Agent, needle)")]),
-        (
-            "procedural",
-            [
-                ("grasp", None, "needle", ("next",), "○ grasp(Agent, needle)"),
-                ("release", "first_arm", "needle", ("next",), "○ release(first_arm, needle)"),
-            ],
-        ),
+        # "the other needle driver grasps the needle and the first needle driver releases it": the
+        # hand-off, which the arm that lets go does
+        ("procedural", [("transfer", "first_arm", "needle", ("next",), "○ transfer(first_arm, needle)")]),
         ("procedural", [("move", "second_arm", "tissue", ("next",), "○ move(second_arm, tissue)")]),
         ("procedural", [("repeat", None, "procedure", ("until",), "repeat(procedure) U held(needle, second_arm)")]),
     ],

@@ -1554,3 +1554,37 @@ def test_a_text_of_when_clauses_plans_as_shipped() -> None:
     )
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_note_with_no_articles_plans_as_shipped() -> None:
+    peg_text = EQUIPPED + (
+        "- Camera: identify ring and target peg.\n"
+        "- Closest arm: reach ring, grasp ring.\n"
+        "- If ring on peg: extract ring.\n"
+        "- If target peg far from gripper: transfer ring to other arm.\n"
+        "- Arm holding ring: reach target peg, place ring.\n"
+        "- Open gripper, move arm home.\n"
+        "- Repeat until all rings on pegs.\n"
+    )
+    tissue_text = EQUIPPED + (
+        "- Camera: select grasping point far from attachment points.\n"
+        "- Closest arm: reach point, grasp tissue.\n"
+        "- Lift tissue until max height, max force, or ROI visible.\n"
+        "- If ROI not visible: move tissue toward flap centre.\n"
+        "- If ROI still not visible: release tissue, select new point.\n"
+        "- Repeat until ROI visible.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(peg_text, "peg", f"peg/{name}.json")
+    for name in ("tissue-n5-000", "tissue-n5-001"):
+        assert_text_plans_as_shipped(tissue_text, "tissue", f"tissue-n5/{name}.json")
+
+
+def test_a_hand_over_in_detail_plans_as_shipped() -> None:
+    text = shipped_text("peg").replace(
+        "the gripper transfers the ring to the other arm",
+        "the other arm grasps the ring too, and the gripper that held it opens",
+    )
+    assert "grasps the ring too" in text
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
