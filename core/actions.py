@@ -679,7 +679,8 @@ _FRONTED_TOOL = re.compile(
 
 # "... passes the ring to the second arm, which places it on the peg": a step of the arm named
 _ARM_WHICH = re.compile(
-    r"(?P<np>\bthe (?:(?:first|second|third|other|left|right|middle|camera|gripper) )+arm|\bPSM ?\d|\bECM\b)"
+    r"(?P<np>\bthe (?:(?:first|second|third|other|left|right|middle|camera|gripper|closer|closest|nearer|nearest) )*"
+    r"(?:arm|gripper)|\bPSM ?\d|\bECM\b)"
     r"(?P<rel>, (?:which|who) )(?=(?:then |now )?(?!(?:holds|has|carries|keeps|is|remains|stays)\b)[a-z]+s\b)",
 )
 

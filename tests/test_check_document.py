@@ -269,6 +269,12 @@ ROUND_TRIPS = [
         "loop-connector",
         "The procedure is repeated until there is no ring on the board.",
     ),
+    # "except when" is "unless": it had passed, and the transfer was done always
+    (
+        "The gripper transfers the ring to the other arm, except when the target peg is close to it.",
+        "condition-connector",
+        "The gripper transfers the ring to the other arm, if the target peg is not close to it.",
+    ),
 ]
 
 

@@ -4999,3 +4999,31 @@ def test_a_hand_over_said_as_a_take_and_a_let_go(analyzer: Analyzer) -> None:
             "The camera finds a ring on a peg. The second arm takes the ring from it.": "grasp(second_arm, ring)",
         },
     )
+
+
+def test_except_when_is_unless(analyzer: Analyzer) -> None:
+    # "except when C" had been lost, and the transfer done always
+    assert_templates(
+        analyzer,
+        {
+            "The gripper grasps the ring. Except when the target peg is close to the gripper, the gripper transfers"
+            " the ring to the other arm.": "transfer(Agent, ring) ← ¬close_to(peg, Agent)",
+            "The gripper grasps the ring. The gripper extracts the ring, except if it is on the board.": (
+                "extract(Agent, ring) ← ¬on(ring, board)"
+            ),
+        },
+    )
+
+
+def test_a_step_in_a_relative_clause_on_the_closer_arm(analyzer: Analyzer) -> None:
+    # "..., which extracts it if it is on a peg" had been lost, its condition given to the grasp
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. It is then grasped by the closer arm, which extracts it if it is on a peg.": [
+                "○ grasp(Agent, ring)",
+                "○ (extract(Agent, ring) ← on(ring, peg))",
+            ],
+            "The camera finds a ring. The ring is held by the gripper, which holds it firmly.": "grasp(Agent, ring)",
+        },
+    )
