@@ -3872,8 +3872,8 @@ def test_a_relative_clause_after_a_comma_on_an_arm_is_its_step(analyzer: Analyze
                 "transfer(first_arm, ring)",
                 "place(second_arm, ring)",
             ],
-            # a state of the arm is no step
-            "Move the ring to the second arm, which holds it.": "move(Agent, ring)",
+            # a state of the arm is no step (the move of the ring to the arm is the hand-over)
+            "Move the ring to the second arm, which holds it.": "transfer(Agent, ring)",
             "The camera arm, which is fixed, finds a ring.": "identify(third_arm, ring)",
         },
     )
@@ -5025,5 +5025,20 @@ def test_a_step_in_a_relative_clause_on_the_closer_arm(analyzer: Analyzer) -> No
                 "○ (extract(Agent, ring) ← on(ring, peg))",
             ],
             "The camera finds a ring. The ring is held by the gripper, which holds it firmly.": "grasp(Agent, ring)",
+        },
+    )
+
+
+def test_a_thing_brought_to_another_arm_is_handed_over(analyzer: Analyzer) -> None:
+    # "brings (moves, carries) the ring over to the second arm" had been move(first_arm, ring)
+    grasped = "The first arm grasps the ring. "
+    assert_templates(
+        analyzer,
+        {
+            grasped + "The first arm brings the ring over to the second arm.": "transfer(first_arm, ring)",
+            grasped + "The gripper carries the ring over to the other gripper.": "transfer(Agent, ring)",
+            # a move of the arm itself, or of the thing to a place, stays a move
+            grasped + "The first arm moves to the second arm.": "move(first_arm, second_arm)",
+            grasped + "The first arm moves the ring to the target peg.": "move(first_arm, peg)",
         },
     )

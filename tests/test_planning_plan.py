@@ -1580,11 +1580,15 @@ def test_a_note_with_no_articles_plans_as_shipped() -> None:
         assert_text_plans_as_shipped(tissue_text, "tissue", f"tissue-n5/{name}.json")
 
 
-def test_a_hand_over_in_detail_plans_as_shipped() -> None:
-    text = shipped_text("peg").replace(
-        "the gripper transfers the ring to the other arm",
+@pytest.mark.parametrize(
+    "hand_over",
+    [
         "the other arm grasps the ring too, and the gripper that held it opens",
-    )
-    assert "grasps the ring too" in text
+        "the gripper brings the ring over to the other arm",
+    ],
+)
+def test_a_hand_over_in_other_words_plans_as_shipped(hand_over: str) -> None:
+    text = shipped_text("peg").replace("the gripper transfers the ring to the other arm", hand_over)
+    assert hand_over in text
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
