@@ -3855,6 +3855,23 @@ def _let_go(t: Any) -> bool:
     )
 
 
+_DURATIONS = frozenset({"second", "sec", "s", "ms", "millisecond", "minute", "min", "hour", "time", "while"})
+
+
+def _lasts(t: Any) -> bool:
+    """ "Each transfer should take less than 5 seconds", "The lift takes a while": how long a step
+    lasts, no step (it had been grasp(Agent), "take" as a taking)."""
+    return t.lemma_.lower() in ("take", "last", "need", "require") and any(
+        c.dep_ in ("dobj", "npadvmod") and c.lemma_.lower() in _DURATIONS for c in t.children
+    )
+
+
+def says_how_long(doc: Any) -> bool:
+    """The sentence's main verb says how long a step lasts (:func:`_lasts`): no step, but a limit of
+    time the templates cannot hold, which the checker names (``quantity``)."""
+    return any(t.dep_ == "ROOT" and _lasts(t) for t in doc)
+
+
 def _works_with_arms(t: Any, profile: DomainProfile) -> bool:
     """ "We work with three arms", "The system operates with two arms": a use of the arms, as "We use
     three arms" is, not a step (it had been work(Agent), and the setup paragraph a procedure)."""
@@ -3878,7 +3895,7 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             continue
         if not _is_main(t, profile, frozenset(in_region)):
             continue
-        if t.lemma_.lower() in profile.use_verbs or _works_with_arms(t, profile):
+        if t.lemma_.lower() in profile.use_verbs or _works_with_arms(t, profile) or _lasts(t):
             continue
         if t.lower_ == "go" and t.dep_ in ("xcomp", "ccomp") and _let_go(t.head):
             continue  # "lets go of": the action is *let go* (release), on "let"

@@ -844,3 +844,14 @@ def test_a_yes_no_question_is_flagged_as_a_condition(analyzer) -> None:  # type:
     assert [d.rule for d in hits][:1] == ["condition-connector"]
     assert "If the ring is closer to the first arm, ..." in hits[0].message
     assert all(d.rule != "no-action" for d in hits)
+
+
+def test_how_long_a_step_takes_is_no_step_but_is_named(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # "Each transfer should take less than 5 seconds" had been grasp(Agent) ("take" as a taking),
+    # which no planner knows; it is no step, and the limit of time it sets is not in any template
+    doc = run(analyzer, SETUP + LEAD + "Each transfer should take less than 5 seconds.")
+    assert (doc.sentences[-1].kind, doc.sentences[-1].actions) == ("descriptive", ())
+    assert [(d.rule, doc.text[d.start : d.end]) for d in in_last_sentence(doc)] == [("quantity", "5 seconds")]
+    # a scene may still measure things
+    doc = run(analyzer, SETUP + LEAD + "The pegs are 3 cm apart.")
+    assert [d.rule for d in in_last_sentence(doc)] == []

@@ -26,6 +26,7 @@ from core.actions import (
     question_condition,
     rewritten_connectors,
     rewritten_stops,
+    says_how_long,
     state_picks,
     step_opening,
     yes_no_question,
@@ -264,6 +265,10 @@ class Checker:
                 self._findings.clear()
             return self._setups.setdefault(setup, len(self._setups))
 
+    def _how_long(self, text: str) -> bool:
+        parsed = getattr(self.analyzer, "parsed", None)
+        return parsed is not None and says_how_long(parsed(text).doc)
+
     def _sentence_findings(
         self, doc: DocumentResult, s: Sentence, f: SentenceFacts, prev: SentenceFacts | None, setup_token: int
     ) -> tuple[Finding, ...]:
@@ -321,8 +326,9 @@ class Checker:
             local = (*local, finding("condition-connector", cs, ce, rewrite, found=words, advice=advice, what=what))
             if what != "a condition":
                 local = _unless_with_its_case(local, s.text, cs, ce, rewrite)
-        if s.kind != "procedural":
-            # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops them
+        if s.kind != "procedural" and not self._how_long(s.text):
+            # "The pegs are 3 cm apart": a scene may measure things; only a step's template drops
+            # them, and so does the limit of time of one ("Each transfer takes less than 5 seconds")
             local = tuple(x for x in local if x.rule != "quantity")
         found = tuple(_dedupe([*local, *self._context_findings(doc, s, f, prev)]))
         with self._lock:
