@@ -1305,6 +1305,9 @@ def _kept_on(sentences: list[Sentence]) -> list[Sentence]:
     return out
 
 
+_OTHER_WORD = re.compile(r"\b(?:other|another)\b", re.IGNORECASE)
+
+
 def _handovers(sentences: list[Sentence]) -> list[Sentence]:
     """ "The second arm takes the ring and the first arm lets go of it (opens its gripper)": a grasp
     by one arm, then the release by another, is the hand-over of the thing, which the arm that lets
@@ -1312,20 +1315,24 @@ def _handovers(sentences: list[Sentence]) -> list[Sentence]:
     had been a grasp of a thing already held, which no planner can do, then a release."""
     out = list(sentences)
     for k, s in enumerate(out):
+        if len(s.actions) < 2 or all(a.action != "grasp" for a in s.actions[:-1]):
+            continue
         acts = list(s.actions)
         for i in range(len(acts) - 2, -1, -1):
             take, let_go = acts[i], acts[i + 1]
-            # (a receiver named, or "the other arm": the one that does not hold it)
-            other = take.agent_span is not None and re.search(r"\b(?:other|another)\b", take.agent_span.text, re.I)
             if (
                 take.action != "grasp"
                 or let_go.action not in ("release", "open")
-                or (take.agent is None and not other)
                 or take.agent == let_go.agent
                 and take.agent is not None
                 or take.object is None
                 or let_go.object not in (take.object, None, "gripper")
                 or take.condition != let_go.condition
+            ):
+                continue
+            # (a receiver named, or "the other arm": the one that does not hold it)
+            if take.agent is None and not (
+                take.agent_span is not None and _OTHER_WORD.search(take.agent_span.text) is not None
             ):
                 continue
             template = build_template(
