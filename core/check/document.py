@@ -399,7 +399,8 @@ def _all_steps_before(text: str, start: int, found: str) -> bool:
 
 
 # a step's label at the start of a line: "Step 3:", "3.", "3)"
-_STEP_LABEL = re.compile(r"^[ \t]*(?:step[ \t]+)?(\d+)[ \t]*[:.)]", re.IGNORECASE | re.MULTILINE)
+# "1.", "2)", "Step 3:", "Step 4 —" at the start of a line
+_STEP_LABEL = re.compile(r"^[ \t]*(?:step[ \t]+)?(\d+)[ \t]*(?:[:.)]|[—–-](?!\d))", re.IGNORECASE | re.MULTILINE)
 
 
 def _stop_rewrite(text: str, stop: RewrittenStop) -> tuple[int, int, str]:
