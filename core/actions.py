@@ -3570,7 +3570,7 @@ def _is_main(t: Any, profile: DomainProfile, in_region: frozenset[int] = frozens
         if d in ("xcomp", "advcl") and _sent_whichever(cur, profile):
             cur = head.head  # "sends whichever arm is nearer to the ring to reach it"
             continue
-        if d == "xcomp" and head.lemma_.lower() in profile.aspectual_verbs:
+        if d == "xcomp" and (head.lemma_.lower() in profile.aspectual_verbs or going_to(head)):
             cur = head
             continue
         if _begun_by(cur, profile):
@@ -3872,6 +3872,19 @@ def says_how_long(doc: Any) -> bool:
     return any(t.dep_ == "ROOT" and _lasts(t) for t in doc)
 
 
+def going_to(t: Any) -> bool:
+    """ "is going to reach it": ``t`` is the "going" of a future with "be going to" (an auxiliary
+    "be" before it and a to-infinitive right after it), not a motion (it had been move(Agent))."""
+    nxt = t.doc[t.i + 1] if t.i + 1 < len(t.doc) else None
+    return (
+        t.lower_ == "going"
+        and nxt is not None
+        and nxt.lower_ == "to"
+        and any(c.dep_ == "aux" and c.lemma_ == "be" and c.i < t.i for c in t.children)
+        and any(c.dep_ == "xcomp" and c.tag_ == "VB" and c.i == t.i + 2 for c in t.children)
+    )
+
+
 def _works_with_arms(t: Any, profile: DomainProfile) -> bool:
     """ "We work with three arms", "The system operates with two arms": a use of the arms, as "We use
     three arms" is, not a step (it had been work(Agent), and the setup paragraph a procedure)."""
@@ -3920,10 +3933,12 @@ def main_predicates(doc: Any, regions: list[ClauseRegion], profile: DomainProfil
             if c.i > t.i
         ):
             continue  # "commands the first arm to grasp the ring": the action is "grasp", by the arm
-        if t.lemma_.lower() in profile.aspectual_verbs and any(
+        if (t.lemma_.lower() in profile.aspectual_verbs or going_to(t)) and any(
             c.dep_ == "xcomp" and c.pos_ == "VERB" and c.i > t.i for c in t.children
         ):
-            continue  # "keeps lifting the tissue": the action is "lift" (the checker flags "keep")
+            # "keeps lifting the tissue": the action is "lift" (the checker flags "keep"); "is going
+            # to reach it": "reach", in the future (the checker flags the tense)
+            continue
         if (t.lemma_.lower() in profile.aspectual_verbs or t.lemma_.lower() in _GOING_ON) and any(
             _begun_by(g, profile) for c in t.children if c.dep_ == "prep" for g in c.children
         ):
@@ -4151,7 +4166,9 @@ class SentenceAnalyser:
                     arg0 = ref(s0.i)
                     spans["ARG0"] = (s0.left_edge.i, s0.right_edge.i + 1)
                 tense, _o_modal, _o_form, _o_passive, imperative = facts(ob)
-            if (v.dep_ == "xcomp" and v.head.lemma_.lower() in p.aspectual_verbs) or _begun_by(v, p):
+            if (v.dep_ == "xcomp" and (v.head.lemma_.lower() in p.aspectual_verbs or going_to(v.head))) or _begun_by(
+                v, p
+            ):
                 # "the gripper keeps lifting the tissue", "starts by locating the ring": subject,
                 # tense and modal are the aspect verb's
                 asp = v.head if v.dep_ == "xcomp" else v.head.head

@@ -269,6 +269,8 @@ ROUND_TRIPS = [
         "loop-connector",
         "The procedure is repeated until there is no ring on the board.",
     ),
+    # "After," for "afterwards": it had no fix
+    ("After, the first arm reaches the ring.", "sequence-connector", "Then, the first arm reaches the ring."),
     # "except when" is "unless": it had passed, and the transfer was done always
     (
         "The gripper transfers the ring to the other arm, except when the target peg is close to it.",

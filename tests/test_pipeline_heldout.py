@@ -5042,3 +5042,18 @@ def test_a_thing_brought_to_another_arm_is_handed_over(analyzer: Analyzer) -> No
             grasped + "The first arm moves the ring to the target peg.": "move(first_arm, peg)",
         },
     )
+
+
+def test_a_future_with_going_to_is_the_step(analyzer: Analyzer) -> None:
+    # "is going to reach it" had been move(Agent) (the "going"), and the reach lost
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. The first arm is going to reach the ring.": "reach(first_arm, ring)",
+            "The camera finds a ring. The arm which is more close to the ring is going to reach it.": (
+                "reach(Agent, ring)"
+            ),
+            # going to a place is still a move
+            "The camera finds a ring. The first arm is going to the ring.": "move(first_arm, ring)",
+        },
+    )

@@ -1592,3 +1592,16 @@ def test_a_hand_over_in_other_words_plans_as_shipped(hand_over: str) -> None:
     assert hand_over in text
     for name in ("peg-000", "peg-001"):
         assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")
+
+
+def test_a_text_in_the_progressive_with_going_to_plans_as_shipped() -> None:
+    text = EQUIPPED + (
+        "The camera is identifying a ring and its target peg. The arm which is more close to the ring is going to"
+        " reach it. After, the gripper is grasping the ring. In case the ring is on a peg, the gripper is extracting"
+        " it. In case the target peg is not close to the gripper, the gripper is giving the ring to the other arm."
+        " After, the arm which holds the ring is reaching the target peg. When the peg is reached, the gripper is"
+        " placing the ring on it. After, the arm is opening the gripper and is going to the home position. All this"
+        " is repeated until all the rings are on their pegs.\n"
+    )
+    for name in ("peg-000", "peg-001"):
+        assert_text_plans_as_shipped(text, "peg", f"peg/{name}.json")

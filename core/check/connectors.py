@@ -449,6 +449,9 @@ def _finding(doc: Doc, tokens: list[Token], category: str, repl: str | None, ver
                     suggestion = f"{inflect.match_case(word, found)} {joined}"
         elif repl not in _SUBORDINATORS or _is_marker(tokens):
             suggestion = inflect.match_case(repl, found)
+        elif category == "sequence" and tokens[-1].i + 1 < len(doc) and doc[tokens[-1].i + 1].text == ",":
+            # "After, the gripper grasps the ring": "after" for "afterwards", then (it had no fix)
+            suggestion = inflect.match_case("then", found)
         # else "After the transfer, ...": "once" needs a clause after it, not a noun phrase
     if category == "loop" and _concurrent(tokens, vocab):
         # "While the first arm lifts the ring, the second arm waits": not a state to wait for, but
