@@ -1248,7 +1248,7 @@ _NEVER_PAST = re.compile(
 
 # "lifts the flap up to the height limit", "as far as the maximum height": a limit that ends the action
 _UP_TO_LIMIT = re.compile(
-    r"(?<= )(?P<lead>(?:all the way )?up to|as far as|as high as) "
+    r"(?<= )(?P<lead>(?:all the way )?up to|as far as|as high as|to) "
     r"(?P<np>(?:the|its|their) (?:[\w-]+ ){0,3}?(?:limits?|thresholds?|max(?:imum)?)(?: (?:height|force|value))?)"
     r"(?=[.;,!]| (?:and|or|until|while|but|then|unless)\b|$)",
     re.IGNORECASE,
@@ -1259,6 +1259,14 @@ _UP_TO_LIMIT = re.compile(
 _UP_TO_AMOUNT = re.compile(
     r"(?<= )(?P<lead>(?:by )?(?:up to|at most|no more than|as far as|as high as)) "
     r"(?P<np>\d+(?:[.,]\d+)? ?(?P<unit>mm|cm|m|millimet(?:re|er)s?|centimet(?:re|er)s?|inch(?:es)?|n|newtons?))"
+    r"(?=[.;,!]| (?:and|or|until|while|but|then|unless)\b|$)",
+    re.IGNORECASE,
+)
+
+
+# "lifts the tissue as high as possible (as it can)": up to the height limit
+_AS_HIGH_AS = re.compile(
+    r"(?<= )(?P<lead>as high as) (?P<np>possible|(?:it|they) can(?: go| be lifted)?)"
     r"(?=[.;,!]| (?:and|or|until|while|but|then|unless)\b|$)",
     re.IGNORECASE,
 )
@@ -1278,10 +1286,19 @@ def _limits(text: str) -> list[tuple[re.Match[str], str]]:
     as, in the method's words ("or until the height limit is reached"; "and" between limits is
     "or": either one ends the action)."""
     out = []
-    found = (*_UP_TO_LIMIT.finditer(text), *_UP_TO_AMOUNT.finditer(text), *_NEVER_PAST.finditer(text))
+    found = (
+        *_UP_TO_LIMIT.finditer(text),
+        *_UP_TO_AMOUNT.finditer(text),
+        *_AS_HIGH_AS.finditer(text),
+        *_NEVER_PAST.finditer(text),
+    )
     for m in sorted(found, key=lambda m: m.start()):
-        amount = m.re is _UP_TO_AMOUNT
-        np = _amount_limit(m.group("unit")) if amount else re.sub(r" and ", " or ", m.group("np"), flags=re.IGNORECASE)
+        if m.re is _AS_HIGH_AS:
+            np = "the height limit"
+        elif m.re is _UP_TO_AMOUNT:
+            np = _amount_limit(m.group("unit"))
+        else:
+            np = re.sub(r" and ", " or ", m.group("np"), flags=re.IGNORECASE)
         if " or " in np:  # "the height and force limits": "the height or force limit" (shared words)
             np = re.sub(r"\b(limit|threshold)s$", r"\1", np, flags=re.IGNORECASE)
         verb = "are" if re.search(r"(?:limits|thresholds)$", np, re.IGNORECASE) else "is"

@@ -152,6 +152,10 @@ def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
     return [c for c in chunks if any(not w.is_punct for w in c)], op
 
 
+# "partly visible", "barely visible": a state only part of the way there
+_PART_WAY = frozenset({"partly", "partially", "half", "barely", "hardly", "scarcely"})
+
+
 class _Builder:
     def __init__(self, doc: Any, profile: DomainProfile, offsets: list[int], sentence: str) -> None:
         self.doc, self.profile, self.offsets, self.sentence = doc, profile, offsets, sentence
@@ -703,6 +707,10 @@ class _Builder:
                     )
                     if word in p.negated_predicates:  # "is far from" -> ¬close_to
                         name, negated = p.negated_predicates[word], not negated
+                    if name in p.perceptual_predicates and any(c.lower_ in _PART_WAY for c in adj.children):
+                        # "if the ROI is only partly (barely) visible": not yet visible, as the
+                        # planners see it (it had been visible(roi), the pull done once it shows)
+                        negated = not negated
                     prep, obj = self._object_after(toks, adj.i)
                     if word in p.remaining_predicates and (obj is None or prep not in p.location_predicates):
                         # "until there are no rings left (to move)": left with no place is what

@@ -5057,3 +5057,31 @@ def test_a_future_with_going_to_is_the_step(analyzer: Analyzer) -> None:
             "The camera finds a ring. The first arm is going to the ring.": "move(first_arm, ring)",
         },
     )
+
+
+def test_a_lift_as_high_as_it_goes_ends_at_the_height_limit(analyzer: Analyzer) -> None:
+    # "to the maximum height" and "as high as possible" had been a lift with no end
+    assert_templates(
+        analyzer,
+        {
+            "The gripper lifts the tissue to the maximum height.": "lift(Agent, tissue) U reached(max_height)",
+            "The gripper raises the tissue as high as possible.": "lift(Agent, tissue) U reached(max_height)",
+            "The gripper lifts the tissue as high as it can, or until the region of interest is visible.": (
+                "lift(Agent, tissue) U (reached(max_height) ∨ visible(roi))"
+            ),
+            "The gripper moves the tissue to the centre of the flap.": "move(Agent, centre)",
+        },
+    )
+
+
+def test_a_state_only_part_of_the_way_there_does_not_hold(analyzer: Analyzer) -> None:
+    # "only partly visible" had been visible(roi): the pull was done once the ROI showed
+    assert_templates(
+        analyzer,
+        {
+            "If the region of interest is only partly visible, the gripper pulls the flap toward its centre.": (
+                "pull(Agent, flap) ← ¬visible(roi)"
+            ),
+            "If the region of interest is fully visible, the gripper stops.": "wait(Agent) ← visible(roi)",
+        },
+    )
