@@ -152,6 +152,8 @@ def _split(toks: list[Any]) -> tuple[list[list[Any]], str]:
     return [c for c in chunks if any(not w.is_punct for w in c)], op
 
 
+_TRIES = frozenset({"attempt", "try", "step", "action", "movement", "motion"})
+
 # "partly visible", "barely visible": a state only part of the way there
 _PART_WAY = frozenset({"partly", "partially", "half", "barely", "hardly", "scarcely"})
 
@@ -495,6 +497,19 @@ class _Builder:
                     # "until the force exceeds 2 N (the limit)": its limit is reached, as "until the
                     # force reaches its maximum" (it had been exceed(force, n))
                     name = "reach"
+                if (
+                    lemma in p.outcome_verbs
+                    and subj is not None
+                    and obj is None
+                    and subj.pos_ == "NOUN"
+                    and (p.canonical_verb(subj.lemma_.lower()) is not None or subj.lemma_.lower() in _TRIES)
+                ):
+                    # "if the grasp (the attempt) fails": how a step turned out, which no planner
+                    # sees (it assumes each step works): a condition of no thing, its verb as
+                    # written, which the checker names (``vague-condition``). It had been
+                    # fail(grasp), and "it" after it the grasp
+                    outcome = ltl.Atom(v.lower_)
+                    return ltl.Not(outcome) if negated else outcome
                 if lemma in p.outcome_verbs and subj is not None and subj.lower_ in ("that", "this") and obj is None:
                     # "if (even) that fails", "if this does not work (help)": the step before did
                     # not change what the condition before is about, so it still holds (it had been

@@ -861,3 +861,11 @@ def test_how_long_a_step_takes_is_no_step_but_is_named(analyzer) -> None:  # typ
     # a scene may still measure things
     doc = run(analyzer, SETUP + LEAD + "The pegs are 3 cm apart.")
     assert [d.rule for d in in_last_sentence(doc)] == []
+
+
+def test_a_step_that_fails_is_a_vague_condition(analyzer) -> None:  # type: ignore[no-untyped-def]
+    # it had passed the checker, and the planner knew no fail(grasp)
+    doc = run(analyzer, SETUP + LEAD + "The first arm grasps it. If the grasp fails, the first arm grasps it again.")
+    assert [(d.rule, doc.text[d.start : d.end]) for d in in_last_sentence(doc)] == [
+        ("vague-condition", "If the grasp fails")
+    ]

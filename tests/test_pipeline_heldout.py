@@ -5085,3 +5085,15 @@ def test_a_state_only_part_of_the_way_there_does_not_hold(analyzer: Analyzer) ->
             "If the region of interest is fully visible, the gripper stops.": "wait(Agent) ← visible(roi)",
         },
     )
+
+
+def test_a_step_that_fails_is_a_condition_of_no_thing(analyzer: Analyzer) -> None:
+    # "If the grasp fails" had been fail(grasp), and the "it" after it the grasp
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. The first arm grasps it. If the grasp fails, the first arm grasps it again.": (
+                "grasp(first_arm, ring) ← fails"
+            ),
+        },
+    )
