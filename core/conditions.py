@@ -640,6 +640,10 @@ class _Builder:
                     )
                     if rel is not None and rel in toks:
                         pivot = rel.i
+                        # "until there is no ring that is not on its peg": the two negations cancel
+                        # (every ring is on its peg; it had been ¬on(ring, peg))
+                        count = sum(1 for t in toks if t.lower_ in p.negations or t.dep_ == "neg")
+                        negated = count % 2 == 1
             args = [self.ref(subj)] if subj is not None else []
             after = [t for t in toks if t.i > pivot and t.dep_ != "neg" and t.lower_ not in p.negations]
             first = after[0] if after else None

@@ -5097,3 +5097,21 @@ def test_a_step_that_fails_is_a_condition_of_no_thing(analyzer: Analyzer) -> Non
             ),
         },
     )
+
+
+def test_no_thing_that_is_not_is_every_thing_that_is(analyzer: Analyzer) -> None:
+    # "until there is no ring that is not on its peg" had been ¬on(ring, peg): the loop ended at once
+    assert_templates(
+        analyzer,
+        {
+            "The camera finds a ring. The procedure is repeated until there is no ring that is not on its peg.": (
+                "repeat(procedure) U on(ring, peg)"
+            ),
+            "The camera finds a ring. If there is a ring that is not on its peg, the camera finds it.": (
+                "identify(third_arm, ring) ← ¬on(ring, peg)"
+            ),
+            "The camera finds a ring. If there is no ring that is on the board, the first arm waits.": (
+                "wait(first_arm) ← ¬on(ring, board)"
+            ),
+        },
+    )
