@@ -242,6 +242,12 @@ ROUND_TRIPS = [
         "condition-connector",
         "If the ring still does not move, the first arm extracts it.",
     ),
+    # "become" tagged as a participle after the modal: it had gone unflagged
+    (
+        "Should the ROI not become visible, the gripper pulls the tissue toward the centre.",
+        "condition-connector",
+        "If the ROI does not become visible, the gripper pulls the tissue toward the centre.",
+    ),
     # ordinals past "third" had gone unflagged ("Second," and "Third," were)
     ("Fourth, the gripper lifts the ring.", "sequence-connector", "Then, the gripper lifts the ring."),
     ("Fifth, the arm opens the gripper.", "sequence-connector", "Then, the arm opens the gripper."),

@@ -373,6 +373,10 @@ def inverted_findings(doc: Doc, vocab: CheckVocab) -> Iterator[Finding]:
     clause = doc[tok.i + 1 : comma]
     # the verb the auxiliary left bare: "be" of "be covered", or the verb itself ("remain")
     bare = next((w for w in clause if w.tag_ == "VB" and (w.i == head.i or w.head.i == head.i)), None)
+    if bare is None and head.tag_ == "VBN" and head.lower_ == head.lemma_.lower() and head in clause:
+        # "Should the ROI not become visible": the tagger's participle, which after the modal is the
+        # bare verb (it had gone unflagged)
+        bare = head
     if bare is None:
         return
     negs = [w for w in clause if w.dep_ == "neg" and w.i < bare.i] if bare.lemma_ != "be" else []
