@@ -2608,6 +2608,7 @@ def _regrafted(doc: Any, profile: DomainProfile) -> Any:
         _labelled_step_under_its_label,
         _verb_joined_to_a_noun,
         _let_go_split,
+        _same_as,
         _destination_of_the_carrier,
         _modifier_conjunct,
         _subject_read_as_conjunct,
@@ -2678,6 +2679,33 @@ def _verb_joined_to_a_noun(doc: Any, profile: DomainProfile) -> _Tree | None:
         cc = next((c for c in noun.children if c.dep_ == "cc" and c.i < t.i), None)
         if cc is not None:
             heads[cc.i] = verb.i
+        return heads, deps, pos, tags, lemmas
+    return None
+
+
+def _same_as(doc: Any, profile: DomainProfile) -> _Tree | None:
+    """ "The arm on the same side as the ring reaches it": the parser read "as the ring reaches it"
+    as a clause ("as" its mark) under the arm, the sentence's root, and the step was lost (a scene).
+    The "as" of "the same ... as" compares the noun after it; the verb is the arm's."""
+    for t in doc:
+        verb = t.head
+        root = verb.head
+        if t.lower_ != "as" or t.dep_ != "mark" or verb.dep_ != "advcl" or root.dep_ != "ROOT":
+            continue
+        same = next(
+            (n for n in doc[root.i : t.i] if n.pos_ == "NOUN" and any(c.lower_ == "same" for c in n.children)), None
+        )
+        subj = next((c for c in verb.children if c.dep_ == "nsubj" and c.i > t.i), None)
+        if same is None or subj is None or root.pos_ != "NOUN" or not _arm_or_instrument(root, profile):
+            continue
+        heads, deps, pos, tags, lemmas = _tree(doc)
+        heads[verb.i], deps[verb.i] = verb.i, "ROOT"
+        heads[root.i], deps[root.i] = verb.i, "nsubj"
+        heads[t.i], deps[t.i], pos[t.i], tags[t.i] = same.i, "prep", "ADP", "IN"
+        heads[subj.i], deps[subj.i] = t.i, "pobj"
+        for c in root.children:
+            if c.is_punct and c.i > verb.i:
+                heads[c.i] = verb.i
         return heads, deps, pos, tags, lemmas
     return None
 

@@ -5115,3 +5115,18 @@ def test_no_thing_that_is_not_is_every_thing_that_is(analyzer: Analyzer) -> None
             ),
         },
     )
+
+
+def test_the_arm_on_the_same_side_as_the_ring(analyzer: Analyzer) -> None:
+    # "as the ring reaches it" had been a clause under the arm, and the sentence a scene
+    assert_templates(
+        analyzer,
+        {
+            "The camera identifies a ring. The arm on the same side as the ring reaches it.": "reach(Agent, ring)",
+            "The camera identifies a ring. The gripper on the same side as the ring grasps it and lifts it.": [
+                "grasp(Agent, ring)",
+                "lift(Agent, ring)",
+            ],
+            "The camera identifies a ring. The ring lies on the same side as the first arm.": [],
+        },
+    )
