@@ -2332,11 +2332,11 @@ def _list_goes_on(doc: Any, comma: int) -> bool:
     return (
         k < len(doc)
         and doc[k].pos_ in ("DET", "NOUN", "PROPN", "ADJ")
-        and not any(w.pos_ in ("VERB", "AUX") for w in doc[comma + 1 : next_stop(doc, comma + 1)])
+        and not any(w.pos_ in ("VERB", "AUX") for w in doc[comma + 1 : _next_stop(doc, comma + 1)])
     )
 
 
-def next_stop(doc: Any, start: int) -> int:
+def _next_stop(doc: Any, start: int) -> int:
     """The index of the first punctuation mark at or after ``start`` (or the end)."""
     return next((w.i for w in doc[start:] if w.text in (",", ";", ":", ".", "!", "?")), len(doc))
 

@@ -1341,8 +1341,9 @@ def _handovers(sentences: list[Sentence]) -> list[Sentence]:
                 next_=isinstance(take.template, ltl.Next),
             )
             # the giver's phrase is the doer's; the receiver's stays in received_by
-            extra = {k: v for k, v in take.extra.items() if k not in ("ambiguous_agent", "agent_candidates")}
-            extra.update({k: v for k, v in let_go.extra.items() if k in ("ambiguous_agent", "agent_candidates")})
+            doubt = ("ambiguous_agent", "agent_candidates")
+            extra = {key: val for key, val in take.extra.items() if key not in doubt}
+            extra.update({key: val for key, val in let_go.extra.items() if key in doubt})
             roles = dict(take.roles)
             if let_go.agent_span is not None:
                 roles["ARG0"] = let_go.agent_span

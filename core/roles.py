@@ -351,7 +351,11 @@ def _then_after(doc: Any, start: int, end: int) -> int:
     ("lifts the tissue until the ROI is visible, and then it releases the tissue"), which had been
     one more state of the until (``visible(roi) ∧ release(roi, tissue)``); else ``end``."""
     for k in range(start + 2, end - 1):
-        if doc[k].lower_ == "then" and doc[k - 1].text in (",", "and") and doc[k + 1].pos_ in ("VERB", "PRON", "DET"):
+        if (
+            doc[k].lower_ == "then"
+            and doc[k - 1].text in (",", "and")
+            and doc[k + 1].pos_ in ("VERB", "PRON", "DET", "PROPN")
+        ):
             cut = k - 1
             while cut > start + 1 and doc[cut - 1].text in (",", "and"):
                 cut -= 1
