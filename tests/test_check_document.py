@@ -435,7 +435,7 @@ def test_repeating_some_steps_is_a_warning_the_whole_procedure_repeats(analyzer)
     assert flagged(run(analyzer, steps_labelled), "partial-repeat") == []
     assert flagged(run(analyzer, steps_labelled.replace("1–3 are", "1–2 are")), "partial-repeat") == ["Steps 1–2"]
     # and of "Step 1 —" labels (with a dash)
-    dashed = steps_labelled.replace(":", " —")
+    dashed = steps_labelled.replace(":", " —").replace("Steps 1–3", "Steps 1 to 3")
     assert "Step 2 — The first arm" in dashed
     assert flagged(run(analyzer, dashed), "partial-repeat") == []
     assert ltl.unicode(doc.sentences[-6].actions[0].template) == "repeat(procedure) U visible(kidney)"
