@@ -836,8 +836,8 @@ class _Builder:
     def _implicit_it(self, arm: str, word: Any) -> str:
         """ "If both arms are (equally) close, the first arm reaches it": closeness of an arm to
         nothing named is to the thing the text is about, an "it" the pipeline resolves as any other
-        (it had been close_to(first_arm), which no planner knows). The "it" is placed at ``word``,
-        the predicate."""
+        (it had been close_to(first_arm), which no planner knows). Its token is ``word``, the
+        predicate; its span is the arm's, so that it sorts where the arm does."""
         arm_ref = self.refs[int(arm[1:])]
         it = NounRef(arm_ref.start, arm_ref.end, word.text, "it", "it", word.i, pronoun=True)
         self.refs.append(it)

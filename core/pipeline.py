@@ -843,13 +843,13 @@ class Analyzer:
             and la.arg2 is not None
             and (la.arg2.is_arm or la.arg2.instrument is not None and la.arg2.instrument not in p.sensing_instruments)
             and local.doc[la.arg2.token].head.lower_ in p.goal_preps
-            and (la.arg2.other or resolve_ref(la.arg2, setup, p).agent not in (None, agent))
+            and ((receiver := resolve_ref(la.arg2, setup, p).agent) not in (None, agent) or la.arg2.other)
         ):
             # "The first arm brings (moves, carries) the ring over to the second arm": the hand-over,
             # as "passes (gives) it to the second arm" is (it had been move(first_arm, ring), a move
             # to where the ring already was)
             action = "transfer"
-            extra["received_by"] = resolve_ref(la.arg2, setup, p).agent
+            extra["received_by"] = receiver
         elif (
             action == "move"
             and la.verb in p.carrying_verbs
